@@ -1,0 +1,72 @@
+"""Types shared by every schema: identifiers, finite numbers, poses, semantic states."""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints, field_validator
+
+ID_PATTERN = r"^[A-Za-z][A-Za-z0-9_.-]{0,63}$"
+
+Id = Annotated[str, StringConstraints(pattern=ID_PATTERN)]
+"""A record id: a letter, then up to 63 of letters, digits, ``_``, ``.``, ``-``."""
+
+
+def _finite(value: float) -> float:
+    if not math.isfinite(value):
+        raise ValueError(f"number must be finite, got {value!r}")
+    return value
+
+
+FiniteFloat = Annotated[float, AfterValidator(_finite)]
+Vector2 = tuple[FiniteFloat, FiniteFloat]
+Vector3 = tuple[FiniteFloat, FiniteFloat, FiniteFloat]
+Vector4 = tuple[FiniteFloat, FiniteFloat, FiniteFloat, FiniteFloat]
+
+
+class Strict(BaseModel):
+    """Base of every schema model: unknown keys are errors, instances are immutable."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Pose(Strict):
+    """A rigid pose: position in metres, orientation as a unit quaternion (w, x, y, z).
+
+    The quaternion is normalised on validation; a zero quaternion is an error.
+    """
+
+    position: Vector3
+    quaternion_wxyz: Vector4 = (1.0, 0.0, 0.0, 0.0)
+
+    @field_validator("quaternion_wxyz")
+    @classmethod
+    def _normalise(cls, q: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
+        norm = math.sqrt(sum(c * c for c in q))
+        if norm < 1e-12:
+            raise ValueError("quaternion must not be zero")
+        return (q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
+
+
+class State(Strict):
+    """A semantic state S(e, g, w): end-effector e holds the object with grasp g in workspace w."""
+
+    end_effector: Id
+    grasp: Id
+    workspace: Id
+
+    def __str__(self) -> str:
+        return f"{self.end_effector}:{self.grasp}:{self.workspace}"
+
+    @classmethod
+    def parse(cls, text: str) -> State:
+        """Parse the CLI form ``E:G:W``."""
+        parts = text.split(":")
+        if len(parts) != 3:
+            raise ValueError(f"state {text!r} must be END_EFFECTOR:GRASP:WORKSPACE, e.g. e1:g3:w3")
+        return cls(end_effector=parts[0], grasp=parts[1], workspace=parts[2])
+
+
+NonNegative = Annotated[float, Field(ge=0.0), AfterValidator(_finite)]
+Positive = Annotated[float, Field(gt=0.0), AfterValidator(_finite)]
