@@ -46,6 +46,8 @@ class Pose(Strict):
         norm = math.sqrt(sum(c * c for c in q))
         if norm < 1e-12:
             raise ValueError("quaternion must not be zero")
+        if abs(norm - 1.0) <= 1e-15:
+            return q  # already unit: keep it bit for bit, so validation is idempotent
         return (q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
 
 

@@ -13,7 +13,7 @@ from typing import Annotated, Any, Literal, Union
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
-from schemas.common import FiniteFloat, Id, NonNegative, Pose, Strict, Vector2, Vector3
+from schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, Strict, Vector2, Vector3
 
 FORMAT = "baton-db/1"
 
@@ -23,8 +23,8 @@ Loc = tuple[str | int, ...]
 # ---------------------------------------------------------------- objects
 class CylinderShape(Strict):
     type: Literal["cylinder"]
-    radius: Annotated[float, Field(gt=0.0)]
-    height: Annotated[float, Field(gt=0.0)]
+    radius: Positive
+    height: Positive
 
 
 class BoxShape(Strict):
@@ -41,7 +41,7 @@ class BoxShape(Strict):
 
 class SphereShape(Strict):
     type: Literal["sphere"]
-    radius: Annotated[float, Field(gt=0.0)]
+    radius: Positive
 
 
 class MeshShape(Strict):
@@ -204,6 +204,13 @@ class GraspRecord(Strict):
         if approach is not None and not approach:
             raise ValueError("approach needs at least one pose (the grasp pose last)")
         return approach
+
+    @field_validator("hand")
+    @classmethod
+    def _hand_non_empty(cls, hand: list[float] | None) -> list[float] | None:
+        if hand is not None and not hand:
+            raise ValueError("hand closure needs at least one value; omit 'hand' for none")
+        return hand
 
 
 # ---------------------------------------------------------------- the document

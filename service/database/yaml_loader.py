@@ -1,0 +1,142 @@
+"""Parse YAML into plain data plus the line of every value, rejecting duplicate keys.
+
+A plain YAML loader keeps the last of two equal mapping keys without a word; here that is
+an error. Every mapping entry and sequence item gets its 1-based line, keyed by its path
+from the document root (the same tuple form as a pydantic error ``loc``), so a validation
+error can point at the line that holds the offending value.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Hashable
+from dataclasses import dataclass
+from typing import Any
+
+import yaml
+
+Path_ = tuple[str | int, ...]
+
+_Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # type: ignore[assignment]
+
+
+@dataclass(frozen=True)
+class YamlProblem:
+    """One problem found while parsing, at a 1-based line."""
+
+    line: int
+    path: Path_
+    message: str
+
+
+@dataclass(frozen=True)
+class ParsedYaml:
+    data: Any
+    lines: dict[Path_, int]
+    """Line of every mapping entry (its key) and sequence item, by path; ``()`` is the document."""
+    problems: list[YamlProblem]
+
+
+class YamlSyntaxError(Exception):
+    """The text is not well-formed YAML; ``line`` is 1-based (0 when unknown)."""
+
+    def __init__(self, line: int, message: str) -> None:
+        super().__init__(message)
+        self.line = line
+        self.message = message
+
+
+def parse_yaml(text: str) -> ParsedYaml:
+    """Parse one YAML document; raises :class:`YamlSyntaxError` for malformed text."""
+    loader = _Loader(text)
+    try:
+        root = loader.get_single_node()
+    except yaml.MarkedYAMLError as exc:
+        mark = exc.problem_mark or exc.context_mark
+        line = mark.line + 1 if mark is not None else 0
+        raise YamlSyntaxError(line, f"invalid YAML: {exc.problem or exc}") from None
+    except yaml.YAMLError as exc:
+        raise YamlSyntaxError(0, f"invalid YAML: {exc}") from None
+    finally:
+        loader.dispose()
+    if root is None:
+        return ParsedYaml(None, {(): 1}, [])
+    builder = _Builder(loader)
+    lines: dict[Path_, int] = {(): root.start_mark.line + 1}
+    data = builder.build(root, (), lines)
+    return ParsedYaml(data, lines, builder.problems)
+
+
+class _Builder:
+    """Turns a composed node tree into Python data, recording lines and problems."""
+
+    def __init__(self, loader: yaml.SafeLoader) -> None:
+        self._loader = loader
+        self._memo: dict[int, Any] = {}
+        self.problems: list[YamlProblem] = []
+
+    def build(self, node: yaml.Node, path: Path_, lines: dict[Path_, int]) -> Any:
+        memo = self._memo.get(id(node))
+        if memo is not None:
+            return memo  # an alias: the anchored value again, built once
+        if isinstance(node, yaml.MappingNode):
+            return self._mapping(node, path, lines)
+        if isinstance(node, yaml.SequenceNode):
+            out: list[Any] = []
+            self._memo[id(node)] = out
+            for i, item in enumerate(node.value):
+                lines[(*path, i)] = item.start_mark.line + 1
+                out.append(self.build(item, (*path, i), lines))
+            return out
+        value = self._scalar(node)
+        if isinstance(value, float) and not math.isfinite(value):
+            self.problems.append(
+                YamlProblem(
+                    node.start_mark.line + 1,
+                    path,
+                    f"number must be finite, got {node.value!r}",
+                )
+            )
+        return value
+
+    def _scalar(self, node: yaml.Node) -> Any:
+        try:
+            return self._loader.construct_object(node, deep=True)
+        except yaml.constructor.ConstructorError as exc:
+            self.problems.append(
+                YamlProblem(node.start_mark.line + 1, (), f"invalid value: {exc.problem}")
+            )
+            return None
+
+    def _mapping(self, node: yaml.MappingNode, path: Path_, lines: dict[Path_, int]) -> Any:
+        out: dict[Any, Any] = {}
+        self._memo[id(node)] = out
+        first_line: dict[Any, int] = {}
+        for key_node, value_node in node.value:
+            line = key_node.start_mark.line + 1
+            if key_node.tag == "tag:yaml.org,2002:merge":
+                self.problems.append(
+                    YamlProblem(line, path, "YAML merge keys (<<) are not supported; write the keys out")
+                )
+                continue
+            if not isinstance(key_node, yaml.ScalarNode):
+                self.problems.append(YamlProblem(line, path, "mapping keys must be plain scalars"))
+                continue
+            key = self._scalar(key_node)
+            if not isinstance(key, Hashable) or key is None:
+                self.problems.append(YamlProblem(line, path, "mapping keys must be plain scalars"))
+                continue
+            if key in first_line:
+                self.problems.append(
+                    YamlProblem(
+                        line,
+                        (*path, key),
+                        f"duplicate key {key!r} (first at line {first_line[key]}); "
+                        "a key may appear only once in a mapping",
+                    )
+                )
+                continue
+            first_line[key] = line
+            lines[(*path, key)] = line
+            out[key] = self.build(value_node, (*path, key), lines)
+        return out
