@@ -5,7 +5,14 @@ from __future__ import annotations
 import math
 from typing import Annotated
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints, field_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    StringConstraints,
+    field_validator,
+)
 
 ID_PATTERN = r"^[A-Za-z][A-Za-z0-9_.-]{0,63}$"
 
@@ -16,7 +23,7 @@ Id = Annotated[str, StringConstraints(pattern=ID_PATTERN)]
 def _finite(value: float) -> float:
     if not math.isfinite(value):
         raise ValueError(f"number must be finite, got {value!r}")
-    return value
+    return value + 0.0  # -0.0 becomes 0.0: SQLite does not keep the sign of zero
 
 
 FiniteFloat = Annotated[float, AfterValidator(_finite)]
@@ -72,3 +79,4 @@ class State(Strict):
 
 NonNegative = Annotated[float, Field(ge=0.0), AfterValidator(_finite)]
 Positive = Annotated[float, Field(gt=0.0), AfterValidator(_finite)]
+UnitInterval = Annotated[float, Field(ge=0.0, le=1.0), AfterValidator(_finite)]

@@ -1,0 +1,70 @@
+"""The grasp database: YAML authoring format, compiled SQLite store, synthetic databases.
+
+``load_database`` is the one entry point the planner uses; it takes either form.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from schemas.database import Database
+from schemas.errors import DatabaseError
+from service.database.canonical import canonical, content_version
+from service.database.problems import DatabaseProblems, Problem
+from service.database.sqlite_store import read_sqlite, read_sqlite_versioned, write_sqlite
+from service.database.yaml_dump import dump_yaml
+from service.database.yaml_io import parse_database, read_yaml
+
+__all__ = [
+    "SQLITE_SUFFIXES",
+    "YAML_SUFFIXES",
+    "DatabaseProblems",
+    "LoadedDatabase",
+    "Problem",
+    "canonical",
+    "content_version",
+    "dump_yaml",
+    "load_database",
+    "parse_database",
+    "read_database",
+    "read_sqlite",
+    "read_yaml",
+    "write_sqlite",
+]
+
+SQLITE_SUFFIXES = (".db", ".sqlite")
+YAML_SUFFIXES = (".yaml", ".yml")
+
+
+@dataclass(frozen=True)
+class LoadedDatabase:
+    db: Database
+    version: str
+    """sha256 of the canonical content: the YAML source and its compiled SQLite agree."""
+    path: Path
+
+
+def read_database(path: Path | str) -> Database:
+    """The database at ``path``, SQLite (``.db``/``.sqlite``) or YAML (``.yaml``/``.yml``)."""
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix in SQLITE_SUFFIXES:
+        return read_sqlite(path)
+    if suffix in YAML_SUFFIXES:
+        return read_yaml(path)
+    allowed = ", ".join(SQLITE_SUFFIXES + YAML_SUFFIXES)
+    raise DatabaseError(
+        f"{path}: unknown database file type {path.suffix or '(no suffix)'!r}; allowed: {allowed}"
+    )
+
+
+def load_database(path: Path | str) -> LoadedDatabase:
+    """Read the database at ``path`` with its content version; raises ``DatabaseError``."""
+    path = Path(path)
+    if path.suffix.lower() in SQLITE_SUFFIXES:
+        db, version = read_sqlite_versioned(path)
+    else:
+        db = read_database(path)
+        version = content_version(db)
+    return LoadedDatabase(db=db, version=version, path=path)
