@@ -7,16 +7,14 @@ existing one. Reading checks that the file is a Baton database of this schema ve
 
 from __future__ import annotations
 
-import contextlib
 import logging
-import os
 import sqlite3
-import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
 from schemas.database import FORMAT, Database, primitive_of
 from schemas.errors import DatabaseError
+from service.database.atomic import replace_atomically
 from service.database.canonical import canonical, content_version
 from service.database.sqlite_rows import database_from_rows
 from service.database.sqlite_schema import APPLICATION_ID, DDL, SCHEMA_VERSION
@@ -31,14 +29,12 @@ def write_sqlite(db: Database, path: Path | str) -> None:
     if not folder.is_dir():
         raise DatabaseError(f"{path}: folder {folder} does not exist")
     db = canonical(db)
-    fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
-    os.close(fd)
-    tmp = Path(tmp_name)
-    try:
+
+    def fill(tmp: Path) -> None:
         conn = sqlite3.connect(tmp, isolation_level=None)
         try:
             conn.execute("PRAGMA journal_mode = MEMORY")
-            conn.execute("PRAGMA synchronous = OFF")  # durability comes from the fsync below
+            conn.execute("PRAGMA synchronous = OFF")  # durability: replace_atomically fsyncs
             conn.execute("PRAGMA foreign_keys = ON")
             conn.execute("BEGIN")
             _create(conn)
@@ -48,14 +44,8 @@ def write_sqlite(db: Database, path: Path | str) -> None:
             raise DatabaseError(f"{path}: cannot write the database: {exc}") from exc
         finally:
             conn.close()
-        with open(tmp, "rb+") as f:
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it private; give it normal rights
-        os.replace(tmp, path)
-        _fsync_dir(folder)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+
+    replace_atomically(path, fill)
     log.info("wrote %s (%d grasps)", path, len(db.grasps))
 
 
@@ -73,21 +63,6 @@ def _statements(script: str) -> Iterator[str]:
             if buffer.strip():
                 yield buffer
             buffer = ""
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def _fsync_dir(folder: Path) -> None:
-    with contextlib.suppress(OSError):  # not every platform can open a directory
-        fd = os.open(folder, os.O_RDONLY)
-        try:
-            os.fsync(fd)
-        finally:
-            os.close(fd)
 
 
 def _insert(conn: sqlite3.Connection, db: Database) -> None:
