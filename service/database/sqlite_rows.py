@@ -73,7 +73,7 @@ def database_from_rows(conn: sqlite3.Connection, meta: dict[str, str]) -> Databa
             id=wid,
             name=name,
             adjacent=sorted(neighbours[wid], key=order.__getitem__),
-            polygon=vertices[wid] if wid in vertices else None,
+            polygon=vertices.get(wid),
             z=(z_min, z_max) if z_min is not None else None,
         )
         for wid, name, z_min, z_max in ws_rows
@@ -87,9 +87,9 @@ def database_from_rows(conn: sqlite3.Connection, meta: dict[str, str]) -> Databa
             name=name,
             transitions=transitions[gid],
             quality=quality,
-            approach=approach[gid] if gid in approach else None,
+            approach=approach.get(gid),
             object_in_end_effector=build.pose(oie) if oie[0] is not None else None,
-            hand=hand[gid] if gid in hand else None,
+            hand=hand.get(gid),
         )
         for gid, obj, eid, name, quality, *oie in conn.execute(
             "SELECT id, object, end_effector, name, quality, "

@@ -133,10 +133,8 @@ def _workspaces(nx: int, ny: int) -> list[WorkspaceRecord]:
 
 def _arm_reach(k: int, arms: int, nx: int, ny: int) -> list[str]:
     """Arm ``k`` reaches a band of columns; bands spread evenly over the grid and overlap."""
-    if arms == 1:
-        width = nx
-    else:
-        width = min(nx, math.ceil(nx / 2) + (1 if arms == 2 and nx > 2 else 0))
+    # Half the columns each (a little more for two arms, so they still share some).
+    width = nx if arms == 1 else min(nx, math.ceil(nx / 2) + (1 if arms == 2 and nx > 2 else 0))
     start = round(k * (nx - width) / (arms - 1)) if arms > 1 else 0
     return [_ws_id(i, j) for i in range(start, start + width) for j in range(ny)]
 
