@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from pathlib import PurePosixPath
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
@@ -59,9 +59,7 @@ class MeshShape(Strict):
         return path
 
 
-Shape = Annotated[
-    Union[CylinderShape, BoxShape, SphereShape, MeshShape], Field(discriminator="type")
-]
+Shape = Annotated[CylinderShape | BoxShape | SphereShape | MeshShape, Field(discriminator="type")]
 
 
 class ObjectRecord(Strict):
@@ -266,7 +264,10 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                     + _known("workspaces", workspaces),
                 )
         if len(set(ee.workspaces)) != len(ee.workspaces):
-            yield ("end_effectors", i, "workspaces"), f"end-effector {ee.id!r} lists a workspace twice"
+            yield (
+                ("end_effectors", i, "workspaces"),
+                f"end-effector {ee.id!r} lists a workspace twice",
+            )
 
     for i, ws in enumerate(db.workspaces):
         for j, wid in enumerate(ws.adjacent):
@@ -277,7 +278,10 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                     + _known("workspaces", workspaces),
                 )
             elif wid == ws.id:
-                yield ("workspaces", i, "adjacent", j), f"workspace {ws.id!r} lists itself as adjacent"
+                yield (
+                    ("workspaces", i, "adjacent", j),
+                    f"workspace {ws.id!r} lists itself as adjacent",
+                )
 
     for i, g in enumerate(db.grasps):
         if g.object not in objects:
@@ -299,25 +303,44 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
             seen_targets.add(t.to)
             target = grasps.get(t.to)
             if target is None:
-                yield loc, f"grasp {g.id!r} has a transition to unknown grasp {t.to!r}; " + _known(
-                    "grasps", grasps
+                yield (
+                    loc,
+                    f"grasp {g.id!r} has a transition to unknown grasp {t.to!r}; "
+                    + _known("grasps", grasps),
                 )
                 continue
             if target.object != g.object:
-                yield loc, (
-                    f"transition {g.id!r} -> {t.to!r} joins grasps of different objects "
-                    f"({g.object!r} and {target.object!r}); transitions stay within one object"
+                yield (
+                    loc,
+                    (
+                        f"transition {g.id!r} -> {t.to!r} joins grasps of different objects "
+                        f"({g.object!r} and {target.object!r}); transitions stay within one object"
+                    ),
                 )
             if target.end_effector == g.end_effector:
-                yield loc, (
-                    f"transition {g.id!r} -> {t.to!r} stays within end-effector {g.end_effector!r}; "
-                    "a transition passes the object to another end-effector"
+                yield (
+                    loc,
+                    (
+                        f"transition {g.id!r} -> {t.to!r} stays within end-effector {g.end_effector!r}; "
+                        "a transition passes the object to another end-effector"
+                    ),
                 )
-            src_ee, dst_ee = end_effectors.get(g.end_effector), end_effectors.get(target.end_effector)
-            if src_ee is not None and dst_ee is not None and not src_ee.movable and not dst_ee.movable:
-                yield loc, (
-                    f"transition {g.id!r} -> {t.to!r} joins two non-movable end-effectors "
-                    f"({src_ee.id!r}, {dst_ee.id!r}); surfaces cannot pass an object to each other"
+            src_ee, dst_ee = (
+                end_effectors.get(g.end_effector),
+                end_effectors.get(target.end_effector),
+            )
+            if (
+                src_ee is not None
+                and dst_ee is not None
+                and not src_ee.movable
+                and not dst_ee.movable
+            ):
+                yield (
+                    loc,
+                    (
+                        f"transition {g.id!r} -> {t.to!r} joins two non-movable end-effectors "
+                        f"({src_ee.id!r}, {dst_ee.id!r}); surfaces cannot pass an object to each other"
+                    ),
                 )
 
 
