@@ -46,7 +46,7 @@ class JointTrajectory(Strict):
                 raise ValueError(
                     f"waypoint {k} has {len(row)} values for {len(self.joint_names)} joints"
                 )
-        if any(b < a for a, b in zip(self.times, self.times[1:])):
+        if any(b < a for a, b in zip(self.times, self.times[1:], strict=False)):
             raise ValueError("trajectory times must not decrease")
         return self
 

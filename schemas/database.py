@@ -89,17 +89,14 @@ def _segments_cross(a: Vector2, b: Vector2, c: Vector2, d: Vector2) -> bool:
         )
 
     o1, o2, o3, o4 = orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)
-    if ((o1 > 0) != (o2 > 0)) and ((o3 > 0) != (o4 > 0)) and o1 * o2 < 0 and o3 * o4 < 0:
-        return True
-    if o1 == 0 and on_segment(a, c, b):
-        return True
-    if o2 == 0 and on_segment(a, d, b):
-        return True
-    if o3 == 0 and on_segment(c, a, d):
-        return True
-    if o4 == 0 and on_segment(c, b, d):
-        return True
-    return False
+    if o1 * o2 < 0 and o3 * o4 < 0:
+        return True  # a proper crossing
+    return (
+        (o1 == 0 and on_segment(a, c, b))
+        or (o2 == 0 and on_segment(a, d, b))
+        or (o3 == 0 and on_segment(c, a, d))
+        or (o4 == 0 and on_segment(c, b, d))
+    )
 
 
 def polygon_is_simple(polygon: list[Vector2]) -> bool:
