@@ -1,0 +1,66 @@
+from __future__ import annotations
+
+import pytest
+
+from schemas.common import State
+from schemas.errors import UnknownObject, UnknownState
+from service.semantic.graph import SemanticGraph
+from tests.service.semantic.brute import contract_arcs
+
+
+def test_fig4_has_the_contracts_21_nodes(fig4):
+    g = SemanticGraph.build(fig4, "cylinder")
+    assert g.num_states == 21
+    # table 3 grasps x 3 workspaces, each arm 3 grasps x 2 workspaces
+    assert sum(1 for s in g.states if s.end_effector == "e1") == 9
+    assert sum(1 for s in g.states if s.end_effector == "e2") == 6
+
+
+def test_fig4_arcs_are_exactly_the_contracts(fig4):
+    g = SemanticGraph.build(fig4, "cylinder")
+    nodes, arcs = contract_arcs(fig4, "cylinder")
+    assert {(s.end_effector, s.grasp, s.workspace) for s in g.states} == nodes
+    ours = {}
+    for s, t, kind, cost in g.arcs():
+        a, b = g.state(s), g.state(t)
+        key = ((a.end_effector, a.grasp, a.workspace), (b.end_effector, b.grasp, b.workspace))
+        assert key not in ours, "duplicate arc"
+        ours[key] = (kind, cost)
+    assert {k: c for k, (_, c) in ours.items()} == arcs
+    moves = [k for k, (kind, _) in ours.items() if kind == "move"]
+    # 6 movable grasps, one adjacent pair each arm reaches, both directions
+    assert len(moves) == 12
+    assert len(ours) == 64
+    # the table never moves
+    assert not any(k[0][0] == "e1" for k in moves)
+    # g1 -> g5 (table top -> left side) exists only where both reach: w1, w2
+    assert (("e1", "g1", "w1"), ("e2", "g5", "w1")) in ours
+    assert (("e1", "g1", "w3"), ("e2", "g5", "w3")) not in ours
+
+
+def test_unknown_object_lists_known(fig4):
+    with pytest.raises(UnknownObject, match="known: cylinder"):
+        SemanticGraph.build(fig4, "cilinder")
+
+
+@pytest.mark.parametrize(
+    ("state", "match"),
+    [
+        (("e9", "g1", "w1"), "end-effector 'e9' is not in the database"),
+        (("e1", "g99", "w1"), "grasp 'g99' is not a grasp of object"),
+        (("e1", "g1", "w9"), "workspace 'w9' is not in the database"),
+        (("e2", "g1", "w1"), "grasp 'g1' belongs to end-effector 'e1'"),
+        (("e2", "g4", "w3"), "does not reach workspace 'w3'; it reaches: w1, w2"),
+    ],
+)
+def test_unknown_states_say_why(fig4, state, match):
+    g = SemanticGraph.build(fig4, "cylinder")
+    with pytest.raises(UnknownState, match=match):
+        g.index_of(State(end_effector=state[0], grasp=state[1], workspace=state[2]))
+
+
+def test_graph_info_round_trips(fig4):
+    g = SemanticGraph.build(fig4, "cylinder")
+    info = g.to_info(fig4.name)
+    assert len(info.nodes) == 21 and len(info.arcs) == 64
+    assert info.model_validate_json(info.model_dump_json()) == info

@@ -1,0 +1,90 @@
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from schemas.common import Pose
+from schemas.errors import NoMatchingGrasp, PoseOutsideWorkspaces, UnknownObject
+from service.semantic.localize import Tolerances, localize
+
+TABLE = 0.70
+H = math.sqrt(0.5)
+
+
+def _quat_mul(a, b):
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return (
+        aw * bw - ax * bx - ay * by - az * bz,
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+    )
+
+
+def _about_z(theta):
+    return (math.cos(theta / 2), 0.0, 0.0, math.sin(theta / 2))
+
+
+UPRIGHT = (1.0, 0.0, 0.0, 0.0)
+LYING = (H, 0.0, H, 0.0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    theta=st.floats(-math.pi, math.pi),
+    x=st.floats(0.41, 0.64),
+    y=st.floats(-0.39, -0.16),
+    lying=st.booleans(),
+)
+def test_invariant_to_rotation_about_normal_and_translation_in_plane(vito_db, theta, x, y, lying):
+    base = LYING if lying else UPRIGHT
+    z = TABLE + (0.035 if lying else 0.10)
+    pose = Pose(position=(x, y, z), quaternion_wxyz=_quat_mul(_about_z(theta), base))
+    state = localize(vito_db, "cylinder", pose)
+    assert state.end_effector == "table"
+    assert state.workspace == "right"
+    assert state.grasp == ("table_lying" if lying else "table_upright")
+
+
+def test_each_workspace_is_found(vito_db):
+    for y, ws in [(0.27, "left"), (0.0, "middle"), (-0.27, "right")]:
+        s = localize(vito_db, "cylinder", Pose(position=(0.52, y, TABLE + 0.10)))
+        assert s.workspace == ws
+
+
+def test_a_pose_on_a_shared_border_is_resolved_deterministically(vito_db):
+    on_border = Pose(position=(0.52, 0.15, TABLE + 0.10))
+    first = localize(vito_db, "cylinder", on_border)
+    assert first.workspace in {"left", "middle"}
+    assert all(localize(vito_db, "cylinder", on_border) == first for _ in range(5))
+    # on the outer edge of a workspace the pose is still inside (closed polygons)
+    assert localize(vito_db, "cylinder", Pose(position=(0.40, -0.27, TABLE + 0.10))).workspace == "right"
+
+
+def test_outside_all_workspaces_names_the_closest(vito_db):
+    with pytest.raises(PoseOutsideWorkspaces, match=r"closest: right \(0\.1"):
+        localize(vito_db, "cylinder", Pose(position=(0.52, -0.50, TABLE + 0.10)))
+    with pytest.raises(PoseOutsideWorkspaces, match="lies in no workspace"):
+        localize(vito_db, "cylinder", Pose(position=(0.52, 0.0, 2.0)))
+
+
+def test_a_tilted_pose_matches_no_grasp_and_says_how_close(vito_db):
+    tilted = _quat_mul((math.cos(0.4), math.sin(0.4), 0.0, 0.0), UPRIGHT)  # 0.8 rad about x
+    with pytest.raises(NoMatchingGrasp, match="closest: table_upright on table in right"):
+        localize(vito_db, "cylinder", Pose(position=(0.52, -0.27, TABLE + 0.10), quaternion_wxyz=tilted))
+
+
+def test_height_must_match_the_resting_pose(vito_db):
+    floating = Pose(position=(0.52, -0.27, TABLE + 0.30))
+    with pytest.raises(NoMatchingGrasp, match="height error 0.200"):
+        localize(vito_db, "cylinder", floating)
+    assert localize(vito_db, "cylinder", floating, Tolerances(height=0.25)).grasp == "table_upright"
+
+
+def test_unknown_object(vito_db):
+    with pytest.raises(UnknownObject, match="known: cylinder"):
+        localize(vito_db, "mug", Pose(position=(0.52, 0.0, TABLE + 0.1)))
