@@ -20,13 +20,13 @@ def vito_path() -> Path:
 
 @pytest.fixture(scope="session")
 def fig4(fig4_path: Path):
-    from service.database import read_yaml
+    from service.database.yaml_io import read_yaml
 
     return read_yaml(fig4_path)
 
 
 @pytest.fixture(scope="session")
 def vito_db(vito_path: Path):
-    from service.database import read_yaml
+    from service.database.yaml_io import read_yaml
 
     return read_yaml(vito_path)

@@ -36,7 +36,8 @@ def test_fig8_uses_the_table_as_intermediate_support(fig4):
     g, path, actions = _plan(fig4, "e1:g2:w3", "e1:g2:w1")
     assert path.cost == 10.0
     assert [a.kind for a in actions] == ["pick", "move", "place", "pick", "move", "place"]
-    assert actions[2].end == _st("e1:g2:w2")
+    placed = actions[2].end  # g1 or g2 on the table: both cost the same
+    assert (placed.end_effector, placed.workspace) == ("e1", "w2")
     assert actions[3].end.end_effector == "e2"
 
 
