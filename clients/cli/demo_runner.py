@@ -47,5 +47,7 @@ def run_demo(args: argparse.Namespace) -> int:
             print(render_reply(reply))
             print()
     if args.json:
-        sys.stdout.write(json.dumps({"database": planner.database.name, "experiments": results}) + "\n")
+        sys.stdout.write(
+            json.dumps({"database": planner.database.name, "experiments": results}) + "\n"
+        )
     return 0 if all(r["success"] for r in results) else 1

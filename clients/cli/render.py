@@ -31,7 +31,9 @@ def render_reply(reply: PlanReply) -> str:
         rows.append((str(i), a.kind, frm, to, f"{a.cost:g}"))
     widths = [max(len(r[c]) for r in rows) for c in range(5)]
     for r in rows:
-        lines.append("  " + "  ".join(cell.ljust(w) for cell, w in zip(r, widths, strict=True)).rstrip())
+        lines.append(
+            "  " + "  ".join(cell.ljust(w) for cell, w in zip(r, widths, strict=True)).rstrip()
+        )
     for arc in plan.filtered_arcs:
         lines.append(
             f"  filtered arc {_state(arc.source)} -> {_state(arc.target)}: {arc.reason}"

@@ -11,7 +11,9 @@ from typing import Any
 
 def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
     g = parser.add_argument_group("zenoh")
-    g.add_argument("--prefix", default="baton", help="key prefix of the robot cell (default: baton)")
+    g.add_argument(
+        "--prefix", default="baton", help="key prefix of the robot cell (default: baton)"
+    )
     g.add_argument("--mode", choices=["peer", "client", "router"], default="peer")
     g.add_argument("--listen", action="append", default=[], metavar="ENDPOINT")
     g.add_argument("--connect", action="append", default=[], metavar="ENDPOINT")

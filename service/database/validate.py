@@ -18,7 +18,7 @@ from pydantic_core import ErrorDetails
 
 from schemas import database as schema
 from schemas.database import Database, reference_problems
-from service.database.problems import TABLES, Loc, Problem, locate
+from service.database.problems import Loc, Problem, locate
 
 _RECORD_MODELS: dict[str, type[BaseModel]] = {
     "objects": schema.ObjectRecord,

@@ -26,7 +26,7 @@ from schemas.database import (
 
 _PLAIN = re.compile(r"^[A-Za-z][A-Za-z0-9_./-]*$")
 _YAML_WORDS = frozenset(
-    "y yes n no true false on off null".split()
+    ["y", "yes", "n", "no", "true", "false", "on", "off", "null"]
 )  # plain scalars YAML would not read as strings
 
 

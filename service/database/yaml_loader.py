@@ -116,7 +116,9 @@ class _Builder:
             line = key_node.start_mark.line + 1
             if key_node.tag == "tag:yaml.org,2002:merge":
                 self.problems.append(
-                    YamlProblem(line, path, "YAML merge keys (<<) are not supported; write the keys out")
+                    YamlProblem(
+                        line, path, "YAML merge keys (<<) are not supported; write the keys out"
+                    )
                 )
                 continue
             if not isinstance(key_node, yaml.ScalarNode):

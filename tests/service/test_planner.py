@@ -16,7 +16,10 @@ def planner(vito_path):
 
 def _request(exp, **kw):
     return PlanRequest(
-        object=exp.object, start=Endpoint(pose=exp.start_pose), target=Endpoint(pose=exp.target_pose), **kw
+        object=exp.object,
+        start=Endpoint(pose=exp.start_pose),
+        target=Endpoint(pose=exp.target_pose),
+        **kw,
     )
 
 
@@ -51,19 +54,122 @@ def test_experiment_2_uses_the_table_as_temporary_support(planner):
 @pytest.mark.parametrize(
     ("request_json", "code"),
     [
-        ({"object": "mug", "start": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "right"}},
-          "target": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "left"}}}, "unknown_object"),
-        ({"object": "cylinder", "start": {"state": {"end_effector": "table", "grasp": "nope", "workspace": "right"}},
-          "target": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "left"}}}, "unknown_state"),
-        ({"object": "cylinder", "start": {"pose": {"position": [3, 3, 3]}},
-          "target": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "left"}}}, "pose_outside_workspaces"),
-        ({"object": "cylinder", "start": {"pose": {"position": [0.52, -0.27, 0.80], "quaternion_wxyz": [0.7, 0.7, 0, 0]}},
-          "target": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "left"}}}, "no_matching_grasp"),
-        ({"object": "cylinder", "target": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "left"}}}, "invalid_request"),
-        ({"object": "cylinder", "start": {"state": {"end_effector": "table", "grasp": "table_lying", "workspace": "right"}},
-          "target": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "left"}}}, "no_plan"),
-        ({"object": "cylinder", "level": "cartesian", "start": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "right"}},
-          "target": {"state": {"end_effector": "table", "grasp": "table_upright", "workspace": "left"}}}, "geometric_failure"),
+        (
+            {
+                "object": "mug",
+                "start": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "right",
+                    }
+                },
+                "target": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "left",
+                    }
+                },
+            },
+            "unknown_object",
+        ),
+        (
+            {
+                "object": "cylinder",
+                "start": {
+                    "state": {"end_effector": "table", "grasp": "nope", "workspace": "right"}
+                },
+                "target": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "left",
+                    }
+                },
+            },
+            "unknown_state",
+        ),
+        (
+            {
+                "object": "cylinder",
+                "start": {"pose": {"position": [3, 3, 3]}},
+                "target": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "left",
+                    }
+                },
+            },
+            "pose_outside_workspaces",
+        ),
+        (
+            {
+                "object": "cylinder",
+                "start": {
+                    "pose": {"position": [0.52, -0.27, 0.80], "quaternion_wxyz": [0.7, 0.7, 0, 0]}
+                },
+                "target": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "left",
+                    }
+                },
+            },
+            "no_matching_grasp",
+        ),
+        (
+            {
+                "object": "cylinder",
+                "target": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "left",
+                    }
+                },
+            },
+            "invalid_request",
+        ),
+        (
+            {
+                "object": "cylinder",
+                "start": {
+                    "state": {"end_effector": "table", "grasp": "table_lying", "workspace": "right"}
+                },
+                "target": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "left",
+                    }
+                },
+            },
+            "no_plan",
+        ),
+        (
+            {
+                "object": "cylinder",
+                "level": "cartesian",
+                "start": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "right",
+                    }
+                },
+                "target": {
+                    "state": {
+                        "end_effector": "table",
+                        "grasp": "table_upright",
+                        "workspace": "left",
+                    }
+                },
+            },
+            "geometric_failure",
+        ),
     ],
 )
 def test_bad_requests_get_error_replies(planner, request_json, code):
@@ -96,4 +202,3 @@ def test_exclude_arcs_in_the_request(planner):
     assert second.cost >= first.cost
     pairs = set(zip(second.states, second.states[1:], strict=False))
     assert (handoff.start, handoff.end) not in pairs
-

@@ -4,8 +4,12 @@ from __future__ import annotations
 
 import argparse
 import sys
+from typing import TYPE_CHECKING
 
 from schemas.errors import REQUEST_ERROR_CODES
+
+if TYPE_CHECKING:
+    from schemas.wire import PlanReply, PlanRequest
 
 
 def _pose(text: str) -> dict[str, list[float]]:
@@ -82,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
     from pydantic import ValidationError
 
     from schemas.errors import BatonError
-    from schemas.wire import PlanReply, PlanRequest
+    from schemas.wire import PlanRequest
     from service.planner import error_reply
 
     raw = build_request(args)
@@ -100,30 +104,28 @@ def run(args: argparse.Namespace) -> int:
             reply = _plan_remote(args, request)
     except BatonError as exc:
         reply = error_reply(request.request_id, exc.code, exc.message)
-    assert isinstance(reply, PlanReply)
     return _emit(reply, args.json)
 
 
-def _plan_in_process(args: argparse.Namespace, request: object) -> object:
+def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
     from service.planner import Planner
 
     planner = Planner.from_path(args.db, scene=args.scene)
-    return planner.plan(request)  # type: ignore[arg-type]
+    return planner.plan(request)
 
 
-def _plan_remote(args: argparse.Namespace, request: object) -> object:
-    from clients.client import PlannerClient
+def _plan_remote(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
     from clients.cli.zenoh_args import zenoh_config_from_args
+    from clients.client import PlannerClient
 
     with PlannerClient.open(zenoh_config_from_args(args), prefix=args.prefix) as client:
-        return client.plan(request, timeout=args.timeout)  # type: ignore[arg-type]
+        reply: PlanReply = client.plan(request, timeout=args.timeout)
+        return reply
 
 
-def _emit(reply: object, as_json: bool) -> int:
+def _emit(reply: PlanReply, as_json: bool) -> int:
     from clients.cli.render import render_reply
-    from schemas.wire import PlanReply
 
-    assert isinstance(reply, PlanReply)
     if as_json:
         sys.stdout.write(reply.model_dump_json(exclude_none=False) + "\n")
     else:

@@ -30,7 +30,9 @@ def contract_arcs(db: Database, object_id: str, move: float = 1.0, transition: f
             other = by_id[t.to]
             for w in ee.workspaces:
                 if w in ees[other.end_effector].workspaces:
-                    arcs[((ee.id, g.id, w), (other.end_effector, other.id, w))] = transition + t.cost
+                    arcs[((ee.id, g.id, w), (other.end_effector, other.id, w))] = (
+                        transition + t.cost
+                    )
     return nodes, arcs
 
 

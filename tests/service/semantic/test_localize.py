@@ -62,7 +62,10 @@ def test_a_pose_on_a_shared_border_is_resolved_deterministically(vito_db):
     assert first.workspace in {"left", "middle"}
     assert all(localize(vito_db, "cylinder", on_border) == first for _ in range(5))
     # on the outer edge of a workspace the pose is still inside (closed polygons)
-    assert localize(vito_db, "cylinder", Pose(position=(0.40, -0.27, TABLE + 0.10))).workspace == "right"
+    assert (
+        localize(vito_db, "cylinder", Pose(position=(0.40, -0.27, TABLE + 0.10))).workspace
+        == "right"
+    )
 
 
 def test_outside_all_workspaces_names_the_closest(vito_db):
@@ -75,7 +78,9 @@ def test_outside_all_workspaces_names_the_closest(vito_db):
 def test_a_tilted_pose_matches_no_grasp_and_says_how_close(vito_db):
     tilted = _quat_mul((math.cos(0.4), math.sin(0.4), 0.0, 0.0), UPRIGHT)  # 0.8 rad about x
     with pytest.raises(NoMatchingGrasp, match="closest: table_upright on table in right"):
-        localize(vito_db, "cylinder", Pose(position=(0.52, -0.27, TABLE + 0.10), quaternion_wxyz=tilted))
+        localize(
+            vito_db, "cylinder", Pose(position=(0.52, -0.27, TABLE + 0.10), quaternion_wxyz=tilted)
+        )
 
 
 def test_height_must_match_the_resting_pose(vito_db):

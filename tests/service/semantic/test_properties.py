@@ -104,10 +104,12 @@ def test_dijkstra_matches_brute_force(db, data, move):
 def test_large_graphs_use_the_compiled_search_with_the_same_answer():
     """Both Dijkstra implementations agree (the large-graph one is scipy's)."""
     from service.database.synth import synthesize
+
     from service.semantic import search
 
-    db = synthesize(arms=2, surfaces=1, grid=(4, 4), grasps_per_end_effector=30,
-                    transition_density=0.1, seed=3)
+    db = synthesize(
+        arms=2, surfaces=1, grid=(4, 4), grasps_per_end_effector=30, transition_density=0.1, seed=3
+    )
     graph = SemanticGraph.build(db, db.objects[0].id)
     assert graph.num_arcs > SMALL_GRAPH_ARCS
     weighted = graph.weighted(None)

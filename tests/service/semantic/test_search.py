@@ -66,7 +66,9 @@ def test_excluding_arcs_reroutes_or_fails(fig4):
     excluded = {(best.nodes[2], best.nodes[3])}  # the handoff
     other = shortest_path(g, s, t, excluded=excluded)
     assert other.cost >= best.cost
-    assert (best.nodes[2], best.nodes[3]) not in set(zip(other.nodes, other.nodes[1:], strict=False))
+    assert (best.nodes[2], best.nodes[3]) not in set(
+        zip(other.nodes, other.nodes[1:], strict=False)
+    )
     every_arc_out = {(s, int(x)) for x in g.arc_target[g.arc_source == s]}
     with pytest.raises(NoPlan, match="excluded"):
         shortest_path(g, s, t, excluded=every_arc_out)
