@@ -1,0 +1,166 @@
+"""Semantic planning benchmark (issue 2): graph build, plan latency, peak memory.
+
+    python -m tests.benchmarks.bench_semantic [--sizes small,large,huge] [--pairs 300]
+
+Each size runs in a fresh subprocess so that its peak RSS is its own. Plan latency is the
+in-process ``Planner.plan`` of a validated request (state to state, random pairs drawn with
+a fixed seed), the number a service adds its transport to. The whole-process figure runs
+``baton plan --db large.db`` end to end (interpreter start-up, imports, loading the
+compiled database, building the graph, planning, printing).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+
+SIZES = {
+    "small": None,  # the paper's Fig. 4
+    "large": dict(arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=100, transition_density=0.05),
+    "huge": dict(arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=1667, transition_density=0.002),
+}
+
+
+def _percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(round(q * (len(ordered) - 1))))]
+
+
+def child(size: str, pairs: int, workdir: Path) -> dict[str, object]:
+    import numpy as np
+
+    from schemas.common import State
+    from schemas.wire import Endpoint, PlanRequest
+    from service.database import load_database, write_sqlite
+    from service.database.synth import synthesize
+    from service.planner import Planner
+    from service.semantic.graph import SemanticGraph
+
+    t0 = time.perf_counter()
+    if SIZES[size] is None:
+        db_path = ROOT / "databases" / "paper_fig4.yaml"
+    else:
+        db_path = workdir / f"{size}.db"
+        write_sqlite(synthesize(seed=1, **SIZES[size]), db_path)  # type: ignore[arg-type]
+    synth_s = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    loaded = load_database(db_path)
+    load_s = time.perf_counter() - t0
+    obj = loaded.db.objects[0].id
+
+    builds = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        graph = SemanticGraph.build(loaded.db, obj)
+        builds.append(time.perf_counter() - t0)
+
+    planner = Planner(loaded.db, version=loaded.version)
+    planner.graph_of(obj)
+    rng = np.random.default_rng(7)
+    requests = []
+    for _ in range(pairs):
+        s, t = (int(x) for x in rng.integers(graph.num_states, size=2))
+        requests.append(
+            PlanRequest(
+                object=obj,
+                start=Endpoint(state=State.model_validate(graph.state(s).model_dump())),
+                target=Endpoint(state=State.model_validate(graph.state(t).model_dump())),
+            )
+        )
+    planner.plan(requests[0])  # warm the per-cost-model adjacency once
+    latencies, ok = [], 0
+    for req in requests:
+        t0 = time.perf_counter()
+        reply = planner.plan(req)
+        latencies.append(time.perf_counter() - t0)
+        ok += reply.ok
+    rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    return {
+        "size": size,
+        "states": graph.num_states,
+        "arcs": graph.num_arcs,
+        "grasps": len(loaded.db.grasps),
+        "transitions": sum(len(g.transitions) for g in loaded.db.grasps),
+        "synth_and_compile_s": synth_s,
+        "load_s": load_s,
+        "build_s": min(builds),
+        "plan_p50_ms": statistics.median(latencies) * 1e3,
+        "plan_p99_ms": _percentile(latencies, 0.99) * 1e3,
+        "pairs": pairs,
+        "plans_found": ok,
+        "peak_rss_mb": rss_mb,
+        "db_path": str(db_path),
+    }
+
+
+def whole_process(db_path: str, runs: int = 5) -> float:
+    """Median wall time of one `baton plan --db` process on the first two table states."""
+    from service.database import load_database
+    from service.semantic.graph import SemanticGraph
+
+    db = load_database(Path(db_path)).db
+    graph = SemanticGraph.build(db, db.objects[0].id)
+    s, t = graph.state(0), graph.state(graph.num_states - 1)
+    cmd = [sys.executable, "-m", "clients.cli", "plan", "--db", db_path, "--object",
+           db.objects[0].id, "--start", str(s), "--target", str(t), "--json"]
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, check=False)
+        times.append(time.perf_counter() - t0)
+        if done.returncode not in (0, 1):
+            raise RuntimeError(f"baton plan failed: {done.stderr}")
+    return statistics.median(times)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--sizes", default="small,large,huge")
+    parser.add_argument("--pairs", type=int, default=300)
+    parser.add_argument("--child", default=None, help=argparse.SUPPRESS)
+    parser.add_argument("--workdir", default=None, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    if args.child:
+        print(json.dumps(child(args.child, args.pairs, Path(args.workdir))))
+        return
+    with tempfile.TemporaryDirectory() as tmp:
+        rows = []
+        for size in args.sizes.split(","):
+            out = subprocess.run(
+                [sys.executable, "-m", "tests.benchmarks.bench_semantic", "--child", size,
+                 "--pairs", str(args.pairs), "--workdir", tmp],
+                cwd=ROOT, capture_output=True, text=True, check=True,
+                env={**os.environ, "PYTHONPATH": str(ROOT)},
+            )
+            row = json.loads(out.stdout.strip().splitlines()[-1])
+            if size == "large":
+                row["baton_plan_process_s"] = whole_process(row["db_path"])
+            rows.append(row)
+        print(f"{'size':<6} {'grasps':>7} {'trans':>8} {'states':>7} {'arcs':>9} {'load s':>7} "
+              f"{'build s':>8} {'p50 ms':>8} {'p99 ms':>8} {'found':>6} {'RSS MB':>7}")
+        for r in rows:
+            print(f"{r['size']:<6} {r['grasps']:>7} {r['transitions']:>8} {r['states']:>7} "
+                  f"{r['arcs']:>9} {r['load_s']:>7.3f} {r['build_s']:>8.4f} "
+                  f"{r['plan_p50_ms']:>8.4f} {r['plan_p99_ms']:>8.4f} "
+                  f"{r['plans_found']:>3}/{r['pairs']:<3} {r['peak_rss_mb']:>6.0f}")
+        for r in rows:
+            if "baton_plan_process_s" in r:
+                print(f"whole `baton plan --db {r['size']}.db` process: "
+                      f"{r['baton_plan_process_s']:.3f} s (median of 5)")
+        print("floors: small p50 <= 0.050 ms; large build <= 1 s, p50 <= 10 ms, "
+              "RSS <= 500 MB, process <= 1.5 s")
+
+
+if __name__ == "__main__":
+    main()
