@@ -265,9 +265,10 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
     yield from _duplicates("grasps", [g.id for g in db.grasps])
 
     objects = {o.id for o in db.objects}
-    end_effectors = {e.id: e for e in db.end_effectors}
+    # First definition wins, so a duplicate id is reported once, not again as a mismatch.
+    end_effectors = {e.id: e for e in reversed(db.end_effectors)}
     workspaces = {w.id for w in db.workspaces}
-    grasps = {g.id: g for g in db.grasps}
+    grasps = {g.id: g for g in reversed(db.grasps)}
 
     for i, ee in enumerate(db.end_effectors):
         for j, wid in enumerate(ee.workspaces):

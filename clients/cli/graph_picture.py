@@ -54,14 +54,15 @@ def build_dot(db: Any, graph: Any, path_nodes: list[int] | None = None) -> Any:
     dot = graphviz.Digraph(name=f"{db.name}:{graph.object_id}")
     dot.attr(rankdir="LR", label=f"{db.name}: object {graph.object_id}", fontname="Helvetica")
     dot.attr("node", shape="circle", style="filled", fontname="Helvetica", fontsize="10")
+    states = graph.states
     by_workspace: dict[str, list[int]] = {}
-    for i, state in enumerate(graph.states):
+    for i, state in enumerate(states):
         by_workspace.setdefault(state.workspace, []).append(i)
     for wid in (w.id for w in db.workspaces):
         with dot.subgraph(name=f"cluster_{wid}") as box:
             box.attr(label=f"{wid} {ws_names[wid]}", style="rounded", color="grey60")
             for i in by_workspace.get(wid, []):
-                state = graph.states[i]
+                state = states[i]
                 attrs = {"fillcolor": colour[state.end_effector], "tooltip": str(state)}
                 if i in endpoints:
                     attrs["fillcolor"] = START_COLOUR
@@ -71,12 +72,15 @@ def build_dot(db: Any, graph: Any, path_nodes: list[int] | None = None) -> Any:
                 label = f"{state.grasp}\n{grasp_names[state.grasp]}\n{state.workspace}"
                 box.node(f"n{i}", label=label, **attrs)
     for edge in merge_arcs(graph.arcs()):
+        source, target = edge.source, edge.target
         attrs = {"style": "dashed" if edge.kind == "move" else "solid"}
         if edge.both_ways:
             attrs["dir"] = "both"
-        if (edge.source, edge.target) in path_steps or (edge.target, edge.source) in path_steps:
-            attrs.update(color=PATH_COLOUR, penwidth="3")
-        dot.edge(f"n{edge.source}", f"n{edge.target}", **attrs)
+        if (target, source) in path_steps:
+            source, target = target, source  # point the plan's way
+        if (source, target) in path_steps:
+            attrs.update(color=PATH_COLOUR, penwidth="3", dir="forward")
+        dot.edge(f"n{source}", f"n{target}", **attrs)
     return dot
 
 
@@ -121,8 +125,9 @@ def draw_state_graph(args: argparse.Namespace) -> int:
             start, target = State.parse(args.plan_from), State.parse(args.plan_to)
         except ValueError as exc:
             raise InvalidRequest(str(exc)) from None
-        cost, path_nodes = shortest_path(graph, graph.index_of(start), graph.index_of(target))
-        print(f"plan cost {cost:g}: " + " -> ".join(str(graph.states[i]) for i in path_nodes))
+        found = shortest_path(graph, graph.index_of(start), graph.index_of(target))
+        path_nodes = list(found.nodes)
+        print(f"plan cost {found.cost:g}: " + " -> ".join(str(graph.state(i)) for i in path_nodes))
     dot = build_dot(db, graph, path_nodes)
     if suffix in (".dot", ".gv"):
         data = dot.source.encode("utf-8")

@@ -23,6 +23,7 @@ __all__ = [
     "LoadedDatabase",
     "Problem",
     "canonical",
+    "compile_database",
     "content_version",
     "dump_yaml",
     "load_database",
@@ -57,6 +58,22 @@ def read_database(path: Path | str) -> Database:
     raise DatabaseError(
         f"{path}: unknown database file type {path.suffix or '(no suffix)'!r}; allowed: {allowed}"
     )
+
+
+def compile_database(source: Path | str, output: Path | str) -> Database:
+    """``baton db import``: read and validate ``source``, write it to the SQLite ``output``.
+
+    All or nothing: an invalid source raises ``DatabaseError`` and writes nothing; an
+    existing ``output`` is replaced only by a complete new file.
+    """
+    output = Path(output)
+    if output.suffix.lower() not in SQLITE_SUFFIXES:
+        raise DatabaseError(
+            f"{output}: the output must be an SQLite file ({', '.join(SQLITE_SUFFIXES)})"
+        )
+    db = read_database(source)
+    write_sqlite(db, output)
+    return db
 
 
 def load_database(path: Path | str) -> LoadedDatabase:

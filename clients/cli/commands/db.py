@@ -80,22 +80,10 @@ def _guarded(command: Callable[[argparse.Namespace], int]) -> Callable[[argparse
     return run
 
 
-def _sqlite_output(path: Path) -> None:
-    from schemas.errors import DatabaseError
-    from service.database import SQLITE_SUFFIXES
-
-    if path.suffix.lower() not in SQLITE_SUFFIXES:
-        raise DatabaseError(
-            f"{path}: the output must be an SQLite file ({', '.join(SQLITE_SUFFIXES)})"
-        )
-
-
 def _import(args: argparse.Namespace) -> int:
-    from service.database import read_database, write_sqlite
+    from service.database import compile_database
 
-    _sqlite_output(args.output)
-    db = read_database(args.source)
-    write_sqlite(db, args.output)
+    db = compile_database(args.source, args.output)
     print(f"wrote {args.output}: {_one_line(db)}")
     return EXIT_OK
 

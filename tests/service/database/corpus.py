@@ -1,0 +1,309 @@
+"""A small valid database and one malformed variant of it per rejection rule of the contract.
+
+Each case is ``(name, old, new, expected)``: replace ``old`` by ``new`` in :data:`BASE`, and
+the import must report ``expected``, a ``FILE:LINE: ...`` problem whose line is the first
+line of the mutated text containing ``new``'s marker (``new``'s first line by default).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+BASE = """\
+format: baton-db/1
+name: corpus
+objects:
+  - id: cyl
+    shape: {type: cylinder, radius: 0.035, height: 0.2}
+  - id: box
+    shape: {type: box, size: [0.05, 0.05, 0.1]}
+end_effectors:
+  - id: table
+    movable: false
+    workspaces: [w1, w2]
+  - id: shelf
+    movable: false
+    workspaces: [w2]
+  - id: left
+    movable: true
+    workspaces: [w1, w2]
+  - id: right
+    movable: true
+    workspaces: [w2]
+workspaces:
+  - id: w1
+    adjacent: [w2]
+    polygon: [[0.0, 0.0], [0.3, 0.0], [0.3, 0.3], [0.0, 0.3]]
+    z: [0.0, 0.5]
+  - id: w2
+    polygon: [[0.3, 0.0], [0.6, 0.0], [0.6, 0.3], [0.3, 0.3]]
+    z: [0.0, 0.5]
+grasps:
+  - id: g1
+    object: cyl
+    end_effector: table
+    transitions: [g2]
+    object_in_end_effector: {position: [0.0, 0.0, 0.1], quaternion_wxyz: [1.0, 0.0, 0.0, 0.0]}
+  - id: g2
+    object: cyl
+    end_effector: left
+    transitions: [g1, {to: g3, cost: 0.5}]
+    quality: 0.9
+    approach:
+      - {position: [0.0, 0.0, 0.25], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
+      - {position: [0.0, 0.0, 0.14], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
+    hand: [0.0, 1.0]
+  - id: g3
+    object: cyl
+    end_effector: right
+    transitions: [g2, g4]
+  - id: g4
+    object: cyl
+    end_effector: shelf
+  - id: b1
+    object: box
+    end_effector: left
+"""
+
+
+class Case(NamedTuple):
+    name: str
+    old: str
+    new: str
+    expected: str
+    """The problem text after ``FILE:LINE: `` (``{first}``: the line of ``first``)."""
+    marker: str = ""
+    """Text on the offending line (default: ``new``'s first line)."""
+    first: str = ""
+
+
+CASES: list[Case] = [
+    Case(
+        "unknown_top_level_key",
+        "name: corpus\n",
+        "name: corpus\ncolour: red\n",
+        "colour: unknown key 'colour'; allowed keys: format, name, description, objects, "
+        "end_effectors, workspaces, grasps",
+        "colour: red",
+    ),
+    Case(
+        "unknown_record_key",
+        "    transitions: [g2, g4]\n",
+        "    transitions: [g2, g4]\n    speed: 3\n",
+        "record grasps[2] id=g3: speed: unknown key 'speed'; allowed keys: id, object, "
+        "end_effector, name, transitions, quality, approach, object_in_end_effector, hand",
+        "speed: 3",
+    ),
+    Case(
+        "wrong_format",
+        "format: baton-db/1",
+        "format: baton-db/2",
+        "format: Input should be 'baton-db/1' (got 'baton-db/2')",
+    ),
+    Case(
+        "duplicate_id",
+        "  - id: b1\n",
+        "  - id: g2\n",
+        "record grasps[4] id=g2: id: duplicate id 'g2' in grasps (first at index 1)",
+    ),
+    Case(
+        "duplicate_yaml_key",
+        "    end_effector: shelf\n",
+        "    end_effector: shelf\n    end_effector: table\n",
+        "record grasps[3] id=g4: duplicate key 'end_effector' (first at line {first}); "
+        "a key may appear only once in a mapping",
+        "end_effector: table",
+        "end_effector: shelf",
+    ),
+    Case(
+        "dangling_object",
+        "  - id: b1\n    object: box\n",
+        "  - id: b1\n    object: pot\n",
+        "record grasps[4] id=b1: object: grasp 'b1' is for unknown object 'pot'; "
+        "known objects: box, cyl",
+        "object: pot",
+    ),
+    Case(
+        "dangling_end_effector",
+        "    object: box\n    end_effector: left\n",
+        "    object: box\n    end_effector: elbow\n",
+        "record grasps[4] id=b1: end_effector: grasp 'b1' is for unknown end-effector 'elbow'; "
+        "known end-effectors: left, right, shelf, table",
+        "end_effector: elbow",
+    ),
+    Case(
+        "dangling_workspace_reach",
+        "    movable: true\n    workspaces: [w2]\n",
+        "    movable: true\n    workspaces: [w2, w9]\n",
+        "record end_effectors[3] id=right: workspaces[1]: end-effector 'right' reaches "
+        "unknown workspace 'w9'; known workspaces: w1, w2",
+        "workspaces: [w2, w9]",
+    ),
+    Case(
+        "dangling_workspace_adjacent",
+        "    adjacent: [w2]\n",
+        "    adjacent: [w2, w7]\n",
+        "record workspaces[0] id=w1: adjacent[1]: workspace 'w1' is adjacent to unknown "
+        "workspace 'w7'; known workspaces: w1, w2",
+    ),
+    Case(
+        "dangling_grasp",
+        "    transitions: [g2, g4]\n",
+        "    transitions: [g2, g42]\n",
+        "record grasps[2] id=g3: transitions[1]: grasp 'g3' has a transition to unknown "
+        "grasp 'g42'; known grasps: b1, g1, g2, g3, g4",
+    ),
+    Case(
+        "transition_between_objects",
+        "    transitions: [g2, g4]\n",
+        "    transitions: [g2, g4, b1]\n",
+        "record grasps[2] id=g3: transitions[2]: transition 'g3' -> 'b1' joins grasps of "
+        "different objects ('cyl' and 'box'); transitions stay within one object",
+    ),
+    Case(
+        "transition_same_end_effector",
+        "  - id: b1\n    object: box\n    end_effector: left\n",
+        "  - id: b1\n    object: box\n    end_effector: left\n    transitions: [b2]\n"
+        "  - id: b2\n    object: box\n    end_effector: left\n",
+        "record grasps[4] id=b1: transitions[0]: transition 'b1' -> 'b2' stays within "
+        "end-effector 'left'; a transition passes the object to another end-effector",
+        "transitions: [b2]",
+    ),
+    Case(
+        "transition_two_non_movable",
+        "    end_effector: table\n    transitions: [g2]\n",
+        "    end_effector: table\n    transitions: [g2, g4]\n",
+        "record grasps[0] id=g1: transitions[1]: transition 'g1' -> 'g4' joins two non-movable "
+        "end-effectors ('table', 'shelf'); surfaces cannot pass an object to each other",
+        "transitions: [g2, g4]",
+    ),
+    Case(
+        "non_finite_nan",
+        "[0.0, 0.0, 0.1], quaternion_wxyz",
+        "[0.0, .nan, 0.1], quaternion_wxyz",
+        "record grasps[0] id=g1: number must be finite, got '.nan'",
+    ),
+    Case(
+        "non_finite_inf",
+        "radius: 0.035",
+        "radius: .inf",
+        "record objects[0] id=cyl: number must be finite, got '.inf'",
+    ),
+    Case(
+        "polygon_too_few_vertices",
+        "    polygon: [[0.3, 0.0], [0.6, 0.0], [0.6, 0.3], [0.3, 0.3]]\n",
+        "    polygon: [[0.3, 0.0], [0.6, 0.0]]\n",
+        "record workspaces[1] id=w2: polygon: polygon needs at least 3 vertices, got 2",
+    ),
+    Case(
+        "polygon_self_intersecting",
+        "    polygon: [[0.3, 0.0], [0.6, 0.0], [0.6, 0.3], [0.3, 0.3]]\n",
+        "    polygon: [[0.3, 0.0], [0.6, 0.3], [0.6, 0.0], [0.3, 0.3]]\n",
+        "record workspaces[1] id=w2: polygon: polygon self-intersects (edges cross); "
+        "give the vertices in order",
+    ),
+    Case(
+        "z_min_above_z_max",
+        "    polygon: [[0.3, 0.0], [0.6, 0.0], [0.6, 0.3], [0.3, 0.3]]\n    z: [0.0, 0.5]\n",
+        "    polygon: [[0.3, 0.0], [0.6, 0.0], [0.6, 0.3], [0.3, 0.3]]\n    z: [0.6, 0.5]\n",
+        "record workspaces[1] id=w2: z: z band [z_min, z_max] has z_min > z_max: [0.6, 0.5]",
+        "z: [0.6, 0.5]",
+    ),
+    Case(
+        "mesh_path_outside_folder",
+        "    shape: {type: box, size: [0.05, 0.05, 0.1]}\n",
+        "    shape: {type: mesh, path: ../outside/pot.stl}\n",
+        "record objects[1] id=box: shape.path: mesh path '../outside/pot.stl' must be relative "
+        "to the YAML file's folder and never escape it",
+    ),
+    Case(
+        "mesh_path_absolute",
+        "    shape: {type: box, size: [0.05, 0.05, 0.1]}\n",
+        "    shape: {type: mesh, path: /etc/pot.stl}\n",
+        "record objects[1] id=box: shape.path: mesh path '/etc/pot.stl' must be relative "
+        "to the YAML file's folder and never escape it",
+    ),
+    Case(
+        "mesh_file_missing",
+        "    shape: {type: box, size: [0.05, 0.05, 0.1]}\n",
+        "    shape: {type: mesh, path: meshes/pot.stl}\n",
+        "record objects[1] id=box: shape.path: mesh file 'meshes/pot.stl' does not exist in",
+    ),
+    Case(
+        "zero_quaternion",
+        "quaternion_wxyz: [1.0, 0.0, 0.0, 0.0]}",
+        "quaternion_wxyz: [0.0, 0.0, 0.0, 0.0]}",
+        "record grasps[0] id=g1: object_in_end_effector.quaternion_wxyz: quaternion must not "
+        "be zero",
+    ),
+    Case(
+        "empty_objects",
+        "objects:\n  - id: cyl\n    shape: {type: cylinder, radius: 0.035, height: 0.2}\n"
+        "  - id: box\n    shape: {type: box, size: [0.05, 0.05, 0.1]}\n",
+        "objects: []\n",
+        "objects: List should have at least 1 item after validation, not 0",
+    ),
+    Case(
+        "missing_required_key",
+        "  - id: shelf\n    movable: false\n",
+        "  - id: shelf\n",
+        "record end_effectors[1] id=shelf: movable: missing required key 'movable'",
+    ),
+    Case(
+        "bad_id",
+        "  - id: b1\n",
+        "  - id: 1b\n",
+        "record grasps[4] id=1b: id: String should match pattern '^[A-Za-z][A-Za-z0-9_.-]{0,63}$' "
+        "(got '1b')",
+    ),
+    Case(
+        "quality_out_of_range",
+        "    quality: 0.9\n",
+        "    quality: 1.5\n",
+        "record grasps[1] id=g2: quality: Input should be less than or equal to 1 (got 1.5)",
+    ),
+    Case(
+        "unknown_shape_type",
+        "    shape: {type: box, size: [0.05, 0.05, 0.1]}\n",
+        "    shape: {type: cone, size: [0.05, 0.05, 0.1]}\n",
+        "record objects[1] id=box: shape: Input tag 'cone' found using 'type' does not match "
+        "any of the expected tags: 'cylinder', 'box', 'sphere', 'mesh'",
+    ),
+    Case(
+        "not_a_mapping",
+        BASE,
+        "- just\n- a list\n",
+        "the document must be a mapping, got a list",
+    ),
+    Case(
+        "yaml_syntax_error",
+        "    transitions: [g2, g4]\n",
+        "    transitions: [g2, g4\n",
+        "invalid YAML: did not find expected ',' or ']'",
+        "- id: g4",  # where the parser notices
+    ),
+]
+
+
+def mutate(case: Case) -> str:
+    assert case.old in BASE, case.name
+    return BASE.replace(case.old, case.new, 1)
+
+
+def line_of(text: str, marker: str, start: int = 0) -> int:
+    """1-based line of the first ``marker`` at or after character ``start``."""
+    at = text.find(marker, start)
+    assert at >= 0, f"marker {marker!r} not in text"
+    return text.count("\n", 0, at) + 1
+
+
+def expected_line(case: Case, text: str) -> int:
+    start = BASE.index(case.old)  # the mutation starts here in both texts
+    return line_of(text, case.marker or case.new.splitlines()[0].strip(), start)
+
+
+def expected_problem(case: Case, text: str, file: str) -> str:
+    expected = case.expected
+    if case.first:
+        expected = expected.replace("{first}", str(line_of(text, case.first)))
+    return f"{file}:{expected_line(case, text)}: {expected}"
