@@ -132,6 +132,9 @@ CREATE TABLE transitions (
 
 CREATE TRIGGER transitions_valid BEFORE INSERT ON transitions
 BEGIN
+    SELECT RAISE(ABORT, 'transition to or from an unknown grasp')
+    WHERE NOT EXISTS (SELECT 1 FROM grasps WHERE id = NEW.source)
+        OR NOT EXISTS (SELECT 1 FROM grasps WHERE id = NEW.target);
     SELECT RAISE(ABORT, 'transition joins grasps of different objects')
     WHERE (SELECT object FROM grasps WHERE id = NEW.source)
         IS NOT (SELECT object FROM grasps WHERE id = NEW.target);

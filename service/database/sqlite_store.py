@@ -12,6 +12,8 @@ import sqlite3
 from collections.abc import Iterator
 from pathlib import Path
 
+from pydantic import ValidationError
+
 from schemas.database import FORMAT, Database, primitive_of
 from schemas.errors import DatabaseError
 from service.database.atomic import replace_atomically
@@ -176,6 +178,12 @@ def read_sqlite_versioned(path: Path | str) -> tuple[Database, str]:
                 f"{path}: format {meta.get('format')!r} is not supported; expected {FORMAT!r}"
             )
         db = database_from_rows(conn, meta)
+    except ValidationError as exc:
+        shown = "; ".join(
+            f"{'.'.join(str(p) for p in e['loc'])}: {e['msg'].removeprefix('Value error, ')}"
+            for e in exc.errors()[:5]
+        )
+        raise DatabaseError(f"{path}: invalid content (edited outside Baton?): {shown}") from None
     except sqlite3.Error as exc:
         raise DatabaseError(f"{path}: not a readable Baton database: {exc}") from None
     finally:

@@ -7,7 +7,6 @@ are written with ``repr`` (shortest round-trip form) in a spelling YAML 1.1 read
 
 from __future__ import annotations
 
-import json
 import re
 
 from schemas.common import Pose
@@ -150,7 +149,29 @@ def _num(value: float) -> str:
 def _str(value: str) -> str:
     if _PLAIN.match(value) and value.lower() not in _YAML_WORDS and not _looks_numeric(value):
         return value
-    return json.dumps(value, ensure_ascii=True)
+    return _quoted(value)
+
+
+_ESCAPES = {"\\": "\\\\", '"': '\\"', "\n": "\\n", "\t": "\\t", "\r": "\\r"}
+
+
+def _quoted(value: str) -> str:
+    """A YAML double-quoted scalar: printable characters as they are, the rest escaped."""
+    out = ['"']
+    for ch in value:
+        code = ord(ch)
+        if ch in _ESCAPES:
+            out.append(_ESCAPES[ch])
+        elif 0x20 <= code <= 0x7E or 0xA0 <= code <= 0xD7FF or 0xE000 <= code <= 0xFFFD:
+            out.append(ch if code not in (0x2028, 0x2029) else f"\\u{code:04x}")
+        elif code >= 0x10000:
+            out.append(ch)
+        elif code <= 0xFF:
+            out.append(f"\\x{code:02x}")
+        else:
+            out.append(f"\\u{code:04x}")
+    out.append('"')
+    return "".join(out)
 
 
 def _looks_numeric(value: str) -> bool:
