@@ -98,13 +98,13 @@ def _colours(db: Any) -> dict[str, str]:
 def draw_state_graph(args: argparse.Namespace) -> int:
     """``baton db graph``: write the picture; returns the exit code."""
     import graphviz
-    from service.semantic.graph import SemanticGraph
-    from service.semantic.search import shortest_path
 
     from schemas.common import State
     from schemas.errors import DatabaseError, InvalidRequest
     from service.database import load_database
     from service.database.atomic import write_bytes_atomically
+    from service.semantic.graph import SemanticGraph
+    from service.semantic.search import shortest_path
 
     output: Path = args.output
     suffix = output.suffix.lower()

@@ -11,8 +11,7 @@ import pytest
 
 from schemas.database import Database
 from schemas.errors import DatabaseError
-from service.database import load_database, read_database, read_sqlite, write_sqlite
-from service.database import sqlite_store
+from service.database import load_database, read_database, read_sqlite, sqlite_store, write_sqlite
 from service.database.sqlite_schema import APPLICATION_ID, SCHEMA_VERSION
 
 
