@@ -8,7 +8,6 @@ the YAML and the SQLite form of one database compare equal and hash the same.
 from __future__ import annotations
 
 import hashlib
-import json
 
 from schemas.database import Database
 
@@ -34,12 +33,9 @@ def canonical(db: Database) -> Database:
 
 
 def content_version(db: Database) -> str:
-    """sha256 (hex) of the canonical JSON of ``db``: equal content, equal version."""
-    text = json.dumps(
-        canonical(db).model_dump(mode="json"),
-        sort_keys=True,
-        separators=(",", ":"),
-        ensure_ascii=False,
-        allow_nan=False,
-    )
-    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+    """sha256 (hex) of the canonical JSON of ``db``: equal content, equal version.
+
+    The JSON is pydantic's (fields in schema order, shortest round-trip floats), so the
+    version also changes when the schema of the records does.
+    """
+    return hashlib.sha256(canonical(db).model_dump_json().encode("utf-8")).hexdigest()

@@ -11,10 +11,11 @@ from schemas.database import Database
 
 
 def database_from_rows(conn: sqlite3.Connection, meta: dict[str, str]) -> Database:
-    """Every table of ``conn`` as a Database, validated by pydantic like a YAML source.
+    """Every table of ``conn`` as a Database, each record validated by pydantic.
 
-    (Validating costs about as much as ``model_construct`` would: pydantic-core is fast,
-    so a file edited outside Baton is caught at no real price.)
+    The cross-record rules (:func:`schemas.database.reference_problems`) are not re-run:
+    the schema's keys, foreign keys and trigger enforce the same rules in SQLite, and the
+    content hash (checked by the caller) catches any edit made without them.
     """
     build = _Validated()
 
@@ -120,7 +121,7 @@ class _Validated:
         return _shape(row, lambda model, **kw: kw)
 
     def database(self, **fields: Any) -> Database:
-        return Database.model_validate(fields)
+        return Database.model_validate(fields, context={"skip_references": True})
 
 
 def _shape(row: list[Any], make: Any) -> Any:

@@ -3,8 +3,8 @@
 Every table is ``STRICT``; record order is kept in an ``ord`` column. Adjacency is stored
 once per unordered pair (``workspace_a < workspace_b`` as text); the view
 ``adjacency_both`` lists it in both directions. Transitions carry their interaction
-primitive (pick / place / handoff), which a trigger checks against the end-effectors'
-``movable`` flags, together with the rules a transition must obey. ``PRAGMA
+primitive (pick / place / handoff), checked against the end-effectors' ``movable`` flags
+together with the rules a transition must obey (in bulk on write, by a trigger afterwards). ``PRAGMA
 application_id`` marks the file as Baton's, ``PRAGMA user_version`` is the schema version.
 """
 
@@ -130,6 +130,12 @@ CREATE TABLE transitions (
     CHECK (source <> target)
 ) STRICT, WITHOUT ROWID;
 
+
+PRAGMA application_id = {APPLICATION_ID};
+PRAGMA user_version = {SCHEMA_VERSION};
+"""
+
+TRIGGERS = """
 CREATE TRIGGER transitions_valid BEFORE INSERT ON transitions
 BEGIN
     SELECT RAISE(ABORT, 'transition to or from an unknown grasp')
@@ -150,7 +156,26 @@ BEGIN
              grasps AS gb JOIN end_effectors AS b ON b.id = gb.end_effector
         WHERE ga.id = NEW.source AND gb.id = NEW.target);
 END;
+"""
+"""Guards later edits of ``transitions``; created after the bulk insert, which is checked
+as a whole by :data:`TRANSITION_PROBLEMS` instead (twice as fast as a trigger per row)."""
 
-PRAGMA application_id = {APPLICATION_ID};
-PRAGMA user_version = {SCHEMA_VERSION};
+TRANSITION_PROBLEMS = """
+SELECT t.source, t.target, CASE
+    WHEN ga.object IS NOT gb.object THEN 'joins grasps of different objects'
+    WHEN ga.end_effector = gb.end_effector THEN 'stays within one end-effector'
+    WHEN t.primitive IS NOT (
+        CASE WHEN a.movable AND b.movable THEN 'handoff'
+             WHEN a.movable THEN 'place'
+             WHEN b.movable THEN 'pick' END)
+        THEN 'joins two non-movable end-effectors or has the wrong primitive'
+    END AS problem
+FROM transitions AS t
+    JOIN grasps AS ga ON ga.id = t.source
+    JOIN grasps AS gb ON gb.id = t.target
+    JOIN end_effectors AS a ON a.id = ga.end_effector
+    JOIN end_effectors AS b ON b.id = gb.end_effector
+WHERE problem IS NOT NULL
+ORDER BY ga.ord, t.ord
+LIMIT 10
 """

@@ -19,7 +19,13 @@ from schemas.errors import DatabaseError
 from service.database.atomic import replace_atomically
 from service.database.canonical import canonical, content_version
 from service.database.sqlite_rows import database_from_rows
-from service.database.sqlite_schema import APPLICATION_ID, DDL, SCHEMA_VERSION
+from service.database.sqlite_schema import (
+    APPLICATION_ID,
+    DDL,
+    SCHEMA_VERSION,
+    TRANSITION_PROBLEMS,
+    TRIGGERS,
+)
 
 log = logging.getLogger(__name__)
 
@@ -39,8 +45,10 @@ def write_sqlite(db: Database, path: Path | str) -> None:
             conn.execute("PRAGMA synchronous = OFF")  # durability: replace_atomically fsyncs
             conn.execute("PRAGMA foreign_keys = ON")
             conn.execute("BEGIN")
-            _create(conn)
+            _create(conn, DDL)
             _insert(conn, db)
+            _check_transitions(conn)
+            _create(conn, TRIGGERS)
             conn.execute("COMMIT")
         except sqlite3.Error as exc:
             raise DatabaseError(f"{path}: cannot write the database: {exc}") from exc
@@ -51,10 +59,18 @@ def write_sqlite(db: Database, path: Path | str) -> None:
     log.info("wrote %s (%d grasps)", path, len(db.grasps))
 
 
-def _create(conn: sqlite3.Connection) -> None:
+def _create(conn: sqlite3.Connection, script: str) -> None:
     # executescript would COMMIT first; run the statements inside our transaction instead.
-    for statement in _statements(DDL):
+    for statement in _statements(script):
         conn.execute(statement)
+
+
+def _check_transitions(conn: sqlite3.Connection) -> None:
+    bad = conn.execute(TRANSITION_PROBLEMS).fetchall()
+    if bad:
+        raise sqlite3.IntegrityError(
+            "; ".join(f"transition {s!r} -> {t!r} {problem}" for s, t, problem in bad)
+        )
 
 
 def _statements(script: str) -> Iterator[str]:
