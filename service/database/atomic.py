@@ -31,7 +31,10 @@ def replace_atomically(path: Path, fill: Callable[[Path], None]) -> None:
 
 
 def write_bytes_atomically(path: Path, data: bytes) -> None:
-    replace_atomically(path, lambda tmp: tmp.write_bytes(data))
+    def fill(tmp: Path) -> None:
+        tmp.write_bytes(data)
+
+    replace_atomically(path, fill)
 
 
 def _umask() -> int:

@@ -162,7 +162,8 @@ def _partial(data: dict[str, Any], problems: list[Problem]) -> _Partial | None:
                 stub_grasps.add(stub.id)  # type: ignore[attr-defined]
             rows.append(stub)
         tables[table] = rows
-    db = Database.model_construct(format=schema.FORMAT, name="partial", **tables)
+    fields: dict[str, Any] = {"format": schema.FORMAT, "name": "partial", **tables}
+    db = Database.model_construct(**fields)
     return _Partial(db, stubs, stub_grasps)
 
 

@@ -9,13 +9,16 @@ error can point at the line that holds the offending value.
 from __future__ import annotations
 
 import math
-from collections.abc import Hashable
 from dataclasses import dataclass
 from typing import Any
 
 import yaml
 
 Path_ = tuple[str | int, ...]
+
+_PLAIN_TAGS = frozenset(
+    f"tag:yaml.org,2002:{name}" for name in ("map", "seq", "str", "int", "float", "bool", "null")
+)
 
 _Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # type: ignore[assignment]
 
@@ -79,6 +82,16 @@ class _Builder:
         memo = self._memo.get(id(node))
         if memo is not None:
             return memo  # an alias: the anchored value again, built once
+        if node.tag not in _PLAIN_TAGS:
+            self.problems.append(
+                YamlProblem(
+                    node.start_mark.line + 1,
+                    path,
+                    f"YAML tag {node.tag!r} is not allowed; use plain mappings, lists, "
+                    "strings, numbers, booleans and null",
+                )
+            )
+            return None
         if isinstance(node, yaml.MappingNode):
             return self._mapping(node, path, lines)
         if isinstance(node, yaml.SequenceNode):
@@ -125,20 +138,23 @@ class _Builder:
                 self.problems.append(YamlProblem(line, path, "mapping keys must be plain scalars"))
                 continue
             key = self._scalar(key_node)
-            if not isinstance(key, Hashable) or key is None:
-                self.problems.append(YamlProblem(line, path, "mapping keys must be plain scalars"))
+            if not isinstance(key, str):
+                self.problems.append(
+                    YamlProblem(line, path, f"mapping keys must be strings, got {key_node.value!r}")
+                )
                 continue
+            part = key
             if key in first_line:
                 self.problems.append(
                     YamlProblem(
                         line,
-                        (*path, key),
+                        (*path, part),
                         f"duplicate key {key!r} (first at line {first_line[key]}); "
                         "a key may appear only once in a mapping",
                     )
                 )
                 continue
             first_line[key] = line
-            lines[(*path, key)] = line
-            out[key] = self.build(value_node, (*path, key), lines)
+            lines[(*path, part)] = line
+            out[key] = self.build(value_node, (*path, part), lines)
         return out

@@ -270,6 +270,20 @@ CASES: list[Case] = [
         "any of the expected tags: 'cylinder', 'box', 'sphere', 'mesh'",
     ),
     Case(
+        "yaml_tag_not_allowed",
+        "    adjacent: [w2]\n",
+        "    adjacent: !!python/object:os.system [w2]\n",
+        "record workspaces[0] id=w1: YAML tag 'tag:yaml.org,2002:python/object:os.system' is "
+        "not allowed; use plain mappings, lists, strings, numbers, booleans and null",
+    ),
+    Case(
+        "non_string_key",
+        "    quality: 0.9\n",
+        "    quality: 0.9\n    7: seven\n",
+        "record grasps[1] id=g2: mapping keys must be strings, got '7'",
+        "7: seven",
+    ),
+    Case(
         "not_a_mapping",
         BASE,
         "- just\n- a list\n",
