@@ -120,3 +120,17 @@ class ServiceInfo(Strict):
     version: str
     planner_id: str | None = None
     scene: str | None = None
+
+
+class PlanPublication(Strict):
+    """Published on ``PREFIX/plans/semantic`` (``plan.cartesian`` left out) and, when the plan
+    has a cartesian part, on ``PREFIX/plans/cartesian`` (the whole plan), for every plan a
+    planner produces."""
+
+    request_id: str | None = None
+    planner_id: str | None = None
+    object: Id
+    level: Level
+    database_version: str
+    plan: Plan
+    execute: bool = False
