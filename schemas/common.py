@@ -5,7 +5,14 @@ from __future__ import annotations
 import math
 from typing import Annotated
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, StringConstraints, field_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    StringConstraints,
+    field_validator,
+)
 
 ID_PATTERN = r"^[A-Za-z][A-Za-z0-9_.-]{0,63}$"
 
@@ -46,6 +53,8 @@ class Pose(Strict):
         norm = math.sqrt(sum(c * c for c in q))
         if norm < 1e-12:
             raise ValueError("quaternion must not be zero")
+        if abs(norm - 1.0) <= 1e-15:
+            return q  # already unit: keep it bit for bit, so validation is idempotent
         return (q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
 
 

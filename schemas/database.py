@@ -9,11 +9,11 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from pathlib import PurePosixPath
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
-from schemas.common import FiniteFloat, Id, NonNegative, Pose, Strict, Vector2, Vector3
+from schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, Strict, Vector2, Vector3
 
 FORMAT = "baton-db/1"
 
@@ -23,8 +23,8 @@ Loc = tuple[str | int, ...]
 # ---------------------------------------------------------------- objects
 class CylinderShape(Strict):
     type: Literal["cylinder"]
-    radius: Annotated[float, Field(gt=0.0)]
-    height: Annotated[float, Field(gt=0.0)]
+    radius: Positive
+    height: Positive
 
 
 class BoxShape(Strict):
@@ -41,7 +41,7 @@ class BoxShape(Strict):
 
 class SphereShape(Strict):
     type: Literal["sphere"]
-    radius: Annotated[float, Field(gt=0.0)]
+    radius: Positive
 
 
 class MeshShape(Strict):
@@ -59,9 +59,7 @@ class MeshShape(Strict):
         return path
 
 
-Shape = Annotated[
-    Union[CylinderShape, BoxShape, SphereShape, MeshShape], Field(discriminator="type")
-]
+Shape = Annotated[CylinderShape | BoxShape | SphereShape | MeshShape, Field(discriminator="type")]
 
 
 class ObjectRecord(Strict):
@@ -91,17 +89,14 @@ def _segments_cross(a: Vector2, b: Vector2, c: Vector2, d: Vector2) -> bool:
         )
 
     o1, o2, o3, o4 = orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b)
-    if ((o1 > 0) != (o2 > 0)) and ((o3 > 0) != (o4 > 0)) and o1 * o2 < 0 and o3 * o4 < 0:
-        return True
-    if o1 == 0 and on_segment(a, c, b):
-        return True
-    if o2 == 0 and on_segment(a, d, b):
-        return True
-    if o3 == 0 and on_segment(c, a, d):
-        return True
-    if o4 == 0 and on_segment(c, b, d):
-        return True
-    return False
+    if o1 * o2 < 0 and o3 * o4 < 0:
+        return True  # a proper crossing
+    return (
+        (o1 == 0 and on_segment(a, c, b))
+        or (o2 == 0 and on_segment(a, d, b))
+        or (o3 == 0 and on_segment(c, a, d))
+        or (o4 == 0 and on_segment(c, b, d))
+    )
 
 
 def polygon_is_simple(polygon: list[Vector2]) -> bool:
@@ -205,6 +200,13 @@ class GraspRecord(Strict):
             raise ValueError("approach needs at least one pose (the grasp pose last)")
         return approach
 
+    @field_validator("hand")
+    @classmethod
+    def _hand_non_empty(cls, hand: list[float] | None) -> list[float] | None:
+        if hand is not None and not hand:
+            raise ValueError("hand closure needs at least one value; omit 'hand' for none")
+        return hand
+
 
 # ---------------------------------------------------------------- the document
 class Database(Strict):
@@ -266,7 +268,10 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                     + _known("workspaces", workspaces),
                 )
         if len(set(ee.workspaces)) != len(ee.workspaces):
-            yield ("end_effectors", i, "workspaces"), f"end-effector {ee.id!r} lists a workspace twice"
+            yield (
+                ("end_effectors", i, "workspaces"),
+                f"end-effector {ee.id!r} lists a workspace twice",
+            )
 
     for i, ws in enumerate(db.workspaces):
         for j, wid in enumerate(ws.adjacent):
@@ -277,7 +282,10 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                     + _known("workspaces", workspaces),
                 )
             elif wid == ws.id:
-                yield ("workspaces", i, "adjacent", j), f"workspace {ws.id!r} lists itself as adjacent"
+                yield (
+                    ("workspaces", i, "adjacent", j),
+                    f"workspace {ws.id!r} lists itself as adjacent",
+                )
 
     for i, g in enumerate(db.grasps):
         if g.object not in objects:
@@ -299,25 +307,44 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
             seen_targets.add(t.to)
             target = grasps.get(t.to)
             if target is None:
-                yield loc, f"grasp {g.id!r} has a transition to unknown grasp {t.to!r}; " + _known(
-                    "grasps", grasps
+                yield (
+                    loc,
+                    f"grasp {g.id!r} has a transition to unknown grasp {t.to!r}; "
+                    + _known("grasps", grasps),
                 )
                 continue
             if target.object != g.object:
-                yield loc, (
-                    f"transition {g.id!r} -> {t.to!r} joins grasps of different objects "
-                    f"({g.object!r} and {target.object!r}); transitions stay within one object"
+                yield (
+                    loc,
+                    (
+                        f"transition {g.id!r} -> {t.to!r} joins grasps of different objects "
+                        f"({g.object!r} and {target.object!r}); transitions stay within one object"
+                    ),
                 )
             if target.end_effector == g.end_effector:
-                yield loc, (
-                    f"transition {g.id!r} -> {t.to!r} stays within end-effector {g.end_effector!r}; "
-                    "a transition passes the object to another end-effector"
+                yield (
+                    loc,
+                    (
+                        f"transition {g.id!r} -> {t.to!r} stays within end-effector {g.end_effector!r}; "
+                        "a transition passes the object to another end-effector"
+                    ),
                 )
-            src_ee, dst_ee = end_effectors.get(g.end_effector), end_effectors.get(target.end_effector)
-            if src_ee is not None and dst_ee is not None and not src_ee.movable and not dst_ee.movable:
-                yield loc, (
-                    f"transition {g.id!r} -> {t.to!r} joins two non-movable end-effectors "
-                    f"({src_ee.id!r}, {dst_ee.id!r}); surfaces cannot pass an object to each other"
+            src_ee, dst_ee = (
+                end_effectors.get(g.end_effector),
+                end_effectors.get(target.end_effector),
+            )
+            if (
+                src_ee is not None
+                and dst_ee is not None
+                and not src_ee.movable
+                and not dst_ee.movable
+            ):
+                yield (
+                    loc,
+                    (
+                        f"transition {g.id!r} -> {t.to!r} joins two non-movable end-effectors "
+                        f"({src_ee.id!r}, {dst_ee.id!r}); surfaces cannot pass an object to each other"
+                    ),
                 )
 
 
