@@ -56,9 +56,7 @@ def _key_prefix(prefix: str) -> str:
 def _endpoint(endpoint: str) -> str:
     proto, sep, address = endpoint.partition("/")
     if not sep or not proto or not address:
-        raise ValueError(
-            f"endpoint {endpoint!r} must be PROTOCOL/ADDRESS, e.g. tcp/127.0.0.1:7447"
-        )
+        raise ValueError(f"endpoint {endpoint!r} must be PROTOCOL/ADDRESS, e.g. tcp/127.0.0.1:7447")
     return endpoint
 
 
@@ -128,12 +126,14 @@ def load_settings(
     flags: Mapping[str, Any] | None = None,
     environ: Mapping[str, str] | None = None,
     settings_file: Path | None = None,
+    ignore_unknown_file_keys: bool = False,
 ) -> list[BaseModel]:
     """Build one instance of each model from flags, environment and file (see module doc).
 
     ``flags`` holds only the options the user gave (``None`` values are dropped). A key goes
     to every model that declares a field of that name; a file key that no model declares is
-    an error listing the valid keys.
+    an error listing the valid keys, unless ``ignore_unknown_file_keys`` (a command reading a
+    file written for another, e.g. ``baton plan`` with ``baton serve``'s file).
     """
     environ = os.environ if environ is None else environ
     fields = {name for model in models for name in model.model_fields}
@@ -144,7 +144,9 @@ def load_settings(
     if settings_file is not None:
         data = read_settings_file(settings_file)
         unknown = sorted(set(data) - fields)
-        if unknown:
+        if ignore_unknown_file_keys:
+            data = {k: v for k, v in data.items() if k in fields}
+        elif unknown:
             raise SettingsError(
                 f"settings file {settings_file}: unknown setting(s) {', '.join(unknown)}; "
                 f"known: {', '.join(sorted(fields))}"

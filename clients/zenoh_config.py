@@ -1,11 +1,8 @@
-"""The Zenoh flags every Baton process shares, and the :class:`zenoh.Config` they build.
+"""The :class:`zenoh.Config` of a Baton process, built from its validated ``ZenohSettings``.
 
-As in the zenoh-python examples, one module owns ``--mode``, ``--listen``, ``--connect`` and
-``--config``; Baton adds ``--prefix`` (the key prefix of a robot cell), ``--multicast`` and
-``--settings``. Flags default to ``None`` so that :func:`zenoh_flags` returns only those the
-user gave; environment variables and a settings file fill the rest (``clients.settings``).
-
-Config rules, applied in this order:
+The flags themselves (``--mode/--listen/--connect/--config/--prefix/--multicast``) are in
+``clients/cli/zenoh_args.py``; settings come from flags, ``BATON_*`` variables and a settings
+file (``clients/settings.py``). Config rules, applied in this order:
 
 1. ``--config FILE`` (JSON5) is loaded first, if given;
 2. ``mode`` is set when given; ``listen/endpoints`` and ``connect/endpoints`` are set when
@@ -13,85 +10,17 @@ Config rules, applied in this order:
 3. ``scouting/multicast/enabled`` is always set: ``false`` unless ``--multicast`` (or
    ``multicast: true``) asks for it, so that processes only meet through explicit endpoints.
 
-This module imports neither pydantic nor zenoh at import time (the CLI builds its parser on
-every start).
 """
 
 from __future__ import annotations
 
-import argparse
 import json
-from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     import zenoh
 
     from clients.settings import ZenohSettings
-
-ZENOH_FLAG_NAMES = ("mode", "listen", "connect", "config", "prefix", "multicast")
-
-
-def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
-    """Add the shared Zenoh flags (and ``--settings``) to ``parser``."""
-    group = parser.add_argument_group("zenoh")
-    group.add_argument(
-        "--mode",
-        choices=["peer", "client", "router"],
-        default=None,
-        help="Zenoh session mode (default: peer, or the --config file's)",
-    )
-    group.add_argument(
-        "--listen",
-        "-l",
-        action="append",
-        default=None,
-        metavar="ENDPOINT",
-        help="endpoint to listen on, e.g. tcp/127.0.0.1:7447 (repeatable)",
-    )
-    group.add_argument(
-        "--connect",
-        "-e",
-        action="append",
-        default=None,
-        metavar="ENDPOINT",
-        help="endpoint to connect to, e.g. tcp/127.0.0.1:7447 (repeatable)",
-    )
-    group.add_argument(
-        "--config",
-        type=Path,
-        default=None,
-        metavar="ZENOH_JSON5",
-        help="Zenoh configuration file, applied before the other flags",
-    )
-    group.add_argument(
-        "--prefix",
-        default=None,
-        help="key prefix of the robot cell (default: baton)",
-    )
-    group.add_argument(
-        "--multicast",
-        action="store_const",
-        const=True,
-        default=None,
-        help="enable multicast scouting (off by default)",
-    )
-    group.add_argument(
-        "--settings",
-        type=Path,
-        default=None,
-        metavar="FILE",
-        help="YAML/JSON settings file (also BATON_SETTINGS); flags and BATON_* variables override it",
-    )
-
-
-def zenoh_flags(args: argparse.Namespace) -> dict[str, Any]:
-    """The shared Zenoh flags the user gave, by settings field name."""
-    return {
-        name: getattr(args, name)
-        for name in ZENOH_FLAG_NAMES
-        if getattr(args, name, None) is not None
-    }
 
 
 def build_config(settings: ZenohSettings) -> zenoh.Config:
@@ -127,7 +56,9 @@ def loopback_config(
     from clients.settings import ZenohSettings
 
     config = build_config(
-        ZenohSettings.model_validate({"mode": mode, "listen": listen or [], "connect": connect or []})
+        ZenohSettings.model_validate(
+            {"mode": mode, "listen": listen or [], "connect": connect or []}
+        )
     )
     # An explicit empty list: a session that only connects opens no listener of its own.
     config.insert_json5("listen/endpoints", json.dumps(listen or []))

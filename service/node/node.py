@@ -270,7 +270,9 @@ class PlannerNode:
                 log.exception("dispatch on %s failed", key)
                 try:
                     self._reply_plan(
-                        query, key, codec.error_reply("internal", "internal error while dispatching")
+                        query,
+                        key,
+                        codec.error_reply("internal", "internal error while dispatching"),
                     )
                 except Exception:  # the query may already be answered and dropped
                     log.debug("no fallback reply possible on %s", key)
@@ -322,7 +324,9 @@ class PlannerNode:
                 max_bytes=self._settings.max_payload_bytes,
             )
         except codec.RejectedRequest as exc:
-            log.info("plan request_id=%s rejected code=%s: %s", exc.request_id, exc.code, exc.message)
+            log.info(
+                "plan request_id=%s rejected code=%s: %s", exc.request_id, exc.code, exc.message
+            )
             self._reply_plan(query, key, codec.reply_for_error(exc))
             return
         if request.execute and request.level != "cartesian":
@@ -464,9 +468,13 @@ class PlannerNode:
         def on_reply(r: zenoh.Reply) -> None:
             answered.append(True)
             if r.ok is not None:
-                log.info("executor answered plan_id=%s: %s", plan_id, r.ok.payload.to_string()[:200])
+                log.info(
+                    "executor answered plan_id=%s: %s", plan_id, r.ok.payload.to_string()[:200]
+                )
             elif r.err is not None:
-                log.warning("executor refused plan_id=%s: %s", plan_id, r.err.payload.to_string()[:200])
+                log.warning(
+                    "executor refused plan_id=%s: %s", plan_id, r.err.payload.to_string()[:200]
+                )
 
         def on_done() -> None:
             if not answered:
@@ -502,7 +510,9 @@ class PlannerNode:
             reject=lambda reason: self._reply_error(query, "unavailable", reason),
         )
         if not self._lanes["graph"].submit(job):
-            self._reply_error(query, "unavailable", f"planner {self.planner_id} is busy with graphs")
+            self._reply_error(
+                query, "unavailable", f"planner {self.planner_id} is busy with graphs"
+            )
 
     def _run_graph(self, query: zenoh.Query, key: str, object_id: str) -> None:
         loaded = self.loaded

@@ -154,7 +154,9 @@ class DatabaseWatcher:
         try:
             digest = file_digest(self._path)
         except OSError as exc:
-            log.warning("database %s unreadable (%s); still serving the loaded one", self._path, exc)
+            log.warning(
+                "database %s unreadable (%s); still serving the loaded one", self._path, exc
+            )
             return False
         self._seen_signature = signature
         if digest == self._seen_digest:

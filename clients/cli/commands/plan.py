@@ -115,12 +115,14 @@ def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanRepl
 
 
 def _plan_remote(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
-    from clients.cli.zenoh_args import zenoh_config_from_args
-    from clients.client import PlannerClient
+    from clients.cli.zenoh_args import zenoh_settings_from_args
+    from clients.client import plan_remote
+    from clients.zenoh_config import build_config
 
-    with PlannerClient.open(zenoh_config_from_args(args), prefix=args.prefix) as client:
-        reply: PlanReply = client.plan(request, timeout=args.timeout)
-        return reply
+    settings = zenoh_settings_from_args(args)
+    return plan_remote(
+        build_config(settings), request, prefix=settings.prefix, timeout=args.timeout
+    )
 
 
 def _emit(reply: PlanReply, as_json: bool) -> int:
