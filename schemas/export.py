@@ -13,13 +13,14 @@ from schemas.cartesian import CartesianPlan
 from schemas.database import Database
 from schemas.execution import ExecuteRequest, ExecutionEvent, ExecutionState
 from schemas.graph import GraphInfo, GraphQuery
-from schemas.wire import PlanReply, PlanRequest, ServiceInfo
+from schemas.wire import PlanPublication, PlanReply, PlanRequest, ServiceInfo
 
 EXPORTED: dict[str, type[BaseModel]] = {
     "database": Database,
     "plan_request": PlanRequest,
     "plan_reply": PlanReply,
     "service_info": ServiceInfo,
+    "plan_publication": PlanPublication,
     "cartesian_plan": CartesianPlan,
     "graph_query": GraphQuery,
     "graph_info": GraphInfo,

@@ -26,8 +26,12 @@ ROOT = Path(__file__).resolve().parents[2]
 
 SIZES = {
     "small": None,  # the paper's Fig. 4
-    "large": dict(arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=100, transition_density=0.05),
-    "huge": dict(arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=1667, transition_density=0.002),
+    "large": dict(
+        arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=100, transition_density=0.05
+    ),
+    "huge": dict(
+        arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=1667, transition_density=0.002
+    ),
 }
 
 
@@ -112,8 +116,21 @@ def whole_process(db_path: str, runs: int = 5) -> float:
     db = load_database(Path(db_path)).db
     graph = SemanticGraph.build(db, db.objects[0].id)
     s, t = graph.state(0), graph.state(graph.num_states - 1)
-    cmd = [sys.executable, "-m", "clients.cli", "plan", "--db", db_path, "--object",
-           db.objects[0].id, "--start", str(s), "--target", str(t), "--json"]
+    cmd = [
+        sys.executable,
+        "-m",
+        "clients.cli",
+        "plan",
+        "--db",
+        db_path,
+        "--object",
+        db.objects[0].id,
+        "--start",
+        str(s),
+        "--target",
+        str(t),
+        "--json",
+    ]
     times = []
     for _ in range(runs):
         t0 = time.perf_counter()
@@ -138,28 +155,48 @@ def main() -> None:
         rows = []
         for size in args.sizes.split(","):
             out = subprocess.run(
-                [sys.executable, "-m", "tests.benchmarks.bench_semantic", "--child", size,
-                 "--pairs", str(args.pairs), "--workdir", tmp],
-                cwd=ROOT, capture_output=True, text=True, check=True,
+                [
+                    sys.executable,
+                    "-m",
+                    "tests.benchmarks.bench_semantic",
+                    "--child",
+                    size,
+                    "--pairs",
+                    str(args.pairs),
+                    "--workdir",
+                    tmp,
+                ],
+                cwd=ROOT,
+                capture_output=True,
+                text=True,
+                check=True,
                 env={**os.environ, "PYTHONPATH": str(ROOT)},
             )
             row = json.loads(out.stdout.strip().splitlines()[-1])
             if size == "large":
                 row["baton_plan_process_s"] = whole_process(row["db_path"])
             rows.append(row)
-        print(f"{'size':<6} {'grasps':>7} {'trans':>8} {'states':>7} {'arcs':>9} {'load s':>7} "
-              f"{'build s':>8} {'p50 ms':>8} {'p99 ms':>8} {'found':>6} {'RSS MB':>7}")
+        print(
+            f"{'size':<6} {'grasps':>7} {'trans':>8} {'states':>7} {'arcs':>9} {'load s':>7} "
+            f"{'build s':>8} {'p50 ms':>8} {'p99 ms':>8} {'found':>6} {'RSS MB':>7}"
+        )
         for r in rows:
-            print(f"{r['size']:<6} {r['grasps']:>7} {r['transitions']:>8} {r['states']:>7} "
-                  f"{r['arcs']:>9} {r['load_s']:>7.3f} {r['build_s']:>8.4f} "
-                  f"{r['plan_p50_ms']:>8.4f} {r['plan_p99_ms']:>8.4f} "
-                  f"{r['plans_found']:>3}/{r['pairs']:<3} {r['peak_rss_mb']:>6.0f}")
+            print(
+                f"{r['size']:<6} {r['grasps']:>7} {r['transitions']:>8} {r['states']:>7} "
+                f"{r['arcs']:>9} {r['load_s']:>7.3f} {r['build_s']:>8.4f} "
+                f"{r['plan_p50_ms']:>8.4f} {r['plan_p99_ms']:>8.4f} "
+                f"{r['plans_found']:>3}/{r['pairs']:<3} {r['peak_rss_mb']:>6.0f}"
+            )
         for r in rows:
             if "baton_plan_process_s" in r:
-                print(f"whole `baton plan --db {r['size']}.db` process: "
-                      f"{r['baton_plan_process_s']:.3f} s (median of 5)")
-        print("floors: small p50 <= 0.050 ms; large build <= 1 s, p50 <= 10 ms, "
-              "RSS <= 500 MB, process <= 1.5 s")
+                print(
+                    f"whole `baton plan --db {r['size']}.db` process: "
+                    f"{r['baton_plan_process_s']:.3f} s (median of 5)"
+                )
+        print(
+            "floors: small p50 <= 0.050 ms; large build <= 1 s, p50 <= 10 ms, "
+            "RSS <= 500 MB, process <= 1.5 s"
+        )
 
 
 if __name__ == "__main__":

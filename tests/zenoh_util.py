@@ -1,0 +1,191 @@
+"""Helpers of the Zenoh tests: free ports, the real zenohd, `baton` subprocesses.
+
+Every session in the tests uses explicit tcp/127.0.0.1 endpoints and no multicast.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+ZENOHD_VERSION = "1.10.2"
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def endpoint(port: int) -> str:
+    return f"tcp/127.0.0.1:{port}"
+
+
+def wait_for_port(port: int, timeout: float = 10.0) -> None:
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        with socket.socket() as s:
+            if s.connect_ex(("127.0.0.1", port)) == 0:
+                return
+        time.sleep(0.02)
+    raise TimeoutError(f"nothing listens on 127.0.0.1:{port} after {timeout} s")
+
+
+def zenohd_binary() -> Path | None:
+    """The cached zenohd of scripts/build-zenohd.sh (``ZENOHD`` overrides), or None."""
+    if os.environ.get("ZENOHD"):
+        return Path(os.environ["ZENOHD"])
+    cache = Path(os.environ.get("BATON_CACHE", Path.home() / ".cache" / "baton"))
+    path = cache / f"zenohd-{ZENOHD_VERSION}" / "bin" / "zenohd"
+    return path if path.is_file() and os.access(path, os.X_OK) else None
+
+
+def require_zenohd() -> Path:
+    path = zenohd_binary()
+    if path is None:
+        pytest.skip(f"zenohd {ZENOHD_VERSION} is not built; run scripts/build-zenohd.sh (CI does)")
+    return path
+
+
+class Proc:
+    """A subprocess whose stdout is read line by line in the background."""
+
+    def __init__(self, argv: list[str], *, env: dict[str, str] | None = None, cwd: Path = ROOT):
+        self.argv = argv
+        self.lines: list[str] = []
+        self._cond = threading.Condition()
+        self.popen = subprocess.Popen(
+            argv,
+            cwd=cwd,
+            env={**os.environ, "PYTHONUNBUFFERED": "1", **(env or {})},
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            text=True,
+        )
+        self._reader = threading.Thread(target=self._read, daemon=True)
+        self._reader.start()
+
+    def _read(self) -> None:
+        assert self.popen.stdout is not None
+        for line in self.popen.stdout:
+            with self._cond:
+                self.lines.append(line.rstrip("\n"))
+                self._cond.notify_all()
+
+    def wait_for(self, pattern: str, timeout: float = 30.0) -> re.Match[str]:
+        """The first output line matching ``pattern``; fails with the output on timeout."""
+        rx = re.compile(pattern)
+        end = time.monotonic() + timeout
+        seen = 0
+        with self._cond:
+            while True:
+                for line in self.lines[seen:]:
+                    m = rx.search(line)
+                    if m:
+                        return m
+                seen = len(self.lines)
+                remaining = end - time.monotonic()
+                if remaining <= 0 or (self.popen.poll() is not None and seen == len(self.lines)):
+                    break
+                self._cond.wait(min(remaining, 0.1))
+        raise AssertionError(
+            f"{' '.join(self.argv)}: no line matching {pattern!r} within {timeout} s "
+            f"(exit code {self.popen.poll()}); output:\n" + self.output
+        )
+
+    @property
+    def output(self) -> str:
+        with self._cond:
+            return "\n".join(self.lines)
+
+    def stop(self, sig: int = signal.SIGTERM, timeout: float = 15.0) -> int:
+        """Send ``sig`` and wait; kills after ``timeout`` and fails the test then."""
+        if self.popen.poll() is None:
+            self.popen.send_signal(sig)
+            try:
+                self.popen.wait(timeout)
+            except subprocess.TimeoutExpired:
+                self.popen.kill()
+                self.popen.wait(5)
+                raise AssertionError(
+                    f"{' '.join(self.argv)} did not exit {timeout} s after signal {sig}; "
+                    "output:\n" + self.output
+                ) from None
+        self._reader.join(5)
+        return int(self.popen.returncode)
+
+    def kill(self) -> None:
+        if self.popen.poll() is None:
+            self.popen.kill()
+            self.popen.wait(10)
+        self._reader.join(5)
+
+
+def baton_argv(*args: str) -> list[str]:
+    return [sys.executable, "-m", "clients.cli", *args]
+
+
+@contextmanager
+def running(
+    argv: list[str], *, ready: str | None = None, timeout: float = 30.0, **kw: object
+) -> Iterator[Proc]:
+    """Run a process for the duration of the block; always terminated (killed if stuck)."""
+    proc = Proc(argv, **kw)  # type: ignore[arg-type]
+    try:
+        if ready is not None:
+            proc.wait_for(ready, timeout)
+        yield proc
+    finally:
+        try:
+            proc.stop(signal.SIGTERM, timeout=10)
+        except AssertionError:
+            proc.kill()
+
+
+def serve_argv(
+    db: Path | str, *, port: int | None = None, connect: int | None = None, **flags: object
+) -> list[str]:
+    """``baton serve`` with loopback endpoints."""
+    args = ["serve", "--db", str(db)]
+    if port is not None:
+        args += ["--listen", endpoint(port)]
+    if connect is not None:
+        args += ["--connect", endpoint(connect)]
+    for name, value in flags.items():
+        args += [f"--{name.replace('_', '-')}", str(value)]
+    return baton_argv(*args)
+
+
+SERVE_READY = r"planner (\S+) serving database"
+
+
+@contextmanager
+def zenohd(port: int, *, config: Path | None = None) -> Iterator[Proc]:
+    """The real router on 127.0.0.1:``port`` (no multicast)."""
+    binary = require_zenohd()
+    argv = [str(binary)]
+    if config is not None:
+        argv += ["--config", str(config)]
+    else:
+        argv += ["--listen", endpoint(port), "--no-multicast-scouting"]
+    proc = Proc(argv, env={"RUST_LOG": "warn"})
+    try:
+        wait_for_port(port)
+        yield proc
+    finally:
+        try:
+            proc.stop(signal.SIGTERM, timeout=10)
+        except AssertionError:
+            proc.kill()
