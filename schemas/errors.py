@@ -98,3 +98,51 @@ class Unavailable(BatonError):
     """No planner answered (service not running, wrong prefix or endpoint)."""
 
     code: ErrorCode = "unavailable"
+
+
+MotionFailureReason = Literal["collision", "no_path", "timeout"]
+"""Why a joint-space motion failed; a subset of ``schemas.cartesian.FailureReason``."""
+
+
+class MotionFailure(GeometricFailure):
+    """A collision-free joint path between two configurations was not found."""
+
+    reason: MotionFailureReason = "no_path"
+
+
+class InvalidEndpoint(MotionFailure):
+    """The start or the goal configuration is itself invalid (in collision or out of limits)."""
+
+    reason: MotionFailureReason = "collision"
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        which: Literal["start", "goal"],
+        details: dict[str, Any] | None = None,
+    ) -> None:
+        super().__init__(message, details=details)
+        self.which = which
+
+
+class NoPathFound(MotionFailure):
+    """The motion planner gave up: ``reason`` is ``no_path`` (search effort exhausted,
+    the problem is likely infeasible) or ``timeout`` (the time budget ran out first)."""
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        reason: Literal["no_path", "timeout"],
+        details: dict[str, Any] | None = None,
+    ) -> None:
+        super().__init__(message, details=details)
+        self.reason = reason
+
+
+class MotionCancelled(NoPathFound):
+    """Planning was stopped through its cancel event (reported with reason ``timeout``)."""
+
+    def __init__(self, message: str, *, details: dict[str, Any] | None = None) -> None:
+        super().__init__(message, reason="timeout", details=details)

@@ -1,0 +1,270 @@
+"""OMPL motion planner on joint-space toy problems (real OMPL, numpy validity functions)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import get_args
+
+import numpy as np
+import pytest
+
+from schemas.cartesian import FailureReason
+from schemas.errors import (
+    GeometricFailure,
+    InvalidEndpoint,
+    MotionCancelled,
+    MotionFailureReason,
+    NoPathFound,
+)
+from service.geometric.motion import DEFAULT_RESOLUTION, JointPath, densify, first_invalid
+from service.geometric.ompl_motion import OmplRRTConnect, ompl_seed
+from tests.service.geometric.toy_problems import ToyProblem, enclosed_goal, free, wall, zigzag
+
+REPO = Path(__file__).resolve().parents[3]
+
+
+def plan(problem: ToyProblem, seed: int = 7, budget: float = 10.0, **kwargs: object) -> JointPath:
+    planner = OmplRRTConnect(**kwargs)  # type: ignore[arg-type]
+    return planner.plan(
+        problem.start,
+        problem.goal,
+        lower=problem.lower,
+        upper=problem.upper,
+        is_valid=problem.is_valid,
+        seed=seed,
+        time_budget_s=budget,
+    )
+
+
+@pytest.mark.parametrize("problem", [wall(2), zigzag(7), zigzag(14)], ids=lambda p: p.name)
+def test_finds_exact_valid_path(problem: ToyProblem) -> None:
+    path = plan(problem)
+    assert path.stats is not None and path.stats.method == "rrt_connect"
+    np.testing.assert_array_equal(path.start, problem.start)
+    np.testing.assert_array_equal(path.goal, problem.goal)
+    assert first_invalid(path.waypoints, problem.is_valid, DEFAULT_RESOLUTION) is None
+    assert all(problem.is_valid(q) for q in path.densify(DEFAULT_RESOLUTION / 4))
+    assert np.all(path.waypoints >= problem.lower) and np.all(path.waypoints <= problem.upper)
+    # the straight line is blocked, so the path must bend
+    assert path.waypoints.shape[0] >= 3
+    assert path.stats.raw_waypoints >= path.waypoints.shape[0]
+
+
+def test_straight_line_fast_path() -> None:
+    problem = free(7)
+    path = plan(problem)
+    assert path.stats is not None and path.stats.method == "straight_line"
+    np.testing.assert_array_equal(path.waypoints, np.stack([problem.start, problem.goal]))
+    steps = int(np.ceil(np.linalg.norm(problem.goal - problem.start) / DEFAULT_RESOLUTION))
+    assert path.stats.validity_checks == steps + 1  # start, goal and the interior points
+
+
+def test_same_start_and_goal_is_a_trivial_path() -> None:
+    problem = wall(7)
+    path = OmplRRTConnect().plan(
+        problem.start,
+        problem.start,
+        lower=problem.lower,
+        upper=problem.upper,
+        is_valid=problem.is_valid,
+        seed=1,
+        time_budget_s=1.0,
+    )
+    assert path.length == 0.0
+
+
+def test_enclosed_goal_is_no_path() -> None:
+    started = time.monotonic()
+    with pytest.raises(NoPathFound) as caught:
+        plan(enclosed_goal(7), budget=60.0, max_checks=50_000)
+    assert caught.value.reason == "no_path"
+    assert caught.value.code == "geometric_failure"
+    assert time.monotonic() - started < 30.0
+
+
+@pytest.mark.parametrize("problem", [zigzag(14), enclosed_goal(14)], ids=lambda p: p.name)
+def test_tiny_budget_is_timeout(problem: ToyProblem) -> None:
+    with pytest.raises(NoPathFound) as caught:
+        plan(problem, budget=0.002)
+    assert caught.value.reason == "timeout"
+    assert not isinstance(caught.value, MotionCancelled)
+
+
+def test_cancel_event_stops_planning() -> None:
+    problem = enclosed_goal(14)
+    cancel = threading.Event()
+    timer = threading.Timer(0.2, cancel.set)
+    started = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(MotionCancelled) as caught:
+            OmplRRTConnect(max_checks=10**9).plan(
+                problem.start,
+                problem.goal,
+                lower=problem.lower,
+                upper=problem.upper,
+                is_valid=problem.is_valid,
+                seed=3,
+                time_budget_s=60.0,
+                cancel=cancel,
+            )
+    finally:
+        timer.cancel()
+    assert caught.value.reason == "timeout"
+    assert time.monotonic() - started < 5.0
+
+
+def test_cancel_already_set_stops_before_searching() -> None:
+    problem = zigzag(7)
+    cancel = threading.Event()
+    cancel.set()
+    with pytest.raises(MotionCancelled):
+        OmplRRTConnect().plan(
+            problem.start,
+            problem.goal,
+            lower=problem.lower,
+            upper=problem.upper,
+            is_valid=problem.is_valid,
+            seed=3,
+            time_budget_s=10.0,
+            cancel=cancel,
+        )
+
+
+@pytest.mark.parametrize("which", ["start", "goal"])
+def test_invalid_endpoint_is_named(which: str) -> None:
+    problem = wall(7)
+    blocked = np.zeros(7)  # inside the wall
+    start, goal = (blocked, problem.goal) if which == "start" else (problem.start, blocked)
+    with pytest.raises(InvalidEndpoint) as caught:
+        OmplRRTConnect().plan(
+            start,
+            goal,
+            lower=problem.lower,
+            upper=problem.upper,
+            is_valid=problem.is_valid,
+            seed=1,
+            time_budget_s=1.0,
+        )
+    assert caught.value.which == which
+    assert which in caught.value.message
+    assert caught.value.reason == "collision"
+
+
+def test_endpoint_outside_limits_is_named() -> None:
+    problem = wall(7)
+    goal = problem.goal.copy()
+    goal[3] = 4.0
+    with pytest.raises(InvalidEndpoint, match="joint 3") as caught:
+        OmplRRTConnect().plan(
+            problem.start,
+            goal,
+            lower=problem.lower,
+            upper=problem.upper,
+            is_valid=problem.is_valid,
+            seed=1,
+            time_budget_s=1.0,
+        )
+    assert caught.value.which == "goal"
+
+
+def test_validity_error_propagates() -> None:
+    problem = zigzag(7)
+    calls = 0
+
+    def flaky(q: np.ndarray) -> bool:
+        nonlocal calls
+        calls += 1
+        if calls > 500:
+            raise RuntimeError("checker broke")
+        return problem.is_valid(q)
+
+    with pytest.raises(RuntimeError, match="checker broke"):
+        OmplRRTConnect().plan(
+            problem.start,
+            problem.goal,
+            lower=problem.lower,
+            upper=problem.upper,
+            is_valid=flaky,
+            seed=1,
+            time_budget_s=10.0,
+        )
+
+
+def test_same_seed_same_path_in_one_process() -> None:
+    problem = zigzag(7)
+    first = plan(problem, seed=11)
+    plan(problem, seed=12)  # other OMPL objects created in between change nothing
+    again = plan(problem, seed=11)
+    np.testing.assert_array_equal(first.waypoints, again.waypoints)
+    other = plan(problem, seed=12)
+    assert not np.array_equal(first.waypoints, other.waypoints)
+
+
+def test_concurrent_plans_stay_reproducible() -> None:
+    problem = zigzag(7)
+    expected = plan(problem, seed=5).waypoints
+    results: list[np.ndarray] = []
+
+    def worker() -> None:
+        results.append(plan(problem, seed=5).waypoints)
+
+    threads = [threading.Thread(target=worker) for _ in range(3)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=60)
+    assert len(results) == 3
+    for waypoints in results:
+        np.testing.assert_array_equal(waypoints, expected)
+
+
+_CHILD = """
+import json, sys
+from service.geometric.ompl_motion import OmplRRTConnect
+from tests.service.geometric.toy_problems import zigzag
+p = zigzag(7)
+def run(seed):
+    return OmplRRTConnect().plan(p.start, p.goal, lower=p.lower, upper=p.upper,
+        is_valid=p.is_valid, seed=seed, time_budget_s=10.0).waypoints
+run(int(sys.argv[1]))  # an unrelated plan first
+print(json.dumps([[float(x).hex() for x in row] for row in run(11)]))
+"""
+
+
+def test_same_seed_same_path_across_processes() -> None:
+    expected = [[float(x).hex() for x in row] for row in plan(zigzag(7), seed=11).waypoints]
+    for warmup_seed in ("1", "2"):
+        out = subprocess.run(
+            [sys.executable, "-c", _CHILD, warmup_seed],
+            cwd=REPO,
+            capture_output=True,
+            text=True,
+            timeout=120,
+            check=True,
+        )
+        assert json.loads(out.stdout) == expected
+
+
+def test_failure_reasons_are_cartesian_reasons() -> None:
+    assert set(get_args(MotionFailureReason)) <= set(get_args(FailureReason))
+    assert issubclass(NoPathFound, GeometricFailure)
+
+
+def test_ompl_seed_is_valid_for_any_int() -> None:
+    for seed in (0, 1, -1, 2**32 - 2, 2**32 - 1, 2**70):
+        assert 1 <= ompl_seed(seed) <= 2**32 - 1
+
+
+def test_densify_steps_are_at_most_resolution() -> None:
+    points = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 0.35]])
+    dense = densify(points, 0.1)
+    steps = np.linalg.norm(np.diff(dense, axis=0), axis=1)
+    assert np.all(steps <= 0.1 + 1e-12)
+    assert dense.shape[0] == 1 + 10 + 4
+    np.testing.assert_array_equal(dense[[0, 10, -1]], points)
