@@ -41,6 +41,7 @@ __all__ = [
 
 Vector = NDArray[np.float64]
 ValidityFn = Callable[[Vector], bool]
+Endpoint = Literal["start", "goal"]
 
 DEFAULT_RESOLUTION = 0.01
 """Longest joint-space step (radians, Euclidean) between two checked configurations."""
@@ -169,14 +170,15 @@ def check_problem(
     if not all(np.all(np.isfinite(a)) for a in arrays) or np.any(lo >= hi):
         raise ValueError(f"joint limits must be finite with lower < upper: {lo} / {hi}")
     clipped = []
-    for which, q in (("start", q_start), ("goal", q_goal)):
+    endpoints: tuple[tuple[Endpoint, Vector], ...] = (("start", q_start), ("goal", q_goal))
+    for which, q in endpoints:
         outside = np.flatnonzero((q < lo - BOUNDS_TOLERANCE) | (q > hi + BOUNDS_TOLERANCE))
         if outside.size:
             j = int(outside[0])
             raise InvalidEndpoint(
                 f"{which} configuration is outside the joint limits: joint {j} = {q[j]:.6g} "
                 f"not in [{lo[j]:.6g}, {hi[j]:.6g}]",
-                which=which,  # type: ignore[arg-type]
+                which=which,
                 details={"joint_index": j, "value": float(q[j])},
             )
         clipped.append(np.clip(q, lo, hi))
@@ -185,11 +187,12 @@ def check_problem(
 
 def check_endpoints(start: Vector, goal: Vector, is_valid: ValidityFn) -> None:
     """Raise InvalidEndpoint naming the start or goal if it is not a valid configuration."""
-    for which, q in (("start", start), ("goal", goal)):
+    endpoints: tuple[tuple[Endpoint, Vector], ...] = (("start", start), ("goal", goal))
+    for which, q in endpoints:
         if not is_valid(q):
             raise InvalidEndpoint(
                 f"{which} configuration is invalid (in collision): {np.round(q, 4).tolist()}",
-                which=which,  # type: ignore[arg-type]
+                which=which,
             )
 
 
