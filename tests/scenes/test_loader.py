@@ -1,0 +1,108 @@
+"""The scene loader: bindings are checked name by name against the real MJCF."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+import yaml
+
+from scenes.loader import SCENES_DIR, available_scenes, load_scene
+from schemas.database import Database
+from schemas.errors import SceneError
+
+DB_PATH = Path(__file__).resolve().parents[2] / "databases" / "vito_cylinder.yaml"
+
+
+def _copy_scene(tmp_path: Path, edit: dict[str, str]) -> Path:
+    folder = tmp_path / "vito"
+    shutil.copytree(SCENES_DIR / "vito", folder)
+    text = (folder / "binding.yaml").read_text()
+    for old, new in edit.items():
+        assert old in text
+        text = text.replace(old, new)
+    (folder / "binding.yaml").write_text(text)
+    return folder
+
+
+def test_vito_loads_by_name_and_by_path() -> None:
+    scene = load_scene("vito")
+    assert scene.name == "vito"
+    assert scene.mjcf_path.name == "scene.xml"
+    assert set(scene.binding.hands) == {"left_hand", "right_hand"}
+    assert set(scene.binding.surfaces) == {"table"}
+    assert "vito" in available_scenes()
+    again = load_scene(SCENES_DIR / "vito")
+    assert again.binding == scene.binding
+    assert load_scene(SCENES_DIR / "vito" / "binding.yaml").name == "vito"
+
+
+def test_vito_fits_the_vito_cylinder_database() -> None:
+    db = Database.model_validate(yaml.safe_load(DB_PATH.read_text()))
+    load_scene("vito").check_database(db)
+
+
+def test_database_with_unbound_end_effector_is_rejected() -> None:
+    raw = yaml.safe_load(DB_PATH.read_text())
+    raw["end_effectors"].append({"id": "third_hand", "movable": True, "workspaces": ["middle"]})
+    db = Database.model_validate(raw)
+    with pytest.raises(SceneError, match=r"third_hand.*bound: left_hand, right_hand, table"):
+        load_scene("vito").check_database(db)
+
+
+def test_unknown_scene_lists_known_scenes() -> None:
+    with pytest.raises(SceneError, match=r"known scenes: .*vito"):
+        load_scene("vitto")
+
+
+def test_wrong_site_name_lists_valid_sites(tmp_path: Path) -> None:
+    folder = _copy_scene(tmp_path, {"site: left_ee": "site: left_eef"})
+    with pytest.raises(
+        SceneError, match=r"site 'left_eef' is not in the MJCF; sites: left_ee, right_ee"
+    ):
+        load_scene(folder)
+
+
+def test_every_kind_of_wrong_name_is_reported(tmp_path: Path) -> None:
+    folder = _copy_scene(
+        tmp_path,
+        {
+            "right_j7]\n    arm_actuators": "right_j8]\n    arm_actuators",
+            "geom: table_top": "geom: tabletop",
+            "body: cylinder": "body: cilinder",
+            "closed: [0.05, 0.05]\n    finger_geoms: [right": "closed: [0.05, 0.5]\n    finger_geoms: [right",
+        },
+    )
+    with pytest.raises(SceneError) as info:
+        load_scene(folder)
+    message = str(info.value)
+    assert "joint 'right_j8' is not in the MJCF" in message
+    assert "geom 'tabletop' is not in the MJCF" in message
+    assert "body 'cilinder' is not in the MJCF" in message
+    assert "outside its ctrlrange" in message
+
+
+def test_home_keyframe_is_collision_free_and_stable() -> None:
+    """5 s of simulation with the controls at home: nothing moves or drifts."""
+    scene = load_scene("vito")
+    model = scene.model
+    data = scene.make_data()
+    robot_contacts = [
+        (model.geom(c.geom1).name, model.geom(c.geom2).name)
+        for c in data.contact[: data.ncon]
+        if "cylinder" not in (model.geom(c.geom1).name, model.geom(c.geom2).name)
+    ]
+    assert robot_contacts == []
+    q0 = data.qpos.copy()
+    cylinder = model.body("cylinder")
+    steps = int(5.0 / model.opt.timestep)
+    for _ in range(steps):
+        mujoco.mj_step(model, data)
+    robot = slice(0, model.jnt_qposadr[model.body_jntadr[cylinder.id]])
+    assert np.abs(data.qpos[robot] - q0[robot]).max() < 1e-4
+    assert np.linalg.norm(data.xpos[cylinder.id] - q0[robot.stop : robot.stop + 3]) < 1e-3
+    z_axis = data.xmat[cylinder.id].reshape(3, 3)[:, 2]
+    assert z_axis[2] > np.cos(0.01)
