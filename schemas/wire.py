@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from schemas.cartesian import CartesianPlan, FilteredArc
-from schemas.common import Id, NonNegative, Pose, Positive, State, Strict
+from schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, State, Strict
 from schemas.errors import ErrorCode
 
 Level = Literal["semantic", "cartesian"]
@@ -55,6 +55,9 @@ class PlanRequest(Strict):
     exclude_arcs: list[ArcRef] = Field(default_factory=list)
     seed: int | None = None
     timeout_s: Positive | None = None
+    start_joints: dict[str, FiniteFloat] | None = None
+    """Robot joint positions (MJCF names) a cartesian plan starts from; omitted: the latest
+    observed by the executor, else the scene's home configuration."""
 
 
 class Action(Strict):

@@ -53,6 +53,7 @@ class CartesianStage(Protocol):
         target_pose: Pose | None,
         deadline: float | None,
         cancel: threading.Event | None,
+        initial_joints: dict[str, float] | None = None,
     ) -> Plan: ...
 
 
@@ -137,10 +138,15 @@ class Planner:
         request: PlanRequest,
         *,
         observed_object_pose: Pose | None = None,
+        observed_joints: dict[str, float] | None = None,
         deadline: float | None = None,
         cancel: threading.Event | None = None,
     ) -> PlanReply:
-        """Plan for ``request``; never raises for a bad request."""
+        """Plan for ``request``; never raises for a bad request.
+
+        ``observed_object_pose`` / ``observed_joints``: what the executor last published, used
+        when the request omits ``start`` / ``start_joints``.
+        """
         t0 = time.perf_counter()
         timing: dict[str, float] = {}
         try:
@@ -151,8 +157,9 @@ class Planner:
             timing["semantic"] = (time.perf_counter() - t0) * 1e3
             plan = result.plan
             if request.level == "cartesian":
+                joints = request.start_joints or observed_joints
                 plan = self._plan_cartesian(
-                    request, result, observed_object_pose, deadline=deadline, cancel=cancel
+                    request, result, observed_object_pose, joints, deadline=deadline, cancel=cancel
                 )
                 timing["cartesian"] = (time.perf_counter() - t0) * 1e3 - timing["semantic"]
             timing["total"] = (time.perf_counter() - t0) * 1e3
@@ -219,6 +226,7 @@ class Planner:
         request: PlanRequest,
         semantic: SemanticResult,
         observed: Pose | None,
+        joints: dict[str, float] | None,
         *,
         deadline: float | None,
         cancel: threading.Event | None,
@@ -239,6 +247,7 @@ class Planner:
             target_pose=request.target.pose,
             deadline=deadline,
             cancel=cancel,
+            initial_joints=joints,
         )
 
 

@@ -117,9 +117,14 @@ def handoff_poses(
     a_receiver = _approach_axis(T_object_receiver_site)
     rotations = []
     for k in range(24):
-        for axis, angle in [((1.0, 0.0, 0.0), 0.0), ((1.0, 0.0, 0.0), math.pi / 2),
-                            ((1.0, 0.0, 0.0), -math.pi / 2), ((0.0, 1.0, 0.0), math.pi / 2),
-                            ((0.0, 1.0, 0.0), -math.pi / 2), ((1.0, 0.0, 0.0), math.pi)]:
+        for axis, angle in [
+            ((1.0, 0.0, 0.0), 0.0),
+            ((1.0, 0.0, 0.0), math.pi / 2),
+            ((1.0, 0.0, 0.0), -math.pi / 2),
+            ((0.0, 1.0, 0.0), math.pi / 2),
+            ((0.0, 1.0, 0.0), -math.pi / 2),
+            ((1.0, 0.0, 0.0), math.pi),
+        ]:
             rotations.append(rot_z(2 * math.pi * k / 24) @ rot_axis(np.array(axis), angle))
     for _ in range(200):
         q = rng.normal(size=4)
