@@ -1,0 +1,106 @@
+"""Cartesian plans for the paper's experiments and random pairs, checked independently
+(MuJoCo contacts, joint limits, continuity, the object ends at the target)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from clients.demo.experiments import paper_experiments
+from scenes.loader import load_scene
+from schemas.wire import Endpoint, PlanRequest
+from service.geometric.transforms import from_pose, rotation_angle
+from service.planner import Planner
+from tests.service.geometric.replay import Replayer, continuity, within_limits
+
+
+@pytest.fixture(scope="module")
+def planner(vito_path):
+    return Planner.from_path(vito_path, scene="vito")
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("vito")
+
+
+def _request(start, target, **kw):
+    return PlanRequest(
+        object="cylinder", start=Endpoint(pose=start), target=Endpoint(pose=target), level="cartesian", **kw
+    )
+
+
+def _assert_sound(scene, reply, target):
+    assert reply.ok, reply.error
+    cart = reply.plan.cartesian
+    assert cart is not None and cart.scene == "vito" and cart.steps
+    assert len(cart.object_poses) == len(reply.plan.states)
+    assert within_limits(scene, cart) == []
+    assert continuity(cart) == []
+    findings = Replayer(scene).check(cart)
+    assert findings == [], findings[:5]
+    final = from_pose(cart.steps[-1].expected_object_pose)
+    goal = from_pose(target)
+    assert np.linalg.norm(final[:3, 3] - goal[:3, 3]) < 1e-3
+    # the cylinder is symmetric about its axis: compare the axes
+    assert math.acos(min(1.0, abs(float(final[:3, 2] @ goal[:3, 2])))) < 0.01
+
+
+@pytest.mark.parametrize("index", [0, 1])
+def test_paper_experiments_have_sound_cartesian_plans(planner, scene, index):
+    exp = paper_experiments()[index]
+    reply = planner.plan(_request(exp.start_pose, exp.target_pose, seed=1))
+    _assert_sound(scene, reply, exp.target_pose)
+    kinds = [s.kind for s in reply.plan.cartesian.steps]
+    assert "close" in kinds and "open" in kinds
+    if index == 0:
+        handoff = [s for s in reply.plan.cartesian.steps if len(s.end_effectors) == 2]
+        assert handoff, "the handoff moves both arms at once"
+
+
+def test_same_seed_same_plan(planner):
+    exp = paper_experiments()[0]
+    a = planner.plan(_request(exp.start_pose, exp.target_pose, seed=5))
+    b = planner.plan(_request(exp.start_pose, exp.target_pose, seed=5))
+    assert a.ok and b.ok
+    assert a.plan.cartesian.model_dump() == b.plan.cartesian.model_dump()
+
+
+def _random_pose(rng, workspace_y, lying):
+    from clients.demo.experiments import LYING, LYING_Z, UPRIGHT, UPRIGHT_Z
+    from schemas.common import Pose
+
+    theta = float(rng.uniform(-math.pi, math.pi)) if lying else 0.0
+    q = LYING if lying else UPRIGHT
+    if lying:
+        c, s = math.cos(theta / 2), math.sin(theta / 2)
+        w, x, y, z = q
+        q = (c * w - s * z, c * x - s * y, c * y + s * x, c * z + s * w)
+    return Pose(
+        position=(float(rng.uniform(0.45, 0.60)), float(workspace_y + rng.uniform(-0.06, 0.06)),
+                  LYING_Z if lying else UPRIGHT_Z),
+        quaternion_wxyz=q,
+    )
+
+
+@pytest.mark.slow
+def test_random_pairs(planner, scene):
+    rng = np.random.default_rng(11)
+    ys = [0.27, 0.0, -0.27]
+    ok = 0
+    failures = []
+    for i in range(20):
+        # feasible pairs: the database has no grasp sequence turning an upright cylinder
+        # into a lying one, so start and target share their resting grasp
+        a, b = rng.choice(3, size=2, replace=False)
+        lying = bool(rng.integers(2))
+        start, target = _random_pose(rng, ys[a], lying), _random_pose(rng, ys[b], lying)
+        reply = planner.plan(_request(start, target, seed=i))
+        if reply.ok:
+            _assert_sound(scene, reply, target)
+            ok += 1
+        else:
+            failures.append(reply.error.message)
+    assert ok >= 19, failures
