@@ -67,9 +67,9 @@ grasps:
     name: RightTop
     transitions: [table_upright, left_bottom]
     approach:
-      - {position: [0.0, 0.0, 0.19], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
-      - {position: [0.0, 0.0, 0.07], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.07], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
+      - {position: [0.0, 0.0, 0.185], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
+      - {position: [0.0, 0.0, 0.065], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.065], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
     hand: [0.0, 1.0]
   - id: right_side
     object: cylinder
@@ -87,9 +87,9 @@ grasps:
     name: RightBottom
     transitions: [table_upright]
     approach:
-      - {position: [-0.12, 0.0, -0.05], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
-      - {position: [0.0, 0.0, -0.05], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
-    object_in_end_effector: {position: [0.0, 0.05, 0.0], quaternion_wxyz: [0.5, -0.5, -0.5, -0.5]}
+      - {position: [-0.12, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
+      - {position: [0.0, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
+    object_in_end_effector: {position: [0.0, 0.03, 0.0], quaternion_wxyz: [0.5, -0.5, -0.5, -0.5]}
     hand: [0.0, 1.0]
 
   # ------------------------------------------------------------ left hand
@@ -99,9 +99,9 @@ grasps:
     name: LeftTop
     transitions: [table_upright, right_bottom]
     approach:
-      - {position: [0.0, 0.0, 0.19], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
-      - {position: [0.0, 0.0, 0.07], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.07], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
+      - {position: [0.0, 0.0, 0.185], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
+      - {position: [0.0, 0.0, 0.065], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.065], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
     hand: [0.0, 1.0]
   - id: left_side
     object: cylinder
@@ -119,7 +119,7 @@ grasps:
     name: LeftBottom
     transitions: [table_upright, right_top]
     approach:
-      - {position: [-0.12, 0.0, -0.05], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
-      - {position: [0.0, 0.0, -0.05], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
-    object_in_end_effector: {position: [0.0, 0.05, 0.0], quaternion_wxyz: [0.5, -0.5, -0.5, -0.5]}
+      - {position: [-0.12, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
+      - {position: [0.0, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
+    object_in_end_effector: {position: [0.0, 0.03, 0.0], quaternion_wxyz: [0.5, -0.5, -0.5, -0.5]}
     hand: [0.0, 1.0]

@@ -23,7 +23,7 @@
   fingertips); x along the finger closing axis; y = z cross x.
   -->
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="implicitfast" cone="elliptic" impratio="10">
+  <option timestep="0.002" integrator="implicitfast" cone="elliptic" impratio="10" noslip_iterations="10">
     <flag multiccd="enable"/>
   </option>
   <default>
@@ -178,23 +178,28 @@
     <exclude body1="left_base" body2="left_link1"/>
     <exclude body1="right_base" body2="right_link1"/>
   </contact>
+  <equality>
+    <!-- parallel grippers: the two fingers of a hand move together (rack and pinion) -->
+    <joint name="left_fingers" joint1="left_finger_b" joint2="left_finger_a" polycoef="0 1 0 0 0" solref="0.005 1"/>
+    <joint name="right_fingers" joint1="right_finger_b" joint2="right_finger_a" polycoef="0 1 0 0 0" solref="0.005 1"/>
+  </equality>
   <actuator>
-    <position name="left_j1" joint="left_j1" kp="3000" dampratio="1" forcerange="-176 176" ctrlrange="-2.9671 2.9671"/>
-    <position name="left_j2" joint="left_j2" kp="3000" dampratio="1" forcerange="-176 176" ctrlrange="-2.0944 2.0944"/>
-    <position name="left_j3" joint="left_j3" kp="1500" dampratio="1" forcerange="-100 100" ctrlrange="-2.9671 2.9671"/>
-    <position name="left_j4" joint="left_j4" kp="1500" dampratio="1" forcerange="-100 100" ctrlrange="-2.0944 2.0944"/>
-    <position name="left_j5" joint="left_j5" kp="800" dampratio="1" forcerange="-100 100" ctrlrange="-2.9671 2.9671"/>
-    <position name="left_j6" joint="left_j6" kp="500" dampratio="1" forcerange="-38 38" ctrlrange="-2.0944 2.0944"/>
-    <position name="left_j7" joint="left_j7" kp="300" dampratio="1" forcerange="-38 38" ctrlrange="-2.9671 2.9671"/>
+    <position name="left_j1" joint="left_j1" kp="15000" dampratio="0.7" forcerange="-176 176" ctrlrange="-2.9671 2.9671"/>
+    <position name="left_j2" joint="left_j2" kp="15000" dampratio="0.7" forcerange="-176 176" ctrlrange="-2.0944 2.0944"/>
+    <position name="left_j3" joint="left_j3" kp="7500" dampratio="0.7" forcerange="-100 100" ctrlrange="-2.9671 2.9671"/>
+    <position name="left_j4" joint="left_j4" kp="7500" dampratio="0.7" forcerange="-100 100" ctrlrange="-2.0944 2.0944"/>
+    <position name="left_j5" joint="left_j5" kp="4000" dampratio="0.7" forcerange="-100 100" ctrlrange="-2.9671 2.9671"/>
+    <position name="left_j6" joint="left_j6" kp="2500" dampratio="0.7" forcerange="-38 38" ctrlrange="-2.0944 2.0944"/>
+    <position name="left_j7" joint="left_j7" kp="1500" dampratio="0.7" forcerange="-38 38" ctrlrange="-2.9671 2.9671"/>
     <position name="left_finger_a" joint="left_finger_a" class="finger"/>
     <position name="left_finger_b" joint="left_finger_b" class="finger"/>
-    <position name="right_j1" joint="right_j1" kp="3000" dampratio="1" forcerange="-176 176" ctrlrange="-2.9671 2.9671"/>
-    <position name="right_j2" joint="right_j2" kp="3000" dampratio="1" forcerange="-176 176" ctrlrange="-2.0944 2.0944"/>
-    <position name="right_j3" joint="right_j3" kp="1500" dampratio="1" forcerange="-100 100" ctrlrange="-2.9671 2.9671"/>
-    <position name="right_j4" joint="right_j4" kp="1500" dampratio="1" forcerange="-100 100" ctrlrange="-2.0944 2.0944"/>
-    <position name="right_j5" joint="right_j5" kp="800" dampratio="1" forcerange="-100 100" ctrlrange="-2.9671 2.9671"/>
-    <position name="right_j6" joint="right_j6" kp="500" dampratio="1" forcerange="-38 38" ctrlrange="-2.0944 2.0944"/>
-    <position name="right_j7" joint="right_j7" kp="300" dampratio="1" forcerange="-38 38" ctrlrange="-2.9671 2.9671"/>
+    <position name="right_j1" joint="right_j1" kp="15000" dampratio="0.7" forcerange="-176 176" ctrlrange="-2.9671 2.9671"/>
+    <position name="right_j2" joint="right_j2" kp="15000" dampratio="0.7" forcerange="-176 176" ctrlrange="-2.0944 2.0944"/>
+    <position name="right_j3" joint="right_j3" kp="7500" dampratio="0.7" forcerange="-100 100" ctrlrange="-2.9671 2.9671"/>
+    <position name="right_j4" joint="right_j4" kp="7500" dampratio="0.7" forcerange="-100 100" ctrlrange="-2.0944 2.0944"/>
+    <position name="right_j5" joint="right_j5" kp="4000" dampratio="0.7" forcerange="-100 100" ctrlrange="-2.9671 2.9671"/>
+    <position name="right_j6" joint="right_j6" kp="2500" dampratio="0.7" forcerange="-38 38" ctrlrange="-2.0944 2.0944"/>
+    <position name="right_j7" joint="right_j7" kp="1500" dampratio="0.7" forcerange="-38 38" ctrlrange="-2.9671 2.9671"/>
     <position name="right_finger_a" joint="right_finger_a" class="finger"/>
     <position name="right_finger_b" joint="right_finger_b" class="finger"/>
   </actuator>
