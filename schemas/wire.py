@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from schemas.cartesian import CartesianPlan, FilteredArc
-from schemas.common import Id, NonNegative, Pose, Positive, State, Strict
+from schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, State, Strict
 from schemas.errors import ErrorCode
 
 Level = Literal["semantic", "cartesian"]
@@ -55,6 +55,9 @@ class PlanRequest(Strict):
     exclude_arcs: list[ArcRef] = Field(default_factory=list)
     seed: int | None = None
     timeout_s: Positive | None = None
+    start_joints: dict[str, FiniteFloat] | None = None
+    """Robot joint positions (MJCF names) a cartesian plan starts from; omitted: the latest
+    observed by the executor, else the scene's home configuration."""
 
 
 class Action(Strict):
@@ -120,3 +123,17 @@ class ServiceInfo(Strict):
     version: str
     planner_id: str | None = None
     scene: str | None = None
+
+
+class PlanPublication(Strict):
+    """Published on ``PREFIX/plans/semantic`` (``plan.cartesian`` left out) and, when the plan
+    has a cartesian part, on ``PREFIX/plans/cartesian`` (the whole plan), for every plan a
+    planner produces."""
+
+    request_id: str | None = None
+    planner_id: str | None = None
+    object: Id
+    level: Level
+    database_version: str
+    plan: Plan
+    execute: bool = False
