@@ -13,11 +13,18 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import pytest
+import zenoh
+
+if TYPE_CHECKING:
+    from clients.client import PlannerClient
+    from service.node import PlannerNode
+    from service.node.reload import PlannerFactory
 
 ROOT = Path(__file__).resolve().parents[1]
 ZENOHD_VERSION = "1.10.2"
@@ -189,3 +196,52 @@ def zenohd(port: int, *, config: Path | None = None) -> Iterator[Proc]:
             proc.stop(signal.SIGTERM, timeout=10)
         except AssertionError:
             proc.kill()
+
+
+# ---------------------------------------------------------------- in-process nodes and clients
+@contextmanager
+def node_on_port(
+    db: Path,
+    *,
+    port: int | None = None,
+    connect: list[str] | None = None,
+    mode: str | None = None,
+    planner_factory: PlannerFactory | None = None,
+    **settings: Any,
+) -> Iterator[tuple[PlannerNode, str]]:
+    """A started PlannerNode on its own session, listening on a free loopback port, or only
+    connecting to ``connect`` (as a Zenoh client: peers without listeners are not routed to
+    each other by a router); stopped and closed after. Yields (node, its endpoint)."""
+    if port is None and connect is None:
+        port = free_port()
+    listen = [endpoint(port)] if port is not None else []
+    settings.setdefault("reload", False)
+    from clients.zenoh_config import loopback_config
+    from service.node import NodeSettings, PlannerNode
+
+    node_settings = NodeSettings.model_validate({"db": db, **settings})
+    mode = mode or ("peer" if listen else "client")
+    with zenoh.open(loopback_config(listen=listen, connect=connect, mode=mode)) as session:
+        node = PlannerNode(session, node_settings, planner_factory=planner_factory)
+        node.start()
+        try:
+            yield node, listen[0] if listen else ""
+        finally:
+            node.stop()
+
+
+@pytest.fixture
+def make_client() -> Iterator[Callable[..., PlannerClient]]:
+    from clients.client import PlannerClient
+    from clients.zenoh_config import loopback_config
+
+    clients: list[PlannerClient] = []
+
+    def make(connect: str, prefix: str = "baton", mode: str = "client") -> PlannerClient:
+        client = PlannerClient.open(loopback_config(connect=[connect], mode=mode), prefix=prefix)
+        clients.append(client)
+        return client
+
+    yield make
+    for client in clients:
+        client.close()

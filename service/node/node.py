@@ -126,6 +126,10 @@ class PlannerNode:
             raise RuntimeError("PlannerNode.start() has not run")
         return self._slot.current
 
+    def pending(self) -> dict[str, int]:
+        """Requests queued or running, by lane."""
+        return {name: lane.pending for name, lane in self._lanes.items()}
+
     @property
     def observations(self) -> Observations:
         return self._observations
@@ -204,6 +208,7 @@ class PlannerNode:
                 log.warning("undeclaring queryable failed: %s", exc)
         for thread in self._dispatchers:
             thread.join(2.0)
+        log.debug("stop: queryables undeclared after %.3f s", time.monotonic() - started)
         for lane in self._lanes.values():
             lane.close()
         end = started + self._settings.shutdown_grace_s
@@ -213,6 +218,7 @@ class PlannerNode:
                 aborted += lane.abort(f"planner {self.planner_id} is shutting down")
         if aborted or any(lane.pending for lane in self._lanes.values()):
             self._cancel.set()
+        log.debug("stop: lanes drained or aborted after %.3f s", time.monotonic() - started)
         for lane in self._lanes.values():
             if not lane.join(2.0):
                 log.warning("lane %s still busy after shutdown grace", lane.name)

@@ -3,40 +3,16 @@
 from __future__ import annotations
 
 import shutil
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
 
 import pytest
-import zenoh
 
 from clients.client import PlannerClient
-from clients.zenoh_config import loopback_config
-from service.node import NodeSettings, PlannerNode
-from service.node.reload import PlannerFactory
-from tests.zenoh_util import endpoint, free_port
+from service.node import PlannerNode
+from tests.zenoh_util import make_client, node_on_port
 
-
-@contextmanager
-def node_on_port(
-    db: Path,
-    *,
-    port: int | None = None,
-    planner_factory: PlannerFactory | None = None,
-    **settings: Any,
-) -> Iterator[tuple[PlannerNode, str]]:
-    """A started PlannerNode listening on a free loopback port; stopped and closed after."""
-    port = port or free_port()
-    settings.setdefault("reload", False)
-    node_settings = NodeSettings.model_validate({"db": db, **settings})
-    with zenoh.open(loopback_config(listen=[endpoint(port)])) as session:
-        node = PlannerNode(session, node_settings, planner_factory=planner_factory)
-        node.start()
-        try:
-            yield node, endpoint(port)
-        finally:
-            node.stop()
+__all__ = ["make_client", "node_on_port"]
 
 
 @pytest.fixture
@@ -53,20 +29,6 @@ def fig4_node(request: pytest.FixtureRequest) -> Iterator[tuple[PlannerNode, str
 
     with node_on_port(DATABASES / "paper_fig4.yaml") as served:
         yield served
-
-
-@pytest.fixture
-def make_client() -> Iterator[Callable[..., PlannerClient]]:
-    clients: list[PlannerClient] = []
-
-    def make(connect: str, prefix: str = "baton") -> PlannerClient:
-        client = PlannerClient.open(loopback_config(connect=[connect]), prefix=prefix)
-        clients.append(client)
-        return client
-
-    yield make
-    for client in clients:
-        client.close()
 
 
 @pytest.fixture

@@ -20,8 +20,8 @@ from schemas.graph import GraphInfo
 from schemas.wire import Endpoint, PlanPublication, PlanReply, PlanRequest
 from service.planner import Planner
 from tests.conftest import DATABASES
-from tests.service.node.conftest import node_on_port
 from tests.service.node.stages import DelayedPoseStage, factory_with_stage
+from tests.zenoh_util import node_on_port
 
 FIG4 = DATABASES / "paper_fig4.yaml"
 TABLE_STATES = [
@@ -268,16 +268,14 @@ def test_request_without_start_uses_the_observed_pose(fig4_node, fig4_client, lo
 
 # ---------------------------------------------------------------- lanes and execution
 def test_slow_cartesian_requests_never_delay_semantic_ones(make_client):
-    stage = DelayedPoseStage(delay_s=2.0)
-    with node_on_port(FIG4, planner_factory=factory_with_stage(stage), workers=2) as (
-        node,
-        connect,
-    ):
+    stage = DelayedPoseStage(delay_s=1.5)
+    factory = factory_with_stage(stage)
+    with node_on_port(FIG4, planner_factory=factory, workers=2) as (node, connect):
         client = make_client(connect)
         client.wait_for_planner(5)
         cartesian = [
             state_request(TABLE_STATES[2], TABLE_STATES[0], level="cartesian", request_id=f"c{i}")
-            for i in range(3)
+            for i in range(2)
         ]
         slow: list[PlanReply] = []
         threads = [
@@ -294,12 +292,13 @@ def test_slow_cartesian_requests_never_delay_semantic_ones(make_client):
         for i in range(50):
             reply = client.plan(state_request(TABLE_STATES[2], TABLE_STATES[0], request_id=f"s{i}"))
             assert reply.ok and reply.request_id == f"s{i}"
-        semantic_s = time.monotonic() - started
-        assert stage.running == 1 and not slow, "semantic requests finished while cartesian ran"
-        assert semantic_s < 1.5
+        assert stage.running == 1 and not slow, (
+            f"50 semantic requests took {time.monotonic() - started:.2f} s: they must all be "
+            "answered while the first cartesian request still runs"
+        )
         for t in threads:
             t.join(20)
-    assert sorted(r.request_id for r in slow) == ["c0", "c1", "c2"]
+    assert sorted(r.request_id for r in slow) == ["c0", "c1"]
     assert all(r.ok and r.plan.cartesian is not None for r in slow)
 
 
@@ -432,7 +431,9 @@ def test_shutdown_answers_queued_requests_unavailable_after_the_grace(make_clien
                 for i in range(3)
             ]
             end = time.monotonic() + 5
-            while stage.running == 0 and time.monotonic() < end:
+            while (
+                stage.running == 0 or node.pending()["cartesian"] < 3
+            ) and time.monotonic() < end:
                 time.sleep(0.01)
             started = time.monotonic()
             node.stop()
