@@ -1,0 +1,86 @@
+# Baton as a Zenoh deployment: one router, the planner service, and (later) the executor and
+# the viewer, all from the one image of ./Dockerfile, meeting only through the router
+# (explicit TCP endpoints, multicast scouting off; Baton processes are Zenoh clients of it).
+#
+#   docker compose up -d                       # router + planner
+#   docker compose run --rm planner plan --object cylinder --start e1:g3:w3 --target e1:g1:w1
+#   docker compose --profile later up -d       # + executor and viewer, once those land
+#
+# Baton reads BATON_* variables for every setting (see clients/settings.py); the healthcheck
+# (`baton info`) reads the same ones as `baton serve`, so they cannot disagree.
+# tests/test_compose.py validates this file with docker-compose and runs each service's
+# command as a local process in the same topology.
+
+x-baton-zenoh: &baton-zenoh
+  BATON_MODE: client
+  BATON_CONNECT: tcp/router:7447
+  BATON_PREFIX: baton
+
+services:
+  router:
+    image: eclipse/zenoh:1.10.2
+    command: ["--config", "/etc/zenoh/zenohd.json5"]
+    volumes:
+      - ./deploy/zenohd.json5:/etc/zenoh/zenohd.json5:ro
+    ports:
+      - "7447:7447"
+    environment:
+      RUST_LOG: info
+    healthcheck:
+      test: ["CMD-SHELL", "nc -z 127.0.0.1 7447"]
+      interval: 5s
+      timeout: 3s
+      retries: 10
+      start_period: 2s
+    restart: unless-stopped
+
+  planner:
+    build: .
+    image: baton:latest
+    command: ["serve"]
+    environment:
+      <<: *baton-zenoh
+      BATON_DB: /app/databases/paper_fig4.yaml
+      BATON_WORKERS: "4"
+    volumes:
+      # Edit the databases on the host: the planner reloads a changed file by itself.
+      - ./databases:/app/databases:ro
+    healthcheck:
+      test: ["CMD", "baton", "info", "--timeout", "3"]
+      interval: 10s
+      timeout: 10s
+      retries: 5
+      start_period: 10s
+    depends_on:
+      router:
+        condition: service_healthy
+    stop_signal: SIGTERM
+    stop_grace_period: 10s
+    restart: unless-stopped
+
+  # The executor (MuJoCo) lands with its own issue; `baton execute` does not exist yet.
+  # It is in the `later` profile, so `docker compose up` starts the planner path only.
+  executor:
+    image: baton:latest
+    profiles: ["later"]
+    command: ["execute", "--scene", "vito"]
+    environment:
+      <<: *baton-zenoh
+    depends_on:
+      planner:
+        condition: service_healthy
+    restart: unless-stopped
+
+  # The viewer (Rerun) lands with its own issue; `baton viewer` does not exist yet.
+  viewer:
+    image: baton:latest
+    profiles: ["later"]
+    command: ["viewer", "--web", "--port", "9090"]
+    environment:
+      <<: *baton-zenoh
+    ports:
+      - "9090:9090"
+    depends_on:
+      planner:
+        condition: service_healthy
+    restart: unless-stopped

@@ -1,0 +1,221 @@
+"""compose.yaml, two ways: validated by docker-compose, and run as local processes.
+
+No container engine runs here. The second test reads compose.yaml and starts every service
+of the default profile as a local process in the same topology, translating only what a
+container provides: the `eclipse/zenoh` image becomes the local zenohd, the Baton image
+becomes `python -m clients.cli`, container paths (`/app/...`, mounted volumes) become
+repository paths, service host names become 127.0.0.1, and the router's port 7447 a free
+port. Services start in `depends_on` order, each dependency's healthcheck (the compose one,
+translated the same way) passing first. Then a plan request goes through the router.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from contextlib import ExitStack
+from pathlib import Path
+from typing import Any
+
+import pytest
+import yaml
+
+from schemas.wire import PlanReply
+from tests.zenoh_util import ROOT, Proc, free_port, require_zenohd, running
+
+COMPOSE = ROOT / "compose.yaml"
+ROUTER_PORT = 7447
+
+
+def _compose() -> dict[str, Any]:
+    return yaml.safe_load(COMPOSE.read_text(encoding="utf-8"))
+
+
+def test_compose_file_is_valid_for_docker_compose():
+    tool = shutil.which("docker-compose")
+    if tool is None:
+        pytest.skip("docker-compose is not installed (scripts/bootstrap.sh installs it)")
+    result = subprocess.run(
+        [tool, "-f", str(COMPOSE), "config", "-q"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert result.returncode == 0, result.stderr
+    profiles = subprocess.run(
+        [tool, "-f", str(COMPOSE), "--profile", "later", "config", "--services"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert sorted(profiles.stdout.split()) == ["executor", "planner", "router", "viewer"]
+
+
+def test_compose_topology_and_healthchecks():
+    services = _compose()["services"]
+    assert services["router"]["image"] == "eclipse/zenoh:1.10.2"
+    assert (ROOT / "Dockerfile").is_file() and services["planner"]["build"] == "."
+    for name in ("planner", "executor", "viewer"):
+        assert services[name]["image"] == "baton:latest"
+        assert services[name]["environment"]["BATON_CONNECT"] == "tcp/router:7447"
+    assert services["planner"]["healthcheck"]["test"][:3] == ["CMD", "baton", "info"]
+    assert services["planner"]["depends_on"]["router"]["condition"] == "service_healthy"
+    for name in ("executor", "viewer"):
+        assert services[name]["depends_on"]["planner"]["condition"] == "service_healthy"
+        assert services[name]["profiles"] == ["later"]
+    config = (ROOT / "deploy" / "zenohd.json5").read_text(encoding="utf-8")
+    assert re.search(r"multicast:\s*{\s*enabled:\s*false", config)
+    assert "tcp/0.0.0.0:7447" in config
+
+
+# ---------------------------------------------------------------- compose as local processes
+class Translation:
+    """Container paths, host names and the router port, mapped to this machine."""
+
+    def __init__(self, services: dict[str, Any], tmp: Path) -> None:
+        self.port = free_port()
+        self.tmp = tmp
+        self.hosts = set(services)
+        self.paths: dict[str, Path] = {"/app": ROOT}  # the Dockerfile's WORKDIR holds the repo
+        for service in services.values():
+            for volume in service.get("volumes", []):
+                host, container = volume.split(":")[:2]
+                self.paths[container] = (ROOT / host).resolve()
+
+    def text(self, value: str) -> str:
+        for host in self.hosts:
+            value = re.sub(rf"\b{host}:{ROUTER_PORT}\b", f"127.0.0.1:{self.port}", value)
+        value = value.replace(f"0.0.0.0:{ROUTER_PORT}", f"127.0.0.1:{self.port}")
+        value = value.replace(f"127.0.0.1 {ROUTER_PORT}", f"127.0.0.1 {self.port}")
+        for container, host in sorted(self.paths.items(), key=lambda kv: -len(kv[0])):
+            if value == container or value.startswith(container + "/"):
+                path = host / value[len(container) :].lstrip("/")
+                return str(self._file(path) if path.suffix == ".json5" else path)
+        return value
+
+    def _file(self, path: Path) -> Path:
+        """A mounted config file, with its contents translated too."""
+        copy = self.tmp / path.name
+        copy.write_text(self.text(path.read_text(encoding="utf-8")), encoding="utf-8")
+        return copy
+
+    def argv(self, service: dict[str, Any], args: list[str]) -> list[str]:
+        args = [self.text(str(a)) for a in args]
+        if service["image"].startswith("eclipse/zenoh"):
+            return [str(require_zenohd()), *args]
+        return [sys.executable, "-m", "clients.cli", *args]
+
+    def env(self, service: dict[str, Any]) -> dict[str, str]:
+        return {k: self.text(str(v)) for k, v in service.get("environment", {}).items()}
+
+
+def _start_order(services: dict[str, Any]) -> list[str]:
+    order: list[str] = []
+
+    def visit(name: str) -> None:
+        if name not in order:
+            for dep in services[name].get("depends_on", {}):
+                visit(dep)
+            order.append(name)
+
+    for name in services:
+        visit(name)
+    return order
+
+
+def _healthy(tr: Translation, service: dict[str, Any]) -> None:
+    check = service["healthcheck"]
+    kind, *test = check["test"]
+    retries = int(check.get("retries", 3)) + 5
+    for _ in range(retries):
+        if kind == "CMD-SHELL" and test[0].startswith("nc -z"):
+            host, port = tr.text(test[0]).split()[2:4]
+            with socket.socket() as s:
+                if s.connect_ex((host, int(port))) == 0:
+                    return
+        elif kind == "CMD" and test[0] == "baton":
+            result = subprocess.run(
+                tr.argv(service, test[1:]),
+                cwd=ROOT,
+                env={**_base_env(), **tr.env(service)},
+                capture_output=True,
+                text=True,
+                timeout=30,
+            )
+            if result.returncode == 0:
+                return
+        else:
+            raise AssertionError(f"no local translation for healthcheck {check['test']}")
+        time.sleep(0.5)
+    raise AssertionError(f"healthcheck {check['test']} never passed")
+
+
+def _base_env() -> dict[str, str]:
+    import os
+
+    return {k: v for k, v in os.environ.items() if not k.startswith("BATON_")}
+
+
+def _baton_commands() -> set[str]:
+    from clients.cli.main import build_parser
+
+    parser = build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    return set(sub.choices)
+
+
+@pytest.fixture
+def compose_up(tmp_path: Path) -> Iterator[tuple[Translation, dict[str, Proc]]]:
+    require_zenohd()
+    services = _compose()["services"]
+    tr = Translation(services, tmp_path)
+    commands = _baton_commands()
+    started: dict[str, Proc] = {}
+    with ExitStack() as stack:
+        for name in _start_order(services):
+            service = services[name]
+            is_baton = service["image"].startswith("baton")
+            if "profiles" in service and not (is_baton and service["command"][0] in commands):
+                continue  # a later service whose command has not landed yet
+            for dep in service.get("depends_on", {}):
+                if dep in started:
+                    _healthy(tr, services[dep])
+            proc = stack.enter_context(
+                running(tr.argv(service, service["command"]), env=tr.env(service))
+            )
+            started[name] = proc
+        _healthy(tr, services["planner"])
+        yield tr, started
+
+
+@pytest.mark.zenohd
+def test_compose_services_run_as_local_processes_and_plan(compose_up):
+    tr, started = compose_up
+    assert {"router", "planner"} <= set(started)
+    endpoint = f"tcp/127.0.0.1:{tr.port}"
+    result = subprocess.run(
+        [sys.executable, "-m", "clients.cli", "plan", "--mode", "client", "--connect", endpoint,
+         "--object", "cylinder", "--start", "e1:g3:w3", "--target", "e1:g1:w1", "--json"],
+        cwd=ROOT, env=_base_env(), capture_output=True, text=True, timeout=30,
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    reply = PlanReply.model_validate_json(result.stdout)
+    assert reply.ok and reply.plan.cost == 8.0
+    info = subprocess.run(
+        [sys.executable, "-m", "clients.cli", "info", "--json"],
+        cwd=ROOT,
+        env={**_base_env(), **tr.env(_compose()["services"]["planner"])},
+        capture_output=True,
+        text=True,
+        timeout=30,
+    )
+    assert json.loads(info.stdout)["database"] == "paper-fig4"
+    for name, proc in started.items():
+        assert proc.popen.poll() is None, f"{name} exited:\n{proc.output}"
