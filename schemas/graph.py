@@ -4,7 +4,10 @@ from __future__ import annotations
 
 from typing import Literal
 
+from pydantic import Field
+
 from schemas.common import Id, NonNegative, State, Strict
+from schemas.database import Shape, WorkspaceRecord
 
 ArcKind = Literal["move", "transition"]
 
@@ -27,6 +30,11 @@ class GraphInfo(Strict):
     object: Id
     nodes: list[GraphNode]
     arcs: list[GraphArc]
+    workspaces: list[WorkspaceRecord] = Field(default_factory=list)
+    """The workspaces the nodes use, with their polygons and height bands when the database
+    has them (viewers draw them; the graph itself needs only the ids)."""
+    object_shape: Shape | None = None
+    """The object's shape from the database, for viewers that have no scene."""
 
 
 class GraphQuery(Strict):
