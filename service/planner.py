@@ -102,7 +102,16 @@ class Planner:
         return graph
 
     def graph(self, object_id: str) -> GraphInfo:
-        return self.graph_of(object_id).to_info(self.database.name)
+        """The graph for viewers, with the geometry of its workspaces and the object's shape."""
+        info = self.graph_of(object_id).to_info(self.database.name)
+        used = {n.state.workspace for n in info.nodes}
+        shape = next(o.shape for o in self.database.objects if o.id == object_id)
+        return info.model_copy(
+            update={
+                "workspaces": [w for w in self.database.workspaces if w.id in used],
+                "object_shape": shape,
+            }
+        )
 
     # ------------------------------------------------------------------ info
     def info(self) -> ServiceInfo:

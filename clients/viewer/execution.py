@@ -35,7 +35,9 @@ def describe_event(event: ExecutionEvent) -> str:
     if event.plan_id:
         where.append(f"plan {event.plan_id}")
     if event.step_index is not None:
-        where.append(f"step {event.step_index + 1}" + (f" ({event.step_kind})" if event.step_kind else ""))
+        where.append(
+            f"step {event.step_index + 1}" + (f" ({event.step_kind})" if event.step_kind else "")
+        )
     if event.attempt:
         where.append(f"attempt {event.attempt}")
     text = event.kind.replace("_", " ")
@@ -94,25 +96,39 @@ class ExecutionLogger:
 
     def _log_group(self, names: list[str], group: list[ExecutionState]) -> None:
         times = columns([s.sim_time for s in group], [s.wall_time for s in group])
-        values = np.array([s.joint_positions for s in group], dtype=np.float64).reshape(len(group), len(names))
+        values = np.array([s.joint_positions for s in group], dtype=np.float64).reshape(
+            len(group), len(names)
+        )
         for j, name in enumerate(names):
             path = entities.joint(name)
             if path not in self._series_named:
                 self.rec.log(path, rr.SeriesLines(names=[name]), static=True)
                 self._series_named.add(path)
-            self.rec.send_columns(path, indexes=times, columns=rr.Scalars.columns(scalars=values[:, j]))
+            self.rec.send_columns(
+                path, indexes=times, columns=rr.Scalars.columns(scalars=values[:, j])
+            )
         hand_ids = sorted({h for s in group for h in s.hands})
         for ee in hand_ids:
             rows = [k for k, s in enumerate(group) if ee in s.hands]
             self.rec.send_columns(
                 entities.hand(ee),
-                indexes=columns([group[k].sim_time for k in rows], [group[k].wall_time for k in rows]),
+                indexes=columns(
+                    [group[k].sim_time for k in rows], [group[k].wall_time for k in rows]
+                ),
                 columns=rr.Scalars.columns(scalars=[group[k].hands[ee] for k in rows]),
             )
         if self.scene is not None:
-            unknown = [n for n in self.scene.unknown_joints(names) if n not in self._unknown_joints_reported]
+            unknown = [
+                n
+                for n in self.scene.unknown_joints(names)
+                if n not in self._unknown_joints_reported
+            ]
             if unknown:
-                log.warning("scene %r has no joints %s; they are plotted, not drawn", self.scene.name, unknown)
+                log.warning(
+                    "scene %r has no joints %s; they are plotted, not drawn",
+                    self.scene.name,
+                    unknown,
+                )
                 self._unknown_joints_reported.update(unknown)
             bodies = list(self.scene.moving_bodies)
             if bodies:

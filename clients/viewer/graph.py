@@ -213,7 +213,7 @@ def log_plan_on_graph(
         lay,
         path_ids,
         [colors.START if n in ends else colors.PATH for n in path_ids],
-        [(node_id(a), node_id(b)) for a, b in zip(states, states[1:])],
+        [(node_id(a), node_id(b)) for a, b in zip(states[:-1], states[1:], strict=True)],
         path_ids,
     )
     filtered_ids: list[str] = []

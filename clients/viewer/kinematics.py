@@ -219,7 +219,11 @@ class SceneModel:
                     name=_name(model, mujoco.mjtObj.mjOBJ_GEOM, g, "geom"),
                     body=self.body_names[body],
                     kind=kind,
-                    size=(float(model.geom_size[g][0]), float(model.geom_size[g][1]), float(model.geom_size[g][2])),
+                    size=(
+                        float(model.geom_size[g][0]),
+                        float(model.geom_size[g][1]),
+                        float(model.geom_size[g][2]),
+                    ),
                     pos_in_body=tuple(float(x) for x in model.geom_pos[g]),  # type: ignore[arg-type]
                     quat_wxyz_in_body=tuple(float(x) for x in model.geom_quat[g]),  # type: ignore[arg-type]
                     rgba=tuple(float(x) for x in rgba),  # type: ignore[arg-type]
@@ -284,7 +288,9 @@ class SceneModel:
             quats[k] = self.data.xquat[index]
         return BodyPoses(tuple(bodies), positions, quats)
 
-    def frame_positions(self, qpos_rows: NDArray[np.float64], frame: FrameRef) -> NDArray[np.float64]:
+    def frame_positions(
+        self, qpos_rows: NDArray[np.float64], frame: FrameRef
+    ) -> NDArray[np.float64]:
         """World positions of one frame for each qpos row, shape (n, 3)."""
         if frame.kind == "site":
             i = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, frame.name)

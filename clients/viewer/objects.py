@@ -2,9 +2,8 @@
 
 from __future__ import annotations
 
-from schemas.database import BoxShape, CylinderShape, Shape, SphereShape
-
 from clients.viewer.kinematics import GeomSpec, SceneModel
+from schemas.database import BoxShape, CylinderShape, Shape, SphereShape
 
 _IDENTITY = (1.0, 0.0, 0.0, 0.0)
 _ORIGIN = (0.0, 0.0, 0.0)

@@ -106,7 +106,9 @@ def log_object_poses(
             path,
             rr.Transform3D(translation=pose.position, quaternion=xyzw(pose.quaternion_wxyz)),
             rr.TransformAxes3D(POSE_AXIS_LENGTH),
-            rr.Points3D([[0, 0, 0]], labels=[f"{k}: {state}"], colors=[_pose_color(k, n)], radii=[0.005]),
+            rr.Points3D(
+                [[0, 0, 0]], labels=[f"{k}: {state}"], colors=[_pose_color(k, n)], radii=[0.005]
+            ),
         )
         log_geoms(rec, path, geoms, color=_pose_color(k, n), static=False)
     return n
@@ -187,7 +189,9 @@ def log_cartesian_plan(
     for index, step in enumerate(plan.steps):
         traj = step.trajectory
         motion = (
-            f"{len(traj.times)} samples over {traj.duration:.2f} s" if traj is not None else "no motion"
+            f"{len(traj.times)} samples over {traj.duration:.2f} s"
+            if traj is not None
+            else "no motion"
         )
         hands = ", ".join(f"{h.end_effector} -> {h.closure:g}" for h in step.hand)
         rec.log(

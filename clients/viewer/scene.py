@@ -37,7 +37,9 @@ def geom_archetype(geom: GeomSpec, color: Rgba | None = None) -> rr.AsComponents
         # MuJoCo: centred on the geom frame along z; Rerun: from the translation along +z.
         return rr.Capsules3D(lengths=[2 * sy], radii=[sx], translations=[[0, 0, -sy]], colors=[c])
     if geom.kind == "cylinder":
-        return rr.Cylinders3D(lengths=[2 * sy], radii=[sx], centers=[[0, 0, 0]], colors=[c], fill_mode="Solid")
+        return rr.Cylinders3D(
+            lengths=[2 * sy], radii=[sx], centers=[[0, 0, 0]], colors=[c], fill_mode="Solid"
+        )
     if geom.kind == "sphere":
         return rr.Ellipsoids3D(half_sizes=[[sx, sx, sx]], colors=[c], fill_mode="Solid")
     if geom.kind == "ellipsoid":
@@ -72,7 +74,9 @@ def log_geoms(
     return n
 
 
-def log_scene(rec: rr.RecordingStream, scene: SceneModel, *, wall_time: float | None = None) -> None:
+def log_scene(
+    rec: rr.RecordingStream, scene: SceneModel, *, wall_time: float | None = None
+) -> None:
     """Log the scene in its reference pose: fixed bodies static, moving ones at sim time 0."""
     rec.log(entities.WORLD, rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     bodies = list(scene.body_names)

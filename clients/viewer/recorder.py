@@ -1,0 +1,204 @@
+"""What the viewer has logged so far, and how each kind of message is logged.
+
+The :class:`Recorder` is the viewer without Zenoh: it takes schema objects, logs them with
+the modules of this package, and remembers what it needs to put the next message in
+context (the graph of each object, the end-effector colours, the scene). One thread calls
+it (the node's logging thread); it is not thread-safe.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import rerun as rr
+
+from clients.viewer import colors, entities
+from clients.viewer.execution import ExecutionLogger, log_event
+from clients.viewer.graph import GraphLayout, log_graph, log_plan_on_graph
+from clients.viewer.interim import PlanPublication
+from clients.viewer.kinematics import SceneModel
+from clients.viewer.objects import object_geoms
+from clients.viewer.plans import CartesianSummary, PlanMessage, log_cartesian_plan, log_plan_text
+from clients.viewer.presence import log_presence, log_service_info
+from clients.viewer.scene import log_scene
+from clients.viewer.timelines import at_wall
+from clients.viewer.workspaces import log_workspaces
+from schemas.database import Database, Shape, WorkspaceRecord
+from schemas.execution import ExecutionEvent, ExecutionState
+from schemas.graph import GraphInfo
+from schemas.wire import ServiceInfo
+
+log = logging.getLogger(__name__)
+
+GraphSource = Callable[[str], GraphInfo | None]
+"""Gives the graph of an object (None when nobody can say)."""
+
+
+@dataclass
+class ObjectView:
+    """What the viewer knows about one object."""
+
+    graph: GraphInfo
+    layout: GraphLayout
+    database_version: str | None
+    end_effector_colors: dict[str, colors.Rgba]
+
+
+@dataclass
+class RecorderStats:
+    plans: int = 0
+    cartesian_plans: int = 0
+    events: int = 0
+    state_frames: int = 0
+    notes: int = 0
+    last_cartesian: CartesianSummary | None = None
+    graphs: dict[str, int] = field(default_factory=dict)
+    """Nodes logged per object graph."""
+
+
+class Recorder:
+    def __init__(
+        self,
+        rec: rr.RecordingStream,
+        *,
+        scene: SceneModel | None = None,
+        database: Database | None = None,
+        graph_source: GraphSource | None = None,
+    ) -> None:
+        self.rec = rec
+        self.scene = scene
+        self.database = database
+        self.graph_source = graph_source
+        self.objects: dict[str, ObjectView] = {}
+        self.stats = RecorderStats()
+        self._workspaces_logged = False
+        self._execution = ExecutionLogger(rec, scene)
+
+    # ------------------------------------------------------------------ start
+    def start(self) -> None:
+        """Log what is known before any message: the scene, and the database's workspaces."""
+        if self.scene is not None:
+            log_scene(self.rec, self.scene)
+        if self.database is not None:
+            self._log_workspaces(self.database.workspaces)
+        self.note(
+            "viewer started"
+            + (f" with scene {self.scene.name!r}" if self.scene else " without a scene")
+            + (f" and database {self.database.name!r}" if self.database else ""),
+        )
+
+    def set_scene(self, scene: SceneModel) -> None:
+        """Use a scene learnt later (e.g. from the planner's info)."""
+        self.scene = scene
+        self._execution = ExecutionLogger(self.rec, scene, dict(self._execution.object_geoms))
+        log_scene(self.rec, scene)
+
+    def _log_workspaces(self, workspaces: Sequence[WorkspaceRecord]) -> None:
+        if log_workspaces(self.rec, workspaces):
+            self._workspaces_logged = True
+
+    def note(self, text: str, *, level: str = "INFO", wall_time: float | None = None) -> None:
+        """A line in the viewer's own log (``log/viewer``)."""
+        at_wall(self.rec, time.time() if wall_time is None else wall_time)
+        self.rec.log(entities.LOG_VIEWER, rr.TextLog(text, level=level))
+        self.stats.notes += 1
+
+    # ------------------------------------------------------------------ graphs
+    def _object_shape(self, object_id: str, graph: GraphInfo | None) -> Shape | None:
+        if graph is not None and graph.object_shape is not None:
+            return graph.object_shape
+        if self.database is not None:
+            for o in self.database.objects:
+                if o.id == object_id:
+                    return o.shape
+        return None
+
+    def show_graph(self, graph: GraphInfo, *, database_version: str | None = None) -> ObjectView:
+        layout = log_graph(self.rec, graph)
+        if graph.workspaces and not self._workspaces_logged:
+            self._log_workspaces(graph.workspaces)
+        ee_colors = colors.end_effector_colors(
+            [(n.state.end_effector, n.movable) for n in graph.nodes]
+        )
+        view = ObjectView(graph, layout, database_version, ee_colors)
+        self.objects[graph.object] = view
+        self._execution.object_geoms[graph.object] = object_geoms(
+            graph.object, self.scene, self._object_shape(graph.object, graph)
+        )
+        self.stats.graphs[graph.object] = len(graph.nodes)
+        self.note(
+            f"graph of {graph.object!r} from database {graph.database!r}: "
+            f"{len(graph.nodes)} states, {len(graph.arcs)} arcs"
+        )
+        return view
+
+    def _view_for(self, object_id: str, database_version: str | None) -> ObjectView | None:
+        view = self.objects.get(object_id)
+        stale = (
+            view is not None
+            and database_version is not None
+            and view.database_version is not None
+            and view.database_version != database_version
+        )
+        if view is not None and not stale:
+            return view
+        if self.graph_source is None:
+            return view
+        graph = self.graph_source(object_id)
+        if graph is None:
+            self.note(
+                f"no graph for object {object_id!r}: the plan is logged without it", level="WARN"
+            )
+            return view
+        return self.show_graph(graph, database_version=database_version)
+
+    # ------------------------------------------------------------------ messages
+    def on_plan(self, publication: PlanPublication, *, wall_time: float) -> None:
+        message = PlanMessage(
+            object_id=publication.object,
+            plan=publication.plan,
+            level=publication.level,
+            request_id=publication.request_id,
+            planner_id=publication.planner_id,
+        )
+        view = self._view_for(publication.object, publication.database_version)
+        log_plan_text(self.rec, message, wall_time=wall_time)
+        if view is not None and publication.plan.states:
+            log_plan_on_graph(
+                self.rec,
+                publication.object,
+                view.layout,
+                publication.plan.states,
+                publication.plan.filtered_arcs,
+                wall_time=wall_time,
+            )
+        self.stats.plans += 1
+        if publication.plan.cartesian is not None:
+            shape = self._object_shape(publication.object, view.graph if view else None)
+            summary = log_cartesian_plan(
+                self.rec,
+                message,
+                scene=self.scene,
+                object_geoms=object_geoms(publication.object, self.scene, shape),
+                end_effector_colors=view.end_effector_colors if view else {},
+                wall_time=wall_time,
+            )
+            self.stats.cartesian_plans += 1
+            self.stats.last_cartesian = summary
+
+    def on_states(self, states: Sequence[ExecutionState]) -> None:
+        self._execution.log_states(states)
+        self.stats.state_frames += len(states)
+
+    def on_event(self, event: ExecutionEvent, *, wall_time: float) -> None:
+        log_event(self.rec, event, received_wall_time=wall_time)
+        self.stats.events += 1
+
+    def on_presence(self, key: str, alive: bool, *, wall_time: float) -> None:
+        log_presence(self.rec, key, alive, wall_time=wall_time)
+
+    def on_service_info(self, info: ServiceInfo, *, wall_time: float) -> None:
+        log_service_info(self.rec, info, wall_time=wall_time)

@@ -1,0 +1,45 @@
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+import rerun as rr
+
+from clients.viewer.blueprint import default_blueprint
+from clients.viewer.kinematics import SceneModel
+
+DATA = Path(__file__).parent / "data"
+
+
+@pytest.fixture(scope="session")
+def two_arms_path() -> Path:
+    return DATA / "two_arms.xml"
+
+
+@pytest.fixture
+def two_arms(two_arms_path: Path) -> SceneModel:
+    return SceneModel.from_path(two_arms_path)
+
+
+@pytest.fixture(scope="session")
+def vito_planner(vito_db):
+    from service.planner import Planner
+
+    return Planner(vito_db, version="test-version")
+
+
+@pytest.fixture
+def recording(tmp_path: Path) -> Iterator[tuple[rr.RecordingStream, Path]]:
+    """A strict recording saved to a file; the test closes it with ``finish(rec)``."""
+    rr.init("baton-viewer-test", strict=True, default_enabled=False)
+    path = tmp_path / "test.rrd"
+    rec = rr.RecordingStream("baton-viewer-test")
+    rec.save(path, default_blueprint=default_blueprint())
+    yield rec, path
+    rec.disconnect()
+
+
+def finish(rec: rr.RecordingStream) -> None:
+    rec.flush()
+    rec.disconnect()
