@@ -4,7 +4,7 @@ and the executor's events as a log with failures in red."""
 from __future__ import annotations
 
 import logging
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -78,7 +78,7 @@ class ExecutionLogger:
 
     rec: rr.RecordingStream
     scene: SceneModel | None
-    object_geoms: Mapping[str, Sequence[GeomSpec]] = field(default_factory=dict)
+    object_geoms: dict[str, Sequence[GeomSpec]] = field(default_factory=dict)
     frames_logged: int = 0
     _series_named: set[str] = field(default_factory=set)
     _objects_drawn: set[str] = field(default_factory=set)

@@ -1,25 +1,17 @@
 """INTERIM: what the viewer needs from the service helper's work before it lands on main.
 
 ``schemas/keys.py`` (key expressions), ``schemas.wire.PlanPublication`` (the payload of
-``PREFIX/plans/*``) and ``clients/zenoh_config.py`` (the shared ``--mode/--listen/--connect/
---config/--prefix`` flags) are being written on the ``service`` branch. This module mirrors
-the parts the viewer uses, with the same names and fields, so switching is a change of
-imports; delete it once they are on main.
+``PREFIX/plans/*``) are being written on the ``service`` branch. This module mirrors the
+parts the viewer uses, with the same names and fields, so switching is a change of imports;
+delete it once they are on main.
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 from dataclasses import dataclass
-from pathlib import Path
-from typing import TYPE_CHECKING
 
 from schemas.common import Id, Strict
 from schemas.wire import Level, Plan
-
-if TYPE_CHECKING:
-    import zenoh
 
 
 class PlanPublication(Strict):
@@ -74,31 +66,10 @@ class Keys:
     def alive(self) -> str:
         return f"{self.prefix}/alive/**"
 
+    def viewer_status(self, viewer_id: str) -> str:
+        """Each viewer's status queryable (``schemas.viewer.ViewerStatus``); not in the service
+        helper's ``Keys`` yet."""
+        return f"{self.prefix}/viewer/{viewer_id}/status"
+
     def alive_viewer(self, viewer_id: str) -> str:
         return f"{self.prefix}/alive/viewer/{viewer_id}"
-
-
-def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
-    group = parser.add_argument_group("zenoh")
-    group.add_argument("--mode", choices=["peer", "client", "router"], default=None)
-    group.add_argument("--listen", "-l", action="append", default=None, metavar="ENDPOINT")
-    group.add_argument("--connect", "-e", action="append", default=None, metavar="ENDPOINT")
-    group.add_argument("--config", type=Path, default=None, metavar="ZENOH_JSON5")
-    group.add_argument(
-        "--prefix", default=None, help="key prefix of the robot cell (default: baton)"
-    )
-    group.add_argument("--multicast", action="store_const", const=True, default=None)
-
-
-def build_config(args: argparse.Namespace) -> zenoh.Config:
-    import zenoh
-
-    config = zenoh.Config.from_file(str(args.config)) if args.config else zenoh.Config()
-    if args.mode is not None:
-        config.insert_json5("mode", json.dumps(args.mode))
-    if args.listen:
-        config.insert_json5("listen/endpoints", json.dumps(args.listen))
-    if args.connect:
-        config.insert_json5("connect/endpoints", json.dumps(args.connect))
-    config.insert_json5("scouting/multicast/enabled", json.dumps(bool(args.multicast)))
-    return config

@@ -15,6 +15,7 @@ import threading
 import time
 import uuid
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal
 
@@ -22,12 +23,17 @@ import zenoh
 from pydantic import BaseModel, ValidationError
 
 from clients.viewer.interim import Keys, PlanPublication
+from clients.viewer.kinematics import SceneModel
 from clients.viewer.recorder import Recorder
+from schemas.errors import SceneError
 from schemas.execution import ExecutionEvent, ExecutionState
 from schemas.graph import GraphInfo, GraphQuery
+from schemas.viewer import ViewerStatus
 from schemas.wire import ServiceInfo
 
 log = logging.getLogger(__name__)
+
+JSON = zenoh.Encoding.APPLICATION_JSON
 
 MALFORMED_NOTE_INTERVAL_S = 1.0
 """At most one note in the recording per key and interval about malformed messages."""
@@ -101,6 +107,7 @@ class ViewerNode:
         settings: ViewerSettings = ViewerSettings(),
         *,
         query_planner: bool = True,
+        scene_loader: Callable[[str], SceneModel] | None = None,
     ) -> None:
         self.session = session
         self.recorder = recorder
@@ -112,6 +119,7 @@ class ViewerNode:
         if query_planner and recorder.graph_source is None:
             recorder.graph_source = self.queries.graph
         self._query_planner = query_planner
+        self._scene_loader = scene_loader
         self._cond = threading.Condition()
         self._important: deque[Inbound] = deque()
         self._states: deque[Inbound] = deque(maxlen=settings.state_queue_size)
@@ -119,10 +127,12 @@ class ViewerNode:
         self._last_drop_report = 0.0
         self._stopping = False
         self._thread = threading.Thread(target=self._run, name="baton-viewer-log", daemon=True)
-        self._declared: list[zenoh.Subscriber] = []
+        self._declared: list[zenoh.Subscriber | zenoh.Queryable] = []
         self._token: zenoh.LivelinessToken | None = None
         self._own_token_key = self.keys.alive_viewer(self.viewer_id)
         self._last_malformed_note: dict[str, float] = {}
+        self._in_hand = 0
+        """Messages taken from the queues and being logged (for ``pending``)."""
 
     # ------------------------------------------------------------------ lifecycle
     def __enter__(self) -> ViewerNode:
@@ -140,6 +150,9 @@ class ViewerNode:
         self._declared.append(s.declare_subscriber(self.keys.execution, self._on_execution_sample))
         self._declared.append(
             s.liveliness().declare_subscriber(self.keys.alive, self._on_alive_sample, history=True)
+        )
+        self._declared.append(
+            s.declare_queryable(self.keys.viewer_status(self.viewer_id), self._on_status_query)
         )
         self._token = s.liveliness().declare_token(self._own_token_key)
         log.info("viewer %s subscribed under %r", self.viewer_id, self.settings.prefix)
@@ -189,6 +202,27 @@ class ViewerNode:
             kind = "other"
         self._enqueue(Inbound(kind, key, sample.payload.to_bytes(), time.time()))
 
+    def status(self) -> ViewerStatus:
+        with self._cond:
+            pending = len(self._important) + len(self._states) + self._in_hand
+            stats = self.recorder.stats
+            return ViewerStatus(
+                viewer_id=self.viewer_id,
+                received=self.stats.received,
+                pending=pending,
+                malformed=self.stats.malformed,
+                errors=self.stats.errors,
+                states_received=self.stats.states_received,
+                states_dropped=self.stats.states_dropped,
+                state_frames=stats.state_frames,
+                plans=stats.plans,
+                events=stats.events,
+                graphs=dict(stats.graphs),
+            )
+
+    def _on_status_query(self, query: zenoh.Query) -> None:
+        query.reply(query.key_expr, self.status().model_dump_json(), encoding=JSON)
+
     def _on_alive_sample(self, sample: zenoh.Sample) -> None:
         key = str(sample.key_expr)
         if key == self._own_token_key:
@@ -208,6 +242,7 @@ class ViewerNode:
                 self._states.clear()
                 stopping = self._stopping
                 report = self._take_drop_report()
+                self._in_hand = len(important) + len(states)
             if report:
                 self._note_drops(report)
             for item in important:
@@ -224,10 +259,10 @@ class ViewerNode:
                 except Exception:  # as above
                     self.stats.errors += 1
                     log.exception("viewer failed to log %d robot-state frames", len(states))
-            if stopping:
-                with self._cond:
-                    if not self._important and not self._states:
-                        return
+            with self._cond:
+                self._in_hand = 0
+                if stopping and not self._important and not self._states:
+                    return
 
     def _malformed(self, item: Inbound, exc: ValidationError) -> None:
         self.stats.malformed += 1
@@ -254,8 +289,21 @@ class ViewerNode:
             if item.kind == "joined" and self._query_planner and "/alive/planner/" in item.key:
                 for info in self.queries.infos():
                     self.recorder.on_service_info(info, wall_time=time.time())
+                    self._adopt_scene(info)
         else:
             log.debug("ignoring message on %s", item.key)
+
+    def _adopt_scene(self, info: ServiceInfo) -> None:
+        """Draw the planner's scene when the viewer was started without one."""
+        if self.recorder.scene is not None or info.scene is None or self._scene_loader is None:
+            return
+        try:
+            scene = self._scene_loader(info.scene)
+        except SceneError as exc:
+            self.recorder.note(f"cannot draw the planner's scene: {exc.message}", level="WARN")
+            return
+        self.recorder.set_scene(scene)
+        self.recorder.note(f"drawing scene {info.scene!r}, the planner's")
 
     def _handle_states(self, items: list[Inbound]) -> None:
         states: list[ExecutionState] = []

@@ -11,7 +11,7 @@ import rerun as rr
 
 from clients.viewer import colors, entities
 from clients.viewer.kinematics import GeomSpec, SceneModel
-from clients.viewer.scene import log_geoms, xyzw
+from clients.viewer.scene import log_geoms, quaternion
 from clients.viewer.timelines import at_wall
 from schemas.cartesian import CartesianPlan
 from schemas.common import State
@@ -104,7 +104,7 @@ def log_object_poses(
         state = str(states[k]) if k < len(states) else f"pose {k}"
         rec.log(
             path,
-            rr.Transform3D(translation=pose.position, quaternion=xyzw(pose.quaternion_wxyz)),
+            rr.Transform3D(translation=pose.position, quaternion=quaternion(pose.quaternion_wxyz)),
             rr.TransformAxes3D(POSE_AXIS_LENGTH),
             rr.Points3D(
                 [[0, 0, 0]], labels=[f"{k}: {state}"], colors=[_pose_color(k, n)], radii=[0.005]

@@ -23,6 +23,10 @@ def xyzw(quat_wxyz: Iterable[float]) -> list[float]:
     return [x, y, z, w]
 
 
+def quaternion(quat_wxyz: Iterable[float]) -> rr.Quaternion:
+    return rr.Quaternion(xyzw=xyzw(quat_wxyz))
+
+
 def geom_archetype(geom: GeomSpec, color: Rgba | None = None) -> rr.AsComponents:
     """The Rerun primitive of one MJCF geom, in the geom's own frame."""
     c = color if color is not None else from_unit_rgba(geom.rgba)
@@ -66,7 +70,9 @@ def log_geoms(
         path = f"{parent}/{entities.part(geom.name)}"
         rec.log(
             path,
-            rr.Transform3D(translation=geom.pos_in_body, quaternion=xyzw(geom.quat_wxyz_in_body)),
+            rr.Transform3D(
+                translation=geom.pos_in_body, quaternion=quaternion(geom.quat_wxyz_in_body)
+            ),
             geom_archetype(geom, color),
             static=static,
         )
@@ -86,7 +92,7 @@ def log_scene(
     at_sim(rec, 0.0, time.time() if wall_time is None else wall_time)
     for i, body in enumerate(bodies):
         transform = rr.Transform3D(
-            translation=poses.positions[0, i], quaternion=xyzw(poses.quats_wxyz[0, i])
+            translation=poses.positions[0, i], quaternion=quaternion(poses.quats_wxyz[0, i])
         )
         rec.log(entities.scene_body(body), transform, static=body not in changing)
     for body in bodies:

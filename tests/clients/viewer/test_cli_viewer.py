@@ -1,0 +1,95 @@
+"""``baton viewer --save`` as a real process, fed over Zenoh on loopback."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import zenoh
+
+from schemas.execution import ExecutionEvent
+from schemas.viewer import ViewerStatus
+from tests.clients.viewer.loopback import config, endpoint, free_port, wait_for_token, wait_until
+from tests.clients.viewer.plans import experiment_request, publication, with_cartesian
+from tests.clients.viewer.rrd import read_recording
+from tests.clients.viewer.test_node import PlannerStandIn, _states
+
+ROOT = Path(__file__).resolve().parents[3]
+PREFIX = "viewercli"
+
+
+def viewer_status(session: zenoh.Session) -> ViewerStatus | None:
+    for reply in session.get(f"{PREFIX}/viewer/*/status", timeout=2.0):
+        if reply.ok is not None:
+            return ViewerStatus.model_validate_json(reply.ok.payload.to_bytes())
+    return None
+
+
+def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_planner) -> None:
+    port = free_port()
+    rrd = tmp_path / "viewer.rrd"
+    cmd = [
+        sys.executable, "-m", "clients.cli", "viewer",
+        "--save", str(rrd),
+        "--scene", str(two_arms_path),
+        "--prefix", PREFIX,
+        "--connect", endpoint(port),
+    ]  # fmt: skip
+    with zenoh.open(config(listen=[endpoint(port)])) as session:
+        stand_in = PlannerStandIn(session, vito_planner, prefix=PREFIX)
+        proc = subprocess.Popen(
+            cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+        )
+        try:
+            wait_for_token(session, f"{PREFIX}/alive/viewer/*", timeout_s=30.0)
+            plan = with_cartesian(vito_planner.plan(experiment_request(1)).plan)
+            block = zenoh.CongestionControl.BLOCK
+            session.put(
+                f"{PREFIX}/plans/cartesian",
+                publication(plan).model_dump_json(),
+                congestion_control=block,
+            )
+            for state in _states(40, time.time()):
+                session.put(
+                    f"{PREFIX}/execution/state", state.model_dump_json(), congestion_control=block
+                )
+            session.put(f"{PREFIX}/execution/events", b"\xff garbage", congestion_control=block)
+            session.put(
+                f"{PREFIX}/execution/events",
+                ExecutionEvent(kind="plan_done").model_dump_json(),
+                congestion_control=block,
+            )
+
+            def done() -> bool:
+                status = viewer_status(session)
+                return (
+                    status is not None
+                    and status.plans == 1
+                    and status.events == 1
+                    and status.malformed == 1
+                    and status.state_frames + status.states_dropped == 40
+                    and status.pending == 0
+                )
+
+            wait_until(done, timeout_s=30.0, what="viewer logged everything")
+        finally:
+            proc.send_signal(signal.SIGTERM)
+            out, err = proc.communicate(timeout=30)
+            stand_in.close()
+    assert proc.returncode == 0, err
+    assert "recording to" in out and "stopped after" in out
+    r = read_recording(rrd)
+    graph = vito_planner.graph_of("cylinder")
+    assert len(r.last("/graph/cylinder/moves", "GraphNodes:node_ids")) == graph.num_states
+    assert r.last("/graph/cylinder/plan", "GraphNodes:node_ids") == [str(s) for s in plan.states]
+    assert len(r.under("/world/plans/cylinder/object_poses")) >= len(plan.states)
+    strips = r.last("/world/plans/cylinder/end_effector_paths/left_hand", "LineStrips3D:strips")
+    assert sum(len(s) for s in strips) == sum(
+        len(s.trajectory.times) for s in plan.cartesian.steps if "left_hand" in s.end_effectors
+    )
+    assert len(r.rows("/joints/right_j1", "Scalars:scalars")) == 40
+    assert r.under("/world/workspaces")  # from the planner's graph
+    assert r.blueprints == 1
