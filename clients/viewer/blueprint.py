@@ -9,6 +9,10 @@ from rerun.blueprint import archetypes as bpa
 from clients.viewer import entities
 from clients.viewer.timelines import WALL_TIME
 
+EYE_POSITION = (2.2, -1.6, 1.9)
+"""Where the 3D view looks from at start: front right of a robot facing +x, above its table."""
+EYE_TARGET = (0.45, 0.0, 0.8)
+
 
 def default_blueprint() -> rrb.Blueprint:
     # The graph is laid out by the viewer (columns per workspace, rows per grasp): forces off,
@@ -25,7 +29,13 @@ def default_blueprint() -> rrb.Blueprint:
     return rrb.Blueprint(
         rrb.Horizontal(
             rrb.Vertical(
-                rrb.Spatial3DView(origin=entities.WORLD, name="Scene"),
+                rrb.Spatial3DView(
+                    origin=entities.WORLD,
+                    name="Scene",
+                    eye_controls=rrb.EyeControls3D(
+                        position=EYE_POSITION, look_target=EYE_TARGET, eye_up=(0.0, 0.0, 1.0)
+                    ),
+                ),
                 rrb.Tabs(
                     rrb.TimeSeriesView(origin=entities.JOINTS, name="Joint positions"),
                     rrb.TimeSeriesView(origin=entities.HANDS, name="Hands"),
@@ -43,5 +53,7 @@ def default_blueprint() -> rrb.Blueprint:
             ),
             column_shares=[3, 2],
         ),
-        rrb.TimePanel(timeline=WALL_TIME),
+        rrb.TimePanel(timeline=WALL_TIME, state="collapsed"),
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
     )

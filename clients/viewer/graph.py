@@ -31,7 +31,8 @@ MOVES = "moves"
 TRANSITIONS = "transitions"
 PLAN = "plan"
 FILTERED = "filtered"
-LAYERS = (MOVES, TRANSITIONS, PLAN, FILTERED)
+LEGEND = "legend"
+LAYERS = (LEGEND, MOVES, TRANSITIONS, PLAN, FILTERED)
 
 
 def node_id(state: State) -> str:
@@ -100,6 +101,25 @@ def end_effector_order(info: GraphInfo) -> list[str]:
     return hands[:half] + surfaces + hands[half:]
 
 
+def short_labels(info: GraphInfo) -> dict[tuple[str, str], str]:
+    """A label per (end-effector, grasp): the grasp id without the prefix all grasps of that
+    end-effector share up to a separator (``left_top`` -> ``top``, as Fig. 5's T/B/S)."""
+    by_ee: dict[str, set[str]] = {}
+    for n in info.nodes:
+        by_ee.setdefault(n.state.end_effector, set()).add(n.state.grasp)
+    out: dict[tuple[str, str], str] = {}
+    for ee, grasps in by_ee.items():
+        first, last = min(grasps), max(grasps)
+        common = next(
+            (i for i, (a, b) in enumerate(zip(first, last, strict=False)) if a != b), len(first)
+        )
+        prefix = first[:common] if len(grasps) > 1 else ""
+        cut = max((prefix.rfind(sep) for sep in "_-."), default=-1) + 1
+        for g in grasps:
+            out[(ee, g)] = g[cut:] or g
+    return out
+
+
 def layout(info: GraphInfo) -> GraphLayout:
     columns = {w: i for i, w in enumerate(workspace_order(info))}
     rows: dict[tuple[str, str], int] = {}
@@ -107,6 +127,7 @@ def layout(info: GraphInfo) -> GraphLayout:
     for ee in end_effector_order(info):
         for grasp in sorted(g for e, g in grasps if e == ee):
             rows[(ee, grasp)] = len(rows)
+    labels = short_labels(info)
     palette = colors.end_effector_colors([(n.state.end_effector, n.movable) for n in info.nodes])
     ids = tuple(node_id(n.state) for n in info.nodes)
     positions = np.array(
@@ -123,7 +144,7 @@ def layout(info: GraphInfo) -> GraphLayout:
         node_ids=ids,
         positions=positions,
         colors=tuple(palette[n.state.end_effector] for n in info.nodes),
-        labels=tuple(n.state.grasp for n in info.nodes),
+        labels=tuple(labels[(n.state.end_effector, n.state.grasp)] for n in info.nodes),
         index={nid: i for i, nid in enumerate(ids)},
     )
 
@@ -150,9 +171,10 @@ def log_graph(rec: rr.RecordingStream, info: GraphInfo) -> GraphLayout:
             moves.add((a, b) if a <= b else (b, a))
         else:
             transitions.append((a, b))
+    _log_legend(rec, info, lay)
     rec.log(
         entities.graph_layer(info.object, MOVES),
-        nodes(show_labels=True),
+        nodes(show_labels=False),
         rr.GraphEdges(sorted(moves), graph_type="undirected"),
         static=True,
     )
@@ -163,6 +185,32 @@ def log_graph(rec: rr.RecordingStream, info: GraphInfo) -> GraphLayout:
         static=True,
     )
     return lay
+
+
+def _log_legend(rec: rr.RecordingStream, info: GraphInfo, lay: GraphLayout) -> None:
+    """Row headers (end-effector and grasp) left of the grid, column headers (workspaces)
+    above it: label-only nodes of their own, so the graph's nodes stay plain circles."""
+    names = {w.id: w.name or w.id for w in info.workspaces}
+    rows: dict[str, tuple[float, str, colors.Rgba]] = {}
+    columns: dict[str, float] = {}
+    for i, node in enumerate(info.nodes):
+        x, y = float(lay.positions[i, 0]), float(lay.positions[i, 1])
+        key = f"{node.state.end_effector}:{node.state.grasp}"
+        rows[key] = (y, f"{node.state.end_effector} {lay.labels[i]}", lay.colors[i])
+        columns[node.state.workspace] = x
+    ids = [f"row {k}" for k in rows] + [f"column {w}" for w in columns]
+    positions = [[-0.6 * COLUMN_SPACING, y] for y, _, _ in rows.values()] + [
+        [x, -ROW_SPACING] for x in columns.values()
+    ]
+    labels = [label for _, label, _ in rows.values()] + [names.get(w, w) for w in columns]
+    legend_colors = [c for _, _, c in rows.values()] + [(200, 200, 200, 255)] * len(columns)
+    rec.log(
+        entities.graph_layer(info.object, LEGEND),
+        rr.GraphNodes(
+            ids, positions=positions, labels=labels, colors=legend_colors, show_labels=True
+        ),
+        static=True,
+    )
 
 
 def _highlight(

@@ -50,7 +50,8 @@ class CartesianSummary:
 
 def describe_action(index: int, action: Action) -> str:
     if action.kind == "move":
-        via = " via " + ", ".join(action.via) if action.via else ""
+        between = [w for w in action.via if w not in (action.start.workspace, action.end.workspace)]
+        via = " via " + ", ".join(between) if between else ""
         return (
             f"{index + 1}. move {action.start.end_effector} ({action.start.grasp}) "
             f"{action.start.workspace} -> {action.end.workspace}{via}  [cost {action.cost:g}]"
@@ -102,12 +103,17 @@ def log_object_poses(
     for k, pose in enumerate(plan.object_poses):
         path = f"{poses_path}/{k}"
         state = str(states[k]) if k < len(states) else f"pose {k}"
+        label = "start: " if k == 0 else "target: " if k == n - 1 else f"{k}: "
         rec.log(
             path,
             rr.Transform3D(translation=pose.position, quaternion=quaternion(pose.quaternion_wxyz)),
             rr.TransformAxes3D(POSE_AXIS_LENGTH),
             rr.Points3D(
-                [[0, 0, 0]], labels=[f"{k}: {state}"], colors=[_pose_color(k, n)], radii=[0.005]
+                [[0, 0, 0]],
+                labels=[label + state],
+                show_labels=k in (0, n - 1),
+                colors=[_pose_color(k, n)],
+                radii=[0.005],
             ),
         )
         log_geoms(rec, path, geoms, color=_pose_color(k, n), static=False)
@@ -169,6 +175,7 @@ def log_cartesian_plan(
                     colors=[color] * len(ee_strips),
                     radii=[PATH_RADIUS] * len(ee_strips),
                     labels=labels[ee],
+                    show_labels=False,
                 ),
             )
             points[ee] = sum(len(s) for s in ee_strips)
@@ -182,6 +189,7 @@ def log_cartesian_plan(
             rr.Points3D(
                 [p for p, _ in items],
                 labels=[label for _, label in items],
+                show_labels=False,
                 colors=[end_effector_colors.get(ee, colors.PATH)] * len(items),
                 radii=[0.008] * len(items),
             ),

@@ -33,7 +33,7 @@ def log_service_info(rec: rr.RecordingStream, info: ServiceInfo, *, wall_time: f
     rec.log(
         entities.LOG_PRESENCE,
         rr.TextLog(
-            f"planner {info.planner_id or '?'} serves database {info.database!r} "
+            f"planner{' ' + info.planner_id if info.planner_id else ''} serves database {info.database!r} "
             f"({', '.join(o.id for o in info.objects)})",
             level="INFO",
         ),
