@@ -25,7 +25,7 @@ class Recording:
         """Every logged value of ``component`` on ``entity`` (null rows skipped), static first,
         then in ``timeline`` order (the viewer puts all temporal data on wall time)."""
         static: list[Any] = []
-        temporal: list[tuple[Any, int, Any]] = []
+        temporal: list[tuple[int, bytes, Any]] = []
         for chunk in self.chunks:
             if chunk.entity_path != entity:
                 continue
@@ -42,7 +42,7 @@ class Recording:
             temporal.extend(
                 (t, i, v) for t, i, v in zip(times, row_ids, values, strict=True) if v is not None
             )
-        temporal.sort(key=lambda r: (r[0], str(r[1])))
+        temporal.sort(key=lambda r: (r[0], r[1]))  # row ids (16 bytes) order by creation
         return static + [v for _, _, v in temporal]
 
     def last(self, entity: str, component: str) -> Any:
