@@ -23,7 +23,7 @@ Id = Annotated[str, StringConstraints(pattern=ID_PATTERN)]
 def _finite(value: float) -> float:
     if not math.isfinite(value):
         raise ValueError(f"number must be finite, got {value!r}")
-    return value
+    return value + 0.0  # -0.0 becomes 0.0: SQLite does not keep the sign of zero
 
 
 FiniteFloat = Annotated[float, AfterValidator(_finite)]
@@ -79,3 +79,4 @@ class State(Strict):
 
 NonNegative = Annotated[float, Field(ge=0.0), AfterValidator(_finite)]
 Positive = Annotated[float, Field(gt=0.0), AfterValidator(_finite)]
+UnitInterval = Annotated[float, Field(ge=0.0, le=1.0), AfterValidator(_finite)]

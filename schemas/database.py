@@ -13,7 +13,17 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
-from schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, Strict, Vector2, Vector3
+from schemas.common import (
+    FiniteFloat,
+    Id,
+    NonNegative,
+    Pose,
+    Positive,
+    Strict,
+    UnitInterval,
+    Vector2,
+    Vector3,
+)
 
 FORMAT = "baton-db/1"
 
@@ -184,7 +194,7 @@ class GraspRecord(Strict):
     quality: Annotated[float, Field(gt=0.0, le=1.0)] | None = None
     approach: list[Pose] | None = None
     object_in_end_effector: Pose | None = None
-    hand: list[Annotated[float, Field(ge=0.0, le=1.0)]] | None = None
+    hand: list[UnitInterval] | None = None
 
     @field_validator("transitions", mode="before")
     @classmethod
@@ -255,9 +265,10 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
     yield from _duplicates("grasps", [g.id for g in db.grasps])
 
     objects = {o.id for o in db.objects}
-    end_effectors = {e.id: e for e in db.end_effectors}
+    # First definition wins, so a duplicate id is reported once, not again as a mismatch.
+    end_effectors = {e.id: e for e in reversed(db.end_effectors)}
     workspaces = {w.id for w in db.workspaces}
-    grasps = {g.id: g for g in db.grasps}
+    grasps = {g.id: g for g in reversed(db.grasps)}
 
     for i, ee in enumerate(db.end_effectors):
         for j, wid in enumerate(ee.workspaces):
