@@ -55,6 +55,32 @@ class Keys:
         """Matches the liveliness token of every planner replica of the cell."""
         return f"{self.prefix}/alive/planner/*"
 
+    @property
+    def plans(self) -> str:
+        """Matches both plan publications (what a viewer subscribes to)."""
+        return f"{self.prefix}/plans/*"
+
+    @property
+    def execution(self) -> str:
+        """Matches every publication of the executor."""
+        return f"{self.prefix}/execution/**"
+
+    @property
+    def alive(self) -> str:
+        """Matches the liveliness token of every process of the cell."""
+        return f"{self.prefix}/alive/**"
+
+    def alive_viewer(self, viewer_id: str) -> str:
+        return f"{self.prefix}/alive/viewer/{viewer_id}"
+
+    def viewer_status(self, viewer_id: str) -> str:
+        """A viewer's status queryable (``schemas.viewer.ViewerStatus``)."""
+        return f"{self.prefix}/viewer/{viewer_id}/status"
+
+    @property
+    def viewer_statuses(self) -> str:
+        return f"{self.prefix}/viewer/*/status"
+
     def alive_planner(self, planner_id: str) -> str:
         return f"{self.prefix}/alive/planner/{planner_id}"
 

@@ -10,13 +10,17 @@ import logging
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
 from schemas.errors import SceneError
+from schemas.scene import HandBinding
+
+if TYPE_CHECKING:
+    from scenes.loader import Scene
 
 log = logging.getLogger(__name__)
 
@@ -92,12 +96,21 @@ class SceneModel:
         name: str,
         object_bodies: Mapping[str, str] | None = None,
         end_effector_frames: Mapping[str, FrameRef] | None = None,
+        reference_qpos: NDArray[np.float64] | None = None,
     ) -> None:
         self.model = model
         self.data = mujoco.MjData(model)
         self.name = name
         self._object_bodies = dict(object_bodies or {})
         self._end_effector_frames = dict(end_effector_frames or {})
+        self._reference_qpos = np.array(
+            model.qpos0 if reference_qpos is None else reference_qpos, dtype=np.float64
+        )
+        if self._reference_qpos.shape != (model.nq,):
+            raise SceneError(
+                f"reference pose of scene {name!r} has {self._reference_qpos.size} values "
+                f"for {model.nq} qpos"
+            )
         self.body_names: tuple[str, ...] = tuple(
             _name(model, mujoco.mjtObj.mjOBJ_BODY, b, "body") for b in range(model.nbody)
         )
@@ -138,6 +151,24 @@ class SceneModel:
             name=path.parent.name if path.name == "scene.xml" else path.stem,
             object_bodies=object_bodies,
             end_effector_frames=end_effector_frames,
+        )
+
+    @classmethod
+    def from_scene(cls, scene: Scene) -> SceneModel:
+        """A loaded scene with its binding: end-effectors at their sites, objects at their
+        bodies, the home keyframe as the reference pose."""
+        frames: dict[str, FrameRef] = {}
+        for ee, binding in scene.binding.end_effectors.items():
+            if isinstance(binding, HandBinding):
+                frames[ee] = FrameRef("site", binding.site)
+            else:
+                frames[ee] = FrameRef("site", binding.frame_site)
+        return cls(
+            scene.model,
+            name=scene.name,
+            object_bodies={o: b.body for o, b in scene.binding.objects.items()},
+            end_effector_frames=frames,
+            reference_qpos=scene.home_qpos(),
         )
 
     # ------------------------------------------------------------------ structure
@@ -235,7 +266,8 @@ class SceneModel:
 
     # ------------------------------------------------------------------ kinematics
     def default_qpos(self) -> NDArray[np.float64]:
-        return np.array(self.model.qpos0, dtype=np.float64)
+        """The reference pose (a copy): the home keyframe of a bound scene, else ``qpos0``."""
+        return self._reference_qpos.copy()
 
     def qpos_with(
         self, joints: Mapping[str, float], base: NDArray[np.float64] | None = None

@@ -22,14 +22,14 @@ from typing import Literal
 import zenoh
 from pydantic import BaseModel, ValidationError
 
-from clients.viewer.interim import Keys, PlanPublication
 from clients.viewer.kinematics import SceneModel
 from clients.viewer.recorder import Recorder
 from schemas.errors import SceneError
 from schemas.execution import ExecutionEvent, ExecutionState
 from schemas.graph import GraphInfo, GraphQuery
+from schemas.keys import Keys
 from schemas.viewer import ViewerStatus
-from schemas.wire import ServiceInfo
+from schemas.wire import PlanPublication, ServiceInfo
 
 log = logging.getLogger(__name__)
 

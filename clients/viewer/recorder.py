@@ -18,7 +18,6 @@ import rerun as rr
 from clients.viewer import colors, entities
 from clients.viewer.execution import ExecutionLogger, log_event
 from clients.viewer.graph import GraphLayout, log_graph, log_plan_on_graph
-from clients.viewer.interim import PlanPublication
 from clients.viewer.kinematics import SceneModel
 from clients.viewer.objects import object_geoms
 from clients.viewer.plans import CartesianSummary, PlanMessage, log_cartesian_plan, log_plan_text
@@ -29,7 +28,7 @@ from clients.viewer.workspaces import log_workspaces
 from schemas.database import Database, Shape, WorkspaceRecord
 from schemas.execution import ExecutionEvent, ExecutionState
 from schemas.graph import GraphInfo
-from schemas.wire import ServiceInfo
+from schemas.wire import PlanPublication, ServiceInfo
 
 log = logging.getLogger(__name__)
 

@@ -1,4 +1,4 @@
-"""Finding the scene to draw: a name under ``scenes/`` (``vito``) or a path to an MJCF file."""
+"""Finding the scene to draw: a scene of ``scenes/`` (``vito``) or a bare MJCF file."""
 
 from __future__ import annotations
 
@@ -7,32 +7,20 @@ from pathlib import Path
 from clients.viewer.kinematics import SceneModel
 from schemas.errors import SceneError
 
-SCENES_DIR = Path(__file__).resolve().parents[2] / "scenes"
-
-
-def known_scenes() -> list[str]:
-    if not SCENES_DIR.is_dir():
-        return []
-    return sorted(p.parent.name for p in SCENES_DIR.glob("*/scene.xml"))
-
-
-def scene_path(name_or_path: str) -> Path:
-    """``scenes/<name>/scene.xml`` for a scene name, or the given MJCF file."""
-    candidate = Path(name_or_path)
-    if candidate.suffix == ".xml":
-        if not candidate.is_file():
-            raise SceneError(f"MJCF file {name_or_path!r} does not exist")
-        return candidate
-    path = SCENES_DIR / name_or_path / "scene.xml"
-    if not path.is_file():
-        known = ", ".join(known_scenes()) or "none"
-        raise SceneError(
-            f"unknown scene {name_or_path!r}; known scenes: {known} (or give an .xml path)"
-        )
-    return path
-
 
 def load_scene(name_or_path: str) -> SceneModel:
-    """The scene for drawing. End-effectors are drawn at the site (or body) of their id and
-    objects at the body of their id."""
-    return SceneModel.from_path(scene_path(name_or_path))
+    """The scene for drawing.
+
+    A scene name, folder or ``binding.yaml`` loads through ``scenes.loader`` (end-effectors
+    drawn at their bound sites, the home keyframe as the reference pose). A path to an
+    ``.xml`` file loads the bare MJCF: end-effectors at the site or body of their id, objects
+    at the body of their id.
+    """
+    if name_or_path.endswith(".xml"):
+        path = Path(name_or_path)
+        if not path.is_file():
+            raise SceneError(f"MJCF file {name_or_path!r} does not exist")
+        return SceneModel.from_path(path)
+    from scenes.loader import load_scene as load_bound_scene
+
+    return SceneModel.from_scene(load_bound_scene(name_or_path))

@@ -72,15 +72,18 @@ def run(args: argparse.Namespace) -> int:
 
     import zenoh
 
-    from clients.cli.zenoh_args import zenoh_config_from_args
+    from clients.cli.zenoh_args import zenoh_settings_from_args
     from clients.viewer.node import ViewerNode, ViewerSettings
     from clients.viewer.output import close_recording, open_recording
     from clients.viewer.recorder import Recorder
     from clients.viewer.scenes import load_scene
+    from clients.zenoh_config import build_config
     from schemas.errors import BatonError
 
     log = logging.getLogger("baton.viewer")
     try:
+        zenoh_settings = zenoh_settings_from_args(args)
+        config = build_config(zenoh_settings)
         scene = load_scene(args.scene) if args.scene else None
         database = local_graphs = None
         if args.db:
@@ -100,8 +103,9 @@ def run(args: argparse.Namespace) -> int:
 
     opened = open_recording(_output(args))
     recorder = Recorder(opened.rec, scene=scene, database=database)
-    settings = ViewerSettings(prefix=args.prefix, state_queue_size=args.state_queue)
-    with zenoh.open(zenoh_config_from_args(args)) as session:
+    prefix = zenoh_settings.prefix
+    settings = ViewerSettings(prefix=prefix, state_queue_size=args.state_queue)
+    with zenoh.open(config) as session:
         node = ViewerNode(session, recorder, settings, scene_loader=load_scene)
         if local_graphs is not None:
             remote = node.queries.graph
@@ -112,7 +116,7 @@ def run(args: argparse.Namespace) -> int:
 
             recorder.graph_source = graph_source
         node.start()
-        print(f"baton viewer: {opened.description}; watching prefix {args.prefix!r}", flush=True)
+        print(f"baton viewer: {opened.description}; watching prefix {prefix!r}", flush=True)
         try:
             stop.wait()
         finally:

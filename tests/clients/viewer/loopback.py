@@ -1,31 +1,15 @@
-"""Zenoh on loopback for tests: explicit tcp/127.0.0.1 endpoints, multicast scouting off."""
+"""Waiting on Zenoh in the viewer tests (sessions and ports: ``tests/zenoh_util``)."""
 
 from __future__ import annotations
 
-import json
-import socket
 import time
 
 import zenoh
 
+from clients.zenoh_config import loopback_config as config
+from tests.zenoh_util import endpoint, free_port
 
-def free_port() -> int:
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
-def endpoint(port: int) -> str:
-    return f"tcp/127.0.0.1:{port}"
-
-
-def config(*, listen: list[str] | None = None, connect: list[str] | None = None) -> zenoh.Config:
-    conf = zenoh.Config()
-    conf.insert_json5("mode", json.dumps("peer"))
-    conf.insert_json5("scouting/multicast/enabled", "false")
-    conf.insert_json5("listen/endpoints", json.dumps(listen or []))
-    conf.insert_json5("connect/endpoints", json.dumps(connect or []))
-    return conf
+__all__ = ["config", "endpoint", "free_port", "wait_for_token", "wait_until"]
 
 
 def wait_for_token(session: zenoh.Session, key_expr: str, timeout_s: float = 10.0) -> str:

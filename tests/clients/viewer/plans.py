@@ -6,10 +6,9 @@ from __future__ import annotations
 import numpy as np
 
 from clients.demo.experiments import paper_experiments
-from clients.viewer.interim import PlanPublication
 from schemas.cartesian import CartesianPlan, CartesianStep, HandCommand, JointTrajectory
 from schemas.common import Pose
-from schemas.wire import Endpoint, Plan, PlanRequest
+from schemas.wire import Endpoint, Plan, PlanPublication, PlanRequest
 
 ARM_JOINTS = {
     "left_hand": ["left_j1", "left_j2", "left_j3"],

@@ -93,3 +93,74 @@ def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_pl
     assert len(r.rows("/joints/right_j1", "Scalars:scalars")) == 40
     assert r.under("/world/workspaces")  # from the planner's graph
     assert r.blueprints == 1
+
+
+def test_serve_and_viewer_processes_show_the_planners_plans(
+    tmp_path, vito_path, vito_planner
+) -> None:
+    """The real planner (``baton serve``) and viewer (``baton viewer --save``) as processes."""
+    from clients.client import PlannerClient
+    from clients.zenoh_config import loopback_config
+    from tests.zenoh_util import SERVE_READY, baton_argv, running, serve_argv
+
+    port = free_port()
+    rrd = tmp_path / "served.rrd"
+    prefix = "viewerserve"
+    serve = serve_argv(vito_path, port=port, prefix=prefix)
+    viewer = baton_argv(
+        "viewer",
+        "--save",
+        str(rrd),
+        "--scene",
+        "vito",
+        "--prefix",
+        prefix,
+        "--connect",
+        endpoint(port),
+    )
+    replies = []
+    with (
+        running(serve, ready=SERVE_READY, timeout=60),
+        running(viewer, ready="recording to", timeout=60) as view,
+    ):
+        with (
+            zenoh.open(loopback_config(connect=[endpoint(port)])) as session,
+            PlannerClient(session, prefix=prefix) as client,
+        ):
+            wait_for_token(session, f"{prefix}/alive/viewer/*", timeout_s=30.0)
+            client.wait_for_planner(30.0)
+            for k in (0, 1):
+                replies.append(
+                    client.plan(experiment_request(k, request_id=f"exp{k + 1}"), timeout=30.0)
+                )
+            assert all(r.ok for r in replies), replies
+
+            def done() -> bool:
+                for reply in session.get(f"{prefix}/viewer/*/status", timeout=2.0):
+                    if reply.ok is not None:
+                        status = ViewerStatus.model_validate_json(reply.ok.payload.to_bytes())
+                        return status.plans == 2 and status.pending == 0
+                return False
+
+            wait_until(done, timeout_s=30.0, what="viewer logged both plans")
+    assert view.popen.returncode == 0, view.output
+    r = read_recording(rrd)
+    assert (
+        len(r.last("/graph/cylinder/moves", "GraphNodes:node_ids"))
+        == vito_planner.graph_of("cylinder").num_states
+    )
+    assert r.last("/graph/cylinder/plan", "GraphNodes:node_ids") == [
+        str(s) for s in replies[1].plan.states
+    ]
+    header = [t[0] for t in r.rows("/log/plans", "TextLog:text") if "plan exp" in t[0]]
+    assert [h.split(":")[0] for h in header] == [
+        "semantic plan exp1 for 'cylinder'",
+        "semantic plan exp2 for 'cylinder'",
+    ]
+    assert r.under("/world/workspaces") == {
+        f"/world/workspaces/{w}" for w in ("left", "middle", "right")
+    }
+    assert "/world/scene/left_link7" in r.entity_paths()  # the Vito scene
+    presence = [t[0] for t in r.rows("/log/presence", "TextLog:text")]
+    assert any(p.startswith(f"{prefix}/alive/planner/") and p.endswith("joined") for p in presence)
+    assert "vito_cylinder" in r.last("/info/service", "TextDocument:text")[0]
