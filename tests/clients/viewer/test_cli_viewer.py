@@ -21,8 +21,8 @@ ROOT = Path(__file__).resolve().parents[3]
 PREFIX = "viewercli"
 
 
-def viewer_status(session: zenoh.Session) -> ViewerStatus | None:
-    for reply in session.get(f"{PREFIX}/viewer/*/status", timeout=2.0):
+def viewer_status(session: zenoh.Session, prefix: str = PREFIX) -> ViewerStatus | None:
+    for reply in session.get(f"{prefix}/viewer/*/status", timeout=2.0):
         if reply.ok is not None:
             return ViewerStatus.model_validate_json(reply.ok.payload.to_bytes())
     return None
@@ -164,3 +164,31 @@ def test_serve_and_viewer_processes_show_the_planners_plans(
     presence = [t[0] for t in r.rows("/log/presence", "TextLog:text")]
     assert any(p.startswith(f"{prefix}/alive/planner/") and p.endswith("joined") for p in presence)
     assert "vito_cylinder" in r.last("/info/service", "TextDocument:text")[0]
+
+
+def test_viewer_with_a_database_needs_no_planner(tmp_path, vito_path, vito_planner) -> None:
+    """``--db``: workspaces at start, graphs from the database when no planner answers."""
+    from tests.zenoh_util import baton_argv, running
+
+    port = free_port()
+    rrd = tmp_path / "db.rrd"
+    prefix = "viewerdb"
+    viewer = baton_argv(
+        "viewer", "--save", str(rrd), "--db", str(vito_path), "--prefix", prefix,
+        "--connect", endpoint(port),
+    )  # fmt: skip
+    plan = vito_planner.plan(experiment_request(0)).plan
+    with zenoh.open(config(listen=[endpoint(port)])) as session:
+        with running(viewer, ready="recording to", timeout=60) as view:
+            wait_for_token(session, f"{prefix}/alive/viewer/*", timeout_s=30.0)
+            session.put(f"{prefix}/plans/semantic", publication(plan).model_dump_json())
+            wait_until(
+                lambda: (s := viewer_status(session, prefix)) is not None and s.plans == 1,
+                timeout_s=30.0,
+                what="viewer logged the plan",
+            )
+    assert view.popen.returncode == 0, view.output
+    r = read_recording(rrd)
+    assert len(r.under("/world/workspaces")) == 3
+    assert len(r.last("/graph/cylinder/moves", "GraphNodes:node_ids")) == 18
+    assert r.last("/graph/cylinder/plan", "GraphNodes:node_ids") == [str(s) for s in plan.states]
