@@ -39,7 +39,9 @@ def geom_archetype(geom: GeomSpec, color: Rgba | None = None) -> rr.AsComponents
         return rr.Boxes3D(half_sizes=[[hx, hy, 0.0]], colors=[c], fill_mode="Solid")
     if geom.kind == "capsule":
         # MuJoCo: centred on the geom frame along z; Rerun: from the translation along +z.
-        return rr.Capsules3D(lengths=[2 * sy], radii=[sx], translations=[[0, 0, -sy]], colors=[c])
+        return rr.Capsules3D(
+            lengths=[2 * sy], radii=[sx], translations=[[0, 0, -sy]], colors=[c], fill_mode="Solid"
+        )
     if geom.kind == "cylinder":
         return rr.Cylinders3D(
             lengths=[2 * sy], radii=[sx], centers=[[0, 0, 0]], colors=[c], fill_mode="Solid"

@@ -12,6 +12,9 @@ from schemas.database import WorkspaceRecord
 
 OUTLINE_RADIUS = 0.004
 """Line radius of a workspace outline, metres."""
+OUTLINE_LIFT = 0.002
+"""The bottom outline is drawn this far above ``z_min``, so a table top at ``z_min`` does not
+hide it."""
 
 
 def log_workspaces(rec: rr.RecordingStream, workspaces: Sequence[WorkspaceRecord]) -> int:
@@ -25,7 +28,7 @@ def log_workspaces(rec: rr.RecordingStream, workspaces: Sequence[WorkspaceRecord
         if ws.polygon is None or ws.z is None:
             continue
         z_min, z_max = ws.z
-        bottom = [[x, y, z_min] for x, y in ws.polygon]
+        bottom = [[x, y, z_min + OUTLINE_LIFT] for x, y in ws.polygon]
         bottom.append(bottom[0])
         top = [[x, y, z_max] for x, y in ws.polygon]
         top.append(top[0])
