@@ -29,10 +29,19 @@ def vito_planner(vito_db):
     return Planner(vito_db, version="test-version")
 
 
+STRICT_ENV = {"RERUN_STRICT": "1"}
+"""For viewer subprocesses: malformed logging raises (and the node counts it as an error)."""
+
+
+@pytest.fixture(autouse=True)
+def strict_rerun() -> None:
+    """Malformed logging raises instead of warning, in every viewer test."""
+    rr.init("baton-viewer-test", strict=True, default_enabled=False)
+
+
 @pytest.fixture
 def recording(tmp_path: Path) -> Iterator[tuple[rr.RecordingStream, Path]]:
-    """A strict recording saved to a file; the test closes it with ``finish(rec)``."""
-    rr.init("baton-viewer-test", strict=True, default_enabled=False)
+    """A recording saved to a file; the test closes it with ``finish(rec)``."""
     path = tmp_path / "test.rrd"
     rec = rr.RecordingStream("baton-viewer-test")
     rec.save(path, default_blueprint=default_blueprint())

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
@@ -12,6 +13,7 @@ import zenoh
 
 from schemas.execution import ExecutionEvent
 from schemas.viewer import ViewerStatus
+from tests.clients.viewer.conftest import STRICT_ENV
 from tests.clients.viewer.loopback import config, endpoint, free_port, wait_for_token, wait_until
 from tests.clients.viewer.plans import experiment_request, publication, with_cartesian
 from tests.clients.viewer.rrd import read_recording
@@ -41,7 +43,12 @@ def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_pl
     with zenoh.open(config(listen=[endpoint(port)])) as session:
         stand_in = PlannerStandIn(session, vito_planner, prefix=PREFIX)
         proc = subprocess.Popen(
-            cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+            cmd,
+            cwd=ROOT,
+            env={**os.environ, **STRICT_ENV},
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
         )
         try:
             wait_for_token(session, f"{PREFIX}/alive/viewer/*", timeout_s=30.0)
@@ -72,6 +79,7 @@ def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_pl
                     and status.malformed == 1
                     and status.state_frames + status.states_dropped == 40
                     and status.pending == 0
+                    and status.errors == 0
                 )
 
             wait_until(done, timeout_s=30.0, what="viewer logged everything")
@@ -121,7 +129,7 @@ def test_serve_and_viewer_processes_show_the_planners_plans(
     replies = []
     with (
         running(serve, ready=SERVE_READY, timeout=60),
-        running(viewer, ready="recording to", timeout=60) as view,
+        running(viewer, ready="recording to", timeout=60, env=STRICT_ENV) as view,
     ):
         with (
             zenoh.open(loopback_config(connect=[endpoint(port)])) as session,
@@ -139,6 +147,7 @@ def test_serve_and_viewer_processes_show_the_planners_plans(
                 for reply in session.get(f"{prefix}/viewer/*/status", timeout=2.0):
                     if reply.ok is not None:
                         status = ViewerStatus.model_validate_json(reply.ok.payload.to_bytes())
+                        assert status.errors == 0
                         return status.plans == 2 and status.pending == 0
                 return False
 
@@ -179,7 +188,7 @@ def test_viewer_with_a_database_needs_no_planner(tmp_path, vito_path, vito_plann
     )  # fmt: skip
     plan = vito_planner.plan(experiment_request(0)).plan
     with zenoh.open(config(listen=[endpoint(port)])) as session:
-        with running(viewer, ready="recording to", timeout=60) as view:
+        with running(viewer, ready="recording to", timeout=60, env=STRICT_ENV) as view:
             wait_for_token(session, f"{prefix}/alive/viewer/*", timeout_s=30.0)
             session.put(f"{prefix}/plans/semantic", publication(plan).model_dump_json())
             wait_until(

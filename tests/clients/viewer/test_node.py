@@ -190,3 +190,21 @@ def test_state_frames_are_dropped_when_rerun_is_slow_and_events_never_are(
     notes = [v[0] for v in r.rows("/log/viewer", "TextLog:text")]
     dropped = [int(n.split()[1]) for n in notes if n.startswith("dropped ")]
     assert sum(dropped) == node.stats.states_dropped
+
+
+def test_embedded_viewer_records_what_its_own_process_publishes(tmp_path, vito_planner) -> None:
+    from clients.viewer.embedded import embedded_viewer
+    from clients.viewer.output import Output
+
+    rrd = tmp_path / "demo.rrd"
+    plan = vito_planner.plan(experiment_request(1)).plan
+    with zenoh.open(config()) as session:
+        output = Output("save", path=rrd)
+        with embedded_viewer(
+            session, output, prefix=PREFIX, scene="vito", graph_source=vito_planner.graph
+        ) as node:
+            session.put(f"{PREFIX}/plans/semantic", publication(plan).model_dump_json())
+            wait_until(lambda: node.status().plans == 1, what="plan logged")
+    r = read_recording(rrd)
+    assert r.last("/graph/cylinder/plan", "GraphNodes:node_ids") == [str(s) for s in plan.states]
+    assert "/world/scene/right_link7" in r.entity_paths()

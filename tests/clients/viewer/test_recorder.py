@@ -71,7 +71,11 @@ def test_graph_nodes_are_the_database_states_and_the_plan_is_highlighted(
         "/world/workspaces/right",
     }
     bottom, _top = r.last("/world/workspaces/left", "LineStrips3D:strips")
-    assert len(bottom) == 5 and bottom[0] == bottom[-1] and bottom[0][2] == pytest.approx(0.70, abs=0.005)
+    assert (
+        len(bottom) == 5
+        and bottom[0] == bottom[-1]
+        and bottom[0][2] == pytest.approx(0.70, abs=0.005)
+    )
     texts = [t[0] for t in r.rows("/log/plans", "TextLog:text")]
     assert texts[0].startswith("semantic plan r1 for 'cylinder': cost 8, 6 states, 5 actions")
     assert any("handoff" in t for t in texts)
