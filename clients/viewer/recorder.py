@@ -115,7 +115,13 @@ class Recorder:
                     return o.shape
         return None
 
-    def show_graph(self, graph: GraphInfo, *, database_version: str | None = None) -> ObjectView:
+    def show_graph(
+        self,
+        graph: GraphInfo,
+        *,
+        database_version: str | None = None,
+        wall_time: float | None = None,
+    ) -> ObjectView:
         layout = log_graph(self.rec, graph)
         if graph.workspaces and not self._workspaces_logged:
             self._log_workspaces(graph.workspaces)
@@ -130,11 +136,14 @@ class Recorder:
         self.stats.graphs[graph.object] = len(graph.nodes)
         self.note(
             f"graph of {graph.object!r} from database {graph.database!r}: "
-            f"{len(graph.nodes)} states, {len(graph.arcs)} arcs"
+            f"{len(graph.nodes)} states, {len(graph.arcs)} arcs",
+            wall_time=wall_time,
         )
         return view
 
-    def _view_for(self, object_id: str, database_version: str | None) -> ObjectView | None:
+    def _view_for(
+        self, object_id: str, database_version: str | None, wall_time: float
+    ) -> ObjectView | None:
         view = self.objects.get(object_id)
         stale = (
             view is not None
@@ -149,10 +158,12 @@ class Recorder:
         graph = self.graph_source(object_id)
         if graph is None:
             self.note(
-                f"no graph for object {object_id!r}: the plan is logged without it", level="WARN"
+                f"no graph for object {object_id!r}: the plan is logged without it",
+                level="WARN",
+                wall_time=wall_time,
             )
             return view
-        return self.show_graph(graph, database_version=database_version)
+        return self.show_graph(graph, database_version=database_version, wall_time=wall_time)
 
     # ------------------------------------------------------------------ messages
     def on_plan(self, publication: PlanPublication, *, wall_time: float) -> None:
@@ -163,7 +174,7 @@ class Recorder:
             request_id=publication.request_id,
             planner_id=publication.planner_id,
         )
-        view = self._view_for(publication.object, publication.database_version)
+        view = self._view_for(publication.object, publication.database_version, wall_time)
         log_plan_text(self.rec, message, wall_time=wall_time)
         if view is not None and publication.plan.states:
             log_plan_on_graph(
