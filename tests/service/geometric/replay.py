@@ -76,7 +76,9 @@ class Replayer:
 
     def check(self, plan: CartesianPlan, samples_per_second: float = 100.0) -> list[Finding]:
         findings: list[Finding] = []
-        mujoco.mj_resetDataKeyframe(self.model, self.data, self.model.key(self.scene.binding.home_keyframe).id)
+        mujoco.mj_resetDataKeyframe(
+            self.model, self.data, self.model.key(self.scene.binding.home_keyframe).id
+        )
         self._set_joints(list(plan.initial_joints), list(plan.initial_joints.values()))
         T_obj = from_pose(plan.object_poses[0])
         for i, step in enumerate(plan.steps):
@@ -95,8 +97,16 @@ class Replayer:
         moving_holder = holder is not None and any(
             n in self.scene.binding.hands[holder].arm_joints for n in traj.joint_names
         )
-        T_so = inverse(self._site(holder)) @ from_pose(step.expected_object_pose) if moving_holder else None
-        touching = set(step.end_effectors) if step.kind in ("approach", "close", "lift", "lower", "open", "retreat") else set()
+        T_so = (
+            inverse(self._site(holder)) @ from_pose(step.expected_object_pose)
+            if moving_holder
+            else None
+        )
+        touching = (
+            set(step.end_effectors)
+            if step.kind in ("approach", "close", "lift", "lower", "open", "retreat")
+            else set()
+        )
         if step.kind in ("close", "open") or step.hand:
             touching |= {h.end_effector for h in step.hand}
         surface_ok = step.kind in ("approach", "close", "lift", "lower", "open", "retreat", "move")
@@ -116,7 +126,15 @@ class Replayer:
                 g1, g2 = int(c.geom1), int(c.geom2)
                 if self._allowed(g1, g2, touching, surface_ok):
                     continue
-                out.append(Finding(i, step.kind, float(t), (_geom_name(self.model, g1), _geom_name(self.model, g2)), float(c.dist)))
+                out.append(
+                    Finding(
+                        i,
+                        step.kind,
+                        float(t),
+                        (_geom_name(self.model, g1), _geom_name(self.model, g2)),
+                        float(c.dist),
+                    )
+                )
         return out
 
     def _allowed(self, g1: int, g2: int, touching: set[str], surface_ok: bool) -> bool:

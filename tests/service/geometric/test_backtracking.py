@@ -30,7 +30,10 @@ def _with_an_impossible_shortcut(db: Database) -> Database:
         {"position": [0.0, 0.0, -0.07], "quaternion_wxyz": flip},
     ]
     under["object_in_end_effector"] = {"position": [0.0, 0.0, 0.07], "quaternion_wxyz": flip}
-    under["transitions"] = [{"to": "left_bottom", "cost": 0.0}, {"to": "table_upright", "cost": 0.0}]
+    under["transitions"] = [
+        {"to": "left_bottom", "cost": 0.0},
+        {"to": "table_upright", "cost": 0.0},
+    ]
     data["grasps"].append(under)
     for t in grasps["table_upright"]["transitions"]:
         if t["to"] == "right_top":
@@ -48,7 +51,9 @@ def planner(vito_db):
 def test_the_infeasible_shortcut_is_filtered_and_the_next_plan_used(planner):
     exp = paper_experiments()[0]
     request = PlanRequest(
-        object="cylinder", start=Endpoint(pose=exp.start_pose), target=Endpoint(pose=exp.target_pose)
+        object="cylinder",
+        start=Endpoint(pose=exp.start_pose),
+        target=Endpoint(pose=exp.target_pose),
     )
     semantic = planner.plan(request)
     assert semantic.ok and semantic.plan.actions[0].end.grasp == "right_under"

@@ -11,7 +11,7 @@ import pytest
 from clients.demo.experiments import paper_experiments
 from scenes.loader import load_scene
 from schemas.wire import Endpoint, PlanRequest
-from service.geometric.transforms import from_pose, rotation_angle
+from service.geometric.transforms import from_pose
 from service.planner import Planner
 from tests.service.geometric.replay import Replayer, continuity, within_limits
 
@@ -28,7 +28,11 @@ def scene():
 
 def _request(start, target, **kw):
     return PlanRequest(
-        object="cylinder", start=Endpoint(pose=start), target=Endpoint(pose=target), level="cartesian", **kw
+        object="cylinder",
+        start=Endpoint(pose=start),
+        target=Endpoint(pose=target),
+        level="cartesian",
+        **kw,
     )
 
 
@@ -79,8 +83,11 @@ def _random_pose(rng, workspace_y, lying):
         w, x, y, z = q
         q = (c * w - s * z, c * x - s * y, c * y + s * x, c * z + s * w)
     return Pose(
-        position=(float(rng.uniform(0.45, 0.60)), float(workspace_y + rng.uniform(-0.06, 0.06)),
-                  LYING_Z if lying else UPRIGHT_Z),
+        position=(
+            float(rng.uniform(0.45, 0.60)),
+            float(workspace_y + rng.uniform(-0.06, 0.06)),
+            LYING_Z if lying else UPRIGHT_Z,
+        ),
         quaternion_wxyz=q,
     )
 
