@@ -104,7 +104,6 @@ def test_dijkstra_matches_brute_force(db, data, move):
 def test_large_graphs_use_the_compiled_search_with_the_same_answer():
     """Both Dijkstra implementations agree (the large-graph one is scipy's)."""
     from service.database.synth import synthesize
-
     from service.semantic import search
 
     db = synthesize(
