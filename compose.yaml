@@ -4,7 +4,8 @@
 #
 #   docker compose up -d                       # router + planner
 #   docker compose run --rm planner plan --object cylinder --start e1:g3:w3 --target e1:g1:w1
-#   docker compose --profile later up -d       # + executor and viewer, once those land
+#   docker compose up -d                       # router + planner + viewer (http://localhost:9090)
+#   docker compose --profile later up -d       # + the executor, once it lands
 #
 # Baton reads BATON_* variables for every setting (see clients/settings.py); the healthcheck
 # (`baton info`) reads the same ones as `baton serve`, so they cannot disagree.
@@ -71,15 +72,15 @@ services:
         condition: service_healthy
     restart: unless-stopped
 
-  # The viewer (Rerun) lands with its own issue; `baton viewer` does not exist yet.
+  # The Rerun viewer, served headless: open http://localhost:9090 in a browser.
   viewer:
     image: baton:latest
-    profiles: ["later"]
-    command: ["viewer", "--web", "--port", "9090"]
+    command: ["viewer", "--serve", "--web-port", "9090", "--grpc-port", "9876"]
     environment:
       <<: *baton-zenoh
     ports:
       - "9090:9090"
+      - "9876:9876"
     depends_on:
       planner:
         condition: service_healthy

@@ -69,7 +69,8 @@ def test_compose_topology_and_healthchecks():
     assert services["planner"]["depends_on"]["router"]["condition"] == "service_healthy"
     for name in ("executor", "viewer"):
         assert services[name]["depends_on"]["planner"]["condition"] == "service_healthy"
-        assert services[name]["profiles"] == ["later"]
+    assert services["executor"]["profiles"] == ["later"]
+    assert "profiles" not in services["viewer"]
     config = (ROOT / "deploy" / "zenohd.json5").read_text(encoding="utf-8")
     assert re.search(r"multicast:\s*{\s*enabled:\s*false", config)
     assert "tcp/0.0.0.0:7447" in config

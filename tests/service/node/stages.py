@@ -33,6 +33,7 @@ class DelayedPoseStage:
         target_pose: Pose | None,
         deadline: float | None,
         cancel: threading.Event | None,
+        initial_joints: dict[str, float] | None = None,
     ) -> Plan:
         with self._lock:
             self.running += 1
