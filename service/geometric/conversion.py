@@ -20,6 +20,7 @@ made feasible raises :class:`StepInfeasible` naming the semantic arc, for backtr
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 from collections.abc import Sequence
@@ -36,7 +37,15 @@ from service.geometric.motion import JointPath, first_invalid
 from service.geometric.ompl_motion import OmplRRTConnect
 from service.geometric.robot import Held, ObjectPlacement, RobotModel, Vector
 from service.geometric.timing import time_parametrize
-from service.geometric.transforms import Matrix, from_pose, inverse, to_pose, translated
+from service.geometric.transforms import (
+    Matrix,
+    from_pose,
+    inverse,
+    make,
+    rot_z,
+    to_pose,
+    translated,
+)
 
 log = logging.getLogger(__name__)
 
@@ -59,6 +68,13 @@ class ConversionSettings:
     amax: float = 2.0
     dt: float = 0.02
     motion_budget_s: float = 1.5
+    early_budget_share: float = 0.25
+    """Share of ``motion_budget_s`` the first candidates of a transition get."""
+    park_budget_s: float = 0.25
+    """Parking a released hand is optional: a short budget, skipped when it fails."""
+    backoff: float = 0.10
+    """Metres a hand backs away along its approach axis when the approach-reversed retreat
+    is blocked."""
     resolution: float = 0.02
     hold_s: float = 0.6
     """Duration of a hand closing or opening (the arm holds still)."""
@@ -66,6 +82,8 @@ class ConversionSettings:
     handoff_tries: int = 48
     motion_tries: int = 3
     """Candidate poses whose approach motion is planned before the transition is given up."""
+    symmetry_samples: int = 8
+    """Frames tried for an object symmetric about its z axis (a cylinder)."""
     park: bool = True
     """Send a hand that released the object back to its home configuration."""
     candidates: cand.CandidateSettings = field(default_factory=cand.CandidateSettings)
@@ -77,6 +95,14 @@ class _World:
     T_world_object: Matrix
     holder: str
     T_site_object: Matrix | None
+
+    def snapshot(self) -> _World:
+        return _World(dict(self.q), self.T_world_object, self.holder, self.T_site_object)
+
+    def restore(self, saved: _World) -> None:
+        self.q = dict(saved.q)
+        self.T_world_object, self.holder = saved.T_world_object, saved.holder
+        self.T_site_object = saved.T_site_object
 
 
 @dataclass
@@ -109,8 +135,10 @@ class Converter:
         deadline: float | None,
         cancel: threading.Event | None,
         initial_joints: dict[str, float],
+        object_id: str,
     ) -> None:
         self.robot = robot
+        self.object_id = object_id
         self.db = db
         self.seed = seed
         self.rng = np.random.default_rng(seed)
@@ -123,6 +151,7 @@ class Converter:
         self.grasps = {g.id: g for g in db.grasps}
         self.workspaces = {w.id: w for w in db.workspaces}
         self.movable = {e.id: e.movable for e in db.end_effectors}
+        self.shape = next((o.shape for o in db.objects if o.id == object_id), None)
         self.steps: list[CartesianStep] = []
         self._motions = 0
 
@@ -201,32 +230,69 @@ class Converter:
     def _pick(self, k: int, start: State, end: State, world: _World) -> None:
         hand, g = end.end_effector, self.grasps[end.grasp]
         arc = (start, end)
-        P = world.T_world_object
-        chain = self._ik_chain(hand, [P @ a for a in self._approach(g)], world.q)
-        if chain is None:
-            raise StepInfeasible(
-                f"no IK for {hand} grasping {g.id} at the object", arc=arc, reason="ik"
-            )
-        free = ObjectPlacement(T_world_object=P, on_surface=True)
-        touch = ObjectPlacement(T_world_object=P, touching=frozenset({hand}), on_surface=True)
-        if not self._config_valid(world.q, hand, chain[0], free):
-            raise StepInfeasible(
-                f"{hand}'s pre-grasp for {g.id} collides", arc=arc, reason="collision"
-            )
-        self._motion_step("move", k, [hand], world, {hand: chain[0]}, free, arc=arc)
-        self._straight_step("approach", k, hand, world, chain, touch, arc=arc)
-        self._hold_step("close", k, hand, world, self._closure(g))
-        T_so = inverse(self.robot.site_pose(hand, world.q)) @ P
-        lift = self._ik_chain(
-            hand,
-            [translated(self.robot.site_pose(hand, world.q), (0, 0, self.s.lift_height))],
-            world.q,
+        approach = self._approach(g)
+        reasons: list[FailureReason] = []
+        motions = 0
+        for P in self._symmetric_variants(world.T_world_object):
+            self._check_time(arc)
+            chain = self._ik_chain(hand, [P @ a for a in approach], world.q)
+            if chain is None:
+                reasons.append("ik")
+                continue
+            free = self._placement(T_world_object=P, on_surface=True)
+            if not self._config_valid(world.q, hand, chain[0], free):
+                reasons.append("collision")
+                continue
+            motions += 1
+            mark, saved = len(self.steps), world.snapshot()
+            try:
+                self._motion_step(
+                    "move",
+                    k,
+                    [hand],
+                    world,
+                    {hand: chain[0]},
+                    free,
+                    arc=arc,
+                    budget=self._attempt_budget(motions),
+                )
+                touch = self._placement(
+                    T_world_object=P, touching=frozenset({hand}), on_surface=True
+                )
+                self._straight_step("approach", k, hand, world, chain, touch, arc=arc)
+                self._hold_step("close", k, hand, world, self._closure(g))
+                site = self.robot.site_pose(hand, world.q)
+                T_so = inverse(site) @ P
+                lift = self._ik_chain(hand, [translated(site, (0, 0, self.s.lift_height))], world.q)
+                if lift is None:
+                    raise StepInfeasible(f"no IK lifting {g.id} with {hand}", arc=arc, reason="ik")
+                held = self._placement(
+                    held=Held(hand, T_so), touching=frozenset({hand}), on_surface=True
+                )
+                self._straight_step("lift", k, hand, world, lift, held, arc=arc)
+            except StepInfeasible as exc:
+                del self.steps[mark:]
+                world.restore(saved)
+                reasons.append(exc.reason)
+                if motions >= self.s.motion_tries:
+                    break
+                continue
+            world.holder, world.T_site_object = hand, T_so
+            return
+        raise StepInfeasible(
+            f"{hand} cannot pick the object with {g.id} ({len(reasons)} object frames tried)",
+            arc=arc,
+            reason=_dominant(reasons),
         )
-        if lift is None:
-            raise StepInfeasible(f"no IK lifting {g.id} with {hand}", arc=arc, reason="ik")
-        held = ObjectPlacement(held=Held(hand, T_so), touching=frozenset({hand}), on_surface=True)
-        self._straight_step("lift", k, hand, world, lift, held, arc=arc)
-        world.holder, world.T_site_object = hand, T_so
+
+    def _symmetric_variants(self, T: Matrix) -> list[Matrix]:
+        """The same physical object pose in every frame its shape's symmetry allows."""
+        shape = self.shape
+        if shape is None or shape.type not in ("cylinder", "sphere", "box"):
+            return [T]
+        count = 2 if shape.type == "box" else self.s.symmetry_samples
+        steps = sorted(range(count), key=lambda i: min(i, count - i))
+        return [T @ make(rot_z(2 * math.pi * i / count)) for i in steps]
 
     def _place(
         self,
@@ -244,14 +310,14 @@ class Converter:
         T_os = inverse(world.T_site_object)
         key = ("place", g_hand.id, g_table.id, ws.id)
         if final is not None:
-            poses = [final]
+            poses = self._symmetric_variants(final)
         else:
             remembered = self.memory.get(key)
             poses = ([remembered] if remembered is not None else []) + cand.surface_poses(
                 ws, g_table.object_in_end_effector, self.rng, self.s.candidates
             )
         approach = self._approach(g_hand)
-        held = ObjectPlacement(held=Held(hand, world.T_site_object))
+        held = self._placement(held=Held(hand, world.T_site_object))
         reasons: list[FailureReason] = []
         motions = 0
         for P in poses[: self.s.surface_tries]:
@@ -268,14 +334,11 @@ class Converter:
                 [P @ a for a in reversed(approach[:-1])],
                 dict(world.q) | self._named(hand, chain[1]),
             )
-            if retreat is None and len(approach) > 1:
-                reasons.append("ik")
-                continue
             if not self._config_valid(world.q, hand, chain[0], held):
                 reasons.append("collision")
                 continue
             motions += 1
-            mark = len(self.steps)
+            mark, saved = len(self.steps), world.snapshot()
             try:
                 self._motion_step(
                     "carry",
@@ -285,30 +348,29 @@ class Converter:
                     {hand: chain[0]},
                     held,
                     arc=arc,
+                    budget=self._attempt_budget(motions),
                 )
-                lowered = ObjectPlacement(
+                lowered = self._placement(
                     held=Held(hand, world.T_site_object),
                     touching=frozenset({hand}),
                     on_surface=True,
                 )
-                self._straight_step(
-                    "lower", k, hand, world, chain[1:], lowered, arc=arc, T_so=world.T_site_object
+                self._straight_step("lower", k, hand, world, chain[1:], lowered, arc=arc)
+                world.T_world_object = P
+                self._hold_step("open", k, hand, world, 0.0, holder=end.end_effector)
+                world.holder, world.T_site_object = end.end_effector, None
+                free = self._placement(
+                    T_world_object=P, touching=frozenset({hand}), on_surface=True
                 )
+                self._retreat(k, hand, world, retreat, free, arc)
             except StepInfeasible as exc:
                 del self.steps[mark:]
+                world.restore(saved)
                 reasons.append(exc.reason)
                 if motions >= self.s.motion_tries:
                     break
                 continue
-            world.T_world_object = P
-            self._hold_step("open", k, hand, world, 0.0, holder=end.end_effector)
-            world.holder, world.T_site_object = end.end_effector, None
-            if retreat:
-                free = ObjectPlacement(
-                    T_world_object=P, touching=frozenset({hand}), on_surface=True
-                )
-                self._straight_step("retreat", k, hand, world, retreat, free, arc=arc)
-            self._park(k, hand, world, ObjectPlacement(T_world_object=P, on_surface=True))
+            self._park(k, hand, world, self._placement(T_world_object=P, on_surface=True))
             if final is None:
                 self.memory.put(key, P)
             return
@@ -357,14 +419,14 @@ class Converter:
                 if tried <= 6:  # local search around the best-scored candidates
                     queue[:0] = [cand.jitter(P, self.rng, 0.03, 0.25) for _ in range(2)]
                 continue
-            held = ObjectPlacement(held=Held(giver, T_so_giver))
+            held = self._placement(held=Held(giver, T_so_giver))
             both = dict(q_mid) | self._named(receiver, q_r[0])
             check = self.robot.validity(both, [], held)
             if not check(np.zeros(0)):
                 reasons.append("collision")
                 continue
             motions += 1
-            mark = len(self.steps)
+            mark, saved = len(self.steps), world.snapshot()
             try:
                 self._motion_step(
                     "move",
@@ -374,29 +436,30 @@ class Converter:
                     {giver: q_g[0], receiver: q_r[0]},
                     held,
                     arc=arc,
+                    budget=self._attempt_budget(motions),
                 )
-                touch = ObjectPlacement(
+                touch = self._placement(
                     held=Held(giver, T_so_giver), touching=frozenset({receiver})
                 )
                 self._straight_step("approach", k, receiver, world, q_r, touch, arc=arc)
+                world.T_world_object = P
+                self._hold_step("close", k, receiver, world, self._closure(g_receiver))
+                T_so_receiver = inverse(self.robot.site_pose(receiver, world.q)) @ P
+                self._hold_step("open", k, giver, world, 0.0, holder=receiver)
+                world.holder, world.T_site_object = receiver, T_so_receiver
+                retreat = self._ik_chain(giver, [P @ a for a in reversed(approach_g[:-1])], world.q)
+                held_r = self._placement(
+                    held=Held(receiver, T_so_receiver), touching=frozenset({giver})
+                )
+                self._retreat(k, giver, world, retreat, held_r, arc)
             except StepInfeasible as exc:
                 del self.steps[mark:]
+                world.restore(saved)
                 reasons.append(exc.reason)
                 if motions >= self.s.motion_tries:
                     break
                 continue
-            world.T_world_object = P
-            self._hold_step("close", k, receiver, world, self._closure(g_receiver))
-            T_so_receiver = inverse(self.robot.site_pose(receiver, world.q)) @ P
-            self._hold_step("open", k, giver, world, 0.0, holder=receiver)
-            world.holder, world.T_site_object = receiver, T_so_receiver
-            retreat = self._ik_chain(giver, [P @ a for a in reversed(approach_g[:-1])], world.q)
-            if retreat:
-                held_r = ObjectPlacement(
-                    held=Held(receiver, T_so_receiver), touching=frozenset({giver})
-                )
-                self._straight_step("retreat", k, giver, world, retreat, held_r, arc=arc)
-            self._park(k, giver, world, ObjectPlacement(held=Held(receiver, T_so_receiver)))
+            self._park(k, giver, world, self._placement(held=Held(receiver, T_so_receiver)))
             self.memory.put(key, P)
             return
         raise StepInfeasible(
@@ -415,7 +478,7 @@ class Converter:
         assert ws.z is not None
         target = world.T_world_object.copy()
         target[:3, 3] = (cx, cy, min(ws.z[0] + 0.25, ws.z[1]))
-        held = ObjectPlacement(held=Held(hand, world.T_site_object))
+        held = self._placement(held=Held(hand, world.T_site_object))
         for P in [target] + [cand.jitter(target, self.rng, 0.04, 0.2) for _ in range(8)]:
             chain = self._ik_chain(hand, [P @ inverse(world.T_site_object)], world.q)
             if chain is not None and self._config_valid(world.q, hand, chain[0], held):
@@ -433,12 +496,47 @@ class Converter:
             return
         mark = len(self.steps)
         try:
-            self._motion_step("move", k, [hand], world, {hand: goal}, placement, arc=None)
+            self._motion_step(
+                "move",
+                k,
+                [hand],
+                world,
+                {hand: goal},
+                placement,
+                arc=None,
+                budget=self.s.park_budget_s,
+            )
         except (StepInfeasible, GeometricFailure) as exc:
             del self.steps[mark:]
             log.debug("not parking %s: %s", hand, exc)
 
     # ------------------------------------------------------------------ building blocks
+    def _retreat(
+        self,
+        k: int,
+        hand: str,
+        world: _World,
+        chain: list[Vector] | None,
+        placement: ObjectPlacement,
+        arc: tuple[State, State],
+    ) -> None:
+        """Back the empty hand away: along its approach reversed, else along its own axis."""
+        if chain:
+            try:
+                self._straight_step("retreat", k, hand, world, chain, placement, arc=arc)
+                return
+            except StepInfeasible:
+                log.debug("approach-reversed retreat of %s blocked; backing off", hand)
+        site = self.robot.site_pose(hand, world.q)
+        back = translated(site, -self.s.backoff * site[:3, 2])
+        backoff = self._ik_chain(hand, [back], world.q)
+        if backoff is None:
+            raise StepInfeasible(f"no IK for the retreat of {hand}", arc=arc, reason="ik")
+        self._straight_step("retreat", k, hand, world, backoff, placement, arc=arc)
+
+    def _placement(self, **fields: object) -> ObjectPlacement:
+        return ObjectPlacement(object_id=self.object_id, **fields)  # type: ignore[arg-type]
+
     def _named(self, hand: str, q_arm: Vector) -> dict[str, float]:
         return dict(zip(self.robot.arm_joints(hand), (float(v) for v in q_arm), strict=True))
 
@@ -447,8 +545,9 @@ class Converter:
     ) -> list[Vector] | None:
         chain: list[Vector] = []
         seed = dict(q_seed)
+        robot_only = ObjectPlacement()  # self-collision and the static scene, no object
         for T in targets:
-            q = self.robot.solve_ik(hand, T, seed, self.rng)
+            q = self.robot.solve_ik(hand, T, seed, self.rng, placement=robot_only)
             if q is None:
                 return None
             chain.append(q)
@@ -467,6 +566,13 @@ class Converter:
         if self.deadline is not None and time.monotonic() > self.deadline:
             raise StepInfeasible("the planning deadline passed", arc=arc, reason="timeout")
 
+    def _attempt_budget(self, attempt: int) -> float:
+        """Motion budget of the n-th candidate: short ones first, the full one last, so an
+        awkward candidate costs little when an easier one follows."""
+        if attempt >= self.s.motion_tries:
+            return self.s.motion_budget_s
+        return self.s.motion_budget_s * self.s.early_budget_share
+
     def _budget(self) -> float:
         if self.deadline is None:
             return self.s.motion_budget_s
@@ -482,6 +588,7 @@ class Converter:
         placement: ObjectPlacement,
         *,
         arc: tuple[State, State] | None,
+        budget: float | None = None,
     ) -> None:
         joints = [j for h in hands for j in self.robot.arm_joints(h)]
         start = np.array([world.q[j] for j in joints])
@@ -497,7 +604,7 @@ class Converter:
                 upper=upper,
                 is_valid=is_valid,
                 seed=self.seed * 1009 + self._motions,
-                time_budget_s=self._budget(),
+                time_budget_s=min(budget, self._budget()) if budget else self._budget(),
                 cancel=self.cancel,
                 resolution=self.s.resolution,
             )

@@ -32,6 +32,8 @@ class Held:
 class ObjectPlacement:
     """Where the object is during a check: held by a hand, or free at a world pose."""
 
+    object_id: str | None = None
+    """The object (None: no object in the check)."""
     held: Held | None = None
     T_world_object: Matrix | None = None
     touching: frozenset[str] = frozenset()
@@ -69,8 +71,11 @@ class RobotModel(Protocol):
         rng: np.random.Generator,
         *,
         attempts: int = 4,
+        placement: ObjectPlacement | None = None,
     ) -> Vector | None:
-        """Arm joints (in ``arm_joints`` order) putting the site at the pose, or None."""
+        """Arm joints (in ``arm_joints`` order) putting the site at the pose, or None.
+
+        With ``placement``, only solutions collision-free in that situation are accepted."""
         ...
 
     def validity(

@@ -106,6 +106,7 @@ class GeometricStage:
                 deadline=deadline,
                 cancel=cancel,
                 initial_joints=joints,
+                object_id=request.object,
             )
             try:
                 cartesian = converter.convert(states, actions, T_start, T_target)
