@@ -54,7 +54,7 @@ class Replayer:
         # the hand's gripper: bodies at and below the site's body
         self.hand_bodies: dict[int, str] = {}
         for hand, hb in b.hands.items():
-            self.hand_bodies[int(self.model.site(hb.site).bodyid)] = hand
+            self.hand_bodies[int(self.model.site_bodyid[self.model.site(hb.site).id])] = hand
         jnt = self.model.body_jntadr[self.object_body]
         self.object_qadr = int(self.model.jnt_qposadr[jnt])
         self.site_ids = {h: self.model.site(hb.site).id for h, hb in b.hands.items()}

@@ -111,3 +111,22 @@ def test_random_pairs(planner, scene):
         else:
             failures.append(reply.error.message)
     assert ok >= 19, failures
+
+
+def test_the_independent_replay_finds_a_collision(planner, scene):
+    """The MuJoCo replay is a real check: a hand driven into the table top is caught."""
+    exp = paper_experiments()[0]
+    reply = planner.plan(_request(exp.start_pose, exp.target_pose, seed=1))
+    cart = reply.plan.cartesian
+    robot = planner.cartesian.robot
+    site = robot.site_pose("right_hand", robot.home())
+    site[:3, 3] = (0.5, -0.3, 0.66)  # 4 cm below the table top
+    q = robot.solve_ik("right_hand", site, robot.home(), np.random.default_rng(0))
+    assert q is not None
+    step = cart.steps[0]
+    names = step.trajectory.joint_names
+    bad = step.trajectory.model_copy(update={"positions": [list(q) for _ in step.trajectory.times]})
+    broken = cart.model_copy(update={"steps": [step.model_copy(update={"trajectory": bad})]})
+    assert names == robot.arm_joints("right_hand")
+    findings = Replayer(scene).check(broken)
+    assert any("table_top" in f.pair for f in findings)
