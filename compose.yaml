@@ -37,7 +37,7 @@ services:
   planner:
     build: .
     image: baton:latest
-    command: ["serve"]
+    command: ["--log-level", "INFO", "serve"]
     environment:
       <<: *baton-zenoh
       BATON_DB: /app/databases/paper_fig4.yaml

@@ -277,14 +277,23 @@ class PlannerClient:
         def payload(remaining: float) -> bytes:
             r = request
             if request.timeout_s is None:
-                r = request.model_copy(update={"timeout_s": max(remaining, 1e-3)})
+                # a little less than what is left, so the planner's 'timeout' reply arrives
+                # before our own query times out
+                budget = max(remaining - min(0.1, 0.1 * remaining), 1e-3)
+                r = request.model_copy(update={"timeout_s": budget})
             return r.model_dump_json(exclude_none=True).encode()
 
         outcome = self._request("plan", payload, timeout, retry_reply=_is_unavailable)
-        if outcome.kind == "error":  # not our service's way, but never leave it unexplained
-            info = ErrorInfo.model_validate_json(outcome.payload)
-            return PlanReply(ok=False, request_id=request.request_id, error=info)
-        return PlanReply.model_validate_json(outcome.payload)
+        try:
+            if outcome.kind == "error":  # not our service's way, but never leave it unexplained
+                info = ErrorInfo.model_validate_json(outcome.payload)
+                return PlanReply(ok=False, request_id=request.request_id, error=info)
+            return PlanReply.model_validate_json(outcome.payload)
+        except ValidationError as exc:
+            raise BatonError(
+                f"planner {outcome.replica or '(shared key)'} sent a reply that is not a "
+                f"PlanReply: {exc.errors()[0]['msg'] if exc.errors() else exc}"
+            ) from exc
 
     def info(self, *, timeout: float = 5.0) -> ServiceInfo:
         """What one planner serves."""
@@ -297,9 +306,15 @@ class PlannerClient:
 
     def _typed(self, service: Service, body: bytes | None, timeout: float, model: type[M]) -> M:
         outcome = self._request(service, lambda _remaining: body, timeout)
-        if outcome.kind == "error":
-            raise error_from_info(ErrorInfo.model_validate_json(outcome.payload))
-        return model.model_validate_json(outcome.payload)
+        try:
+            if outcome.kind == "error":
+                raise error_from_info(ErrorInfo.model_validate_json(outcome.payload))
+            return model.model_validate_json(outcome.payload)
+        except ValidationError as exc:
+            raise BatonError(
+                f"planner {outcome.replica or '(shared key)'} sent an invalid "
+                f"{model.__name__} on {self.keys.shared(service)}: {exc}"
+            ) from exc
 
     def infos(self, *, timeout: float = 2.0) -> list[ServiceInfo]:
         """Every replica's ServiceInfo (waits up to ``timeout`` for all to answer)."""

@@ -66,6 +66,9 @@ def test_compose_topology_and_healthchecks():
         assert services[name]["image"] == "baton:latest"
         assert services[name]["environment"]["BATON_CONNECT"] == "tcp/router:7447"
     assert services["planner"]["healthcheck"]["test"][:3] == ["CMD", "baton", "info"]
+    assert _subcommand(services["planner"]) == "serve"
+    assert _subcommand(services["executor"]) == "execute"
+    assert _subcommand(services["viewer"]) == "viewer"
     assert services["planner"]["depends_on"]["router"]["condition"] == "service_healthy"
     for name in ("executor", "viewer"):
         assert services[name]["depends_on"]["planner"]["condition"] == "service_healthy"
@@ -163,6 +166,14 @@ def _base_env() -> dict[str, str]:
     return {k: v for k, v in os.environ.items() if not k.startswith("BATON_")}
 
 
+def _subcommand(service: dict[str, Any]) -> str:
+    """The `baton` subcommand of a service's command (after global options)."""
+    args = list(service["command"])
+    while args and args[0].startswith("--"):
+        args = args[2:]  # global options take one value (--log-level LEVEL)
+    return args[0] if args else ""
+
+
 def _baton_commands() -> set[str]:
     from clients.cli.main import build_parser
 
@@ -182,7 +193,7 @@ def compose_up(tmp_path: Path) -> Iterator[tuple[Translation, dict[str, Proc]]]:
         for name in _start_order(services):
             service = services[name]
             is_baton = service["image"].startswith("baton")
-            if "profiles" in service and not (is_baton and service["command"][0] in commands):
+            if "profiles" in service and not (is_baton and _subcommand(service) in commands):
                 continue  # a later service whose command has not landed yet
             for dep in service.get("depends_on", {}):
                 if dep in started:

@@ -11,15 +11,16 @@ Keys (``schemas/keys.py``, prefix ``P``):
 - a subscription to ``P/execution/state``: the latest observed object poses, used as the start
   of a request that gives none.
 
-Serving. Each queryable has a FIFO channel drained by a dispatcher thread, which decodes the
-request (strict JSON, size limit) and hands it to a lane: ``semantic`` or ``cartesian`` by the
-request's level (graph queries have a lane of their own). Each lane is a bounded queue with
-its own worker pool, so a slow cartesian request never delays a semantic one. Each request
-has a deadline (``timeout_s`` or the default, counted from its arrival) passed to the planner;
-one that waited past it in the queue is answered ``timeout`` without planning. Every plan
-query gets exactly one reply, a PlanReply (errors too, with the contract's codes), and is
-dropped after it so the querier is released at once. Info and graph errors are Zenoh error
-replies carrying an ``ErrorInfo``.
+Serving. Each plan queryable has a FIFO channel drained by a pool of ``workers`` threads.
+A worker decodes the request (strict JSON, size limit) and plans a semantic request itself;
+a cartesian request goes to the cartesian lane, a bounded queue with its own pool of
+``cartesian_workers`` threads, so a slow cartesian request never occupies a semantic worker
+and never delays a semantic request. Info and graph queryables have one thread each. Each
+request has a deadline (``timeout_s`` or the default, counted from its arrival) passed to
+the planner; one that waited past it in the cartesian queue is answered ``timeout`` without
+planning. Every plan query gets exactly one reply, a PlanReply (errors too, with the
+contract's codes), and is dropped after it so the querier is released at once. Info and graph
+errors are Zenoh error replies carrying an ``ErrorInfo``.
 
 Execution. When a request has ``execute: true`` and its plan has a cartesian part, the node,
 after replying, sends an ``ExecuteRequest`` (``plan_id`` = the request id, or a fresh id) as a
@@ -96,15 +97,14 @@ class PlannerNode:
         self._factory = planner_factory or default_planner_factory
         self._observations = Observations()
         self._cancel = threading.Event()
-        self._lanes: dict[str, Lane] = {
-            "semantic": Lane("semantic", workers=settings.workers, capacity=settings.queue_limit),
-            "cartesian": Lane(
-                "cartesian", workers=settings.cartesian_workers, capacity=settings.queue_limit
-            ),
-            "graph": Lane("graph", workers=1, capacity=64),
-        }
+        self._cartesian = Lane(
+            "cartesian", workers=settings.cartesian_workers, capacity=settings.queue_limit
+        )
         self._queryables: list[zenoh.Queryable] = []
-        self._dispatchers: list[threading.Thread] = []
+        self._receivers: list[threading.Thread] = []
+        self._in_flight = 0
+        self._in_flight_lock = threading.Lock()
+        self._turn_away = False
         self._graph_cache: dict[tuple[str, str], bytes] = {}
         self._graph_lock = threading.Lock()
         self._slot: PlannerSlot | None = None
@@ -127,8 +127,11 @@ class PlannerNode:
         return self._slot.current
 
     def pending(self) -> dict[str, int]:
-        """Requests queued or running, by lane."""
-        return {name: lane.pending for name, lane in self._lanes.items()}
+        """Plan requests being planned by the semantic workers, and queued or running in the
+        cartesian lane."""
+        with self._in_flight_lock:
+            semantic = self._in_flight
+        return {"semantic": semantic, "cartesian": self._cartesian.pending}
 
     @property
     def observations(self) -> Observations:
@@ -157,16 +160,15 @@ class PlannerNode:
             congestion_control=zenoh.CongestionControl.BLOCK,
         )
         self._subscriber = session.declare_subscriber(keys.execution_state, self._on_state)
-        for lane in self._lanes.values():
-            lane.start()
-        routes: dict[Service, Callable[[zenoh.Query, str], None]] = {
-            "plan": self._route_plan,
-            "info": self._route_info,
-            "graph": self._route_graph,
+        self._cartesian.start()
+        routes: dict[Service, tuple[Callable[[zenoh.Query, str], None], int]] = {
+            "plan": (self._route_plan, self._settings.workers),
+            "info": (self._route_info, 1),
+            "graph": (self._route_graph, 1),
         }
-        for service, route in routes.items():
+        for service, (route, threads) in routes.items():
             for key in (keys.shared(service), keys.replica(self.planner_id, service)):
-                self._declare_queryable(key, route)
+                self._declare_queryable(key, route, threads)
         if self._settings.reload:
             self._watcher = DatabaseWatcher(
                 self._slot,
@@ -199,6 +201,7 @@ class PlannerNode:
             return
         self._state = "stopping"
         started = time.monotonic()
+        end = started + self._settings.shutdown_grace_s
         if self._watcher is not None:
             self._watcher.stop()
         for queryable in self._queryables:
@@ -206,22 +209,21 @@ class PlannerNode:
                 queryable.undeclare()
             except zenoh.ZError as exc:
                 log.warning("undeclaring queryable failed: %s", exc)
-        for thread in self._dispatchers:
-            thread.join(2.0)
-        log.debug("stop: queryables undeclared after %.3f s", time.monotonic() - started)
-        for lane in self._lanes.values():
-            lane.close()
-        end = started + self._settings.shutdown_grace_s
-        aborted = 0
-        for lane in self._lanes.values():
-            if not lane.drain(max(0.0, end - time.monotonic())):
-                aborted += lane.abort(f"planner {self.planner_id} is shutting down")
-        if aborted or any(lane.pending for lane in self._lanes.values()):
+        # The receivers drain what their channels still hold, then exit.
+        for thread in self._receivers:
+            thread.join(max(0.0, end - time.monotonic()))
+        if any(t.is_alive() for t in self._receivers):
+            self._turn_away = True  # past the grace: answer the rest 'unavailable'
             self._cancel.set()
-        log.debug("stop: lanes drained or aborted after %.3f s", time.monotonic() - started)
-        for lane in self._lanes.values():
-            if not lane.join(2.0):
-                log.warning("lane %s still busy after shutdown grace", lane.name)
+            for thread in self._receivers:
+                thread.join(2.0)
+        self._cartesian.close()
+        aborted = 0
+        if not self._cartesian.drain(max(0.0, end - time.monotonic())):
+            aborted = self._cartesian.abort(f"planner {self.planner_id} is shutting down")
+            self._cancel.set()
+        if not self._cartesian.join(2.0):
+            log.warning("cartesian lane still busy after the shutdown grace")
         for entity in (self._token, self._subscriber, self._pub_semantic, self._pub_cartesian):
             if entity is not None:
                 try:
@@ -230,7 +232,7 @@ class PlannerNode:
                     log.warning("undeclare failed: %s", exc)
         self._state = "stopped"
         log.info(
-            "planner_id=%s stopped in %.1f ms (%d queued requests answered unavailable)",
+            "planner_id=%s stopped in %.1f ms (%d queued cartesian requests answered unavailable)",
             self.planner_id,
             (time.monotonic() - started) * 1e3,
             aborted,
@@ -248,21 +250,25 @@ class PlannerNode:
             self._graph_cache.clear()
 
     # ------------------------------------------------------------ dispatch
-    def _declare_queryable(self, key: str, route: Callable[[zenoh.Query, str], None]) -> None:
+    def _declare_queryable(
+        self, key: str, route: Callable[[zenoh.Query, str], None], threads: int
+    ) -> None:
         queryable = self._session.declare_queryable(
             key, zenoh.handlers.FifoChannel(DISPATCH_CHANNEL), complete=True
         )
         self._queryables.append(queryable)
-        thread = threading.Thread(
-            target=self._dispatch,
-            args=(queryable.handler, key, route),
-            name=f"baton-dispatch-{key.rsplit('/', 1)[-1]}",
-            daemon=True,
-        )
-        self._dispatchers.append(thread)
-        thread.start()
+        name = key.removeprefix(self._keys.prefix + "/").replace("/", "-")
+        for i in range(threads):
+            thread = threading.Thread(
+                target=self._receive,
+                args=(queryable.handler, key, route),
+                name=f"baton-{name}-{i}",
+                daemon=True,
+            )
+            self._receivers.append(thread)
+            thread.start()
 
-    def _dispatch(
+    def _receive(
         self, handler: zenoh.Handler, key: str, route: Callable[[zenoh.Query, str], None]
     ) -> None:
         while True:
@@ -273,12 +279,12 @@ class PlannerNode:
             try:
                 route(query, key)
             except Exception:
-                log.exception("dispatch on %s failed", key)
+                log.exception("serving a query on %s failed", key)
                 try:
                     self._reply_plan(
                         query,
                         key,
-                        codec.error_reply("internal", "internal error while dispatching"),
+                        codec.error_reply("internal", "internal error while serving the request"),
                     )
                 except Exception:  # the query may already be answered and dropped
                     log.debug("no fallback reply possible on %s", key)
@@ -346,19 +352,30 @@ class PlannerNode:
                 ),
             )
             return
-        lane = self._lanes[request.level]
-        job = Job(
-            run=partial(self._run_plan, query, key, request, received),
-            reject=partial(self._reject_plan, query, key, request),
-        )
-        if not lane.submit(job):
-            self._reject_plan(
-                query,
-                key,
-                request,
-                f"planner {self.planner_id} is overloaded ({lane.name} lane holds "
-                f"{lane.pending} requests) or shutting down; retry later or on another replica",
+        if self._turn_away:
+            self._reject_plan(query, key, request, f"planner {self.planner_id} is shutting down")
+        elif request.level == "semantic":
+            with self._in_flight_lock:
+                self._in_flight += 1
+            try:
+                self._run_plan(query, key, request, received)
+            finally:
+                with self._in_flight_lock:
+                    self._in_flight -= 1
+        else:
+            job = Job(
+                run=partial(self._run_plan, query, key, request, received),
+                reject=partial(self._reject_plan, query, key, request),
             )
+            if not self._cartesian.submit(job):
+                self._reject_plan(
+                    query,
+                    key,
+                    request,
+                    f"planner {self.planner_id} is overloaded ({self._cartesian.pending} "
+                    "cartesian requests queued or running) or shutting down; retry later or "
+                    "on another replica",
+                )
 
     def _reject_plan(self, query: zenoh.Query, key: str, request: PlanRequest, reason: str) -> None:
         log.info("plan request_id=%s unavailable: %s", request.request_id, reason)
@@ -439,25 +456,34 @@ class PlannerNode:
     def _publish(self, loaded: LoadedPlanner, request: PlanRequest, reply: PlanReply) -> None:
         plan = reply.plan
         assert plan is not None
+        assert self._pub_semantic is not None and self._pub_cartesian is not None
         try:
-            semantic = PlanPublication(
-                request_id=request.request_id,
-                planner_id=self.planner_id,
-                object=request.object,
-                level=request.level,
-                database_version=loaded.database_version,
-                plan=plan.model_copy(update={"cartesian": None}) if plan.cartesian else plan,
-                execute=request.execute,
-            )
-            assert self._pub_semantic is not None and self._pub_cartesian is not None
-            self._pub_semantic.put(semantic.model_dump_json())
-            if plan.cartesian is not None:
-                full = semantic.model_copy(update={"plan": plan})
-                self._pub_cartesian.put(full.model_dump_json())
-                if request.execute:
-                    self._execute(request, reply)
+            # Nobody subscribed: skip building the publication (matching_status is local).
+            to_semantic = self._pub_semantic.matching_status
+            to_cartesian = plan.cartesian is not None and self._pub_cartesian.matching_status
+            if to_semantic or to_cartesian:
+                publication = PlanPublication.model_construct(
+                    request_id=request.request_id,
+                    planner_id=self.planner_id,
+                    object=request.object,
+                    level=request.level,
+                    database_version=loaded.database_version,
+                    plan=plan,
+                    execute=request.execute,
+                )
+                if to_semantic:
+                    semantic = publication
+                    if plan.cartesian is not None:
+                        semantic = publication.model_copy(
+                            update={"plan": plan.model_copy(update={"cartesian": None})}
+                        )
+                    self._pub_semantic.put(semantic.model_dump_json())
+                if to_cartesian:
+                    self._pub_cartesian.put(publication.model_dump_json())
         except zenoh.ZError as exc:
             log.warning("publishing plan request_id=%s failed: %s", request.request_id, exc)
+        if request.execute and plan.cartesian is not None:
+            self._execute(request, reply)
 
     # ------------------------------------------------------------ execution
     def _execute(self, request: PlanRequest, reply: PlanReply) -> None:
@@ -511,14 +537,7 @@ class PlannerNode:
         except codec.RejectedRequest as exc:
             self._reply_error(query, exc.code, exc.message)
             return
-        job = Job(
-            run=partial(self._run_graph, query, key, request.object),
-            reject=lambda reason: self._reply_error(query, "unavailable", reason),
-        )
-        if not self._lanes["graph"].submit(job):
-            self._reply_error(
-                query, "unavailable", f"planner {self.planner_id} is busy with graphs"
-            )
+        self._run_graph(query, key, request.object)
 
     def _run_graph(self, query: zenoh.Query, key: str, object_id: str) -> None:
         loaded = self.loaded

@@ -1,0 +1,225 @@
+"""Planner service benchmark (issue 3): semantic requests over Zenoh on loopback.
+
+    python -m tests.benchmarks.bench_service [--dbs fig4,large] [--paths peer,zenohd]
+                                             [--requests 2000] [--seconds 3]
+
+The planner is a `baton serve` subprocess, as deployed; the clients are threads of this
+process, each with its own Zenoh session and PlannerClient. Two topologies: `peer` (the
+clients connect straight to the planner's listener) and `zenohd` (planner and clients are
+Zenoh clients of the real router). For each database and topology it prints the round trip
+p50/p99 of one client sending requests one after another, and the throughput of 1, 4 and 16
+clients in parallel; next to it the in-process `Planner.plan` p50 of the same requests, so
+the service overhead is a measured difference. Requests are state-to-state pairs drawn with
+a fixed seed from the object's graph; every reply is checked (ok, matching request id).
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import sys
+import tempfile
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+LARGE = dict(arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=100, transition_density=0.05)
+CLIENTS = (1, 4, 16)
+
+
+def _percentile(values: list[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
+
+
+def _requests(db_path: Path, n: int, seed: int = 7):
+    import numpy as np
+
+    from schemas.common import State
+    from schemas.wire import Endpoint, PlanRequest
+    from service.planner import Planner
+
+    planner = Planner.from_path(db_path)
+    obj = planner.database.objects[0].id
+    graph = planner.graph_of(obj)
+    rng = np.random.default_rng(seed)
+    requests = []
+    for _ in range(n):
+        s, t = (int(x) for x in rng.integers(graph.num_states, size=2))
+        requests.append(
+            PlanRequest(
+                object=obj,
+                start=Endpoint(state=State.model_validate(graph.state(s).model_dump())),
+                target=Endpoint(state=State.model_validate(graph.state(t).model_dump())),
+            )
+        )
+    return planner, requests
+
+
+def in_process_p50(planner, requests) -> float:
+    planner.plan(requests[0])
+    times = []
+    for r in requests:
+        t0 = time.perf_counter()
+        planner.plan(r)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times) * 1e3
+
+
+@contextmanager
+def topology(path: str, db: Path) -> Iterator[tuple[str, str]]:
+    """Start the planner (and the router); yields (client endpoint, client mode)."""
+    from tests.zenoh_util import (
+        SERVE_READY,
+        endpoint,
+        free_port,
+        running,
+        serve_argv,
+        zenohd,
+    )
+
+    if path == "peer":
+        port = free_port()
+        with running([*serve_argv(db, port=port), "--no-reload"], ready=SERVE_READY):
+            yield endpoint(port), "peer"
+    else:
+        port = free_port()
+        with zenohd(port):
+            argv = [*serve_argv(db, connect=port, mode="client"), "--no-reload"]
+            with running(argv, ready=SERVE_READY):
+                yield endpoint(port), "client"
+
+
+def round_trips(client, requests) -> tuple[list[float], int]:
+    times, errors = [], 0
+    for k, r in enumerate(requests):
+        rid = f"rt{k}"
+        t0 = time.perf_counter()
+        reply = client.plan(r.model_copy(update={"request_id": rid}), timeout=10)
+        times.append(time.perf_counter() - t0)
+        errors += reply.request_id != rid or (not reply.ok and reply.error.code != "no_plan")
+    return times, errors
+
+
+def throughput(clients, requests, seconds: float) -> tuple[float, int]:
+    stop = time.monotonic() + seconds
+    counts = [0] * len(clients)
+    errors = [0] * len(clients)
+
+    def run(i: int) -> None:
+        client = clients[i]
+        k = i
+        while time.monotonic() < stop:
+            r = requests[k % len(requests)]
+            rid = f"t{i}-{k}"
+            reply = client.plan(r.model_copy(update={"request_id": rid}), timeout=10)
+            if reply.request_id != rid or (not reply.ok and reply.error.code != "no_plan"):
+                errors[i] += 1
+            counts[i] += 1
+            k += len(clients)
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(len(clients))]
+    t0 = time.monotonic()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    return sum(counts) / (time.monotonic() - t0), sum(errors)
+
+
+def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> list[dict]:
+    from clients.client import PlannerClient
+    from clients.zenoh_config import loopback_config
+
+    planner, requests = _requests(db, n)
+    local = in_process_p50(planner, requests)
+    rows = []
+    for path in paths:
+        with topology(path, db) as (connect, mode):
+            clients = [
+                PlannerClient.open(loopback_config(connect=[connect], mode=mode))
+                for _ in range(max(CLIENTS))
+            ]
+            try:
+                for c in clients:
+                    c.wait_for_planner(10)
+                round_trips(clients[0], requests[: min(200, n)])  # warm up
+                times, rt_errors = round_trips(clients[0], requests)
+                row = {
+                    "db": db_name,
+                    "path": path,
+                    "in_process_p50_ms": local,
+                    "p50_ms": statistics.median(times) * 1e3,
+                    "p99_ms": _percentile(times, 0.99) * 1e3,
+                    "errors": rt_errors,
+                }
+                for k in CLIENTS:
+                    rate, errors = throughput(clients[:k], requests, seconds)
+                    row[f"rate_{k}"] = rate
+                    row["errors"] += errors
+                rows.append(row)
+            finally:
+                for c in clients:
+                    c.close()
+    return rows
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--dbs", default="fig4,large")
+    parser.add_argument("--paths", default="peer,zenohd")
+    parser.add_argument("--requests", type=int, default=2000)
+    parser.add_argument("--seconds", type=float, default=3.0)
+    args = parser.parse_args()
+    sys.path.insert(0, str(ROOT))
+    from service.database import write_sqlite
+    from service.database.synth import synthesize
+    from tests.zenoh_util import zenohd_binary
+
+    paths = args.paths.split(",")
+    if "zenohd" in paths and zenohd_binary() is None:
+        print("zenohd is not built (scripts/build-zenohd.sh): skipping the zenohd rows")
+        paths.remove("zenohd")
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for name in args.dbs.split(","):
+            if name == "fig4":
+                db = ROOT / "databases" / "paper_fig4.yaml"
+            else:
+                db = Path(tmp) / "large.db"
+                write_sqlite(synthesize(seed=1, **LARGE), db)  # type: ignore[arg-type]
+            rows += bench(name, db, paths, args.requests, args.seconds)
+    header = (
+        f"{'db':<6} {'path':<7} {'in-proc p50':>11} {'rtt p50':>8} {'rtt p99':>8} "
+        f"{'overhead':>9} " + " ".join(f"{f'{k} cl/s':>8}" for k in CLIENTS) + f" {'errors':>6}"
+    )
+    print(header)
+    for r in rows:
+        print(
+            f"{r['db']:<6} {r['path']:<7} {r['in_process_p50_ms']:>8.3f} ms "
+            f"{r['p50_ms']:>5.3f} ms {r['p99_ms']:>5.3f} ms "
+            f"{r['p50_ms'] - r['in_process_p50_ms']:>6.3f} ms "
+            + " ".join(f"{r[f'rate_{k}']:>8.0f}" for k in CLIENTS)
+            + f" {r['errors']:>6}"
+        )
+    print(
+        f"(rtt: one client, {args.requests} requests one after another; N cl/s: semantic plans "
+        f"per second with N clients in parallel for {args.seconds:g} s; overhead = rtt p50 - "
+        "in-process p50)"
+    )
+    print("floors: overhead p50 <= 1 ms; fig4 with 4 clients >= 2000 plans/s")
+    for r in rows:
+        if r["db"] == "fig4":
+            overhead = r["p50_ms"] - r["in_process_p50_ms"]
+            verdict = "ok" if overhead <= 1.0 and r["rate_4"] >= 2000 else "BELOW FLOOR"
+            print(
+                f"  fig4 {r['path']}: overhead {overhead:.3f} ms, 4 clients "
+                f"{r['rate_4']:.0f}/s -> {verdict}"
+            )
+
+
+if __name__ == "__main__":
+    main()
