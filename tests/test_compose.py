@@ -4,8 +4,8 @@ No container engine runs here. The second test reads compose.yaml and starts eve
 of the default profile as a local process in the same topology, translating only what a
 container provides: the `eclipse/zenoh` image becomes the local zenohd, the Baton image
 becomes `python -m clients.cli`, container paths (`/app/...`, mounted volumes) become
-repository paths, service host names become 127.0.0.1, and the router's port 7447 a free
-port. Services start in `depends_on` order, each dependency's healthcheck (the compose one,
+repository paths, service host names become 127.0.0.1, and every published port (the
+router's 7447, the viewer's) a free port. Services start in `depends_on` order, each dependency's healthcheck (the compose one,
 translated the same way) passing first. Then a plan request goes through the router.
 """
 
@@ -81,23 +81,30 @@ def test_compose_topology_and_healthchecks():
 
 # ---------------------------------------------------------------- compose as local processes
 class Translation:
-    """Container paths, host names and the router port, mapped to this machine."""
+    """Container paths, host names and published ports, mapped to this machine."""
 
     def __init__(self, services: dict[str, Any], tmp: Path) -> None:
-        self.port = free_port()
         self.tmp = tmp
         self.hosts = set(services)
+        published = {ROUTER_PORT}
         self.paths: dict[str, Path] = {"/app": ROOT}  # the Dockerfile's WORKDIR holds the repo
         for service in services.values():
             for volume in service.get("volumes", []):
                 host, container = volume.split(":")[:2]
                 self.paths[container] = (ROOT / host).resolve()
+            for mapping in service.get("ports", []):
+                published.add(int(str(mapping).rsplit(":", 1)[-1].split("/")[0]))
+        self.ports = {port: free_port() for port in published}
+        self.port = self.ports[ROUTER_PORT]
 
     def text(self, value: str) -> str:
-        for host in self.hosts:
-            value = re.sub(rf"\b{host}:{ROUTER_PORT}\b", f"127.0.0.1:{self.port}", value)
-        value = value.replace(f"0.0.0.0:{ROUTER_PORT}", f"127.0.0.1:{self.port}")
-        value = value.replace(f"127.0.0.1 {ROUTER_PORT}", f"127.0.0.1 {self.port}")
+        if value.isdigit() and int(value) in self.ports:
+            return str(self.ports[int(value)])
+        for old, new in self.ports.items():
+            for host in self.hosts:
+                value = re.sub(rf"\b{host}:{old}\b", f"127.0.0.1:{new}", value)
+            value = value.replace(f"0.0.0.0:{old}", f"127.0.0.1:{new}")
+            value = value.replace(f"127.0.0.1 {old}", f"127.0.0.1 {new}")
         for container, host in sorted(self.paths.items(), key=lambda kv: -len(kv[0])):
             if value == container or value.startswith(container + "/"):
                 path = host / value[len(container) :].lstrip("/")
