@@ -164,15 +164,21 @@ class PlannerClient:
 
     def _candidates(self, tried: set[str]) -> list[str]:
         """Live replicas not yet tried for this request, round-robin, avoided ones last."""
-        now = time.monotonic()
         with self._lock:
-            live = [r for r in self._live if r not in tried]
-            avoid = dict(self._avoid_until)
-        if not live:
-            return []
+            live = [r for r in self._live if r not in tried] if tried else list(self._live)
+            avoid = None
+            if self._avoid_until:
+                now = time.monotonic()
+                for r in [r for r, t in self._avoid_until.items() if t <= now]:
+                    del self._avoid_until[r]
+                avoid = dict(self._avoid_until)
+        if len(live) <= 1:
+            return live
         k = next(self._turn) % len(live)
         rotated = live[k:] + live[:k]
-        return sorted(rotated, key=lambda r: avoid.get(r, 0.0) > now)
+        if not avoid:
+            return rotated
+        return sorted(rotated, key=lambda r: r in avoid)
 
     def _avoid(self, replica: str) -> None:
         with self._lock:
@@ -274,14 +280,15 @@ class PlannerClient:
         took the request but did not reply in time.
         """
 
+        body = request.model_dump_json(exclude_none=True).encode()
+
         def payload(remaining: float) -> bytes:
-            r = request
-            if request.timeout_s is None:
-                # a little less than what is left, so the planner's 'timeout' reply arrives
-                # before our own query times out
-                budget = max(remaining - min(0.1, 0.1 * remaining), 1e-3)
-                r = request.model_copy(update={"timeout_s": budget})
-            return r.model_dump_json(exclude_none=True).encode()
+            if request.timeout_s is not None:
+                return body
+            # A little less than what is left, so that the planner's 'timeout' reply arrives
+            # before our own query times out. Spliced into the JSON object: no second dump.
+            budget = max(remaining - min(0.1, 0.1 * remaining), 1e-3)
+            return b'{"timeout_s":%.6f,%s' % (budget, body[1:])
 
         outcome = self._request("plan", payload, timeout, retry_reply=_is_unavailable)
         try:

@@ -459,8 +459,8 @@ class PlannerNode:
         assert self._pub_semantic is not None and self._pub_cartesian is not None
         try:
             # Nobody subscribed: skip building the publication (matching_status is local).
-            to_semantic = self._pub_semantic.matching_status
-            to_cartesian = plan.cartesian is not None and self._pub_cartesian.matching_status
+            to_semantic = _has_subscribers(self._pub_semantic)
+            to_cartesian = plan.cartesian is not None and _has_subscribers(self._pub_cartesian)
             if to_semantic or to_cartesian:
                 publication = PlanPublication.model_construct(
                     request_id=request.request_id,
@@ -559,6 +559,13 @@ class PlannerNode:
                     self._graph_cache.pop(next(iter(self._graph_cache)))
                 self._graph_cache[cache_key] = payload
         self._reply_bytes(query, key, payload)
+
+
+def _has_subscribers(publisher: zenoh.Publisher) -> bool:
+    """Whether any subscriber matches (``matching_status`` is a MatchingStatus object in
+    zenoh-python 1.10, despite its stub saying bool)."""
+    status = publisher.matching_status
+    return bool(getattr(status, "matching", status))
 
 
 def serve(
