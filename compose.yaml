@@ -42,7 +42,7 @@ services:
     environment:
       <<: *baton-zenoh
       BATON_DB: /app/databases/paper_fig4.yaml
-      BATON_WORKERS: "4"
+      BATON_WORKERS: "2"
     volumes:
       # Edit the databases on the host: the planner reloads a changed file by itself.
       - ./databases:/app/databases:ro

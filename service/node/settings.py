@@ -44,8 +44,10 @@ class NodeSettings(BaseModel):
     prefix: Annotated[str, AfterValidator(_prefix)] = "baton"
     planner_id: Annotated[str, AfterValidator(_planner_id)] | None = None
     """Replica id in ``PREFIX/alive/planner/<id>``; unset: the Zenoh session id."""
-    workers: Annotated[int, Field(ge=1, le=256)] = 4
-    """Threads serving semantic requests (and graph queries)."""
+    workers: Annotated[int, Field(ge=1, le=256)] = 2
+    """Threads draining each plan queryable and planning semantic requests. Semantic planning
+    holds the GIL, so more threads overlap only Zenoh I/O; beyond 2 they mostly add thread
+    switches (measured: ~30% more CPU per request at 4)."""
     cartesian_workers: Annotated[int, Field(ge=1, le=64)] = 1
     """Threads serving cartesian requests; separate, so a slow one never delays semantic ones."""
     queue_limit: Annotated[int, Field(ge=1)] = 1024
