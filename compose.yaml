@@ -38,11 +38,11 @@ services:
   planner:
     build: .
     image: baton:latest
-    command: ["serve"]
+    command: ["--log-level", "INFO", "serve"]
     environment:
       <<: *baton-zenoh
       BATON_DB: /app/databases/paper_fig4.yaml
-      BATON_WORKERS: "4"
+      BATON_WORKERS: "2"
     volumes:
       # Edit the databases on the host: the planner reloads a changed file by itself.
       - ./databases:/app/databases:ro
