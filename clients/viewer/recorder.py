@@ -49,6 +49,7 @@ class ObjectView:
 @dataclass
 class RecorderStats:
     plans: int = 0
+    """Distinct plans logged (the semantic and cartesian publications of one plan count once)."""
     cartesian_plans: int = 0
     events: int = 0
     state_frames: int = 0
@@ -56,6 +57,17 @@ class RecorderStats:
     last_cartesian: CartesianSummary | None = None
     graphs: dict[str, int] = field(default_factory=dict)
     """Nodes logged per object graph."""
+
+
+def _plan_key(publication: PlanPublication) -> tuple[object, ...]:
+    plan = publication.plan
+    return (
+        publication.planner_id,
+        publication.request_id,
+        publication.object,
+        plan.cost,
+        tuple(str(s) for s in plan.states),
+    )
 
 
 class Recorder:
@@ -74,6 +86,7 @@ class Recorder:
         self.objects: dict[str, ObjectView] = {}
         self.stats = RecorderStats()
         self._workspaces_logged = False
+        self._last_plan_key: tuple[object, ...] | None = None
         self._execution = ExecutionLogger(rec, scene)
 
     # ------------------------------------------------------------------ start
@@ -175,17 +188,22 @@ class Recorder:
             planner_id=publication.planner_id,
         )
         view = self._view_for(publication.object, publication.database_version, wall_time)
-        log_plan_text(self.rec, message, wall_time=wall_time)
-        if view is not None and publication.plan.states:
-            log_plan_on_graph(
-                self.rec,
-                publication.object,
-                view.layout,
-                publication.plan.states,
-                publication.plan.filtered_arcs,
-                wall_time=wall_time,
-            )
-        self.stats.plans += 1
+        # A cartesian plan is published twice, on plans/semantic without its cartesian part
+        # and on plans/cartesian whole: its states and actions are logged once.
+        key = _plan_key(publication)
+        if key != self._last_plan_key:
+            self._last_plan_key = key
+            log_plan_text(self.rec, message, wall_time=wall_time)
+            if view is not None and publication.plan.states:
+                log_plan_on_graph(
+                    self.rec,
+                    publication.object,
+                    view.layout,
+                    publication.plan.states,
+                    publication.plan.filtered_arcs,
+                    wall_time=wall_time,
+                )
+            self.stats.plans += 1
         if publication.plan.cartesian is not None:
             shape = self._object_shape(publication.object, view.graph if view else None)
             summary = log_cartesian_plan(

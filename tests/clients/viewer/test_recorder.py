@@ -192,3 +192,18 @@ def test_a_database_gives_workspaces_before_any_plan(recording, vito_db) -> None
     r = read_recording(path)
     assert len(r.under("/world/workspaces")) == 3
     assert r.last("/world/workspaces/middle", "LineStrips3D:labels")[0] == "Middle"
+
+
+def test_a_plan_published_semantic_then_cartesian_is_listed_once(recording, vito_planner) -> None:
+    rec, path = recording
+    recorder = Recorder(rec, graph_source=vito_planner.graph)
+    plan = with_cartesian(_plan(vito_planner))
+    semantic = publication(plan.model_copy(update={"cartesian": None}))
+    recorder.on_plan(semantic.model_copy(update={"level": "cartesian"}), wall_time=1000.0)
+    recorder.on_plan(publication(plan), wall_time=1000.1)
+    finish(rec)
+    r = read_recording(path)
+    texts = [t[0] for t in r.rows("/log/plans", "TextLog:text")]
+    assert sum(1 for t in texts if t.startswith("cartesian plan r1")) == 1
+    assert sum(1 for t in texts if t.startswith("  step")) == len(plan.cartesian.steps)
+    assert recorder.stats.plans == 1 and recorder.stats.cartesian_plans == 1
