@@ -39,6 +39,13 @@ def node_id(state: State) -> str:
     return str(state)
 
 
+def graph_width(lay: GraphLayout) -> float:
+    """Horizontal room a logged graph takes, its row legend included."""
+    if not len(lay.positions):
+        return 0.0
+    return float(lay.positions[:, 0].max() - lay.positions[:, 0].min()) + 0.6 * COLUMN_SPACING
+
+
 @dataclass(frozen=True)
 class GraphLayout:
     """Where each node of a graph is drawn: a column per workspace, a row per (hand, grasp)."""
@@ -52,7 +59,8 @@ class GraphLayout:
     def position_of(self, nid: str) -> list[float]:
         i = self.index.get(nid)
         if i is None:  # a state the graph does not have: drawn apart, below the graph
-            return [0.0, float(self.positions[:, 1].max(initial=0.0) + 2 * ROW_SPACING)]
+            x = float(self.positions[:, 0].min(initial=0.0))
+            return [x, float(self.positions[:, 1].max(initial=0.0) + 2 * ROW_SPACING)]
         return [float(self.positions[i, 0]), float(self.positions[i, 1])]
 
 
@@ -120,7 +128,8 @@ def short_labels(info: GraphInfo) -> dict[tuple[str, str], str]:
     return out
 
 
-def layout(info: GraphInfo) -> GraphLayout:
+def layout(info: GraphInfo, *, x_offset: float = 0.0) -> GraphLayout:
+    """Grid positions; ``x_offset`` shifts the graph right (several objects side by side)."""
     columns = {w: i for i, w in enumerate(workspace_order(info))}
     rows: dict[tuple[str, str], int] = {}
     grasps = {(n.state.end_effector, n.state.grasp) for n in info.nodes}
@@ -133,7 +142,7 @@ def layout(info: GraphInfo) -> GraphLayout:
     positions = np.array(
         [
             [
-                columns[n.state.workspace] * COLUMN_SPACING,
+                x_offset + columns[n.state.workspace] * COLUMN_SPACING,
                 rows[(n.state.end_effector, n.state.grasp)] * ROW_SPACING,
             ]
             for n in info.nodes
@@ -149,9 +158,9 @@ def layout(info: GraphInfo) -> GraphLayout:
     )
 
 
-def log_graph(rec: rr.RecordingStream, info: GraphInfo) -> GraphLayout:
+def log_graph(rec: rr.RecordingStream, info: GraphInfo, *, x_offset: float = 0.0) -> GraphLayout:
     """Log the whole graph of ``info.object`` (static) and return its layout."""
-    lay = layout(info)
+    lay = layout(info, x_offset=x_offset)
 
     def nodes(show_labels: bool) -> rr.GraphNodes:
         return rr.GraphNodes(
@@ -199,7 +208,8 @@ def _log_legend(rec: rr.RecordingStream, info: GraphInfo, lay: GraphLayout) -> N
         rows[key] = (y, f"{node.state.end_effector} {lay.labels[i]}", lay.colors[i])
         columns[node.state.workspace] = x
     ids = [f"row {k}" for k in rows] + [f"column {w}" for w in columns]
-    positions = [[-0.6 * COLUMN_SPACING, y] for y, _, _ in rows.values()] + [
+    left = float(lay.positions[:, 0].min(initial=0.0))
+    positions = [[left - 0.6 * COLUMN_SPACING, y] for y, _, _ in rows.values()] + [
         [x, -ROW_SPACING] for x in columns.values()
     ]
     labels = [label for _, label, _ in rows.values()] + [names.get(w, w) for w in columns]

@@ -17,7 +17,13 @@ import rerun as rr
 
 from clients.viewer import colors, entities
 from clients.viewer.execution import ExecutionLogger, log_event
-from clients.viewer.graph import GraphLayout, log_graph, log_plan_on_graph
+from clients.viewer.graph import (
+    COLUMN_SPACING,
+    GraphLayout,
+    graph_width,
+    log_graph,
+    log_plan_on_graph,
+)
 from clients.viewer.kinematics import SceneModel
 from clients.viewer.objects import object_geoms
 from clients.viewer.plans import CartesianSummary, PlanMessage, log_cartesian_plan, log_plan_text
@@ -87,6 +93,8 @@ class Recorder:
         self.stats = RecorderStats()
         self._workspaces_logged = False
         self._last_plan_key: tuple[object, ...] | None = None
+        self._graph_x: dict[str, float] = {}
+        self._next_graph_x = 0.0
         self._execution = ExecutionLogger(rec, scene)
 
     # ------------------------------------------------------------------ start
@@ -135,7 +143,15 @@ class Recorder:
         database_version: str | None = None,
         wall_time: float | None = None,
     ) -> ObjectView:
-        layout = log_graph(self.rec, graph)
+        # Each object's graph gets its own place, right of the ones shown before.
+        x_offset = self._graph_x.get(graph.object)
+        if x_offset is None:
+            x_offset = self._next_graph_x
+        layout = log_graph(self.rec, graph, x_offset=x_offset)
+        self._graph_x[graph.object] = x_offset
+        self._next_graph_x = max(
+            self._next_graph_x, x_offset + graph_width(layout) + 2 * COLUMN_SPACING
+        )
         if graph.workspaces and not self._workspaces_logged:
             self._log_workspaces(graph.workspaces)
         ee_colors = colors.end_effector_colors(

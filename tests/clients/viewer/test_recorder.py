@@ -207,3 +207,25 @@ def test_a_plan_published_semantic_then_cartesian_is_listed_once(recording, vito
     assert sum(1 for t in texts if t.startswith("cartesian plan r1")) == 1
     assert sum(1 for t in texts if t.startswith("  step")) == len(plan.cartesian.steps)
     assert recorder.stats.plans == 1 and recorder.stats.cartesian_plans == 1
+
+
+def test_graphs_of_two_objects_sit_side_by_side(recording) -> None:
+    from service.database.synth import synthesize
+    from service.planner import Planner
+
+    db = synthesize(
+        arms=2, surfaces=1, grid=(1, 3), grasps_per_end_effector=2,
+        transition_density=0.5, seed=1, objects=2,
+    )  # fmt: skip
+    planner = Planner(db, version="synth")
+    rec, path = recording
+    recorder = Recorder(rec)
+    a, b = (o.id for o in db.objects)
+    recorder.show_graph(planner.graph(a))
+    recorder.show_graph(planner.graph(b))
+    recorder.show_graph(planner.graph(a))  # shown again (a reload): same place
+    finish(rec)
+    r = read_recording(path)
+    xs = {o: [p[0] for p in r.last(f"/graph/{o}/moves", "GraphNodes:positions")] for o in (a, b)}
+    assert max(xs[a]) < min(xs[b])
+    assert len(r.last(f"/graph/{b}/moves", "GraphNodes:node_ids")) == planner.graph_of(b).num_states
