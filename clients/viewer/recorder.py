@@ -17,7 +17,13 @@ import rerun as rr
 
 from clients.viewer import colors, entities
 from clients.viewer.execution import ExecutionLogger, log_event
-from clients.viewer.graph import GraphLayout, log_graph, log_plan_on_graph
+from clients.viewer.graph import (
+    COLUMN_SPACING,
+    GraphLayout,
+    graph_width,
+    log_graph,
+    log_plan_on_graph,
+)
 from clients.viewer.kinematics import SceneModel
 from clients.viewer.objects import object_geoms
 from clients.viewer.plans import CartesianSummary, PlanMessage, log_cartesian_plan, log_plan_text
@@ -49,6 +55,7 @@ class ObjectView:
 @dataclass
 class RecorderStats:
     plans: int = 0
+    """Distinct plans logged (the semantic and cartesian publications of one plan count once)."""
     cartesian_plans: int = 0
     events: int = 0
     state_frames: int = 0
@@ -56,6 +63,17 @@ class RecorderStats:
     last_cartesian: CartesianSummary | None = None
     graphs: dict[str, int] = field(default_factory=dict)
     """Nodes logged per object graph."""
+
+
+def _plan_key(publication: PlanPublication) -> tuple[object, ...]:
+    plan = publication.plan
+    return (
+        publication.planner_id,
+        publication.request_id,
+        publication.object,
+        plan.cost,
+        tuple(str(s) for s in plan.states),
+    )
 
 
 class Recorder:
@@ -74,6 +92,9 @@ class Recorder:
         self.objects: dict[str, ObjectView] = {}
         self.stats = RecorderStats()
         self._workspaces_logged = False
+        self._last_plan_key: tuple[object, ...] | None = None
+        self._graph_x: dict[str, float] = {}
+        self._next_graph_x = 0.0
         self._execution = ExecutionLogger(rec, scene)
 
     # ------------------------------------------------------------------ start
@@ -122,7 +143,15 @@ class Recorder:
         database_version: str | None = None,
         wall_time: float | None = None,
     ) -> ObjectView:
-        layout = log_graph(self.rec, graph)
+        # Each object's graph gets its own place, right of the ones shown before.
+        x_offset = self._graph_x.get(graph.object)
+        if x_offset is None:
+            x_offset = self._next_graph_x
+        layout = log_graph(self.rec, graph, x_offset=x_offset)
+        self._graph_x[graph.object] = x_offset
+        self._next_graph_x = max(
+            self._next_graph_x, x_offset + graph_width(layout) + 2 * COLUMN_SPACING
+        )
         if graph.workspaces and not self._workspaces_logged:
             self._log_workspaces(graph.workspaces)
         ee_colors = colors.end_effector_colors(
@@ -175,17 +204,22 @@ class Recorder:
             planner_id=publication.planner_id,
         )
         view = self._view_for(publication.object, publication.database_version, wall_time)
-        log_plan_text(self.rec, message, wall_time=wall_time)
-        if view is not None and publication.plan.states:
-            log_plan_on_graph(
-                self.rec,
-                publication.object,
-                view.layout,
-                publication.plan.states,
-                publication.plan.filtered_arcs,
-                wall_time=wall_time,
-            )
-        self.stats.plans += 1
+        # A cartesian plan is published twice, on plans/semantic without its cartesian part
+        # and on plans/cartesian whole: its states and actions are logged once.
+        key = _plan_key(publication)
+        if key != self._last_plan_key:
+            self._last_plan_key = key
+            log_plan_text(self.rec, message, wall_time=wall_time)
+            if view is not None and publication.plan.states:
+                log_plan_on_graph(
+                    self.rec,
+                    publication.object,
+                    view.layout,
+                    publication.plan.states,
+                    publication.plan.filtered_arcs,
+                    wall_time=wall_time,
+                )
+            self.stats.plans += 1
         if publication.plan.cartesian is not None:
             shape = self._object_shape(publication.object, view.graph if view else None)
             summary = log_cartesian_plan(
