@@ -146,3 +146,17 @@ class MotionCancelled(NoPathFound):
 
     def __init__(self, message: str, *, details: dict[str, Any] | None = None) -> None:
         super().__init__(message, reason="timeout", details=details)
+
+
+class PhysicsError(BatonError):
+    """The simulation became unstable: a MuJoCo warning (bad qacc, contact buffer full, ...)
+    or a non-finite state. Raised at the step boundary, as dm_control does."""
+
+    code: ErrorCode = "internal"
+
+
+class ExecutionRejected(BatonError):
+    """A plan the executor will not run: malformed for the scene, or its start does not
+    match the robot's and the object's current state, or the executor is busy."""
+
+    code: ErrorCode = "invalid_request"

@@ -6,8 +6,8 @@ from typing import Annotated, Literal
 
 from pydantic import Field
 
-from schemas.cartesian import CartesianPlan
-from schemas.common import FiniteFloat, Id, NonNegative, Pose, Strict
+from schemas.cartesian import CartesianPlan, StepKind
+from schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, Strict, Vector3
 from schemas.wire import Plan
 
 EventKind = Literal[
@@ -23,6 +23,21 @@ EventKind = Literal[
     "stopped",
     "error",
 ]
+
+FailureKind = Literal[
+    "dropped",  # the object is not in the hand that should hold it
+    "slipped",  # the object is in the hand but far from where the plan expects it
+    "not_released",  # a hand still touches the object after opening / retreating
+    "misplaced",  # the object is free but not where the plan expects it
+    "physics",  # the simulation became unstable (schemas.errors.PhysicsError)
+    "stopped",  # a stop query halted the robot
+    "mismatch",  # the plan's start is not the robot's / object's current state
+    "invalid",  # the plan is malformed for this scene
+    "busy",  # another plan is running
+    "planner",  # the replan request failed
+    "gave_up",  # the replan budget is used up
+]
+"""Why a plan was rejected or a step failed (``ExecutionEvent.reason``)."""
 
 
 class ExecuteRequest(Strict):
@@ -62,6 +77,35 @@ class ExecutionEvent(Strict):
     message: str = ""
     object_pose: Pose | None = None
     attempt: int = 0
+    reason: FailureKind | None = None
+    """Set on ``plan_rejected``, ``step_failed``, ``plan_failed``, ``stopped``, ``error``."""
+    executor_id: str | None = None
+
+
+class ExecutorAck(Strict):
+    """Reply of the executor's queryables (``run``, ``stop``, ``inject``), sent at once."""
+
+    ok: bool
+    plan_id: str | None = None
+    message: str = ""
+    reason: FailureKind | None = None
+    executor_id: str | None = None
+
+
+class FailureInjection(Strict):
+    """Body of ``PREFIX/execution/inject`` (only with ``baton execute --test-hooks``):
+    push the object during a chosen step of the next or current plan, once."""
+
+    step_index: Annotated[int, Field(ge=0)] | None = None
+    """Index into the plan's steps; ``None``: the first step of kind ``step_kind``."""
+    step_kind: StepKind | None = None
+    at_fraction: Annotated[float, Field(ge=0.0, le=1.0)] = 0.5
+    """When during the step's motion (0 start, 1 end) the push begins."""
+    force: Vector3
+    """Force on the object (N, world frame)."""
+    point: Vector3 = (0.0, 0.0, 0.0)
+    """Where the force acts, in the object's frame (m from its centre of mass frame)."""
+    duration_s: Positive = 0.05
 
 
 class ExecuteCartesian(Strict):

@@ -35,7 +35,8 @@ DEFAULT_DIR = Path(__file__).resolve().parent / "json"
 def rendered() -> dict[str, str]:
     """File name -> JSON text of every exported schema."""
     return {
-        f"{name}.schema.json": json.dumps(model.model_json_schema(), indent=2, sort_keys=True) + "\n"
+        f"{name}.schema.json": json.dumps(model.model_json_schema(), indent=2, sort_keys=True)
+        + "\n"
         for name, model in EXPORTED.items()
     }
 
