@@ -112,3 +112,11 @@ class ExecuteCartesian(Strict):
     """A bare cartesian plan to run (testing and replay)."""
 
     plan: CartesianPlan
+
+
+class ResetRequest(Strict):
+    """Body of ``PREFIX/execution/reset``: the robot back to keyframe ``home``, hands open,
+    each listed object placed at its pose (then left to settle). A simulation set-up, never
+    part of executing a plan; refused while one runs."""
+
+    objects: dict[Id, Pose] = Field(default_factory=dict)

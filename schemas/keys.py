@@ -51,6 +51,27 @@ class Keys:
         return f"{self.prefix}/execution/run"
 
     @property
+    def execution_stop(self) -> str:
+        return f"{self.prefix}/execution/stop"
+
+    @property
+    def execution_reset(self) -> str:
+        """Simulation set-up: robot home, objects placed (refused while a plan runs)."""
+        return f"{self.prefix}/execution/reset"
+
+    @property
+    def execution_inject(self) -> str:
+        """Failure injection (served only by ``baton execute --test-hooks``)."""
+        return f"{self.prefix}/execution/inject"
+
+    @property
+    def alive_executors(self) -> str:
+        return f"{self.prefix}/alive/executor/*"
+
+    def alive_executor(self, executor_id: str) -> str:
+        return f"{self.prefix}/alive/executor/{executor_id}"
+
+    @property
     def alive_planners(self) -> str:
         """Matches the liveliness token of every planner replica of the cell."""
         return f"{self.prefix}/alive/planner/*"

@@ -423,9 +423,9 @@ class Executor:
         run.trail = [(self.sim.time, self.sim.arm_targets())]
         for k, step in enumerate(cart.steps):
             run.step_index = k
+            self._save_good_state()
             self._emit("step_started", step=(k, step), attempt=attempt)
             injection = self._take_injection(k, step)
-            self._save_good_state()
             try:
                 completed = run_step(
                     self.sim,
@@ -482,6 +482,7 @@ class Executor:
     # ------------------------------------------------------------ between chunks
     def _between(self) -> bool:
         sim = self.sim
+        self._save_good_state()  # the chunk just passed Simulation.check
         run = self._run
         if run is not None and (not run.trail or sim.time - run.trail[-1][0] >= RETRACE_SAMPLE_S):
             run.trail.append((sim.time, sim.arm_targets()))
