@@ -182,7 +182,7 @@ class PlanBuilder:
             cartesian=CartesianPlan(
                 scene="gantry",
                 seed=0,
-                object_poses=self.poses + [self.object],
+                object_poses=[*self.poses, self.object],
                 initial_joints=dict(HOME),
                 steps=self.steps,
             ),
@@ -237,7 +237,7 @@ def handoff_plan(start=START, middle=MIDDLE, target=TARGET) -> Plan:
 def pick_place_plan(start=START, target=None) -> Plan:
     """The right hand picks from the top and places elsewhere on its side of the table."""
     start = np.asarray(start, float)
-    target = np.asarray(target if target is not None else start + [0.0, 0.12, 0.0], float)
+    target = np.asarray(target if target is not None else start + np.array([0.0, 0.12, 0.0]), float)
     b = PlanBuilder(start)
     top = np.array([0.0, 0.0, 0.07])
     up = np.array([0.0, 0.0, 0.12])
@@ -248,7 +248,7 @@ def pick_place_plan(start=START, target=None) -> Plan:
     b.move("lift", "right_hand", lifted + top, "right_hand", obj=lifted)
     above = target + np.array([0.0, 0.0, 0.15])
     b.move("carry", "right_hand", above + top, "right_hand", obj=above, duration=1.2)
-    b.move("lower", "right_hand", target + top + [0, 0, 0.002], "right_hand", obj=target)
+    b.move("lower", "right_hand", target + top + np.array([0, 0, 0.002]), "right_hand", obj=target)
     b.hand("open", "right_hand", 0.0, "table", action=1)
     b.move("retreat", "right_hand", target + top + up, "table", action=1)
     b.move("move", "right_hand", RIGHT_HOME + RIGHT_SITE, "table", action=1)

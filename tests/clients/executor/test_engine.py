@@ -45,7 +45,9 @@ def test_pick_and_place_reaches_the_target(sim, recorder, make_executor):
 def test_handoff_leaves_only_the_receiver_touching(sim, recorder, make_executor):
     plan = gantry.handoff_plan()
     steps = plan.cartesian.steps
-    retreat = next(k for k, s in enumerate(steps) if s.kind == "retreat" and s.holder == "left_hand")
+    retreat = next(
+        k for k, s in enumerate(steps) if s.kind == "retreat" and s.holder == "left_hand"
+    )
     seen = {}
 
     def after_step(event, sim_):
@@ -68,7 +70,7 @@ def test_handoff_leaves_only_the_receiver_touching(sim, recorder, make_executor)
 
 def test_a_mismatched_object_pose_is_rejected_and_nothing_moves(sim, recorder, make_executor):
     ex = make_executor()
-    plan = gantry.pick_place_plan(start=gantry.START + [0.0, 0.08, 0.0])
+    plan = gantry.pick_place_plan(start=gantry.START + np.array([0.0, 0.08, 0.0]))
     qpos, t = sim.data.qpos.copy(), sim.time
     ack = ex.submit(ExecuteRequest(object="cylinder", plan=plan))
     assert not ack.ok and ack.reason == "mismatch"
@@ -116,18 +118,28 @@ def test_malformed_plans_are_rejected(sim, recorder, make_executor, breaking, ex
     traj = plan.cartesian.steps[1].trajectory
     if breaking == "unknown_joint":
         plan = _with_step(
-            plan, 1, trajectory=traj.model_copy(update={"joint_names": ["right_x", "elbow", "right_z"]})
+            plan,
+            1,
+            trajectory=traj.model_copy(update={"joint_names": ["right_x", "elbow", "right_z"]}),
         )
     elif breaking == "jump":
         rows = [[p[0], p[1] + 0.3, p[2]] for p in traj.positions]
-        plan = _with_step(plan, 1, trajectory=JointTrajectory(joint_names=traj.joint_names, times=traj.times, positions=rows))
+        plan = _with_step(
+            plan,
+            1,
+            trajectory=JointTrajectory(
+                joint_names=traj.joint_names, times=traj.times, positions=rows
+            ),
+        )
     elif breaking == "unknown_hand":
         step = plan.cartesian.steps[2]
         plan = _with_step(plan, 2, hand=[step.hand[0].model_copy(update={"end_effector": "tail"})])
     elif breaking == "no_cartesian":
         plan = plan.model_copy(update={"cartesian": None})
     elif breaking == "other_scene":
-        plan = plan.model_copy(update={"cartesian": plan.cartesian.model_copy(update={"scene": "vito"})})
+        plan = plan.model_copy(
+            update={"cartesian": plan.cartesian.model_copy(update={"scene": "vito"})}
+        )
     elif breaking == "unknown_object":
         obj = "cube"
     qpos = sim.data.qpos.copy()
@@ -166,11 +178,19 @@ def test_stop_halts_the_arms(sim, recorder, make_executor):
     assert np.allclose(sim.data.qpos[sim.rig.arm_qpos], held, atol=2e-3)
 
 
-def test_a_push_is_detected_and_the_plan_replanned_from_the_observed_pose(sim, recorder, make_executor):
+def test_a_push_is_detected_and_the_plan_replanned_from_the_observed_pose(
+    sim, recorder, make_executor
+):
     ex = make_executor()
     plan = gantry.pick_place_plan()
     ex.inject(
-        FailureInjection(step_kind="close", at_fraction=0.0, force=(4.0, 0.0, 0.0), point=(0, 0, -0.1), duration_s=0.1)
+        FailureInjection(
+            step_kind="close",
+            at_fraction=0.0,
+            force=(4.0, 0.0, 0.0),
+            point=(0, 0, -0.1),
+            duration_s=0.1,
+        )
     )
     _run(ex, plan)
     kinds = recorder.kinds()
@@ -190,7 +210,13 @@ def test_a_push_is_detected_and_the_plan_replanned_from_the_observed_pose(sim, r
 def test_the_executor_gives_up_after_max_replans(sim, recorder, make_executor):
     ex = make_executor(max_replans=0)
     ex.inject(
-        FailureInjection(step_kind="close", at_fraction=0.0, force=(4.0, 0.0, 0.0), point=(0, 0, -0.1), duration_s=0.1)
+        FailureInjection(
+            step_kind="close",
+            at_fraction=0.0,
+            force=(4.0, 0.0, 0.0),
+            point=(0, 0, -0.1),
+            duration_s=0.1,
+        )
     )
     _run(ex, gantry.pick_place_plan())
     last = recorder.events[-1]
@@ -207,7 +233,13 @@ def test_a_failed_replan_ends_the_plan_with_the_planners_reason(sim, recorder, m
 
     ex = make_executor(replanner=refuse)
     ex.inject(
-        FailureInjection(step_kind="close", at_fraction=0.0, force=(4.0, 0.0, 0.0), point=(0, 0, -0.1), duration_s=0.1)
+        FailureInjection(
+            step_kind="close",
+            at_fraction=0.0,
+            force=(4.0, 0.0, 0.0),
+            point=(0, 0, -0.1),
+            duration_s=0.1,
+        )
     )
     _run(ex, gantry.pick_place_plan())
     last = recorder.events[-1]
