@@ -367,10 +367,14 @@ class Executor:
     def _replan(self, run: _Run, attempt: int) -> Plan | None:
         assert self._replanner is not None
         observed = self.sim.object_pose(run.object_id)
+        joints = dict(
+            zip(self.sim.rig.arm_joint_names, self.sim.arm_positions().tolist(), strict=True)
+        )
         request = PlanRequest(
             request_id=f"{run.plan_id}-replan-{attempt}",
             object=run.object_id,
             start=Endpoint(pose=observed),
+            start_joints=joints,
             target=Endpoint(pose=run.target),
             level="cartesian",
             seed=attempt,

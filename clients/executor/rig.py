@@ -28,9 +28,11 @@ class HandSpec:
     end_effector: str
     site: str
     arm_joints: tuple[str, ...]
-    actuator: str
-    ctrl_open: float
-    ctrl_closed: float
+    actuators: tuple[str, ...]
+    ctrl_open: tuple[float, ...]
+    ctrl_closed: tuple[float, ...]
+    finger_geoms: tuple[str, ...] = ()
+    """Geoms touching a grasped object; empty: the geoms of the bodies moved by hand joints."""
 
 
 @dataclass(frozen=True)
@@ -52,9 +54,9 @@ class HandRig:
     arm_joints: tuple[str, ...]
     arm_qpos: IntArray
     arm_actuators: IntArray
-    actuator: int
-    ctrl_open: float
-    ctrl_closed: float
+    actuators: IntArray
+    ctrl_open: NDArray[np.float64]
+    ctrl_closed: NDArray[np.float64]
     geoms: frozenset[int]
     """Every geom of the hand: the site's body and the bodies below it."""
     finger_geoms: frozenset[int]
@@ -197,28 +199,38 @@ def build_rig(
                 )
             qpos_of_joint[jname] = int(model.jnt_qposadr[j])
             joints.append(jname)
-        actuator = _id(
-            model, mujoco.mjtObj.mjOBJ_ACTUATOR, spec.actuator, f"actuator of {spec.end_effector}"
-        )
+        if not (len(spec.actuators) == len(spec.ctrl_open) == len(spec.ctrl_closed) > 0):
+            raise SceneError(
+                f"hand {spec.end_effector} needs one open and one closed control per actuator"
+            )
+        actuators = [
+            _id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, a, f"actuator of {spec.end_effector}")
+            for a in spec.actuators
+        ]
         hand_body = int(model.site_bodyid[site])
         bodies = _subtree_bodies(model, hand_body)
-        finger_bodies = {b for b in bodies if b != hand_body and int(model.body_jntnum[b]) > 0}
-        finger_bodies = (
-            set().union(*(_subtree_bodies(model, b) for b in finger_bodies))
-            if finger_bodies
-            else set()
-        )
+        if spec.finger_geoms:
+            finger_geoms = frozenset(
+                _id(model, mujoco.mjtObj.mjOBJ_GEOM, g, f"finger geom of {spec.end_effector}")
+                for g in spec.finger_geoms
+            )
+        else:
+            moving = {b for b in bodies if b != hand_body and int(model.body_jntnum[b]) > 0}
+            fingers: set[int] = set()
+            for b in moving:
+                fingers |= _subtree_bodies(model, b)
+            finger_geoms = _geoms_of(model, fingers)
         hand_rigs[spec.end_effector] = HandRig(
             end_effector=spec.end_effector,
             site=site,
             arm_joints=tuple(joints),
             arm_qpos=np.array([qpos_of_joint[j] for j in joints], dtype=np.int64),
             arm_actuators=np.array([actuator_of_joint[j] for j in joints], dtype=np.int64),
-            actuator=actuator,
-            ctrl_open=float(spec.ctrl_open),
-            ctrl_closed=float(spec.ctrl_closed),
-            geoms=_geoms_of(model, bodies),
-            finger_geoms=_geoms_of(model, finger_bodies),
+            actuators=np.array(actuators, dtype=np.int64),
+            ctrl_open=np.array(spec.ctrl_open, dtype=float),
+            ctrl_closed=np.array(spec.ctrl_closed, dtype=float),
+            geoms=_geoms_of(model, bodies) | finger_geoms,
+            finger_geoms=finger_geoms,
         )
         all_joints.extend(joints)
     surface_rigs = {

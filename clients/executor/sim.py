@@ -77,7 +77,7 @@ class Simulation:
             self._place(obj_id, pose)
         self.hold_current()
         for hand in self.rig.hands.values():
-            d.ctrl[hand.actuator] = hand.ctrl_open
+            d.ctrl[hand.actuators] = hand.ctrl_open
             self._closures[hand.end_effector] = 0.0
         mujoco.mj_forward(m, d)
         self._warnings[:] = [w.number for w in d.warning]
@@ -185,7 +185,7 @@ class Simulation:
         hand = self.rig.hand(end_effector)
         closure = min(1.0, max(0.0, closure))
         self._closures[end_effector] = closure
-        self.data.ctrl[hand.actuator] = hand.ctrl_open + closure * (
+        self.data.ctrl[hand.actuators] = hand.ctrl_open + closure * (
             hand.ctrl_closed - hand.ctrl_open
         )
 

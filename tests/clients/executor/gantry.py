@@ -113,8 +113,8 @@ def rig(m) -> Rig:
     return build_rig(
         m,
         hands=[
-            HandSpec("right_hand", "right_site", RIGHT_JOINTS, "right_hand", 0.0, 0.06),
-            HandSpec("left_hand", "left_site", LEFT_JOINTS, "left_hand", 0.0, 0.06),
+            HandSpec("right_hand", "right_site", RIGHT_JOINTS, ("right_hand",), (0.0,), (0.06,)),
+            HandSpec("left_hand", "left_site", LEFT_JOINTS, ("left_hand",), (0.0,), (0.06,)),
         ],
         surfaces=[SurfaceSpec("table", "table_top")],
         objects=[ObjectSpec("cylinder", "cylinder")],

@@ -31,6 +31,7 @@ class GantryStage:
         *,
         start_pose: Pose | None,
         target_pose: Pose | None,
+        initial_joints: dict[str, float] | None = None,
         deadline: float | None,
         cancel: threading.Event | None,
     ) -> Plan:
