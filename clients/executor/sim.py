@@ -61,6 +61,14 @@ class Simulation:
         self._warnings = np.zeros(len(self.data.warning), dtype=np.int64)
         self._lock = threading.Lock()
         self._snapshot: Snapshot | None = None
+        self._generation = 0
+        self._snapshot_generation = -1
+        self._raw: tuple[float, Vector, dict[str, float], dict[str, tuple[Vector, Vector]]] = (
+            -1.0,
+            np.zeros(0),
+            {},
+            {},
+        )
         self._closures: dict[str, float] = {}
         self.reset()
 
@@ -80,7 +88,7 @@ class Simulation:
             d.ctrl[hand.actuators] = hand.ctrl_open
             self._closures[hand.end_effector] = 0.0
         mujoco.mj_forward(m, d)
-        self._warnings[:] = [w.number for w in d.warning]
+        self._warnings[:] = d.warning.number
         self._publish_snapshot()
 
     def _place(self, object_id: str, pose: Pose) -> None:
@@ -156,22 +164,30 @@ class Simulation:
         )
 
     def snapshot(self) -> Snapshot:
-        """The latest snapshot (safe to call from any thread)."""
+        """The state after the latest chunk of steps (safe to call from any thread)."""
         with self._lock:
-            assert self._snapshot is not None
-            return self._snapshot
+            raw, generation = self._raw, self._generation
+            if self._snapshot is not None and self._snapshot_generation == generation:
+                return self._snapshot
+        t, q, closures, poses = raw
+        snap = Snapshot(
+            sim_time=t,
+            joint_names=self.rig.arm_joint_names,
+            joint_positions=tuple(float(v) for v in q),
+            hands=closures,
+            objects={o: pose_from_arrays(p, r) for o, (p, r) in poses.items()},
+        )
+        with self._lock:
+            self._snapshot, self._snapshot_generation = snap, generation
+        return snap
 
     def _publish_snapshot(self) -> None:
         d = self.data
-        snap = Snapshot(
-            sim_time=float(d.time),
-            joint_names=self.rig.arm_joint_names,
-            joint_positions=tuple(float(v) for v in d.qpos[self.rig.arm_qpos]),
-            hands=dict(self._closures),
-            objects={o: self.object_pose(o) for o in self.rig.objects},
-        )
+        poses = {o: (d.xpos[r.body].copy(), d.xquat[r.body].copy()) for o, r in self.rig.objects.items()}
+        raw = (float(d.time), d.qpos[self.rig.arm_qpos].copy(), dict(self._closures), poses)
         with self._lock:
-            self._snapshot = snap
+            self._raw = raw
+            self._generation += 1
 
     # ------------------------------------------------------------ commanding
     def hold_current(self) -> None:
@@ -240,13 +256,13 @@ class Simulation:
     def check(self) -> None:
         """Raise PhysicsError on a new MuJoCo warning or a non-finite / runaway state."""
         d = self.data
-        counts = np.array([w.number for w in d.warning], dtype=np.int64)
+        counts = np.array(d.warning.number, dtype=np.int64)
         new = np.nonzero(counts > self._warnings)[0]
         self._warnings = counts
         if new.size:
             texts = []
             for i in new:
-                info = int(d.warning[i].lastinfo)
+                info = int(d.warning.lastinfo[i])
                 texts.append(mujoco.mju_warningText(int(i), info).strip())
             raise PhysicsError(
                 f"MuJoCo warning at t={d.time:.3f} s: {'; '.join(texts)}",
