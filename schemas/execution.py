@@ -80,6 +80,8 @@ class ExecutionEvent(Strict):
     reason: FailureKind | None = None
     """Set on ``plan_rejected``, ``step_failed``, ``plan_failed``, ``stopped``, ``error``."""
     executor_id: str | None = None
+    object_contacts: list[str] = Field(default_factory=list)
+    """On ``step_done`` / ``step_failed``: the MJCF geoms touching the object then."""
 
 
 class ExecutorAck(Strict):

@@ -11,7 +11,14 @@ from pydantic import BaseModel
 
 from schemas.cartesian import CartesianPlan
 from schemas.database import Database
-from schemas.execution import ExecuteRequest, ExecutionEvent, ExecutionState
+from schemas.execution import (
+    ExecuteRequest,
+    ExecutionEvent,
+    ExecutionState,
+    ExecutorAck,
+    FailureInjection,
+    ResetRequest,
+)
 from schemas.graph import GraphInfo, GraphQuery
 from schemas.wire import PlanPublication, PlanReply, PlanRequest, ServiceInfo
 
@@ -27,6 +34,9 @@ EXPORTED: dict[str, type[BaseModel]] = {
     "execute_request": ExecuteRequest,
     "execution_state": ExecutionState,
     "execution_event": ExecutionEvent,
+    "executor_ack": ExecutorAck,
+    "reset_request": ResetRequest,
+    "failure_injection": FailureInjection,
 }
 
 DEFAULT_DIR = Path(__file__).resolve().parent / "json"

@@ -20,6 +20,7 @@ import zenoh
 from pydantic import ValidationError
 
 from clients.client import PlannerClient
+from clients.demo.experiments import Experiment
 from clients.executor.geometry import Symmetry, pose_error
 from schemas.common import Pose
 from schemas.errors import BatonError
@@ -32,15 +33,6 @@ log = logging.getLogger(__name__)
 SUCCESS_POSITION_M = 0.01
 SUCCESS_ORIENTATION_RAD = math.radians(5.0)
 TERMINAL = frozenset({"plan_done", "plan_failed", "plan_rejected", "stopped"})
-
-
-@dataclass(frozen=True)
-class ExperimentSpec:
-    name: str
-    description: str
-    object: str
-    start_pose: Pose
-    target_pose: Pose
 
 
 @dataclass
@@ -183,7 +175,7 @@ class ExperimentClient:
                 return ExecutorAck.model_validate_json(reply.ok.payload.to_bytes())
         raise BatonError(f"no executor answered on {self.keys.execution_reset}")
 
-    def run(self, spec: ExperimentSpec, *, seed: int | None = None) -> ExperimentResult:
+    def run(self, spec: Experiment, *, seed: int | None = None) -> ExperimentResult:
         result = ExperimentResult(
             spec.name, spec.description, spec.object, spec.start_pose, spec.target_pose
         )
@@ -219,7 +211,7 @@ class ExperimentClient:
         self._follow(spec, result)
         return result
 
-    def _follow(self, spec: ExperimentSpec, result: ExperimentResult) -> None:
+    def _follow(self, spec: Experiment, result: ExperimentResult) -> None:
         end = time.monotonic() + self.execution_timeout_s
         accepted: ExecutionEvent | None = None
         while True:

@@ -254,6 +254,7 @@ class Executor:
         reason: FailureKind | None = None,
         attempt: int = 0,
         object_pose: Pose | None = None,
+        contacts: tuple[str, ...] = (),
     ) -> None:
         run = self._run
         if plan_id is None and run is not None:
@@ -272,6 +273,7 @@ class Executor:
             attempt=attempt,
             reason=reason,
             executor_id=self.config.executor_id,
+            object_contacts=list(contacts),
         )
         log.info(
             "event %s plan_id=%s step=%s %s %s",
@@ -464,9 +466,16 @@ class Executor:
                     message=check.message,
                     attempt=attempt,
                     object_pose=check.observed,
+                    contacts=check.contacts,
                 )
                 return check.reason, check.message
-            self._emit("step_done", step=(k, step), attempt=attempt, object_pose=check.observed)
+            self._emit(
+                "step_done",
+                step=(k, step),
+                attempt=attempt,
+                object_pose=check.observed,
+                contacts=check.contacts,
+            )
         run.step_index = None
         return None
 

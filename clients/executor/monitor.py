@@ -42,6 +42,8 @@ class StepCheck:
     observed: Pose
     error: PoseError
     touching: frozenset[str]
+    contacts: tuple[str, ...] = ()
+    """Names of the geoms touching the object."""
 
 
 RELEASING = frozenset({"open", "retreat"})
@@ -67,8 +69,10 @@ def check_step(
         f"{', '.join(sorted(touching)) or 'nothing'}"
     )
 
+    contacts = tuple(sim.geom_names(sim.contacts_of(object_id)))
+
     def result(reason: FailureKind | None, message: str) -> StepCheck:
-        return StepCheck(reason is None, reason, message, observed, error, touching)
+        return StepCheck(reason is None, reason, message, observed, error, touching, contacts)
 
     holder = step.holder
     if holder is None:

@@ -99,7 +99,7 @@ class ExecutorNode:
         self.executor = Executor(
             self.sim,
             ExecutorConfig(
-                scene=self.settings.scene,
+                scene=self.sim.scene_name or self.settings.scene,
                 executor_id=self.executor_id,
                 max_replans=self.settings.max_replans,
                 state_rate_hz=self.settings.rate_hz,

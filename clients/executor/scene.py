@@ -29,8 +29,9 @@ def rig_of(scene: Scene, model: mujoco.MjModel) -> Rig:
 
 
 def load_simulation(name: str) -> Simulation:
-    """A fresh simulation of scene ``name`` at its home keyframe (raises SceneError)."""
+    """A fresh simulation of scene ``name`` (or a scene folder / binding file path) at its
+    home keyframe (raises SceneError)."""
     scene = load_scene(name)
     # a model of our own: the executor changes options (auto-reset off) and must not share
     model = mujoco.MjModel.from_xml_path(str(scene.mjcf_path))
-    return Simulation(model, rig_of(scene, model))
+    return Simulation(model, rig_of(scene, model), scene_name=scene.name)

@@ -53,7 +53,9 @@ class Snapshot:
 class Simulation:
     """One simulated world; not thread-safe: one thread steps it, others read snapshots."""
 
-    def __init__(self, model: mujoco.MjModel, rig: Rig) -> None:
+    def __init__(self, model: mujoco.MjModel, rig: Rig, *, scene_name: str = "") -> None:
+        self.scene_name = scene_name
+        """The scene's name, as cartesian plans name it (``CartesianPlan.scene``)."""
         self.model = model
         self.data = mujoco.MjData(model)
         self.rig = rig
@@ -183,7 +185,9 @@ class Simulation:
 
     def _publish_snapshot(self) -> None:
         d = self.data
-        poses = {o: (d.xpos[r.body].copy(), d.xquat[r.body].copy()) for o, r in self.rig.objects.items()}
+        poses = {
+            o: (d.xpos[r.body].copy(), d.xquat[r.body].copy()) for o, r in self.rig.objects.items()
+        }
         raw = (float(d.time), d.qpos[self.rig.arm_qpos].copy(), dict(self._closures), poses)
         with self._lock:
             self._raw = raw

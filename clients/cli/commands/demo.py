@@ -1,4 +1,5 @@
-"""``baton demo``: the paper's experiments, end to end, on the embedded defaults."""
+"""``baton demo``: the paper's experiments, end to end, in one process (planner, executor
+and viewer on an embedded peer-to-peer Zenoh)."""
 
 from __future__ import annotations
 
@@ -6,13 +7,32 @@ import argparse
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    from clients.cli.commands.plan import _pose
+
     p = sub.add_parser(
         "demo",
-        help="run the paper's experiments (planner on the Vito cylinder database)",
-        description="Plans the paper's experiment 1 (aerial handoff) and 2 (table as support).",
+        help="run the paper's experiments: plan, execute in MuJoCo, measure (one process)",
+        description=(
+            "Starts a planner on the Vito cylinder database and scene, a MuJoCo executor and a "
+            "Rerun recorder on an embedded peer-to-peer Zenoh, then runs experiment 1 (upright "
+            "cylinder right -> left, aerial handoff) and experiment 2 (lying cylinder, the "
+            "table as temporary support) through Zenoh, as a client would. Exits non-zero if "
+            "an experiment fails."
+        ),
     )
     p.add_argument("--db", default=None, help="database (default: databases/vito_cylinder.yaml)")
     p.add_argument("--json", action="store_true", help="print the summary as one JSON document")
+    p.add_argument("--start-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")
+    p.add_argument("--target-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")
+    p.add_argument(
+        "--trials", type=int, default=0, help="run N random feasible start/target pairs instead"
+    )
+    p.add_argument("--seed", type=int, default=0, help="seed of the random pairs (default 0)")
+    p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
+    p.add_argument("--max-replans", type=int, default=3, help="replans per plan (default 3)")
+    p.add_argument("--plan-timeout", type=float, default=120.0, help="seconds per planning request")
+    p.add_argument("--record", default="demo.rrd", help="Rerun recording (default demo.rrd)")
+    p.add_argument("--no-record", action="store_true", help="do not record")
     p.set_defaults(func=run)
 
 
