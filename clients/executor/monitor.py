@@ -7,10 +7,10 @@ compared with the step's ``expected_object_pose`` and its contacts with the step
 - held by a hand (``holder`` is a hand): the hand's fingers touch the object, nothing else
   holds it up (no table contact once it has been lifted), and it is within tolerance of the
   expected pose. No finger contact: ``dropped``; touching but off: ``slipped``. A hand of
-  the step other than the holder (the giver of a handoff after ``open``/``retreat``) must
-  have let go: ``not_released``.
+  the step other than the holder (the giver of a handoff, once it has retreated) must have
+  let go: ``not_released``.
 - on a surface (``holder`` is a surface): the object touches the surface and is within
-  tolerance (``misplaced`` otherwise); after a hand's ``open`` or ``retreat`` no hand
+  tolerance (``misplaced`` otherwise); after a hand's ``retreat`` that hand no longer
   touches it (``not_released``).
 
 Orientation errors are taken modulo the object's symmetry (``clients/executor/geometry.py``).
@@ -46,7 +46,6 @@ class StepCheck:
     """Names of the geoms touching the object."""
 
 
-RELEASING = frozenset({"open", "retreat"})
 ON_SUPPORT = frozenset({"approach", "close"})
 """Steps after which a hand-held object may still rest on its support."""
 
@@ -91,7 +90,7 @@ def check_step(
                 f"the object rests on {', '.join(sorted(supports))} instead of being held by "
                 f"{holder} after {step.kind}: {where}",
             )
-        if step.kind in RELEASING:
+        if step.kind == "retreat":
             others = sorted((touching & set(hands)) & (set(step.end_effectors) - {holder}))
             if others:
                 return result(
@@ -102,9 +101,9 @@ def check_step(
             return result("slipped", f"the object slipped in {holder} after {step.kind}: {where}")
         return result(None, where)
     # held by a surface (placed, or not picked yet)
-    if step.kind in RELEASING:
+    if step.kind == "retreat":
         still = sorted(touching & set(step.end_effectors) & set(hands))
-        if still and step.kind == "retreat":
+        if still:
             return result(
                 "not_released",
                 f"{', '.join(still)} still touch(es) the object after retreat: {where}",

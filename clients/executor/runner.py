@@ -62,7 +62,7 @@ def run_step(
     timing = step_timing(step, settle_s)
     dt = sim.timestep
     n = max(1, round(timing.total_s / dt))
-    ts = (np.arange(n) + 1) * dt
+    ts = (np.arange(n, dtype=np.float64) + 1.0) * dt
     arm_rows: np.ndarray | None = None
     actuators = np.zeros(0, dtype=np.int64)
     if step.trajectory is not None:
