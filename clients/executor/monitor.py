@@ -101,8 +101,13 @@ def check_step(
             return result("slipped", f"the object slipped in {holder} after {step.kind}: {where}")
         return result(None, where)
     # held by a surface (placed, or not picked yet)
+    still = sorted(touching & set(step.end_effectors) & set(hands))
+    if step.kind == "open" and still and holder not in touching:
+        return result(
+            "not_released",
+            f"{', '.join(still)} still hold(s) the object off {holder} after open: {where}",
+        )
     if step.kind == "retreat":
-        still = sorted(touching & set(step.end_effectors) & set(hands))
         if still:
             return result(
                 "not_released",

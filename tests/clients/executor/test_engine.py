@@ -266,3 +266,18 @@ def test_a_physics_blow_up_is_a_typed_failure_not_a_crash(sim, recorder, make_ex
     recorder.hooks.clear()
     _run(ex, gantry.pick_place_plan())
     assert recorder.events[-1].kind == "plan_done"
+
+
+def test_a_hand_that_does_not_let_go_is_not_released(sim, recorder, make_executor):
+    plan = gantry.pick_place_plan()
+    k_open = next(k for k, s in enumerate(plan.cartesian.steps) if s.kind == "open")
+    stuck = _with_step(
+        plan,
+        k_open,
+        hand=[plan.cartesian.steps[k_open].hand[0].model_copy(update={"closure": 1.0})],
+    )
+    _run(make_executor(max_replans=0), stuck)
+    failed = recorder.of("step_failed")
+    assert len(failed) == 1 and failed[0].step_kind == "open"
+    assert failed[0].reason == "not_released" and "right_hand" in failed[0].message
+    assert set(failed[0].object_contacts) & {"right_pad_a", "right_pad_b"}
