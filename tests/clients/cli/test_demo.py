@@ -1,0 +1,75 @@
+"""``baton demo`` as a user runs it: the whole system in one process, the JSON summary."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+
+import pytest
+
+from tests.zenoh_util import ROOT, baton_argv
+
+pytestmark = pytest.mark.slow
+
+FIELDS = {
+    "name",
+    "object",
+    "start_pose",
+    "target_pose",
+    "success",
+    "position_error_m",
+    "orientation_error_rad",
+    "planning_s",
+    "execution_sim_s",
+    "execution_wall_s",
+    "replans",
+}
+
+
+def test_demo_runs_both_experiments_and_records(tmp_path):
+    record = tmp_path / "demo.rrd"
+    done = subprocess.run(
+        baton_argv("demo", "--json", "--record", str(record)),
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
+    )
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    doc = json.loads(done.stdout)
+    names = [e["name"] for e in doc["experiments"]]
+    assert names == ["experiment-1", "experiment-2"]
+    for e in doc["experiments"]:
+        assert set(e) >= FIELDS, FIELDS - set(e)
+        assert e["success"], e
+        assert e["position_error_m"] < 0.01
+        assert e["orientation_error_rad"] < math.radians(5)
+        assert e["execution_sim_s"] > 3 * e["execution_wall_s"] > 0  # faster than real time
+        assert set(e["start_pose"]) == {"position", "quaternion_wxyz"}
+    kinds = [[a["kind"] for a in e["semantic_plan"]] for e in doc["experiments"]]
+    assert "handoff" in kinds[0]
+    assert kinds[1].count("place") == 2
+    assert record.is_file() and record.stat().st_size > 10_000
+
+
+def test_demo_runs_a_chosen_pair_and_fails_loudly_on_an_impossible_one():
+    done = subprocess.run(
+        baton_argv(
+            "demo",
+            "--no-record",
+            "--start-pose",
+            "0.52,-0.27,0.80",
+            "--target-pose",
+            "0.52,0.27,0.735,0.7071,0,0.7071,0",
+        ),
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+    # upright -> lying is not connected in the database: no plan, a non-zero exit, said so
+    assert done.returncode == 1, done.stdout + done.stderr
+    assert "FAILED (no_plan" in done.stdout
