@@ -307,7 +307,8 @@ class Converter:
         arc = (start, end)
         ws = self._workspace(end.workspace)
         assert world.T_site_object is not None and g_table.object_in_end_effector is not None
-        T_os = inverse(world.T_site_object)
+        T_so = world.T_site_object
+        T_os = inverse(T_so)
         key = ("place", g_hand.id, g_table.id, ws.id)
         if final is not None:
             poses = self._symmetric_variants(final)
@@ -351,7 +352,7 @@ class Converter:
                     budget=self._attempt_budget(motions),
                 )
                 lowered = self._placement(
-                    held=Held(hand, world.T_site_object),
+                    held=Held(hand, T_so),
                     touching=frozenset({hand}),
                     on_surface=True,
                 )
