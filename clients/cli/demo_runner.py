@@ -161,12 +161,15 @@ def _print_result(r: ExperimentResult) -> None:
                 f"{s['status']}{why} at t={s['sim_time']:.2f} s"
             )
     rtf = r.real_time_factor
-    print(
-        f"planning {r.planning_s:.2f} s; execution {r.execution_sim_s:.2f} s simulated in "
-        f"{r.execution_wall_s:.2f} s wall"
-        + (f" ({rtf:.1f}x real time)" if rtf else "")
-        + f"; {r.replans} replan(s)"
-    )
+    if r.feasible:
+        print(
+            f"planning {r.planning_s:.2f} s; execution {r.execution_sim_s:.2f} s simulated in "
+            f"{r.execution_wall_s:.2f} s wall"
+            + (f" ({rtf:.1f}x real time)" if rtf else "")
+            + f"; {r.replans} replan(s)"
+        )
+    else:
+        print(f"planning {r.planning_s:.2f} s: no plan, nothing executed")
     if r.final_pose is not None and r.position_error_m is not None:
         assert r.orientation_error_rad is not None
         print(
@@ -178,9 +181,12 @@ def _print_result(r: ExperimentResult) -> None:
     print()
 
 
-def _summary(results: list[ExperimentResult]) -> dict[str, Any]:
+def _summary(results: list[ExperimentResult], *, trials: bool) -> dict[str, Any]:
+    """Random trials count only the pairs the planner found feasible; chosen experiments
+    (the paper's, or ``--start-pose/--target-pose``) count whether planned or not."""
+    counted = [r for r in results if r.feasible or not trials]
     feasible = [r for r in results if r.feasible]
-    ok = [r for r in feasible if r.success]
+    ok = [r for r in counted if r.success]
     errs = [r.position_error_m for r in ok if r.position_error_m is not None]
     angs = [r.orientation_error_rad for r in ok if r.orientation_error_rad is not None]
     sim = sum(r.execution_sim_s for r in feasible)
@@ -188,8 +194,9 @@ def _summary(results: list[ExperimentResult]) -> dict[str, Any]:
     return {
         "experiments": len(results),
         "feasible": len(feasible),
+        "counted": len(counted),
         "succeeded": len(ok),
-        "success_rate": len(ok) / len(feasible) if feasible else 0.0,
+        "success_rate": len(ok) / len(counted) if counted else 0.0,
         "position_error_m_median": float(np.median(errs)) if errs else None,
         "position_error_m_max": float(max(errs)) if errs else None,
         "orientation_error_rad_median": float(np.median(angs)) if angs else None,
@@ -231,7 +238,7 @@ def run_demo(args: argparse.Namespace) -> int:
                 results.append(result)
                 if not args.json:
                     _print_result(result)
-    summary = _summary(results)
+    summary = _summary(results, trials=bool(args.trials))
     summary["wall_s"] = time.perf_counter() - started
     if args.json:
         doc = {
@@ -266,10 +273,10 @@ def _print_trial(r: ExperimentResult) -> None:
 
 def _print_summary(s: dict[str, Any], recording: str | None) -> None:
     print(
-        f"{s['succeeded']}/{s['feasible']} succeeded ({s['success_rate'] * 100:.0f}%)"
+        f"{s['succeeded']}/{s['counted']} succeeded ({s['success_rate'] * 100:.0f}%)"
         + (
-            f", {s['experiments'] - s['feasible']} infeasible pair(s) skipped"
-            if s["experiments"] > s["feasible"]
+            f", {s['experiments'] - s['counted']} infeasible pair(s) skipped"
+            if s["experiments"] > s["counted"]
             else ""
         )
     )
