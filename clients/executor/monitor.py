@@ -107,12 +107,11 @@ def check_step(
             "not_released",
             f"{', '.join(still)} still hold(s) the object off {holder} after open: {where}",
         )
-    if step.kind == "retreat":
-        if still:
-            return result(
-                "not_released",
-                f"{', '.join(still)} still touch(es) the object after retreat: {where}",
-            )
+    if step.kind == "retreat" and still:
+        return result(
+            "not_released",
+            f"{', '.join(still)} still touch(es) the object after retreat: {where}",
+        )
     if not in_tolerance:
         return result("misplaced", f"the object is not where {step.kind} should leave it: {where}")
     if holder in sim.rig.surfaces and holder not in touching:
