@@ -170,7 +170,7 @@
     </body>
     <body name="cylinder" pos="0.55 -0.25 0.80">
       <freejoint name="cylinder"/>
-      <geom name="cylinder" type="cylinder" size="0.035 0.10" mass="0.3" rgba="0.1 0.4 0.9 1" friction="1 0.01 0.001"/>
+      <geom name="cylinder" type="cylinder" size="0.035 0.10" mass="0.3" rgba="0.1 0.4 0.9 1" friction="1 0.01 0.001" condim="6"/>
     </body>
   </worldbody>
   <contact>
