@@ -113,20 +113,20 @@ def random_pair(
     workspaces: list[WorkspaceRecord],
     *,
     index: int,
-    min_distance: float = 0.10,
 ) -> Experiment:
-    """A random start/target pair on the table: both upright or both lying, each in a random
-    workspace, at least ``min_distance`` apart."""
+    """A random start/target pair on the table: both upright or both lying, in two different
+    workspaces (within one workspace start and target are the same semantic state, and the
+    method, like the paper's, has nothing to plan)."""
+    if len(workspaces) < 2:
+        raise ValueError("random pairs need at least two workspaces with polygons")
     lying = bool(rng.integers(2))
-    for _ in range(100):
-        start = sample_table_pose(rng, workspaces[int(rng.integers(len(workspaces)))], lying=lying)
-        target = sample_table_pose(rng, workspaces[int(rng.integers(len(workspaces)))], lying=lying)
-        if math.dist(start.position, target.position) >= min_distance:
-            break
+    a, b = rng.choice(len(workspaces), size=2, replace=False)
+    start = sample_table_pose(rng, workspaces[int(a)], lying=lying)
+    target = sample_table_pose(rng, workspaces[int(b)], lying=lying)
     kind = "lying" if lying else "upright"
     return Experiment(
         name=f"trial-{index}",
-        description=f"random {kind} pair",
+        description=f"random {kind} pair, {workspaces[int(a)].id} -> {workspaces[int(b)].id}",
         object="cylinder",
         start_pose=start,
         target_pose=target,

@@ -30,6 +30,7 @@ import time
 import uuid
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -90,6 +91,7 @@ class _Run:
     started_wall: float
     trail: list[tuple[float, np.ndarray]] = field(default_factory=list)
     step_index: int | None = None
+    terminal: tuple[EventKind, dict[str, Any]] | None = None
 
 
 class _Stopped(Exception):
@@ -115,7 +117,7 @@ class Executor:
         self._state = state
         self._replanner = replanner
         self._on_frame = on_frame
-        self._lock = threading.Lock()
+        self._lock = threading.RLock()
         self._busy = False
         self._idle = threading.Event()
         self._idle.set()
@@ -295,7 +297,7 @@ class Executor:
         except Exception as exc:  # never die silently: report, hold, go idle
             log.exception("executor failed on plan %s", run.plan_id)
             self._emit("error", message=f"{type(exc).__name__}: {exc}", reason="physics")
-            self._emit("plan_failed", message=f"internal error: {exc}", reason="physics")
+            self._finish("plan_failed", message=f"internal error: {exc}", reason="physics")
             try:
                 self.sim.hold_current()
             except Exception:
@@ -303,10 +305,21 @@ class Executor:
         finally:
             wall = time.monotonic() - run.started_wall
             self.meter.add(self.sim.time - run.started_sim, wall)
-            with self._lock:
+            with self._lock:  # the last event and going idle are one step for submit()
+                if run.terminal is not None:
+                    kind, kwargs = run.terminal
+                    self._emit(kind, **kwargs)
                 self._busy = False
                 self._run = None
                 self._idle.set()
+
+    def _finish(self, kind: EventKind, **kwargs: Any) -> None:
+        """Record the plan's last event; it is published as the executor goes idle."""
+        run = self._run
+        assert run is not None
+        if kwargs.get("object_pose") is None:
+            kwargs["object_pose"] = self.sim.object_pose(run.object_id)
+        run.terminal = (kind, kwargs)
 
     def _execute(self, run: _Run, plan: Plan) -> None:
         self._pacer.restart(self.sim.time)
@@ -317,7 +330,7 @@ class Executor:
             if failure is None:
                 final = self.sim.object_pose(run.object_id)
                 err = pose_error(final, run.target, self.sim.symmetry(run.object_id))
-                self._emit(
+                self._finish(
                     "plan_done",
                     attempt=attempt,
                     object_pose=final,
@@ -332,11 +345,11 @@ class Executor:
             reason, message = failure
             if reason == "stopped":
                 self.sim.hold_current()
-                self._emit("stopped", reason="stopped", message=message, attempt=attempt)
+                self._finish("stopped", reason="stopped", message=message, attempt=attempt)
                 return
             if attempt >= self.config.max_replans:
                 self._recover_quietly(run)
-                self._emit(
+                self._finish(
                     "plan_failed",
                     reason="gave_up",
                     attempt=attempt,
@@ -345,7 +358,7 @@ class Executor:
                 return
             if self._replanner is None:
                 self._recover_quietly(run)
-                self._emit(
+                self._finish(
                     "plan_failed",
                     reason="planner",
                     attempt=attempt,
@@ -356,10 +369,10 @@ class Executor:
             try:
                 self._recover(run)
             except _Stopped:
-                self._emit("stopped", reason="stopped", message="stopped during recovery")
+                self._finish("stopped", reason="stopped", message="stopped during recovery")
                 return
             except PhysicsError as exc:
-                self._emit("plan_failed", reason="physics", attempt=attempt, message=exc.message)
+                self._finish("plan_failed", reason="physics", attempt=attempt, message=exc.message)
                 return
             new_plan = self._replan(run, attempt)
             if new_plan is None:
@@ -390,12 +403,12 @@ class Executor:
         try:
             reply = self._replanner(request)
         except BatonError as exc:
-            self._emit("plan_failed", reason="planner", attempt=attempt, message=exc.message)
+            self._finish("plan_failed", reason="planner", attempt=attempt, message=exc.message)
             return None
         if not reply.ok or reply.plan is None:
             err = reply.error
             text = f"{err.code}: {err.message}" if err else "no plan"
-            self._emit(
+            self._finish(
                 "plan_failed", reason="planner", attempt=attempt, message=f"replan failed: {text}"
             )
             return None
@@ -411,7 +424,7 @@ class Executor:
             )
             problems = [mismatch] if mismatch else []
         if problems:
-            self._emit(
+            self._finish(
                 "plan_failed",
                 reason="invalid",
                 attempt=attempt,

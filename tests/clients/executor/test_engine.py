@@ -281,3 +281,23 @@ def test_a_hand_that_does_not_let_go_is_not_released(sim, recorder, make_executo
     assert len(failed) == 1 and failed[0].step_kind == "open"
     assert failed[0].reason == "not_released" and "right_hand" in failed[0].message
     assert set(failed[0].object_contacts) & {"right_pad_a", "right_pad_b"}
+
+
+def test_the_next_plan_is_accepted_as_soon_as_the_last_event_is_out(sim, recorder, make_executor):
+    import threading
+
+    ex = make_executor()
+    finished = threading.Event()
+    recorder.hooks["plan_done"] = lambda event, sim_: finished.set()
+    plan = gantry.pick_place_plan()
+    assert ex.submit(ExecuteRequest(object="cylinder", plan=plan)).ok
+    assert finished.wait(RUN_TIMEOUT)
+    # the object is now at the first plan's target: plan from there, submitted at once
+    second = gantry.pick_place_plan(
+        start=np.array(plan.cartesian.object_poses[-1].position), target=gantry.START
+    )
+    ack = ex.submit(ExecuteRequest(object="cylinder", plan=second))
+    assert ack.reason != "busy", ack.message
+    assert ack.ok, ack.message
+    assert ex.wait_idle(RUN_TIMEOUT)
+    assert recorder.kinds().count("plan_done") == 2
