@@ -37,7 +37,7 @@
       <geom type="capsule" rgba="0.9 0.5 0.1 1" contype="1" conaffinity="1" condim="3"/>
     </default>
     <default class="pad">
-      <geom type="box" rgba="0.2 0.2 0.2 1" friction="1.5 0.02 0.001" condim="4" solref="0.01 1"/>
+      <geom type="box" rgba="0.2 0.2 0.2 1" friction="1.5 0.02 0.001" condim="4" solref="0.005 1"/>
     </default>
     <default class="finger">
       <joint type="slide" range="0 0.05" armature="0.01" damping="2"/>
@@ -170,7 +170,7 @@
     </body>
     <body name="cylinder" pos="0.55 -0.25 0.80">
       <freejoint name="cylinder"/>
-      <geom name="cylinder" type="cylinder" size="0.035 0.10" mass="0.3" rgba="0.1 0.4 0.9 1" friction="1 0.01 0.001" condim="6"/>
+      <geom name="cylinder" type="cylinder" size="0.035 0.10" mass="0.3" rgba="0.1 0.4 0.9 1" friction="1 0.01 0.001" condim="6" solref="0.005 1"/>
     </body>
   </worldbody>
   <contact>
