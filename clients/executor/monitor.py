@@ -32,6 +32,16 @@ from schemas.execution import FailureKind
 class Tolerances:
     position_m: float = 0.025
     orientation_rad: float = math.radians(12.0)
+    grasp_position_m: float = 0.01
+    """Tighter, right after a hand has closed on the object (``close``, ``lift``): a grasp
+    taken off-centre would carry its offset into the placement, while the replanning that
+    catches it here starts from the pose the object really has."""
+    grasp_orientation_rad: float = math.radians(8.0)
+
+    def for_step(self, kind: str) -> tuple[float, float]:
+        if kind in GRASPING:
+            return self.grasp_position_m, self.grasp_orientation_rad
+        return self.position_m, self.orientation_rad
 
 
 @dataclass(frozen=True)
@@ -47,6 +57,7 @@ class StepCheck:
 
 
 ON_SUPPORT = frozenset({"approach", "close"})
+GRASPING = frozenset({"close", "lift"})
 """Steps after which a hand-held object may still rest on its support."""
 
 
@@ -59,12 +70,13 @@ def check_step(
     observed = sim.object_pose(object_id)
     error = pose_error(observed, step.expected_object_pose, sim.symmetry(object_id))
     touching = frozenset(sim.touching(object_id))
-    in_tolerance = error.within(tolerances.position_m, tolerances.orientation_rad)
+    tol_position, tol_orientation = tolerances.for_step(step.kind)
+    in_tolerance = error.within(tol_position, tol_orientation)
     where = (
         f"object {object_id} at {_fmt(observed)}, expected {_fmt(step.expected_object_pose)} "
         f"(error {error.position_m * 100:.1f} cm, {math.degrees(error.orientation_rad):.1f} deg; "
-        f"tolerance {tolerances.position_m * 100:.1f} cm, "
-        f"{math.degrees(tolerances.orientation_rad):.0f} deg); touching: "
+        f"tolerance {tol_position * 100:.1f} cm, "
+        f"{math.degrees(tol_orientation):.0f} deg); touching: "
         f"{', '.join(sorted(touching)) or 'nothing'}"
     )
 
