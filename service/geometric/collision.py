@@ -152,21 +152,28 @@ class CollisionWorld:
             object_geom_ids.update(s.geom_id for s in geoms)
         self._object_bodies = {model.body(o.body).id for o in scene.binding.objects.values()}
         self.shapes: tuple[GeomShape, ...] = tuple(
-            s for s in shapes if s.geom_id not in object_geom_ids and s.body_id not in self._object_bodies
+            s
+            for s in shapes
+            if s.geom_id not in object_geom_ids and s.body_id not in self._object_bodies
         )
-        self._static = np.array([model.body_weldid[s.body_id] == 0 for s in self.shapes], dtype=bool)
+        self._static = np.array(
+            [model.body_weldid[s.body_id] == 0 for s in self.shapes], dtype=bool
+        )
 
         # a hand touching the object may do so with its whole gripper (palm and fingers)
         self._finger_geoms = {
             hand: {
                 g
                 for g in range(model.ngeom)
-                if int(model.geom_bodyid[g]) in _subtree(model, int(model.site_bodyid[model.site(b.site).id]))
+                if int(model.geom_bodyid[g])
+                in _subtree(model, int(model.site_bodyid[model.site(b.site).id]))
             }
             | {model.geom(g).id for g in b.finger_geoms}
             for hand, b in scene.binding.hands.items()
         }
-        self._surface_geoms = {sid: model.geom(b.geom).id for sid, b in scene.binding.surfaces.items()}
+        self._surface_geoms = {
+            sid: model.geom(b.geom).id for sid, b in scene.binding.surfaces.items()
+        }
         self._site_ids = {hand: model.site(b.site).id for hand, b in scene.binding.hands.items()}
 
         pairs = []
@@ -191,7 +198,12 @@ class CollisionWorld:
         data = self.scene.make_data()
         exact = [_fcl_object(s, 0.0) for s in self.shapes]
         for obj, shape in zip(exact, self.shapes, strict=True):
-            _place(obj, shape, data.geom_xmat[shape.geom_id].reshape(3, 3), data.geom_xpos[shape.geom_id])
+            _place(
+                obj,
+                shape,
+                data.geom_xmat[shape.geom_id].reshape(3, 3),
+                data.geom_xpos[shape.geom_id],
+            )
         kept = []
         request = fcl.DistanceRequest(enable_signed_distance=True)
         for i, j in pairs:
@@ -240,7 +252,9 @@ def _fcl_object(shape: GeomShape, inflation: float) -> fcl.CollisionObject:
     return fcl.CollisionObject(shape.fcl_geometry(inflation), fcl.Transform())
 
 
-def _place(obj: fcl.CollisionObject, shape: GeomShape, rotation: np.ndarray, position: np.ndarray) -> None:
+def _place(
+    obj: fcl.CollisionObject, shape: GeomShape, rotation: np.ndarray, position: np.ndarray
+) -> None:
     centre = position + rotation @ shape.local_offset() if shape.kind == "plane" else position
     obj.setRotation(rotation)
     obj.setTranslation(centre)
@@ -319,7 +333,9 @@ class CollisionQuery:
                         )
                     )
                 else:
-                    items.append(_Item(shape, "free", state.object_id, T_world_object=state.T_world_object))
+                    items.append(
+                        _Item(shape, "free", state.object_id, T_world_object=state.T_world_object)
+                    )
                 object_allowed.append(allowed)
         self._items = items
 
@@ -397,7 +413,11 @@ class CollisionQuery:
             self._rot[k] = T.rotation
             self._pos[k] = T.position
         self._ext[which] = aabb_extents(
-            self._rot[which], self._box[which], self._axis[which], self._radius[which], self._disc[which]
+            self._rot[which],
+            self._box[which],
+            self._axis[which],
+            self._radius[which],
+            self._disc[which],
         )
         self._placed[which] = False
 

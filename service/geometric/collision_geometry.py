@@ -95,7 +95,13 @@ def colliding_geoms(model: mujoco.MjModel) -> list[GeomShape]:
             )
         size = model.geom_size[g]
         shapes.append(
-            GeomShape(g, name, int(model.geom_bodyid[g]), kind, (float(size[0]), float(size[1]), float(size[2])))
+            GeomShape(
+                g,
+                name,
+                int(model.geom_bodyid[g]),
+                kind,
+                (float(size[0]), float(size[1]), float(size[2])),
+            )
         )
     return shapes
 
