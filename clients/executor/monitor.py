@@ -31,7 +31,7 @@ from schemas.execution import FailureKind
 @dataclass(frozen=True)
 class Tolerances:
     position_m: float = 0.025
-    orientation_rad: float = math.radians(12.0)
+    orientation_rad: float = math.radians(15.0)
     grasp_position_m: float = 0.01
     """Tighter, right after a hand has closed on the object (``close``, ``lift``): a grasp
     taken off-centre would carry its offset into the placement, while the replanning that
