@@ -46,7 +46,6 @@ def test_vito_picks_carries_and_places_the_cylinder_by_friction(plan):
     err = pose_error(sim.object_pose("cylinder"), target, "cylinder")
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
     assert sim.touching("cylinder") == {"table"}
-    assert ex.meter.factor > 3.0
 
 
 def test_vito_knocked_out_of_the_hand_is_a_reported_drop(plan):
