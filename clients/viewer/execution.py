@@ -48,11 +48,18 @@ def describe_event(event: ExecutionEvent) -> str:
     return text
 
 
-def log_event(rec: rr.RecordingStream, event: ExecutionEvent, *, received_wall_time: float) -> None:
-    """An executor event as a log line at its simulation time; a failure also marks the
+def log_event(
+    rec: rr.RecordingStream,
+    event: ExecutionEvent,
+    *,
+    received_wall_time: float,
+    sim_time: float | None = None,
+) -> None:
+    """An executor event as a log line at its simulation time (``sim_time`` when the
+    timeline shows it elsewhere, see ``timelines.SimClock``); a failure also marks the
     object's pose in 3D."""
     wall = event.wall_time if event.wall_time > 0 else received_wall_time
-    at_sim(rec, event.sim_time, wall)
+    at_sim(rec, event.sim_time if sim_time is None else sim_time, wall)
     level = event_level(event.kind)
     color = colors.FAILURE if level == "ERROR" else colors.WARNING if level == "WARN" else None
     rec.log(entities.LOG_EVENTS, rr.TextLog(describe_event(event), level=level, color=color))
@@ -84,18 +91,25 @@ class ExecutionLogger:
     _objects_drawn: set[str] = field(default_factory=set)
     _unknown_joints_reported: set[str] = field(default_factory=set)
 
-    def log_states(self, states: Sequence[ExecutionState]) -> None:
+    def log_states(
+        self, states: Sequence[ExecutionState], sim_times: Sequence[float] | None = None
+    ) -> None:
+        """Log frames; ``sim_times`` (one per frame) places them on the timeline instead of
+        their own ``sim_time`` (see ``timelines.SimClock``)."""
         if not states:
             return
-        by_joints: dict[tuple[str, ...], list[ExecutionState]] = {}
-        for s in states:
-            by_joints.setdefault(tuple(s.joint_names), []).append(s)
-        for names, group in by_joints.items():
-            self._log_group(list(names), group)
+        shown = [s.sim_time for s in states] if sim_times is None else list(sim_times)
+        by_joints: dict[tuple[str, ...], list[tuple[ExecutionState, float]]] = {}
+        for s, t in zip(states, shown, strict=True):
+            by_joints.setdefault(tuple(s.joint_names), []).append((s, t))
+        for names, pairs in by_joints.items():
+            self._log_group(list(names), [s for s, _ in pairs], [t for _, t in pairs])
         self.frames_logged += len(states)
 
-    def _log_group(self, names: list[str], group: list[ExecutionState]) -> None:
-        times = columns([s.sim_time for s in group], [s.wall_time for s in group])
+    def _log_group(
+        self, names: list[str], group: list[ExecutionState], sim_times: list[float]
+    ) -> None:
+        times = columns(sim_times, [s.wall_time for s in group])
         values = np.array([s.joint_positions for s in group], dtype=np.float64).reshape(
             len(group), len(names)
         )
@@ -112,9 +126,7 @@ class ExecutionLogger:
             rows = [k for k, s in enumerate(group) if ee in s.hands]
             self.rec.send_columns(
                 entities.hand(ee),
-                indexes=columns(
-                    [group[k].sim_time for k in rows], [group[k].wall_time for k in rows]
-                ),
+                indexes=columns([sim_times[k] for k in rows], [group[k].wall_time for k in rows]),
                 columns=rr.Scalars.columns(scalars=[group[k].hands[ee] for k in rows]),
             )
         if self.scene is not None:
@@ -134,12 +146,13 @@ class ExecutionLogger:
             if bodies:
                 poses = self.scene.body_poses(self.scene.trajectory_qpos(names, values), bodies)
                 log_body_columns(self.rec, bodies, poses.positions, poses.quats_wxyz, times)
-        self._log_objects(group)
+        self._log_objects(group, sim_times)
 
-    def _log_objects(self, group: list[ExecutionState]) -> None:
+    def _log_objects(self, group: list[ExecutionState], sim_times: list[float]) -> None:
         object_ids = sorted({o for s in group for o in s.objects})
         for object_id in object_ids:
-            rows = [s for s in group if object_id in s.objects]
+            picked = [k for k, s in enumerate(group) if object_id in s.objects]
+            rows = [group[k] for k in picked]
             body = self.scene.object_body(object_id) if self.scene is not None else None
             if body is not None:
                 path = entities.scene_body(body)
@@ -151,7 +164,7 @@ class ExecutionLogger:
             poses = [s.objects[object_id] for s in rows]
             self.rec.send_columns(
                 path,
-                indexes=columns([s.sim_time for s in rows], [s.wall_time for s in rows]),
+                indexes=columns([sim_times[k] for k in picked], [s.wall_time for s in rows]),
                 columns=rr.Transform3D.columns(
                     translation=[p.position for p in poses],
                     quaternion=[xyzw(p.quaternion_wxyz) for p in poses],

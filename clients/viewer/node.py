@@ -10,6 +10,8 @@ malformed message is logged as a warning and skipped.
 
 from __future__ import annotations
 
+import dataclasses
+import heapq
 import logging
 import threading
 import time
@@ -56,6 +58,8 @@ class Inbound:
     key: str
     payload: bytes
     received: float
+    seq: int = 0
+    """Arrival order across both queues (set when queued)."""
 
 
 @dataclass
@@ -179,6 +183,7 @@ class ViewerNode:
     def _enqueue(self, item: Inbound) -> None:
         with self._cond:
             self.stats.received += 1
+            item = dataclasses.replace(item, seq=self.stats.received)
             if item.kind == "state":
                 self.stats.states_received += 1
                 if len(self._states) == self._states.maxlen:
@@ -245,7 +250,15 @@ class ViewerNode:
                 self._in_hand = len(important) + len(states)
             if report:
                 self._note_drops(report)
-            for item in important:
+            # In arrival order (the executor's clock restarts on a reset; states and events
+            # must be seen in the order they came), consecutive state frames as one batch.
+            batch: list[Inbound] = []
+            for item in heapq.merge(important, states, key=lambda i: i.seq):
+                if item.kind == "state":
+                    batch.append(item)
+                    continue
+                self._log_states(batch)
+                batch = []
                 try:
                     self._handle(item)
                 except ValidationError as exc:
@@ -253,16 +266,20 @@ class ViewerNode:
                 except Exception:  # the viewer must outlive any one message; the bug is logged
                     self.stats.errors += 1
                     log.exception("viewer failed to log the message on %s", item.key)
-            if states:
-                try:
-                    self._handle_states(states)
-                except Exception:  # as above
-                    self.stats.errors += 1
-                    log.exception("viewer failed to log %d robot-state frames", len(states))
+            self._log_states(batch)
             with self._cond:
                 self._in_hand = 0
                 if stopping and not self._important and not self._states:
                     return
+
+    def _log_states(self, batch: list[Inbound]) -> None:
+        if not batch:
+            return
+        try:
+            self._handle_states(batch)
+        except Exception:  # the viewer must outlive any one batch; the bug is logged
+            self.stats.errors += 1
+            log.exception("viewer failed to log %d robot-state frames", len(batch))
 
     def _malformed(self, item: Inbound, exc: ValidationError) -> None:
         self.stats.malformed += 1

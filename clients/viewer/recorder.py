@@ -29,7 +29,7 @@ from clients.viewer.objects import object_geoms
 from clients.viewer.plans import CartesianSummary, PlanMessage, log_cartesian_plan, log_plan_text
 from clients.viewer.presence import log_presence, log_service_info
 from clients.viewer.scene import log_scene
-from clients.viewer.timelines import at_wall
+from clients.viewer.timelines import SimClock, at_wall
 from clients.viewer.workspaces import log_workspaces
 from schemas.database import Database, Shape, WorkspaceRecord
 from schemas.execution import ExecutionEvent, ExecutionState
@@ -94,6 +94,7 @@ class Recorder:
         self._workspaces_logged = False
         self._last_plan_key: tuple[object, ...] | None = None
         self._graph_x: dict[str, float] = {}
+        self._sim_clock = SimClock()
         self._next_graph_x = 0.0
         self._execution = ExecutionLogger(rec, scene)
 
@@ -233,12 +234,28 @@ class Recorder:
             self.stats.cartesian_plans += 1
             self.stats.last_cartesian = summary
 
+    def _sim_time(self, sim_time: float, wall_time: float) -> float:
+        shown, restarted = self._sim_clock.map(sim_time)
+        if restarted:
+            self.note(
+                f"the executor's clock restarted at {sim_time:.2f} s (a reset): episode "
+                f"{self._sim_clock.episode} is shown from sim_time {shown:.2f} s",
+                wall_time=wall_time,
+            )
+        return shown
+
     def on_states(self, states: Sequence[ExecutionState]) -> None:
-        self._execution.log_states(states)
+        shown = [self._sim_time(s.sim_time, s.wall_time) for s in states]
+        self._execution.log_states(states, shown)
         self.stats.state_frames += len(states)
 
     def on_event(self, event: ExecutionEvent, *, wall_time: float) -> None:
-        log_event(self.rec, event, received_wall_time=wall_time)
+        # An event without a simulation time (0, the default) is shown at the latest one.
+        if event.sim_time > 0:
+            shown = self._sim_time(event.sim_time, event.wall_time or wall_time)
+        else:
+            shown = self._sim_clock.now()
+        log_event(self.rec, event, received_wall_time=wall_time, sim_time=shown)
         self.stats.events += 1
 
     def on_presence(self, key: str, alive: bool, *, wall_time: float) -> None:

@@ -33,3 +33,39 @@ def columns(sim_times: Sequence[float], wall_times: Sequence[float]) -> list[rr.
         rr.TimeColumn(SIM_TIME, duration=np.asarray(sim_times, dtype=np.float64)),
         rr.TimeColumn(WALL_TIME, timestamp=np.asarray(wall_times, dtype=np.float64)),
     ]
+
+
+RESTART_TOLERANCE_S = 0.25
+"""A simulation time this far behind the latest one means the executor's clock restarted."""
+EPISODE_GAP_S = 1.0
+"""Gap left on ``sim_time`` between the end of one episode and the start of the next."""
+
+
+class SimClock:
+    """The executor's simulation time on the ``sim_time`` timeline, continuous across resets.
+
+    A reset of the simulation restarts its clock at 0; plotted as is, the new episode would
+    land on top of the previous one. Times are mapped in arrival order: when one falls back
+    by more than ``RESTART_TOLERANCE_S``, a new episode starts ``EPISODE_GAP_S`` after the
+    latest time shown so far.
+    """
+
+    def __init__(self) -> None:
+        self.offset = 0.0
+        self.latest: float | None = None
+        self.episode = 1
+
+    def map(self, sim_time: float) -> tuple[float, bool]:
+        """(time on the timeline, whether this time started a new episode)."""
+        restarted = False
+        if self.latest is not None and sim_time + self.offset < self.latest - RESTART_TOLERANCE_S:
+            self.offset = self.latest + EPISODE_GAP_S - sim_time
+            self.episode += 1
+            restarted = True
+        shown = sim_time + self.offset
+        self.latest = shown if self.latest is None else max(self.latest, shown)
+        return shown, restarted
+
+    def now(self) -> float:
+        """The latest time shown (0 before any): for messages that carry no time of their own."""
+        return 0.0 if self.latest is None else self.latest

@@ -45,6 +45,15 @@ class Recording:
         temporal.sort(key=lambda r: (r[0], r[1]))  # row ids (16 bytes) order by creation
         return static + [v for _, _, v in temporal]
 
+    def times(self, entity: str, timeline: str) -> list[float]:
+        """Every time (seconds) ``entity`` has data at on ``timeline``, sorted."""
+        out: list[float] = []
+        for chunk in self.chunks:
+            if chunk.entity_path == entity and timeline in chunk.timeline_names:
+                column = chunk.to_record_batch().column(timeline).cast(pa.int64())
+                out.extend(t / 1e9 for t in column.to_pylist())
+        return sorted(out)
+
     def last(self, entity: str, component: str) -> Any:
         rows = self.rows(entity, component)
         assert rows, f"no {component} on {entity}; entities: {sorted(self.entity_paths())}"

@@ -229,3 +229,22 @@ def test_graphs_of_two_objects_sit_side_by_side(recording) -> None:
     xs = {o: [p[0] for p in r.last(f"/graph/{o}/moves", "GraphNodes:positions")] for o in (a, b)}
     assert max(xs[a]) < min(xs[b])
     assert len(r.last(f"/graph/{b}/moves", "GraphNodes:node_ids")) == planner.graph_of(b).num_states
+
+
+def test_an_executor_reset_starts_a_new_episode_on_sim_time(recording, two_arms) -> None:
+    rec, path = recording
+    recorder = Recorder(rec, scene=two_arms)
+    first, second = _states(30), _states(20)  # the second restarts at sim time 0
+    recorder.on_states(first)
+    recorder.on_event(ExecutionEvent(kind="plan_done", sim_time=0.29), wall_time=time.time())
+    recorder.on_states(second[:5])
+    recorder.on_event(ExecutionEvent(kind="plan_accepted"), wall_time=time.time())  # no time
+    recorder.on_states(second[5:])
+    finish(rec)
+    r = read_recording(path)
+    sim_times = r.times("/joints/left_j1", "sim_time")
+    assert len({round(t, 6) for t in sim_times}) == 50  # the episodes do not overlap
+    notes = [t[0] for t in r.rows("/log/viewer", "TextLog:text")]
+    assert any("clock restarted" in n and "episode 2" in n for n in notes)
+    event_times = r.times("/log/events", "sim_time")
+    assert event_times == sorted(event_times) and event_times[1] > 0.29 + 0.9
