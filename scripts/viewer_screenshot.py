@@ -1,9 +1,12 @@
 """Screenshot of the real web viewer for the README (headless Chromium against ``--serve``).
 
-    python scripts/viewer_screenshot.py [--out docs/viewer.png] [--level cartesian] [--execute]
+    python scripts/viewer_screenshot.py [--out docs/viewer.png] [--level cartesian]
+        [--execute] [--experiments 1,2]
 
 Runs ``baton serve`` (the Vito cylinder database) and ``baton viewer --serve`` on loopback,
-sends the paper's experiments as plan requests, opens the served web viewer in headless
+sends the paper's experiments as plan requests (with ``--execute``, also ``baton execute``:
+the world is reset to each experiment's start, the plan is cartesian and executed, as
+``baton demo`` does), opens the served web viewer in headless
 Chromium (Debian: ``apt-get install -y chromium``) and saves what it shows. The viewer
 needs a few seconds to load its WebAssembly; Chromium takes its screenshot when the page has
 loaded, so the page it opens holds the viewer in a frame plus an image that a local server
@@ -23,6 +26,13 @@ import threading
 import time
 import urllib.parse
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import zenoh
+
+    from clients.demo.experiments import Experiment
+    from schemas.wire import Level
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -53,7 +63,7 @@ def wait_for_line(proc: subprocess.Popen[str], text: str, timeout: float = 60.0)
             return line
         if not line and proc.poll() is not None:
             break
-    raise RuntimeError(f"no line with {text!r} from {proc.args}")
+    raise RuntimeError(f"no line with {text!r} from {proc.args!r}")
 
 
 def stop(proc: subprocess.Popen[str]) -> None:
@@ -94,11 +104,47 @@ def delayed_page(viewer_url: str, wait_s: float) -> http.server.ThreadingHTTPSer
     return server
 
 
+def run_planned(
+    session: zenoh.Session, prefix: str, experiments: list[Experiment], level: Level
+) -> None:
+    from clients.client import PlannerClient
+    from schemas.wire import Endpoint, PlanRequest
+
+    with PlannerClient(session, prefix=prefix) as client:
+        client.wait_for_planner(30.0)
+        time.sleep(1.0)  # the viewer's subscriptions reach the planner's session
+        for exp in experiments:
+            request = PlanRequest(
+                request_id=exp.name,
+                object=exp.object,
+                start=Endpoint(pose=exp.start_pose),
+                target=Endpoint(pose=exp.target_pose),
+                level=level,
+            )
+            reply = client.plan(request, timeout=120.0)
+            print(
+                f"{request.request_id}: ok={reply.ok} {reply.error.message if reply.error else ''}"
+            )
+
+
+def run_executed(session: zenoh.Session, prefix: str, experiments: list[Experiment]) -> None:
+    from clients.demo.runner import ExperimentClient
+
+    with ExperimentClient(session, prefix=prefix, plan_timeout_s=120.0) as client:
+        client.wait_ready(30.0)
+        time.sleep(1.0)
+        for exp in experiments:
+            result = client.run(exp, seed=1)
+            print(f"{result.name}: {result.outcome} {result.message}")
+    time.sleep(2.0)  # the last state frames reach the viewer
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=ROOT / "docs" / "viewer.png")
     parser.add_argument("--level", choices=["semantic", "cartesian"], default="semantic")
-    parser.add_argument("--execute", action="store_true")
+    parser.add_argument("--execute", action="store_true", help="also run baton execute")
+    parser.add_argument("--experiments", default="1,2", help="which experiments, e.g. 1")
     parser.add_argument("--wait", type=float, default=25.0, help="seconds for the viewer to load")
     parser.add_argument("--size", default="1600,1000", help="window size W,H")
     args = parser.parse_args()
@@ -109,43 +155,36 @@ def main() -> int:
 
     import zenoh
 
-    from clients.client import PlannerClient
     from clients.demo.experiments import paper_experiments
     from clients.zenoh_config import loopback_config
-    from schemas.wire import Endpoint, PlanRequest
 
     prefix, port, web, grpc = "screenshot", free_port(), free_port(), free_port()
     endpoint = f"tcp/127.0.0.1:{port}"
+    if args.execute:
+        args.level = "cartesian"
+    chosen = [int(k) - 1 for k in args.experiments.split(",")]
     scene = ["--scene", "vito"] if args.level == "cartesian" else []
     serve = baton(
         "serve", "--db", "databases/vito_cylinder.yaml", *scene,
         "--prefix", prefix, "--listen", endpoint,
     )  # fmt: skip
-    viewer = None
+    viewer = executor = None
     try:
         wait_for_line(serve, "serving database")
+        if args.execute:
+            executor = baton("execute", "--prefix", prefix, "--connect", endpoint)
+            wait_for_line(executor, "simulating scene")
         viewer = baton(
             "viewer", "--serve", "--web-port", str(web), "--grpc-port", str(grpc),
             "--scene", "vito", "--prefix", prefix, "--connect", endpoint,
         )  # fmt: skip
         wait_for_line(viewer, "serving")
-        with (
-            zenoh.open(loopback_config(connect=[endpoint])) as session,
-            PlannerClient(session, prefix=prefix) as client,
-        ):
-            client.wait_for_planner(30.0)
-            time.sleep(1.0)  # the viewer's subscriptions reach the planner's session
-            for exp in paper_experiments():
-                request = PlanRequest(
-                    request_id=exp.name,
-                    object=exp.object,
-                    start=Endpoint(pose=exp.start_pose),
-                    target=Endpoint(pose=exp.target_pose),
-                    level=args.level,
-                    execute=args.execute,
-                )
-                reply = client.plan(request, timeout=120.0)
-                print(f"{exp.name}: ok={reply.ok} {reply.error.message if reply.error else ''}")
+        experiments = [paper_experiments()[k] for k in chosen]
+        with zenoh.open(loopback_config(connect=[endpoint])) as session:
+            if args.execute:
+                run_executed(session, prefix, experiments)
+            else:
+                run_planned(session, prefix, experiments, args.level)
         grpc_url = f"rerun+http://127.0.0.1:{grpc}/proxy"
         viewer_url = f"http://127.0.0.1:{web}/?url={urllib.parse.quote(grpc_url, safe='')}"
         server = delayed_page(viewer_url, args.wait)
@@ -158,7 +197,7 @@ def main() -> int:
             ],
             capture_output=True,
             text=True,
-            timeout=args.wait + 120,
+            timeout=args.wait + 300,
         )  # fmt: skip
         server.shutdown()
         if done.returncode != 0 or not args.out.is_file():
@@ -167,8 +206,9 @@ def main() -> int:
         print(f"wrote {args.out}")
         return 0
     finally:
-        if viewer is not None:
-            stop(viewer)
+        for proc in (viewer, executor):
+            if proc is not None:
+                stop(proc)
         stop(serve)
 
 

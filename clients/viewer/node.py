@@ -50,6 +50,9 @@ class ViewerSettings:
     """Robot-state frames held while Rerun is busy; older ones are dropped beyond this."""
     query_timeout_s: float = 5.0
     drop_report_interval_s: float = 2.0
+    state_batch_interval_s: float = 0.1
+    """Robot-state frames are gathered this long and logged together: few large chunks are
+    much cheaper for Rerun (and a browser viewer) than one small chunk per frame."""
 
 
 @dataclass(frozen=True)
@@ -135,6 +138,8 @@ class ViewerNode:
         self._token: zenoh.LivelinessToken | None = None
         self._own_token_key = self.keys.alive_viewer(self.viewer_id)
         self._last_malformed_note: dict[str, float] = {}
+        self._states_since = 0.0
+        """When the state queue last became non-empty (monotonic)."""
         self._in_hand = 0
         """Messages taken from the queues and being logged (for ``pending``)."""
 
@@ -186,6 +191,8 @@ class ViewerNode:
             item = dataclasses.replace(item, seq=self.stats.received)
             if item.kind == "state":
                 self.stats.states_received += 1
+                if not self._states:
+                    self._states_since = time.monotonic()
                 if len(self._states) == self._states.maxlen:
                     self.stats.states_dropped += 1
                     self._dropped_unreported += 1
@@ -239,8 +246,7 @@ class ViewerNode:
     def _run(self) -> None:
         while True:
             with self._cond:
-                if not self._important and not self._states and not self._stopping:
-                    self._cond.wait(timeout=self.settings.drop_report_interval_s)
+                self._wait_for_work()
                 important = list(self._important)
                 self._important.clear()
                 states = list(self._states)
@@ -271,6 +277,24 @@ class ViewerNode:
                 self._in_hand = 0
                 if stopping and not self._important and not self._states:
                     return
+
+    def _wait_for_work(self) -> None:
+        """Wait (lock held) until something is to be logged: at once for plans, events and
+        presence, after ``state_batch_interval_s`` for state frames (sooner when their queue
+        is half full), or at the latest after ``drop_report_interval_s``."""
+        idle_until = time.monotonic() + self.settings.drop_report_interval_s
+        while not self._stopping and not self._important:
+            now = time.monotonic()
+            if self._states:
+                half_full = len(self._states) * 2 >= self.settings.state_queue_size
+                remaining = self._states_since + self.settings.state_batch_interval_s - now
+                if half_full or remaining <= 0:
+                    return
+            else:
+                remaining = idle_until - now
+                if remaining <= 0:
+                    return
+            self._cond.wait(remaining)
 
     def _log_states(self, batch: list[Inbound]) -> None:
         if not batch:

@@ -201,3 +201,65 @@ def test_viewer_with_a_database_needs_no_planner(tmp_path, vito_path, vito_plann
     assert len(r.under("/world/workspaces")) == 3
     assert len(r.last("/graph/cylinder/moves", "GraphNodes:node_ids")) == 18
     assert r.last("/graph/cylinder/plan", "GraphNodes:node_ids") == [str(s) for s in plan.states]
+
+
+def test_planner_executor_and_viewer_processes_record_the_execution(tmp_path, vito_path) -> None:
+    """``baton serve --scene vito``, ``baton execute`` and ``baton viewer --save`` as
+    processes; experiment 1 planned cartesian and executed; the recording holds the plan
+    drawn by kinematics and the execution frame by frame."""
+    from clients.demo.experiments import paper_experiments
+    from clients.demo.runner import ExperimentClient
+    from clients.zenoh_config import loopback_config
+    from tests.zenoh_util import SERVE_READY, baton_argv, running, serve_argv
+
+    port = free_port()
+    rrd = tmp_path / "executed.rrd"
+    prefix = "viewerexec"
+    serve = serve_argv(vito_path, port=port, prefix=prefix, scene="vito")
+    execute = baton_argv("execute", "--prefix", prefix, "--connect", endpoint(port))
+    viewer = baton_argv(
+        "viewer", "--save", str(rrd), "--scene", "vito", "--prefix", prefix,
+        "--connect", endpoint(port),
+    )  # fmt: skip
+    with (
+        running(serve, ready=SERVE_READY, timeout=60),
+        running(execute, ready="simulating scene", timeout=60),
+        running(viewer, ready="recording to", timeout=60, env=STRICT_ENV) as view,
+        zenoh.open(loopback_config(connect=[endpoint(port)])) as session,
+    ):
+        wait_for_token(session, f"{prefix}/alive/viewer/*", timeout_s=30.0)
+        with ExperimentClient(session, prefix=prefix, plan_timeout_s=120.0) as client:
+            client.wait_ready(30.0)
+            result = client.run(paper_experiments()[0], seed=1)
+        assert result.reply is not None and result.reply.ok, result.message
+        plan = result.reply.plan
+
+        # The run followed the events to the end; the viewer has them all once it is idle.
+        time.sleep(1.0)
+        wait_until(
+            lambda: (s := viewer_status(session, prefix)) is not None and s.pending == 0,
+            timeout_s=30.0,
+            what="viewer idle",
+        )
+        status = viewer_status(session, prefix)
+    assert view.popen.returncode == 0, view.output
+    assert status is not None and status.errors == 0 and status.malformed == 0
+    r = read_recording(rrd)
+    # The plan: drawn once, end-effector paths sampled like the trajectories.
+    cartesian = plan.cartesian
+    for hand in ("left_hand", "right_hand"):
+        strips = r.last(f"/world/plans/cylinder/end_effector_paths/{hand}", "LineStrips3D:strips")
+        assert [len(s) for s in strips] == [
+            len(s.trajectory.times)
+            for s in cartesian.steps
+            if s.trajectory and hand in s.end_effectors
+        ]
+    # The execution: every state frame the viewer logged moved the links and the object.
+    frames = status.state_frames
+    assert frames > 10 and status.states_dropped == 0
+    assert len(r.rows("/joints/left_j1", "Scalars:scalars")) == frames
+    assert len(r.rows("/world/scene/right_link7", "Transform3D:translation")) == 1 + frames
+    assert len(r.rows("/world/scene/cylinder", "Transform3D:translation")) == 1 + frames
+    events = [t[0] for t in r.rows("/log/events", "TextLog:text")]
+    assert events[0].startswith("plan accepted") and len(events) == status.events
+    assert any(e.startswith("step done") for e in events)
