@@ -4,9 +4,10 @@
 
 1. Robot state into Rerun (``Recorder.on_states``) with the Vito scene: forward kinematics of
    every frame and one ``send_columns`` per link, per joint and per object; frames per second.
-2. The whole viewer node on Zenoh (loopback): a peer publishes state frames as fast as it
-   can (congestion control BLOCK) to a node with the default queue; frames received, logged
-   and dropped, and the rates.
+2. The whole viewer node on Zenoh (loopback), default settings: a peer publishes state
+   frames (congestion control BLOCK) in one burst as fast as it can, then paced at
+   ``--rate`` per second (the executor publishes 30 per simulated second, so 1000/s is a
+   simulation running 33x faster than real time); frames received, logged and dropped.
 3. The semantic graph of a large synthetic database (4 arms, 2 surfaces, 8x8 workspaces,
    100 grasps per end-effector: 25,600 states, ~372,000 arcs): time to log it.
 
@@ -80,7 +81,7 @@ def bench_recorder(frames: int, batch: int, tmp: Path) -> None:
     )
 
 
-def bench_node(frames: int, tmp: Path) -> None:
+def bench_node(frames: int, tmp: Path, rate: float | None) -> None:
     states = [s.model_dump_json().encode() for s in vito_states(frames, time.time())]
     port = free_port()
     rec = recording(tmp / "node.rrd")
@@ -101,7 +102,11 @@ def bench_node(frames: int, tmp: Path) -> None:
                 "bench/execution/state", congestion_control=zenoh.CongestionControl.BLOCK
             )
             t0 = time.perf_counter()
-            for payload in states:
+            for k, payload in enumerate(states):
+                if rate is not None:
+                    ahead = t0 + k / rate - time.perf_counter()
+                    if ahead > 0:
+                        time.sleep(ahead)
                 pub.put(payload)
             publish_s = time.perf_counter() - t0
             while node.stats.received < frames and time.perf_counter() - t0 < 60:
@@ -113,8 +118,9 @@ def bench_node(frames: int, tmp: Path) -> None:
     rec.flush()
     rec.disconnect()
     s = node.stats
+    how = "in one burst" if rate is None else f"paced at {rate:,.0f}/s"
     print(
-        f"node: {frames} frames published in {publish_s:.2f} s "
+        f"node ({how}): {frames} frames published in {publish_s:.2f} s "
         f"({frames / publish_s:,.0f}/s); received {s.states_received}, "
         f"logged {recorder.stats.state_frames}, dropped {s.states_dropped} "
         f"({100 * s.states_dropped / max(1, s.states_received):.1f}%); all handled after "
@@ -153,11 +159,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=3000)
     parser.add_argument("--batch", type=int, default=50)
+    parser.add_argument("--rate", type=float, default=1000.0, help="paced publication rate")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
         bench_recorder(args.frames, args.batch, tmp)
-        bench_node(args.frames, tmp)
+        bench_node(args.frames, tmp, None)
+        bench_node(args.frames, tmp, args.rate)
         bench_graph(tmp)
 
 
