@@ -41,6 +41,8 @@ def describe_event(event: ExecutionEvent) -> str:
     if event.attempt:
         where.append(f"attempt {event.attempt}")
     text = event.kind.replace("_", " ")
+    if event.reason is not None:
+        text += f" ({event.reason.replace('_', ' ')})"
     if where:
         text += " [" + ", ".join(where) + "]"
     if event.message:

@@ -164,6 +164,7 @@ def test_events_are_logged_with_failures_in_red(recording) -> None:
     recorder.on_event(
         ExecutionEvent(
             kind="step_failed",
+            reason="slipped",
             step_index=2,
             step_kind="lift",
             sim_time=1.5,
@@ -178,7 +179,7 @@ def test_events_are_logged_with_failures_in_red(recording) -> None:
     levels = [v[0] for v in r.rows("/log/events", "TextLog:level")]
     assert levels == ["INFO", "ERROR", "WARN"]
     texts = [v[0] for v in r.rows("/log/events", "TextLog:text")]
-    assert texts[1] == "step failed [step 3 (lift)]: object slipped"
+    assert texts[1] == "step failed (slipped) [step 3 (lift)]: object slipped"
     assert r.last("/world/events/failures", "Points3D:positions") == [
         pytest.approx([0.5, 0.0, 0.75])
     ]
