@@ -20,6 +20,7 @@ from schemas.execution import (
     ResetRequest,
 )
 from schemas.graph import GraphInfo, GraphQuery
+from schemas.viewer import ViewerStatus
 from schemas.wire import PlanPublication, PlanReply, PlanRequest, ServiceInfo
 
 EXPORTED: dict[str, type[BaseModel]] = {
@@ -37,6 +38,7 @@ EXPORTED: dict[str, type[BaseModel]] = {
     "executor_ack": ExecutorAck,
     "reset_request": ResetRequest,
     "failure_injection": FailureInjection,
+    "viewer_status": ViewerStatus,
 }
 
 DEFAULT_DIR = Path(__file__).resolve().parent / "json"
