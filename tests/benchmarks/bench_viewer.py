@@ -64,7 +64,8 @@ def recording(path: Path) -> rr.RecordingStream:
 def bench_recorder(frames: int, batch: int, tmp: Path) -> None:
     states = vito_states(frames, time.time())
     rec = recording(tmp / "recorder.rrd")
-    recorder = Recorder(rec, scene=load_scene("vito"))
+    scene = load_scene("vito")
+    recorder = Recorder(rec, scene=scene)
     recorder.start()
     t0 = time.perf_counter()
     for i in range(0, frames, batch):
@@ -76,7 +77,7 @@ def bench_recorder(frames: int, batch: int, tmp: Path) -> None:
     n_joints = len(states[0].joint_names)
     print(
         f"recorder: {frames} Vito state frames ({n_joints} joints, "
-        f"{len(recorder.scene.moving_bodies)} moving links) in batches of {batch}: "
+        f"{len(scene.moving_bodies)} moving links) in batches of {batch}: "
         f"{frames / log_s:,.0f} frames/s logged, {frames / total_s:,.0f} frames/s incl. flush"
     )
 
