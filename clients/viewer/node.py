@@ -10,6 +10,8 @@ malformed message is logged as a warning and skipped.
 
 from __future__ import annotations
 
+import dataclasses
+import heapq
 import logging
 import threading
 import time
@@ -48,6 +50,9 @@ class ViewerSettings:
     """Robot-state frames held while Rerun is busy; older ones are dropped beyond this."""
     query_timeout_s: float = 5.0
     drop_report_interval_s: float = 2.0
+    state_batch_interval_s: float = 0.1
+    """Robot-state frames are gathered this long and logged together: few large chunks are
+    much cheaper for Rerun (and a browser viewer) than one small chunk per frame."""
 
 
 @dataclass(frozen=True)
@@ -56,6 +61,8 @@ class Inbound:
     key: str
     payload: bytes
     received: float
+    seq: int = 0
+    """Arrival order across both queues (set when queued)."""
 
 
 @dataclass
@@ -131,6 +138,8 @@ class ViewerNode:
         self._token: zenoh.LivelinessToken | None = None
         self._own_token_key = self.keys.alive_viewer(self.viewer_id)
         self._last_malformed_note: dict[str, float] = {}
+        self._states_since = 0.0
+        """When the state queue last became non-empty (monotonic)."""
         self._in_hand = 0
         """Messages taken from the queues and being logged (for ``pending``)."""
 
@@ -179,8 +188,11 @@ class ViewerNode:
     def _enqueue(self, item: Inbound) -> None:
         with self._cond:
             self.stats.received += 1
+            item = dataclasses.replace(item, seq=self.stats.received)
             if item.kind == "state":
                 self.stats.states_received += 1
+                if not self._states:
+                    self._states_since = time.monotonic()
                 if len(self._states) == self._states.maxlen:
                     self.stats.states_dropped += 1
                     self._dropped_unreported += 1
@@ -234,8 +246,7 @@ class ViewerNode:
     def _run(self) -> None:
         while True:
             with self._cond:
-                if not self._important and not self._states and not self._stopping:
-                    self._cond.wait(timeout=self.settings.drop_report_interval_s)
+                self._wait_for_work()
                 important = list(self._important)
                 self._important.clear()
                 states = list(self._states)
@@ -245,7 +256,15 @@ class ViewerNode:
                 self._in_hand = len(important) + len(states)
             if report:
                 self._note_drops(report)
-            for item in important:
+            # In arrival order (the executor's clock restarts on a reset; states and events
+            # must be seen in the order they came), consecutive state frames as one batch.
+            batch: list[Inbound] = []
+            for item in heapq.merge(important, states, key=lambda i: i.seq):
+                if item.kind == "state":
+                    batch.append(item)
+                    continue
+                self._log_states(batch)
+                batch = []
                 try:
                     self._handle(item)
                 except ValidationError as exc:
@@ -253,16 +272,38 @@ class ViewerNode:
                 except Exception:  # the viewer must outlive any one message; the bug is logged
                     self.stats.errors += 1
                     log.exception("viewer failed to log the message on %s", item.key)
-            if states:
-                try:
-                    self._handle_states(states)
-                except Exception:  # as above
-                    self.stats.errors += 1
-                    log.exception("viewer failed to log %d robot-state frames", len(states))
+            self._log_states(batch)
             with self._cond:
                 self._in_hand = 0
                 if stopping and not self._important and not self._states:
                     return
+
+    def _wait_for_work(self) -> None:
+        """Wait (lock held) until something is to be logged: at once for plans, events and
+        presence, after ``state_batch_interval_s`` for state frames (sooner when their queue
+        is half full), or at the latest after ``drop_report_interval_s``."""
+        idle_until = time.monotonic() + self.settings.drop_report_interval_s
+        while not self._stopping and not self._important:
+            now = time.monotonic()
+            if self._states:
+                half_full = len(self._states) * 2 >= self.settings.state_queue_size
+                remaining = self._states_since + self.settings.state_batch_interval_s - now
+                if half_full or remaining <= 0:
+                    return
+            else:
+                remaining = idle_until - now
+                if remaining <= 0:
+                    return
+            self._cond.wait(remaining)
+
+    def _log_states(self, batch: list[Inbound]) -> None:
+        if not batch:
+            return
+        try:
+            self._handle_states(batch)
+        except Exception:  # the viewer must outlive any one batch; the bug is logged
+            self.stats.errors += 1
+            log.exception("viewer failed to log %d robot-state frames", len(batch))
 
     def _malformed(self, item: Inbound, exc: ValidationError) -> None:
         self.stats.malformed += 1
