@@ -380,11 +380,18 @@ class CollisionQuery:
         self._from_model = np.array([item.source == "model" for item in items], dtype=bool)
         self._geom_ids = np.array([item.shape.geom_id for item in items], dtype=int)
         self._offset = np.array([item.shape.local_offset() for item in items]).reshape(-1, 3)
+        # object items' poses as 4x4 matrices: the hot loop below stays in numpy
         self._T_body_geom = [
             Transform(
                 tuple(model.geom_pos[item.shape.geom_id]),  # type: ignore[arg-type]
                 tuple(model.geom_quat[item.shape.geom_id]),  # type: ignore[arg-type]
-            )
+            ).homogeneous()
+            for item in items
+        ]
+        self._T_object = [
+            (item.T_site_object or item.T_world_object).homogeneous()  # type: ignore[union-attr]
+            if item.source != "model"
+            else None
             for item in items
         ]
         self._update_poses(np.arange(len(items)))
@@ -401,17 +408,18 @@ class CollisionQuery:
         )
         for k in which[~self._from_model[which]]:
             item = self._items[k]
-            if item.source == "held":
+            T_object = self._T_object[k]
+            assert T_object is not None
+            if item.source == "held":  # T_world_object = T_world_site @ T_site_object
                 sid = item.hand_site
-                site = Transform.from_matrix(data.site_xmat[sid].reshape(3, 3), data.site_xpos[sid])
-                assert item.T_site_object is not None
-                T_world_object = site @ item.T_site_object
+                r_site = data.site_xmat[sid].reshape(3, 3)
+                r = r_site @ T_object[:3, :3]
+                p = r_site @ T_object[:3, 3] + data.site_xpos[sid]
             else:
-                assert item.T_world_object is not None
-                T_world_object = item.T_world_object
-            T = T_world_object @ self._T_body_geom[k]
-            self._rot[k] = T.rotation
-            self._pos[k] = T.position
+                r, p = T_object[:3, :3], T_object[:3, 3]
+            T_bg = self._T_body_geom[k]
+            self._rot[k] = r @ T_bg[:3, :3]
+            self._pos[k] = r @ T_bg[:3, 3] + p
         self._ext[which] = aabb_extents(
             self._rot[which],
             self._box[which],
