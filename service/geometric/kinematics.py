@@ -263,6 +263,8 @@ class IKSolver:
                 "position_error": best[0],
                 "rotation_error": best[1],
                 "rejected_invalid": rejected,
+                "iterations": iterations,
+                "seeds": max(1, n_seeds),
             },
         )
 

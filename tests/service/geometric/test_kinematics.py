@@ -1,0 +1,117 @@
+"""mink IK on the Vito scene: reaches what forward kinematics produced, fails fast otherwise."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from scenes.loader import Scene, load_scene
+from schemas.errors import IKFailure
+from service.geometric.frames import Transform
+from service.geometric.kinematics import IKSettings, IKSolver
+
+POSITION_TOL = 1e-3
+ROTATION_TOL = 1e-2
+
+
+@pytest.fixture(scope="module")
+def scene() -> Scene:
+    return load_scene("vito")
+
+
+@pytest.fixture(scope="module")
+def ik(scene: Scene) -> IKSolver:
+    return IKSolver(scene)
+
+
+def _random_arm(ik: IKSolver, scene: Scene, hand: str, rng: np.random.Generator) -> np.ndarray:
+    q = scene.home_qpos()
+    group = ik._group(hand)
+    q[group.qpos_indices] = rng.uniform(group.lower, group.upper)
+    return q
+
+
+@pytest.mark.parametrize(("hand", "count"), [("right_hand", 60), ("left_hand", 30)])
+def test_ik_reaches_poses_of_random_configurations(
+    ik: IKSolver, scene: Scene, hand: str, count: int
+) -> None:
+    """FK of a random configuration, then IK back from home (a different seed)."""
+    rng = np.random.default_rng(42)
+    solved = 0
+    for _ in range(count):
+        target = ik.forward(_random_arm(ik, scene, hand, rng))[hand]
+        try:
+            solution = ik.solve({hand: target}, rng)
+        except IKFailure:
+            continue
+        solved += 1
+        reached = ik.forward(solution.qpos)[hand]
+        assert reached.distance(target) <= POSITION_TOL
+        assert reached.angle_to(target) <= ROTATION_TOL
+        assert solution.position_error <= POSITION_TOL and solution.rotation_error <= ROTATION_TOL
+        group = ik._group(hand)
+        values = np.array(solution.positions)
+        assert np.all(values >= group.lower) and np.all(values <= group.upper)
+        assert solution.joint_names == tuple(scene.hand(hand).arm_joints)
+    assert solved >= 0.95 * count, f"IK solved {solved}/{count} reachable poses"
+
+
+def test_ik_moves_only_the_target_arm(ik: IKSolver, scene: Scene) -> None:
+    rng = np.random.default_rng(1)
+    start = scene.home_qpos()
+    target = ik.forward(_random_arm(ik, scene, "right_hand", rng))["right_hand"]
+    solution = ik.solve({"right_hand": target}, rng, qpos=start)
+    moved = np.flatnonzero(np.abs(solution.qpos - start) > 1e-12)
+    right = set(ik._group("right_hand").qpos_indices.tolist())
+    assert set(moved.tolist()) <= right
+    assert solution.joint_names == tuple(scene.hand("right_hand").arm_joints)
+
+
+def test_dual_arm_ik_reaches_both_targets(ik: IKSolver, scene: Scene) -> None:
+    rng = np.random.default_rng(7)
+    for _ in range(15):
+        q = _random_arm(ik, scene, "right_hand", rng)
+        group = ik._group("left_hand")
+        q[group.qpos_indices] = rng.uniform(group.lower, group.upper)
+        targets = ik.forward(q)
+        solution = ik.solve(targets, rng)
+        reached = ik.forward(solution.qpos)
+        for hand in ("left_hand", "right_hand"):
+            assert reached[hand].distance(targets[hand]) <= POSITION_TOL
+            assert reached[hand].angle_to(targets[hand]) <= ROTATION_TOL
+        assert len(solution.joint_names) == 14
+
+
+def test_unreachable_pose_fails_within_bounded_iterations(ik: IKSolver) -> None:
+    rng = np.random.default_rng(0)
+    settings = ik.settings
+    with pytest.raises(IKFailure) as info:
+        ik.solve({"right_hand": Transform((2.0, -0.5, 1.0))}, rng)
+    details = info.value.details or {}
+    assert details["reason"] == "unreachable"
+    assert details["position_error"] > 0.5
+    assert "right_hand" in info.value.message
+    # each seed stops at its stall limit, far below seeds * max_iterations
+    assert details["seeds"] == settings.seeds
+    assert details["iterations"] < settings.seeds * settings.max_iterations / 2
+
+
+def test_validity_callback_rejects_solutions(ik: IKSolver, scene: Scene) -> None:
+    rng = np.random.default_rng(3)
+    target = ik.forward(_random_arm(ik, scene, "right_hand", rng))["right_hand"]
+    with pytest.raises(IKFailure) as info:
+        ik.solve({"right_hand": target}, rng, is_valid=lambda q: False)
+    assert (info.value.details or {})["reason"] == "collision"
+
+
+def test_unknown_hand_lists_the_hands(ik: IKSolver) -> None:
+    with pytest.raises(IKFailure, match="hands: left_hand, right_hand"):
+        ik.solve({"third_hand": Transform()}, np.random.default_rng(0))
+
+
+def test_tighter_tolerance_setting_is_honoured(scene: Scene) -> None:
+    strict = IKSolver(scene, IKSettings(position_tolerance=1e-5, rotation_tolerance=1e-4))
+    rng = np.random.default_rng(5)
+    target = strict.forward(_random_arm(strict, scene, "left_hand", rng))["left_hand"]
+    solution = strict.solve({"left_hand": target}, rng)
+    assert solution.position_error <= 1e-5 and solution.rotation_error <= 1e-4
