@@ -8,6 +8,10 @@ description: >
   site poses in the object frame (object frame: cylinder centre, z along its axis; hand
   site: origin between the finger pads, z along the approach, x along the closing axis).
   Table grasps give the resting pose in the table's surface frame (z along the normal).
+  The workspace polygons follow the arms' reach (the region near a shoulder and the far
+  side of the middle are out of reach), checked with `baton reach` (IK sampling of every
+  grasp's approach and a 10 cm lift, collision-free): every hand reaches every position
+  of the workspaces it lists, and hands off in the middle at 15-25 cm above the table.
 
 objects:
   - id: cylinder
@@ -32,17 +36,17 @@ workspaces:
   - id: left
     name: Left
     adjacent: [middle]
-    polygon: [[0.40, 0.15], [0.65, 0.15], [0.65, 0.40], [0.40, 0.40]]
+    polygon: [[0.47, 0.12], [0.50, 0.38], [0.72, 0.38], [0.70, 0.12]]
     z: [0.70, 1.30]
   - id: middle
     name: Middle
     adjacent: [left, right]
-    polygon: [[0.40, -0.15], [0.65, -0.15], [0.65, 0.15], [0.40, 0.15]]
+    polygon: [[0.40, -0.12], [0.52, -0.12], [0.60, -0.04], [0.60, 0.04], [0.52, 0.12], [0.40, 0.12]]
     z: [0.70, 1.30]
   - id: right
     name: Right
     adjacent: [middle]
-    polygon: [[0.40, -0.40], [0.65, -0.40], [0.65, -0.15], [0.40, -0.15]]
+    polygon: [[0.47, -0.12], [0.70, -0.12], [0.72, -0.38], [0.50, -0.38]]
     z: [0.70, 1.30]
 
 grasps:

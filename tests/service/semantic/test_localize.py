@@ -36,8 +36,8 @@ LYING = (H, 0.0, H, 0.0)
 @settings(max_examples=60, deadline=None)
 @given(
     theta=st.floats(-math.pi, math.pi),
-    x=st.floats(0.41, 0.64),
-    y=st.floats(-0.39, -0.16),
+    x=st.floats(0.52, 0.68),
+    y=st.floats(-0.36, -0.14),
     lying=st.booleans(),
 )
 def test_invariant_to_rotation_about_normal_and_translation_in_plane(vito_db, theta, x, y, lying):
@@ -63,7 +63,7 @@ def test_a_pose_on_a_shared_border_is_resolved_deterministically(vito_db):
     assert all(localize(vito_db, "cylinder", on_border) == first for _ in range(5))
     # on the outer edge of a workspace the pose is still inside (closed polygons)
     assert (
-        localize(vito_db, "cylinder", Pose(position=(0.40, -0.27, TABLE + 0.10))).workspace
+        localize(vito_db, "cylinder", Pose(position=(0.60, -0.38, TABLE + 0.10))).workspace
         == "right"
     )
 

@@ -1,0 +1,135 @@
+"""The workspaces of databases/vito_cylinder.yaml fit the Vito robot (IK sampling)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from scenes.loader import Scene, load_scene
+from schemas.database import Database
+from service.database import load_database
+from service.geometric.reachability import Reachability, sample_polygon
+from service.semantic.localize import signed_depth
+
+ROOT = Path(__file__).resolve().parents[3]
+DB_PATH = ROOT / "databases" / "vito_cylinder.yaml"
+
+
+@pytest.fixture(scope="module")
+def db() -> Database:
+    return load_database(DB_PATH).db
+
+
+@pytest.fixture(scope="module")
+def scene() -> Scene:
+    return load_scene("vito")
+
+
+@pytest.fixture(scope="module")
+def reach(scene: Scene, db: Database) -> Reachability:
+    return Reachability(scene, db)
+
+
+def test_polygon_samples_stay_inside(db: Database) -> None:
+    rng = np.random.default_rng(0)
+    for ws in db.workspaces:
+        points = sample_polygon(ws, rng, 50, border=0.02)
+        assert len(points) == 50
+        assert ws.polygon is not None
+        assert all(signed_depth(ws.polygon, x, y) >= 0.02 for x, y in points)
+
+
+@pytest.mark.parametrize(
+    ("hand", "grasp", "workspace"),
+    [
+        ("right_hand", "right_top", "right"),
+        ("right_hand", "right_top", "middle"),
+        ("left_hand", "left_top", "left"),
+        ("left_hand", "left_top", "middle"),
+        ("right_hand", "right_side", "right"),
+        ("left_hand", "left_side", "middle"),
+    ],
+)
+def test_hand_reaches_its_workspaces(
+    reach: Reachability, hand: str, grasp: str, workspace: str
+) -> None:
+    cell = reach.table_grasp_cell(
+        hand, grasp, workspace, np.random.default_rng(1), positions=3, rotations=8
+    )
+    assert cell.reachable == cell.positions == 3
+
+
+@pytest.mark.parametrize(
+    ("hand", "grasp", "workspace"),
+    [("right_hand", "right_top", "left"), ("left_hand", "left_top", "right")],
+)
+def test_hand_does_not_reach_the_far_side(
+    reach: Reachability, hand: str, grasp: str, workspace: str
+) -> None:
+    cell = reach.table_grasp_cell(
+        hand, grasp, workspace, np.random.default_rng(2), positions=3, rotations=4
+    )
+    assert cell.reachable == 0
+
+
+def test_handoffs_in_the_middle(reach: Reachability) -> None:
+    rng = np.random.default_rng(3)
+    forward = reach.handoff_cell("right_top", "left_bottom", "middle", rng, samples=3)
+    backward = reach.handoff_cell("left_top", "right_bottom", "middle", rng, samples=3)
+    assert forward.feasible == 3 and backward.feasible == 3
+
+
+@pytest.mark.slow
+def test_every_listed_cell_is_reachable_everywhere(reach: Reachability, db: Database) -> None:
+    """All grasps of both hands at 6 positions of every workspace the database lists."""
+    listed = {e.id: set(e.workspaces) for e in db.end_effectors}
+    cells = list(
+        reach.survey(np.random.default_rng(4), positions=6, rotations=8, all_workspaces=False)
+    )
+    assert len(cells) == 12
+    short = [c for c in cells if c.reachable < c.positions]
+    assert not short, short
+    assert all(c.workspace in listed[c.end_effector] for c in cells)
+
+
+@pytest.mark.slow
+def test_reach_command_prints_json() -> None:
+    out = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "clients.cli",
+            "reach",
+            "--db",
+            str(DB_PATH),
+            "--positions",
+            "1",
+            "--rotations",
+            "8",
+            "--handoff-samples",
+            "1",
+            "--listed-only",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        timeout=300,
+        check=False,
+    )
+    assert out.returncode in (0, 1), out.stderr
+    doc = json.loads(out.stdout)
+    assert {c["grasp"] for c in doc["cells"]} == {
+        "left_top",
+        "left_side",
+        "left_bottom",
+        "right_top",
+        "right_side",
+        "right_bottom",
+    }
+    assert len(doc["handoffs"]) == 3
