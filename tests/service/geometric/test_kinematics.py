@@ -115,3 +115,20 @@ def test_tighter_tolerance_setting_is_honoured(scene: Scene) -> None:
     target = strict.forward(_random_arm(strict, scene, "left_hand", rng))["left_hand"]
     solution = strict.solve({"left_hand": target}, rng)
     assert solution.position_error <= 1e-5 and solution.rotation_error <= 1e-4
+
+
+def test_one_solver_serves_several_threads(ik: IKSolver, scene: Scene) -> None:
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(11)
+    targets = [
+        ik.forward(_random_arm(ik, scene, "right_hand", rng))["right_hand"] for _ in range(24)
+    ]
+
+    def solve(k: int) -> float:
+        solution = ik.solve({"right_hand": targets[k]}, np.random.default_rng(k))
+        return ik.forward(solution.qpos)["right_hand"].distance(targets[k])
+
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        errors = list(pool.map(solve, range(len(targets))))
+    assert max(errors) <= POSITION_TOL
