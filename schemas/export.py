@@ -11,8 +11,16 @@ from pydantic import BaseModel
 
 from schemas.cartesian import CartesianPlan
 from schemas.database import Database
-from schemas.execution import ExecuteRequest, ExecutionEvent, ExecutionState
+from schemas.execution import (
+    ExecuteRequest,
+    ExecutionEvent,
+    ExecutionState,
+    ExecutorAck,
+    FailureInjection,
+    ResetRequest,
+)
 from schemas.graph import GraphInfo, GraphQuery
+from schemas.viewer import ViewerStatus
 from schemas.wire import PlanPublication, PlanReply, PlanRequest, ServiceInfo
 
 EXPORTED: dict[str, type[BaseModel]] = {
@@ -27,6 +35,10 @@ EXPORTED: dict[str, type[BaseModel]] = {
     "execute_request": ExecuteRequest,
     "execution_state": ExecutionState,
     "execution_event": ExecutionEvent,
+    "executor_ack": ExecutorAck,
+    "reset_request": ResetRequest,
+    "failure_injection": FailureInjection,
+    "viewer_status": ViewerStatus,
 }
 
 DEFAULT_DIR = Path(__file__).resolve().parent / "json"

@@ -51,9 +51,56 @@ class Keys:
         return f"{self.prefix}/execution/run"
 
     @property
+    def execution_stop(self) -> str:
+        return f"{self.prefix}/execution/stop"
+
+    @property
+    def execution_reset(self) -> str:
+        """Simulation set-up: robot home, objects placed (refused while a plan runs)."""
+        return f"{self.prefix}/execution/reset"
+
+    @property
+    def execution_inject(self) -> str:
+        """Failure injection (served only by ``baton execute --test-hooks``)."""
+        return f"{self.prefix}/execution/inject"
+
+    @property
+    def alive_executors(self) -> str:
+        return f"{self.prefix}/alive/executor/*"
+
+    def alive_executor(self, executor_id: str) -> str:
+        return f"{self.prefix}/alive/executor/{executor_id}"
+
+    @property
     def alive_planners(self) -> str:
         """Matches the liveliness token of every planner replica of the cell."""
         return f"{self.prefix}/alive/planner/*"
+
+    @property
+    def plans(self) -> str:
+        """Matches both plan publications (what a viewer subscribes to)."""
+        return f"{self.prefix}/plans/*"
+
+    @property
+    def execution(self) -> str:
+        """Matches every publication of the executor."""
+        return f"{self.prefix}/execution/**"
+
+    @property
+    def alive(self) -> str:
+        """Matches the liveliness token of every process of the cell."""
+        return f"{self.prefix}/alive/**"
+
+    def alive_viewer(self, viewer_id: str) -> str:
+        return f"{self.prefix}/alive/viewer/{viewer_id}"
+
+    def viewer_status(self, viewer_id: str) -> str:
+        """A viewer's status queryable (``schemas.viewer.ViewerStatus``)."""
+        return f"{self.prefix}/viewer/{viewer_id}/status"
+
+    @property
+    def viewer_statuses(self) -> str:
+        return f"{self.prefix}/viewer/*/status"
 
     def alive_planner(self, planner_id: str) -> str:
         return f"{self.prefix}/alive/planner/{planner_id}"

@@ -55,8 +55,8 @@ class ObjectState:
     """The hand holding the object; it then moves with that hand's site."""
     T_site_object: Transform | None = None
     touching: frozenset[str] = frozenset()
-    """Hands whose finger geoms may touch the object. The holder's fingers always may, and
-    so may the geoms rigidly attached to its site (the palm): they keep their distance."""
+    """Hands whose gripper (every geom from the site's body down: palm and fingers) may touch
+    the object; the holder always may."""
     on_surfaces: frozenset[str] = frozenset()
     """Surfaces (end-effector ids) the object may touch (resting on them, leaving them)."""
 
@@ -161,22 +161,21 @@ class CollisionWorld:
             [model.body_weldid[s.body_id] == 0 for s in self.shapes], dtype=bool
         )
 
+        # a hand touching the object may do so with its whole gripper (palm and fingers)
         self._finger_geoms = {
-            hand: {model.geom(g).id for g in b.finger_geoms}
+            hand: {
+                g
+                for g in range(model.ngeom)
+                if int(model.geom_bodyid[g])
+                in _subtree(model, int(model.site_bodyid[model.site(b.site).id]))
+            }
+            | {model.geom(g).id for g in b.finger_geoms}
             for hand, b in scene.binding.hands.items()
         }
         self._surface_geoms = {
             sid: model.geom(b.geom).id for sid, b in scene.binding.surfaces.items()
         }
         self._site_ids = {hand: model.site(b.site).id for hand, b in scene.binding.hands.items()}
-        self._rigid_hand_geoms = {
-            hand: {
-                s.geom_id
-                for s in self.shapes
-                if model.body_weldid[s.body_id] == model.body_weldid[model.site_bodyid[sid]]
-            }
-            for hand, sid in self._site_ids.items()
-        }
 
         pairs = []
         for i, a in enumerate(self.shapes):
@@ -324,8 +323,6 @@ class CollisionQuery:
             allowed = set()
             for hand in state.touching:
                 allowed |= world._finger_geoms.get(hand, set())
-            if state.held_by is not None:  # rigidly attached to the object: never checked
-                allowed |= world._rigid_hand_geoms.get(state.held_by, set())
             for surface in state.on_surfaces:
                 if surface not in world._surface_geoms:
                     raise SceneError(

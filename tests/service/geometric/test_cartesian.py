@@ -11,7 +11,7 @@ import pytest
 from clients.demo.experiments import paper_experiments
 from scenes.loader import load_scene
 from schemas.wire import Endpoint, PlanRequest
-from service.geometric.transforms import from_pose, rotation_angle
+from service.geometric.transforms import from_pose
 from service.planner import Planner
 from tests.service.geometric.replay import Replayer, continuity, within_limits
 
@@ -28,7 +28,11 @@ def scene():
 
 def _request(start, target, **kw):
     return PlanRequest(
-        object="cylinder", start=Endpoint(pose=start), target=Endpoint(pose=target), level="cartesian", **kw
+        object="cylinder",
+        start=Endpoint(pose=start),
+        target=Endpoint(pose=target),
+        level="cartesian",
+        **kw,
     )
 
 
@@ -79,8 +83,11 @@ def _random_pose(rng, workspace_y, lying):
         w, x, y, z = q
         q = (c * w - s * z, c * x - s * y, c * y + s * x, c * z + s * w)
     return Pose(
-        position=(float(rng.uniform(0.45, 0.60)), float(workspace_y + rng.uniform(-0.06, 0.06)),
-                  LYING_Z if lying else UPRIGHT_Z),
+        position=(
+            float(rng.uniform(0.45, 0.60)),
+            float(workspace_y + rng.uniform(-0.06, 0.06)),
+            LYING_Z if lying else UPRIGHT_Z,
+        ),
         quaternion_wxyz=q,
     )
 
@@ -104,3 +111,22 @@ def test_random_pairs(planner, scene):
         else:
             failures.append(reply.error.message)
     assert ok >= 19, failures
+
+
+def test_the_independent_replay_finds_a_collision(planner, scene):
+    """The MuJoCo replay is a real check: a hand driven into the table top is caught."""
+    exp = paper_experiments()[0]
+    reply = planner.plan(_request(exp.start_pose, exp.target_pose, seed=1))
+    cart = reply.plan.cartesian
+    robot = planner.cartesian.robot
+    site = robot.site_pose("right_hand", robot.home())
+    site[:3, 3] = (0.5, -0.3, 0.66)  # 4 cm below the table top
+    q = robot.solve_ik("right_hand", site, robot.home(), np.random.default_rng(0))
+    assert q is not None
+    step = cart.steps[0]
+    names = step.trajectory.joint_names
+    bad = step.trajectory.model_copy(update={"positions": [list(q) for _ in step.trajectory.times]})
+    broken = cart.model_copy(update={"steps": [step.model_copy(update={"trajectory": bad})]})
+    assert names == robot.arm_joints("right_hand")
+    findings = Replayer(scene).check(broken)
+    assert any("table_top" in f.pair for f in findings)
