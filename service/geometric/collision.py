@@ -55,7 +55,8 @@ class ObjectState:
     """The hand holding the object; it then moves with that hand's site."""
     T_site_object: Transform | None = None
     touching: frozenset[str] = frozenset()
-    """Hands whose finger geoms may touch the object (the holder's always may)."""
+    """Hands whose gripper (every geom from the site's body down: palm and fingers) may touch
+    the object; the holder always may."""
     on_surfaces: frozenset[str] = frozenset()
     """Surfaces (end-effector ids) the object may touch (resting on them, leaving them)."""
 
@@ -205,9 +206,8 @@ class CollisionWorld:
                 data.geom_xpos[shape.geom_id],
             )
         kept = []
-        request = fcl.DistanceRequest(enable_signed_distance=True)
         for i, j in pairs:
-            d = fcl.distance(exact[i], exact[j], request)
+            d = pair_distance(exact[i], exact[j])
             if d < self.margin:
                 logger.warning(
                     "scene %s: %s and %s are %.1f mm apart at home; allowing them to touch",
@@ -246,6 +246,20 @@ class CollisionWorld:
 
     def check(self, qpos: np.ndarray, objects: Sequence[ObjectState] = ()) -> CollisionReport:
         return self.query(qpos, None, objects).check(qpos)
+
+
+def pair_distance(o1: fcl.CollisionObject, o2: fcl.CollisionObject) -> float:
+    """Signed distance of two FCL objects: the gap, or minus the penetration depth.
+
+    ``fcl.distance(..., enable_signed_distance=True)`` is avoided: it never returns for two
+    concentric spheres and takes ~60 ms for deep capsule penetrations. A boolean collide
+    decides, then the gap (GJK) or the contact's penetration depth gives the value.
+    """
+    result = fcl.CollisionResult()
+    if fcl.collide(o1, o2, fcl.CollisionRequest(enable_contact=True), result):
+        depth = max((c.penetration_depth for c in result.contacts), default=0.0)
+        return -float(depth)
+    return max(0.0, float(fcl.distance(o1, o2, fcl.DistanceRequest())))
 
 
 def _fcl_object(shape: GeomShape, inflation: float) -> fcl.CollisionObject:
@@ -483,11 +497,10 @@ class CollisionQuery:
         for k, obj in enumerate(self._fcl_exact):
             obj.setRotation(self._rot[k])
             obj.setTranslation(self._pos[k])
-        request = fcl.DistanceRequest(enable_signed_distance=True)
         colliding: list[Pair] = []
         best, closest = np.inf, None
         for i, j in np.vstack([self._moving_pairs, self._fixed_pairs]):
-            d = fcl.distance(self._fcl_exact[i], self._fcl_exact[j], request)
+            d = pair_distance(self._fcl_exact[i], self._fcl_exact[j])
             pair = tuple(sorted((self._items[i].shape.name, self._items[j].shape.name)))
             if d < best:
                 best, closest = d, pair
