@@ -102,8 +102,13 @@ class PlannerClient:
 
     @classmethod
     def open(cls, config: zenoh.Config, *, prefix: str = "baton") -> PlannerClient:
-        """Open a session of its own (closed with the client)."""
-        return cls(zenoh.open(config), prefix=prefix, owns_session=True)
+        """Open a session of its own (closed with the client); Unavailable if Zenoh cannot
+        reach the endpoints (e.g. client mode and no router)."""
+        try:
+            session = zenoh.open(config)
+        except zenoh.ZError as exc:
+            raise Unavailable(f"cannot open a Zenoh session: {exc}".split("  at ")[0]) from exc
+        return cls(session, prefix=prefix, owns_session=True)
 
     def close(self) -> None:
         if self._closed:

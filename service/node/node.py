@@ -6,7 +6,8 @@ Keys (``schemas/keys.py``, prefix ``P``):
   (GraphQuery -> GraphInfo), and the same three under ``P/planner/<id>/`` so a client can
   address one replica;
 - publications ``P/plans/semantic`` and ``P/plans/cartesian`` (``PlanPublication``) for every
-  plan produced;
+  plan produced, sent before the reply (so a client's consecutive requests are published in
+  order); a publication is only built when a subscriber matches;
 - the liveliness token ``P/alive/planner/<id>``;
 - a subscription to ``P/execution/state``: the latest observed object poses, used as the start
   of a request that gives none.
@@ -411,7 +412,13 @@ class PlannerNode:
                 "timing_ms": timing,
             }
         )
+        if reply.ok:
+            # Publish before replying: a client that got its reply and sends the next request
+            # never sees the next plan published before this one.
+            self._publish(loaded, request, reply)
         self._reply_plan(query, key, reply)
+        if reply.ok and request.execute and reply.plan is not None and reply.plan.cartesian:
+            self._execute(request, reply)
         log.info(
             "plan request_id=%s object=%s level=%s ok=%s code=%s queue_ms=%.2f service_ms=%.2f "
             "database_version=%.12s",
@@ -424,8 +431,6 @@ class PlannerNode:
             timing["service"],
             loaded.database_version,
         )
-        if reply.ok:
-            self._publish(loaded, request, reply)
 
     def _plan(self, loaded: LoadedPlanner, request: PlanRequest, deadline: float) -> PlanReply:
         observed = None
@@ -482,8 +487,6 @@ class PlannerNode:
                     self._pub_cartesian.put(publication.model_dump_json())
         except zenoh.ZError as exc:
             log.warning("publishing plan request_id=%s failed: %s", request.request_id, exc)
-        if request.execute and plan.cartesian is not None:
-            self._execute(request, reply)
 
     # ------------------------------------------------------------ execution
     def _execute(self, request: PlanRequest, reply: PlanReply) -> None:

@@ -96,3 +96,20 @@ def test_two_prefixes_are_independent(make_client):
             c3 = make_client(endpoint(router), prefix="cell3/baton")
             with pytest.raises(Unavailable):
                 c3.plan(REQUEST, timeout=0.5)
+
+
+def test_plans_iterates_over_published_plans(make_client):
+    with node_on_port(FIG4) as (node, connect):
+        client = make_client(connect)
+        client.wait_for_planner(5)
+        watcher = make_client(connect)
+        seen: list = []
+        reader = threading.Thread(target=lambda: seen.extend(watcher.plans(timeout=1.5)))
+        reader.start()
+        time.sleep(0.5)  # the subscription reaches the planner
+        ids = [f"p{i}" for i in range(5)]
+        for rid in ids:
+            assert client.plan(REQUEST.model_copy(update={"request_id": rid})).ok
+        reader.join(10)
+    assert [p.request_id for p in seen] == ids
+    assert all(p.planner_id == node.planner_id and p.plan.cost == 8.0 for p in seen)

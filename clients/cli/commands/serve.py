@@ -33,7 +33,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--db", type=Path, default=None, help="database (.db SQLite or .yaml)")
     p.add_argument("--scene", default=None, help="scene for cartesian plans (e.g. vito)")
     p.add_argument("--planner-id", default=None, help="replica id (default: the Zenoh session id)")
-    p.add_argument("--workers", type=int, default=None, help="threads per plan queryable (default 2)")
+    p.add_argument(
+        "--workers", type=int, default=None, help="threads per plan queryable (default 2)"
+    )
     p.add_argument(
         "--cartesian-workers", type=int, default=None, help="cartesian workers (default 1)"
     )
@@ -109,10 +111,17 @@ def run(args: argparse.Namespace) -> int:
             flush=True,
         )
 
+    import zenoh
+
     try:
         serve(config, node_settings, stop, on_ready=ready)
     except BatonError as exc:
         print(f"baton serve: {exc.message}", file=sys.stderr)
         return 2
+    except zenoh.ZError as exc:
+        print(
+            f"baton serve: cannot open the Zenoh session: {exc}".split("  at ")[0], file=sys.stderr
+        )
+        return 1
     print("planner stopped", flush=True)
     return 0

@@ -166,3 +166,12 @@ def test_serve_settings_from_environment(tmp_path):
         assert "planner from-env serving" in proc.output and "cellx/plan" in proc.output
         result = baton("info", "--connect", endpoint(port), "--prefix", "cellx", "--json")
         assert json.loads(result.stdout)["planner_id"] == "from-env"
+
+
+def test_an_unreachable_router_is_a_clear_error():
+    dead = endpoint(free_port())  # nothing listens there
+    plan = baton(*PLAN, "--mode", "client", "--connect", dead, "--timeout", "1")
+    assert plan.returncode == 1 and "cannot open a Zenoh session" in plan.stderr
+    serve = baton("serve", "--db", str(FIG4), "--mode", "client", "--connect", dead)
+    assert serve.returncode == 1 and "cannot open the Zenoh session" in serve.stderr
+    assert "Traceback" not in plan.stderr + serve.stderr
