@@ -444,3 +444,37 @@ def test_shutdown_answers_queued_requests_unavailable_after_the_grace(make_clien
     codes = sorted(r.error.code if r.error else "ok" for r in replies)
     # the running one is cancelled (timeout), the two queued ones are turned away
     assert codes == ["timeout", "unavailable", "unavailable"], replies
+
+
+# ---------------------------------------------------------------- a synthetic database
+def test_a_synthetic_sqlite_database_over_the_wire(tmp_path, make_client):
+    import numpy as np
+
+    from service.database import write_sqlite
+    from service.database.synth import synthesize
+
+    db = synthesize(
+        arms=3, surfaces=1, grid=(3, 3), grasps_per_end_effector=8, transition_density=0.2, seed=3,
+        objects=2,
+    )  # fmt: skip
+    path = tmp_path / "synth.db"
+    write_sqlite(db, path)
+    local = Planner.from_path(path)
+    rng = np.random.default_rng(5)
+    with node_on_port(path) as (node, connect):
+        client = make_client(connect)
+        client.wait_for_planner(5)
+        assert client.info() == local.info().model_copy(update={"planner_id": node.planner_id})
+        for obj in (o.id for o in db.objects):
+            graph = local.graph_of(obj)
+            assert client.graph(obj) == local.graph(obj)
+            for _ in range(40):
+                s, t = (int(x) for x in rng.integers(graph.num_states, size=2))
+                request = PlanRequest(
+                    object=obj,
+                    start=Endpoint(state=graph.state(s)),
+                    target=Endpoint(state=graph.state(t)),
+                )
+                remote, expected = client.plan(request, timeout=10), local.plan(request)
+                assert remote.ok == expected.ok and remote.plan == expected.plan
+                assert remote.error == expected.error
