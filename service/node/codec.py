@@ -9,7 +9,7 @@ echoed back whenever the payload was a JSON object carrying a usable ``request_i
 from __future__ import annotations
 
 import json
-from typing import Any, TypeVar
+from typing import TypeVar
 
 from pydantic import BaseModel, ValidationError
 
@@ -109,7 +109,3 @@ def encode(model: BaseModel) -> bytes:
 def error_info_bytes(code: ErrorCode, message: str) -> bytes:
     """Payload of a Zenoh error reply (``query.reply_err``) for the info and graph services."""
     return encode(ErrorInfo(code=code, message=message))
-
-
-def dumps(data: Any) -> bytes:
-    return json.dumps(data, separators=(",", ":")).encode()

@@ -281,12 +281,12 @@ class PlannerNode:
                 route(query, key)
             except Exception:
                 log.exception("serving a query on %s failed", key)
+                message = "internal error while serving the request"
                 try:
-                    self._reply_plan(
-                        query,
-                        key,
-                        codec.error_reply("internal", "internal error while serving the request"),
-                    )
+                    if key.endswith("/plan"):
+                        self._reply_plan(query, key, codec.error_reply("internal", message))
+                    else:
+                        self._reply_error(query, "internal", message)
                 except Exception:  # the query may already be answered and dropped
                     log.debug("no fallback reply possible on %s", key)
 
