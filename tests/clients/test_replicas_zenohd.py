@@ -22,7 +22,6 @@ from schemas.wire import Endpoint, PlanReply, PlanRequest
 from tests.conftest import DATABASES
 from tests.zenoh_util import (
     SERVE_READY,
-    Proc,
     endpoint,
     free_port,
     require_zenohd,
@@ -173,6 +172,38 @@ def test_hot_reload_through_zenohd_under_load(router, tmp_path: Path):
     assert not load.failures, load.failures[:5]
 
 
+def test_two_cells_on_one_router_are_independent(router):
+    from schemas.errors import Unavailable
+    from tests.zenoh_util import node_on_port
+
+    config = loopback_config(connect=[router], mode="client")
+    with (
+        node_on_port(FIG4, connect=[router], prefix="cellA/baton", planner_id="a1"),
+        node_on_port(FIG4, connect=[router], prefix="cellB/baton", planner_id="b1"),
+        PlannerClient.open(config, prefix="cellA/baton") as a,
+        PlannerClient.open(
+            loopback_config(connect=[router], mode="client"), prefix="cellB/baton"
+        ) as b,
+    ):
+        assert a.wait_for_planner(5) == ["a1"] and b.wait_for_planner(5) == ["b1"]
+        assert {a.plan(REQUEST).planner_id for _ in range(10)} == {"a1"}
+        assert {b.plan(REQUEST).planner_id for _ in range(10)} == {"b1"}
+        seen_by_b: list = []
+        sub = b.subscribe_plans(seen_by_b.append)
+        time.sleep(0.3)
+        a.plan(REQUEST)
+        time.sleep(0.3)
+        sub.undeclare()
+        assert seen_by_b == [], "cell B sees no plan of cell A"
+        with (
+            PlannerClient.open(
+                loopback_config(connect=[router], mode="client"), prefix="cellC/baton"
+            ) as c,
+            pytest.raises(Unavailable),
+        ):
+            c.plan(REQUEST, timeout=0.5)
+
+
 def test_a_subprocess_of_this_module_is_never_left_running(router):
     # the fixtures above terminate what they start; make sure no replica outlived its test
     import psutil
@@ -180,6 +211,3 @@ def test_a_subprocess_of_this_module_is_never_left_running(router):
     me = psutil.Process()
     leftovers = [p for p in me.children(recursive=True) if "serve" in " ".join(p.cmdline())]
     assert not leftovers, [p.cmdline() for p in leftovers]
-
-
-__all__ = ["Proc"]
