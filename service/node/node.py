@@ -39,6 +39,7 @@ withdraw the token; the caller closes the session.
 from __future__ import annotations
 
 import logging
+import sys
 import threading
 import time
 import uuid
@@ -579,7 +580,12 @@ def serve(
     planner_factory: PlannerFactory | None = None,
     on_ready: Callable[[PlannerNode], None] | None = None,
 ) -> None:
-    """Run a planner node until ``stop`` is set, then shut it down and close the session."""
+    """Run a planner node until ``stop`` is set, then shut it down and close the session.
+
+    The process's GIL switch interval drops to 1 ms (from 5): a long cartesian request holds
+    the GIL in planning code, and the semantic workers get it back sooner.
+    """
+    sys.setswitchinterval(min(sys.getswitchinterval(), 0.001))
     with zenoh.open(config) as session:
         node = PlannerNode(session, settings, planner_factory=planner_factory)
         node.start()
