@@ -161,10 +161,16 @@ class PlannerClient:
             return list(self._live)
 
     def _nobody(self, timeout: float) -> str:
+        live = self.planners()
+        seen = (
+            f"planner token(s) {', '.join(live)} are up but none answered"
+            if live
+            else f"no token under {self.keys.alive_planners}"
+        )
         return (
             f"no planner answered on prefix {self.keys.prefix!r} within {timeout:g} s "
-            f"(no token under {self.keys.alive_planners}); is `baton serve --prefix "
-            f"{self.keys.prefix}` running, and reachable through --connect?"
+            f"({seen}); is `baton serve --prefix {self.keys.prefix}` running, and reachable "
+            "through --connect?"
         )
 
     def _candidates(self, tried: set[str]) -> list[str]:
