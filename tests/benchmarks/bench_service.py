@@ -9,7 +9,8 @@ clients connect straight to the planner's listener) and `zenohd` (planner and cl
 Zenoh clients of the real router). For each database and topology it prints the round trip
 p50/p99 of one client sending requests one after another, and the throughput of 1, 4 and 16
 clients in parallel; next to it the in-process `Planner.plan` p50 of the same requests, so
-the service overhead is a measured difference. Requests are state-to-state pairs drawn with
+the service overhead is a measured difference (the in-process figure is taken just before
+and just after the round trips, on the same requests, to see the same machine load). Requests are state-to-state pairs drawn with
 a fixed seed from the object's graph; every reply is checked (ok, matching request id).
 """
 
@@ -59,14 +60,14 @@ def _requests(db_path: Path, n: int, seed: int = 7):
     return planner, requests
 
 
-def in_process_p50(planner, requests) -> float:
+def in_process_times(planner, requests) -> list[float]:
     planner.plan(requests[0])
     times = []
     for r in requests:
         t0 = time.perf_counter()
         planner.plan(r)
         times.append(time.perf_counter() - t0)
-    return statistics.median(times) * 1e3
+    return times
 
 
 @contextmanager
@@ -135,7 +136,6 @@ def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> l
     from clients.zenoh_config import loopback_config
 
     planner, requests = _requests(db, n)
-    local = in_process_p50(planner, requests)
     rows = []
     for path in paths:
         with topology(path, db) as (connect, mode):
@@ -147,7 +147,11 @@ def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> l
                 for c in clients:
                     c.wait_for_planner(10)
                 round_trips(clients[0], requests[: min(200, n)])  # warm up
+                # in-process just before and just after, so both see the same machine load
+                local_times = in_process_times(planner, requests)
                 times, rt_errors = round_trips(clients[0], requests)
+                local_times += in_process_times(planner, requests)
+                local = statistics.median(local_times) * 1e3
                 row = {
                     "db": db_name,
                     "path": path,
