@@ -102,8 +102,13 @@ class PlannerClient:
 
     @classmethod
     def open(cls, config: zenoh.Config, *, prefix: str = "baton") -> PlannerClient:
-        """Open a session of its own (closed with the client)."""
-        return cls(zenoh.open(config), prefix=prefix, owns_session=True)
+        """Open a session of its own (closed with the client); Unavailable if Zenoh cannot
+        reach the endpoints (e.g. client mode and no router)."""
+        try:
+            session = zenoh.open(config)
+        except zenoh.ZError as exc:
+            raise Unavailable(f"cannot open a Zenoh session: {exc}".split("  at ")[0]) from exc
+        return cls(session, prefix=prefix, owns_session=True)
 
     def close(self) -> None:
         if self._closed:
@@ -156,10 +161,16 @@ class PlannerClient:
             return list(self._live)
 
     def _nobody(self, timeout: float) -> str:
+        live = self.planners()
+        seen = (
+            f"planner token(s) {', '.join(live)} are up but none answered"
+            if live
+            else f"no token under {self.keys.alive_planners}"
+        )
         return (
             f"no planner answered on prefix {self.keys.prefix!r} within {timeout:g} s "
-            f"(no token under {self.keys.alive_planners}); is `baton serve --prefix "
-            f"{self.keys.prefix}` running, and reachable through --connect?"
+            f"({seen}); is `baton serve --prefix {self.keys.prefix}` running, and reachable "
+            "through --connect?"
         )
 
     def _candidates(self, tried: set[str]) -> list[str]:
