@@ -165,7 +165,9 @@ class Reachability:
         up to ``attempts`` chains from different first solutions. None when all fail."""
         assert grasp.approach is not None and grasp.object_in_end_effector is not None
         joints = list(self.scene.hand(hand).arm_joints)
-        free = ObjectState.free(self.object_id, T_world_object, on_surfaces=[surface], touching=[hand])
+        free = ObjectState.free(
+            self.object_id, T_world_object, on_surfaces=[surface], touching=[hand]
+        )
         query = self.world.query(self._home, joints, [free])
         T_site_object = Transform.from_pose(grasp.object_in_end_effector)
         held = ObjectState.held(self.object_id, hand, T_site_object)
@@ -186,10 +188,22 @@ class Reachability:
                 )
                 for target in targets[1:]:
                     chain.append(
-                        self.ik.solve({hand: target}, rng, qpos=chain[-1].qpos, seeds=2, is_valid=query.is_valid)
+                        self.ik.solve(
+                            {hand: target},
+                            rng,
+                            qpos=chain[-1].qpos,
+                            seeds=2,
+                            is_valid=query.is_valid,
+                        )
                     )
                 chain.append(
-                    self.ik.solve({hand: lifted}, rng, qpos=chain[-1].qpos, seeds=2, is_valid=lift_query.is_valid)
+                    self.ik.solve(
+                        {hand: lifted},
+                        rng,
+                        qpos=chain[-1].qpos,
+                        seeds=2,
+                        is_valid=lift_query.is_valid,
+                    )
                 )
             except IKFailure:
                 continue
