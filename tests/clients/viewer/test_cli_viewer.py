@@ -255,11 +255,13 @@ def test_planner_executor_and_viewer_processes_record_the_execution(tmp_path, vi
             if s.trajectory and hand in s.end_effectors
         ]
     # The execution: every state frame the viewer logged moved the links and the object.
+    # (the status is read while the viewer runs: a batch may land after it was counted)
     frames = status.state_frames
     assert frames > 10 and status.states_dropped == 0
-    assert len(r.rows("/joints/left_j1", "Scalars:scalars")) == frames
-    assert len(r.rows("/world/scene/right_link7", "Transform3D:translation")) == 1 + frames
-    assert len(r.rows("/world/scene/cylinder", "Transform3D:translation")) == 1 + frames
+    logged = len(r.rows("/joints/left_j1", "Scalars:scalars"))
+    assert frames <= logged <= frames + 50
+    assert len(r.rows("/world/scene/right_link7", "Transform3D:translation")) == 1 + logged
+    assert len(r.rows("/world/scene/cylinder", "Transform3D:translation")) == 1 + logged
     events = [t[0] for t in r.rows("/log/events", "TextLog:text")]
     assert events[0].startswith("plan accepted") and len(events) == status.events
     assert any(e.startswith("step done") for e in events)
