@@ -53,10 +53,20 @@ log = logging.getLogger(__name__)
 class StepInfeasible(GeometricFailure):
     """A transition (or the carry to it) has no feasible geometric realisation."""
 
-    def __init__(self, message: str, *, arc: tuple[State, State], reason: FailureReason) -> None:
+    def __init__(
+        self,
+        message: str,
+        *,
+        arc: tuple[State, State],
+        reason: FailureReason,
+        exhaustive: bool = False,
+    ) -> None:
         super().__init__(message)
         self.arc = arc
         self.reason: FailureReason = reason
+        self.exhaustive = exhaustive
+        """Every candidate was tried without a time or motion-attempt limit cutting the
+        search short: the failure does not depend on luck (worth remembering)."""
 
 
 @dataclass(frozen=True)
@@ -80,7 +90,7 @@ class ConversionSettings:
     """Duration of a hand closing or opening (the arm holds still)."""
     surface_tries: int = 24
     handoff_tries: int = 48
-    motion_tries: int = 3
+    motion_tries: int = 4
     """Candidate poses whose approach motion is planned before the transition is given up."""
     symmetry_samples: int = 8
     """Frames tried for an object symmetric about its z axis (a cylinder)."""
@@ -468,6 +478,7 @@ class Converter:
             f"({tried} poses tried)",
             arc=arc,
             reason=_dominant(reasons),
+            exhaustive=motions < self.s.motion_tries and not queue,
         )
 
     def _carry_to_workspace(self, k: int, start: State, end: State, world: _World) -> None:

@@ -41,6 +41,8 @@ class FeasibilityCache:
     lock: threading.Lock = field(default_factory=threading.Lock)
 
     def remember_failure(self, arc: FilteredArc, *, start_independent: bool) -> None:
+        """Remember an arc that failed for good: every candidate tried, not at the start or
+        the target (whose poses the request fixes)."""
         if start_independent and arc.reason in ("ik", "collision", "pose"):
             with self.lock:
                 self.failed_arcs[(arc.source, arc.target)] = arc
@@ -125,7 +127,8 @@ class GeometricStage:
                 filtered.append(arc)
                 first_arc = exc.arc[0] == states[0]
                 self.cache.remember_failure(
-                    arc, start_independent=not first_arc and exc.arc[1] != states[-1]
+                    arc,
+                    start_independent=exc.exhaustive and not first_arc and exc.arc[1] != states[-1],
                 )
                 excluded.add((graph.index_of(exc.arc[0]), graph.index_of(exc.arc[1])))
                 result = self._replan(planner, request, start_pose, excluded, filtered)

@@ -11,7 +11,6 @@ of time in IK, collision checking and motion planning, and the success rate.
 from __future__ import annotations
 
 import argparse
-import math
 import statistics
 import time
 from collections import defaultdict
@@ -20,14 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from clients.demo.experiments import (
-    DEFAULT_DATABASE,
-    LYING,
-    LYING_Z,
-    UPRIGHT,
-    UPRIGHT_Z,
-    paper_experiments,
-)
+from clients.demo.experiments import DEFAULT_DATABASE, paper_experiments, random_pair
 from schemas.common import Pose
 from schemas.wire import Endpoint, PlanRequest
 from service.geometric import ompl_motion, scene_robot
@@ -63,21 +55,6 @@ def _instrument() -> None:
 def _percentile(values: list[float], q: float) -> float:
     ordered = sorted(values)
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
-
-
-def _random_pose(rng: np.random.Generator, y: float, lying: bool) -> Pose:
-    theta = float(rng.uniform(-math.pi, math.pi))
-    c, s = math.cos(theta / 2), math.sin(theta / 2)
-    w, x, yq, z = LYING if lying else UPRIGHT
-    q = (c * w - s * z, c * x - s * yq, c * yq + s * x, c * z + s * w)
-    return Pose(
-        position=(
-            float(rng.uniform(0.45, 0.60)),
-            float(y + rng.uniform(-0.06, 0.06)),
-            LYING_Z if lying else UPRIGHT_Z,
-        ),
-        quaternion_wxyz=q,
-    )
 
 
 def _run(
@@ -142,20 +119,11 @@ def main() -> None:
         ]
         _report(f"{exp.name} (warm)", warm)
     rng = np.random.default_rng(2026)
-    ys = [0.27, 0.0, -0.27]
+    workspaces = [w for w in planner.database.workspaces if w.polygon is not None]
     rows = []
     for i in range(args.pairs):
-        a, b = rng.choice(3, size=2, replace=False)
-        lying = bool(rng.integers(2))
-        rows.append(
-            _run(
-                planner,
-                _random_pose(rng, ys[a], lying),
-                _random_pose(rng, ys[b], lying),
-                i,
-                cold=False,
-            )
-        )
+        pair = random_pair(rng, workspaces, index=i)
+        rows.append(_run(planner, pair.start_pose, pair.target_pose, i, cold=False))
     _report("random feasible pairs", rows)
     print("floors: experiment 1 and 2 p50 <= 2 s each; success >= 95% on feasible random pairs")
 

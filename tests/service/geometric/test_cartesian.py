@@ -72,41 +72,21 @@ def test_same_seed_same_plan(planner):
     assert a.plan.cartesian.model_dump() == b.plan.cartesian.model_dump()
 
 
-def _random_pose(rng, workspace_y, lying):
-    from clients.demo.experiments import LYING, LYING_Z, UPRIGHT, UPRIGHT_Z
-    from schemas.common import Pose
-
-    theta = float(rng.uniform(-math.pi, math.pi)) if lying else 0.0
-    q = LYING if lying else UPRIGHT
-    if lying:
-        c, s = math.cos(theta / 2), math.sin(theta / 2)
-        w, x, y, z = q
-        q = (c * w - s * z, c * x - s * y, c * y + s * x, c * z + s * w)
-    return Pose(
-        position=(
-            float(rng.uniform(0.45, 0.60)),
-            float(workspace_y + rng.uniform(-0.06, 0.06)),
-            LYING_Z if lying else UPRIGHT_Z,
-        ),
-        quaternion_wxyz=q,
-    )
-
-
 @pytest.mark.slow
 def test_random_pairs(planner, scene):
+    from clients.demo.experiments import random_pair
+
+    workspaces = [w for w in planner.database.workspaces if w.polygon is not None]
     rng = np.random.default_rng(11)
-    ys = [0.27, 0.0, -0.27]
     ok = 0
     failures = []
     for i in range(20):
-        # feasible pairs: the database has no grasp sequence turning an upright cylinder
-        # into a lying one, so start and target share their resting grasp
-        a, b = rng.choice(3, size=2, replace=False)
-        lying = bool(rng.integers(2))
-        start, target = _random_pose(rng, ys[a], lying), _random_pose(rng, ys[b], lying)
-        reply = planner.plan(_request(start, target, seed=i))
+        # feasible pairs: both upright or both lying (the database has no grasp sequence
+        # that turns an upright cylinder onto its side), in two different workspaces
+        pair = random_pair(rng, workspaces, index=i)
+        reply = planner.plan(_request(pair.start_pose, pair.target_pose, seed=i))
         if reply.ok:
-            _assert_sound(scene, reply, target)
+            _assert_sound(scene, reply, pair.target_pose)
             ok += 1
         else:
             failures.append(reply.error.message)
