@@ -65,11 +65,14 @@ def _viewer(session: zenoh.Session, args: argparse.Namespace, db: Database) -> I
     from clients.viewer.embedded import embedded_viewer
     from clients.viewer.output import Output
 
-    path = Path(args.record)
-    with embedded_viewer(
-        session, Output(kind="save", path=path), prefix=PREFIX, scene=SCENE, database=db
-    ):
-        yield str(path)
+    if getattr(args, "serve", False):
+        output = Output(kind="serve", web_port=args.web_port, grpc_port=args.grpc_port)
+        where = f"web viewer on http://127.0.0.1:{args.web_port} (gRPC port {args.grpc_port})"
+    else:
+        output = Output(kind="save", path=Path(args.record))
+        where = str(args.record)
+    with embedded_viewer(session, output, prefix=PREFIX, scene=SCENE, database=db):
+        yield where
 
 
 @contextlib.contextmanager
@@ -238,6 +241,8 @@ def run_demo(args: argparse.Namespace) -> int:
                 results.append(result)
                 if not args.json:
                     _print_result(result)
+        if getattr(args, "serve", False):
+            _serve_until_interrupted(recording)
     summary = _summary(results, trials=bool(args.trials))
     summary["wall_s"] = time.perf_counter() - started
     if args.json:
@@ -253,6 +258,16 @@ def run_demo(args: argparse.Namespace) -> int:
         _print_summary(summary, recording)
     feasible = [r for r in results if r.feasible or not args.trials]
     return 0 if feasible and all(r.success for r in feasible) else 1
+
+
+def _serve_until_interrupted(where: str | None) -> None:
+    """With ``--serve`` the web viewer lives as long as the process: keep it up."""
+    print(f"serving the {where}; press Ctrl-C to stop", file=sys.stderr, flush=True)
+    try:
+        while True:
+            time.sleep(1.0)
+    except KeyboardInterrupt:
+        return
 
 
 def _print_trial(r: ExperimentResult) -> None:
@@ -292,5 +307,7 @@ def _print_summary(s: dict[str, Any], recording: str | None) -> None:
             f"execution: {s['execution_sim_s_total']:.1f} s simulated in "
             f"{s['execution_wall_s_total']:.1f} s wall ({s['real_time_factor']:.1f}x real time)"
         )
-    if recording:
+    if recording and recording.startswith("web viewer"):
+        print(f"viewer: {recording}")
+    elif recording:
         print(f"recording: {recording} (open it with: rerun {recording})")

@@ -26,7 +26,7 @@ class CandidateSettings:
     surface_positions: int = 10
     surface_angles: int = 8
     border_margin: float = 0.04
-    handoff_heights: tuple[float, ...] = (0.25, 0.20, 0.32)
+    handoff_heights: tuple[float, ...] = (0.20, 0.25, 0.15)
     """Heights of the object above the workspace's z_min for an aerial handoff (m)."""
     handoff_orientations: int = 24
     """Best-scored orientations kept per height."""

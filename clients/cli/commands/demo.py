@@ -31,8 +31,23 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--max-replans", type=int, default=3, help="replans per plan (default 3)")
     p.add_argument("--plan-timeout", type=float, default=120.0, help="seconds per planning request")
-    p.add_argument("--record", default="demo.rrd", help="Rerun recording (default demo.rrd)")
-    p.add_argument("--no-record", action="store_true", help="do not record")
+    out = p.add_mutually_exclusive_group()
+    out.add_argument(
+        "--save",
+        "--record",
+        dest="record",
+        default="demo.rrd",
+        metavar="FILE.rrd",
+        help="Rerun recording (default demo.rrd; open it with `rerun demo.rrd`)",
+    )
+    out.add_argument(
+        "--serve",
+        action="store_true",
+        help="serve Rerun's web viewer (and gRPC) instead of recording; the URL is printed",
+    )
+    out.add_argument("--no-record", action="store_true", help="neither record nor serve")
+    p.add_argument("--web-port", type=int, default=9090, help="web viewer port with --serve")
+    p.add_argument("--grpc-port", type=int, default=9876, help="gRPC port with --serve")
     p.set_defaults(func=run)
 
 

@@ -73,3 +73,48 @@ def test_demo_runs_a_chosen_pair_and_fails_loudly_on_an_impossible_one():
     # upright -> lying is not connected in the database: no plan, a non-zero exit, said so
     assert done.returncode == 1, done.stdout + done.stderr
     assert "FAILED (no_plan" in done.stdout
+
+
+def test_demo_serve_keeps_the_web_viewer_up_until_interrupted():
+    import signal
+    import time
+    import urllib.request
+
+    from tests.zenoh_util import free_port
+
+    web, grpc = free_port(), free_port()
+    proc = subprocess.Popen(
+        baton_argv(
+            "demo",
+            "--serve",
+            "--web-port",
+            str(web),
+            "--grpc-port",
+            str(grpc),
+            "--start-pose",
+            "0.6,-0.25,0.8",
+            "--target-pose",
+            "0.6,0.25,0.8",
+        ),
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 300
+        seen = ""
+        while time.monotonic() < deadline and "press Ctrl-C" not in seen:
+            line = proc.stderr.readline()
+            assert line or proc.poll() is None, f"demo exited early: {seen}"
+            seen += line
+        assert "press Ctrl-C" in seen
+        with urllib.request.urlopen(f"http://127.0.0.1:{web}/", timeout=10) as page:
+            assert page.status == 200
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0, out
+    assert f"web viewer on http://127.0.0.1:{web}" in out
