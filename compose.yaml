@@ -2,9 +2,8 @@
 # the viewer, all from the one image of ./Dockerfile, meeting only through the router
 # (explicit TCP endpoints, multicast scouting off; Baton processes are Zenoh clients of it).
 #
-#   docker compose up -d                       # router + planner
-#   docker compose run --rm planner plan --object cylinder --start e1:g3:w3 --target e1:g1:w1
 #   docker compose up -d                       # router + planner + viewer (http://localhost:9090)
+#   docker compose run --rm planner plan --object cylinder --start e1:g3:w3 --target e1:g1:w1
 #   docker compose --profile later up -d       # + the executor, once it lands
 #
 # Baton reads BATON_* variables for every setting (see clients/settings.py); the healthcheck
