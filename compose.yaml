@@ -1,10 +1,9 @@
-# Baton as a Zenoh deployment: one router, the planner service, and (later) the executor and
+# Baton as a Zenoh deployment: one router, the planner service, the MuJoCo executor and
 # the viewer, all from the one image of ./Dockerfile, meeting only through the router
 # (explicit TCP endpoints, multicast scouting off; Baton processes are Zenoh clients of it).
 #
-#   docker compose up -d                       # router + planner + viewer (http://localhost:9090)
+#   docker compose up -d                       # router, planner, executor, viewer (http://localhost:9090)
 #   docker compose run --rm planner plan --object cylinder --start e1:g3:w3 --target e1:g1:w1
-#   docker compose --profile later up -d       # + the executor, once it lands
 #
 # Baton reads BATON_* variables for every setting (see clients/settings.py); the healthcheck
 # (`baton info`) reads the same ones as `baton serve`, so they cannot disagree.
@@ -58,11 +57,9 @@ services:
     stop_grace_period: 10s
     restart: unless-stopped
 
-  # The executor (MuJoCo) lands with its own issue; `baton execute` does not exist yet.
-  # It is in the `later` profile, so `docker compose up` starts the planner path only.
+  # The MuJoCo executor: runs the plans the planner sends with execute: true.
   executor:
     image: baton:latest
-    profiles: ["later"]
     command: ["execute", "--scene", "vito"]
     environment:
       <<: *baton-zenoh

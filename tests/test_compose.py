@@ -50,7 +50,7 @@ def test_compose_file_is_valid_for_docker_compose():
     )
     assert result.returncode == 0, result.stderr
     profiles = subprocess.run(
-        [tool, "-f", str(COMPOSE), "--profile", "later", "config", "--services"],
+        [tool, "-f", str(COMPOSE), "config", "--services"],
         capture_output=True,
         text=True,
         timeout=60,
@@ -72,8 +72,7 @@ def test_compose_topology_and_healthchecks():
     assert services["planner"]["depends_on"]["router"]["condition"] == "service_healthy"
     for name in ("executor", "viewer"):
         assert services[name]["depends_on"]["planner"]["condition"] == "service_healthy"
-    assert services["executor"]["profiles"] == ["later"]
-    assert "profiles" not in services["viewer"]
+    assert not any("profiles" in service for service in services.values())
     config = (ROOT / "deploy" / "zenohd.json5").read_text(encoding="utf-8")
     assert re.search(r"multicast:\s*{\s*enabled:\s*false", config)
     assert "tcp/0.0.0.0:7447" in config
