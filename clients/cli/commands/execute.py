@@ -75,9 +75,6 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
 
 def run(args: argparse.Namespace) -> int:
-    import signal
-    import threading
-
     from clients.cli.zenoh_args import zenoh_flags
     from clients.executor.node import ExecutorNode, serve_executor
     from clients.executor.scene import load_simulation
@@ -109,13 +106,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"baton execute: {exc.message}", file=sys.stderr)
         return 2
 
-    stop = threading.Event()
+    from clients.cli.signals import stop_on_signals
 
-    def on_signal(signum: int, _frame: object) -> None:
-        stop.set()
-
-    signal.signal(signal.SIGTERM, on_signal)
-    signal.signal(signal.SIGINT, on_signal)
+    stop = stop_on_signals()
 
     def ready(node: ExecutorNode) -> None:
         pace = settings.pace

@@ -72,9 +72,6 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
 
 def run(args: argparse.Namespace) -> int:
-    import signal
-    import threading
-
     from clients.cli.zenoh_args import zenoh_flags
     from clients.settings import ZenohSettings, load_settings
     from clients.zenoh_config import build_config
@@ -95,13 +92,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"baton serve: {exc.message}", file=sys.stderr)
         return 2
 
-    stop = threading.Event()
+    from clients.cli.signals import stop_on_signals
 
-    def on_signal(signum: int, _frame: object) -> None:
-        stop.set()
-
-    signal.signal(signal.SIGTERM, on_signal)
-    signal.signal(signal.SIGINT, on_signal)
+    stop = stop_on_signals()
 
     def ready(node: PlannerNode) -> None:
         info = node.loaded.info
