@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 from schemas.cartesian import FilteredArc
 from schemas.common import Pose, State
 from schemas.database import Database
-from schemas.errors import GeometricFailure, NoPlan, PlanningTimeout
+from schemas.errors import GeometricFailure, InvalidRequest, NoPlan, PlanningTimeout
 from schemas.wire import Plan, PlanRequest
 from service.geometric.candidates import on_surface, polygon_centroid
 from service.geometric.conversion import ConversionSettings, Converter, PoseMemory, StepInfeasible
@@ -94,7 +94,7 @@ class GeometricStage:
         if excluded:
             result = self._replan(planner, request, start_pose, excluded, filtered)
         seed = request.seed if request.seed is not None else DEFAULT_SEED
-        joints = dict(initial_joints) if initial_joints else self.robot.home()
+        joints = self._initial_joints(request, initial_joints)
         for _ in range(self.max_rounds):
             states, actions = result.plan.states, result.plan.actions
             T_start = from_pose(start_pose) if start_pose else self._resting_pose(states[0])
@@ -140,6 +140,28 @@ class GeometricStage:
             f"no semantic plan converted to a cartesian one in {self.max_rounds} rounds"
             + _listing(filtered)
         )
+
+    def _initial_joints(
+        self, request: PlanRequest, given: dict[str, float] | None
+    ) -> dict[str, float]:
+        """Home, overridden by the given (requested or observed) arm joint positions."""
+        home = self.robot.home()
+        if request.start_joints:
+            unknown = sorted(set(request.start_joints) - set(home))
+            if unknown:
+                raise InvalidRequest(
+                    f"start_joints names joints the scene {self.scene_name!r} has no arm joint "
+                    f"for: {', '.join(unknown)}; arm joints: {', '.join(sorted(home))}"
+                )
+        for name, value in (given or {}).items():
+            if name in home:
+                lo, hi = self.robot.limits([name])
+                if not lo[0] - 1e-6 <= value <= hi[0] + 1e-6:
+                    raise InvalidRequest(
+                        f"start joint {name} = {value:.4f} is outside its limits "
+                        f"[{lo[0]:.4f}, {hi[0]:.4f}]"
+                    )
+        return home | {k: float(v) for k, v in (given or {}).items() if k in home}
 
     def _replan(
         self,

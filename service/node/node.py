@@ -447,7 +447,11 @@ class PlannerNode:
                 )
         try:
             return loaded.planner.plan(
-                request, observed_object_pose=observed, deadline=deadline, cancel=self._cancel
+                request,
+                observed_object_pose=observed,
+                observed_joints=self._observations.joints,
+                deadline=deadline,
+                cancel=self._cancel,
             )
         except BatonError as exc:
             return codec.reply_for_error(exc, request_id=request.request_id)

@@ -1,6 +1,8 @@
-"""The latest object poses the executor publishes on ``PREFIX/execution/state`` ("vision").
+"""The latest object poses and robot joints the executor publishes on
+``PREFIX/execution/state`` ("vision").
 
-A plan request without ``start`` starts from the pose observed last for its object.
+A plan request without ``start`` starts from the pose observed last for its object; a
+cartesian plan without ``start_joints`` starts from the joints observed last.
 """
 
 from __future__ import annotations
@@ -23,6 +25,7 @@ class Observations:
 
     def __init__(self) -> None:
         self._poses: dict[str, Pose] = {}
+        self._joints: dict[str, float] | None = None
         self._received_at: float | None = None
         self._last_warning = 0.0
         self.rejected = 0
@@ -43,6 +46,7 @@ class Observations:
                 )
             return False
         self.update(state.objects)
+        self._joints = dict(zip(state.joint_names, state.joint_positions, strict=False))
         return True
 
     def update(self, poses: dict[str, Pose]) -> None:
@@ -53,6 +57,11 @@ class Observations:
 
     def pose_of(self, object_id: str) -> Pose | None:
         return self._poses.get(object_id)
+
+    @property
+    def joints(self) -> dict[str, float] | None:
+        """The robot's joint positions last observed (MJCF names), or None."""
+        return self._joints
 
     @property
     def age_s(self) -> float | None:

@@ -110,3 +110,18 @@ def test_the_independent_replay_finds_a_collision(planner, scene):
     assert names == robot.arm_joints("right_hand")
     findings = Replayer(scene).check(broken)
     assert any("table_top" in f.pair for f in findings)
+
+
+def test_start_joints_are_checked_and_used(planner):
+    exp = paper_experiments()[1]
+    bad = planner.plan(_request(exp.start_pose, exp.target_pose, start_joints={"elbow": 0.1}))
+    assert not bad.ok and bad.error.code == "invalid_request"
+    assert "elbow" in bad.error.message and "right_j1" in bad.error.message
+    home = planner.cartesian.robot.home()
+    moved = dict(home, right_j2=home["right_j2"] + 0.1)
+    reply = planner.plan(_request(exp.start_pose, exp.target_pose, start_joints=moved, seed=1))
+    assert reply.ok, reply.error
+    assert reply.plan.cartesian.initial_joints["right_j2"] == pytest.approx(moved["right_j2"])
+    first = reply.plan.cartesian.steps[0].trajectory
+    j = first.joint_names.index("right_j2")
+    assert first.positions[0][j] == pytest.approx(moved["right_j2"])
