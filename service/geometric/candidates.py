@@ -17,7 +17,7 @@ import numpy as np
 
 from schemas.common import Pose
 from schemas.database import WorkspaceRecord
-from service.geometric.transforms import Matrix, from_pose, make, quat_to_matrix, rot_axis, rot_z
+from service.geometric.transforms import Matrix, make, quat_to_matrix, rot_axis, rot_z
 from service.semantic.localize import signed_depth
 
 
@@ -156,7 +156,6 @@ def jitter(T: Matrix, rng: np.random.Generator, position: float, angle: float) -
 
 __all__ = [
     "CandidateSettings",
-    "from_pose",
     "handoff_poses",
     "jitter",
     "on_surface",
