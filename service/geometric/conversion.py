@@ -34,6 +34,7 @@ from schemas.errors import GeometricFailure
 from service.geometric import candidates as cand
 from service.geometric.robot import Held, RobotModel
 from service.geometric.steps import (
+    Attempt,
     ConversionSettings,
     StepBuilder,
     StepInfeasible,
@@ -192,8 +193,7 @@ class Converter(StepBuilder):
                 reasons.append("collision")
                 continue
             motions += 1
-            mark, saved = len(self.steps), world.snapshot()
-            try:
+            with Attempt(self, world, reasons) as attempt:
                 self._motion_step(
                     "move",
                     k,
@@ -218,10 +218,7 @@ class Converter(StepBuilder):
                     held=Held(hand, T_so), touching=frozenset({hand}), on_surface=True
                 )
                 self._straight_step("lift", k, hand, world, lift, held, arc=arc)
-            except StepInfeasible as exc:
-                del self.steps[mark:]
-                world.restore(saved)
-                reasons.append(exc.reason)
+            if attempt.failed:
                 if motions >= self.s.motion_tries:
                     break
                 continue
@@ -287,8 +284,7 @@ class Converter(StepBuilder):
                 reasons.append("collision")
                 continue
             motions += 1
-            mark, saved = len(self.steps), world.snapshot()
-            try:
+            with Attempt(self, world, reasons) as attempt:
                 self._motion_step(
                     "carry",
                     move if move is not None else k,
@@ -312,10 +308,7 @@ class Converter(StepBuilder):
                     T_world_object=P, touching=frozenset({hand}), on_surface=True
                 )
                 self._retreat(k, hand, world, retreat, free, arc)
-            except StepInfeasible as exc:
-                del self.steps[mark:]
-                world.restore(saved)
-                reasons.append(exc.reason)
+            if attempt.failed:
                 if motions >= self.s.motion_tries:
                     break
                 continue
@@ -375,8 +368,7 @@ class Converter(StepBuilder):
                 reasons.append("collision")
                 continue
             motions += 1
-            mark, saved = len(self.steps), world.snapshot()
-            try:
+            with Attempt(self, world, reasons) as attempt:
                 self._motion_step(
                     "move",
                     move if move is not None else k,
@@ -401,10 +393,7 @@ class Converter(StepBuilder):
                     held=Held(receiver, T_so_receiver), touching=frozenset({giver})
                 )
                 self._retreat(k, giver, world, retreat, held_r, arc)
-            except StepInfeasible as exc:
-                del self.steps[mark:]
-                world.restore(saved)
-                reasons.append(exc.reason)
+            if attempt.failed:
                 if motions >= self.s.motion_tries:
                     break
                 continue

@@ -93,6 +93,29 @@ class World:
         self.T_site_object = saved.T_site_object
 
 
+class Attempt:
+    """One candidate's steps: built inside ``with``; if one of them is infeasible, they are
+    undone together with the robot's state, the reason is noted, and ``failed`` is set."""
+
+    def __init__(self, builder: StepBuilder, world: World, reasons: list[FailureReason]) -> None:
+        self.builder, self.world, self.reasons = builder, world, reasons
+        self.failed = False
+
+    def __enter__(self) -> Attempt:
+        self._mark = len(self.builder.steps)
+        self._saved = self.world.snapshot()
+        return self
+
+    def __exit__(self, exc_type: object, exc: BaseException | None, tb: object) -> bool:
+        if not isinstance(exc, StepInfeasible):
+            return False
+        del self.builder.steps[self._mark :]
+        self.world.restore(self._saved)
+        self.reasons.append(exc.reason)
+        self.failed = True
+        return True
+
+
 class StepBuilder:
     """Makes the steps of one conversion (single use: it tracks the robot's state)."""
 
