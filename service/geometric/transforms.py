@@ -1,5 +1,9 @@
 """Rigid transforms as 4x4 homogeneous matrices, and conversions to and from ``Pose``.
 
+The matrix toolbox of the planning code's hot paths; ``frames.Transform`` is the immutable
+value type at the kinematics/collision seams. Both convert quaternions with MuJoCo's own
+routines.
+
 Names say their frames: ``T_a_b`` is the pose of frame b expressed in frame a, so
 ``T_world_site = T_world_object @ T_object_site``.
 """
@@ -8,6 +12,7 @@ from __future__ import annotations
 
 import math
 
+import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
@@ -17,36 +22,20 @@ Matrix = NDArray[np.float64]
 
 
 def quat_to_matrix(q: tuple[float, float, float, float] | NDArray[np.float64]) -> Matrix:
-    """3x3 rotation of a unit quaternion (w, x, y, z)."""
-    w, x, y, z = (float(c) for c in q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
-    )
+    """3x3 rotation of a unit quaternion (w, x, y, z) (MuJoCo's conversion)."""
+    mat = np.zeros(9)
+    mujoco.mju_quat2Mat(mat, np.asarray(q, dtype=np.float64))
+    return mat.reshape(3, 3)
 
 
 def matrix_to_quat(r: Matrix) -> tuple[float, float, float, float]:
-    """Unit quaternion (w, x, y, z), w >= 0, of a 3x3 rotation (Shepperd's method)."""
-    m = r
-    trace = m[0, 0] + m[1, 1] + m[2, 2]
-    if trace > 0:
-        s = 2.0 * math.sqrt(trace + 1.0)
-        q = (0.25 * s, (m[2, 1] - m[1, 2]) / s, (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s)
-    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2])
-        q = ((m[2, 1] - m[1, 2]) / s, 0.25 * s, (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s)
-    elif m[1, 1] > m[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2])
-        q = ((m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s, 0.25 * s, (m[1, 2] + m[2, 1]) / s)
-    else:
-        s = 2.0 * math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1])
-        q = ((m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s, (m[1, 2] + m[2, 1]) / s, 0.25 * s)
-    n = math.sqrt(sum(c * c for c in q))
-    sign = -1.0 if q[0] < 0 else 1.0
-    return (sign * q[0] / n, sign * q[1] / n, sign * q[2] / n, sign * q[3] / n)
+    """Unit quaternion (w, x, y, z), w >= 0, of a 3x3 rotation (MuJoCo's conversion)."""
+    q = np.zeros(4)
+    mujoco.mju_mat2Quat(q, np.ascontiguousarray(r, dtype=np.float64).reshape(9))
+    q /= np.linalg.norm(q)
+    if q[0] < 0:
+        q = -q
+    return (float(q[0]), float(q[1]), float(q[2]), float(q[3]))
 
 
 def from_pose(pose: Pose) -> Matrix:
