@@ -17,7 +17,7 @@ import numpy as np
 from scenes.loader import Scene, load_scene
 from schemas.database import Database
 from schemas.errors import IKFailure, SceneError
-from service.geometric.collision import CollisionWorld, ObjectState
+from service.geometric.collision import CollisionQuery, CollisionWorld, ObjectState
 from service.geometric.frames import Transform
 from service.geometric.kinematics import IKSolver
 from service.geometric.robot import Joints, ObjectPlacement, Vector
@@ -104,7 +104,12 @@ class SceneRobot:
         qpos = self.qpos(q_seed)
         is_valid = None
         if placement is not None:
-            query = self.collision.query(qpos, None, self._objects(placement))
+            objects = self._objects(placement)
+            # every joint varies in an IK check, so without objects the query does not
+            # depend on the seed: one per thread serves every robot-only IK call
+            query = self._robot_only_query() if not objects else None
+            if query is None:
+                query = self.collision.query(qpos, None, objects)
             is_valid = query.is_valid
         try:
             solution = self.ik.solve(
@@ -119,6 +124,12 @@ class SceneRobot:
         return np.array(solution.positions)
 
     # ------------------------------------------------------------------ collision
+    def _robot_only_query(self) -> CollisionQuery:
+        query = getattr(self._local, "robot_only", None)
+        if query is None:
+            query = self._local.robot_only = self.collision.query(self._home_qpos, None, [])
+        return query
+
     def _objects(self, placement: ObjectPlacement) -> list[ObjectState]:
         objects = []
         if placement.object_id is not None:
