@@ -1,6 +1,13 @@
 # The one image of every Baton service (planner, executor, viewer): `baton <command>`.
+# It installs the built wheel, so compose runs exactly what users install.
 #   docker build -t baton .
-#   docker run --rm baton serve --db /app/databases/paper_fig4.yaml --mode client --connect tcp/router:7447
+#   docker run --rm baton serve --db paper_fig4 --mode client --connect tcp/router:7447
+FROM python:3.11-slim AS build
+WORKDIR /src
+COPY pyproject.toml README.md ./
+COPY baton baton
+RUN pip wheel --no-deps --wheel-dir /wheels .
+
 FROM python:3.11-slim
 
 ENV PYTHONDONTWRITEBYTECODE=1 \
@@ -8,20 +15,8 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     PIP_NO_CACHE_DIR=1
 
 WORKDIR /app
-
-# Dependencies first, so that code changes rebuild only the last layers.
-COPY pyproject.toml README.md ./
-RUN mkdir -p schemas service scenes clients \
-    && touch schemas/__init__.py service/__init__.py scenes/__init__.py clients/__init__.py \
-    && pip install . \
-    && pip uninstall -y baton
-
-COPY schemas schemas
-COPY service service
-COPY scenes scenes
-COPY clients clients
-COPY databases databases
-RUN pip install --no-deps . && baton --help >/dev/null
+COPY --from=build /wheels /wheels
+RUN pip install /wheels/*.whl && rm -rf /wheels && baton --version
 
 RUN useradd --system --home /app baton
 USER baton

@@ -5,7 +5,7 @@
 #   docker compose up -d                       # router, planner, executor, viewer (http://localhost:9090)
 #   docker compose run --rm planner plan --object cylinder --start e1:g3:w3 --target e1:g1:w1
 #
-# Baton reads BATON_* variables for every setting (see clients/settings.py); the healthcheck
+# Baton reads BATON_* variables for every setting (see baton/settings.py); the healthcheck
 # (`baton info`) reads the same ones as `baton serve`, so they cannot disagree.
 # tests/test_compose.py validates this file with docker-compose and runs each service's
 # command as a local process in the same topology.
@@ -43,7 +43,7 @@ services:
       BATON_WORKERS: "2"
     volumes:
       # Edit the databases on the host: the planner reloads a changed file by itself.
-      - ./databases:/app/databases:ro
+      - ./baton/databases:/app/databases:ro
     healthcheck:
       test: ["CMD", "baton", "info", "--timeout", "3"]
       interval: 10s

@@ -31,8 +31,8 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:
     import zenoh
 
-    from clients.demo.experiments import Experiment
-    from schemas.wire import Level
+    from baton.demo.experiments import Experiment
+    from baton.schemas.wire import Level
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -46,7 +46,7 @@ def free_port() -> int:
 
 def baton(*args: str) -> subprocess.Popen[str]:
     return subprocess.Popen(
-        [sys.executable, "-m", "clients.cli", *args],
+        [sys.executable, "-m", "baton.cli", *args],
         cwd=ROOT,
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
@@ -107,8 +107,8 @@ def delayed_page(viewer_url: str, wait_s: float) -> http.server.ThreadingHTTPSer
 def run_planned(
     session: zenoh.Session, prefix: str, experiments: list[Experiment], level: Level
 ) -> None:
-    from clients.client import PlannerClient
-    from schemas.wire import Endpoint, PlanRequest
+    from baton.client import PlannerClient
+    from baton.schemas.wire import Endpoint, PlanRequest
 
     with PlannerClient(session, prefix=prefix) as client:
         client.wait_for_planner(30.0)
@@ -128,7 +128,7 @@ def run_planned(
 
 
 def run_executed(session: zenoh.Session, prefix: str, experiments: list[Experiment]) -> None:
-    from clients.demo.runner import ExperimentClient
+    from baton.demo.runner import ExperimentClient
 
     with ExperimentClient(session, prefix=prefix, plan_timeout_s=120.0) as client:
         client.wait_ready(30.0)
@@ -155,8 +155,8 @@ def main() -> int:
 
     import zenoh
 
-    from clients.demo.experiments import paper_experiments
-    from clients.zenoh_config import loopback_config
+    from baton.demo.experiments import paper_experiments
+    from baton.zenoh_config import loopback_config
 
     prefix, port, web, grpc = "screenshot", free_port(), free_port(), free_port()
     endpoint = f"tcp/127.0.0.1:{port}"
@@ -165,7 +165,7 @@ def main() -> int:
     chosen = [int(k) - 1 for k in args.experiments.split(",")]
     scene = ["--scene", "vito"] if args.level == "cartesian" else []
     serve = baton(
-        "serve", "--db", "databases/vito_cylinder.yaml", *scene,
+        "serve", "--db", "vito_cylinder", *scene,
         "--prefix", prefix, "--listen", endpoint,
     )  # fmt: skip
     viewer = executor = None

@@ -4,8 +4,12 @@ from pathlib import Path
 
 import pytest
 
+from tests.zenoh_util import make_client  # a fixture, shared by the client tests
+
+__all__ = ["make_client"]
+
 ROOT = Path(__file__).resolve().parents[1]
-DATABASES = ROOT / "databases"
+DATABASES = ROOT / "baton" / "databases"
 
 
 @pytest.fixture(scope="session")
@@ -20,13 +24,13 @@ def vito_path() -> Path:
 
 @pytest.fixture(scope="session")
 def fig4(fig4_path: Path):
-    from service.database.yaml_io import read_yaml
+    from baton.service.database.yaml_io import read_yaml
 
     return read_yaml(fig4_path)
 
 
 @pytest.fixture(scope="session")
 def vito_db(vito_path: Path):
-    from service.database.yaml_io import read_yaml
+    from baton.service.database.yaml_io import read_yaml
 
     return read_yaml(vito_path)

@@ -3,7 +3,7 @@
 No container engine runs here. The second test reads compose.yaml and starts every service
 of the default profile as a local process in the same topology, translating only what a
 container provides: the `eclipse/zenoh` image becomes the local zenohd, the Baton image
-becomes `python -m clients.cli`, container paths (`/app/...`, mounted volumes) become
+becomes `python -m baton.cli`, container paths (`/app/...`, mounted volumes) become
 repository paths, service host names become 127.0.0.1, and every published port (the
 router's 7447, the viewer's) a free port. Services start in `depends_on` order, each dependency's healthcheck (the compose one,
 translated the same way) passing first. Then a plan request goes through the router.
@@ -27,7 +27,7 @@ from typing import Any
 import pytest
 import yaml
 
-from schemas.wire import PlanReply
+from baton.schemas.wire import PlanReply
 from tests.zenoh_util import ROOT, Proc, free_port, require_zenohd, running
 
 COMPOSE = ROOT / "compose.yaml"
@@ -120,7 +120,7 @@ class Translation:
         args = [self.text(str(a)) for a in args]
         if service["image"].startswith("eclipse/zenoh"):
             return [str(require_zenohd()), *args]
-        return [sys.executable, "-m", "clients.cli", *args]
+        return [sys.executable, "-m", "baton.cli", *args]
 
     def env(self, service: dict[str, Any]) -> dict[str, str]:
         return {k: self.text(str(v)) for k, v in service.get("environment", {}).items()}
@@ -182,7 +182,7 @@ def _subcommand(service: dict[str, Any]) -> str:
 
 
 def _baton_commands() -> set[str]:
-    from clients.cli.main import build_parser
+    from baton.cli.main import build_parser
 
     parser = build_parser()
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
@@ -219,7 +219,7 @@ def test_compose_services_run_as_local_processes_and_plan(compose_up):
     assert {"router", "planner"} <= set(started)
     endpoint = f"tcp/127.0.0.1:{tr.port}"
     result = subprocess.run(
-        [sys.executable, "-m", "clients.cli", "plan", "--mode", "client", "--connect", endpoint,
+        [sys.executable, "-m", "baton.cli", "plan", "--mode", "client", "--connect", endpoint,
          "--object", "cylinder", "--start", "e1:g3:w3", "--target", "e1:g1:w1", "--json"],
         cwd=ROOT, env=_base_env(), capture_output=True, text=True, timeout=30,
     )  # fmt: skip
@@ -227,7 +227,7 @@ def test_compose_services_run_as_local_processes_and_plan(compose_up):
     reply = PlanReply.model_validate_json(result.stdout)
     assert reply.ok and reply.plan.cost == 8.0
     info = subprocess.run(
-        [sys.executable, "-m", "clients.cli", "info", "--json"],
+        [sys.executable, "-m", "baton.cli", "info", "--json"],
         cwd=ROOT,
         env={**_base_env(), **tr.env(_compose()["services"]["planner"])},
         capture_output=True,

@@ -22,9 +22,9 @@ import pytest
 import zenoh
 
 if TYPE_CHECKING:
-    from clients.client import PlannerClient
-    from service.node import PlannerNode
-    from service.node.reload import PlannerFactory
+    from baton.client import PlannerClient
+    from baton.service.node import PlannerNode
+    from baton.service.node.reload import PlannerFactory
 
 ROOT = Path(__file__).resolve().parents[1]
 ZENOHD_VERSION = "1.10.2"
@@ -141,7 +141,7 @@ class Proc:
 
 
 def baton_argv(*args: str) -> list[str]:
-    return [sys.executable, "-m", "clients.cli", *args]
+    return [sys.executable, "-m", "baton.cli", *args]
 
 
 @contextmanager
@@ -216,8 +216,8 @@ def node_on_port(
         port = free_port()
     listen = [endpoint(port)] if port is not None else []
     settings.setdefault("reload", False)
-    from clients.zenoh_config import loopback_config
-    from service.node import NodeSettings, PlannerNode
+    from baton.service.node import NodeSettings, PlannerNode
+    from baton.zenoh_config import loopback_config
 
     node_settings = NodeSettings.model_validate({"db": db, **settings})
     mode = mode or ("peer" if listen else "client")
@@ -232,8 +232,8 @@ def node_on_port(
 
 @pytest.fixture
 def make_client() -> Iterator[Callable[..., PlannerClient]]:
-    from clients.client import PlannerClient
-    from clients.zenoh_config import loopback_config
+    from baton.client import PlannerClient
+    from baton.zenoh_config import loopback_config
 
     clients: list[PlannerClient] = []
 

@@ -19,11 +19,11 @@ from typing import Any
 
 import numpy as np
 
-from clients.demo.experiments import DEFAULT_DATABASE, paper_experiments, random_pair
-from schemas.common import Pose
-from schemas.wire import Endpoint, PlanRequest
-from service.geometric import ompl_motion, scene_robot
-from service.planner import Planner
+from baton.demo.experiments import default_database, paper_experiments, random_pair
+from baton.schemas.common import Pose
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.geometric import ompl_motion, scene_robot
+from baton.service.planner import Planner
 
 TIMERS: dict[str, float] = defaultdict(float)
 
@@ -105,7 +105,7 @@ def main() -> None:
     args = parser.parse_args()
     _instrument()
     t0 = time.perf_counter()
-    planner = Planner.from_path(DEFAULT_DATABASE, scene="vito")
+    planner = Planner.from_path(default_database(), scene="vito")
     print(f"planner with the vito scene loaded in {time.perf_counter() - t0:.2f} s")
     for exp in paper_experiments():
         cold = [

@@ -18,10 +18,10 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from schemas.database import Database
-from service.database import dump_yaml, read_sqlite, read_yaml, write_sqlite
-from service.database.stats import graph_counts
-from service.database.synth import synthesize
+from baton.schemas.database import Database
+from baton.service.database import dump_yaml, read_sqlite, read_yaml, write_sqlite
+from baton.service.database.stats import graph_counts
+from baton.service.database.synth import synthesize
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -60,7 +60,12 @@ def main() -> None:
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as folder:
-        bench("fig4", read_yaml(ROOT / "databases" / "paper_fig4.yaml"), Path(folder), args.repeat)
+        bench(
+            "fig4",
+            read_yaml(ROOT / "baton" / "databases" / "paper_fig4.yaml"),
+            Path(folder),
+            args.repeat,
+        )
         large = synthesize(4, 2, (8, 8), 100, 0.05, seed=0)
         bench("large", large, Path(folder), args.repeat)
 

@@ -31,7 +31,7 @@ def main(argv: list[str] | None = None) -> int:
     cmd = [
         sys.executable,
         "-m",
-        "clients.cli",
+        "baton.cli",
         "demo",
         "--json",
         "--no-record",

@@ -15,8 +15,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from service.geometric.ompl_motion import OmplRRTConnect
-from service.geometric.timing import time_parametrize
+from baton.service.geometric.ompl_motion import OmplRRTConnect
+from baton.service.geometric.timing import time_parametrize
 from tests.service.geometric.toy_problems import ToyProblem, wall, zigzag
 
 Vector = np.ndarray

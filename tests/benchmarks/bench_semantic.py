@@ -43,16 +43,16 @@ def _percentile(values: list[float], q: float) -> float:
 def child(size: str, pairs: int, workdir: Path) -> dict[str, object]:
     import numpy as np
 
-    from schemas.common import State
-    from schemas.wire import Endpoint, PlanRequest
-    from service.database import load_database, write_sqlite
-    from service.database.synth import synthesize
-    from service.planner import Planner
-    from service.semantic.graph import SemanticGraph
+    from baton.schemas.common import State
+    from baton.schemas.wire import Endpoint, PlanRequest
+    from baton.service.database import load_database, write_sqlite
+    from baton.service.database.synth import synthesize
+    from baton.service.planner import Planner
+    from baton.service.semantic.graph import SemanticGraph
 
     t0 = time.perf_counter()
     if SIZES[size] is None:
-        db_path = ROOT / "databases" / "paper_fig4.yaml"
+        db_path = ROOT / "baton" / "databases" / "paper_fig4.yaml"
     else:
         db_path = workdir / f"{size}.db"
         write_sqlite(synthesize(seed=1, **SIZES[size]), db_path)  # type: ignore[arg-type]
@@ -110,8 +110,8 @@ def child(size: str, pairs: int, workdir: Path) -> dict[str, object]:
 
 def whole_process(db_path: str, runs: int = 5) -> float:
     """Median wall time of one `baton plan --db` process on the first two table states."""
-    from service.database import load_database
-    from service.semantic.graph import SemanticGraph
+    from baton.service.database import load_database
+    from baton.service.semantic.graph import SemanticGraph
 
     db = load_database(Path(db_path)).db
     graph = SemanticGraph.build(db, db.objects[0].id)
@@ -119,7 +119,7 @@ def whole_process(db_path: str, runs: int = 5) -> float:
     cmd = [
         sys.executable,
         "-m",
-        "clients.cli",
+        "baton.cli",
         "plan",
         "--db",
         db_path,

@@ -39,9 +39,9 @@ def _percentile(values: list[float], q: float) -> float:
 def _requests(db_path: Path, n: int, seed: int = 7):
     import numpy as np
 
-    from schemas.common import State
-    from schemas.wire import Endpoint, PlanRequest
-    from service.planner import Planner
+    from baton.schemas.common import State
+    from baton.schemas.wire import Endpoint, PlanRequest
+    from baton.service.planner import Planner
 
     planner = Planner.from_path(db_path)
     obj = planner.database.objects[0].id
@@ -132,8 +132,8 @@ def throughput(clients, requests, seconds: float) -> tuple[float, int]:
 
 
 def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> list[dict]:
-    from clients.client import PlannerClient
-    from clients.zenoh_config import loopback_config
+    from baton.client import PlannerClient
+    from baton.zenoh_config import loopback_config
 
     planner, requests = _requests(db, n)
     rows = []
@@ -179,8 +179,8 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=3.0)
     args = parser.parse_args()
     sys.path.insert(0, str(ROOT))
-    from service.database import write_sqlite
-    from service.database.synth import synthesize
+    from baton.service.database import write_sqlite
+    from baton.service.database.synth import synthesize
     from tests.zenoh_util import zenohd_binary
 
     paths = args.paths.split(",")
@@ -191,7 +191,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.dbs.split(","):
             if name == "fig4":
-                db = ROOT / "databases" / "paper_fig4.yaml"
+                db = ROOT / "baton" / "databases" / "paper_fig4.yaml"
             else:
                 db = Path(tmp) / "large.db"
                 write_sqlite(synthesize(seed=1, **LARGE), db)  # type: ignore[arg-type]

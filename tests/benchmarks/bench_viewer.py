@@ -25,12 +25,12 @@ import numpy as np
 import rerun as rr
 import zenoh
 
-from clients.viewer.node import ViewerNode, ViewerSettings
-from clients.viewer.recorder import Recorder
-from clients.viewer.scenes import load_scene
-from clients.zenoh_config import loopback_config
-from schemas.common import Pose
-from schemas.execution import ExecutionState
+from baton.schemas.common import Pose
+from baton.schemas.execution import ExecutionState
+from baton.viewer.node import ViewerNode, ViewerSettings
+from baton.viewer.recorder import Recorder
+from baton.viewer.scenes import load_scene
+from baton.zenoh_config import loopback_config
 from tests.zenoh_util import endpoint, free_port
 
 
@@ -130,8 +130,8 @@ def bench_node(frames: int, tmp: Path, rate: float | None) -> None:
 
 
 def bench_graph(tmp: Path) -> None:
-    from service.database.synth import synthesize
-    from service.planner import Planner
+    from baton.service.database.synth import synthesize
+    from baton.service.planner import Planner
 
     db = synthesize(
         arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=100,

@@ -13,11 +13,11 @@ import time
 import mujoco
 import numpy as np
 
-from scenes.loader import load_scene
-from schemas.errors import IKFailure
-from service.geometric.collision import CollisionWorld, ObjectState
-from service.geometric.frames import Transform
-from service.geometric.kinematics import IKSolver
+from baton.scenes.loader import load_scene
+from baton.schemas.errors import IKFailure
+from baton.service.geometric.collision import CollisionWorld, ObjectState
+from baton.service.geometric.frames import Transform
+from baton.service.geometric.kinematics import IKSolver
 
 CYLINDER = Transform((0.55, -0.25, 0.80))
 

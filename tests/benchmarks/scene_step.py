@@ -6,7 +6,7 @@ import time
 
 import mujoco
 
-from scenes.loader import load_scene
+from baton.scenes.loader import load_scene
 
 
 def main() -> None:

@@ -10,16 +10,16 @@ import numpy as np
 import pytest
 import yaml
 
-from scenes.loader import SCENES_DIR, available_scenes, load_scene
-from schemas.database import Database
-from schemas.errors import SceneError
+from baton.scenes.loader import available_scenes, load_scene, scenes_dir
+from baton.schemas.database import Database
+from baton.schemas.errors import SceneError
 
-DB_PATH = Path(__file__).resolve().parents[2] / "databases" / "vito_cylinder.yaml"
+DB_PATH = Path(__file__).resolve().parents[2] / "baton" / "databases" / "vito_cylinder.yaml"
 
 
 def _copy_scene(tmp_path: Path, edit: dict[str, str]) -> Path:
     folder = tmp_path / "vito"
-    shutil.copytree(SCENES_DIR / "vito", folder)
+    shutil.copytree(scenes_dir() / "vito", folder)
     text = (folder / "binding.yaml").read_text()
     for old, new in edit.items():
         assert old in text
@@ -35,9 +35,9 @@ def test_vito_loads_by_name_and_by_path() -> None:
     assert set(scene.binding.hands) == {"left_hand", "right_hand"}
     assert set(scene.binding.surfaces) == {"table"}
     assert "vito" in available_scenes()
-    again = load_scene(SCENES_DIR / "vito")
+    again = load_scene(scenes_dir() / "vito")
     assert again.binding == scene.binding
-    assert load_scene(SCENES_DIR / "vito" / "binding.yaml").name == "vito"
+    assert load_scene(scenes_dir() / "vito" / "binding.yaml").name == "vito"
 
 
 def test_vito_fits_the_vito_cylinder_database() -> None:

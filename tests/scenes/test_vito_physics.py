@@ -16,13 +16,13 @@ import numpy as np
 import pytest
 import yaml
 
-from scenes.loader import Scene, load_scene
-from schemas.database import Database, GraspRecord
-from schemas.errors import IKFailure
-from service.geometric.frames import Transform
-from service.geometric.kinematics import IKSolution, IKSolver
+from baton.scenes.loader import Scene, load_scene
+from baton.schemas.database import Database, GraspRecord
+from baton.schemas.errors import IKFailure
+from baton.service.geometric.frames import Transform
+from baton.service.geometric.kinematics import IKSolution, IKSolver
 
-DB_PATH = Path(__file__).resolve().parents[2] / "databases" / "vito_cylinder.yaml"
+DB_PATH = Path(__file__).resolve().parents[2] / "baton" / "databases" / "vito_cylinder.yaml"
 TABLE_TOP = 0.70
 
 

@@ -1,4 +1,4 @@
-from schemas.export import DEFAULT_DIR, rendered
+from baton.schemas.export import DEFAULT_DIR, rendered
 
 
 def test_committed_json_schemas_are_current():

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import pytest
 
-from clients.demo.experiments import paper_experiments
-from schemas.wire import Endpoint, PlanRequest
-from service.planner import Planner
+from baton.demo.experiments import paper_experiments
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.planner import Planner
 
 
 @pytest.fixture(scope="module")

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from schemas.errors import DatabaseError
-from service.database import DatabaseProblems, compile_database, parse_database, read_yaml
+from baton.schemas.errors import DatabaseError
+from baton.service.database import DatabaseProblems, compile_database, parse_database, read_yaml
 from tests.service.database.corpus import BASE, CASES, Case, expected_problem, mutate
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -141,7 +141,7 @@ def _write(folder: Path, text: str) -> Path:
 
 def _baton(*args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "clients.cli", *args],
+        [sys.executable, "-m", "baton.cli", *args],
         cwd=ROOT,
         capture_output=True,
         text=True,

@@ -9,9 +9,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from schemas.common import Pose
-from schemas.database import BoxShape, CylinderShape, Database, MeshShape, SphereShape
-from service.database import (
+from baton.schemas.common import Pose
+from baton.schemas.database import BoxShape, CylinderShape, Database, MeshShape, SphereShape
+from baton.service.database import (
     canonical,
     content_version,
     dump_yaml,
@@ -21,10 +21,10 @@ from service.database import (
     read_yaml,
     write_sqlite,
 )
-from service.database.synth import synthesize
+from baton.service.database.synth import synthesize
 
 ROOT = Path(__file__).resolve().parents[3]
-SHIPPED = sorted((ROOT / "databases").glob("*.yaml"))
+SHIPPED = sorted((ROOT / "baton" / "databases").glob("*.yaml"))
 
 finite = st.floats(allow_nan=False, allow_infinity=False, min_value=-1e6, max_value=1e6)
 positive = st.floats(min_value=1e-6, max_value=10.0)

@@ -9,10 +9,16 @@ from pathlib import Path
 
 import pytest
 
-from schemas.database import Database
-from schemas.errors import DatabaseError
-from service.database import load_database, read_database, read_sqlite, sqlite_store, write_sqlite
-from service.database.sqlite_schema import APPLICATION_ID, SCHEMA_VERSION
+from baton.schemas.database import Database
+from baton.schemas.errors import DatabaseError
+from baton.service.database import (
+    load_database,
+    read_database,
+    read_sqlite,
+    sqlite_store,
+    write_sqlite,
+)
+from baton.service.database.sqlite_schema import APPLICATION_ID, SCHEMA_VERSION
 
 
 @pytest.fixture

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from schemas.database import Database, reference_problems
-from service.database.stats import database_counts, graph_counts
-from service.database.synth import synthesize
-from service.semantic.graph import SemanticGraph
+from baton.schemas.database import Database, reference_problems
+from baton.service.database.stats import database_counts, graph_counts
+from baton.service.database.synth import synthesize
+from baton.service.semantic.graph import SemanticGraph
 
 
 def test_large_case_counts() -> None:

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import pytest
 
-from clients.demo.experiments import paper_experiments
-from schemas.database import Database
-from schemas.wire import Endpoint, PlanRequest
-from service.geometric.stage import build_cartesian_stage
-from service.planner import Planner
+from baton.demo.experiments import paper_experiments
+from baton.schemas.database import Database
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.geometric.stage import build_cartesian_stage
+from baton.service.planner import Planner
 
 
 def _with_an_impossible_shortcut(db: Database) -> Database:

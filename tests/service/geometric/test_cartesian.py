@@ -8,11 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from clients.demo.experiments import paper_experiments
-from scenes.loader import load_scene
-from schemas.wire import Endpoint, PlanRequest
-from service.geometric.transforms import from_pose
-from service.planner import Planner
+from baton.demo.experiments import paper_experiments
+from baton.scenes.loader import load_scene
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.geometric.transforms import from_pose
+from baton.service.planner import Planner
 from tests.service.geometric.replay import Replayer, continuity, within_limits
 
 
@@ -74,7 +74,7 @@ def test_same_seed_same_plan(planner):
 
 @pytest.mark.slow
 def test_random_pairs(planner, scene):
-    from clients.demo.experiments import random_pair
+    from baton.demo.experiments import random_pair
 
     workspaces = [w for w in planner.database.workspaces if w.polygon is not None]
     rng = np.random.default_rng(11)

@@ -8,11 +8,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from scenes.loader import Scene, load_scene
-from schemas.errors import SceneError
-from service.geometric.collision import CollisionWorld, ObjectState
-from service.geometric.frames import Transform
-from service.geometric.kinematics import IKSolver
+from baton.scenes.loader import Scene, load_scene
+from baton.schemas.errors import SceneError
+from baton.service.geometric.collision import CollisionWorld, ObjectState
+from baton.service.geometric.frames import Transform
+from baton.service.geometric.kinematics import IKSolver
 
 TABLE_TOP = 0.70
 UPRIGHT_ON_TABLE = Transform((0.55, -0.25, TABLE_TOP + 0.10))

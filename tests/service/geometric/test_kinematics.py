@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from scenes.loader import Scene, load_scene
-from schemas.errors import IKFailure
-from service.geometric.frames import Transform
-from service.geometric.kinematics import IKSettings, IKSolver
+from baton.scenes.loader import Scene, load_scene
+from baton.schemas.errors import IKFailure
+from baton.service.geometric.frames import Transform
+from baton.service.geometric.kinematics import IKSettings, IKSolver
 
 POSITION_TOL = 1e-3
 ROTATION_TOL = 1e-2

@@ -13,16 +13,16 @@ from typing import get_args
 import numpy as np
 import pytest
 
-from schemas.cartesian import FailureReason
-from schemas.errors import (
+from baton.schemas.cartesian import FailureReason
+from baton.schemas.errors import (
     GeometricFailure,
     InvalidEndpoint,
     MotionCancelled,
     MotionFailureReason,
     NoPathFound,
 )
-from service.geometric.motion import DEFAULT_RESOLUTION, JointPath, densify, first_invalid
-from service.geometric.ompl_motion import OmplRRTConnect, ompl_seed
+from baton.service.geometric.motion import DEFAULT_RESOLUTION, JointPath, densify, first_invalid
+from baton.service.geometric.ompl_motion import OmplRRTConnect, ompl_seed
 from tests.service.geometric.toy_problems import ToyProblem, enclosed_goal, free, wall, zigzag
 
 REPO = Path(__file__).resolve().parents[3]
@@ -226,7 +226,7 @@ def test_concurrent_plans_stay_reproducible() -> None:
 
 _CHILD = """
 import json, sys
-from service.geometric.ompl_motion import OmplRRTConnect
+from baton.service.geometric.ompl_motion import OmplRRTConnect
 from tests.service.geometric.toy_problems import zigzag
 p = zigzag(7)
 def run(seed):

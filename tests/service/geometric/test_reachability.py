@@ -10,14 +10,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from scenes.loader import Scene, load_scene
-from schemas.database import Database
-from service.database import load_database
-from service.geometric.reachability import Reachability, sample_polygon
-from service.semantic.localize import signed_depth
+from baton.scenes.loader import Scene, load_scene
+from baton.schemas.database import Database
+from baton.service.database import load_database
+from baton.service.geometric.reachability import Reachability, sample_polygon
+from baton.service.semantic.localize import signed_depth
 
 ROOT = Path(__file__).resolve().parents[3]
-DB_PATH = ROOT / "databases" / "vito_cylinder.yaml"
+DB_PATH = ROOT / "baton" / "databases" / "vito_cylinder.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -103,7 +103,7 @@ def test_reach_command_prints_json() -> None:
         [
             sys.executable,
             "-m",
-            "clients.cli",
+            "baton.cli",
             "reach",
             "--db",
             str(DB_PATH),

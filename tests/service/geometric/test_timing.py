@@ -8,10 +8,10 @@ import math
 import numpy as np
 import pytest
 
-from schemas.cartesian import JointTrajectory
-from service.geometric.motion import JointPath
-from service.geometric.ompl_motion import OmplRRTConnect
-from service.geometric.timing import TimedTrajectory, time_parametrize
+from baton.schemas.cartesian import JointTrajectory
+from baton.service.geometric.motion import JointPath
+from baton.service.geometric.ompl_motion import OmplRRTConnect
+from baton.service.geometric.timing import TimedTrajectory, time_parametrize
 from tests.service.geometric.toy_problems import zigzag
 
 DT = 0.02

@@ -8,8 +8,8 @@ from pathlib import Path
 
 import pytest
 
-from clients.client import PlannerClient
-from service.node import PlannerNode
+from baton.client import PlannerClient
+from baton.service.node import PlannerNode
 from tests.zenoh_util import make_client, node_on_port
 
 __all__ = ["make_client", "node_on_port"]

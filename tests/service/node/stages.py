@@ -8,11 +8,11 @@ import threading
 import time
 from pathlib import Path
 
-from schemas.cartesian import CartesianPlan
-from schemas.common import Pose
-from schemas.errors import PlanningTimeout
-from schemas.wire import Plan, PlanRequest
-from service.planner import Planner, SemanticResult
+from baton.schemas.cartesian import CartesianPlan
+from baton.schemas.common import Pose
+from baton.schemas.errors import PlanningTimeout
+from baton.schemas.wire import Plan, PlanRequest
+from baton.service.planner import Planner, SemanticResult
 
 
 class DelayedPoseStage:

@@ -15,10 +15,10 @@ import zenoh
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from clients.zenoh_config import loopback_config
-from schemas.errors import ErrorCode
-from schemas.wire import PlanReply, PlanRequest
-from service.planner import Planner
+from baton.schemas.errors import ErrorCode
+from baton.schemas.wire import PlanReply, PlanRequest
+from baton.service.planner import Planner
+from baton.zenoh_config import loopback_config
 from tests.conftest import DATABASES
 
 CODES = set(ErrorCode.__args__)  # type: ignore[attr-defined]

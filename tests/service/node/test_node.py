@@ -12,13 +12,13 @@ import time
 import pytest
 import zenoh
 
-from clients.zenoh_config import loopback_config
-from schemas.common import Pose, State
-from schemas.errors import UnknownObject
-from schemas.execution import ExecuteRequest, ExecutionState
-from schemas.graph import GraphInfo
-from schemas.wire import Endpoint, PlanPublication, PlanReply, PlanRequest
-from service.planner import Planner
+from baton.schemas.common import Pose, State
+from baton.schemas.errors import UnknownObject
+from baton.schemas.execution import ExecuteRequest, ExecutionState
+from baton.schemas.graph import GraphInfo
+from baton.schemas.wire import Endpoint, PlanPublication, PlanReply, PlanRequest
+from baton.service.planner import Planner
+from baton.zenoh_config import loopback_config
 from tests.conftest import DATABASES
 from tests.service.node.stages import DelayedPoseStage, factory_with_stage
 from tests.zenoh_util import node_on_port
@@ -450,8 +450,8 @@ def test_shutdown_answers_queued_requests_unavailable_after_the_grace(make_clien
 def test_a_synthetic_sqlite_database_over_the_wire(tmp_path, make_client):
     import numpy as np
 
-    from service.database import write_sqlite
-    from service.database.synth import synthesize
+    from baton.service.database import write_sqlite
+    from baton.service.database.synth import synthesize
 
     db = synthesize(
         arms=3, surfaces=1, grid=(3, 3), grasps_per_end_effector=8, transition_density=0.2, seed=3,

@@ -7,12 +7,12 @@ import threading
 import time
 from pathlib import Path
 
-from schemas.common import State
-from schemas.wire import Endpoint, PlanRequest
-from service.database import write_sqlite
-from service.database.yaml_io import read_yaml
-from service.node.reload import DatabaseWatcher, PlannerSlot, load_planner
-from service.planner import Planner
+from baton.schemas.common import State
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.database import write_sqlite
+from baton.service.database.yaml_io import read_yaml
+from baton.service.node.reload import DatabaseWatcher, PlannerSlot, load_planner
+from baton.service.planner import Planner
 from tests.zenoh_util import node_on_port
 
 START = State(end_effector="e1", grasp="g3", workspace="w3")

@@ -3,7 +3,7 @@ used as the oracle of the property tests (built from the records, not from Seman
 
 from __future__ import annotations
 
-from schemas.database import Database
+from baton.schemas.database import Database
 
 Node = tuple[str, str, str]
 

@@ -2,9 +2,9 @@ from __future__ import annotations
 
 import pytest
 
-from schemas.common import State
-from schemas.errors import UnknownObject, UnknownState
-from service.semantic.graph import SemanticGraph
+from baton.schemas.common import State
+from baton.schemas.errors import UnknownObject, UnknownState
+from baton.service.semantic.graph import SemanticGraph
 from tests.service.semantic.brute import contract_arcs
 
 

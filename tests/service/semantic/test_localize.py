@@ -6,9 +6,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from schemas.common import Pose
-from schemas.errors import NoMatchingGrasp, PoseOutsideWorkspaces, UnknownObject
-from service.semantic.localize import Tolerances, localize
+from baton.schemas.common import Pose
+from baton.schemas.errors import NoMatchingGrasp, PoseOutsideWorkspaces, UnknownObject
+from baton.service.semantic.localize import Tolerances, localize
 
 TABLE = 0.70
 H = math.sqrt(0.5)

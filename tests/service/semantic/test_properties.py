@@ -7,13 +7,13 @@ import math
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from schemas.common import State
-from schemas.database import Database
-from schemas.errors import NoPlan
-from schemas.wire import CostModel
-from service.semantic.actions import simplify
-from service.semantic.graph import SemanticGraph
-from service.semantic.search import SMALL_GRAPH_ARCS, shortest_path
+from baton.schemas.common import State
+from baton.schemas.database import Database
+from baton.schemas.errors import NoPlan
+from baton.schemas.wire import CostModel
+from baton.service.semantic.actions import simplify
+from baton.service.semantic.graph import SemanticGraph
+from baton.service.semantic.search import SMALL_GRAPH_ARCS, shortest_path
 from tests.service.semantic.brute import bellman_ford, contract_arcs
 
 
@@ -103,8 +103,8 @@ def test_dijkstra_matches_brute_force(db, data, move):
 
 def test_large_graphs_use_the_compiled_search_with_the_same_answer():
     """Both Dijkstra implementations agree (the large-graph one is scipy's)."""
-    from service.database.synth import synthesize
-    from service.semantic import search
+    from baton.service.database.synth import synthesize
+    from baton.service.semantic import search
 
     db = synthesize(
         arms=2, surfaces=1, grid=(4, 4), grasps_per_end_effector=30, transition_density=0.1, seed=3

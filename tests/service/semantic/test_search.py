@@ -2,12 +2,12 @@ from __future__ import annotations
 
 import pytest
 
-from schemas.common import State
-from schemas.errors import NoPlan
-from schemas.wire import CostModel
-from service.semantic.actions import simplify
-from service.semantic.graph import SemanticGraph
-from service.semantic.search import shortest_path
+from baton.schemas.common import State
+from baton.schemas.errors import NoPlan
+from baton.schemas.wire import CostModel
+from baton.service.semantic.actions import simplify
+from baton.service.semantic.graph import SemanticGraph
+from baton.service.semantic.search import shortest_path
 
 
 def _st(text: str) -> State:

@@ -1,0 +1,57 @@
+"""``baton demo``: the paper's experiments, end to end, in one process (planner, executor
+and viewer on an embedded peer-to-peer Zenoh)."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    from baton.cli.commands.plan import _pose
+
+    p = sub.add_parser(
+        "demo",
+        help="run the paper's experiments: plan, execute in MuJoCo, measure (one process)",
+        description=(
+            "Starts a planner on the Vito cylinder database and scene, a MuJoCo executor and a "
+            "Rerun recorder on an embedded peer-to-peer Zenoh, then runs experiment 1 (upright "
+            "cylinder right -> left, aerial handoff) and experiment 2 (lying cylinder, the "
+            "table as temporary support) through Zenoh, as a client would. Exits non-zero if "
+            "an experiment fails."
+        ),
+    )
+    p.add_argument("--db", default=None, help="database (default: databases/vito_cylinder.yaml)")
+    p.add_argument("--json", action="store_true", help="print the summary as one JSON document")
+    p.add_argument("--start-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")
+    p.add_argument("--target-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")
+    p.add_argument(
+        "--trials", type=int, default=0, help="run N random feasible start/target pairs instead"
+    )
+    p.add_argument("--seed", type=int, default=0, help="seed of the random pairs (default 0)")
+    p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
+    p.add_argument("--max-replans", type=int, default=3, help="replans per plan (default 3)")
+    p.add_argument("--plan-timeout", type=float, default=120.0, help="seconds per planning request")
+    out = p.add_mutually_exclusive_group()
+    out.add_argument(
+        "--save",
+        "--record",
+        dest="record",
+        default="demo.rrd",
+        metavar="FILE.rrd",
+        help="Rerun recording (default demo.rrd; open it with `rerun demo.rrd`)",
+    )
+    out.add_argument(
+        "--serve",
+        action="store_true",
+        help="serve Rerun's web viewer (and gRPC) instead of recording; the URL is printed",
+    )
+    out.add_argument("--no-record", action="store_true", help="neither record nor serve")
+    p.add_argument("--web-port", type=int, default=9090, help="web viewer port with --serve")
+    p.add_argument("--grpc-port", type=int, default=9876, help="gRPC port with --serve")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from baton.cli.demo_runner import run_demo
+
+    return run_demo(args)

@@ -1,0 +1,139 @@
+"""``baton plan``: one plan request, in-process (``--db``) or to a running service."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from typing import TYPE_CHECKING
+
+from baton.schemas.errors import REQUEST_ERROR_CODES
+
+if TYPE_CHECKING:
+    from baton.schemas.wire import PlanReply, PlanRequest
+
+
+def _pose(text: str) -> dict[str, list[float]]:
+    try:
+        values = [float(v) for v in text.split(",")]
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"pose {text!r} must be X,Y,Z or X,Y,Z,QW,QX,QY,QZ (numbers)"
+        ) from None
+    if len(values) == 3:
+        return {"position": values, "quaternion_wxyz": [1.0, 0.0, 0.0, 0.0]}
+    if len(values) == 7:
+        return {"position": values[:3], "quaternion_wxyz": values[3:]}
+    raise argparse.ArgumentTypeError(
+        f"pose {text!r} has {len(values)} numbers; give X,Y,Z or X,Y,Z,QW,QX,QY,QZ"
+    )
+
+
+def _state(text: str) -> dict[str, str]:
+    parts = text.split(":")
+    if len(parts) != 3 or not all(parts):
+        raise argparse.ArgumentTypeError(
+            f"state {text!r} must be END_EFFECTOR:GRASP:WORKSPACE, e.g. e1:g3:w3"
+        )
+    return {"end_effector": parts[0], "grasp": parts[1], "workspace": parts[2]}
+
+
+def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser(
+        "plan",
+        help="plan moving an object from a start to a target",
+        description="Plan in-process from a database (--db) or ask a running planner over Zenoh.",
+    )
+    p.add_argument("--object", required=True, help="object id")
+    start = p.add_mutually_exclusive_group()
+    start.add_argument("--start", type=_state, metavar="E:G:W", help="start state")
+    start.add_argument("--start-pose", type=_pose, metavar="X,Y,Z[,QW,QX,QY,QZ]")
+    target = p.add_mutually_exclusive_group(required=True)
+    target.add_argument("--target", type=_state, metavar="E:G:W", help="target state")
+    target.add_argument("--target-pose", type=_pose, metavar="X,Y,Z[,QW,QX,QY,QZ]")
+    p.add_argument("--level", choices=["semantic", "cartesian"], default="semantic")
+    p.add_argument("--execute", action="store_true", help="also execute (service only)")
+    p.add_argument("--seed", type=int, default=None, help="seed of the cartesian planning")
+    p.add_argument("--request-id", default=None)
+    p.add_argument("--json", action="store_true", help="print exactly the PlanReply JSON")
+    p.add_argument("--db", default=None, help="plan in-process from this .db or .yaml")
+    p.add_argument("--scene", default=None, help="scene for cartesian plans with --db (e.g. vito)")
+    from baton.cli.zenoh_args import add_zenoh_arguments
+
+    add_zenoh_arguments(p)
+    p.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for a reply")
+    p.set_defaults(func=run)
+
+
+def build_request(args: argparse.Namespace) -> dict[str, object]:
+    request: dict[str, object] = {"object": args.object, "level": args.level}
+    if args.start is not None:
+        request["start"] = {"state": args.start}
+    elif args.start_pose is not None:
+        request["start"] = {"pose": args.start_pose}
+    request["target"] = (
+        {"state": args.target} if args.target is not None else {"pose": args.target_pose}
+    )
+    if args.execute:
+        request["execute"] = True
+    if args.seed is not None:
+        request["seed"] = args.seed
+    if args.request_id is not None:
+        request["request_id"] = args.request_id
+    return request
+
+
+def run(args: argparse.Namespace) -> int:
+    from pydantic import ValidationError
+
+    from baton.schemas.errors import BatonError
+    from baton.schemas.wire import PlanRequest
+    from baton.service.planner import error_reply
+
+    raw = build_request(args)
+    try:
+        request = PlanRequest.model_validate(raw)
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        where = ".".join(str(p) for p in first["loc"])
+        reply = error_reply(args.request_id, "invalid_request", f"{where}: {first['msg']}")
+        return _emit(reply, args.json)
+    try:
+        if args.db is not None:
+            reply = _plan_in_process(args, request)
+        else:
+            reply = _plan_remote(args, request)
+    except BatonError as exc:
+        reply = error_reply(request.request_id, exc.code, exc.message)
+    return _emit(reply, args.json)
+
+
+def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
+    from baton.service.planner import Planner
+
+    planner = Planner.from_path(args.db, scene=args.scene)
+    return planner.plan(request)
+
+
+def _plan_remote(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
+    from baton.cli.zenoh_args import zenoh_settings_from_args
+    from baton.client import plan_remote
+    from baton.zenoh_config import build_config
+
+    settings = zenoh_settings_from_args(args)
+    return plan_remote(
+        build_config(settings), request, prefix=settings.prefix, timeout=args.timeout
+    )
+
+
+def _emit(reply: PlanReply, as_json: bool) -> int:
+    from baton.cli.render import render_reply
+
+    if as_json:
+        sys.stdout.write(reply.model_dump_json(exclude_none=False) + "\n")
+    else:
+        stream = sys.stdout if reply.ok else sys.stderr
+        print(render_reply(reply), file=stream)
+    if reply.ok:
+        return 0
+    assert reply.error is not None
+    return 2 if reply.error.code in REQUEST_ERROR_CODES else 1

@@ -1,0 +1,137 @@
+"""``baton viewer``: watch plans and execution in Rerun, live or recorded."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    p = sub.add_parser(
+        "viewer",
+        help="show the semantic graph, the plans and the execution in Rerun",
+        description=(
+            "Subscribes to the plans and the execution of a robot cell and logs them to "
+            "Rerun: a spawned viewer, an .rrd file, a served web viewer or a running viewer."
+        ),
+    )
+    out = p.add_mutually_exclusive_group(required=True)
+    out.add_argument("--spawn", action="store_true", help="spawn a local Rerun viewer")
+    out.add_argument("--save", metavar="FILE.rrd", help="record to an .rrd file (rerun FILE.rrd)")
+    out.add_argument(
+        "--serve", action="store_true", help="serve gRPC and Rerun's web viewer (headless)"
+    )
+    out.add_argument(
+        "--connect-rerun",
+        metavar="URL",
+        help="log to a running viewer, e.g. rerun+http://127.0.0.1:9876/proxy",
+    )
+    p.add_argument("--web-port", type=int, default=9090, help="web viewer port with --serve")
+    p.add_argument("--grpc-port", type=int, default=9876, help="gRPC port with --serve")
+    p.add_argument(
+        "--scene",
+        default=None,
+        help="scene to draw: a name under scenes/ (vito) or an MJCF path "
+        "(default: the scene the planner reports)",
+    )
+    p.add_argument(
+        "--db", default=None, help="database (.db or .yaml): workspaces and graphs without asking"
+    )
+    p.add_argument(
+        "--state-queue",
+        type=int,
+        default=512,
+        metavar="N",
+        help="robot-state frames held while Rerun is busy; older ones are dropped (default 512)",
+    )
+    from baton.cli.zenoh_args import add_zenoh_arguments
+
+    add_zenoh_arguments(p)
+    p.set_defaults(func=run)
+
+
+def _output(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    from pathlib import Path
+
+    from baton.viewer.output import Output
+
+    if args.save:
+        return Output("save", path=Path(args.save))
+    if args.spawn:
+        return Output("spawn")
+    if args.connect_rerun:
+        return Output("connect", url=args.connect_rerun)
+    return Output("serve", web_port=args.web_port, grpc_port=args.grpc_port)
+
+
+def run(args: argparse.Namespace) -> int:
+    import logging
+    import signal
+    import sys
+    import threading
+    from pathlib import Path
+
+    import zenoh
+
+    from baton.cli.zenoh_args import zenoh_settings_from_args
+    from baton.schemas.errors import BatonError
+    from baton.viewer.node import ViewerNode, ViewerSettings
+    from baton.viewer.output import close_recording, open_recording
+    from baton.viewer.recorder import Recorder
+    from baton.viewer.scenes import load_scene
+    from baton.zenoh_config import build_config
+
+    log = logging.getLogger("baton.viewer")
+    try:
+        zenoh_settings = zenoh_settings_from_args(args)
+        config = build_config(zenoh_settings)
+        scene = load_scene(args.scene) if args.scene else None
+        database = local_graphs = None
+        if args.db:
+            from baton.service.database import load_database
+            from baton.service.planner import Planner
+
+            loaded = load_database(Path(args.db))
+            database = loaded.db
+            local_graphs = Planner(loaded.db, version=loaded.version, path=loaded.path)
+    except BatonError as exc:
+        print(f"baton viewer: {exc.message}", file=sys.stderr)
+        return 2
+
+    stop = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda *_: stop.set())
+
+    opened = open_recording(_output(args))
+    recorder = Recorder(opened.rec, scene=scene, database=database)
+    prefix = zenoh_settings.prefix
+    settings = ViewerSettings(prefix=prefix, state_queue_size=args.state_queue)
+    with zenoh.open(config) as session:
+        node = ViewerNode(session, recorder, settings, scene_loader=load_scene)
+        if local_graphs is not None:
+            remote = node.queries.graph
+
+            def graph_source(object_id: str):  # type: ignore[no-untyped-def]
+                graph = remote(object_id)
+                return graph if graph is not None else local_graphs.graph(object_id)
+
+            recorder.graph_source = graph_source
+        node.start()
+        print(f"baton viewer: {opened.description}; watching prefix {prefix!r}", flush=True)
+        try:
+            stop.wait()
+        finally:
+            node.close()
+            stats = node.stats
+            log.info(
+                "viewer stopping: %d messages, %d malformed, %d state frames dropped",
+                stats.received,
+                stats.malformed,
+                stats.states_dropped,
+            )
+    close_recording(opened.rec)
+    print(
+        f"baton viewer: stopped after {node.stats.received} messages "
+        f"({node.stats.states_dropped} state frames dropped, {node.stats.malformed} malformed)",
+        flush=True,
+    )
+    return 0

@@ -1,0 +1,66 @@
+"""The ``baton`` command: the composition root of Baton.
+
+Each subcommand lives in its own module under ``baton/cli/commands/`` and exposes
+``register(subparsers)``, which adds its parser and sets ``func`` (taking the parsed
+arguments, returning the exit code). Modules are discovered here, so adding a command
+touches no shared file; they import their heavy dependencies inside ``func`` only, so
+``baton`` starts fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import logging
+import pkgutil
+import sys
+from collections.abc import Sequence
+
+from baton import package_version
+from baton.cli import commands
+from baton.schemas.errors import REQUEST_ERROR_CODES, BatonError, DatabaseError, SceneError
+from baton.settings import SettingsError
+
+log = logging.getLogger("baton")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="baton",
+        description="Plan how a robot with several hands moves an object: picks, places, handoffs.",
+    )
+    parser.add_argument("--version", action="version", version=f"baton {package_version()}")
+    parser.add_argument(
+        "--log-level",
+        default="WARNING",
+        choices=["DEBUG", "INFO", "WARNING", "ERROR"],
+        help="logging level on stderr (default: WARNING)",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for info in sorted(pkgutil.iter_modules(commands.__path__), key=lambda m: m.name):
+        module = importlib.import_module(f"{commands.__name__}.{info.name}")
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(
+        level=getattr(logging, args.log_level),
+        format="%(asctime)s %(levelname)s %(name)s: %(message)s",
+        stream=sys.stderr,
+    )
+    try:
+        return int(args.func(args))
+    except KeyboardInterrupt:
+        return 130
+    except BatonError as exc:
+        # A domain error is the user's to read, in one line: never a traceback.
+        print(f"baton {args.command}: error: {exc.message}", file=sys.stderr)
+        user_error = isinstance(exc, DatabaseError | SceneError | SettingsError)
+        return 2 if user_error or exc.code in REQUEST_ERROR_CODES else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,106 @@
+"""Zenoh connection flags shared by every Baton process (``--mode/--listen/--connect/...``).
+
+As in the zenoh-python examples, one module owns ``--mode``, ``--listen``, ``--connect`` and
+``--config``; Baton adds ``--prefix`` (the key prefix of a robot cell), ``--multicast`` and
+``--settings``. Flags default to ``None`` so that only those the user gave override the
+``BATON_*`` environment variables and the settings file (``baton/settings.py``); the
+resulting ``ZenohSettings`` builds the :class:`zenoh.Config` (``baton/zenoh_config.py``).
+
+This module imports neither pydantic nor zenoh at import time: the CLI builds its parser on
+every start.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    import zenoh
+
+    from baton.settings import ZenohSettings
+
+ZENOH_FLAG_NAMES = ("mode", "listen", "connect", "config", "prefix", "multicast")
+
+
+def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add the shared Zenoh flags (and ``--settings``) to ``parser``."""
+    group = parser.add_argument_group("zenoh")
+    group.add_argument(
+        "--mode",
+        choices=["peer", "client", "router"],
+        default=None,
+        help="Zenoh session mode (default: peer, or the --config file's)",
+    )
+    group.add_argument(
+        "--listen",
+        "-l",
+        action="append",
+        default=None,
+        metavar="ENDPOINT",
+        help="endpoint to listen on, e.g. tcp/127.0.0.1:7447 (repeatable)",
+    )
+    group.add_argument(
+        "--connect",
+        "-e",
+        action="append",
+        default=None,
+        metavar="ENDPOINT",
+        help="endpoint to connect to, e.g. tcp/127.0.0.1:7447 (repeatable)",
+    )
+    group.add_argument(
+        "--config",
+        type=Path,
+        default=None,
+        metavar="ZENOH_JSON5",
+        help="Zenoh configuration file, applied before the other flags",
+    )
+    group.add_argument(
+        "--prefix",
+        default=None,
+        help="key prefix of the robot cell (default: baton)",
+    )
+    group.add_argument(
+        "--multicast",
+        action="store_const",
+        const=True,
+        default=None,
+        help="enable multicast scouting (off by default)",
+    )
+    group.add_argument(
+        "--settings",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="YAML/JSON settings file (or BATON_SETTINGS); flags and BATON_* variables override it",
+    )
+
+
+def zenoh_flags(args: argparse.Namespace) -> dict[str, Any]:
+    """The shared Zenoh flags the user gave, by settings field name."""
+    return {
+        name: getattr(args, name)
+        for name in ZENOH_FLAG_NAMES
+        if getattr(args, name, None) is not None
+    }
+
+
+def zenoh_settings_from_args(args: argparse.Namespace) -> ZenohSettings:
+    """Validated settings from the flags, ``BATON_*`` and the settings file."""
+    from baton.settings import ZenohSettings, load_settings
+
+    (settings,) = load_settings(
+        [ZenohSettings],
+        flags=zenoh_flags(args),
+        settings_file=getattr(args, "settings", None),
+        ignore_unknown_file_keys=True,
+    )
+    assert isinstance(settings, ZenohSettings)
+    return settings
+
+
+def zenoh_config_from_args(args: argparse.Namespace) -> zenoh.Config:
+    from baton.zenoh_config import build_config
+
+    return build_config(zenoh_settings_from_args(args))

@@ -1,0 +1,247 @@
+"""Running experiments through Zenoh, as any client would: reset the simulated world,
+ask the planner for a cartesian plan with ``execute: true``, follow the executor's events
+until the plan is done or has failed, and measure the result from the simulated object.
+
+``success`` means the executor finished the plan (``plan_done``) AND the object ended
+within ``SUCCESS_POSITION_M`` and ``SUCCESS_ORIENTATION_RAD`` (modulo the object's symmetry)
+of the target pose.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import queue
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import zenoh
+from pydantic import ValidationError
+
+from baton.client import PlannerClient
+from baton.demo.experiments import Experiment
+from baton.executor.geometry import Symmetry, pose_error
+from baton.schemas.common import Pose
+from baton.schemas.errors import BatonError
+from baton.schemas.execution import ExecutionEvent, ExecutorAck, ResetRequest
+from baton.schemas.keys import Keys
+from baton.schemas.wire import Endpoint, PlanReply, PlanRequest
+
+log = logging.getLogger(__name__)
+
+SUCCESS_POSITION_M = 0.01
+SUCCESS_ORIENTATION_RAD = math.radians(5.0)
+TERMINAL = frozenset({"plan_done", "plan_failed", "plan_rejected", "stopped"})
+
+
+@dataclass
+class ExperimentResult:
+    name: str
+    description: str
+    object: str
+    start_pose: Pose
+    target_pose: Pose
+    success: bool = False
+    feasible: bool = False
+    """The planner found a plan (random trials count only feasible pairs)."""
+    outcome: str = ""
+    """The terminal event kind (plan_done, plan_failed, ...) or the planner's error code."""
+    message: str = ""
+    final_pose: Pose | None = None
+    position_error_m: float | None = None
+    orientation_error_rad: float | None = None
+    planning_s: float = 0.0
+    execution_sim_s: float = 0.0
+    execution_wall_s: float = 0.0
+    replans: int = 0
+    reply: PlanReply | None = None
+    events: list[ExecutionEvent] = field(default_factory=list)
+
+    @property
+    def real_time_factor(self) -> float | None:
+        if self.execution_wall_s <= 0:
+            return None
+        return self.execution_sim_s / self.execution_wall_s
+
+    def to_json(self) -> dict[str, Any]:
+        plan = self.reply.plan if self.reply is not None else None
+        steps = []
+        cart = plan.cartesian if plan is not None else None
+        for e in self.events:
+            if e.kind in ("step_done", "step_failed") and e.step_index is not None:
+                ees: list[str] = []
+                if cart is not None and e.attempt == 0 and e.step_index < len(cart.steps):
+                    ees = list(cart.steps[e.step_index].end_effectors)
+                steps.append(
+                    {
+                        "index": e.step_index,
+                        "kind": e.step_kind,
+                        "attempt": e.attempt,
+                        "status": "done" if e.kind == "step_done" else "failed",
+                        "end_effectors": ees,
+                        "reason": e.reason,
+                        "sim_time": e.sim_time,
+                    }
+                )
+        return {
+            "name": self.name,
+            "description": self.description,
+            "object": self.object,
+            "start_pose": self.start_pose.model_dump(mode="json"),
+            "target_pose": self.target_pose.model_dump(mode="json"),
+            "success": self.success,
+            "feasible": self.feasible,
+            "outcome": self.outcome,
+            "message": self.message,
+            "final_pose": self.final_pose.model_dump(mode="json") if self.final_pose else None,
+            "position_error_m": self.position_error_m,
+            "orientation_error_rad": self.orientation_error_rad,
+            "planning_s": self.planning_s,
+            "execution_sim_s": self.execution_sim_s,
+            "execution_wall_s": self.execution_wall_s,
+            "real_time_factor": self.real_time_factor,
+            "replans": self.replans,
+            "semantic_plan": (
+                [
+                    {
+                        "kind": a.kind,
+                        "start": str(a.start),
+                        "end": str(a.end),
+                        "via": list(a.via),
+                    }
+                    for a in plan.actions
+                ]
+                if plan is not None
+                else None
+            ),
+            "cost": plan.cost if plan is not None else None,
+            "steps": steps,
+        }
+
+
+class ExperimentClient:
+    """Runs experiments on one prefix through a Zenoh session (planner and executor remote)."""
+
+    def __init__(
+        self,
+        session: zenoh.Session,
+        *,
+        prefix: str = "baton",
+        plan_timeout_s: float = 120.0,
+        execution_timeout_s: float = 900.0,
+        symmetry: Symmetry = "cylinder",
+    ) -> None:
+        self.session = session
+        self.keys = Keys(prefix)
+        self.client = PlannerClient(session, prefix=prefix)
+        self.plan_timeout_s = plan_timeout_s
+        self.execution_timeout_s = execution_timeout_s
+        self.symmetry = symmetry
+        self._events: queue.SimpleQueue[ExecutionEvent] = queue.SimpleQueue()
+        self._subscriber = session.declare_subscriber(self.keys.execution_events, self._on_event)
+
+    def close(self) -> None:
+        self._subscriber.undeclare()
+        self.client.close()
+
+    def __enter__(self) -> ExperimentClient:
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        self.close()
+
+    def _on_event(self, sample: zenoh.Sample) -> None:
+        try:
+            self._events.put(ExecutionEvent.model_validate_json(sample.payload.to_bytes()))
+        except ValidationError as exc:
+            log.warning("ignoring an invalid execution event: %s", exc)
+
+    def wait_ready(self, timeout: float = 30.0) -> None:
+        """Until a planner and an executor are alive on the prefix."""
+        self.client.wait_for_planner(timeout)
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            replies = self.session.liveliness().get(self.keys.alive_executors, timeout=1.0)
+            if any(r.ok is not None for r in replies):
+                return
+            time.sleep(0.05)
+        raise BatonError(f"no executor alive under {self.keys.alive_executors} after {timeout:g} s")
+
+    def reset(self, objects: dict[str, Pose]) -> ExecutorAck:
+        body = ResetRequest(objects=objects).model_dump_json()
+        for reply in self.session.get(self.keys.execution_reset, payload=body, timeout=30.0):
+            if reply.ok is not None:
+                return ExecutorAck.model_validate_json(reply.ok.payload.to_bytes())
+        raise BatonError(f"no executor answered on {self.keys.execution_reset}")
+
+    def run(self, spec: Experiment, *, seed: int | None = None) -> ExperimentResult:
+        result = ExperimentResult(
+            spec.name, spec.description, spec.object, spec.start_pose, spec.target_pose
+        )
+        ack = self.reset({spec.object: spec.start_pose})
+        if not ack.ok:
+            result.outcome, result.message = "reset_failed", ack.message
+            return result
+        while not self._events.empty():  # events of earlier experiments
+            self._events.get_nowait()
+        request = PlanRequest(
+            request_id=spec.name,
+            object=spec.object,
+            start=Endpoint(pose=spec.start_pose),
+            target=Endpoint(pose=spec.target_pose),
+            level="cartesian",
+            execute=True,
+            seed=seed,
+        )
+        t0 = time.perf_counter()
+        try:
+            reply = self.client.plan(request, timeout=self.plan_timeout_s)
+        except BatonError as exc:
+            result.planning_s = time.perf_counter() - t0
+            result.outcome, result.message = exc.code, exc.message
+            return result
+        result.planning_s = time.perf_counter() - t0
+        result.reply = reply
+        if not reply.ok:
+            assert reply.error is not None
+            result.outcome, result.message = reply.error.code, reply.error.message
+            return result
+        result.feasible = True
+        self._follow(spec, result)
+        return result
+
+    def _follow(self, spec: Experiment, result: ExperimentResult) -> None:
+        end = time.monotonic() + self.execution_timeout_s
+        accepted: ExecutionEvent | None = None
+        while True:
+            remaining = end - time.monotonic()
+            if remaining <= 0:
+                result.outcome = "timeout"
+                result.message = f"no end of execution within {self.execution_timeout_s:g} s"
+                return
+            try:
+                event = self._events.get(timeout=min(remaining, 1.0))
+            except queue.Empty:
+                continue
+            if event.plan_id != spec.name:
+                continue
+            result.events.append(event)
+            if event.kind == "plan_accepted":
+                accepted = event
+            elif event.kind == "replanned":
+                result.replans += 1
+            if event.kind in TERMINAL:
+                break
+        result.outcome, result.message = event.kind, event.message
+        if accepted is not None:
+            result.execution_sim_s = event.sim_time - accepted.sim_time
+            result.execution_wall_s = event.wall_time - accepted.wall_time
+        if event.object_pose is not None:
+            result.final_pose = event.object_pose
+            err = pose_error(event.object_pose, spec.target_pose, self.symmetry)
+            result.position_error_m = err.position_m
+            result.orientation_error_rad = err.orientation_rad
+            result.success = event.kind == "plan_done" and err.within(
+                SUCCESS_POSITION_M, SUCCESS_ORIENTATION_RAD
+            )

@@ -1,0 +1,308 @@
+"""The executor's Zenoh node (``baton execute``): MuJoCo on one side, Zenoh on the other.
+
+Keys (``baton/schemas/keys.py``, prefix ``P``):
+
+- liveliness token ``P/alive/executor/<id>``;
+- queryable ``P/execution/run``: an ``ExecuteRequest`` -> an ``ExecutorAck`` at once
+  (accepted, or rejected with a reason: busy, invalid, mismatch); the plan then runs in the
+  background, one at a time. This is how plans arrive both from clients and from the planner:
+  a ``PlanRequest`` with ``execute: true`` makes the planner (``baton/service/node/node.py``) send
+  the cartesian plan it produced as an ``ExecuteRequest`` query to this key, with ``plan_id``
+  the request id (or a fresh id). Plans merely published on ``P/plans/cartesian`` are NOT
+  executed: one rule, one path, so a plan never runs twice.
+- queryable ``P/execution/stop``: halt the robot (the arms hold where they are, between two
+  10 ms chunks of physics) -> ``ExecutorAck``;
+- queryable ``P/execution/reset``: ``ResetRequest`` -> ``ExecutorAck``; robot home, objects
+  placed (a simulation set-up for demos and tests; refused while a plan runs);
+- queryable ``P/execution/inject`` (only with ``--test-hooks``): ``FailureInjection`` ->
+  ``ExecutorAck``; pushes the object during a chosen step;
+- publication ``P/execution/state`` (``ExecutionState``): while a plan runs, every
+  ``1/rate_hz`` seconds of SIMULATED time (so a recording replays smoothly whatever the
+  speed); while idle, every ``1/rate_hz`` seconds of wall-clock time. It carries the arm
+  joints, hand closures and object poses: the planner's "vision" (a request without a start
+  plans from the latest object pose seen here);
+- publication ``P/execution/events`` (``ExecutionEvent``): every plan and step transition.
+
+Replanning after a failure asks the planner on this session (``baton/client.py``).
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from collections.abc import Callable
+from typing import TypeVar
+
+import zenoh
+from pydantic import BaseModel, ValidationError
+
+from baton.client import PlannerClient
+from baton.executor.engine import Executor, ExecutorConfig, FrameHook
+from baton.executor.settings import ExecutorSettings
+from baton.executor.sim import Simulation, Snapshot
+from baton.schemas.execution import (
+    ExecuteRequest,
+    ExecutionEvent,
+    ExecutionState,
+    ExecutorAck,
+    FailureInjection,
+    ResetRequest,
+)
+from baton.schemas.keys import Keys
+from baton.schemas.wire import PlanReply, PlanRequest
+
+log = logging.getLogger(__name__)
+
+JSON = "application/json"
+M = TypeVar("M", bound=BaseModel)
+
+
+class ExecutorNode:
+    """One executor on a Zenoh session (the caller owns and closes the session)."""
+
+    def __init__(
+        self,
+        session: zenoh.Session,
+        settings: ExecutorSettings,
+        sim: Simulation,
+        *,
+        prefix: str = "baton",
+        on_frame: FrameHook | None = None,
+    ) -> None:
+        self._session = session
+        self.settings = settings
+        self.keys = Keys(prefix)
+        self.executor_id: str = settings.executor_id or str(session.zid())
+        self.sim = sim
+        self._on_frame = on_frame
+        self._entities: list[zenoh.Queryable | zenoh.Publisher | zenoh.LivelinessToken] = []
+        self._pub_state: zenoh.Publisher | None = None
+        self._pub_events: zenoh.Publisher | None = None
+        self._client: PlannerClient | None = None
+        self._idle_thread: threading.Thread | None = None
+        self._closing = threading.Event()
+        self._publish_lock = threading.Lock()
+        self.executor: Executor | None = None
+
+    # ------------------------------------------------------------ lifecycle
+    def start(self) -> None:
+        s, keys = self._session, self.keys
+        self._pub_events = s.declare_publisher(
+            keys.execution_events, encoding=JSON, congestion_control=zenoh.CongestionControl.BLOCK
+        )
+        self._pub_state = s.declare_publisher(
+            keys.execution_state, encoding=JSON, congestion_control=zenoh.CongestionControl.DROP
+        )
+        self._entities += [self._pub_events, self._pub_state]
+        self._client = PlannerClient(s, prefix=keys.prefix)
+        self.executor = Executor(
+            self.sim,
+            ExecutorConfig(
+                scene=self.sim.scene_name or self.settings.scene,
+                executor_id=self.executor_id,
+                max_replans=self.settings.max_replans,
+                state_rate_hz=self.settings.rate_hz,
+                speed=self.settings.pace,
+            ),
+            events=self._publish_event,
+            state=self._publish_state,
+            replanner=self._replan,
+            on_frame=self._on_frame,
+        )
+        routes: dict[str, Callable[[zenoh.Query], None]] = {
+            keys.execution_run: self._on_run,
+            keys.execution_stop: self._on_stop,
+            keys.execution_reset: self._on_reset,
+        }
+        if self.settings.test_hooks:
+            routes[keys.execution_inject] = self._on_inject
+        for key, handler in routes.items():
+            self._entities.append(s.declare_queryable(key, handler, complete=True))
+        self._entities.append(s.liveliness().declare_token(keys.alive_executor(self.executor_id)))
+        self._idle_thread = threading.Thread(
+            target=self._idle_loop, name="baton-executor-idle", daemon=True
+        )
+        self._idle_thread.start()
+        log.info(
+            "executor_id=%s scene=%s prefix=%s pace=%s test_hooks=%s",
+            self.executor_id,
+            self.settings.scene,
+            keys.prefix,
+            self.settings.pace,
+            self.settings.test_hooks,
+        )
+
+    def stop(self) -> None:
+        self._closing.set()
+        if self.executor is not None:
+            self.executor.stop()
+            self.executor.close()
+        if self._idle_thread is not None:
+            self._idle_thread.join(2.0)
+        for entity in reversed(self._entities):
+            try:
+                entity.undeclare()
+            except zenoh.ZError as exc:
+                log.debug("undeclare failed: %s", exc)
+        self._entities.clear()
+        if self._client is not None:
+            self._client.close()
+
+    def __enter__(self) -> ExecutorNode:
+        self.start()
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        self.stop()
+
+    # ------------------------------------------------------------ publications
+    def _publish_event(self, event: ExecutionEvent) -> None:
+        if self._pub_events is not None:
+            self._pub_events.put(event.model_dump_json(exclude_none=True))
+
+    def _publish_state(self, snap: Snapshot, plan_id: str | None, step_index: int | None) -> None:
+        if self._pub_state is None:
+            return
+        message = ExecutionState(
+            sim_time=snap.sim_time,
+            wall_time=time.time(),
+            joint_names=list(snap.joint_names),
+            joint_positions=list(snap.joint_positions),
+            hands=snap.hands,
+            objects=snap.objects,
+            plan_id=plan_id,
+            step_index=step_index,
+        )
+        with self._publish_lock:
+            self._pub_state.put(message.model_dump_json(exclude_none=True))
+
+    def _idle_loop(self) -> None:
+        period = 1.0 / self.settings.rate_hz
+        while not self._closing.wait(period):
+            ex = self.executor
+            if ex is None or ex.busy:
+                continue
+            try:
+                self._publish_state(self.sim.snapshot(), None, None)
+            except zenoh.ZError as exc:
+                log.debug("state publication failed: %s", exc)
+
+    # ------------------------------------------------------------ replanning
+    def _replan(self, request: PlanRequest) -> PlanReply:
+        assert self._client is not None
+        return self._client.plan(request, timeout=self.settings.replan_timeout_s)
+
+    # ------------------------------------------------------------ queryables
+    def _decode(self, query: zenoh.Query, model: type[M]) -> M | str:
+        payload = query.payload
+        if payload is None or len(payload) == 0:
+            return f"empty payload; send a {model.__name__} as UTF-8 JSON"
+        if len(payload) > self.settings.max_payload_bytes:
+            return (
+                f"payload of {len(payload)} bytes exceeds the limit of "
+                f"{self.settings.max_payload_bytes} bytes"
+            )
+        try:
+            return model.model_validate_json(payload.to_bytes(), strict=True)
+        except ValidationError as exc:
+            first = "; ".join(
+                f"{'.'.join(str(p) for p in e['loc']) or 'payload'}: {e['msg']}"
+                for e in exc.errors()[:3]
+            )
+            return f"invalid {model.__name__}: {first}"
+
+    def _reply(self, query: zenoh.Query, ack: ExecutorAck) -> None:
+        try:
+            query.reply(query.key_expr, ack.model_dump_json(exclude_none=True), encoding=JSON)
+        except zenoh.ZError as exc:
+            log.warning("reply on %s failed: %s", query.key_expr, exc)
+        finally:
+            query.drop()
+
+    def _refuse(self, query: zenoh.Query, message: str) -> None:
+        log.info("refusing a query on %s: %s", query.key_expr, message)
+        self._publish_event(
+            ExecutionEvent(
+                kind="plan_rejected" if str(query.key_expr).endswith("/run") else "error",
+                sim_time=self.sim.time,
+                wall_time=time.time(),
+                message=message,
+                reason="invalid",
+                executor_id=self.executor_id,
+            )
+        )
+        self._reply(
+            query,
+            ExecutorAck(ok=False, message=message, reason="invalid", executor_id=self.executor_id),
+        )
+
+    def _guard(self, query: zenoh.Query, handle: Callable[[], ExecutorAck]) -> None:
+        try:
+            ack = handle()
+        except Exception as exc:  # a query must never go unanswered, nor kill the node
+            log.exception("handling a query on %s failed", query.key_expr)
+            ack = ExecutorAck(
+                ok=False,
+                message=f"internal error: {type(exc).__name__}: {exc}",
+                executor_id=self.executor_id,
+            )
+        self._reply(query, ack)
+
+    def _on_run(self, query: zenoh.Query) -> None:
+        request = self._decode(query, ExecuteRequest)
+        if isinstance(request, str):
+            self._refuse(query, request)
+            return
+        assert self.executor is not None
+        executor = self.executor
+        self._guard(query, lambda: executor.submit(request))
+
+    def _on_stop(self, query: zenoh.Query) -> None:
+        assert self.executor is not None
+        self._guard(query, self.executor.stop)
+
+    def _on_reset(self, query: zenoh.Query) -> None:
+        payload = query.payload
+        if payload is None or len(payload) == 0:
+            request: ResetRequest | str = ResetRequest()
+        else:
+            request = self._decode(query, ResetRequest)
+        if isinstance(request, str):
+            self._refuse(query, request)
+            return
+        assert self.executor is not None
+        executor, objects = self.executor, request.objects
+        self._guard(query, lambda: executor.reset(objects))
+
+    def _on_inject(self, query: zenoh.Query) -> None:
+        request = self._decode(query, FailureInjection)
+        if isinstance(request, str):
+            self._refuse(query, request)
+            return
+        assert self.executor is not None
+        executor = self.executor
+        self._guard(query, lambda: executor.inject(request))
+
+
+def serve_executor(
+    config: zenoh.Config,
+    settings: ExecutorSettings,
+    sim: Simulation,
+    stop: threading.Event,
+    *,
+    prefix: str = "baton",
+    on_frame: FrameHook | None = None,
+    on_ready: Callable[[ExecutorNode], None] | None = None,
+) -> None:
+    """Run an executor node until ``stop`` is set, then shut it down and close the session."""
+    with zenoh.open(config) as session:
+        node = ExecutorNode(session, settings, sim, prefix=prefix, on_frame=on_frame)
+        node.start()
+        try:
+            if on_ready is not None:
+                on_ready(node)
+            while not stop.wait(0.2):
+                pass
+        finally:
+            node.stop()

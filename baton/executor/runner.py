@@ -1,0 +1,107 @@
+"""Running one cartesian step in the simulation.
+
+The arm joints of the step's trajectory follow it through their position actuators: the
+trajectory is interpolated at every physics step (``baton/executor/trajectory.py``); the
+other arm joints keep their targets. Each hand command ramps that hand's actuator from its
+current closure to the commanded one (a smooth step) over the step's motion, or over
+``HAND_TIME_S`` when the step has no motion or a shorter one. Then the targets are held for
+``SETTLE_S`` so that contacts settle before the monitor looks. A push (failure injection)
+can be applied to the object during the step.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from baton.executor.sim import Simulation
+from baton.executor.trajectory import SampledTrajectory
+from baton.schemas.cartesian import CartesianStep
+from baton.schemas.execution import FailureInjection
+
+HAND_TIME_S = 0.6
+"""Shortest time a hand takes to open or close."""
+SETTLE_S = 0.25
+"""Time the targets are held after a step before it is checked."""
+
+
+@dataclass(frozen=True)
+class StepTiming:
+    motion_s: float
+    hand_s: float
+    settle_s: float
+
+    @property
+    def total_s(self) -> float:
+        return max(self.motion_s, self.hand_s) + self.settle_s
+
+
+def step_timing(step: CartesianStep, settle_s: float = SETTLE_S) -> StepTiming:
+    motion = step.trajectory.duration if step.trajectory is not None else 0.0
+    hand = max(motion, HAND_TIME_S) if step.hand else 0.0
+    return StepTiming(motion, hand, settle_s)
+
+
+def _smoothstep(x: float) -> float:
+    x = min(1.0, max(0.0, x))
+    return x * x * (3.0 - 2.0 * x)
+
+
+def run_step(
+    sim: Simulation,
+    step: CartesianStep,
+    object_id: str,
+    *,
+    between: Callable[[], bool],
+    injection: FailureInjection | None = None,
+    settle_s: float = SETTLE_S,
+) -> bool:
+    """Run the step's motion, hand commands and settling; False if ``between`` stopped it."""
+    timing = step_timing(step, settle_s)
+    dt = sim.timestep
+    n = max(1, round(timing.total_s / dt))
+    ts = (np.arange(n, dtype=np.float64) + 1.0) * dt
+    arm_rows: np.ndarray | None = None
+    actuators = np.zeros(0, dtype=np.int64)
+    if step.trajectory is not None:
+        traj = SampledTrajectory.from_wire(step.trajectory)
+        actuators = sim.rig.joint_actuators(traj.joint_names)
+        arm_rows = traj.sample(ts)
+    hands = [
+        (
+            sim.rig.hand(cmd.end_effector).end_effector,
+            sim.hand_closure(cmd.end_effector),
+            cmd.closure,
+        )
+        for cmd in step.hand
+    ]
+    push_from = push_to = -1.0
+    if injection is not None:
+        push_from = injection.at_fraction * max(timing.motion_s, timing.hand_s)
+        push_to = push_from + injection.duration_s
+    force = np.asarray(injection.force if injection else (0.0, 0.0, 0.0), dtype=float)
+    point = np.asarray(injection.point if injection else (0.0, 0.0, 0.0), dtype=float)
+    pushing = False
+
+    def control(t: float) -> None:
+        nonlocal pushing
+        k = min(n - 1, max(0, round(t / dt) - 1))
+        if arm_rows is not None:
+            sim.set_arm_targets(actuators, arm_rows[k])
+        for ee, c0, c1 in hands:
+            a = _smoothstep(t / timing.hand_s) if timing.hand_s > 0 else 1.0
+            sim.set_hand(ee, c0 + (c1 - c0) * a)
+        if injection is not None:
+            if push_from <= t < push_to:
+                sim.push(object_id, force, point)
+                pushing = True
+            elif pushing:
+                sim.clear_pushes()
+                pushing = False
+
+    try:
+        return sim.run(n * dt, control, between=between)
+    finally:
+        sim.clear_pushes()

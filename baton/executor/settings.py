@@ -1,0 +1,53 @@
+"""Settings of the executor node (``baton execute``), validated at start-up.
+
+Every field can come from a flag, a ``BATON_<NAME>`` environment variable or the settings
+file (``baton/settings.py``); flags win.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Annotated
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+
+_ID = re.compile(r"^[A-Za-z0-9_.\-]{1,64}$")
+
+
+def _executor_id(value: str) -> str:
+    if not _ID.match(value):
+        raise ValueError(
+            f"executor id {value!r} must be 1-64 letters, digits, '_', '.', '-' "
+            "(it is a key chunk of PREFIX/alive/executor/<id>)"
+        )
+    return value
+
+
+class ExecutorSettings(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    scene: str = "vito"
+    """Scene to simulate (``baton/scenes/<scene>/scene.xml``), the one the planner plans for."""
+    executor_id: Annotated[str, AfterValidator(_executor_id)] | None = None
+    """Id in ``PREFIX/alive/executor/<id>``; unset: the Zenoh session id."""
+    realtime: bool = False
+    """Pace the simulation to the wall clock (default: as fast as it runs)."""
+    speed: Annotated[float, Field(gt=0)] | None = None
+    """Pace to this many times real time (``--realtime`` is 1)."""
+    viewer: bool = False
+    """Open MuJoCo's interactive viewer (needs a display); implies real-time pacing."""
+    max_replans: Annotated[int, Field(ge=0, le=100)] = 3
+    rate_hz: Annotated[float, Field(gt=0, le=1000)] = 30.0
+    """ExecutionState publications per second (of simulated time while running)."""
+    test_hooks: bool = False
+    """Serve ``PREFIX/execution/inject`` (failure injection for tests)."""
+    replan_timeout_s: Annotated[float, Field(gt=0)] = 60.0
+    max_payload_bytes: Annotated[int, Field(ge=1024)] = 64 * 1024 * 1024
+
+    @property
+    def pace(self) -> float | None:
+        if self.speed is not None:
+            return self.speed
+        if self.realtime or self.viewer:
+            return 1.0
+        return None

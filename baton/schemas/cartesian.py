@@ -1,0 +1,100 @@
+"""Cartesian plans: object poses, and for each step a time-parametrised joint trajectory.
+
+A cartesian plan can be replayed in MuJoCo from ``baton/scenes/<scene>/scene.xml`` alone: joint
+names are the MJCF joint names, times are seconds from the start of the step.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field, model_validator
+
+from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, State, Strict
+
+StepKind = Literal[
+    "move",  # a free or loaded arm motion between two configurations (transit / transfer)
+    "approach",  # along the grasp's approach poses towards the object
+    "close",  # a hand closes on the object
+    "lift",  # the object leaves its support, held by the hand
+    "carry",  # a loaded arm brings the object above its placement
+    "lower",  # the object is set down onto the support
+    "open",  # a hand opens, releasing the object
+    "retreat",  # an empty hand backs away along its approach
+]
+
+FailureReason = Literal["ik", "collision", "no_path", "timeout", "pose"]
+
+
+class JointTrajectory(Strict):
+    """Joint positions over time; ``positions[k][j]`` is joint ``joint_names[j]`` at ``times[k]``."""
+
+    joint_names: list[str]
+    times: list[NonNegative]
+    positions: list[list[FiniteFloat]]
+
+    @model_validator(mode="after")
+    def _shapes(self) -> JointTrajectory:
+        if len(self.times) != len(self.positions):
+            raise ValueError(
+                f"trajectory has {len(self.times)} times but {len(self.positions)} waypoints"
+            )
+        if not self.times:
+            raise ValueError("trajectory needs at least one waypoint")
+        for k, row in enumerate(self.positions):
+            if len(row) != len(self.joint_names):
+                raise ValueError(
+                    f"waypoint {k} has {len(row)} values for {len(self.joint_names)} joints"
+                )
+        if any(b < a for a, b in zip(self.times, self.times[1:], strict=False)):
+            raise ValueError("trajectory times must not decrease")
+        return self
+
+    @property
+    def duration(self) -> float:
+        return self.times[-1] - self.times[0]
+
+
+class HandCommand(Strict):
+    """Drive a hand's actuator to a closure in [0 open, 1 closed] during the step."""
+
+    end_effector: Id
+    closure: Annotated[float, Field(ge=0.0, le=1.0)]
+
+
+class CartesianStep(Strict):
+    kind: StepKind
+    action_index: Annotated[int, Field(ge=0)]
+    """Index into ``Plan.actions`` of the action this step belongs to."""
+    end_effectors: list[Id]
+    trajectory: JointTrajectory | None = None
+    hand: list[HandCommand] = Field(default_factory=list)
+    holder: Id | None
+    """End-effector holding the object once the step is done (a surface for a placed object)."""
+    expected_object_pose: Pose
+    """Object pose in the world frame once the step is done."""
+    end_effector_poses: dict[str, Pose] = Field(default_factory=dict)
+    """Frames of the end-effectors involved, in the world frame, at the end of the step."""
+
+
+class FilteredArc(Strict):
+    """An arc of the semantic graph that geometric planning found infeasible."""
+
+    source: State
+    target: State
+    reason: FailureReason
+    detail: str = ""
+
+
+class CartesianPlan(Strict):
+    scene: str
+    seed: int
+    object_poses: list[Pose]
+    """One object pose per semantic state of the plan, in the world frame."""
+    initial_joints: dict[str, FiniteFloat] = Field(default_factory=dict)
+    """Robot joint positions (MJCF names) the plan starts from."""
+    steps: list[CartesianStep]
+
+    @property
+    def duration(self) -> float:
+        return sum(s.trajectory.duration for s in self.steps if s.trajectory is not None)

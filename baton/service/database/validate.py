@@ -1,0 +1,213 @@
+"""Validate parsed YAML data as a :class:`~baton.schemas.database.Database`, collecting every problem.
+
+Record-level rules are the pydantic models'; cross-record rules are
+:func:`baton.schemas.database.reference_problems`. When some records are invalid, the
+cross-record rules still run on the valid ones (invalid records stand in by id only), so
+one run reports as much as it can.
+"""
+
+from __future__ import annotations
+
+import types
+import typing
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, ValidationError
+from pydantic_core import ErrorDetails
+
+from baton.schemas import database as schema
+from baton.schemas.database import Database, reference_problems
+from baton.service.database.problems import Loc, Problem, locate
+
+_RECORD_MODELS: dict[str, type[BaseModel]] = {
+    "objects": schema.ObjectRecord,
+    "end_effectors": schema.EndEffectorRecord,
+    "workspaces": schema.WorkspaceRecord,
+    "grasps": schema.GraspRecord,
+}
+_CONTEXT = {"skip_references": True}
+
+
+def validate_data(
+    data: Any, lines: dict[Loc, int], file: Path | str, base_dir: Path | None
+) -> tuple[Database | None, list[Problem]]:
+    """The database in ``data`` (``None`` if invalid) and every problem found.
+
+    ``base_dir`` is the folder mesh paths are relative to (``None``: do not check files).
+    """
+    if not isinstance(data, dict):
+        kind = "empty" if data is None else f"a {type(data).__name__}"
+        return None, [
+            Problem(str(file), lines.get((), 1), f"the document must be a mapping, got {kind}")
+        ]
+    problems: list[Problem] = []
+    try:
+        db: Database | None = Database.model_validate(data, context=_CONTEXT)
+    except ValidationError as exc:
+        db = None
+        problems.extend(
+            locate(file, err["loc"], _message(err), data, lines) for err in exc.errors()
+        )
+    partial = _Partial(db, set(), set()) if db is not None else _partial(data, problems)
+    if partial is not None:
+        for loc, message in reference_problems(partial.db):
+            if not _involves_stub(partial, loc):
+                problems.append(locate(file, loc, message, data, lines))
+    if db is not None and base_dir is not None:
+        problems.extend(_mesh_problems(db, base_dir, file, data, lines))
+    problems.sort(key=lambda p: p.line)
+    return (db if not problems else None), problems
+
+
+# ---------------------------------------------------------------- messages
+def _message(err: ErrorDetails) -> str:
+    kind, msg, value = err["type"], err["msg"], err.get("input")
+    if kind == "extra_forbidden":
+        key = err["loc"][-1] if err["loc"] else "?"
+        allowed = _allowed_keys(err["loc"][:-1])
+        tail = f"; allowed keys: {', '.join(allowed)}" if allowed else ""
+        return f"unknown key {key!r}{tail}"
+    if kind == "missing":
+        key = err["loc"][-1] if err["loc"] else "?"
+        return f"missing required key {key!r}"
+    if kind == "value_error":
+        msg = msg.removeprefix("Value error, ")
+    elif isinstance(value, (str, int, float, bool)) or value is None:
+        msg = f"{msg} (got {value!r})"
+    return msg
+
+
+def _allowed_keys(loc: Loc) -> list[str]:
+    """Keys of the model at ``loc`` (walking the Database model's field types)."""
+    current: Any = Database
+    for part in loc:
+        current = _unwrap(current, part)
+        if current is None:
+            return []
+    current = _unwrap(current, None)
+    if isinstance(current, type) and issubclass(current, BaseModel):
+        return list(current.model_fields)
+    return []
+
+
+def _unwrap(tp: Any, part: str | int | None) -> Any:
+    """Step from type ``tp`` into ``part`` (field name, list index, union tag)."""
+    while True:
+        origin = typing.get_origin(tp)
+        if origin is typing.Annotated:
+            tp = typing.get_args(tp)[0]
+        elif origin in (typing.Union, types.UnionType):
+            args = [a for a in typing.get_args(tp) if a is not type(None)]
+            tagged = [a for a in args if _tag(a) == part]
+            if tagged:
+                return tagged[0]
+            if len(args) != 1:
+                return None
+            tp = args[0]
+        else:
+            break
+    if part is None:
+        return tp
+    if isinstance(tp, type) and issubclass(tp, BaseModel) and isinstance(part, str):
+        field = tp.model_fields.get(part)
+        return field.annotation if field is not None else None
+    if typing.get_origin(tp) in (list, tuple) and isinstance(part, int):
+        return typing.get_args(tp)[0]
+    return None
+
+
+def _tag(tp: Any) -> str | None:
+    if isinstance(tp, type) and issubclass(tp, BaseModel) and "type" in tp.model_fields:
+        args = typing.get_args(tp.model_fields["type"].annotation)
+        return str(args[0]) if args else None
+    return None
+
+
+# ---------------------------------------------------------------- partial checks
+def _bad_records(problems: list[Problem]) -> set[tuple[str, int]]:
+    return {(p.table, p.index) for p in problems if p.table is not None and p.index is not None}
+
+
+class _Partial(typing.NamedTuple):
+    db: Database
+    stubs: set[int]
+    """``id()`` of the stand-in records."""
+    stub_grasps: set[str]
+
+
+def _partial(data: dict[str, Any], problems: list[Problem]) -> _Partial | None:
+    """A Database of the valid records, invalid ones standing in by id (``None`` if hopeless)."""
+    bad = _bad_records(problems)
+    stubs: set[int] = set()
+    stub_grasps: set[str] = set()
+    tables: dict[str, list[Any]] = {}
+    for table, model in _RECORD_MODELS.items():
+        records = data.get(table, [])
+        if not isinstance(records, list):
+            return None
+        rows: list[Any] = []
+        for i, raw in enumerate(records):
+            if (table, i) not in bad:
+                try:
+                    rows.append(model.model_validate(raw, context=_CONTEXT))
+                    continue
+                except ValidationError:
+                    pass
+            # A stand-in keeps the indices aligned with the data, and its id known.
+            rid = raw.get("id") if isinstance(raw, dict) else None
+            stub = _stub(table, rid if isinstance(rid, str) else f"\0invalid-{i}")
+            stubs.add(id(stub))
+            if table == "grasps":
+                stub_grasps.add(stub.id)  # type: ignore[attr-defined]
+            rows.append(stub)
+        tables[table] = rows
+    fields: dict[str, Any] = {"format": schema.FORMAT, "name": "partial", **tables}
+    db = Database.model_construct(**fields)
+    return _Partial(db, stubs, stub_grasps)
+
+
+def _stub(table: str, rid: str) -> BaseModel:
+    if table == "objects":
+        return schema.ObjectRecord.model_construct(id=rid)
+    if table == "end_effectors":
+        return schema.EndEffectorRecord.model_construct(id=rid, movable=True, workspaces=[])
+    if table == "workspaces":
+        return schema.WorkspaceRecord.model_construct(id=rid, adjacent=[])
+    return schema.GraspRecord.model_construct(id=rid, object="", end_effector="", transitions=[])
+
+
+def _involves_stub(partial: _Partial, loc: Loc) -> bool:
+    """True for a problem located in a stand-in record or about a transition to one."""
+    if len(loc) < 2 or not isinstance(loc[1], int):
+        return False
+    record = getattr(partial.db, str(loc[0]))[loc[1]]
+    if id(record) in partial.stubs:
+        return True
+    if loc[0] == "grasps" and len(loc) >= 4 and loc[2] == "transitions":
+        return record.transitions[int(loc[3])].to in partial.stub_grasps
+    return False
+
+
+# ---------------------------------------------------------------- files
+def _mesh_problems(
+    db: Database, base_dir: Path, file: Path | str, data: Any, lines: dict[Loc, int]
+) -> list[Problem]:
+    problems: list[Problem] = []
+    root = base_dir.resolve()
+    for i, obj in enumerate(db.objects):
+        if not isinstance(obj.shape, schema.MeshShape):
+            continue
+        loc: Loc = ("objects", i, "shape", "path")
+        target = (base_dir / obj.shape.path).resolve()
+        if not target.is_relative_to(root):
+            message = (
+                f"mesh path {obj.shape.path!r} resolves to {target}, outside the YAML file's "
+                f"folder {root} (a symlink may point out of it)"
+            )
+        elif not target.is_file():
+            message = f"mesh file {obj.shape.path!r} does not exist in {root}"
+        else:
+            continue
+        problems.append(locate(file, loc, message, data, lines))
+    return problems

@@ -1,0 +1,517 @@
+"""Collision checking of robot configurations with python-fcl, built from the scene's MJCF.
+
+``CollisionWorld(scene, margin)`` turns every colliding MJCF geom into an FCL primitive and
+computes the allowed-collision matrix once: the pairs MuJoCo itself never collides (same
+body, welded parent-child, contype/conaffinity, ``<exclude>``), static-static pairs, and
+pairs already within the margin at the home keyframe. A ``CollisionQuery`` fixes a
+situation: the joints that move, every other joint at a given ``qpos``, and the objects
+(free at a world pose, or held by a hand and moving with its site). Then
+
+- ``query.is_valid(q)``: fast boolean check, geometry inflated by ``margin / 2`` so two
+  shapes closer than the margin collide (a broad phase of vectorised AABBs, then
+  ``fcl.collide`` on the overlapping pairs only);
+- ``query.check(q)``: a ``CollisionReport`` with every pair closer than the margin, by geom
+  name, and the smallest signed distance (exact geometry, ``fcl.distance``).
+
+``q`` is a full MuJoCo ``qpos`` or the values of the query's moving joints, in order.
+Objects of the scene that a query does not mention are left out. The object frame is the
+object's MJCF body frame. A world is immutable; a query owns its scratch ``MjData`` and FCL
+objects, so use one query per thread.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+import fcl
+import mujoco
+import numpy as np
+
+from baton.scenes.loader import Scene
+from baton.schemas.errors import SceneError
+from baton.service.geometric.collision_geometry import (
+    GeomShape,
+    aabb_extents,
+    colliding_geoms,
+    mujoco_never_collides,
+)
+from baton.service.geometric.frames import Transform
+
+logger = logging.getLogger(__name__)
+
+Pair = tuple[str, str]
+
+
+@dataclass(frozen=True)
+class ObjectState:
+    """Where an object is during a check, and what may touch it."""
+
+    object_id: str
+    T_world_object: Transform | None = None
+    """A free object's pose (e.g. resting on the table)."""
+    held_by: str | None = None
+    """The hand holding the object; it then moves with that hand's site."""
+    T_site_object: Transform | None = None
+    touching: frozenset[str] = frozenset()
+    """Hands whose gripper (every geom from the site's body down: palm and fingers) may touch
+    the object; the holder always may."""
+    on_surfaces: frozenset[str] = frozenset()
+    """Surfaces (end-effector ids) the object may touch (resting on them, leaving them)."""
+
+    def __post_init__(self) -> None:
+        free = self.T_world_object is not None
+        held = self.held_by is not None and self.T_site_object is not None
+        if free == held:
+            raise ValueError(
+                f"object {self.object_id!r}: give either T_world_object or held_by with T_site_object"
+            )
+
+    @classmethod
+    def free(
+        cls,
+        object_id: str,
+        T_world_object: Transform,
+        *,
+        on_surfaces: Iterable[str] = (),
+        touching: Iterable[str] = (),
+    ) -> ObjectState:
+        return cls(
+            object_id,
+            T_world_object=T_world_object,
+            on_surfaces=frozenset(on_surfaces),
+            touching=frozenset(touching),
+        )
+
+    @classmethod
+    def held(
+        cls,
+        object_id: str,
+        hand: str,
+        T_site_object: Transform,
+        *,
+        touching: Iterable[str] = (),
+        on_surfaces: Iterable[str] = (),
+    ) -> ObjectState:
+        return cls(
+            object_id,
+            held_by=hand,
+            T_site_object=T_site_object,
+            touching=frozenset(touching) | {hand},
+            on_surfaces=frozenset(on_surfaces),
+        )
+
+
+@dataclass(frozen=True)
+class CollisionReport:
+    colliding: tuple[Pair, ...]
+    """Geom-name pairs closer than the margin (or penetrating), sorted."""
+    min_distance: float
+    """Smallest signed distance over the checked pairs, metres (negative: penetration)."""
+    closest: Pair | None
+    margin: float
+
+    @property
+    def valid(self) -> bool:
+        return not self.colliding
+
+
+@dataclass(frozen=True)
+class _Item:
+    """A shape placed in a query: a scene geom, or an object geom."""
+
+    shape: GeomShape
+    source: str  # "model" (pose from MjData), "held" (from a hand site), "free" (fixed)
+    object_id: str | None = None
+    hand_site: int = -1
+    T_site_object: Transform | None = None
+    T_world_object: Transform | None = None
+
+
+class CollisionWorld:
+    """The scene's collision geometry and allowed-collision matrix (immutable)."""
+
+    def __init__(self, scene: Scene, margin: float = 0.01) -> None:
+        if margin < 0.0:
+            raise ValueError(f"margin must be >= 0, got {margin}")
+        self.scene = scene
+        self.model = scene.model
+        self.margin = margin
+        model = self.model
+        try:
+            shapes = colliding_geoms(model)
+        except ValueError as exc:
+            raise SceneError(f"scene {scene.name!r}: {exc}") from exc
+
+        self._object_geoms: dict[str, list[GeomShape]] = {}
+        object_geom_ids: set[int] = set()
+        by_id = {s.geom_id: s for s in shapes}
+        for obj_id, obj in scene.binding.objects.items():
+            geoms = [by_id[model.geom(g).id] for g in obj.geoms if model.geom(g).id in by_id]
+            self._object_geoms[obj_id] = geoms
+            object_geom_ids.update(s.geom_id for s in geoms)
+        self._object_bodies = {model.body(o.body).id for o in scene.binding.objects.values()}
+        self.shapes: tuple[GeomShape, ...] = tuple(
+            s
+            for s in shapes
+            if s.geom_id not in object_geom_ids and s.body_id not in self._object_bodies
+        )
+        self._static = np.array(
+            [model.body_weldid[s.body_id] == 0 for s in self.shapes], dtype=bool
+        )
+
+        # a hand touching the object may do so with its whole gripper (palm and fingers)
+        self._finger_geoms = {
+            hand: {
+                g
+                for g in range(model.ngeom)
+                if int(model.geom_bodyid[g])
+                in _subtree(model, int(model.site_bodyid[model.site(b.site).id]))
+            }
+            | {model.geom(g).id for g in b.finger_geoms}
+            for hand, b in scene.binding.hands.items()
+        }
+        self._surface_geoms = {
+            sid: model.geom(b.geom).id for sid, b in scene.binding.surfaces.items()
+        }
+        self._site_ids = {hand: model.site(b.site).id for hand, b in scene.binding.hands.items()}
+
+        pairs = []
+        for i, a in enumerate(self.shapes):
+            for j in range(i + 1, len(self.shapes)):
+                if self._static[i] and self._static[j]:
+                    continue
+                if mujoco_never_collides(model, a.geom_id, self.shapes[j].geom_id):
+                    continue
+                pairs.append((i, j))
+        self._pairs = self._drop_home_contacts(pairs)
+        logger.debug(
+            "collision world %s: %d shapes, %d robot pairs, margin %.3f m",
+            scene.name,
+            len(self.shapes),
+            len(self._pairs),
+            margin,
+        )
+
+    def _drop_home_contacts(self, pairs: list[tuple[int, int]]) -> tuple[tuple[int, int], ...]:
+        """Allow the pairs already within the margin at home (they touch by design)."""
+        data = self.scene.make_data()
+        exact = [_fcl_object(s, 0.0) for s in self.shapes]
+        for obj, shape in zip(exact, self.shapes, strict=True):
+            _place(
+                obj,
+                shape,
+                data.geom_xmat[shape.geom_id].reshape(3, 3),
+                data.geom_xpos[shape.geom_id],
+            )
+        kept = []
+        for i, j in pairs:
+            d = pair_distance(exact[i], exact[j])
+            if d < self.margin:
+                logger.warning(
+                    "scene %s: %s and %s are %.1f mm apart at home; allowing them to touch",
+                    self.scene.name,
+                    self.shapes[i].name,
+                    self.shapes[j].name,
+                    1e3 * d,
+                )
+                continue
+            kept.append((i, j))
+        return tuple(kept)
+
+    @property
+    def allowed_pairs(self) -> frozenset[Pair]:
+        """Robot and static geom-name pairs never checked (the allowed-collision matrix)."""
+        checked = {(self.shapes[i].name, self.shapes[j].name) for i, j in self._pairs}
+        out = set()
+        for i, a in enumerate(self.shapes):
+            for b in self.shapes[i + 1 :]:
+                if (a.name, b.name) not in checked:
+                    out.add(tuple(sorted((a.name, b.name))))
+        return frozenset(out)  # type: ignore[arg-type]
+
+    # ------------------------------------------------------------ queries
+    def query(
+        self,
+        qpos: np.ndarray | None = None,
+        moving: Sequence[str] | None = None,
+        objects: Sequence[ObjectState] = (),
+    ) -> CollisionQuery:
+        """A check situation: ``moving`` joints (default: all) vary, the rest stay at ``qpos``."""
+        return CollisionQuery(self, qpos, moving, objects)
+
+    def is_valid(self, qpos: np.ndarray, objects: Sequence[ObjectState] = ()) -> bool:
+        return self.query(qpos, None, objects).is_valid(qpos)
+
+    def check(self, qpos: np.ndarray, objects: Sequence[ObjectState] = ()) -> CollisionReport:
+        return self.query(qpos, None, objects).check(qpos)
+
+
+def pair_distance(o1: fcl.CollisionObject, o2: fcl.CollisionObject) -> float:
+    """Signed distance of two FCL objects: the gap, or minus the penetration depth.
+
+    ``fcl.distance(..., enable_signed_distance=True)`` is avoided: it never returns for two
+    concentric spheres and takes ~60 ms for deep capsule penetrations. A boolean collide
+    decides, then the gap (GJK) or the contact's penetration depth gives the value.
+    """
+    result = fcl.CollisionResult()
+    if fcl.collide(o1, o2, fcl.CollisionRequest(enable_contact=True), result):
+        depth = max((c.penetration_depth for c in result.contacts), default=0.0)
+        return -float(depth)
+    return max(0.0, float(fcl.distance(o1, o2, fcl.DistanceRequest())))
+
+
+def _fcl_object(shape: GeomShape, inflation: float) -> fcl.CollisionObject:
+    return fcl.CollisionObject(shape.fcl_geometry(inflation), fcl.Transform())
+
+
+def _place(
+    obj: fcl.CollisionObject, shape: GeomShape, rotation: np.ndarray, position: np.ndarray
+) -> None:
+    centre = position + rotation @ shape.local_offset() if shape.kind == "plane" else position
+    obj.setRotation(rotation)
+    obj.setTranslation(centre)
+
+
+class CollisionQuery:
+    """One situation to check many configurations in (not thread-safe; cheap to create)."""
+
+    def __init__(
+        self,
+        world: CollisionWorld,
+        qpos: np.ndarray | None,
+        moving: Sequence[str] | None,
+        objects: Sequence[ObjectState],
+    ) -> None:
+        self.world = world
+        model = world.model
+        self.margin = world.margin
+        self._data = mujoco.MjData(model)
+        base = world.scene.home_qpos() if qpos is None else np.asarray(qpos, dtype=float)
+        if base.shape != (model.nq,):
+            raise ValueError(f"qpos has shape {base.shape}, expected ({model.nq},)")
+        self._data.qpos[:] = base
+        mujoco.mj_kinematics(model, self._data)
+
+        # which bodies move
+        if moving is None:
+            moving_bodies = {b for b in range(model.nbody) if model.body_weldid[b] != 0}
+            self._moving_qpos = np.arange(model.nq)
+        else:
+            moving_bodies = set()
+            adrs = []
+            for name in moving:
+                jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
+                if jid < 0:
+                    raise SceneError(f"joint {name!r} is not in scene {world.scene.name!r}")
+                adrs.append(model.jnt_qposadr[jid])
+                moving_bodies |= _subtree(model, int(model.jnt_bodyid[jid]))
+            self._moving_qpos = np.array(adrs, dtype=int)
+        self._moving_names = None if moving is None else tuple(moving)
+
+        # items: scene shapes, then object shapes
+        items = [_Item(s, "model") for s in world.shapes]
+        object_allowed: list[set[int]] = []
+        for state in objects:
+            geoms = world._object_geoms.get(state.object_id)
+            if geoms is None:
+                raise SceneError(
+                    f"object {state.object_id!r} is not in scene {world.scene.name!r}; "
+                    f"objects: {', '.join(sorted(world._object_geoms))}"
+                )
+            allowed = set()
+            for hand in state.touching:
+                allowed |= world._finger_geoms.get(hand, set())
+            for surface in state.on_surfaces:
+                if surface not in world._surface_geoms:
+                    raise SceneError(
+                        f"surface {surface!r} is not in scene {world.scene.name!r}; "
+                        f"surfaces: {', '.join(sorted(world._surface_geoms))}"
+                    )
+                allowed.add(world._surface_geoms[surface])
+            for shape in geoms:
+                if state.held_by is not None:
+                    if state.held_by not in world._site_ids:
+                        raise SceneError(
+                            f"hand {state.held_by!r} is not in scene {world.scene.name!r}; "
+                            f"hands: {', '.join(sorted(world._site_ids))}"
+                        )
+                    items.append(
+                        _Item(
+                            shape,
+                            "held",
+                            state.object_id,
+                            world._site_ids[state.held_by],
+                            T_site_object=state.T_site_object,
+                        )
+                    )
+                else:
+                    items.append(
+                        _Item(shape, "free", state.object_id, T_world_object=state.T_world_object)
+                    )
+                object_allowed.append(allowed)
+        self._items = items
+
+        n_scene = len(world.shapes)
+        is_moving = np.zeros(len(items), dtype=bool)
+        for k, item in enumerate(items):
+            if item.source == "model":
+                is_moving[k] = item.shape.body_id in moving_bodies
+            elif item.source == "held":
+                is_moving[k] = int(model.site_bodyid[item.hand_site]) in moving_bodies
+        self._is_moving = is_moving
+
+        pairs = list(world._pairs)
+        for a in range(n_scene, len(items)):
+            allowed = object_allowed[a - n_scene]
+            for b in range(len(items)):
+                if b == a or (b > n_scene - 1 and b < a):
+                    continue  # object-object pairs once
+                if b >= n_scene and items[b].object_id == items[a].object_id:
+                    continue
+                if b < n_scene and items[b].shape.geom_id in allowed:
+                    continue
+                pairs.append((min(a, b), max(a, b)))
+        pair_array = np.array(pairs, dtype=int).reshape(-1, 2)
+        involves_moving = is_moving[pair_array[:, 0]] | is_moving[pair_array[:, 1]]
+        self._moving_pairs = pair_array[involves_moving]
+        self._fixed_pairs = pair_array[~involves_moving]
+        self._moving_items = np.flatnonzero(is_moving)
+
+        inflation = self.margin / 2.0
+        self._fcl = [_fcl_object(item.shape, inflation) for item in items]
+        self._fcl_exact: list[fcl.CollisionObject] | None = None
+        terms = [item.shape.bound_terms(inflation) for item in items]
+        self._box = np.array([t[0] for t in terms]).reshape(-1, 3)
+        self._axis = np.array([t[1] for t in terms])
+        self._radius = np.array([t[2] for t in terms])
+        self._disc = np.array([t[3] for t in terms], dtype=bool)
+        self._rot = np.zeros((len(items), 3, 3))
+        self._pos = np.zeros((len(items), 3))
+        self._ext = np.zeros((len(items), 3))
+        self._placed = np.zeros(len(items), dtype=bool)
+        self._from_model = np.array([item.source == "model" for item in items], dtype=bool)
+        self._geom_ids = np.array([item.shape.geom_id for item in items], dtype=int)
+        self._offset = np.array([item.shape.local_offset() for item in items]).reshape(-1, 3)
+        # object items' poses as 4x4 matrices: the hot loop below stays in numpy
+        self._T_body_geom = [
+            Transform(
+                tuple(model.geom_pos[item.shape.geom_id]),  # type: ignore[arg-type]
+                tuple(model.geom_quat[item.shape.geom_id]),  # type: ignore[arg-type]
+            ).homogeneous()
+            for item in items
+        ]
+        self._T_object = [
+            (item.T_site_object or item.T_world_object).homogeneous()  # type: ignore[union-attr]
+            if item.source != "model"
+            else None
+            for item in items
+        ]
+        self._update_poses(np.arange(len(items)))
+        self._fixed_collides = self._any_collision(self._fixed_pairs)
+
+    # ------------------------------------------------------------ poses
+    def _update_poses(self, which: np.ndarray) -> None:
+        data = self._data
+        model_items = which[self._from_model[which]]
+        geom_ids = self._geom_ids[model_items]
+        self._rot[model_items] = data.geom_xmat[geom_ids].reshape(-1, 3, 3)
+        self._pos[model_items] = data.geom_xpos[geom_ids] + np.einsum(
+            "nij,nj->ni", self._rot[model_items], self._offset[model_items]
+        )
+        for k in which[~self._from_model[which]]:
+            item = self._items[k]
+            T_object = self._T_object[k]
+            assert T_object is not None
+            if item.source == "held":  # T_world_object = T_world_site @ T_site_object
+                sid = item.hand_site
+                r_site = data.site_xmat[sid].reshape(3, 3)
+                r = r_site @ T_object[:3, :3]
+                p = r_site @ T_object[:3, 3] + data.site_xpos[sid]
+            else:
+                r, p = T_object[:3, :3], T_object[:3, 3]
+            T_bg = self._T_body_geom[k]
+            self._rot[k] = r @ T_bg[:3, :3]
+            self._pos[k] = r @ T_bg[:3, 3] + p
+        self._ext[which] = aabb_extents(
+            self._rot[which],
+            self._box[which],
+            self._axis[which],
+            self._radius[which],
+            self._disc[which],
+        )
+        self._placed[which] = False
+
+    def _set_configuration(self, q: np.ndarray) -> None:
+        q = np.asarray(q, dtype=float)
+        model = self.world.model
+        if q.shape == (model.nq,):
+            self._data.qpos[self._moving_qpos] = q[self._moving_qpos]
+        elif q.shape == (len(self._moving_qpos),):
+            self._data.qpos[self._moving_qpos] = q
+        else:
+            raise ValueError(
+                f"configuration has shape {q.shape}; give a full qpos ({model.nq},) or the "
+                f"{len(self._moving_qpos)} moving joints {self._moving_names}"
+            )
+        mujoco.mj_kinematics(model, self._data)
+        self._update_poses(self._moving_items)
+
+    # ------------------------------------------------------------ narrow phase
+    def _candidates(self, pairs: np.ndarray, slack: float = 0.0) -> np.ndarray:
+        if len(pairs) == 0:
+            return pairs
+        i, j = pairs[:, 0], pairs[:, 1]
+        gap = np.abs(self._pos[i] - self._pos[j]) - self._ext[i] - self._ext[j]
+        return pairs[np.all(gap <= slack, axis=1)]
+
+    def _any_collision(self, pairs: np.ndarray) -> bool:
+        for i, j in self._candidates(pairs):
+            for k in (i, j):
+                if not self._placed[k]:
+                    self._fcl[k].setRotation(self._rot[k])
+                    self._fcl[k].setTranslation(self._pos[k])
+                    self._placed[k] = True
+            if fcl.collide(self._fcl[i], self._fcl[j]):
+                return True
+        return False
+
+    # ------------------------------------------------------------ public
+    @property
+    def moving_joints(self) -> tuple[str, ...] | None:
+        return self._moving_names
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        """True when no checked pair is closer than the margin at ``q``."""
+        if self._fixed_collides:
+            return False
+        self._set_configuration(q)
+        return not self._any_collision(self._moving_pairs)
+
+    def check(self, q: np.ndarray) -> CollisionReport:
+        """Every pair closer than the margin and the smallest signed distance (exact shapes)."""
+        self._set_configuration(q)
+        if self._fcl_exact is None:
+            self._fcl_exact = [_fcl_object(item.shape, 0.0) for item in self._items]
+        for k, obj in enumerate(self._fcl_exact):
+            obj.setRotation(self._rot[k])
+            obj.setTranslation(self._pos[k])
+        colliding: list[Pair] = []
+        best, closest = np.inf, None
+        for i, j in np.vstack([self._moving_pairs, self._fixed_pairs]):
+            d = pair_distance(self._fcl_exact[i], self._fcl_exact[j])
+            pair = tuple(sorted((self._items[i].shape.name, self._items[j].shape.name)))
+            if d < best:
+                best, closest = d, pair
+            if d < self.margin:
+                colliding.append(pair)  # type: ignore[arg-type]
+        return CollisionReport(tuple(sorted(colliding)), float(best), closest, self.margin)  # type: ignore[arg-type]
+
+
+def _subtree(model: mujoco.MjModel, body: int) -> set[int]:
+    out = {body}
+    for b in range(body + 1, model.nbody):
+        if int(model.body_parentid[b]) in out:
+            out.add(b)
+    return out

@@ -1,0 +1,426 @@
+"""Semantic -> cartesian conversion of one semantic plan (paper Sec. IV-D and IV-E).
+
+For every action the commands the paper lists, each with its joint trajectory:
+
+* ``pick``: move (free arm to the pre-grasp), approach (along the grasp's approach poses,
+  put into the world frame), close, lift;
+* ``place``: carry (the loaded arm to above the placement), lower, open, retreat;
+* ``handoff``: both arms to the handoff pose at once (the giver carrying the object, the
+  receiver to its pre-grasp: one motion in the joint space of both arms), approach,
+  the receiver closes, the giver opens and retreats;
+* ``move``: the carry of the next transition (a merged sequence of workspace changes is
+  one motion to that transition's object pose).
+
+Object poses for placements are sampled in the workspace (positions and rotations about
+the normal); for handoffs, orientations are scored against a preferred direction and a
+local search perturbs them until both arms have collision-free IK. A step that cannot be
+made feasible raises :class:`StepInfeasible` naming the semantic arc, for backtracking.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from baton.schemas.cartesian import CartesianPlan, FailureReason
+from baton.schemas.common import State
+from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
+from baton.schemas.errors import GeometricFailure
+from baton.service.geometric import candidates as cand
+from baton.service.geometric.robot import Held, RobotModel
+from baton.service.geometric.steps import (
+    Attempt,
+    ConversionSettings,
+    StepBuilder,
+    StepInfeasible,
+    World,
+    dominant,
+)
+from baton.service.geometric.transforms import (
+    Matrix,
+    from_pose,
+    inverse,
+    make,
+    rot_z,
+    to_pose,
+    translated,
+)
+
+log = logging.getLogger(__name__)
+
+__all__ = ["ConversionSettings", "Converter", "PoseMemory", "StepInfeasible"]
+
+
+@dataclass
+class PoseMemory:
+    """Object poses that worked before, per (kind, grasps, workspace): tried first."""
+
+    poses: dict[tuple[str, ...], Matrix] = field(default_factory=dict)
+    lock: threading.Lock = field(default_factory=threading.Lock)
+
+    def get(self, key: tuple[str, ...]) -> Matrix | None:
+        with self.lock:
+            return self.poses.get(key)
+
+    def put(self, key: tuple[str, ...], pose: Matrix) -> None:
+        with self.lock:
+            self.poses[key] = pose
+
+
+class Converter(StepBuilder):
+    """Converts one semantic plan; single use (it carries the state of the robot)."""
+
+    def __init__(
+        self,
+        robot: RobotModel,
+        db: Database,
+        *,
+        seed: int,
+        settings: ConversionSettings,
+        memory: PoseMemory,
+        deadline: float | None,
+        cancel: threading.Event | None,
+        initial_joints: dict[str, float],
+        object_id: str,
+    ) -> None:
+        super().__init__(
+            robot,
+            seed=seed,
+            settings=settings,
+            deadline=deadline,
+            cancel=cancel,
+            object_id=object_id,
+        )
+        self.db = db
+        self.memory = memory
+        self.initial = dict(initial_joints)
+        self.grasps = {g.id: g for g in db.grasps}
+        self.workspaces = {w.id: w for w in db.workspaces}
+        self.movable = {e.id: e.movable for e in db.end_effectors}
+        self.shape = next((o.shape for o in db.objects if o.id == object_id), None)
+
+    # ------------------------------------------------------------------ entry
+    def convert(
+        self, states: Sequence[State], actions: Sequence[object], T_start: Matrix, T_target: Matrix
+    ) -> CartesianPlan:
+        from baton.schemas.wire import Action
+
+        first = states[0]
+        world = World(dict(self.initial), T_start, first.end_effector, None)
+        if self.movable[first.end_effector]:
+            T_so = self._in_hand(self.grasps[first.grasp])
+            world.T_site_object = T_so
+            world.T_world_object = self.robot.site_pose(first.end_effector, world.q) @ T_so
+        poses: list[Matrix | None] = [world.T_world_object] + [None] * (len(states) - 1)
+        state_at = 0
+        pending_move: int | None = None
+        for k, action in enumerate(actions):
+            assert isinstance(action, Action)
+            end_index = state_at + (len(action.via) - 1 if action.kind == "move" else 1)
+            last = k == len(actions) - 1
+            if action.kind == "move":
+                pending_move = k
+                if last:
+                    self._carry_to_workspace(k, action.start, action.end, world)
+            elif action.kind == "pick":
+                self._pick(k, action.start, action.end, world)
+            elif action.kind == "place":
+                self._place(
+                    k, pending_move, action.start, action.end, world, T_target if last else None
+                )
+                pending_move = None
+            else:
+                self._handoff(k, pending_move, action.start, action.end, world)
+                pending_move = None
+            for i in range(state_at + 1, end_index + 1):
+                poses[i] = world.T_world_object
+            state_at = end_index
+        filled = [p if p is not None else world.T_world_object for p in poses]
+        return CartesianPlan(
+            scene=self.robot.scene_name,
+            seed=self.seed,
+            object_poses=[to_pose(p) for p in filled],
+            initial_joints=self.initial,
+            steps=self.steps,
+        )
+
+    # ------------------------------------------------------------------ grasps
+    def _in_hand(self, g: GraspRecord) -> Matrix:
+        if g.object_in_end_effector is not None:
+            return from_pose(g.object_in_end_effector)
+        if g.approach:
+            return inverse(from_pose(g.approach[-1]))
+        raise GeometricFailure(
+            f"grasp {g.id!r} has no geometry (approach / object_in_end_effector)"
+        )
+
+    def _approach(self, g: GraspRecord) -> list[Matrix]:
+        if not g.approach:
+            raise GeometricFailure(
+                f"grasp {g.id!r} has no approach poses; cartesian plans need them"
+            )
+        return [from_pose(p) for p in g.approach]
+
+    def _closure(self, g: GraspRecord) -> float:
+        return float(g.hand[-1]) if g.hand else 1.0
+
+    def _workspace(self, wid: str) -> WorkspaceRecord:
+        ws = self.workspaces[wid]
+        if ws.polygon is None or ws.z is None:
+            raise GeometricFailure(f"workspace {wid!r} has no geometry; cartesian plans need it")
+        return ws
+
+    # ------------------------------------------------------------------ primitives
+    def _pick(self, k: int, start: State, end: State, world: World) -> None:
+        hand, g = end.end_effector, self.grasps[end.grasp]
+        arc = (start, end)
+        approach = self._approach(g)
+        reasons: list[FailureReason] = []
+        motions = 0
+        for P in self._symmetric_variants(world.T_world_object):
+            self._check_time(arc)
+            chain = self._ik_chain(hand, [P @ a for a in approach], world.q)
+            if chain is None:
+                reasons.append("ik")
+                continue
+            free = self._placement(T_world_object=P, on_surface=True)
+            if not self._config_valid(world.q, hand, chain[0], free):
+                reasons.append("collision")
+                continue
+            motions += 1
+            with Attempt(self, world, reasons) as attempt:
+                self._motion_step(
+                    "move",
+                    k,
+                    [hand],
+                    world,
+                    {hand: chain[0]},
+                    free,
+                    arc=arc,
+                    budget=self._attempt_budget(motions),
+                )
+                touch = self._placement(
+                    T_world_object=P, touching=frozenset({hand}), on_surface=True
+                )
+                self._straight_step("approach", k, hand, world, chain, touch, arc=arc)
+                self._hold_step("close", k, hand, world, self._closure(g))
+                site = self.robot.site_pose(hand, world.q)
+                T_so = inverse(site) @ P
+                lift = self._ik_chain(hand, [translated(site, (0, 0, self.s.lift_height))], world.q)
+                if lift is None:
+                    raise StepInfeasible(f"no IK lifting {g.id} with {hand}", arc=arc, reason="ik")
+                held = self._placement(
+                    held=Held(hand, T_so), touching=frozenset({hand}), on_surface=True
+                )
+                self._straight_step("lift", k, hand, world, lift, held, arc=arc)
+            if attempt.failed:
+                if motions >= self.s.motion_tries:
+                    break
+                continue
+            world.holder, world.T_site_object = hand, T_so
+            return
+        raise StepInfeasible(
+            f"{hand} cannot pick the object with {g.id} ({len(reasons)} object frames tried)",
+            arc=arc,
+            reason=dominant(reasons),
+        )
+
+    def _symmetric_variants(self, T: Matrix) -> list[Matrix]:
+        """The same physical object pose in every frame its shape's symmetry allows."""
+        shape = self.shape
+        if shape is None or shape.type not in ("cylinder", "sphere", "box"):
+            return [T]
+        count = 2 if shape.type == "box" else self.s.symmetry_samples
+        steps = sorted(range(count), key=lambda i: min(i, count - i))
+        return [T @ make(rot_z(2 * math.pi * i / count)) for i in steps]
+
+    def _place(
+        self,
+        k: int,
+        move: int | None,
+        start: State,
+        end: State,
+        world: World,
+        final: Matrix | None,
+    ) -> None:
+        hand, g_hand, g_table = start.end_effector, self.grasps[start.grasp], self.grasps[end.grasp]
+        arc = (start, end)
+        ws = self._workspace(end.workspace)
+        assert world.T_site_object is not None and g_table.object_in_end_effector is not None
+        T_so = world.T_site_object
+        T_os = inverse(T_so)
+        key = ("place", g_hand.id, g_table.id, ws.id)
+        if final is not None:
+            poses = self._symmetric_variants(final)
+        else:
+            remembered = self.memory.get(key)
+            poses = ([remembered] if remembered is not None else []) + cand.surface_poses(
+                ws, g_table.object_in_end_effector, self.rng, self.s.candidates
+            )
+        approach = self._approach(g_hand)
+        held = self._placement(held=Held(hand, world.T_site_object))
+        reasons: list[FailureReason] = []
+        motions = 0
+        for P in poses[: self.s.surface_tries]:
+            self._check_time(arc)
+            site = P @ T_os
+            chain = self._ik_chain(
+                hand, [translated(site, (0, 0, self.s.lift_height)), site], world.q
+            )
+            if chain is None:
+                reasons.append("ik")
+                continue
+            retreat = self._ik_chain(
+                hand,
+                [P @ a for a in reversed(approach[:-1])],
+                dict(world.q) | self._named(hand, chain[1]),
+            )
+            if not self._config_valid(world.q, hand, chain[0], held):
+                reasons.append("collision")
+                continue
+            motions += 1
+            with Attempt(self, world, reasons) as attempt:
+                self._motion_step(
+                    "carry",
+                    move if move is not None else k,
+                    [hand],
+                    world,
+                    {hand: chain[0]},
+                    held,
+                    arc=arc,
+                    budget=self._attempt_budget(motions),
+                )
+                lowered = self._placement(
+                    held=Held(hand, T_so),
+                    touching=frozenset({hand}),
+                    on_surface=True,
+                )
+                self._straight_step("lower", k, hand, world, chain[1:], lowered, arc=arc)
+                world.T_world_object = P
+                self._hold_step("open", k, hand, world, 0.0, holder=end.end_effector)
+                world.holder, world.T_site_object = end.end_effector, None
+                free = self._placement(
+                    T_world_object=P, touching=frozenset({hand}), on_surface=True
+                )
+                self._retreat(k, hand, world, retreat, free, arc)
+            if attempt.failed:
+                if motions >= self.s.motion_tries:
+                    break
+                continue
+            self._park(k, hand, world, self._placement(T_world_object=P, on_surface=True))
+            if final is None:
+                self.memory.put(key, P)
+            return
+        raise StepInfeasible(
+            f"no feasible placement of the object with {hand} ({g_hand.id}) on {end.end_effector} "
+            f"in {ws.id} ({len(reasons)} candidates tried)",
+            arc=arc,
+            reason=dominant(reasons),
+        )
+
+    def _handoff(self, k: int, move: int | None, start: State, end: State, world: World) -> None:
+        giver, receiver = start.end_effector, end.end_effector
+        g_giver, g_receiver = self.grasps[start.grasp], self.grasps[end.grasp]
+        arc = (start, end)
+        ws = self._workspace(end.workspace)
+        assert world.T_site_object is not None
+        T_so_giver = world.T_site_object
+        approach_r = self._approach(g_receiver)
+        approach_g = self._approach(g_giver)
+        home = self.robot.home()
+        d = self.robot.site_pose(receiver, home)[:3, 3] - self.robot.site_pose(giver, home)[:3, 3]
+        d[2] = 0.0
+        preferred = d / (np.linalg.norm(d) or 1.0)
+        key = ("handoff", g_giver.id, g_receiver.id, ws.id)
+        remembered = self.memory.get(key)
+        seeds = cand.handoff_poses(
+            ws, inverse(T_so_giver), approach_r[-1], preferred, self.rng, self.s.candidates
+        )
+        poses = ([remembered] if remembered is not None else []) + seeds
+        reasons: list[FailureReason] = []
+        motions = 0
+        tried = 0
+        queue = list(poses)
+        while queue and tried < self.s.handoff_tries:
+            self._check_time(arc)
+            P = queue.pop(0)
+            tried += 1
+            q_g = self._ik_chain(giver, [P @ inverse(T_so_giver)], world.q)
+            if q_g is None:
+                reasons.append("ik")
+                continue
+            q_mid = dict(world.q) | self._named(giver, q_g[0])
+            q_r = self._ik_chain(receiver, [P @ a for a in approach_r], q_mid)
+            if q_r is None:
+                reasons.append("ik")
+                if tried <= 6:  # local search around the best-scored candidates
+                    queue[:0] = [cand.jitter(P, self.rng, 0.03, 0.25) for _ in range(2)]
+                continue
+            held = self._placement(held=Held(giver, T_so_giver))
+            both = dict(q_mid) | self._named(receiver, q_r[0])
+            check = self.robot.validity(both, [], held)
+            if not check(np.zeros(0)):
+                reasons.append("collision")
+                continue
+            motions += 1
+            with Attempt(self, world, reasons) as attempt:
+                self._motion_step(
+                    "move",
+                    move if move is not None else k,
+                    [giver, receiver],
+                    world,
+                    {giver: q_g[0], receiver: q_r[0]},
+                    held,
+                    arc=arc,
+                    budget=self._attempt_budget(motions),
+                )
+                touch = self._placement(
+                    held=Held(giver, T_so_giver), touching=frozenset({receiver})
+                )
+                self._straight_step("approach", k, receiver, world, q_r, touch, arc=arc)
+                world.T_world_object = P
+                self._hold_step("close", k, receiver, world, self._closure(g_receiver))
+                T_so_receiver = inverse(self.robot.site_pose(receiver, world.q)) @ P
+                self._hold_step("open", k, giver, world, 0.0, holder=receiver)
+                world.holder, world.T_site_object = receiver, T_so_receiver
+                retreat = self._ik_chain(giver, [P @ a for a in reversed(approach_g[:-1])], world.q)
+                held_r = self._placement(
+                    held=Held(receiver, T_so_receiver), touching=frozenset({giver})
+                )
+                self._retreat(k, giver, world, retreat, held_r, arc)
+            if attempt.failed:
+                if motions >= self.s.motion_tries:
+                    break
+                continue
+            self._park(k, giver, world, self._placement(held=Held(receiver, T_so_receiver)))
+            self.memory.put(key, P)
+            return
+        raise StepInfeasible(
+            f"no feasible handoff {giver} ({g_giver.id}) -> {receiver} ({g_receiver.id}) in {ws.id} "
+            f"({tried} poses tried)",
+            arc=arc,
+            reason=dominant(reasons),
+            exhaustive=motions < self.s.motion_tries and not queue,
+        )
+
+    def _carry_to_workspace(self, k: int, start: State, end: State, world: World) -> None:
+        """A plan ending in a hand: carry the object into the target workspace."""
+        hand, arc = end.end_effector, (start, end)
+        ws = self._workspace(end.workspace)
+        assert world.T_site_object is not None
+        cx, cy = cand.polygon_centroid(ws.polygon or [])
+        assert ws.z is not None
+        target = world.T_world_object.copy()
+        target[:3, 3] = (cx, cy, min(ws.z[0] + 0.25, ws.z[1]))
+        held = self._placement(held=Held(hand, world.T_site_object))
+        for P in [target] + [cand.jitter(target, self.rng, 0.04, 0.2) for _ in range(8)]:
+            chain = self._ik_chain(hand, [P @ inverse(world.T_site_object)], world.q)
+            if chain is not None and self._config_valid(world.q, hand, chain[0], held):
+                self._motion_step("carry", k, [hand], world, {hand: chain[0]}, held, arc=arc)
+                return
+        raise StepInfeasible(f"{hand} cannot carry the object into {ws.id}", arc=arc, reason="ik")

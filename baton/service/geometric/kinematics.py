@@ -1,0 +1,327 @@
+"""Inverse and forward kinematics of the scene's hands, with mink on the scene's own MJCF.
+
+``IKSolver.solve({"right_hand": T_world_site}, rng)`` moves only the joints of the hands
+named in the targets (one arm, or two arms at once for a handoff); every other degree of
+freedom (the other arm, fingers, objects) is frozen with an equality constraint. Solutions
+are checked for accuracy and joint limits, and optionally by a validity callback (the
+collision checker); failures raise ``IKFailure`` after a bounded number of iterations.
+
+A solver holds only read-only state (model, limits, constraints), so one solver may serve
+several threads; every call builds its own mink ``Configuration``.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import threading
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+import mink
+import mujoco
+import numpy as np
+
+from baton.scenes.loader import Scene
+from baton.schemas.errors import IKFailure
+from baton.service.geometric.frames import Transform
+
+logger = logging.getLogger(__name__)
+
+QposValidity = Callable[[np.ndarray], bool]
+
+
+@dataclass(frozen=True)
+class IKSolution:
+    """Joint values that put the hands' sites on their targets."""
+
+    joint_names: tuple[str, ...]
+    positions: tuple[float, ...]
+    qpos: np.ndarray = field(repr=False, compare=False)
+    """The full MuJoCo ``qpos`` (frozen joints as given by the caller)."""
+    position_error: float
+    """Worst site position error over the targets, metres."""
+    rotation_error: float
+    """Worst site orientation error over the targets, radians."""
+    iterations: int
+    seeds_tried: int
+
+    def joints(self) -> dict[str, float]:
+        return dict(zip(self.joint_names, self.positions, strict=True))
+
+
+@dataclass(frozen=True)
+class IKSettings:
+    position_tolerance: float = 1e-3
+    """Accepted site position error, metres."""
+    rotation_tolerance: float = 1e-2
+    """Accepted site orientation error, radians."""
+    convergence_factor: float = 0.1
+    """Iterate until the error is below this fraction of the tolerances."""
+    max_iterations: int = 60
+    """Per seed."""
+    seeds: int = 8
+    """Attempts per solve: the given configuration first, then uniform random ones."""
+    max_step: float = 0.6
+    """Largest joint change per iteration, radians."""
+    damping: float = 1e-4
+    lm_damping: float = 0.1
+    stall_iterations: int = 8
+    """Give a seed up when its error has not halved in this many iterations."""
+
+
+@dataclass(frozen=True)
+class _ArmGroup:
+    joint_names: tuple[str, ...]
+    qpos_indices: np.ndarray
+    dof_indices: np.ndarray
+    lower: np.ndarray
+    upper: np.ndarray
+
+
+@dataclass(frozen=True)
+class _Problem:
+    hands: tuple[str, ...]
+    group: _ArmGroup
+    freeze: mink.DofFreezingTask
+
+
+class IKSolver:
+    """mink IK for one or several hands of a scene."""
+
+    def __init__(self, scene: Scene, settings: IKSettings | None = None) -> None:
+        self.scene = scene
+        self.model = scene.model
+        self.settings = settings or IKSettings()
+        self._sites = {hand: b.site for hand, b in scene.binding.hands.items()}
+        self._site_ids = {hand: self.model.site(site).id for hand, site in self._sites.items()}
+        self._arms = {hand: self._arm_group((hand,)) for hand in self._sites}
+        max_velocity = {
+            j: self.settings.max_step for b in scene.binding.hands.values() for j in b.arm_joints
+        }
+        # Built once: mink rebuilds the limits on every call when none are passed.
+        self._limits: list[mink.Limit] = [
+            mink.ConfigurationLimit(self.model),
+            mink.VelocityLimit(self.model, max_velocity),
+        ]
+        self._local = threading.local()
+        self._problems: dict[tuple[str, ...], _Problem] = {}
+        hands = sorted(self._sites)
+        for i, a in enumerate(hands):
+            self._problems[(a,)] = self._problem((a,))
+            for b in hands[i + 1 :]:
+                self._problems[(a, b)] = self._problem((a, b))
+        self._range_lower = np.full(self.model.nq, -np.inf)
+        self._range_upper = np.full(self.model.nq, np.inf)
+        for j in range(self.model.njnt):
+            if self.model.jnt_limited[j] and int(self.model.jnt_type[j]) in (
+                int(mujoco.mjtJoint.mjJNT_HINGE),
+                int(mujoco.mjtJoint.mjJNT_SLIDE),
+            ):
+                adr = self.model.jnt_qposadr[j]
+                self._range_lower[adr], self._range_upper[adr] = self.model.jnt_range[j]
+
+    # ------------------------------------------------------------ set-up
+    def _arm_group(self, hands: tuple[str, ...]) -> _ArmGroup:
+        names: list[str] = []
+        for hand in hands:
+            names.extend(self.scene.hand(hand).arm_joints)
+        ids = [self.model.joint(n).id for n in names]
+        return _ArmGroup(
+            joint_names=tuple(names),
+            qpos_indices=np.array([self.model.jnt_qposadr[j] for j in ids]),
+            dof_indices=np.array([self.model.jnt_dofadr[j] for j in ids]),
+            lower=self.model.jnt_range[ids, 0].copy(),
+            upper=self.model.jnt_range[ids, 1].copy(),
+        )
+
+    def _problem(self, hands: tuple[str, ...]) -> _Problem:
+        group = self._arm_group(hands)
+        free = set(group.dof_indices.tolist())
+        frozen = [i for i in range(self.model.nv) if i not in free]
+        return _Problem(hands, group, mink.DofFreezingTask(self.model, frozen))
+
+    def arm_joints(self, hand: str) -> tuple[str, ...]:
+        return self._group(hand).joint_names
+
+    def _group(self, hand: str) -> _ArmGroup:
+        if hand not in self._arms:
+            raise IKFailure(
+                f"scene {self.scene.name!r} has no hand {hand!r}; hands: {', '.join(sorted(self._arms))}"
+            )
+        return self._arms[hand]
+
+    # ------------------------------------------------------------ forward kinematics
+    def forward(self, qpos: np.ndarray) -> dict[str, Transform]:
+        """World poses of every hand's site (T_world_site) at ``qpos``."""
+        data = mujoco.MjData(self.model)
+        data.qpos[:] = qpos
+        mujoco.mj_kinematics(self.model, data)
+        return {hand: self._site_transform(data, hand) for hand in self._sites}
+
+    def _site_transform(self, data: mujoco.MjData, hand: str) -> Transform:
+        sid = self._site_ids[hand]
+        return Transform.from_matrix(data.site_xmat[sid].reshape(3, 3), data.site_xpos[sid])
+
+    # ------------------------------------------------------------ inverse kinematics
+    def solve(
+        self,
+        targets: Mapping[str, Transform],
+        rng: np.random.Generator,
+        *,
+        qpos: np.ndarray | None = None,
+        seeds: int | None = None,
+        is_valid: QposValidity | None = None,
+    ) -> IKSolution:
+        """Joint values of the targets' hands putting each site at its ``T_world_site``.
+
+        ``qpos`` (full MuJoCo qpos, default: home) fixes every other joint and is the first
+        seed; further seeds are drawn uniformly within the joint limits from ``rng``.
+        ``is_valid(qpos)`` (e.g. collision-free) must accept a solution. Raises IKFailure.
+        """
+        if not targets:
+            raise IKFailure("IK needs at least one hand target")
+        for hand in targets:
+            self._group(hand)
+        key = tuple(sorted(targets))
+        problem = self._problems.get(key) or self._problem(key)
+        group = problem.group
+        base = self.scene.home_qpos() if qpos is None else np.array(qpos, dtype=float)
+        if base.shape != (self.model.nq,):
+            raise IKFailure(f"qpos has shape {base.shape}, expected ({self.model.nq},)")
+        base = np.clip(base, self._range_lower, self._range_upper)
+        n_seeds = self.settings.seeds if seeds is None else seeds
+
+        start = time.perf_counter()
+        configuration = self._configuration()
+        tasks = []
+        for hand in key:
+            task = mink.FrameTask(
+                self._sites[hand],
+                "site",
+                position_cost=1.0,
+                orientation_cost=1.0,
+                lm_damping=self.settings.lm_damping,
+            )
+            t = targets[hand]
+            task.set_target(
+                mink.SE3.from_rotation_and_translation(mink.SO3(t.quaternion), t.position)
+            )
+            tasks.append(task)
+        target_list = [targets[h] for h in key]
+
+        best = (np.inf, np.inf)
+        iterations = 0
+        rejected = 0
+        for seed_index in range(max(1, n_seeds)):
+            q = base.copy()
+            if seed_index > 0:
+                q[group.qpos_indices] = rng.uniform(group.lower, group.upper)
+            configuration.update(q)
+            result = self._descend(configuration, tasks, problem, key, target_list)
+            iterations += result[2]
+            pos_err, rot_err = result[0], result[1]
+            if (pos_err, rot_err) < best:
+                best = (pos_err, rot_err)
+            if (
+                pos_err > self.settings.position_tolerance
+                or rot_err > self.settings.rotation_tolerance
+            ):
+                continue
+            solved = configuration.q.copy()
+            values = solved[group.qpos_indices]
+            if np.any(values < group.lower - 1e-9) or np.any(values > group.upper + 1e-9):
+                continue
+            if is_valid is not None and not is_valid(solved):
+                rejected += 1
+                continue
+            logger.debug(
+                "IK %s solved: seed %d, %d iterations, %.2f ms",
+                key,
+                seed_index,
+                iterations,
+                1e3 * (time.perf_counter() - start),
+            )
+            return IKSolution(
+                joint_names=group.joint_names,
+                positions=tuple(float(v) for v in values),
+                qpos=solved,
+                position_error=pos_err,
+                rotation_error=rot_err,
+                iterations=iterations,
+                seeds_tried=seed_index + 1,
+            )
+        reason = "collision" if rejected else "unreachable"
+        raise IKFailure(
+            f"no IK solution for {', '.join(key)} after {max(1, n_seeds)} seeds "
+            f"({iterations} iterations): best error {best[0] * 1e3:.1f} mm / {best[1]:.3f} rad"
+            + (f", {rejected} accurate solutions in collision" if rejected else ""),
+            details={
+                "end_effectors": list(key),
+                "reason": reason,
+                "position_error": best[0],
+                "rotation_error": best[1],
+                "rejected_invalid": rejected,
+                "iterations": iterations,
+                "seeds": max(1, n_seeds),
+            },
+        )
+
+    def _configuration(self) -> mink.Configuration:
+        """This thread's mink configuration (its MjData is scratch space)."""
+        configuration: mink.Configuration | None = getattr(self._local, "configuration", None)
+        if configuration is None:
+            configuration = mink.Configuration(self.model)
+            self._local.configuration = configuration
+        return configuration
+
+    def _errors(
+        self, data: mujoco.MjData, hands: tuple[str, ...], targets: list[Transform]
+    ) -> tuple[float, float]:
+        pos, rot = 0.0, 0.0
+        quat = np.zeros(4)
+        for hand, target in zip(hands, targets, strict=True):
+            sid = self._site_ids[hand]
+            pos = max(pos, float(np.linalg.norm(data.site_xpos[sid] - target.position)))
+            mujoco.mju_mat2Quat(quat, data.site_xmat[sid])
+            dot = min(1.0, abs(float(quat @ target.quaternion)))
+            rot = max(rot, 2.0 * math.acos(dot))
+        return pos, rot
+
+    def _descend(
+        self,
+        configuration: mink.Configuration,
+        tasks: list[mink.FrameTask],
+        problem: _Problem,
+        hands: tuple[str, ...],
+        targets: list[Transform],
+    ) -> tuple[float, float, int]:
+        s = self.settings
+        goal_pos = s.position_tolerance * s.convergence_factor
+        goal_rot = s.rotation_tolerance * s.convergence_factor
+        pos_err, rot_err = self._errors(configuration.data, hands, targets)
+        history: list[float] = []
+        for it in range(s.max_iterations):
+            if pos_err <= goal_pos and rot_err <= goal_rot:
+                return pos_err, rot_err, it
+            score = pos_err / s.position_tolerance + rot_err / s.rotation_tolerance
+            history.append(score)
+            if len(history) > s.stall_iterations and score > 0.5 * history[-1 - s.stall_iterations]:
+                return pos_err, rot_err, it
+            try:
+                velocity = mink.solve_ik(
+                    configuration,
+                    tasks,
+                    dt=1.0,
+                    solver="daqp",
+                    damping=s.damping,
+                    limits=self._limits,
+                    constraints=[problem.freeze],
+                    safety_break=False,
+                )
+            except mink.NoSolutionFound:
+                return pos_err, rot_err, it
+            configuration.integrate_inplace(velocity, 1.0)
+            pos_err, rot_err = self._errors(configuration.data, hands, targets)
+        return pos_err, rot_err, s.max_iterations

@@ -1,0 +1,210 @@
+"""Collision-free joint-space motions: the planner interface and the joint path it returns.
+
+A motion planner connects two configurations of the moving joints (one arm, 7-D, or both
+arms, 14-D) inside joint limits, with a validity function (the collision checker) that it
+calls on single configurations. A returned :class:`JointPath` is piecewise linear in joint
+space and has been checked densely: every segment, split into ``ceil(length / resolution)``
+equal steps (Euclidean length in joint space, radians), is valid at every step end.
+
+Failures are typed (``baton.schemas.errors``): :class:`~baton.schemas.errors.InvalidEndpoint` names the
+start or the goal, :class:`~baton.schemas.errors.NoPathFound` carries ``reason`` ``no_path`` or
+``timeout``, :class:`~baton.schemas.errors.MotionCancelled` reports a cancel.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import threading
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Literal, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from baton.schemas.errors import InvalidEndpoint
+
+__all__ = [
+    "DEFAULT_RESOLUTION",
+    "CountingValidity",
+    "JointPath",
+    "MotionPlanner",
+    "MotionStats",
+    "ValidityFn",
+    "check_endpoints",
+    "check_problem",
+    "densify",
+    "first_invalid",
+    "straight_line",
+]
+
+Vector = NDArray[np.float64]
+ValidityFn = Callable[[Vector], bool]
+Endpoint = Literal["start", "goal"]
+
+DEFAULT_RESOLUTION = 0.01
+"""Longest joint-space step (radians, Euclidean) between two checked configurations."""
+
+BOUNDS_TOLERANCE = 1e-9
+"""Start/goal values this close outside the joint limits are clipped onto them."""
+
+
+@dataclass(frozen=True)
+class MotionStats:
+    """How a path was found (for logs and benchmarks, not part of the path's identity)."""
+
+    method: Literal["straight_line", "rrt_connect"]
+    validity_checks: int
+    planning_time_s: float
+    raw_waypoints: int
+    """Waypoints before simplification (2 for a straight line)."""
+
+
+@dataclass(frozen=True, eq=False)
+class JointPath:
+    """A piecewise-linear joint-space path; ``waypoints[k]`` is a configuration (read-only)."""
+
+    waypoints: Vector
+    stats: MotionStats | None = None
+
+    def __post_init__(self) -> None:
+        points = np.array(self.waypoints, dtype=np.float64)
+        if points.ndim != 2 or points.shape[0] < 1 or points.shape[1] < 1:
+            raise ValueError(f"waypoints must be an (n >= 1, dof >= 1) array, got {points.shape}")
+        if not np.all(np.isfinite(points)):
+            raise ValueError("waypoints must be finite")
+        points.setflags(write=False)
+        object.__setattr__(self, "waypoints", points)
+
+    @property
+    def dof(self) -> int:
+        return int(self.waypoints.shape[1])
+
+    @property
+    def start(self) -> Vector:
+        return self.waypoints[0]
+
+    @property
+    def goal(self) -> Vector:
+        return self.waypoints[-1]
+
+    @property
+    def length(self) -> float:
+        """Sum of the segments' Euclidean lengths in joint space (radians)."""
+        return float(np.linalg.norm(np.diff(self.waypoints, axis=0), axis=1).sum())
+
+    def densify(self, resolution: float = DEFAULT_RESOLUTION) -> Vector:
+        """The configurations a dense check visits, waypoints included, in order."""
+        return densify(self.waypoints, resolution)
+
+
+class MotionPlanner(Protocol):
+    """Plans a collision-free joint path; raises a ``MotionFailure`` when there is none."""
+
+    def plan(
+        self,
+        start: Vector,
+        goal: Vector,
+        *,
+        lower: Vector,
+        upper: Vector,
+        is_valid: ValidityFn,
+        seed: int,
+        time_budget_s: float,
+        cancel: threading.Event | None = None,
+        resolution: float = DEFAULT_RESOLUTION,
+    ) -> JointPath: ...
+
+
+class CountingValidity:
+    """Wraps a validity function and counts its calls (benchmarks report the count)."""
+
+    def __init__(self, is_valid: ValidityFn) -> None:
+        self._is_valid = is_valid
+        self.calls = 0
+
+    def __call__(self, q: Vector) -> bool:
+        self.calls += 1
+        return bool(self._is_valid(q))
+
+
+def densify(waypoints: Vector, resolution: float) -> Vector:
+    """Split every segment into ``ceil(length / resolution)`` equal steps; keep the waypoints."""
+    if resolution <= 0.0:
+        raise ValueError(f"resolution must be > 0, got {resolution}")
+    points = np.asarray(waypoints, dtype=np.float64)
+    pieces = [points[:1]]
+    for a, b in itertools.pairwise(points):
+        steps = max(1, math.ceil(float(np.linalg.norm(b - a)) / resolution))
+        fractions = np.arange(1, steps + 1, dtype=np.float64)[:, None] / steps
+        pieces.append(a + fractions * (b - a))
+    dense = np.concatenate(pieces)
+    dense[-1] = points[-1]
+    return dense
+
+
+def first_invalid(waypoints: Vector, is_valid: ValidityFn, resolution: float) -> Vector | None:
+    """The first invalid configuration of the densely interpolated path, or None."""
+    for q in densify(waypoints, resolution):
+        if not is_valid(q):
+            return q
+    return None
+
+
+def check_problem(
+    start: Vector, goal: Vector, lower: Vector, upper: Vector
+) -> tuple[Vector, Vector, Vector, Vector]:
+    """Float copies of the inputs, start and goal clipped by at most ``BOUNDS_TOLERANCE``.
+
+    Raises ValueError for inconsistent shapes or limits and InvalidEndpoint for a start or
+    goal outside the joint limits.
+    """
+    arrays = [np.array(x, dtype=np.float64).reshape(-1) for x in (start, goal, lower, upper)]
+    q_start, q_goal, lo, hi = arrays
+    if len({a.shape for a in arrays}) != 1 or q_start.size == 0:
+        raise ValueError(
+            "start, goal, lower and upper must be vectors of one length, got sizes "
+            f"{[a.size for a in arrays]}"
+        )
+    if not all(np.all(np.isfinite(a)) for a in arrays) or np.any(lo >= hi):
+        raise ValueError(f"joint limits must be finite with lower < upper: {lo} / {hi}")
+    clipped = []
+    endpoints: tuple[tuple[Endpoint, Vector], ...] = (("start", q_start), ("goal", q_goal))
+    for which, q in endpoints:
+        outside = np.flatnonzero((q < lo - BOUNDS_TOLERANCE) | (q > hi + BOUNDS_TOLERANCE))
+        if outside.size:
+            j = int(outside[0])
+            raise InvalidEndpoint(
+                f"{which} configuration is outside the joint limits: joint {j} = {q[j]:.6g} "
+                f"not in [{lo[j]:.6g}, {hi[j]:.6g}]",
+                which=which,
+                details={"joint_index": j, "value": float(q[j])},
+            )
+        clipped.append(np.clip(q, lo, hi))
+    return clipped[0], clipped[1], lo, hi
+
+
+def check_endpoints(start: Vector, goal: Vector, is_valid: ValidityFn) -> None:
+    """Raise InvalidEndpoint naming the start or goal if it is not a valid configuration."""
+    endpoints: tuple[tuple[Endpoint, Vector], ...] = (("start", start), ("goal", goal))
+    for which, q in endpoints:
+        if not is_valid(q):
+            raise InvalidEndpoint(
+                f"{which} configuration is invalid (in collision): {np.round(q, 4).tolist()}",
+                which=which,
+            )
+
+
+def straight_line(
+    start: Vector, goal: Vector, is_valid: ValidityFn, resolution: float
+) -> Vector | None:
+    """The two-waypoint path if the direct segment is valid at ``resolution``, else None.
+
+    Assumes both endpoints were checked already; only the interior points are checked.
+    """
+    segment = np.stack([start, goal])
+    dense = densify(segment, resolution)
+    if all(is_valid(q) for q in dense[1:-1]):
+        return segment
+    return None

@@ -1,0 +1,371 @@
+"""Building blocks of cartesian steps: collision-free IK chains, planned and straight joint
+motions, hand closures, each made a time-parametrised :class:`CartesianStep`.
+
+:class:`StepBuilder` holds what one conversion needs while it builds steps (the robot, the
+seeded random generator, the budget and cancellation) and appends the steps it makes;
+``conversion.Converter`` decides which steps each semantic action needs.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from baton.schemas.cartesian import (
+    CartesianStep,
+    FailureReason,
+    HandCommand,
+    JointTrajectory,
+    StepKind,
+)
+from baton.schemas.common import State
+from baton.schemas.errors import GeometricFailure, InvalidEndpoint, NoPathFound
+from baton.service.geometric import candidates as cand
+from baton.service.geometric.motion import JointPath, first_invalid
+from baton.service.geometric.ompl_motion import OmplRRTConnect
+from baton.service.geometric.robot import ObjectPlacement, RobotModel, Vector
+from baton.service.geometric.timing import time_parametrize
+from baton.service.geometric.transforms import Matrix, to_pose, translated
+
+log = logging.getLogger(__name__)
+
+
+class StepInfeasible(GeometricFailure):
+    """A transition (or the carry to it) has no feasible geometric realisation."""
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        arc: tuple[State, State],
+        reason: FailureReason,
+        exhaustive: bool = False,
+    ) -> None:
+        super().__init__(message)
+        self.arc = arc
+        self.reason: FailureReason = reason
+        self.exhaustive = exhaustive
+        """Every candidate was tried without a time or motion-attempt limit cutting the
+        search short: the failure does not depend on luck (worth remembering)."""
+
+
+@dataclass(frozen=True)
+class ConversionSettings:
+    lift_height: float = 0.08
+    """Metres the object is lifted after a pick and lowered before a place."""
+    vmax: float = 1.0
+    vmax_slow: float = 0.35
+    amax: float = 2.0
+    dt: float = 0.02
+    motion_budget_s: float = 1.5
+    early_budget_share: float = 0.25
+    """Share of ``motion_budget_s`` the first candidates of a transition get."""
+    park_budget_s: float = 0.25
+    """Parking a released hand is optional: a short budget, skipped when it fails."""
+    backoff: float = 0.10
+    """Metres a hand backs away along its approach axis when the approach-reversed retreat
+    is blocked."""
+    resolution: float = 0.02
+    hold_s: float = 0.6
+    """Duration of a hand closing or opening (the arm holds still)."""
+    surface_tries: int = 24
+    handoff_tries: int = 48
+    motion_tries: int = 4
+    """Candidate poses whose approach motion is planned before the transition is given up."""
+    symmetry_samples: int = 8
+    """Frames tried for an object symmetric about its z axis (a cylinder)."""
+    park: bool = True
+    """Send a hand that released the object back to its home configuration."""
+    candidates: cand.CandidateSettings = field(default_factory=cand.CandidateSettings)
+
+
+@dataclass
+class World:
+    q: dict[str, float]
+    T_world_object: Matrix
+    holder: str
+    T_site_object: Matrix | None
+
+    def snapshot(self) -> World:
+        return World(dict(self.q), self.T_world_object, self.holder, self.T_site_object)
+
+    def restore(self, saved: World) -> None:
+        self.q = dict(saved.q)
+        self.T_world_object, self.holder = saved.T_world_object, saved.holder
+        self.T_site_object = saved.T_site_object
+
+
+class Attempt:
+    """One candidate's steps: built inside ``with``; if one of them is infeasible, they are
+    undone together with the robot's state, the reason is noted, and ``failed`` is set."""
+
+    def __init__(self, builder: StepBuilder, world: World, reasons: list[FailureReason]) -> None:
+        self.builder, self.world, self.reasons = builder, world, reasons
+        self.failed = False
+
+    def __enter__(self) -> Attempt:
+        self._mark = len(self.builder.steps)
+        self._saved = self.world.snapshot()
+        return self
+
+    def __exit__(self, exc_type: object, exc: BaseException | None, tb: object) -> bool:
+        if not isinstance(exc, StepInfeasible):
+            return False
+        del self.builder.steps[self._mark :]
+        self.world.restore(self._saved)
+        self.reasons.append(exc.reason)
+        self.failed = True
+        return True
+
+
+class StepBuilder:
+    """Makes the steps of one conversion (single use: it tracks the robot's state)."""
+
+    def __init__(
+        self,
+        robot: RobotModel,
+        *,
+        seed: int,
+        settings: ConversionSettings,
+        deadline: float | None,
+        cancel: threading.Event | None,
+        object_id: str,
+    ) -> None:
+        self.robot = robot
+        self.object_id = object_id
+        self.seed = seed
+        self.rng = np.random.default_rng(seed)
+        self.s = settings
+        self.deadline = deadline
+        self.cancel = cancel
+        self.motion = OmplRRTConnect()
+        self.steps: list[CartesianStep] = []
+        self._motions = 0
+
+    def _park(self, k: int, hand: str, world: World, placement: ObjectPlacement) -> None:
+        if not self.s.park:
+            return
+        joints = self.robot.arm_joints(hand)
+        home = self.robot.home()
+        goal = np.array([home[j] for j in joints])
+        if np.allclose(goal, [world.q[j] for j in joints], atol=1e-6):
+            return
+        mark = len(self.steps)
+        try:
+            self._motion_step(
+                "move",
+                k,
+                [hand],
+                world,
+                {hand: goal},
+                placement,
+                arc=None,
+                budget=self.s.park_budget_s,
+            )
+        except (StepInfeasible, GeometricFailure) as exc:
+            del self.steps[mark:]
+            log.debug("not parking %s: %s", hand, exc)
+
+    # ------------------------------------------------------------------ building blocks
+    def _retreat(
+        self,
+        k: int,
+        hand: str,
+        world: World,
+        chain: list[Vector] | None,
+        placement: ObjectPlacement,
+        arc: tuple[State, State],
+    ) -> None:
+        """Back the empty hand away: along its approach reversed, else along its own axis."""
+        if chain:
+            try:
+                self._straight_step("retreat", k, hand, world, chain, placement, arc=arc)
+                return
+            except StepInfeasible:
+                log.debug("approach-reversed retreat of %s blocked; backing off", hand)
+        site = self.robot.site_pose(hand, world.q)
+        back = translated(site, -self.s.backoff * site[:3, 2])
+        backoff = self._ik_chain(hand, [back], world.q)
+        if backoff is None:
+            raise StepInfeasible(f"no IK for the retreat of {hand}", arc=arc, reason="ik")
+        self._straight_step("retreat", k, hand, world, backoff, placement, arc=arc)
+
+    def _placement(self, **fields: object) -> ObjectPlacement:
+        return ObjectPlacement(object_id=self.object_id, **fields)  # type: ignore[arg-type]
+
+    def _named(self, hand: str, q_arm: Vector) -> dict[str, float]:
+        return dict(zip(self.robot.arm_joints(hand), (float(v) for v in q_arm), strict=True))
+
+    def _ik_chain(
+        self, hand: str, targets: list[Matrix], q_seed: dict[str, float]
+    ) -> list[Vector] | None:
+        chain: list[Vector] = []
+        seed = dict(q_seed)
+        robot_only = ObjectPlacement()  # self-collision and the static scene, no object
+        for T in targets:
+            q = self.robot.solve_ik(hand, T, seed, self.rng, placement=robot_only)
+            if q is None:
+                return None
+            chain.append(q)
+            seed |= self._named(hand, q)
+        return chain
+
+    def _config_valid(
+        self, q: dict[str, float], hand: str, q_arm: Vector, placement: ObjectPlacement
+    ) -> bool:
+        check = self.robot.validity(dict(q) | self._named(hand, q_arm), [], placement)
+        return check(np.zeros(0))
+
+    def _check_time(self, arc: tuple[State, State]) -> None:
+        if self.cancel is not None and self.cancel.is_set():
+            raise StepInfeasible("cancelled", arc=arc, reason="timeout")
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            raise StepInfeasible("the planning deadline passed", arc=arc, reason="timeout")
+
+    def _attempt_budget(self, attempt: int) -> float:
+        """Motion budget of the n-th candidate: short ones first, the full one last, so an
+        awkward candidate costs little when an easier one follows."""
+        if attempt >= self.s.motion_tries:
+            return self.s.motion_budget_s
+        return self.s.motion_budget_s * self.s.early_budget_share
+
+    def _budget(self) -> float:
+        if self.deadline is None:
+            return self.s.motion_budget_s
+        return max(0.05, min(self.s.motion_budget_s, self.deadline - time.monotonic()))
+
+    def _motion_step(
+        self,
+        kind: StepKind,
+        k: int,
+        hands: list[str],
+        world: World,
+        goals: dict[str, Vector],
+        placement: ObjectPlacement,
+        *,
+        arc: tuple[State, State] | None,
+        budget: float | None = None,
+    ) -> None:
+        joints = [j for h in hands for j in self.robot.arm_joints(h)]
+        start = np.array([world.q[j] for j in joints])
+        goal = np.concatenate([goals[h] for h in hands])
+        lower, upper = self.robot.limits(joints)
+        is_valid = self.robot.validity(world.q, joints, placement)
+        self._motions += 1
+        try:
+            path = self.motion.plan(
+                start,
+                goal,
+                lower=lower,
+                upper=upper,
+                is_valid=is_valid,
+                seed=self.seed * 1009 + self._motions,
+                time_budget_s=min(budget, self._budget()) if budget else self._budget(),
+                cancel=self.cancel,
+                resolution=self.s.resolution,
+            )
+        except InvalidEndpoint as exc:
+            raise StepInfeasible(
+                f"{kind}: {exc.message}", arc=arc or _NO_ARC, reason="collision"
+            ) from exc
+        except NoPathFound as exc:
+            raise StepInfeasible(
+                f"{kind}: {exc.message}", arc=arc or _NO_ARC, reason=exc.reason
+            ) from exc
+        self._emit(kind, k, hands, joints, path, self.s.vmax, world, placement)
+
+    def _straight_step(
+        self,
+        kind: StepKind,
+        k: int,
+        hand: str,
+        world: World,
+        chain: list[Vector],
+        placement: ObjectPlacement,
+        *,
+        arc: tuple[State, State],
+    ) -> None:
+        joints = self.robot.arm_joints(hand)
+        waypoints = np.array([[world.q[j] for j in joints], *chain])
+        is_valid = self.robot.validity(world.q, joints, placement)
+        if first_invalid(waypoints, is_valid, self.s.resolution) is not None:
+            raise StepInfeasible(f"{kind} of {hand} collides", arc=arc, reason="collision")
+        self._emit(
+            kind, k, [hand], joints, JointPath(waypoints), self.s.vmax_slow, world, placement
+        )
+
+    def _hold_step(
+        self,
+        kind: StepKind,
+        k: int,
+        hand: str,
+        world: World,
+        closure: float,
+        holder: str | None = None,
+    ) -> None:
+        joints = self.robot.arm_joints(hand)
+        q = [world.q[j] for j in joints]
+        self.steps.append(
+            CartesianStep(
+                kind=kind,
+                action_index=k,
+                end_effectors=[hand],
+                trajectory=JointTrajectory(
+                    joint_names=joints, times=[0.0, self.s.hold_s], positions=[q, q]
+                ),
+                hand=[HandCommand(end_effector=hand, closure=closure)],
+                holder=hand if holder is None else holder,
+                expected_object_pose=to_pose(world.T_world_object),
+                end_effector_poses={hand: to_pose(self.robot.site_pose(hand, world.q))},
+            )
+        )
+
+    def _emit(
+        self,
+        kind: StepKind,
+        k: int,
+        hands: list[str],
+        joints: list[str],
+        path: JointPath,
+        vmax: float,
+        world: World,
+        placement: ObjectPlacement,
+    ) -> None:
+        timed = time_parametrize(path, vmax, self.s.amax, self.s.dt)
+        for j, v in zip(joints, path.waypoints[-1], strict=True):
+            world.q[j] = float(v)
+        if placement.held is not None:
+            world.T_world_object = (
+                self.robot.site_pose(placement.held.end_effector, world.q)
+                @ placement.held.T_site_object
+            )
+        self.steps.append(
+            CartesianStep(
+                kind=kind,
+                action_index=k,
+                end_effectors=hands,
+                trajectory=timed.to_joint_trajectory(joints),
+                hand=[],
+                holder=placement.held.end_effector if placement.held else world.holder,
+                expected_object_pose=to_pose(world.T_world_object),
+                end_effector_poses={h: to_pose(self.robot.site_pose(h, world.q)) for h in hands},
+            )
+        )
+
+
+_NO_ARC = (
+    State.model_construct(end_effector="-", grasp="-", workspace="-"),
+    State.model_construct(end_effector="-", grasp="-", workspace="-"),
+)
+
+
+def dominant(reasons: list[FailureReason]) -> FailureReason:
+    if not reasons:
+        return "pose"
+    order: list[FailureReason] = ["timeout", "no_path", "collision", "ik", "pose"]
+    counts = {r: reasons.count(r) for r in set(reasons)}
+    return max(counts, key=lambda r: (counts[r], -order.index(r)))

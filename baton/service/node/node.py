@@ -1,0 +1,602 @@
+"""The planner's Zenoh node: queryables, publications and a liveliness token around a ``Planner``.
+
+Keys (``baton/schemas/keys.py``, prefix ``P``):
+
+- ``P/plan`` (PlanRequest -> PlanReply), ``P/info`` (-> ServiceInfo), ``P/graph``
+  (GraphQuery -> GraphInfo), and the same three under ``P/planner/<id>/`` so a client can
+  address one replica;
+- publications ``P/plans/semantic`` and ``P/plans/cartesian`` (``PlanPublication``) for every
+  plan produced, sent before the reply (so a client's consecutive requests are published in
+  order); a publication is only built when a subscriber matches;
+- the liveliness token ``P/alive/planner/<id>``;
+- a subscription to ``P/execution/state``: the latest observed object poses, used as the start
+  of a request that gives none.
+
+Serving. Each plan queryable has a FIFO channel drained by a pool of ``workers`` threads.
+A worker decodes the request (strict JSON, size limit) and plans a semantic request itself;
+a cartesian request goes to the cartesian lane, a bounded queue with its own pool of
+``cartesian_workers`` threads, so a slow cartesian request never occupies a semantic worker
+and never delays a semantic request. Info and graph queryables have one thread each. Each
+request has a deadline (``timeout_s`` or the default, counted from its arrival) passed to
+the planner; one that waited past it in the cartesian queue is answered ``timeout`` without
+planning. Every plan query gets exactly one reply, a PlanReply (errors too, with the
+contract's codes), and is dropped after it so the querier is released at once. Info and graph
+errors are Zenoh error replies carrying an ``ErrorInfo``.
+
+Execution. When a request has ``execute: true`` and its plan has a cartesian part, the node,
+after replying, sends an ``ExecuteRequest`` (``plan_id`` = the request id, or a fresh id) as a
+query on ``P/execution/run``: whichever executor serves that key runs it, and its answers are
+logged. The PlanReply does not wait for the executor; follow ``P/execution/events`` for the
+plan's progress. ``execute: true`` with ``level: semantic`` is an ``invalid_request``
+(a semantic plan has nothing to execute).
+
+Hot reload: see ``baton/service/node/reload.py``. Shutdown (:meth:`PlannerNode.stop`): undeclare
+the queryables (no new queries), let queued and running requests finish for up to
+``shutdown_grace_s``, answer what is left ``unavailable`` and cancel what still runs, then
+withdraw the token; the caller closes the session.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+import threading
+import time
+import uuid
+from collections.abc import Callable
+from functools import partial
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import zenoh
+
+from baton.schemas.errors import BatonError, ErrorCode
+from baton.schemas.execution import ExecuteRequest
+from baton.schemas.graph import GraphQuery
+from baton.schemas.keys import Keys, Service
+from baton.schemas.wire import PlanPublication, PlanReply, PlanRequest
+from baton.service.node import codec
+from baton.service.node.lanes import Job, Lane
+from baton.service.node.observations import Observations
+from baton.service.node.reload import (
+    DatabaseWatcher,
+    LoadedPlanner,
+    PlannerFactory,
+    PlannerSlot,
+    load_planner,
+)
+from baton.service.node.settings import NodeSettings
+
+if TYPE_CHECKING:
+    from baton.service.planner import Planner
+
+log = logging.getLogger(__name__)
+
+DISPATCH_CHANNEL = 4096
+GRAPH_CACHE = 8
+
+
+def default_planner_factory(path: Path, scene: str | None) -> Planner:
+    from baton.service.planner import Planner
+
+    return Planner.from_path(path, scene=scene)
+
+
+class PlannerNode:
+    """One planner replica on a Zenoh session (the caller owns and closes the session)."""
+
+    def __init__(
+        self,
+        session: zenoh.Session,
+        settings: NodeSettings,
+        *,
+        planner_factory: PlannerFactory | None = None,
+    ) -> None:
+        self._session = session
+        self._settings = settings
+        self._keys = Keys(settings.prefix)
+        self.planner_id: str = settings.planner_id or str(session.zid())
+        self._factory = planner_factory or default_planner_factory
+        self._observations = Observations()
+        self._cancel = threading.Event()
+        self._cartesian = Lane(
+            "cartesian", workers=settings.cartesian_workers, capacity=settings.queue_limit
+        )
+        self._queryables: list[zenoh.Queryable] = []
+        self._receivers: list[threading.Thread] = []
+        self._in_flight = 0
+        self._in_flight_lock = threading.Lock()
+        self._turn_away = False
+        self._graph_cache: dict[tuple[str, str], bytes] = {}
+        self._graph_lock = threading.Lock()
+        self._slot: PlannerSlot | None = None
+        self._watcher: DatabaseWatcher | None = None
+        self._token: zenoh.LivelinessToken | None = None
+        self._subscriber: zenoh.Subscriber | None = None
+        self._pub_semantic: zenoh.Publisher | None = None
+        self._pub_cartesian: zenoh.Publisher | None = None
+        self._state = "new"
+
+    # ------------------------------------------------------------ lifecycle
+    @property
+    def keys(self) -> Keys:
+        return self._keys
+
+    @property
+    def loaded(self) -> LoadedPlanner:
+        if self._slot is None:
+            raise RuntimeError("PlannerNode.start() has not run")
+        return self._slot.current
+
+    def pending(self) -> dict[str, int]:
+        """Plan requests being planned by the semantic workers, and queued or running in the
+        cartesian lane."""
+        with self._in_flight_lock:
+            semantic = self._in_flight
+        return {"semantic": semantic, "cartesian": self._cartesian.pending}
+
+    @property
+    def observations(self) -> Observations:
+        return self._observations
+
+    def _load(self) -> LoadedPlanner:
+        return load_planner(
+            self._settings.db_path, self._settings.scene, self._factory, self.planner_id
+        )
+
+    def start(self) -> None:
+        """Load the database and declare everything; raises if the database does not load."""
+        if self._state != "new":
+            raise RuntimeError(f"PlannerNode already {self._state}")
+        started = time.perf_counter()
+        self._slot = PlannerSlot(self._load())
+        session, keys = self._session, self._keys
+        self._pub_semantic = session.declare_publisher(
+            keys.plans_semantic,
+            encoding=codec.JSON_ENCODING,
+            congestion_control=zenoh.CongestionControl.BLOCK,
+        )
+        self._pub_cartesian = session.declare_publisher(
+            keys.plans_cartesian,
+            encoding=codec.JSON_ENCODING,
+            congestion_control=zenoh.CongestionControl.BLOCK,
+        )
+        self._subscriber = session.declare_subscriber(keys.execution_state, self._on_state)
+        self._cartesian.start()
+        routes: dict[Service, tuple[Callable[[zenoh.Query, str], None], int]] = {
+            "plan": (self._route_plan, self._settings.workers),
+            "info": (self._route_info, 1),
+            "graph": (self._route_graph, 1),
+        }
+        for service, (route, threads) in routes.items():
+            for key in (keys.shared(service), keys.replica(self.planner_id, service)):
+                self._declare_queryable(key, route, threads)
+        if self._settings.reload:
+            self._watcher = DatabaseWatcher(
+                self._slot,
+                self._settings.db_path,
+                interval=self._settings.reload_interval_s,
+                load=self._load,
+                on_swap=self._on_swap,
+            )
+            self._watcher.start()
+        self._token = session.liveliness().declare_token(keys.alive_planner(self.planner_id))
+        self._state = "running"
+        loaded = self._slot.current
+        log.info(
+            "planner_id=%s serving prefix=%s db=%s database=%s database_version=%s "
+            "workers=%d cartesian_workers=%d started_ms=%.1f",
+            self.planner_id,
+            keys.prefix,
+            self._settings.db_path,
+            loaded.info.database,
+            loaded.database_version,
+            self._settings.workers,
+            self._settings.cartesian_workers,
+            (time.perf_counter() - started) * 1e3,
+        )
+
+    def stop(self) -> None:
+        """Stop taking queries, finish those in flight (bounded), withdraw the token."""
+        if self._state != "running":
+            self._state = "stopped"
+            return
+        self._state = "stopping"
+        started = time.monotonic()
+        end = started + self._settings.shutdown_grace_s
+        if self._watcher is not None:
+            self._watcher.stop()
+        for queryable in self._queryables:
+            try:
+                queryable.undeclare()
+            except zenoh.ZError as exc:
+                log.warning("undeclaring queryable failed: %s", exc)
+        # The receivers drain what their channels still hold, then exit.
+        for thread in self._receivers:
+            thread.join(max(0.0, end - time.monotonic()))
+        if any(t.is_alive() for t in self._receivers):
+            self._turn_away = True  # past the grace: answer the rest 'unavailable'
+            self._cancel.set()
+            for thread in self._receivers:
+                thread.join(2.0)
+        self._cartesian.close()
+        aborted = 0
+        if not self._cartesian.drain(max(0.0, end - time.monotonic())):
+            aborted = self._cartesian.abort(f"planner {self.planner_id} is shutting down")
+            self._cancel.set()
+        if not self._cartesian.join(2.0):
+            log.warning("cartesian lane still busy after the shutdown grace")
+        for entity in (self._token, self._subscriber, self._pub_semantic, self._pub_cartesian):
+            if entity is not None:
+                try:
+                    entity.undeclare()
+                except zenoh.ZError as exc:
+                    log.warning("undeclare failed: %s", exc)
+        self._state = "stopped"
+        log.info(
+            "planner_id=%s stopped in %.1f ms (%d queued cartesian requests answered unavailable)",
+            self.planner_id,
+            (time.monotonic() - started) * 1e3,
+            aborted,
+        )
+
+    def __enter__(self) -> PlannerNode:
+        self.start()
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        self.stop()
+
+    def _on_swap(self, old: LoadedPlanner, new: LoadedPlanner) -> None:
+        with self._graph_lock:
+            self._graph_cache.clear()
+
+    # ------------------------------------------------------------ dispatch
+    def _declare_queryable(
+        self, key: str, route: Callable[[zenoh.Query, str], None], threads: int
+    ) -> None:
+        queryable = self._session.declare_queryable(
+            key, zenoh.handlers.FifoChannel(DISPATCH_CHANNEL), complete=True
+        )
+        self._queryables.append(queryable)
+        name = key.removeprefix(self._keys.prefix + "/").replace("/", "-")
+        for i in range(threads):
+            thread = threading.Thread(
+                target=self._receive,
+                args=(queryable.handler, key, route),
+                name=f"baton-{name}-{i}",
+                daemon=True,
+            )
+            self._receivers.append(thread)
+            thread.start()
+
+    def _receive(
+        self, handler: zenoh.Handler, key: str, route: Callable[[zenoh.Query, str], None]
+    ) -> None:
+        while True:
+            try:
+                query = handler.recv()
+            except zenoh.ZError:
+                return  # queryable undeclared and channel drained
+            try:
+                route(query, key)
+            except Exception:
+                log.exception("serving a query on %s failed", key)
+                message = "internal error while serving the request"
+                try:
+                    if key.endswith("/plan"):
+                        self._reply_plan(query, key, codec.error_reply("internal", message))
+                    else:
+                        self._reply_error(query, "internal", message)
+                except Exception:  # the query may already be answered and dropped
+                    log.debug("no fallback reply possible on %s", key)
+
+    def _on_state(self, sample: zenoh.Sample) -> None:
+        self._observations.update_from_json(sample.payload.to_bytes())
+
+    # ------------------------------------------------------------ replies
+    def _reply_plan(self, query: zenoh.Query, key: str, reply: PlanReply) -> None:
+        if reply.planner_id is None:
+            reply = reply.model_copy(update={"planner_id": self.planner_id})
+        self._reply_bytes(query, key, reply.model_dump_json().encode())
+
+    def _reply_bytes(self, query: zenoh.Query, key: str, payload: bytes) -> None:
+        try:
+            query.reply(key, payload, encoding=codec.JSON_ENCODING)
+        except zenoh.ZError as exc:
+            log.warning("reply on %s failed: %s", key, exc)
+        finally:
+            query.drop()
+
+    def _reply_error(self, query: zenoh.Query, code: ErrorCode, message: str) -> None:
+        try:
+            query.reply_err(codec.error_info_bytes(code, message), encoding=codec.JSON_ENCODING)
+        except zenoh.ZError as exc:
+            log.warning("error reply failed: %s", exc)
+        finally:
+            query.drop()
+
+    def _payload(self, query: zenoh.Query) -> bytes | None:
+        """The query's payload; oversize ones are refused before being copied."""
+        payload = query.payload
+        if payload is None:
+            return None
+        limit = self._settings.max_payload_bytes
+        if len(payload) > limit:
+            raise codec.RejectedRequest(
+                f"payload of {len(payload)} bytes exceeds the limit of {limit} bytes"
+            )
+        return payload.to_bytes()
+
+    # ------------------------------------------------------------ plan
+    def _route_plan(self, query: zenoh.Query, key: str) -> None:
+        received = time.monotonic()
+        try:
+            request = codec.decode(
+                self._payload(query),
+                PlanRequest,
+                max_bytes=self._settings.max_payload_bytes,
+            )
+        except codec.RejectedRequest as exc:
+            log.info(
+                "plan request_id=%s rejected code=%s: %s", exc.request_id, exc.code, exc.message
+            )
+            self._reply_plan(query, key, codec.reply_for_error(exc))
+            return
+        if request.execute and request.level != "cartesian":
+            self._reply_plan(
+                query,
+                key,
+                codec.error_reply(
+                    "invalid_request",
+                    "execute: true needs level: 'cartesian' (a semantic plan has no motions to execute)",
+                    request_id=request.request_id,
+                ),
+            )
+            return
+        if self._turn_away:
+            self._reject_plan(query, key, request, f"planner {self.planner_id} is shutting down")
+        elif request.level == "semantic":
+            with self._in_flight_lock:
+                self._in_flight += 1
+            try:
+                self._run_plan(query, key, request, received)
+            finally:
+                with self._in_flight_lock:
+                    self._in_flight -= 1
+        else:
+            job = Job(
+                run=partial(self._run_plan, query, key, request, received),
+                reject=partial(self._reject_plan, query, key, request),
+            )
+            if not self._cartesian.submit(job):
+                self._reject_plan(
+                    query,
+                    key,
+                    request,
+                    f"planner {self.planner_id} is overloaded ({self._cartesian.pending} "
+                    "cartesian requests queued or running) or shutting down; retry later or "
+                    "on another replica",
+                )
+
+    def _reject_plan(self, query: zenoh.Query, key: str, request: PlanRequest, reason: str) -> None:
+        log.info("plan request_id=%s unavailable: %s", request.request_id, reason)
+        self._reply_plan(
+            query, key, codec.error_reply("unavailable", reason, request_id=request.request_id)
+        )
+
+    def _run_plan(
+        self, query: zenoh.Query, key: str, request: PlanRequest, received: float
+    ) -> None:
+        started = time.monotonic()
+        timeout = min(
+            request.timeout_s or self._settings.default_timeout_s, self._settings.max_timeout_s
+        )
+        deadline = received + timeout
+        loaded = self.loaded
+        if started >= deadline:
+            reply = codec.error_reply(
+                "timeout",
+                f"request waited {(started - received) * 1e3:.0f} ms for a worker, "
+                f"past its deadline of {timeout:g} s",
+                request_id=request.request_id,
+            )
+        else:
+            reply = self._plan(loaded, request, deadline)
+        timing = dict(reply.timing_ms)
+        timing["queue"] = (started - received) * 1e3
+        timing["service"] = (time.monotonic() - received) * 1e3
+        reply = reply.model_copy(
+            update={
+                "planner_id": self.planner_id,
+                "request_id": request.request_id,
+                "timing_ms": timing,
+            }
+        )
+        if reply.ok:
+            # Publish before replying: a client that got its reply and sends the next request
+            # never sees the next plan published before this one.
+            self._publish(loaded, request, reply)
+        self._reply_plan(query, key, reply)
+        if reply.ok and request.execute and reply.plan is not None and reply.plan.cartesian:
+            self._execute(request, reply)
+        log.info(
+            "plan request_id=%s object=%s level=%s ok=%s code=%s queue_ms=%.2f service_ms=%.2f "
+            "database_version=%.12s",
+            request.request_id,
+            request.object,
+            request.level,
+            reply.ok,
+            reply.error.code if reply.error else "-",
+            timing["queue"],
+            timing["service"],
+            loaded.database_version,
+        )
+
+    def _plan(self, loaded: LoadedPlanner, request: PlanRequest, deadline: float) -> PlanReply:
+        observed = None
+        if request.start is None and request.object in loaded.objects:
+            observed = self._observations.pose_of(request.object)
+            if observed is None:
+                return codec.error_reply(
+                    "invalid_request",
+                    f"the request gives no 'start' and no pose of object {request.object!r} has "
+                    f"been observed on {self._keys.execution_state}; give start.state or "
+                    "start.pose, or run an executor that publishes the object's pose",
+                    request_id=request.request_id,
+                )
+        try:
+            return loaded.planner.plan(
+                request,
+                observed_object_pose=observed,
+                observed_joints=self._observations.joints,
+                deadline=deadline,
+                cancel=self._cancel,
+            )
+        except BatonError as exc:
+            return codec.reply_for_error(exc, request_id=request.request_id)
+        except Exception as exc:
+            log.exception("planner raised on request_id=%s", request.request_id)
+            return codec.error_reply(
+                "internal",
+                f"internal error in the planner: {type(exc).__name__}: {exc}",
+                request_id=request.request_id,
+            )
+
+    def _publish(self, loaded: LoadedPlanner, request: PlanRequest, reply: PlanReply) -> None:
+        plan = reply.plan
+        assert plan is not None
+        assert self._pub_semantic is not None and self._pub_cartesian is not None
+        try:
+            # Nobody subscribed: skip building the publication (matching_status is local).
+            to_semantic = _has_subscribers(self._pub_semantic)
+            to_cartesian = plan.cartesian is not None and _has_subscribers(self._pub_cartesian)
+            if to_semantic or to_cartesian:
+                publication = PlanPublication.model_construct(
+                    request_id=request.request_id,
+                    planner_id=self.planner_id,
+                    object=request.object,
+                    level=request.level,
+                    database_version=loaded.database_version,
+                    plan=plan,
+                    execute=request.execute,
+                )
+                if to_semantic:
+                    semantic = publication
+                    if plan.cartesian is not None:
+                        semantic = publication.model_copy(
+                            update={"plan": plan.model_copy(update={"cartesian": None})}
+                        )
+                    self._pub_semantic.put(semantic.model_dump_json())
+                if to_cartesian:
+                    self._pub_cartesian.put(publication.model_dump_json())
+        except zenoh.ZError as exc:
+            log.warning("publishing plan request_id=%s failed: %s", request.request_id, exc)
+
+    # ------------------------------------------------------------ execution
+    def _execute(self, request: PlanRequest, reply: PlanReply) -> None:
+        assert reply.plan is not None
+        plan_id = request.request_id or uuid.uuid4().hex
+        body = ExecuteRequest(
+            plan_id=plan_id,
+            object=request.object,
+            plan=reply.plan,
+            target_pose=request.target.pose,
+        )
+        answered = []
+
+        def on_reply(r: zenoh.Reply) -> None:
+            answered.append(True)
+            if r.ok is not None:
+                log.info(
+                    "executor answered plan_id=%s: %s", plan_id, r.ok.payload.to_string()[:200]
+                )
+            elif r.err is not None:
+                log.warning(
+                    "executor refused plan_id=%s: %s", plan_id, r.err.payload.to_string()[:200]
+                )
+
+        def on_done() -> None:
+            if not answered:
+                log.warning(
+                    "no executor answered on %s for plan_id=%s", self._keys.execution_run, plan_id
+                )
+
+        self._session.get(
+            self._keys.execution_run,
+            zenoh.handlers.Callback(on_reply, on_done),
+            payload=body.model_dump_json(),
+            encoding=codec.JSON_ENCODING,
+            timeout=self._settings.execute_timeout_s,
+        )
+        log.info("plan_id=%s sent to the executor on %s", plan_id, self._keys.execution_run)
+
+    # ------------------------------------------------------------ info and graph
+    def _route_info(self, query: zenoh.Query, key: str) -> None:
+        self._reply_bytes(query, key, self.loaded.info_json)
+
+    def _route_graph(self, query: zenoh.Query, key: str) -> None:
+        try:
+            request = codec.decode(
+                self._payload(query),
+                GraphQuery,
+                max_bytes=self._settings.max_payload_bytes,
+            )
+        except codec.RejectedRequest as exc:
+            self._reply_error(query, exc.code, exc.message)
+            return
+        self._run_graph(query, key, request.object)
+
+    def _run_graph(self, query: zenoh.Query, key: str, object_id: str) -> None:
+        loaded = self.loaded
+        cache_key = (loaded.database_version, object_id)
+        with self._graph_lock:
+            payload = self._graph_cache.get(cache_key)
+        if payload is None:
+            try:
+                payload = loaded.planner.graph(object_id).model_dump_json().encode()
+            except BatonError as exc:
+                self._reply_error(query, exc.code, exc.message)
+                return
+            except Exception as exc:
+                log.exception("graph of %r failed", object_id)
+                self._reply_error(query, "internal", f"{type(exc).__name__}: {exc}")
+                return
+            with self._graph_lock:
+                if len(self._graph_cache) >= GRAPH_CACHE:
+                    self._graph_cache.pop(next(iter(self._graph_cache)))
+                self._graph_cache[cache_key] = payload
+        self._reply_bytes(query, key, payload)
+
+
+def _has_subscribers(publisher: zenoh.Publisher) -> bool:
+    """Whether any subscriber matches (``matching_status`` is a MatchingStatus object in
+    zenoh-python 1.10, despite its stub saying bool)."""
+    status = publisher.matching_status
+    return bool(getattr(status, "matching", status))
+
+
+def serve(
+    config: zenoh.Config,
+    settings: NodeSettings,
+    stop: threading.Event,
+    *,
+    planner_factory: PlannerFactory | None = None,
+    on_ready: Callable[[PlannerNode], None] | None = None,
+) -> None:
+    """Run a planner node until ``stop`` is set, then shut it down and close the session.
+
+    The process's GIL switch interval drops to 1 ms (from 5): a long cartesian request holds
+    the GIL in planning code, and the semantic workers get it back sooner.
+    """
+    sys.setswitchinterval(min(sys.getswitchinterval(), 0.001))
+    with zenoh.open(config) as session:
+        node = PlannerNode(session, settings, planner_factory=planner_factory)
+        node.start()
+        try:
+            if on_ready is not None:
+                on_ready(node)
+            while not stop.wait(0.5):
+                pass
+        finally:
+            node.stop()

@@ -1,0 +1,70 @@
+"""Settings of the planner node (``baton serve``), validated at start-up."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Annotated
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, FilePath
+
+_PLANNER_ID = re.compile(r"^[A-Za-z0-9_.\-]{1,64}$")
+
+DEFAULT_MAX_PAYLOAD = 256 * 1024
+
+
+def _planner_id(value: str) -> str:
+    if not _PLANNER_ID.match(value):
+        raise ValueError(
+            f"planner id {value!r} must be 1-64 letters, digits, '_', '.', '-' "
+            "(it is a key chunk of PREFIX/alive/planner/<id>)"
+        )
+    return value
+
+
+def _prefix(value: str) -> str:
+    chunks = value.split("/")
+    if any(not re.match(r"^[A-Za-z0-9_.\-]+$", c) for c in chunks):
+        raise ValueError(
+            f"prefix {value!r} must be '/'-separated chunks of letters, digits, '_', '.', '-'"
+        )
+    return value
+
+
+class NodeSettings(BaseModel):
+    """What a planner node serves and how; every field can come from a flag, ``BATON_<NAME>``
+    or the settings file (``baton/settings.py``)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    db: FilePath
+    """The grasp database: SQLite (``.db``) or YAML (compiled in memory). Reloaded on change."""
+    scene: str | None = None
+    """Scene for cartesian planning (``baton/scenes/<scene>``); unset: the planner's default."""
+    prefix: Annotated[str, AfterValidator(_prefix)] = "baton"
+    planner_id: Annotated[str, AfterValidator(_planner_id)] | None = None
+    """Replica id in ``PREFIX/alive/planner/<id>``; unset: the Zenoh session id."""
+    workers: Annotated[int, Field(ge=1, le=256)] = 2
+    """Threads draining each plan queryable and planning semantic requests. Semantic planning
+    holds the GIL, so more threads overlap only Zenoh I/O; beyond 2 they mostly add thread
+    switches (measured: ~30% more CPU per request at 4)."""
+    cartesian_workers: Annotated[int, Field(ge=1, le=64)] = 1
+    """Threads serving cartesian requests; separate, so a slow one never delays semantic ones."""
+    queue_limit: Annotated[int, Field(ge=1)] = 1024
+    """Requests waiting per lane; beyond it a request is answered ``unavailable`` (overloaded)."""
+    max_payload_bytes: Annotated[int, Field(ge=1024)] = DEFAULT_MAX_PAYLOAD
+    default_timeout_s: Annotated[float, Field(gt=0)] = 30.0
+    """Deadline of a request without ``timeout_s``, counted from its arrival."""
+    max_timeout_s: Annotated[float, Field(gt=0)] = 600.0
+    """Upper bound on a request's ``timeout_s``."""
+    reload: bool = True
+    """Watch the database file and reload it when it changes."""
+    reload_interval_s: Annotated[float, Field(gt=0)] = 0.5
+    shutdown_grace_s: Annotated[float, Field(ge=0)] = 5.0
+    """On shutdown, how long requests in flight and queued may still run."""
+    execute_timeout_s: Annotated[float, Field(gt=0)] = 5.0
+    """How long the forwarded ``PREFIX/execution/run`` query waits for executors' answers."""
+
+    @property
+    def db_path(self) -> Path:
+        return Path(self.db)

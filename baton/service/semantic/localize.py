@@ -1,0 +1,151 @@
+"""Cartesian -> semantic conversion of a free object's pose (paper Sec. IV-B).
+
+1. the workspaces containing the pose (polygon, closed, and height band);
+2. the non-movable end-effectors reaching those workspaces (a free object rests on one);
+3. the grasp of that end-effector whose resting pose equals the pose up to a rotation
+   about the surface normal and a translation in the surface plane.
+
+Surface frame convention: the surface of a non-movable end-effector in workspace w is the
+plane ``z = z_min`` of w's height band, normal +z (world up). A resting pose matches when
+the world's up direction seen in the object frame agrees (``angle_tolerance``) and the
+object's height above the surface agrees (``height_tolerance``). Ties go to the workspace
+the point lies deepest in, then the smallest orientation error, then database order.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from baton.schemas.common import Pose, State
+from baton.schemas.database import Database, WorkspaceRecord
+from baton.schemas.errors import NoMatchingGrasp, PoseOutsideWorkspaces, UnknownObject
+
+
+@dataclass(frozen=True)
+class Tolerances:
+    angle: float = 0.15
+    """Radians between the pose's and the resting pose's up directions."""
+    height: float = 0.03
+    """Metres between the pose's height above the surface and the resting height."""
+    border: float = 1e-6
+    """Metres: points this close outside a polygon count as on its border."""
+
+
+def up_in_object_frame(quaternion_wxyz: tuple[float, float, float, float]) -> np.ndarray:
+    """World +z expressed in the object frame: the third row of R_world_object."""
+    w, x, y, z = quaternion_wxyz
+    return np.array([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)])
+
+
+def signed_depth(polygon: list[tuple[float, float]], x: float, y: float) -> float:
+    """Distance from (x, y) to the polygon boundary, positive inside, negative outside."""
+    inside = False
+    best = math.inf
+    n = len(polygon)
+    for i in range(n):
+        (x1, y1), (x2, y2) = polygon[i], polygon[(i + 1) % n]
+        if (y1 > y) != (y2 > y):
+            cross = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
+            if x < cross:
+                inside = not inside
+        dx, dy = x2 - x1, y2 - y1
+        seg = dx * dx + dy * dy
+        t = 0.0 if seg == 0 else max(0.0, min(1.0, ((x - x1) * dx + (y - y1) * dy) / seg))
+        best = min(best, math.hypot(x - (x1 + t * dx), y - (y1 + t * dy)))
+    return best if inside else -best
+
+
+def containing_workspaces(
+    db: Database, pose: Pose, tol: Tolerances = Tolerances()
+) -> list[tuple[WorkspaceRecord, float]]:
+    """Workspaces whose region contains the pose's position, deepest first."""
+    x, y, z = pose.position
+    found = []
+    for ws in db.workspaces:
+        if ws.polygon is None or ws.z is None:
+            continue
+        depth = signed_depth(ws.polygon, x, y)
+        if depth >= -tol.border and ws.z[0] - tol.border <= z <= ws.z[1] + tol.border:
+            found.append((ws, depth))
+    found.sort(key=lambda item: -item[1])
+    return found
+
+
+def _outside_message(db: Database, pose: Pose) -> str:
+    x, y, z = pose.position
+    geometric = [w for w in db.workspaces if w.polygon is not None and w.z is not None]
+    if not geometric:
+        return (
+            f"pose at ({x:.3f}, {y:.3f}, {z:.3f}) cannot be localised: no workspace of database "
+            f"{db.name!r} has geometry (polygon and z); give the state instead"
+        )
+    ranked = []
+    for ws in geometric:
+        assert ws.polygon is not None and ws.z is not None
+        depth = signed_depth(ws.polygon, x, y)
+        dz = max(ws.z[0] - z, z - ws.z[1], 0.0)
+        ranked.append((math.hypot(max(-depth, 0.0), dz), ws))
+    ranked.sort(key=lambda item: item[0])
+    closest = ", ".join(
+        f"{ws.id} ({dist:.3f} m away, z in [{ws.z[0]:.3f}, {ws.z[1]:.3f}])"  # type: ignore[index]
+        for dist, ws in ranked[:3]
+    )
+    return f"pose at ({x:.3f}, {y:.3f}, {z:.3f}) lies in no workspace; closest: {closest}"
+
+
+def localize(db: Database, object_id: str, pose: Pose, tol: Tolerances = Tolerances()) -> State:
+    """The semantic state of a free object at ``pose`` (world frame)."""
+    if object_id not in {o.id for o in db.objects}:
+        known = ", ".join(o.id for o in db.objects)
+        raise UnknownObject(f"object {object_id!r} is not in database {db.name!r}; known: {known}")
+    workspaces = containing_workspaces(db, pose, tol)
+    if not workspaces:
+        raise PoseOutsideWorkspaces(_outside_message(db, pose))
+
+    surfaces = {e.id: e for e in db.end_effectors if not e.movable}
+    up = up_in_object_frame(pose.quaternion_wxyz)
+    candidates: list[tuple[float, float, float, int, State]] = []
+    near_misses: list[tuple[float, float, str]] = []
+    order = 0
+    for ws, depth in workspaces:
+        assert ws.z is not None
+        height = pose.position[2] - ws.z[0]
+        for g in db.grasps:
+            ee = surfaces.get(g.end_effector)
+            if g.object != object_id or ee is None or ws.id not in ee.workspaces:
+                continue
+            order += 1
+            if g.object_in_end_effector is None:
+                near_misses.append((math.inf, math.inf, f"{g.id} on {ee.id} (no resting pose)"))
+                continue
+            rest = g.object_in_end_effector
+            rest_up = up_in_object_frame(rest.quaternion_wxyz)
+            angle = float(np.arccos(np.clip(up @ rest_up, -1.0, 1.0)))
+            dh = abs(height - rest.position[2])
+            state = State(end_effector=ee.id, grasp=g.id, workspace=ws.id)
+            if angle <= tol.angle and dh <= tol.height:
+                candidates.append((-depth, angle, dh, order, state))
+            else:
+                near_misses.append((angle, dh, f"{g.id} on {ee.id} in {ws.id}"))
+    if candidates:
+        candidates.sort(key=lambda c: c[:4])
+        return candidates[0][4]
+
+    in_ws = ", ".join(ws.id for ws, _ in workspaces)
+    if not near_misses:
+        raise NoMatchingGrasp(
+            f"pose of {object_id!r} lies in workspace(s) {in_ws}, but no non-movable end-effector "
+            f"there has a grasp of {object_id!r} (a free object must rest on a surface)"
+        )
+    near_misses.sort()
+    closest = "; ".join(
+        f"{name}: up-direction error {a:.3f} rad, height error {h:.3f} m"
+        for a, h, name in near_misses[:3]
+    )
+    raise NoMatchingGrasp(
+        f"pose of {object_id!r} in workspace(s) {in_ws} matches no resting grasp within "
+        f"{tol.angle:.3f} rad and {tol.height:.3f} m; closest: {closest}"
+    )

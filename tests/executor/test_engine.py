@@ -1,0 +1,303 @@
+"""The executor engine on the gantry world: real MuJoCo physics, hand-made plans."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+from baton.executor.geometry import pose_error
+from baton.schemas.cartesian import JointTrajectory
+from baton.schemas.execution import ExecuteRequest, FailureInjection
+from baton.schemas.wire import PlanReply
+from tests.executor import gantry
+
+RUN_TIMEOUT = 60.0
+
+
+def _target(plan):
+    return plan.cartesian.object_poses[-1]
+
+
+def _run(ex, plan, **kw):
+    ack = ex.submit(ExecuteRequest(object="cylinder", plan=plan, target_pose=_target(plan), **kw))
+    assert ack.ok, ack.message
+    assert ex.wait_idle(RUN_TIMEOUT)
+    return ack
+
+
+def test_pick_and_place_reaches_the_target(sim, recorder, make_executor):
+    ex = make_executor()
+    plan = gantry.pick_place_plan()
+    _run(ex, plan)
+    n = len(plan.cartesian.steps)
+    assert recorder.kinds() == ["plan_accepted"] + ["step_started", "step_done"] * n + ["plan_done"]
+    err = pose_error(sim.object_pose("cylinder"), _target(plan), "cylinder")
+    assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
+    assert sim.touching("cylinder") == {"table"}
+    done = recorder.of("plan_done")[0]
+    assert done.object_pose is not None
+    assert done.sim_time > 5.0  # the trajectories' duration, simulated
+
+
+def test_handoff_leaves_only_the_receiver_touching(sim, recorder, make_executor):
+    plan = gantry.handoff_plan()
+    steps = plan.cartesian.steps
+    retreat = next(
+        k for k, s in enumerate(steps) if s.kind == "retreat" and s.holder == "left_hand"
+    )
+    seen = {}
+
+    def after_step(event, sim_):
+        if event.step_index == retreat:
+            seen["geoms"] = sim_.contacts_of("cylinder")
+            seen["z"] = sim_.object_pose("cylinder").position[2]
+
+    recorder.hooks["step_done"] = after_step
+    _run(make_executor(), plan)
+    assert recorder.kinds()[-1] == "plan_done"
+    left = sim.rig.hands["left_hand"]
+    right = sim.rig.hands["right_hand"]
+    assert seen["geoms"], "nothing holds the object after the handoff"
+    assert seen["geoms"] <= left.finger_geoms, sim.geom_names(seen["geoms"])
+    assert not seen["geoms"] & right.geoms
+    assert seen["z"] > gantry.TABLE_Z + 0.2  # in the air, held by the left hand alone
+    err = pose_error(sim.object_pose("cylinder"), _target(plan), "cylinder")
+    assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
+
+
+def test_a_mismatched_object_pose_is_rejected_and_nothing_moves(sim, recorder, make_executor):
+    ex = make_executor()
+    plan = gantry.pick_place_plan(start=gantry.START + np.array([0.0, 0.08, 0.0]))
+    qpos, t = sim.data.qpos.copy(), sim.time
+    ack = ex.submit(ExecuteRequest(object="cylinder", plan=plan))
+    assert not ack.ok and ack.reason == "mismatch"
+    assert "cylinder" in ack.message and "8.0 cm" in ack.message
+    assert recorder.kinds() == ["plan_rejected"]
+    assert recorder.events[0].reason == "mismatch"
+    assert sim.time == t and np.array_equal(sim.data.qpos, qpos)
+
+
+def test_mismatched_initial_joints_are_rejected(sim, recorder, make_executor):
+    import mujoco
+
+    ex = make_executor()
+    adr = sim.rig.qpos_of_joint["right_z"]
+    sim.data.qpos[adr] += 0.2  # the robot is not where the plan starts
+    mujoco.mj_forward(sim.model, sim.data)
+    sim.hold_current()
+    sim.run(0.1)
+    ack = ex.submit(ExecuteRequest(object="cylinder", plan=gantry.pick_place_plan()))
+    assert not ack.ok and ack.reason == "mismatch" and "right_z" in ack.message
+
+
+def _with_step(plan, k, **update):
+    cart = plan.cartesian
+    steps = list(cart.steps)
+    steps[k] = steps[k].model_copy(update=update)
+    return plan.model_copy(update={"cartesian": cart.model_copy(update={"steps": steps})})
+
+
+@pytest.mark.parametrize(
+    "breaking, expected",
+    [
+        ("unknown_joint", "not arm joints"),
+        ("jump", "jump"),
+        ("unknown_hand", "not a hand"),
+        ("no_cartesian", "no cartesian part"),
+        ("other_scene", "scene 'vito'"),
+        ("unknown_object", "object 'cube'"),
+    ],
+)
+def test_malformed_plans_are_rejected(sim, recorder, make_executor, breaking, expected):
+    ex = make_executor()
+    plan = gantry.pick_place_plan()
+    obj = "cylinder"
+    traj = plan.cartesian.steps[1].trajectory
+    if breaking == "unknown_joint":
+        plan = _with_step(
+            plan,
+            1,
+            trajectory=traj.model_copy(update={"joint_names": ["right_x", "elbow", "right_z"]}),
+        )
+    elif breaking == "jump":
+        rows = [[p[0], p[1] + 0.3, p[2]] for p in traj.positions]
+        plan = _with_step(
+            plan,
+            1,
+            trajectory=JointTrajectory(
+                joint_names=traj.joint_names, times=traj.times, positions=rows
+            ),
+        )
+    elif breaking == "unknown_hand":
+        step = plan.cartesian.steps[2]
+        plan = _with_step(plan, 2, hand=[step.hand[0].model_copy(update={"end_effector": "tail"})])
+    elif breaking == "no_cartesian":
+        plan = plan.model_copy(update={"cartesian": None})
+    elif breaking == "other_scene":
+        plan = plan.model_copy(
+            update={"cartesian": plan.cartesian.model_copy(update={"scene": "vito"})}
+        )
+    elif breaking == "unknown_object":
+        obj = "cube"
+    qpos = sim.data.qpos.copy()
+    ack = ex.submit(ExecuteRequest(object=obj, plan=plan))
+    assert not ack.ok and ack.reason == "invalid"
+    assert expected in ack.message, ack.message
+    assert recorder.kinds() == ["plan_rejected"]
+    assert np.array_equal(sim.data.qpos, qpos)
+    # and the executor still works afterwards
+    _run(ex, gantry.pick_place_plan())
+    assert recorder.kinds()[-1] == "plan_done"
+
+
+def test_a_second_plan_is_refused_while_one_runs(make_executor):
+    ex = make_executor(speed=2.0)  # paced, so the first one is surely still running
+    first = ex.submit(ExecuteRequest(object="cylinder", plan=gantry.pick_place_plan()))
+    assert first.ok
+    second = ex.submit(ExecuteRequest(object="cylinder", plan=gantry.pick_place_plan()))
+    assert not second.ok and second.reason == "busy" and first.plan_id in second.message
+    ex.stop()
+    assert ex.wait_idle(10)
+
+
+def test_stop_halts_the_arms(sim, recorder, make_executor):
+    ex = make_executor(speed=1.0)
+    ex.submit(ExecuteRequest(object="cylinder", plan=gantry.pick_place_plan()))
+    time.sleep(0.5)
+    ack = ex.stop()
+    assert ack.ok
+    assert ex.wait_idle(5)
+    assert recorder.kinds()[-1] == "stopped"
+    assert recorder.events[-1].reason == "stopped"
+    assert sim.time < 2.0  # stopped within the first steps, not run to the end
+    held = sim.data.qpos[sim.rig.arm_qpos].copy()
+    sim.run(1.0)
+    assert np.allclose(sim.data.qpos[sim.rig.arm_qpos], held, atol=2e-3)
+
+
+def test_a_push_is_detected_and_the_plan_replanned_from_the_observed_pose(
+    sim, recorder, make_executor
+):
+    ex = make_executor()
+    plan = gantry.pick_place_plan()
+    ex.inject(
+        FailureInjection(
+            step_kind="close",
+            at_fraction=0.0,
+            force=(4.0, 0.0, 0.0),
+            point=(0, 0, -0.1),
+            duration_s=0.1,
+        )
+    )
+    _run(ex, plan)
+    kinds = recorder.kinds()
+    failed = recorder.of("step_failed")
+    assert len(failed) == 1 and failed[0].step_kind == "close"
+    assert failed[0].reason in ("dropped", "slipped")
+    requested = recorder.of("replan_requested")[0]
+    assert requested.attempt == 1
+    pushed = requested.object_pose.position
+    assert abs(pushed[0] - gantry.START[0]) > 0.02  # replanned from where it really is
+    assert kinds.index("replanned") > kinds.index("replan_requested") > kinds.index("step_failed")
+    assert kinds[-1] == "plan_done" and recorder.events[-1].attempt == 1
+    err = pose_error(sim.object_pose("cylinder"), _target(plan), "cylinder")
+    assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
+
+
+def test_the_executor_gives_up_after_max_replans(sim, recorder, make_executor):
+    ex = make_executor(max_replans=0)
+    ex.inject(
+        FailureInjection(
+            step_kind="close",
+            at_fraction=0.0,
+            force=(4.0, 0.0, 0.0),
+            point=(0, 0, -0.1),
+            duration_s=0.1,
+        )
+    )
+    _run(ex, gantry.pick_place_plan())
+    last = recorder.events[-1]
+    assert last.kind == "plan_failed" and last.reason == "gave_up"
+    assert "close" in last.message or "slipped" in last.message or "dropped" in last.message
+    assert "replan_requested" not in recorder.kinds()
+
+
+def test_a_failed_replan_ends_the_plan_with_the_planners_reason(sim, recorder, make_executor):
+    from baton.schemas.wire import ErrorInfo
+
+    def refuse(request):
+        return PlanReply(ok=False, error=ErrorInfo(code="no_plan", message="nothing connects"))
+
+    ex = make_executor(replanner=refuse)
+    ex.inject(
+        FailureInjection(
+            step_kind="close",
+            at_fraction=0.0,
+            force=(4.0, 0.0, 0.0),
+            point=(0, 0, -0.1),
+            duration_s=0.1,
+        )
+    )
+    _run(ex, gantry.pick_place_plan())
+    last = recorder.events[-1]
+    assert last.kind == "plan_failed" and last.reason == "planner"
+    assert "no_plan" in last.message
+
+
+def test_a_physics_blow_up_is_a_typed_failure_not_a_crash(sim, recorder, make_executor):
+    def corrupt(event, sim_):
+        if event.step_index == 1:
+            sim_.data.qvel[:] = np.nan
+
+    recorder.hooks["step_started"] = corrupt
+    ex = make_executor(max_replans=0)
+    _run(ex, gantry.pick_place_plan())
+    kinds = recorder.kinds()
+    assert "error" in kinds
+    err = recorder.of("error")[0]
+    assert err.reason == "physics" and err.step_index == 1
+    assert recorder.events[-1].kind == "plan_failed"
+    assert np.all(np.isfinite(sim.data.qpos))  # the last good state was restored
+    # the executor is usable again
+    sim.reset()
+    recorder.hooks.clear()
+    _run(ex, gantry.pick_place_plan())
+    assert recorder.events[-1].kind == "plan_done"
+
+
+def test_a_hand_that_does_not_let_go_is_not_released(sim, recorder, make_executor):
+    plan = gantry.pick_place_plan()
+    k_open = next(k for k, s in enumerate(plan.cartesian.steps) if s.kind == "open")
+    stuck = _with_step(
+        plan,
+        k_open,
+        hand=[plan.cartesian.steps[k_open].hand[0].model_copy(update={"closure": 1.0})],
+    )
+    _run(make_executor(max_replans=0), stuck)
+    failed = recorder.of("step_failed")
+    assert len(failed) == 1 and failed[0].step_kind == "open"
+    assert failed[0].reason == "not_released" and "right_hand" in failed[0].message
+    assert set(failed[0].object_contacts) & {"right_pad_a", "right_pad_b"}
+
+
+def test_the_next_plan_is_accepted_as_soon_as_the_last_event_is_out(sim, recorder, make_executor):
+    import threading
+
+    ex = make_executor()
+    finished = threading.Event()
+    recorder.hooks["plan_done"] = lambda event, sim_: finished.set()
+    plan = gantry.pick_place_plan()
+    assert ex.submit(ExecuteRequest(object="cylinder", plan=plan)).ok
+    assert finished.wait(RUN_TIMEOUT)
+    # the object is now at the first plan's target: plan from there, submitted at once
+    second = gantry.pick_place_plan(
+        start=np.array(plan.cartesian.object_poses[-1].position), target=gantry.START
+    )
+    ack = ex.submit(ExecuteRequest(object="cylinder", plan=second))
+    assert ack.reason != "busy", ack.message
+    assert ack.ok, ack.message
+    assert ex.wait_idle(RUN_TIMEOUT)
+    assert recorder.kinds().count("plan_done") == 2

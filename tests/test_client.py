@@ -1,0 +1,115 @@
+"""PlannerClient against real planner nodes on loopback: no planner, replicas, fail-over."""
+
+from __future__ import annotations
+
+import collections
+import threading
+import time
+
+import pytest
+import zenoh
+
+from baton.client import PlannerClient
+from baton.schemas.common import State
+from baton.schemas.errors import Unavailable
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.zenoh_config import loopback_config
+from tests.conftest import DATABASES
+from tests.zenoh_util import endpoint, free_port, node_on_port
+
+FIG4 = DATABASES / "paper_fig4.yaml"
+REQUEST = PlanRequest(
+    object="cylinder",
+    start=Endpoint(state=State(end_effector="e1", grasp="g3", workspace="w3")),
+    target=Endpoint(state=State(end_effector="e1", grasp="g1", workspace="w1")),
+)
+
+
+def test_no_planner_is_a_clear_unavailable_error_within_the_timeout():
+    port = free_port()
+    # a live Zenoh peer without any planner
+    with zenoh.open(loopback_config(listen=[endpoint(port)])):
+        with PlannerClient.open(loopback_config(connect=[endpoint(port)])) as client:
+            for call in (
+                lambda: client.plan(REQUEST, timeout=0.8),
+                lambda: client.info(timeout=0.8),
+                lambda: client.wait_for_planner(0.8),
+            ):
+                started = time.monotonic()
+                with pytest.raises(Unavailable, match="no planner answered on prefix 'baton'"):
+                    call()
+                assert 0.7 < time.monotonic() - started < 2.0
+
+
+def test_a_planner_appearing_during_the_wait_answers_the_request():
+    port = free_port()
+    with zenoh.open(loopback_config(listen=[endpoint(port)], mode="router")):
+        client = PlannerClient.open(loopback_config(connect=[endpoint(port)]))
+        with client:
+            result: list = []
+            waiter = threading.Thread(
+                target=lambda: result.append(client.plan(REQUEST, timeout=10))
+            )
+            waiter.start()
+            time.sleep(0.5)
+            with node_on_port(FIG4, connect=[endpoint(port)]) as (node, _):
+                waiter.join(10)
+            assert result and result[0].ok and result[0].planner_id == node.planner_id
+
+
+def test_replicas_share_the_load_and_a_stopped_one_is_skipped(make_client):
+    router = free_port()
+    with zenoh.open(loopback_config(listen=[endpoint(router)], mode="router")):
+        with (
+            node_on_port(FIG4, connect=[endpoint(router)], planner_id="alpha") as (a, _),
+            node_on_port(FIG4, connect=[endpoint(router)], planner_id="beta") as (b, _),
+        ):
+            client = make_client(endpoint(router))
+            end = time.monotonic() + 5
+            while len(client.planners()) < 2 and time.monotonic() < end:
+                time.sleep(0.02)
+            assert sorted(client.planners()) == ["alpha", "beta"]
+            served = collections.Counter(
+                client.plan(REQUEST, timeout=5).planner_id for _ in range(40)
+            )
+            assert served["alpha"] >= 10 and served["beta"] >= 10, served
+            assert sorted(i.planner_id for i in client.infos(timeout=1)) == ["alpha", "beta"]
+            a.stop()
+            replies = [client.plan(REQUEST, timeout=5) for _ in range(20)]
+            assert all(r.ok for r in replies)
+            assert {r.planner_id for r in replies} == {"beta"}
+            assert client.planners() == ["beta"]
+
+
+def test_two_prefixes_are_independent(make_client):
+    router = free_port()
+    with zenoh.open(loopback_config(listen=[endpoint(router)], mode="router")):
+        with (
+            node_on_port(FIG4, connect=[endpoint(router)], prefix="cell1/baton", planner_id="one"),
+            node_on_port(FIG4, connect=[endpoint(router)], prefix="cell2/baton", planner_id="two"),
+        ):
+            c1 = make_client(endpoint(router), prefix="cell1/baton")
+            c2 = make_client(endpoint(router), prefix="cell2/baton")
+            assert c1.wait_for_planner(5) == ["one"] and c2.wait_for_planner(5) == ["two"]
+            assert {c1.plan(REQUEST).planner_id for _ in range(5)} == {"one"}
+            assert {c2.plan(REQUEST).planner_id for _ in range(5)} == {"two"}
+            c3 = make_client(endpoint(router), prefix="cell3/baton")
+            with pytest.raises(Unavailable):
+                c3.plan(REQUEST, timeout=0.5)
+
+
+def test_plans_iterates_over_published_plans(make_client):
+    with node_on_port(FIG4) as (node, connect):
+        client = make_client(connect)
+        client.wait_for_planner(5)
+        watcher = make_client(connect)
+        seen: list = []
+        reader = threading.Thread(target=lambda: seen.extend(watcher.plans(timeout=1.5)))
+        reader.start()
+        time.sleep(0.5)  # the subscription reaches the planner
+        ids = [f"p{i}" for i in range(5)]
+        for rid in ids:
+            assert client.plan(REQUEST.model_copy(update={"request_id": rid})).ok
+        reader.join(10)
+    assert [p.request_id for p in seen] == ids
+    assert all(p.planner_id == node.planner_id and p.plan.cost == 8.0 for p in seen)

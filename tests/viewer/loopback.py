@@ -1,0 +1,32 @@
+"""Waiting on Zenoh in the viewer tests (sessions and ports: ``tests/zenoh_util``)."""
+
+from __future__ import annotations
+
+import time
+
+import zenoh
+
+from baton.zenoh_config import loopback_config as config
+from tests.zenoh_util import endpoint, free_port
+
+__all__ = ["config", "endpoint", "free_port", "wait_for_token", "wait_until"]
+
+
+def wait_for_token(session: zenoh.Session, key_expr: str, timeout_s: float = 10.0) -> str:
+    """Wait until a liveliness token matching ``key_expr`` is visible; returns its key."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        for reply in session.liveliness().get(key_expr, timeout=1.0):
+            if reply.ok is not None:
+                return str(reply.ok.key_expr)
+        time.sleep(0.05)
+    raise TimeoutError(f"no liveliness token on {key_expr} within {timeout_s} s")
+
+
+def wait_until(predicate, timeout_s: float = 10.0, what: str = "condition") -> None:  # type: ignore[no-untyped-def]
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        if predicate():
+            return
+        time.sleep(0.02)
+    raise TimeoutError(f"{what} not reached within {timeout_s} s")
