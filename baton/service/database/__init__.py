@@ -8,7 +8,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from baton.databases import resolve_database_path
+from baton.databases import resolve_database_path, shipped_databases
 from baton.schemas.database import Database
 from baton.schemas.errors import DatabaseError
 from baton.service.database.canonical import canonical, content_version
@@ -51,6 +51,11 @@ def read_database(path: Path | str) -> Database:
     """The database at ``path``, SQLite (``.db``/``.sqlite``) or YAML (``.yaml``/``.yml``);
     a bare name such as ``paper_fig4`` that is no file here is a shipped database."""
     path = resolve_database_path(path)
+    if not path.suffix and len(path.parts) == 1 and not path.exists():
+        raise DatabaseError(
+            f"{path}: no such database file, and no shipped database of that name "
+            f"(shipped: {', '.join(shipped_databases())})"
+        )
     suffix = path.suffix.lower()
     if suffix in SQLITE_SUFFIXES:
         return read_sqlite(path)

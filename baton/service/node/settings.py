@@ -6,11 +6,24 @@ import re
 from pathlib import Path
 from typing import Annotated
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, FilePath
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+
+from baton.databases import resolve_database_path, shipped_databases
 
 _PLANNER_ID = re.compile(r"^[A-Za-z0-9_.\-]{1,64}$")
 
 DEFAULT_MAX_PAYLOAD = 256 * 1024
+
+
+def _database_file(value: Path) -> Path:
+    """A database file: the path itself, or the shipped database of that bare name."""
+    path = resolve_database_path(value)
+    if not path.is_file():
+        raise ValueError(
+            f"{value} is no database file and no shipped database "
+            f"(shipped: {', '.join(shipped_databases())})"
+        )
+    return path
 
 
 def _planner_id(value: str) -> str:
@@ -37,7 +50,7 @@ class NodeSettings(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    db: FilePath
+    db: Annotated[Path, AfterValidator(_database_file)]
     """The grasp database: SQLite (``.db``) or YAML (compiled in memory). Reloaded on change."""
     scene: str | None = None
     """Scene for cartesian planning (``baton/scenes/<scene>``); unset: the planner's default."""
