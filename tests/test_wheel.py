@@ -15,6 +15,8 @@ ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.slow
 
+STATES = ("--start", "e1:g3:w3", "--target", "e1:g1:w1")
+
 
 def _run(argv: list[str], cwd: Path, timeout: float = 600) -> subprocess.CompletedProcess[str]:
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
@@ -60,8 +62,7 @@ def test_shipped_database_checks_and_plans_by_name(installed: Path, elsewhere: P
     baton = str(installed / "baton")
     assert "paper_fig4: ok" in _ok(_run([baton, "db", "check", "paper_fig4"], elsewhere))
     plan = _run(
-        [baton, "plan", "--db", "paper_fig4", "--object", "cylinder"]
-        + ["--start", "e1:g3:w3", "--target", "e1:g1:w1", "--json"],
+        [baton, "plan", "--db", "paper_fig4", "--object", "cylinder", *STATES, "--json"],
         elsewhere,
     )
     assert '"ok":true' in _ok(plan).replace(" ", "")
