@@ -1,0 +1,134 @@
+"""Boolean validity of configurations through MuJoCo's own collision pipeline.
+
+The motion planner asks one question thousands of times per plan: does any checked pair of
+geoms come closer than the margin at this configuration? MuJoCo answers it in C:
+``mj_kinematics`` then ``mj_collision`` on a private ``MjData`` of a copy of the scene's
+model whose geom margins are the checker's margin, so a contact exists exactly for the pairs
+closer than the margin; the contacts are then filtered by the query's allowed-collision
+matrix. Objects that a query places (free at a world pose, or held by a hand and moving with
+its site) get their free-joint poses written after a first kinematics pass and before a
+second one (``mj_kinematics`` costs about 1.5 us), so MuJoCo's broad phase sees them where
+they are.
+
+Measured side by side with the python-fcl check (``tests/benchmarks/bench_collision.py``):
+about 15 us per configuration against 70-100 us, and closer to the exact distance: FCL's
+fast check inflates each primitive by half the margin, which makes box corners reach
+further than the margin, so it rejects some configurations whose true clearance is just
+above the margin; MuJoCo's margin is a true distance. Distances and reports (``check``)
+stay with FCL, which computes them exactly.
+
+Not thread-safe: one instance per query and thread, like the query itself.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+__all__ = ["MujocoValidity", "PlacedObject"]
+
+
+@dataclass(frozen=True)
+class PlacedObject:
+    """An object (a body with a free joint) and where the query puts it.
+
+    ``T_object`` is the pose of the object's body frame in the world (``site_id`` None) or in
+    the frame of the site ``site_id`` of the hand that holds it, as a 4x4 matrix;
+    ``qpos_adr`` the address of its free joint in ``qpos``.
+    """
+
+    geom_ids: tuple[int, ...]
+    qpos_adr: int
+    T_object: np.ndarray
+    site_id: int | None = None
+
+
+class MujocoValidity:
+    """``is_valid(q)``: no checked geom pair closer than ``margin`` at ``q``."""
+
+    def __init__(
+        self,
+        model: mujoco.MjModel,
+        base_qpos: np.ndarray,
+        moving_qpos: np.ndarray,
+        checked_pairs: Sequence[tuple[int, int]],
+        margin: float,
+        objects: Sequence[PlacedObject] = (),
+    ) -> None:
+        if margin < 0.0:
+            raise ValueError(f"margin must be >= 0, got {margin}")
+        self._model = model.__copy__()
+        self._model.geom_margin[:] = margin
+        self._model.geom_gap[:] = 0.0
+        self._data = mujoco.MjData(self._model)
+        base = np.asarray(base_qpos, dtype=float)
+        if base.shape != (model.nq,):
+            raise ValueError(f"qpos has shape {base.shape}, expected ({model.nq},)")
+        self._data.qpos[:] = base
+        self._moving = np.asarray(moving_qpos, dtype=int)
+        self._margin = float(margin)
+        n = model.ngeom
+        self._checked = np.zeros((n, n), dtype=bool)
+        for a, b in checked_pairs:
+            self._checked[a, b] = self._checked[b, a] = True
+        self._objects = tuple(objects)
+        self._quat = np.zeros(4)
+        # geoms of objects the query does not place never count
+        placed = {g for obj in self._objects for g in obj.geom_ids}
+        body_of = model.geom_bodyid
+        free_bodies = {
+            int(model.jnt_bodyid[j])
+            for j in range(model.njnt)
+            if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
+        }
+        for g in range(n):
+            if int(body_of[g]) in free_bodies and g not in placed:
+                self._checked[g, :] = self._checked[:, g] = False
+
+    def _place_objects(self) -> bool:
+        """Write the placed objects' free-joint poses; True when one moved."""
+        data = self._data
+        moved = False
+        for obj in self._objects:
+            if obj.site_id is None:
+                T_world_object = obj.T_object
+            else:
+                T_world_site = np.eye(4)
+                T_world_site[:3, :3] = data.site_xmat[obj.site_id].reshape(3, 3)
+                T_world_site[:3, 3] = data.site_xpos[obj.site_id]
+                T_world_object = T_world_site @ obj.T_object
+            adr = obj.qpos_adr
+            data.qpos[adr : adr + 3] = T_world_object[:3, 3]
+            mujoco.mju_mat2Quat(self._quat, T_world_object[:3, :3].ravel())
+            data.qpos[adr + 3 : adr + 7] = self._quat
+            moved = True
+        return moved
+
+    def is_valid(self, q: np.ndarray) -> bool:
+        """``q``: a full ``qpos`` or the values of the moving joints, in order."""
+        q = np.asarray(q, dtype=float)
+        data = self._data
+        if q.shape == (self._model.nq,):
+            data.qpos[self._moving] = q[self._moving]
+        elif q.shape == (len(self._moving),):
+            data.qpos[self._moving] = q
+        else:
+            raise ValueError(
+                f"configuration has shape {q.shape}; give a full qpos ({self._model.nq},) or "
+                f"the {len(self._moving)} moving joints"
+            )
+        mujoco.mj_kinematics(self._model, data)
+        if self._place_objects():  # a second pass puts the objects' geoms (and bounds) there
+            mujoco.mj_kinematics(self._model, data)
+        mujoco.mj_collision(self._model, data)
+        n = data.ncon
+        if n == 0:
+            return True
+        contact = data.contact
+        hit = self._checked[contact.geom1[:n], contact.geom2[:n]] & (
+            contact.dist[:n] < self._margin
+        )
+        return not bool(hit.any())
