@@ -25,25 +25,28 @@ from typing import Any
 import numpy as np
 import zenoh
 
+from baton.cli.progress import progress
 from baton.cli.render import render_reply
 from baton.demo.experiments import Experiment, default_database, paper_experiments, random_pair
-from baton.demo.runner import (
-    SUCCESS_ORIENTATION_RAD,
-    SUCCESS_POSITION_M,
-    ExperimentClient,
-    ExperimentResult,
-)
+from baton.demo.runner import ExperimentClient, ExperimentResult
+from baton.demo.summary import summarize, summary_lines
 from baton.executor.node import ExecutorNode
 from baton.executor.scene import load_simulation
 from baton.executor.settings import ExecutorSettings
 from baton.schemas.common import Pose
 from baton.schemas.database import Database
+from baton.schemas.errors import BatonError
+from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.database import load_database
 from baton.service.node import NodeSettings, PlannerNode
+from baton.service.node.reload import PlannerFactory
+from baton.service.planner import Planner
 from baton.zenoh_config import loopback_config
 
 SCENE = "vito"
 PREFIX = "baton"
+MAX_DRAWS_PER_TRIAL = 5
+"""``--trials N`` gives up after drawing 5 N pairs without N that have a semantic path."""
 
 
 def _free_port() -> int:
@@ -77,7 +80,11 @@ def _viewer(session: zenoh.Session, args: argparse.Namespace, db: Database) -> I
 
 @contextlib.contextmanager
 def demo_cell(
-    args: argparse.Namespace, db_path: Path, db: Database
+    args: argparse.Namespace,
+    db_path: Path,
+    db: Database,
+    *,
+    planner_factory: PlannerFactory | None = None,
 ) -> Iterator[tuple[ExperimentClient, str | None]]:
     """Planner, executor and client sessions, peers on loopback; all closed on exit."""
     p_port, e_port = _free_port(), _free_port()
@@ -100,7 +107,7 @@ def demo_cell(
     )
     with contextlib.ExitStack() as stack:
         ps = stack.enter_context(zenoh.open(loopback_config(listen=[_endpoint(p_port)])))
-        planner = PlannerNode(ps, node_settings)
+        planner = PlannerNode(ps, node_settings, planner_factory=planner_factory)
         planner.start()
         stack.callback(planner.stop)
         es = stack.enter_context(
@@ -164,7 +171,7 @@ def _print_result(r: ExperimentResult) -> None:
                 f"{s['status']}{why} at t={s['sim_time']:.2f} s"
             )
     rtf = r.real_time_factor
-    if r.feasible:
+    if r.planned:
         print(
             f"planning {r.planning_s:.2f} s; execution {r.execution_sim_s:.2f} s simulated in "
             f"{r.execution_wall_s:.2f} s wall"
@@ -184,57 +191,79 @@ def _print_result(r: ExperimentResult) -> None:
     print()
 
 
-def _summary(results: list[ExperimentResult], *, trials: bool) -> dict[str, Any]:
-    """Random trials count only the pairs the planner found feasible; chosen experiments
-    (the paper's, or ``--start-pose/--target-pose``) count whether planned or not."""
-    counted = [r for r in results if r.feasible or not trials]
-    feasible = [r for r in results if r.feasible]
-    ok = [r for r in counted if r.success]
-    errs = [r.position_error_m for r in ok if r.position_error_m is not None]
-    angs = [r.orientation_error_rad for r in ok if r.orientation_error_rad is not None]
-    sim = sum(r.execution_sim_s for r in feasible)
-    wall = sum(r.execution_wall_s for r in feasible)
-    return {
-        "experiments": len(results),
-        "feasible": len(feasible),
-        "counted": len(counted),
-        "succeeded": len(ok),
-        "success_rate": len(ok) / len(counted) if counted else 0.0,
-        "position_error_m_median": float(np.median(errs)) if errs else None,
-        "position_error_m_max": float(max(errs)) if errs else None,
-        "orientation_error_rad_median": float(np.median(angs)) if angs else None,
-        "orientation_error_rad_max": float(max(angs)) if angs else None,
-        "planning_s_median": float(np.median([r.planning_s for r in feasible]))
-        if feasible
-        else None,
-        "execution_sim_s_total": sim,
-        "execution_wall_s_total": wall,
-        "real_time_factor": sim / wall if wall > 0 else None,
-        "replans": sum(r.replans for r in results),
-        "success_tolerance": {
-            "position_m": SUCCESS_POSITION_M,
-            "orientation_rad": SUCCESS_ORIENTATION_RAD,
-        },
-    }
+class SemanticCheck:
+    """Whether a semantic path exists between a pair's states: the semantic planner alone,
+    in process, on the demo's database (no geometric planner, no executor, no Zenoh), so the
+    planner under measurement cannot decide which pairs are counted."""
+
+    def __init__(self, db: Database) -> None:
+        self._planner = Planner(db, version="semantic-check")
+
+    def no_path(self, exp: Experiment) -> str | None:
+        """The reason there is no semantic path, or None when there is one (or when the pair
+        fails for another reason, which the run then reports as a failure)."""
+        reply = self._planner.plan(
+            PlanRequest(
+                request_id=exp.name,
+                object=exp.object,
+                start=Endpoint(pose=exp.start_pose),
+                target=Endpoint(pose=exp.target_pose),
+                level="semantic",
+            )
+        )
+        if reply.ok or reply.error is None or reply.error.code != "no_plan":
+            return None
+        return reply.error.message
 
 
-def run_demo(args: argparse.Namespace) -> int:
+def _skipped(exp: Experiment, reason: str) -> ExperimentResult:
+    r = ExperimentResult(exp.name, exp.description, exp.object, exp.start_pose, exp.target_pose)
+    r.skipped, r.outcome, r.message = True, "no_semantic_path", reason
+    return r
+
+
+def _run_trials(
+    args: argparse.Namespace, db: Database, client: ExperimentClient
+) -> list[ExperimentResult]:
+    """``--trials N``: draw random pairs until N have a semantic path, run those N."""
+    rng = np.random.default_rng(args.seed)
+    workspaces = [w for w in db.workspaces if w.polygon]
+    check = SemanticCheck(db)
+    results: list[ExperimentResult] = []
+    counted = drawn = 0
+    with progress("baton demo trials", args.trials) as bar:
+        while counted < args.trials:
+            if drawn >= MAX_DRAWS_PER_TRIAL * args.trials:
+                raise BatonError(
+                    f"only {counted} of {drawn} random pairs have a semantic path on database "
+                    f"{db.name!r}; asked for {args.trials}"
+                )
+            exp = random_pair(rng, workspaces, index=drawn)
+            drawn += 1
+            reason = check.no_path(exp)
+            if reason is not None:
+                result = _skipped(exp, reason)
+            else:
+                result = client.run(exp, seed=drawn)
+                counted += 1
+            results.append(result)
+            if not args.json:
+                _print_trial(result)
+            if not result.skipped:
+                ok = sum(r.success for r in results)
+                bar.advance(1, f"{ok}/{counted} succeeded")
+    return results
+
+
+def run_demo(args: argparse.Namespace, *, planner_factory: PlannerFactory | None = None) -> int:
+    """Run the demo; ``planner_factory`` replaces the planner node's (tests inject doubles)."""
     db_path = Path(args.db) if args.db else default_database()
     db = load_database(db_path).db
     results: list[ExperimentResult] = []
     started = time.perf_counter()
-    with demo_cell(args, db_path, db) as (client, recording):
+    with demo_cell(args, db_path, db, planner_factory=planner_factory) as (client, recording):
         if args.trials:
-            rng = np.random.default_rng(args.seed)
-            workspaces = [w for w in db.workspaces if w.polygon]
-            attempts = 0
-            while sum(r.feasible for r in results) < args.trials and attempts < 5 * args.trials:
-                exp = random_pair(rng, workspaces, index=attempts)
-                attempts += 1
-                result = client.run(exp, seed=attempts)
-                results.append(result)
-                if not args.json:
-                    _print_trial(result)
+            results = _run_trials(args, db, client)
         else:
             for exp in _experiments(args, db):
                 result = client.run(exp)
@@ -243,7 +272,7 @@ def run_demo(args: argparse.Namespace) -> int:
                     _print_result(result)
         if getattr(args, "serve", False):
             _serve_until_interrupted(recording)
-    summary = _summary(results, trials=bool(args.trials))
+    summary = summarize(results)
     summary["wall_s"] = time.perf_counter() - started
     if args.json:
         doc = {
@@ -256,8 +285,8 @@ def run_demo(args: argparse.Namespace) -> int:
         sys.stdout.write(json.dumps(doc) + "\n")
     else:
         _print_summary(summary, recording)
-    feasible = [r for r in results if r.feasible or not args.trials]
-    return 0 if feasible and all(r.success for r in feasible) else 1
+    counted = [r for r in results if not r.skipped]
+    return 0 if counted and all(r.success for r in counted) else 1
 
 
 def _serve_until_interrupted(where: str | None) -> None:
@@ -271,8 +300,11 @@ def _serve_until_interrupted(where: str | None) -> None:
 
 
 def _print_trial(r: ExperimentResult) -> None:
-    if not r.feasible:
-        print(f"{r.name}: infeasible ({r.outcome}); {r.description}")
+    if r.skipped:
+        print(f"{r.name}: skipped, no semantic path ({r.description}): {r.message[:200]}")
+        return
+    if not r.planned:
+        print(f"{r.name}: FAIL (not planned) {r.description}; {r.outcome}: {r.message[:200]}")
         return
     err = (
         f"{r.position_error_m * 1000:.1f} mm, {math.degrees(r.orientation_error_rad or 0):.2f} deg"
@@ -287,26 +319,8 @@ def _print_trial(r: ExperimentResult) -> None:
 
 
 def _print_summary(s: dict[str, Any], recording: str | None) -> None:
-    print(
-        f"{s['succeeded']}/{s['counted']} succeeded ({s['success_rate'] * 100:.0f}%)"
-        + (
-            f", {s['experiments'] - s['counted']} infeasible pair(s) skipped"
-            if s["experiments"] > s["counted"]
-            else ""
-        )
-    )
-    if s["position_error_m_median"] is not None:
-        print(
-            f"final error: median {s['position_error_m_median'] * 1000:.1f} mm / "
-            f"{math.degrees(s['orientation_error_rad_median']):.2f} deg, max "
-            f"{s['position_error_m_max'] * 1000:.1f} mm / "
-            f"{math.degrees(s['orientation_error_rad_max']):.2f} deg"
-        )
-    if s["real_time_factor"]:
-        print(
-            f"execution: {s['execution_sim_s_total']:.1f} s simulated in "
-            f"{s['execution_wall_s_total']:.1f} s wall ({s['real_time_factor']:.1f}x real time)"
-        )
+    for line in summary_lines(s):
+        print(line)
     if recording and recording.startswith("web viewer"):
         print(f"viewer: {recording}")
     elif recording:

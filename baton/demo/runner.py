@@ -4,7 +4,10 @@ until the plan is done or has failed, and measure the result from the simulated 
 
 ``success`` means the executor finished the plan (``plan_done``) AND the object ended
 within ``SUCCESS_POSITION_M`` and ``SUCCESS_ORIENTATION_RAD`` (modulo the object's symmetry)
-of the target pose.
+of the target pose. ``planned`` means the planner returned a plan; every other outcome (a
+reset failure, a client error, a planner error code) is a failure with its reason in
+``outcome`` and ``message``. Only a pair with no semantic path between its states is
+``skipped`` (decided before the pair is run, by the caller: see ``baton.demo.summary``).
 """
 
 from __future__ import annotations
@@ -43,8 +46,10 @@ class ExperimentResult:
     start_pose: Pose
     target_pose: Pose
     success: bool = False
-    feasible: bool = False
-    """The planner found a plan (random trials count only feasible pairs)."""
+    planned: bool = False
+    """The planner returned a plan (execution success is counted over planned pairs)."""
+    skipped: bool = False
+    """No semantic path exists between the pair's states: not run, not counted."""
     outcome: str = ""
     """The terminal event kind (plan_done, plan_failed, ...) or the planner's error code."""
     message: str = ""
@@ -91,7 +96,8 @@ class ExperimentResult:
             "start_pose": self.start_pose.model_dump(mode="json"),
             "target_pose": self.target_pose.model_dump(mode="json"),
             "success": self.success,
-            "feasible": self.feasible,
+            "planned": self.planned,
+            "skipped": self.skipped,
             "outcome": self.outcome,
             "message": self.message,
             "final_pose": self.final_pose.model_dump(mode="json") if self.final_pose else None,
@@ -179,7 +185,11 @@ class ExperimentClient:
         result = ExperimentResult(
             spec.name, spec.description, spec.object, spec.start_pose, spec.target_pose
         )
-        ack = self.reset({spec.object: spec.start_pose})
+        try:
+            ack = self.reset({spec.object: spec.start_pose})
+        except BatonError as exc:
+            result.outcome, result.message = "reset_failed", exc.message
+            return result
         if not ack.ok:
             result.outcome, result.message = "reset_failed", ack.message
             return result
@@ -207,7 +217,7 @@ class ExperimentClient:
             assert reply.error is not None
             result.outcome, result.message = reply.error.code, reply.error.message
             return result
-        result.feasible = True
+        result.planned = True
         self._follow(spec, result)
         return result
 

@@ -25,7 +25,13 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--start-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")
     p.add_argument("--target-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")
     p.add_argument(
-        "--trials", type=int, default=0, help="run N random feasible start/target pairs instead"
+        "--trials",
+        type=int,
+        default=0,
+        help=(
+            "run N random start/target pairs with a semantic path instead; report planning, "
+            "execution and end-to-end success (every planner failure counts)"
+        ),
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the random pairs (default 0)")
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")

@@ -3,7 +3,9 @@
 Every trajectory is replayed kinematically, densely resampled; the object is put where the
 plan says it is (resting, or moving with the hand that holds it) and MuJoCo's contacts are
 inspected. Contacts the task needs are allowed: the object with the fingers and palm of a
-hand that grasps or releases it, the object with the table while it rests on or leaves it.
+hand that grasps or releases it, the object with the table only while it rests there (no
+moving hand holds it: a held object carried into the table is a collision, whatever the
+step is called).
 """
 
 from __future__ import annotations
@@ -19,6 +21,9 @@ from baton.service.geometric.transforms import from_pose, inverse, matrix_to_qua
 
 PENETRATION = 0.003
 """Metres of penetration MuJoCo may report before a contact counts as a collision."""
+
+RESTING_CONTACT_KINDS = frozenset({"approach", "close", "lift", "lower", "open", "retreat", "move"})
+"""Steps during which a resting object (no moving holder) may touch its surface."""
 
 
 @dataclass
@@ -109,7 +114,9 @@ class Replayer:
         )
         if step.kind in ("close", "open") or step.hand:
             touching |= {h.end_effector for h in step.hand}
-        surface_ok = step.kind in ("approach", "close", "lift", "lower", "open", "retreat", "move")
+        # the object may touch the table only while it rests there: no moving hand holds it
+        # (a carried object that sinks into the table is a collision whatever the step's kind)
+        surface_ok = not moving_holder and step.kind in RESTING_CONTACT_KINDS
         times = np.asarray(traj.times)
         q = np.asarray(traj.positions)
         n = max(2, int(math.ceil((times[-1] - times[0]) * rate)) + 1)

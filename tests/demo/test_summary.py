@@ -1,0 +1,70 @@
+"""The demo's figures: skipped only without a semantic path, every other failure counted."""
+
+from __future__ import annotations
+
+import pytest
+
+from baton.cli.demo_runner import SemanticCheck
+from baton.demo.experiments import LYING, LYING_Z, UPRIGHT, UPRIGHT_Z, Experiment
+from baton.demo.runner import ExperimentResult
+from baton.demo.summary import summarize, summary_lines
+from baton.schemas.common import Pose
+from baton.service.database import load_database
+
+START = Pose(position=(0.52, -0.27, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
+TARGET = Pose(position=(0.52, 0.27, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
+
+
+def _result(name: str, *, planned=False, success=False, skipped=False, outcome="", message=""):
+    r = ExperimentResult(name, "d", "cylinder", START, TARGET)
+    r.planned, r.success, r.skipped, r.outcome, r.message = (
+        planned,
+        success,
+        skipped,
+        outcome,
+        message,
+    )
+    return r
+
+
+def test_planner_and_client_failures_count_and_only_skips_are_left_out():
+    results = [
+        _result("a", planned=True, success=True, outcome="plan_done"),
+        _result("b", planned=True, success=True, outcome="plan_done"),
+        _result("c", planned=True, outcome="plan_failed", message="step 3 failed"),
+        _result("d", outcome="geometric_failure", message="no IK"),
+        _result("e", outcome="timeout", message="no reply"),
+        _result("f", outcome="reset_failed", message="no executor"),
+        _result("g", skipped=True, outcome="no_semantic_path", message="no path"),
+    ]
+    s = summarize(results)
+    assert (s["pairs_drawn"], s["skipped_no_semantic_path"], s["counted"]) == (7, 1, 6)
+    assert (s["planned"], s["succeeded"]) == (3, 2)
+    assert s["planning_success_rate"] == pytest.approx(3 / 6)
+    assert s["execution_success_rate"] == pytest.approx(2 / 3)
+    assert s["success_rate"] == pytest.approx(2 / 6)
+    stages = {f["name"]: f["stage"] for f in s["failures"]}
+    assert stages == {"c": "execution", "d": "planning", "e": "planning", "f": "planning"}
+    text = "\n".join(summary_lines(s))
+    assert "2/6 succeeded (33.3%)" in text and "planning 3/6 (50.0%)" in text
+    assert "execution 2/3 (66.7%)" in text and "1 of 7 drawn pair(s) skipped" in text
+    for reason in ("step 3 failed", "no IK", "no reply", "no executor"):
+        assert reason in text
+
+
+def test_nothing_counted_is_zero_not_a_division_error():
+    s = summarize([_result("g", skipped=True)])
+    assert s["success_rate"] == 0.0 and s["planning_success_rate"] is None
+
+
+def test_the_semantic_check_skips_only_pairs_with_no_semantic_path(vito_path):
+    check = SemanticCheck(load_database(vito_path).db)
+    connected = Experiment("x", "upright -> upright", "cylinder", START, TARGET)
+    assert check.no_path(connected) is None
+    lying = Pose(position=(0.52, 0.27, LYING_Z), quaternion_wxyz=LYING)
+    # upright -> lying: the database has no grasp sequence that turns the cylinder over
+    reason = check.no_path(Experiment("y", "upright -> lying", "cylinder", START, lying))
+    assert reason is not None and reason
+    # a pose in no workspace is not "no path": the run reports it as a failure
+    nowhere = Pose(position=(3.0, 3.0, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
+    assert check.no_path(Experiment("z", "outside", "cylinder", START, nowhere)) is None
