@@ -124,6 +124,7 @@ def _check(args: argparse.Namespace) -> int:
 
 
 def _synth(args: argparse.Namespace) -> int:
+    from baton.cli.progress import progress
     from baton.schemas.errors import DatabaseError
     from baton.service.database import SQLITE_SUFFIXES, YAML_SUFFIXES, dump_yaml, write_sqlite
     from baton.service.database.atomic import write_bytes_atomically
@@ -133,22 +134,25 @@ def _synth(args: argparse.Namespace) -> int:
     if suffix not in SQLITE_SUFFIXES + YAML_SUFFIXES:
         allowed = ", ".join(SQLITE_SUFFIXES + YAML_SUFFIXES)
         raise DatabaseError(f"{args.output}: unknown database file type; allowed: {allowed}")
-    try:
-        db = synthesize(
-            args.arms,
-            args.surfaces,
-            tuple(args.grid),
-            args.grasps,
-            args.density,
-            args.seed,
-            objects=args.objects,
-        )
-    except ValueError as exc:
-        raise DatabaseError(f"cannot synthesise: {exc}") from None
-    if suffix in SQLITE_SUFFIXES:
-        write_sqlite(db, args.output)
-    else:
-        write_bytes_atomically(args.output, dump_yaml(db).encode("utf-8"))
+    with progress("baton db synth", 2) as bar:
+        try:
+            db = synthesize(
+                args.arms,
+                args.surfaces,
+                tuple(args.grid),
+                args.grasps,
+                args.density,
+                args.seed,
+                objects=args.objects,
+            )
+        except ValueError as exc:
+            raise DatabaseError(f"cannot synthesise: {exc}") from None
+        bar.advance(1, f"synthesised {len(db.grasps)} grasps; writing {args.output}")
+        if suffix in SQLITE_SUFFIXES:
+            write_sqlite(db, args.output)
+        else:
+            write_bytes_atomically(args.output, dump_yaml(db).encode("utf-8"))
+        bar.advance(1, "written")
     print(f"wrote {args.output}: {_one_line(db)}")
     return EXIT_OK
 

@@ -5,7 +5,8 @@ object poses resting in the workspace and reports the share of positions where t
 can approach, grasp and lift the object without collisions; then every hand-to-hand
 transition in the workspaces both hands reach. ``listed`` says whether the database's
 reachability table claims the workspace for the hand. Exit 0 when every listed cell is
-reachable at every sampled position, 1 otherwise, 2 for bad input.
+reachable at every sampled position, 1 otherwise, 2 for bad input. Progress goes to stderr
+(a bar on a terminal, plain lines otherwise).
 """
 
 from __future__ import annotations
@@ -54,6 +55,7 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     import numpy as np
 
+    from baton.cli.progress import progress
     from baton.scenes.loader import load_scene
     from baton.schemas.errors import BatonError
     from baton.service.database import load_database
@@ -68,15 +70,20 @@ def run(args: argparse.Namespace) -> int:
         return 2
     rng = np.random.default_rng(args.seed)
     listed = {e.id: set(e.workspaces) for e in db.end_effectors}
-    cells = list(
-        reach.survey(
+    cells = []
+    handoffs = []
+    with progress("baton reach", None) as bar:
+        for cell in reach.survey(
             rng,
             positions=args.positions,
             rotations=args.rotations,
             all_workspaces=not args.listed_only,
-        )
-    )
-    handoffs = list(reach.handoffs(rng, samples=args.handoff_samples))
+        ):
+            cells.append(cell)
+            bar.advance(1, f"{cell.end_effector} {cell.grasp} {cell.workspace}")
+        for handoff in reach.handoffs(rng, samples=args.handoff_samples):
+            handoffs.append(handoff)
+            bar.advance(1, f"handoff {handoff.giver_grasp} -> {handoff.receiver_grasp}")
     complete = all(
         c.reachable == c.positions for c in cells if c.workspace in listed[c.end_effector]
     )

@@ -123,7 +123,8 @@ def test_reach_command_prints_json() -> None:
         check=False,
     )
     assert out.returncode in (0, 1), out.stderr
-    doc = json.loads(out.stdout)
+    doc = json.loads(out.stdout)  # progress goes to stderr, never into the JSON
+    assert "baton reach: " in out.stderr
     assert {c["grasp"] for c in doc["cells"]} == {
         "left_top",
         "left_side",
