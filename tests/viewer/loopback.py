@@ -3,13 +3,34 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
 
 import zenoh
 
+from baton.service.node import NodeSettings, PlannerNode
 from baton.zenoh_config import loopback_config as config
 from tests.zenoh_util import endpoint, free_port
 
-__all__ = ["config", "endpoint", "free_port", "wait_for_token", "wait_until"]
+__all__ = ["config", "endpoint", "free_port", "planner_node", "wait_for_token", "wait_until"]
+
+
+@contextmanager
+def planner_node(
+    session: zenoh.Session, db: Path, prefix: str, planner_id: str = "p1"
+) -> Iterator[PlannerNode]:
+    """The real planner node (``baton serve``'s) on ``session``: its graph and info
+    queryables and its liveliness token ``PREFIX/alive/planner/PLANNER_ID``."""
+    settings = NodeSettings.model_validate(
+        {"db": db, "prefix": prefix, "planner_id": planner_id, "reload": False}
+    )
+    node = PlannerNode(session, settings)
+    node.start()
+    try:
+        yield node
+    finally:
+        node.stop()
 
 
 def wait_for_token(session: zenoh.Session, key_expr: str, timeout_s: float = 10.0) -> str:

@@ -7,19 +7,30 @@ import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import zenoh
 
+from baton.scenes.loader import load_scene
 from baton.schemas.execution import ExecutionEvent
 from baton.schemas.viewer import ViewerStatus
 from tests.viewer.conftest import STRICT_ENV
-from tests.viewer.loopback import config, endpoint, free_port, wait_for_token, wait_until
+from tests.viewer.geometry import (
+    assert_bodies_where_the_model_puts_them,
+    assert_paths_end_at_end_effector_poses,
+)
+from tests.viewer.loopback import (
+    config,
+    endpoint,
+    free_port,
+    planner_node,
+    wait_for_token,
+    wait_until,
+)
 from tests.viewer.plans import experiment_request, publication, with_cartesian
 from tests.viewer.rrd import read_recording
-from tests.viewer.test_node import PlannerStandIn, _states
+from tests.viewer.test_node import _states
+from tests.zenoh_util import ROOT  # the repository: its baton package, not an installed one
 
-ROOT = Path(__file__).resolve().parents[3]
 PREFIX = "viewercli"
 
 
@@ -30,7 +41,9 @@ def viewer_status(session: zenoh.Session, prefix: str = PREFIX) -> ViewerStatus 
     return None
 
 
-def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_planner) -> None:
+def test_viewer_process_records_what_it_is_sent(
+    tmp_path, two_arms_path, vito_planner, vito_path
+) -> None:
     port = free_port()
     rrd = tmp_path / "viewer.rrd"
     cmd = [
@@ -40,8 +53,10 @@ def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_pl
         "--prefix", PREFIX,
         "--connect", endpoint(port),
     ]  # fmt: skip
-    with zenoh.open(config(listen=[endpoint(port)])) as session:
-        stand_in = PlannerStandIn(session, vito_planner, prefix=PREFIX)
+    with (
+        zenoh.open(config(listen=[endpoint(port)])) as session,
+        planner_node(session, vito_path, PREFIX) as planner,
+    ):
         proc = subprocess.Popen(
             cmd,
             cwd=ROOT,
@@ -56,7 +71,7 @@ def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_pl
             block = zenoh.CongestionControl.BLOCK
             session.put(
                 f"{PREFIX}/plans/cartesian",
-                publication(plan).model_dump_json(),
+                publication(plan, version=planner.loaded.database_version).model_dump_json(),
                 congestion_control=block,
             )
             for state in _states(40, time.time()):
@@ -86,7 +101,6 @@ def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_pl
         finally:
             proc.send_signal(signal.SIGTERM)
             out, err = proc.communicate(timeout=30)
-            stand_in.close()
     assert proc.returncode == 0, err
     assert "recording to" in out and "stopped after" in out
     r = read_recording(rrd)
@@ -98,6 +112,7 @@ def test_viewer_process_records_what_it_is_sent(tmp_path, two_arms_path, vito_pl
     assert sum(len(s) for s in strips) == sum(
         len(s.trajectory.times) for s in plan.cartesian.steps if "left_hand" in s.end_effectors
     )
+    assert_paths_end_at_end_effector_poses(r, plan.cartesian, ["left_hand", "right_hand"])
     assert len(r.rows("/joints/right_j1", "Scalars:scalars")) == 40
     assert r.under("/world/workspaces")  # from the planner's graph
     assert r.blueprints == 1
@@ -254,6 +269,15 @@ def test_planner_executor_and_viewer_processes_record_the_execution(tmp_path, vi
             for s in cartesian.steps
             if s.trajectory and hand in s.end_effectors
         ]
+    # ... and they end where the planner put the hands (its own kinematics, 1 mm)
+    assert_paths_end_at_end_effector_poses(
+        r, cartesian, ["left_hand", "right_hand"], continuous=True
+    )
+    # the scene's bodies start where the model's home keyframe puts them
+    scene = load_scene("vito")
+    home = scene.model.key(scene.binding.home_keyframe).qpos
+    bodies = ["torso", "left_link7", "right_link7", "cylinder"]
+    assert_bodies_where_the_model_puts_them(r, scene.model, home, bodies)
     # The execution: every state frame the viewer logged moved the links and the object.
     # (the status is read while the viewer runs: a batch may land after it was counted)
     frames = status.state_frames

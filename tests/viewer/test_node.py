@@ -11,11 +11,18 @@ import zenoh
 
 from baton.schemas.common import Pose
 from baton.schemas.execution import ExecutionEvent, ExecutionState
-from baton.schemas.graph import GraphQuery
 from baton.viewer.node import ViewerNode, ViewerSettings
 from baton.viewer.recorder import Recorder
 from tests.viewer.conftest import finish
-from tests.viewer.loopback import config, endpoint, free_port, wait_for_token, wait_until
+from tests.viewer.geometry import assert_paths_end_at_end_effector_poses
+from tests.viewer.loopback import (
+    config,
+    endpoint,
+    free_port,
+    planner_node,
+    wait_for_token,
+    wait_until,
+)
 from tests.viewer.plans import experiment_request, publication, with_cartesian
 from tests.viewer.rrd import read_recording
 
@@ -29,34 +36,6 @@ def sessions() -> Iterator[tuple[zenoh.Session, zenoh.Session]]:
     with zenoh.open(config(listen=[endpoint(port)])) as viewer_side:
         with zenoh.open(config(connect=[endpoint(port)])) as other:
             yield viewer_side, other
-
-
-class PlannerStandIn:
-    """The planner's queryables and token, served by the real Planner over real Zenoh
-    (the service node will replace this once it is on main)."""
-
-    def __init__(self, session: zenoh.Session, planner, prefix: str = PREFIX) -> None:
-        self.queries: list[str] = []
-
-        def graph(query: zenoh.Query) -> None:
-            self.queries.append("graph")
-            request = GraphQuery.model_validate_json(query.payload.to_bytes())
-            query.reply(query.key_expr, planner.graph(request.object).model_dump_json())
-
-        def info(query: zenoh.Query) -> None:
-            self.queries.append("info")
-            query.reply(query.key_expr, planner.info().model_dump_json())
-
-        self._decl = [
-            session.declare_queryable(f"{prefix}/graph", graph),
-            session.declare_queryable(f"{prefix}/info", info),
-        ]
-        self.token = session.liveliness().declare_token(f"{prefix}/alive/planner/p1")
-
-    def close(self) -> None:
-        for d in self._decl:
-            d.undeclare()
-        self.token.undeclare()
 
 
 def _states(n: int, t0: float) -> list[ExecutionState]:
@@ -74,16 +53,16 @@ def _states(n: int, t0: float) -> list[ExecutionState]:
 
 
 def test_everything_published_is_logged_and_malformed_messages_are_skipped(
-    sessions, recording, two_arms, vito_planner
+    sessions, recording, two_arms, vito_planner, vito_path
 ) -> None:
     viewer_side, other = sessions
     rec, path = recording
-    stand_in = PlannerStandIn(other, vito_planner)
-    node = ViewerNode(viewer_side, Recorder(rec, scene=two_arms), ViewerSettings(prefix=PREFIX))
-    with node:
+    recorder = Recorder(rec, scene=two_arms)
+    node = ViewerNode(viewer_side, recorder, ViewerSettings(prefix=PREFIX))
+    with planner_node(other, vito_path, PREFIX) as planner, node:
         wait_for_token(other, f"{PREFIX}/alive/viewer/*")
         plan = with_cartesian(vito_planner.plan(experiment_request(0)).plan)
-        pub = publication(plan)
+        pub = publication(plan, version=planner.loaded.database_version)
         block = zenoh.CongestionControl.BLOCK
         other.put(f"{PREFIX}/plans/cartesian", pub.model_dump_json(), congestion_control=block)
         for state in _states(20, time.time()):
@@ -121,7 +100,6 @@ def test_everything_published_is_logged_and_malformed_messages_are_skipped(
             congestion_control=block,
         )
         wait_until(lambda: node.stats.received >= 26, what="all messages received")
-    stand_in.close()
     finish(rec)
     assert node.stats.malformed == 3 and node.stats.errors == 0
     assert node.stats.states_dropped == 0
@@ -133,6 +111,7 @@ def test_everything_published_is_logged_and_malformed_messages_are_skipped(
     assert [len(s) for s in strips] == [
         len(s.trajectory.times) for s in steps if "right_hand" in s.end_effectors
     ]
+    assert_paths_end_at_end_effector_poses(r, plan.cartesian, ["left_hand", "right_hand"])
     assert len(r.rows("/joints/right_j1", "Scalars:scalars")) == 20
     assert [v[0] for v in r.rows("/log/events", "TextLog:level")] == ["ERROR", "INFO"]
     notes = [v[0] for v in r.rows("/log/viewer", "TextLog:text")]
@@ -147,7 +126,7 @@ def test_everything_published_is_logged_and_malformed_messages_are_skipped(
     assert f"{PREFIX}/alive/planner/p1 joined" in presence
     assert any("serves database 'vito_cylinder'" in p for p in presence)
     assert "vito_cylinder" in r.last("/info/service", "TextDocument:text")[0]
-    assert stand_in.queries.count("graph") == 1
+    assert recorder.stats.graphs == {"cylinder": 18}  # fetched from the planner node
 
 
 class SlowRecorder(Recorder):

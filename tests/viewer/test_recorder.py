@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -12,6 +13,10 @@ from baton.schemas.common import Pose
 from baton.schemas.execution import ExecutionEvent, ExecutionState
 from baton.viewer.recorder import Recorder
 from tests.viewer.conftest import finish
+from tests.viewer.geometry import (
+    assert_bodies_where_the_model_puts_them,
+    assert_paths_end_at_end_effector_poses,
+)
 from tests.viewer.plans import experiment_request, publication, with_cartesian
 from tests.viewer.rrd import read_recording
 
@@ -22,7 +27,7 @@ def _plan(planner, index=0):
     return reply.plan
 
 
-def test_scene_has_every_body_and_geom(recording, two_arms) -> None:
+def test_scene_has_every_body_and_geom(recording, two_arms, two_arms_path) -> None:
     rec, path = recording
     Recorder(rec, scene=two_arms).start()
     finish(rec)
@@ -33,6 +38,9 @@ def test_scene_has_every_body_and_geom(recording, two_arms) -> None:
         [pytest.approx([0.4, 0.6, 0.35])]
     ]
     assert r.rows("/world/scene/left_link1/left_link1_geom", "Capsules3D:radii")
+    model = mujoco.MjModel.from_xml_path(str(two_arms_path))
+    bodies = [model.body(b).name for b in range(1, model.nbody)]
+    assert_bodies_where_the_model_puts_them(r, model, model.qpos0, bodies)
     # Fixed bodies are static, moving ones start on both timelines at sim time 0.
     assert r.timelines("/world/scene/table") == set()
     assert {"sim_time", "wall_time"} <= r.timelines("/world/scene/left_link1")
@@ -102,6 +110,7 @@ def test_cartesian_plan_draws_poses_paths_and_steps(recording, two_arms, vito_pl
         strips = r.last(f"{root}/end_effector_paths/{hand}", "LineStrips3D:strips")
         expected = [len(s.trajectory.times) for s in cartesian.steps if hand in s.end_effectors]
         assert [len(s) for s in strips] == expected
+    assert_paths_end_at_end_effector_poses(r, cartesian, ["left_hand", "right_hand"])
     steps = [t[0] for t in r.rows("/log/plans", "TextLog:text") if t[0].startswith("  step")]
     assert len(steps) == len(cartesian.steps)
     summary = recorder.stats.last_cartesian
