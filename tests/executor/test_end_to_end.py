@@ -19,6 +19,7 @@ from baton.demo.experiments import paper_experiments
 from baton.demo.runner import ExperimentClient
 from baton.scenes.loader import load_scene
 from baton.schemas.execution import ExecuteRequest, ExecutionState, ExecutorAck, FailureInjection
+from baton.schemas.wire import Endpoint, Plan, PlanRequest
 from baton.zenoh_config import loopback_config
 from tests.conftest import DATABASES
 from tests.zenoh_util import SERVE_READY, baton_argv, endpoint, free_port, running
@@ -66,8 +67,24 @@ def cell() -> Iterator[dict]:
                 "connect": endpoint(p_port),
                 "planner": planner,
                 "executor": executor,
-                "replies": {},
             }
+
+
+@pytest.fixture(scope="module")
+def experiment_1_plan(cell) -> Plan:
+    """Experiment 1 planned (cartesian, not executed) by the running ``baton serve``."""
+    exp = paper_experiments()[0]
+    request = PlanRequest(
+        request_id="experiment-1-plan",
+        object=exp.object,
+        start=Endpoint(pose=exp.start_pose),
+        target=Endpoint(pose=exp.target_pose),
+        level="cartesian",
+        seed=1,
+    )
+    reply = cell["client"].client.plan(request, timeout=120.0)
+    assert reply.ok and reply.plan is not None and reply.plan.cartesian is not None, reply.error
+    return reply.plan
 
 
 def _query(session: zenoh.Session, key: str, payload) -> ExecutorAck:
@@ -90,7 +107,6 @@ def test_experiment_1_hands_the_cylinder_over_in_the_air(cell):
     exp = paper_experiments()[0]
     result = cell["client"].run(exp)
     _check_success(result)
-    cell["replies"]["experiment-1"] = result.reply
     plan = result.reply.plan
     kinds = [a.kind for a in plan.actions]
     assert "handoff" in kinds and "place" in kinds
@@ -182,14 +198,11 @@ def test_a_knocked_object_is_detected_replanned_from_where_it_is_and_still_place
     _check_success(result)
 
 
-def test_the_executor_survives_malformed_and_mismatched_plans(cell):
+def test_the_executor_survives_malformed_and_mismatched_plans(cell, experiment_1_plan):
     session, client = cell["session"], cell["client"]
     keys = client.keys
     bad = _query(session, keys.execution_run, b'{"object": "cylinder", "plan": 7}')
     assert not bad.ok and bad.reason == "invalid"
-    plan = cell["replies"].get("experiment-1")
-    if plan is None:
-        pytest.skip("needs experiment 1's plan")
     exp = paper_experiments()[0]
     moved = exp.start_pose.model_copy(
         update={"position": (0.52, -0.20, exp.start_pose.position[2])}
@@ -205,7 +218,9 @@ def test_the_executor_survives_malformed_and_mismatched_plans(cell):
         ack = _query(
             session,
             keys.execution_run,
-            ExecuteRequest(plan_id="stale", object="cylinder", plan=plan.plan).model_dump_json(),
+            ExecuteRequest(
+                plan_id="stale", object="cylinder", plan=experiment_1_plan
+            ).model_dump_json(),
         )
         assert not ack.ok and ack.reason == "mismatch", ack
         time.sleep(0.5)

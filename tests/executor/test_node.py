@@ -233,7 +233,10 @@ def test_injection_needs_test_hooks():
         assert _query(c["session"], c["keys"].execution_inject, body) == []
 
 
-def test_a_knocked_object_is_replanned_through_the_planner_and_reaches_the_target():
+def test_a_knocked_object_is_replanned_by_the_planner_node_with_the_gantry_stage():
+    """The replan goes through the real planner node, whose cartesian stage is the hand-made
+    gantry one (tests/executor/gantry_stage.py); with the real Vito stage see
+    tests/executor/test_end_to_end.py::test_a_knocked_object_is_detected_replanned_..."""
     with cell(test_hooks=True) as c:
         push = FailureInjection(
             step_kind="close",
