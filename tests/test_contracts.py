@@ -1,0 +1,63 @@
+"""The contracts in contracts/ name everything the code puts on the wire: every error code
+of ``ErrorCode`` and every key expression ``Keys`` builds appears in contracts/wire.md."""
+
+from __future__ import annotations
+
+import inspect
+import re
+import typing
+from pathlib import Path
+
+import pytest
+
+from baton.schemas.errors import ErrorCode
+from baton.schemas.keys import Keys, Service
+
+ROOT = Path(__file__).resolve().parents[1]
+WIRE = ROOT / "contracts" / "wire.md"
+NOT_KEYS = {"planner_id_of": "parses a token key, builds none"}
+
+
+def _wire() -> str:
+    return WIRE.read_text(encoding="utf-8")
+
+
+def _built_keys() -> dict[str, str]:
+    """Every key of ``Keys(prefix="PREFIX")``: properties as they are, methods called with
+    ``<id>`` for an id and with every ``Service`` for a service."""
+    keys = Keys(prefix="PREFIX")
+    built: dict[str, str] = {}
+    for name, member in inspect.getmembers(Keys):
+        if name.startswith("_") or name in NOT_KEYS:
+            continue
+        if isinstance(member, property):
+            built[name] = getattr(keys, name)
+        elif inspect.isfunction(member):
+            hints = typing.get_type_hints(member)
+            params = [p for p in inspect.signature(member).parameters if p != "self"]
+            if any(hints.get(p) is Service for p in params):
+                for service in typing.get_args(Service):
+                    args = [service if hints.get(p) is Service else "<id>" for p in params]
+                    built[f"{name}({service})"] = getattr(keys, name)(*args)
+            else:
+                built[name] = getattr(keys, name)(*["<id>"] * len(params))
+    return built
+
+
+def test_the_key_inventory_is_not_empty():
+    built = _built_keys()
+    assert {"plan", "info", "execution_events", "replica(graph)", "alive_planner"} <= set(built)
+    assert built["alive_planner"] == "PREFIX/alive/planner/<id>"
+
+
+@pytest.mark.parametrize("name", sorted(_built_keys()))
+def test_every_key_is_in_the_wire_contract(name: str):
+    key = _built_keys()[name]
+    assert f"`{key}`" in _wire(), f"Keys.{name} builds {key!r}, which contracts/wire.md lacks"
+
+
+@pytest.mark.parametrize("code", typing.get_args(ErrorCode))
+def test_every_error_code_is_in_the_wire_contract(code: str):
+    listed = re.search(r"Error codes, at least:(.*?)\n\n", _wire(), flags=re.S)
+    assert listed, "contracts/wire.md has no 'Error codes, at least:' list"
+    assert f"`{code}`" in listed.group(1), f"error code {code!r} is not in contracts/wire.md"
