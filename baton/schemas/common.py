@@ -50,12 +50,17 @@ class Pose(Strict):
     @field_validator("quaternion_wxyz")
     @classmethod
     def _normalise(cls, q: tuple[float, float, float, float]) -> tuple[float, float, float, float]:
-        norm = math.sqrt(sum(c * c for c in q))
+        norm = math.hypot(*q)  # scaled: no overflow to inf (1e300) or underflow to 0 on the way
+        if not math.isfinite(norm):
+            raise ValueError(f"quaternion norm overflows (not a finite number): {q!r}")
         if norm < 1e-12:
             raise ValueError("quaternion must not be zero")
         if abs(norm - 1.0) <= 1e-15:
             return q  # already unit: keep it bit for bit, so validation is idempotent
-        return (q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
+        unit = (q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
+        if abs(math.hypot(*unit) - 1.0) > 1e-9:  # an internal invariant of the scaling above
+            raise ValueError(f"quaternion {q!r} cannot be normalised")
+        return unit
 
 
 class State(Strict):
@@ -80,3 +85,12 @@ class State(Strict):
 NonNegative = Annotated[float, Field(ge=0.0), AfterValidator(_finite)]
 Positive = Annotated[float, Field(gt=0.0), AfterValidator(_finite)]
 UnitInterval = Annotated[float, Field(ge=0.0, le=1.0), AfterValidator(_finite)]
+
+MAX_COST = 1e9
+"""The largest cost of one arc (or cost weight): a path of even 10^9 arcs sums to at most
+1e18, far from overflow, so Dijkstra's sums stay finite and exact enough to compare."""
+Cost = Annotated[float, Field(ge=0.0, le=MAX_COST), AfterValidator(_finite)]
+"""An arc cost or cost weight: finite, ``0 <= cost <= MAX_COST``."""
+
+Seed = Annotated[int, Field(ge=0, le=2**63 - 1)]
+"""A random seed: a non-negative 64-bit integer."""

@@ -14,9 +14,9 @@ from typing import Annotated, Any, Literal
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from baton.schemas.common import (
+    Cost,
     FiniteFloat,
     Id,
-    NonNegative,
     Pose,
     Positive,
     Strict,
@@ -176,7 +176,7 @@ class TransitionRecord(Strict):
     """An allowed grasp transition ``this grasp -> to``; ``cost`` adds to the default."""
 
     to: Id
-    cost: NonNegative = 0.0
+    cost: Cost = 0.0
 
 
 def _transition_from_short_form(value: Any) -> Any:

@@ -7,7 +7,17 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
-from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, State, Strict
+from baton.schemas.common import (
+    Cost,
+    FiniteFloat,
+    Id,
+    NonNegative,
+    Pose,
+    Positive,
+    Seed,
+    State,
+    Strict,
+)
 from baton.schemas.errors import ErrorCode
 
 Level = Literal["semantic", "cartesian"]
@@ -32,9 +42,9 @@ class Endpoint(Strict):
 class CostModel(Strict):
     """Arc costs; the defaults are the contract's (and the paper's reference implementation)."""
 
-    move: NonNegative = 1.0
-    transition: NonNegative = 2.0
-    quality_weight: NonNegative = 0.0
+    move: Cost = 1.0
+    transition: Cost = 2.0
+    quality_weight: Cost = 0.0
     """Adds ``quality_weight * (1 - quality)`` of the receiving grasp to a transition."""
 
 
@@ -53,7 +63,7 @@ class PlanRequest(Strict):
     execute: bool = False
     costs: CostModel | None = None
     exclude_arcs: list[ArcRef] = Field(default_factory=list)
-    seed: int | None = None
+    seed: Seed | None = None
     timeout_s: Positive | None = None
     start_joints: dict[str, FiniteFloat] | None = None
     """Robot joint positions (MJCF names) a cartesian plan starts from; omitted: the latest

@@ -183,7 +183,9 @@ def read_sqlite_versioned(path: Path | str) -> tuple[Database, str]:
     if not path.is_file():
         raise DatabaseError(f"{path}: no such database file")
     try:
-        conn = sqlite3.connect(f"file:{path.resolve().as_posix()}?mode=ro", uri=True)
+        # as_uri() percent-escapes '#', '?' and '%', which a URI would otherwise read as its
+        # fragment/query (opening a truncated path); mode=ro never creates a file.
+        conn = sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
     except sqlite3.Error as exc:
         raise DatabaseError(f"{path}: cannot open: {exc}") from None
     try:

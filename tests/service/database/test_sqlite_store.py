@@ -187,3 +187,27 @@ def test_load_database_dispatch(fig4_path: Path, fig4_db: Path, tmp_path: Path) 
         load_database(tmp_path / "fig4.json")
     with pytest.raises(DatabaseError, match="no suffix"):
         load_database(tmp_path / "fig4")
+
+
+@pytest.mark.parametrize("name", ["data#1.db", "what?mode=rwc.db", "100%41.db", "sp ace.db"])
+def test_path_with_uri_characters_opens_that_file_read_only(
+    fig4: Database, tmp_path: Path, name: str
+) -> None:
+    folder = tmp_path / "dir#x"
+    folder.mkdir()
+    path = folder / name
+    write_sqlite(fig4, path)
+    before = sorted(p.name for p in tmp_path.rglob("*"))
+    assert read_sqlite(path) == fig4
+    assert sorted(p.name for p in tmp_path.rglob("*")) == before  # no truncated path created
+    os.chmod(path, 0o444)  # read-only file: a read-write open would fail or create a journal
+    try:
+        assert read_sqlite(path) == fig4
+    finally:
+        os.chmod(path, 0o644)
+
+
+def test_missing_path_with_uri_characters_creates_nothing(tmp_path: Path) -> None:
+    with pytest.raises(DatabaseError, match="no such database file"):
+        read_sqlite(tmp_path / "gone#1.db")
+    assert list(tmp_path.iterdir()) == []
