@@ -122,6 +122,31 @@ class ObjectInfo(Strict):
     arcs: int
 
 
+MAX_RELOAD_ERROR = 500
+
+
+class ReloadStatus(Strict):
+    """The hot reload of a planner's database file, as ``PREFIX/info`` reports it.
+
+    Times are Unix seconds. A changed file is loaded once it has been stable for
+    ``settle_s`` (or at once when it was replaced by a rename); until then, and when it does
+    not load, the planner keeps serving the database it has.
+    """
+
+    enabled: bool
+    settle_s: NonNegative
+    loaded_at: NonNegative
+    """When the database being served was loaded."""
+    reloads: Annotated[int, Field(ge=0)] = 0
+    failures: Annotated[int, Field(ge=0)] = 0
+    pending_since: NonNegative | None = None
+    """A change was seen at this time and is waiting to settle (None: nothing pending)."""
+    last_attempt_at: NonNegative | None = None
+    last_result: Literal["loaded", "failed"] | None = None
+    last_error: Annotated[str, Field(max_length=MAX_RELOAD_ERROR)] | None = None
+    """Why the last attempt failed (the database's own error, file paths left out)."""
+
+
 class ServiceInfo(Strict):
     """What a planner serves (reply of ``PREFIX/info``)."""
 
@@ -133,6 +158,8 @@ class ServiceInfo(Strict):
     version: str
     planner_id: str | None = None
     scene: str | None = None
+    reload: ReloadStatus | None = None
+    """The database hot reload (None: not served by a node, e.g. an in-process planner)."""
 
 
 class PlanPublication(Strict):

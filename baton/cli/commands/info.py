@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import argparse
 import sys
+import time
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from baton.schemas.wire import ServiceInfo
+    from baton.schemas.wire import ReloadStatus, ServiceInfo
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -37,7 +38,30 @@ def render_info(info: ServiceInfo) -> str:
     ]
     for o in info.objects:
         lines.append(f"  object {o.id}: {o.grasps} grasps, {o.states} states, {o.arcs} arcs")
+    if info.reload is not None:
+        lines.append("  " + render_reload(info.reload))
     return "\n".join(lines)
+
+
+def _when(unix_s: float) -> str:
+    return time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime(unix_s))
+
+
+def render_reload(status: ReloadStatus) -> str:
+    """One line: whether the database hot reload is on, its last attempt and what is pending."""
+    if not status.enabled:
+        return f"reload off; database loaded {_when(status.loaded_at)}"
+    parts = [
+        f"reload on (settle {status.settle_s:g} s): database loaded {_when(status.loaded_at)}, "
+        f"{status.reloads} reload(s), {status.failures} failed"
+    ]
+    if status.last_attempt_at is not None:
+        parts.append(f"last attempt {_when(status.last_attempt_at)} {status.last_result}")
+        if status.last_error:
+            parts[-1] += f": {status.last_error}"
+    if status.pending_since is not None:
+        parts.append(f"a change seen {_when(status.pending_since)} is settling")
+    return "; ".join(parts)
 
 
 def run(args: argparse.Namespace) -> int:

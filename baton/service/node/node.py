@@ -63,6 +63,7 @@ from baton.service.node.reload import (
     LoadedPlanner,
     PlannerFactory,
     PlannerSlot,
+    info_reply,
     load_planner,
 )
 from baton.service.node.settings import NodeSettings
@@ -176,6 +177,7 @@ class PlannerNode:
                 self._slot,
                 self._settings.db_path,
                 interval=self._settings.reload_interval_s,
+                settle_s=self._settings.reload_settle_s,
                 load=self._load,
                 on_swap=self._on_swap,
             )
@@ -533,7 +535,7 @@ class PlannerNode:
 
     # ------------------------------------------------------------ info and graph
     def _route_info(self, query: zenoh.Query, key: str) -> None:
-        self._reply_bytes(query, key, self.loaded.info_json)
+        self._reply_bytes(query, key, info_reply(self.loaded, self._watcher))
 
     def _route_graph(self, query: zenoh.Query, key: str) -> None:
         try:

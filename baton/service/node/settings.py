@@ -60,6 +60,9 @@ class NodeSettings(BaseModel):
     reload: bool = True
     """Watch the database file and reload it when it changes."""
     reload_interval_s: Annotated[float, Field(gt=0)] = 0.5
+    reload_settle_s: Annotated[float, Field(ge=0, le=3600)] = 2.0
+    """A file rewritten in place is reloaded once unchanged for this long (one replaced by a
+    rename, e.g. ``os.replace``, at once), so a half-written file is never served."""
     shutdown_grace_s: Annotated[float, Field(ge=0)] = 5.0
     """On shutdown, how long requests in flight and queued may still run."""
     execute_timeout_s: Annotated[float, Field(gt=0)] = 5.0
