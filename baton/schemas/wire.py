@@ -7,7 +7,17 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
-from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, State, Strict
+from baton.schemas.common import (
+    Cost,
+    FiniteFloat,
+    Id,
+    NonNegative,
+    Pose,
+    Positive,
+    Seed,
+    State,
+    Strict,
+)
 from baton.schemas.errors import ErrorCode
 
 Level = Literal["semantic", "cartesian"]
@@ -32,9 +42,9 @@ class Endpoint(Strict):
 class CostModel(Strict):
     """Arc costs; the defaults are the contract's (and the paper's reference implementation)."""
 
-    move: NonNegative = 1.0
-    transition: NonNegative = 2.0
-    quality_weight: NonNegative = 0.0
+    move: Cost = 1.0
+    transition: Cost = 2.0
+    quality_weight: Cost = 0.0
     """Adds ``quality_weight * (1 - quality)`` of the receiving grasp to a transition."""
 
 
@@ -53,7 +63,7 @@ class PlanRequest(Strict):
     execute: bool = False
     costs: CostModel | None = None
     exclude_arcs: list[ArcRef] = Field(default_factory=list)
-    seed: int | None = None
+    seed: Seed | None = None
     timeout_s: Positive | None = None
     start_joints: dict[str, FiniteFloat] | None = None
     """Robot joint positions (MJCF names) a cartesian plan starts from; omitted: the latest
@@ -112,6 +122,31 @@ class ObjectInfo(Strict):
     arcs: int
 
 
+MAX_RELOAD_ERROR = 500
+
+
+class ReloadStatus(Strict):
+    """The hot reload of a planner's database file, as ``PREFIX/info`` reports it.
+
+    Times are Unix seconds. A changed file is loaded once it has been stable for
+    ``settle_s`` (or at once when it was replaced by a rename); until then, and when it does
+    not load, the planner keeps serving the database it has.
+    """
+
+    enabled: bool
+    settle_s: NonNegative
+    loaded_at: NonNegative
+    """When the database being served was loaded."""
+    reloads: Annotated[int, Field(ge=0)] = 0
+    failures: Annotated[int, Field(ge=0)] = 0
+    pending_since: NonNegative | None = None
+    """A change was seen at this time and is waiting to settle (None: nothing pending)."""
+    last_attempt_at: NonNegative | None = None
+    last_result: Literal["loaded", "failed"] | None = None
+    last_error: Annotated[str, Field(max_length=MAX_RELOAD_ERROR)] | None = None
+    """Why the last attempt failed (the database's own error, file paths left out)."""
+
+
 class ServiceInfo(Strict):
     """What a planner serves (reply of ``PREFIX/info``)."""
 
@@ -123,6 +158,8 @@ class ServiceInfo(Strict):
     version: str
     planner_id: str | None = None
     scene: str | None = None
+    reload: ReloadStatus | None = None
+    """The database hot reload (None: not served by a node, e.g. an in-process planner)."""
 
 
 class PlanPublication(Strict):
