@@ -1,17 +1,28 @@
-"""Cartesian planning benchmark (issue 4).
+"""Cartesian planning benchmark (issues 4, 12, 15).
 
-    python -m tests.benchmarks.bench_cartesian [--runs 10] [--pairs 20]
+    python -m tests.benchmarks.bench_cartesian [--runs 10] [--pairs 20] [--check]
 
-Plans the paper's experiments 1 and 2 (``--runs`` seeds each, the feasibility cache cleared
-before every run so each is a cold plan, then once more warm) and ``--pairs`` random
-feasible start/target pairs on the Vito scene, and prints planning time p50/p90, the share
-of time in IK, collision checking and motion planning, and the success rate.
+Plans, in one process on the Vito scene:
+- the paper's experiments 1 and 2, ``--runs`` seeds each, COLD (the pose memory and the
+  failed-arc cache cleared before every run), then the same seeds WARM (caches kept);
+- ``--pairs`` random start/target pairs (both upright or both lying, two different
+  workspaces), COLD (caches cleared before each pair), then the same pairs WARM (after every
+  run above has filled the pose memory: what a long-running service sees).
+Every row is over ALL its runs: success = plans returned / runs, p50/p90 of every run's
+planning time (failed runs included). Time shares do not overlap: each is the time spent in
+that kind of work and not in a nested one (collision checks made inside OMPL or inside IK
+count as collision only); "other" is the rest (semantic search, steps, bookkeeping).
+Floors (issue 12, which tightens issue 4's 2 s / 95 %) set the exit code: experiment 1 cold
+p50 <= 0.30 s and p90 <= 0.6 s, experiment 2 cold p50 <= 0.05 s, random pairs (cold)
+success >= 99 % (issue 12 asks for >= 100 pairs). ``--check``: 2 runs, 5 pairs, same floors.
 """
 
 from __future__ import annotations
 
 import argparse
 import statistics
+import sys
+import threading
 import time
 from collections import defaultdict
 from collections.abc import Callable
@@ -19,28 +30,40 @@ from typing import Any
 
 import numpy as np
 
+from baton.cli.progress import progress
 from baton.demo.experiments import default_database, paper_experiments, random_pair
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.geometric import ompl_motion, scene_robot
 from baton.service.planner import Planner
+from tests.benchmarks.floors import Floor, report_floors
 
+SHARES = ("ik", "collision", "motion")
 TIMERS: dict[str, float] = defaultdict(float)
+_STACK = threading.local()
 
 
 def _timed(name: str, fn: Callable[..., Any]) -> Callable[..., Any]:
+    """``fn`` timed into ``TIMERS[name]``, exclusive of timed calls nested inside it."""
+
     def wrapper(*args: Any, **kwargs: Any) -> Any:
+        stack: list[float] = _STACK.__dict__.setdefault("frames", [])
+        stack.append(0.0)  # time of nested timed calls
         t0 = time.perf_counter()
         try:
             return fn(*args, **kwargs)
         finally:
-            TIMERS[name] += time.perf_counter() - t0
+            elapsed = time.perf_counter() - t0
+            nested = stack.pop()
+            TIMERS[name] += elapsed - nested
+            if stack:
+                stack[-1] += elapsed
 
     return wrapper
 
 
 def _instrument() -> None:
-    """Accumulate time in IK, in collision checks and in motion planning."""
+    """Accumulate exclusive time in IK, in collision checks and in motion planning."""
     robot = scene_robot.SceneRobot
     robot.solve_ik = _timed("ik", robot.solve_ik)  # type: ignore[method-assign]
     original_validity = robot.validity
@@ -82,51 +105,79 @@ def _run(
     )  # type: ignore[union-attr]
 
 
-def _report(name: str, rows: list[tuple[bool, float, dict[str, float], str]]) -> None:
+Row = tuple[bool, float, dict[str, float], str]
+
+
+def _report(name: str, rows: list[Row]) -> dict[str, float]:
     times = [r[1] for r in rows]
     ok = sum(r[0] for r in rows)
     total = sum(times) or 1.0
-    shares = {k: sum(r[2].get(k, 0.0) for r in rows) / total for k in ("ik", "collision", "motion")}
+    shares = {k: sum(r[2].get(k, 0.0) for r in rows) / total for k in SHARES}
+    other = max(0.0, 1.0 - sum(shares.values()))
+    p50, p90 = statistics.median(times), _percentile(times, 0.9)
     print(
-        f"{name:<22} runs {len(rows):>3}  success {ok:>3}/{len(rows):<3} ({100 * ok / len(rows):5.1f}%)  "
-        f"p50 {statistics.median(times):6.3f} s  p90 {_percentile(times, 0.9):6.3f} s  "
+        f"{name:<36} runs {len(rows):>3}  success {ok:>3}/{len(rows):<3} "
+        f"({100 * ok / len(rows):5.1f}%)  p50 {p50:6.3f} s  p90 {p90:6.3f} s  "
         f"IK {100 * shares['ik']:4.1f}%  collision {100 * shares['collision']:4.1f}%  "
-        f"motion planning (incl. its checks) {100 * shares['motion']:4.1f}%"
+        f"OMPL (without its checks) {100 * shares['motion']:4.1f}%  other {100 * other:4.1f}%"
     )
     for r in rows:
         if not r[0]:
             print(f"    failure: {r[3][:160]}")
+    return {"p50": p50, "p90": p90, "success": ok / len(rows)}
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--runs", type=int, default=10)
     parser.add_argument("--pairs", type=int, default=20)
-    args = parser.parse_args()
+    parser.add_argument("--check", action="store_true", help="2 runs, 5 pairs; floors")
+    args = parser.parse_args(argv)
+    runs, n_pairs = (2, 5) if args.check else (args.runs, args.pairs)
     _instrument()
     t0 = time.perf_counter()
     planner = Planner.from_path(default_database(), scene="vito")
     print(f"planner with the vito scene loaded in {time.perf_counter() - t0:.2f} s")
-    for exp in paper_experiments():
-        cold = [
-            _run(planner, exp.start_pose, exp.target_pose, seed, cold=True)
-            for seed in range(args.runs)
-        ]
-        _report(f"{exp.name} (cold)", cold)
-        warm = [
-            _run(planner, exp.start_pose, exp.target_pose, seed, cold=False)
-            for seed in range(args.runs)
-        ]
-        _report(f"{exp.name} (warm)", warm)
     rng = np.random.default_rng(2026)
     workspaces = [w for w in planner.database.workspaces if w.polygon is not None]
-    rows = []
-    for i in range(args.pairs):
-        pair = random_pair(rng, workspaces, index=i)
-        rows.append(_run(planner, pair.start_pose, pair.target_pose, i, cold=False))
-    _report("random feasible pairs", rows)
-    print("floors: experiment 1 and 2 p50 <= 2 s each; success >= 95% on feasible random pairs")
+    pairs = [random_pair(rng, workspaces, index=i) for i in range(n_pairs)]
+    rows: dict[str, dict[str, float]] = {}
+    with progress("bench_cartesian plans", 4 * runs + 2 * n_pairs) as bar:
+
+        def run_all(name: str, jobs: list[tuple[Pose, Pose, int]], cold: bool) -> None:
+            results = []
+            for start, target, seed in jobs:
+                results.append(_run(planner, start, target, seed, cold=cold))
+                bar.advance(1, name)
+            rows[name] = _report(name, results)
+
+        for exp in paper_experiments():
+            jobs = [(exp.start_pose, exp.target_pose, seed) for seed in range(runs)]
+            run_all(f"{exp.name} (cold)", jobs, cold=True)
+            run_all(f"{exp.name} (warm)", jobs, cold=False)
+        jobs = [(p.start_pose, p.target_pose, i) for i, p in enumerate(pairs)]
+        run_all("random pairs (cold)", jobs, cold=True)
+        run_all(f"random pairs (warm, after {4 * runs + n_pairs} runs)", jobs, cold=False)
+    e1, e2, rp = (
+        rows["experiment-1 (cold)"],
+        rows["experiment-2 (cold)"],
+        rows["random pairs (cold)"],
+    )
+    return report_floors(
+        [
+            Floor("experiment 1 cold p50 s (issue 12)", e1["p50"], "<=", 0.30, "{:.3f}"),
+            Floor("experiment 1 cold p90 s (issue 12)", e1["p90"], "<=", 0.60, "{:.3f}"),
+            Floor("experiment 2 cold p50 s (issue 12)", e2["p50"], "<=", 0.05, "{:.3f}"),
+            Floor(
+                f"random pairs cold success, {n_pairs} pairs (issue 12)",
+                rp["success"],
+                ">=",
+                0.99,
+                "{:.3f}",
+            ),
+        ]
+    )
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
