@@ -1,12 +1,20 @@
 """Semantic planning benchmark (issue 2): graph build, plan latency, peak memory.
 
-    python -m tests.benchmarks.bench_semantic [--sizes small,large,huge] [--pairs 300]
+    python -m tests.benchmarks.bench_semantic [--sizes small,large,huge] [--pairs 300] [--check]
 
 Each size runs in a fresh subprocess so that its peak RSS is its own. Plan latency is the
 in-process ``Planner.plan`` of a validated request (state to state, random pairs drawn with
-a fixed seed), the number a service adds its transport to. The whole-process figure runs
+a fixed seed), the number a service adds its transport to; it is WARM (the graph is built
+and cached and one plan made before timing, as in a running service) and over ALL pairs
+(a pair without a path is timed like the others and counted in ``found``). Graph build is
+the best of 3 cold builds. The whole-process figure runs
 ``baton plan --db large.db`` end to end (interpreter start-up, imports, loading the
 compiled database, building the graph, planning, printing).
+
+Floors set the exit code, for the sizes run (issue 2, tightened by issue 12): small p50 <=
+0.015 ms; large build <= 1 s, p50 <= 10 ms, RSS <= 500 MB, whole process <= 1.5 s; huge
+p50 <= 30 ms, p99 <= 100 ms, every pair found, RSS <= 800 MB. ``--check``: small only,
+200 pairs.
 """
 
 from __future__ import annotations
@@ -21,6 +29,10 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
+
+from baton.cli.progress import progress
+from tests.benchmarks.floors import Floor, report_floors
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -141,19 +153,48 @@ def whole_process(db_path: str, runs: int = 5) -> float:
     return statistics.median(times)
 
 
-def main() -> None:
+def floors(rows: list[dict[str, Any]]) -> list[Floor]:
+    out: list[Floor] = []
+    for r in rows:
+        size = r["size"]
+        if size == "small":
+            out.append(Floor("small p50 ms (issue 12)", r["plan_p50_ms"], "<=", 0.015, "{:.4f}"))
+        elif size == "large":
+            out += [
+                Floor("large build s (issue 2)", r["build_s"], "<=", 1.0, "{:.3f}"),
+                Floor("large p50 ms (issue 2)", r["plan_p50_ms"], "<=", 10.0, "{:.3f}"),
+                Floor("large RSS MB (issue 2)", r["peak_rss_mb"], "<=", 500.0, "{:.0f}"),
+            ]
+            if "baton_plan_process_s" in r:
+                p = r["baton_plan_process_s"]
+                out.append(Floor("large whole process s (issue 2)", p, "<=", 1.5, "{:.3f}"))
+        elif size == "huge":
+            out += [
+                Floor("huge p50 ms (issue 12)", r["plan_p50_ms"], "<=", 30.0, "{:.1f}"),
+                Floor("huge p99 ms (issue 12)", r["plan_p99_ms"], "<=", 100.0, "{:.1f}"),
+                Floor("huge pairs not found (issue 12)", r["pairs"] - r["plans_found"], "<=", 0),
+                Floor("huge RSS MB (issue 12)", r["peak_rss_mb"], "<=", 800.0, "{:.0f}"),
+            ]
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--sizes", default="small,large,huge")
     parser.add_argument("--pairs", type=int, default=300)
+    parser.add_argument("--check", action="store_true", help="small only, 200 pairs; floors")
     parser.add_argument("--child", default=None, help=argparse.SUPPRESS)
     parser.add_argument("--workdir", default=None, help=argparse.SUPPRESS)
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
+    if args.check:
+        args.sizes, args.pairs = "small", 200
     if args.child:
         print(json.dumps(child(args.child, args.pairs, Path(args.workdir))))
-        return
-    with tempfile.TemporaryDirectory() as tmp:
+        return 0
+    sizes = args.sizes.split(",")
+    with tempfile.TemporaryDirectory() as tmp, progress("bench_semantic sizes", len(sizes)) as bar:
         rows = []
-        for size in args.sizes.split(","):
+        for size in sizes:
             out = subprocess.run(
                 [
                     sys.executable,
@@ -176,6 +217,7 @@ def main() -> None:
             if size == "large":
                 row["baton_plan_process_s"] = whole_process(row["db_path"])
             rows.append(row)
+            bar.advance(1, size)
         print(
             f"{'size':<6} {'grasps':>7} {'trans':>8} {'states':>7} {'arcs':>9} {'load s':>7} "
             f"{'build s':>8} {'p50 ms':>8} {'p99 ms':>8} {'found':>6} {'RSS MB':>7}"
@@ -193,11 +235,9 @@ def main() -> None:
                     f"whole `baton plan --db {r['size']}.db` process: "
                     f"{r['baton_plan_process_s']:.3f} s (median of 5)"
                 )
-        print(
-            "floors: small p50 <= 0.050 ms; large build <= 1 s, p50 <= 10 ms, "
-            "RSS <= 500 MB, process <= 1.5 s"
-        )
+        print("(plan latency: warm, over all pairs; build: best of 3 cold builds)")
+    return report_floors(floors(rows))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

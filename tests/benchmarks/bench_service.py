@@ -1,7 +1,7 @@
 """Planner service benchmark (issue 3): semantic requests over Zenoh on loopback.
 
     python -m tests.benchmarks.bench_service [--dbs fig4,large] [--paths peer,zenohd]
-                                             [--requests 2000] [--seconds 3]
+                                             [--requests 2000] [--seconds 3] [--check]
 
 The planner is a `baton serve` subprocess, as deployed; the clients are threads of this
 process, each with its own Zenoh session and PlannerClient. Two topologies: `peer` (the
@@ -12,6 +12,12 @@ clients in parallel; next to it the in-process `Planner.plan` p50 of the same re
 the service overhead is a measured difference (the in-process figure is taken just before
 and just after the round trips, on the same requests, to see the same machine load). Requests are state-to-state pairs drawn with
 a fixed seed from the object's graph; every reply is checked (ok, matching request id).
+Figures are over ALL requests (warm: the planner has loaded the database and built the graph).
+
+Floors set the exit code, for the rows run (issue 3, tightened by issue 12): overhead p50 <=
+1 ms on every row and <= 0.5 ms on the large database; Fig. 4 with 4 clients >= 2,000 plans/s
+over a peer connection and >= 4,000/s through zenohd; no errors. ``--check``: Fig. 4, peer,
+300 requests, 1 s of throughput.
 """
 
 from __future__ import annotations
@@ -25,6 +31,9 @@ import time
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+
+from baton.cli.progress import progress
+from tests.benchmarks.floors import Floor, report_floors
 
 ROOT = Path(__file__).resolve().parents[2]
 LARGE = dict(arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=100, transition_density=0.05)
@@ -171,13 +180,36 @@ def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> l
     return rows
 
 
-def main() -> None:
+def floors(rows: list[dict]) -> list[Floor]:  # type: ignore[type-arg]
+    out: list[Floor] = []
+    for r in rows:
+        name = f"{r['db']} {r['path']}"
+        overhead = r["p50_ms"] - r["in_process_p50_ms"]
+        bound, issue = (0.5, 12) if r["db"] == "large" else (1.0, 3)
+        out.append(
+            Floor(f"{name} overhead p50 ms (issue {issue})", overhead, "<=", bound, "{:.3f}")
+        )
+        if r["db"] == "fig4":
+            rate, issue = (4000.0, 12) if r["path"] == "zenohd" else (2000.0, 3)
+            out.append(
+                Floor(
+                    f"{name} 4 clients plans/s (issue {issue})", r["rate_4"], ">=", rate, "{:.0f}"
+                )
+            )
+        out.append(Floor(f"{name} errors", r["errors"], "<=", 0, "{:.0f}"))
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--dbs", default="fig4,large")
     parser.add_argument("--paths", default="peer,zenohd")
     parser.add_argument("--requests", type=int, default=2000)
     parser.add_argument("--seconds", type=float, default=3.0)
-    args = parser.parse_args()
+    parser.add_argument("--check", action="store_true", help="fig4, peer, 300 requests; floors")
+    args = parser.parse_args(argv)
+    if args.check:
+        args.dbs, args.paths, args.requests, args.seconds = "fig4", "peer", 300, 1.0
     sys.path.insert(0, str(ROOT))
     from baton.service.database import write_sqlite
     from baton.service.database.synth import synthesize
@@ -188,14 +220,16 @@ def main() -> None:
         print("zenohd is not built (scripts/build-zenohd.sh): skipping the zenohd rows")
         paths.remove("zenohd")
     rows = []
-    with tempfile.TemporaryDirectory() as tmp:
-        for name in args.dbs.split(","):
+    dbs = args.dbs.split(",")
+    with tempfile.TemporaryDirectory() as tmp, progress("bench_service databases", len(dbs)) as bar:
+        for name in dbs:
             if name == "fig4":
                 db = ROOT / "baton" / "databases" / "paper_fig4.yaml"
             else:
                 db = Path(tmp) / "large.db"
                 write_sqlite(synthesize(seed=1, **LARGE), db)  # type: ignore[arg-type]
             rows += bench(name, db, paths, args.requests, args.seconds)
+            bar.advance(1, name)
     header = (
         f"{'db':<6} {'path':<7} {'in-proc p50':>11} {'rtt p50':>8} {'rtt p99':>8} "
         f"{'overhead':>9} " + " ".join(f"{f'{k} cl/s':>8}" for k in CLIENTS) + f" {'errors':>6}"
@@ -214,16 +248,8 @@ def main() -> None:
         f"per second with N clients in parallel for {args.seconds:g} s; overhead = rtt p50 - "
         "in-process p50)"
     )
-    print("floors: overhead p50 <= 1 ms; fig4 with 4 clients >= 2000 plans/s")
-    for r in rows:
-        if r["db"] == "fig4":
-            overhead = r["p50_ms"] - r["in_process_p50_ms"]
-            verdict = "ok" if overhead <= 1.0 and r["rate_4"] >= 2000 else "BELOW FLOOR"
-            print(
-                f"  fig4 {r['path']}: overhead {overhead:.3f} ms, 4 clients "
-                f"{r['rate_4']:.0f}/s -> {verdict}"
-            )
+    return report_floors(floors(rows))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

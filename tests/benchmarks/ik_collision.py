@@ -3,21 +3,28 @@
 IK: targets from forward kinematics of uniformly random arm configurations, solved from the
 home configuration (mink + daqp, 8 seeds at most). Collision: random configurations of the
 right arm (the rest fixed at home, the cylinder on the table), and of both arms; and the
-agreement of FCL (no margin) with MuJoCo's own contacts.
+agreement of FCL (no margin) with MuJoCo's own contacts. Every figure is over all samples.
+
+Floor (issue 12) sets the exit code: a motion validity check (both arms moving) <= 25 us per
+configuration. ``--check``: 20 IK targets, 300 configurations.
 """
 
 from __future__ import annotations
 
+import argparse
+import sys
 import time
 
 import mujoco
 import numpy as np
 
+from baton.cli.progress import progress
 from baton.scenes.loader import load_scene
 from baton.schemas.errors import IKFailure
 from baton.service.geometric.collision import CollisionWorld, ObjectState
 from baton.service.geometric.frames import Transform
 from baton.service.geometric.kinematics import IKSolver
+from tests.benchmarks.floors import Floor, report_floors
 
 CYLINDER = Transform((0.55, -0.25, 0.80))
 
@@ -61,7 +68,8 @@ def _ik(n: int) -> None:
     )
 
 
-def _collision(n: int) -> None:
+def _collision(n: int) -> float:
+    """Prints the collision figures; returns the us per validity check with both arms moving."""
     scene = load_scene("vito")
     m = scene.model
     world = CollisionWorld(scene, margin=0.01)
@@ -79,6 +87,7 @@ def _collision(n: int) -> None:
         start = time.perf_counter()
         valid = sum(query.is_valid(s) for s in samples)
         per = (time.perf_counter() - start) / n
+        both_arms_us = per * 1e6
         print(
             f"is_valid ({label} moving, margin 10 mm): {per * 1e6:.0f} us per check, {100 * valid / n:.0f}% valid"
         )
@@ -126,12 +135,22 @@ def _collision(n: int) -> None:
         f"agreement {100 * agree / trials:.1f}% with no margin; with 10 mm margin "
         f"{missed} missed, {extra} extra (near misses rejected)"
     )
+    return both_arms_us
 
 
-def main() -> None:
-    _ik(200)
-    _collision(3000)
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="small sizes; floor")
+    args = parser.parse_args(argv)
+    ik_n, collision_n = (20, 300) if args.check else (200, 3000)
+    with progress("ik_collision phases", 2) as bar:
+        _ik(ik_n)
+        bar.advance(1, "IK done")
+        per_check_us = _collision(collision_n)
+        bar.advance(1, "collision done")
+    floor = Floor("validity check us, both arms (issue 12)", per_check_us, "<=", 25.0, "{:.0f}")
+    return report_floors([floor])
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
