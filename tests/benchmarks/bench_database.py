@@ -6,7 +6,7 @@ For the paper's Fig. 4 database and the large synthetic one (4 arms + 2 tables, 
 workspaces, 100 grasps per end-effector, 5 % transition density). Each figure is the best
 and the median of ``--repeat`` runs, in milliseconds. "SQLite read" is what the planner
 pays at start-up: open, check the header, read every table, validate with pydantic and
-check the content hash.
+check the content hash. The issues set no floor for these figures (exit code 0).
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+from baton.cli.progress import progress
 from baton.schemas.database import Database
 from baton.service.database import dump_yaml, read_sqlite, read_yaml, write_sqlite
 from baton.service.database.stats import graph_counts
@@ -59,15 +60,17 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5)
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory() as folder:
+    with tempfile.TemporaryDirectory() as folder, progress("bench_database", 2) as bar:
         bench(
             "fig4",
             read_yaml(ROOT / "baton" / "databases" / "paper_fig4.yaml"),
             Path(folder),
             args.repeat,
         )
+        bar.advance(1, "fig4")
         large = synthesize(4, 2, (8, 8), 100, 0.05, seed=0)
         bench("large", large, Path(folder), args.repeat)
+        bar.advance(1, "large")
 
 
 if __name__ == "__main__":

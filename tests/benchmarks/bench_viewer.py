@@ -25,6 +25,7 @@ import numpy as np
 import rerun as rr
 import zenoh
 
+from baton.cli.progress import progress
 from baton.schemas.common import Pose
 from baton.schemas.execution import ExecutionState
 from baton.viewer.node import ViewerNode, ViewerSettings
@@ -162,12 +163,16 @@ def main() -> None:
     parser.add_argument("--batch", type=int, default=50)
     parser.add_argument("--rate", type=float, default=1000.0, help="paced publication rate")
     args = parser.parse_args()
-    with tempfile.TemporaryDirectory() as d:
+    with tempfile.TemporaryDirectory() as d, progress("bench_viewer parts", 4) as bar:
         tmp = Path(d)
         bench_recorder(args.frames, args.batch, tmp)
+        bar.advance(1, "recorder")
         bench_node(args.frames, tmp, None)
+        bar.advance(1, "node, burst")
         bench_node(args.frames, tmp, args.rate)
+        bar.advance(1, "node, paced")
         bench_graph(tmp)
+        bar.advance(1, "graph")
 
 
 if __name__ == "__main__":
