@@ -248,7 +248,7 @@ def _run_trials(
                 counted += 1
             results.append(result)
             if not args.json:
-                _print_trial(result)
+                bar.echo(_trial_line(result))
             if not result.skipped:
                 ok = sum(r.success for r in results)
                 bar.advance(1, f"{ok}/{counted} succeeded")
@@ -299,19 +299,17 @@ def _serve_until_interrupted(where: str | None) -> None:
         return
 
 
-def _print_trial(r: ExperimentResult) -> None:
+def _trial_line(r: ExperimentResult) -> str:
     if r.skipped:
-        print(f"{r.name}: skipped, no semantic path ({r.description}): {r.message[:200]}")
-        return
+        return f"{r.name}: skipped, no semantic path ({r.description}): {r.message[:200]}"
     if not r.planned:
-        print(f"{r.name}: FAIL (not planned) {r.description}; {r.outcome}: {r.message[:200]}")
-        return
+        return f"{r.name}: FAIL (not planned) {r.description}; {r.outcome}: {r.message[:200]}"
     err = (
         f"{r.position_error_m * 1000:.1f} mm, {math.degrees(r.orientation_error_rad or 0):.2f} deg"
         if r.position_error_m is not None
         else "no pose"
     )
-    print(
+    return (
         f"{r.name}: {'ok  ' if r.success else 'FAIL'} {r.description}; {err}; planning "
         f"{r.planning_s:.2f} s; execution {r.execution_sim_s:.1f} s sim / {r.execution_wall_s:.2f} s "
         f"wall; {r.replans} replan(s)" + ("" if r.success else f"; {r.outcome}: {r.message[:200]}")

@@ -24,15 +24,31 @@ class Progress(Protocol):
         """``n`` more units done; ``note`` says what the last one was (or how it went)."""
         ...
 
+    def echo(self, line: str) -> None:
+        """One line of the command's own output, on stdout, without breaking a bar."""
+        ...
+
+
+def _print(line: str) -> None:
+    sys.stdout.write(line + "\n")
+    sys.stdout.flush()
+
 
 class _Silent:
     def advance(self, n: int = 1, note: str = "") -> None:
         return None
 
+    def echo(self, line: str) -> None:
+        _print(line)
+
 
 class _Bar:
     def __init__(self, bar: tqdm) -> None:  # type: ignore[type-arg]
         self._bar = bar
+
+    def echo(self, line: str) -> None:
+        with self._bar.external_write_mode():
+            _print(line)
 
     def advance(self, n: int = 1, note: str = "") -> None:
         if note:
@@ -51,6 +67,9 @@ class _Lines:
         self._done = 0
         self._last = -float("inf")
         self._started = time.monotonic()
+
+    def echo(self, line: str) -> None:
+        _print(line)
 
     def advance(self, n: int = 1, note: str = "") -> None:
         self._done += n

@@ -65,3 +65,12 @@ def test_db_synth_reports_progress_on_stderr_only(tmp_path):
     assert done.stdout.startswith(f"wrote {out}")
     assert "baton db synth: 2/2" in done.stderr and "written" in done.stderr
     assert "baton db synth" not in done.stdout
+
+
+def test_echo_writes_the_commands_output_to_stdout_in_every_mode(capsys):
+    for stream, enabled in ((_Terminal(), True), (io.StringIO(), True), (io.StringIO(), False)):
+        with progress("job", 1, stream=stream, enabled=enabled) as bar:
+            bar.echo("trial-0: ok")
+            bar.advance()
+        assert "trial-0" not in stream.getvalue()
+    assert capsys.readouterr().out == "trial-0: ok\n" * 3
