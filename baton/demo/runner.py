@@ -21,7 +21,7 @@ from pydantic import ValidationError
 
 from baton.client import PlannerClient
 from baton.demo.experiments import Experiment
-from baton.executor.geometry import Symmetry, pose_error
+from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.common import Pose
 from baton.schemas.errors import BatonError
 from baton.schemas.execution import ExecutionEvent, ExecutorAck, ResetRequest
@@ -130,14 +130,14 @@ class ExperimentClient:
         prefix: str = "baton",
         plan_timeout_s: float = 120.0,
         execution_timeout_s: float = 900.0,
-        symmetry: Symmetry = "cylinder",
+        symmetry: Symmetry | None = None,
     ) -> None:
         self.session = session
         self.keys = Keys(prefix)
         self.client = PlannerClient(session, prefix=prefix)
         self.plan_timeout_s = plan_timeout_s
         self.execution_timeout_s = execution_timeout_s
-        self.symmetry = symmetry
+        self.symmetry = symmetry if symmetry is not None else Symmetry("cylinder")
         self._events: queue.SimpleQueue[ExecutionEvent] = queue.SimpleQueue()
         self._subscriber = session.declare_subscriber(self.keys.execution_events, self._on_event)
 

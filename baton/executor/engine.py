@@ -36,12 +36,12 @@ import mujoco
 import numpy as np
 
 from baton.executor.clock import Meter, Pacer
-from baton.executor.geometry import pose_error
 from baton.executor.monitor import StepCheck, Tolerances, check_step
 from baton.executor.runner import HAND_TIME_S, run_step
 from baton.executor.sim import Simulation, Snapshot
 from baton.executor.trajectory import SampledTrajectory
 from baton.executor.validate import JOINT_TOLERANCE_RAD, problems_of, start_mismatch
+from baton.scenes.symmetry import pose_error
 from baton.schemas.cartesian import CartesianStep, JointTrajectory
 from baton.schemas.common import Pose
 from baton.schemas.errors import BatonError, PhysicsError

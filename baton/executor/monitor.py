@@ -13,7 +13,7 @@ compared with the step's ``expected_object_pose`` and its contacts with the step
   tolerance (``misplaced`` otherwise); after a hand's ``retreat`` that hand no longer
   touches it (``not_released``).
 
-Orientation errors are taken modulo the object's symmetry (``baton/executor/geometry.py``).
+Orientation errors are taken modulo the object's symmetry (``baton.scenes.symmetry``, the rule the planner uses too).
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from baton.executor.geometry import PoseError, pose_error
 from baton.executor.sim import Simulation
+from baton.scenes.symmetry import PoseError, pose_error
 from baton.schemas.cartesian import CartesianStep
 from baton.schemas.common import Pose
 from baton.schemas.execution import FailureKind

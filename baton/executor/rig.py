@@ -17,7 +17,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from baton.executor.geometry import Symmetry
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.errors import SceneError
 
 IntArray = NDArray[np.int64]
@@ -159,17 +159,6 @@ def _geoms_of(model: mujoco.MjModel, bodies: set[int]) -> frozenset[int]:
     return frozenset(g for g in range(model.ngeom) if int(model.geom_bodyid[g]) in bodies)
 
 
-def _symmetry_of(model: mujoco.MjModel, geoms: frozenset[int]) -> Symmetry:
-    types = {
-        int(model.geom_type[g])
-        for g in geoms
-        if int(model.geom_contype[g]) or int(model.geom_conaffinity[g])
-    }
-    if types == {int(mujoco.mjtGeom.mjGEOM_CYLINDER)} and len(geoms) == 1:
-        return "cylinder"
-    return "none"
-
-
 def build_rig(
     model: mujoco.MjModel,
     hands: Sequence[HandSpec],
@@ -253,7 +242,7 @@ def build_rig(
             qpos_address=int(model.jnt_qposadr[jnt]),
             dof_address=int(model.jnt_dofadr[jnt]),
             geoms=geoms,
-            symmetry=_symmetry_of(model, geoms),
+            symmetry=Symmetry.of_geoms(model, sorted(geoms)),
         )
     key: int | None = None
     if keyframe is not None:

@@ -26,10 +26,11 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from baton.executor.geometry import Symmetry, pose_from_arrays
 from baton.executor.rig import Rig
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose
 from baton.schemas.errors import PhysicsError
+from baton.transforms import pose_from_arrays
 
 log = logging.getLogger(__name__)
 

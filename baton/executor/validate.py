@@ -12,10 +12,10 @@ from __future__ import annotations
 
 import math
 
-from baton.executor.geometry import pose_error
 from baton.executor.monitor import Tolerances
 from baton.executor.rig import Rig
 from baton.executor.sim import Snapshot
+from baton.scenes.symmetry import pose_error
 from baton.schemas.errors import SceneError
 from baton.schemas.wire import Plan
 

@@ -16,8 +16,8 @@ import numpy as np
 from baton.scenes.loader import load_scene
 from baton.schemas.errors import IKFailure
 from baton.service.geometric.collision import CollisionWorld, ObjectState
-from baton.service.geometric.frames import Transform
 from baton.service.geometric.kinematics import IKSolver
+from baton.transforms import Transform
 
 CYLINDER = Transform((0.55, -0.25, 0.80))
 

@@ -154,9 +154,9 @@ def test_experiment_2_uses_the_table_as_support_via_baton_plan_execute(cell):
             if e.kind in ("plan_done", "plan_failed", "plan_rejected"):
                 break
     assert events and events[-1].kind == "plan_done", [(e.kind, e.message) for e in events]
-    from baton.executor.geometry import pose_error
+    from baton.scenes.symmetry import Symmetry, pose_error
 
-    err = pose_error(events[-1].object_pose, exp.target_pose, "cylinder")
+    err = pose_error(events[-1].object_pose, exp.target_pose, Symmetry("cylinder"))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5), err
 
 

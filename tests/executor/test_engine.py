@@ -8,7 +8,7 @@ import time
 import numpy as np
 import pytest
 
-from baton.executor.geometry import pose_error
+from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.cartesian import JointTrajectory
 from baton.schemas.execution import ExecuteRequest, FailureInjection
 from baton.schemas.wire import PlanReply
@@ -34,7 +34,7 @@ def test_pick_and_place_reaches_the_target(sim, recorder, make_executor):
     _run(ex, plan)
     n = len(plan.cartesian.steps)
     assert recorder.kinds() == ["plan_accepted"] + ["step_started", "step_done"] * n + ["plan_done"]
-    err = pose_error(sim.object_pose("cylinder"), _target(plan), "cylinder")
+    err = pose_error(sim.object_pose("cylinder"), _target(plan), Symmetry("cylinder"))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
     assert sim.touching("cylinder") == {"table"}
     done = recorder.of("plan_done")[0]
@@ -64,7 +64,7 @@ def test_handoff_leaves_only_the_receiver_touching(sim, recorder, make_executor)
     assert seen["geoms"] <= left.finger_geoms, sim.geom_names(seen["geoms"])
     assert not seen["geoms"] & right.geoms
     assert seen["z"] > gantry.TABLE_Z + 0.2  # in the air, held by the left hand alone
-    err = pose_error(sim.object_pose("cylinder"), _target(plan), "cylinder")
+    err = pose_error(sim.object_pose("cylinder"), _target(plan), Symmetry("cylinder"))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
 
 
@@ -203,7 +203,7 @@ def test_a_push_is_detected_and_the_plan_replanned_from_the_observed_pose(
     assert abs(pushed[0] - gantry.START[0]) > 0.02  # replanned from where it really is
     assert kinds.index("replanned") > kinds.index("replan_requested") > kinds.index("step_failed")
     assert kinds[-1] == "plan_done" and recorder.events[-1].attempt == 1
-    err = pose_error(sim.object_pose("cylinder"), _target(plan), "cylinder")
+    err = pose_error(sim.object_pose("cylinder"), _target(plan), Symmetry("cylinder"))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
 
 

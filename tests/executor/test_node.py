@@ -15,10 +15,10 @@ import pytest
 import zenoh
 
 from baton.client import PlannerClient
-from baton.executor.geometry import pose_error
 from baton.executor.node import ExecutorNode
 from baton.executor.settings import ExecutorSettings
 from baton.executor.sim import Simulation
+from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.common import Pose
 from baton.schemas.execution import (
     ExecuteRequest,
@@ -161,7 +161,7 @@ def test_a_plan_with_execute_true_runs_to_the_target():
         assert last.executor_id == "sim1"
         steps = reply.plan.cartesian.steps
         assert sum(e.kind == "step_done" for e in seen) == len(steps)
-        err = pose_error(last.object_pose, _upright(gantry.TARGET), "cylinder")
+        err = pose_error(last.object_pose, _upright(gantry.TARGET), Symmetry("cylinder"))
         assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
 
 
@@ -253,5 +253,5 @@ def test_a_knocked_object_is_replanned_through_the_planner_and_reaches_the_targe
         assert replan.request_id == "pushed-replan-1"
         observed = next(e for e in seen if e.kind == "replan_requested").object_pose
         assert replan.start.pose == observed
-        err = pose_error(seen[-1].object_pose, _upright(gantry.TARGET), "cylinder")
+        err = pose_error(seen[-1].object_pose, _upright(gantry.TARGET), Symmetry("cylinder"))
         assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)

@@ -8,8 +8,8 @@ import math
 import pytest
 
 from baton.executor.engine import Executor, ExecutorConfig
-from baton.executor.geometry import pose_error
 from baton.executor.scene import load_simulation
+from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.execution import ExecuteRequest, FailureInjection
 
 
@@ -43,7 +43,7 @@ def test_vito_picks_carries_and_places_the_cylinder_by_friction(plan):
     assert lifted["touching"] == {"right_hand"}  # held by the fingers alone, in the air
     assert lifted["z"] > 0.85
     target = plan.cartesian.object_poses[-1]
-    err = pose_error(sim.object_pose("cylinder"), target, "cylinder")
+    err = pose_error(sim.object_pose("cylinder"), target, Symmetry("cylinder"))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
     assert sim.touching("cylinder") == {"table"}
 
@@ -104,5 +104,5 @@ def test_vito_recovers_from_a_push_and_replans_from_the_observed_pose(plan):
     assert request.start_joints is not None  # the arms retraced to the plan's start
     home = plan.cartesian.initial_joints
     assert max(abs(request.start_joints[j] - v) for j, v in home.items()) < 0.05
-    err = pose_error(sim.object_pose("cylinder"), target, "cylinder")
+    err = pose_error(sim.object_pose("cylinder"), target, Symmetry("cylinder"))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)

@@ -19,8 +19,8 @@ import yaml
 from baton.scenes.loader import Scene, load_scene
 from baton.schemas.database import Database, GraspRecord
 from baton.schemas.errors import IKFailure
-from baton.service.geometric.frames import Transform
 from baton.service.geometric.kinematics import IKSolution, IKSolver
+from baton.transforms import Transform
 
 DB_PATH = Path(__file__).resolve().parents[2] / "baton" / "databases" / "vito_cylinder.yaml"
 TABLE_TOP = 0.70

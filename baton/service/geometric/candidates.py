@@ -17,8 +17,8 @@ import numpy as np
 
 from baton.schemas.common import Pose
 from baton.schemas.database import WorkspaceRecord
-from baton.service.geometric.transforms import Matrix, make, quat_to_matrix, rot_axis, rot_z
 from baton.service.semantic.localize import signed_depth
+from baton.transforms import Matrix, make, quat_to_matrix, rot_axis, rot_z
 
 
 @dataclass(frozen=True)

@@ -37,7 +37,7 @@ from baton.service.geometric.collision_geometry import (
     colliding_geoms,
     mujoco_never_collides,
 )
-from baton.service.geometric.frames import Transform
+from baton.transforms import Transform
 
 logger = logging.getLogger(__name__)
 

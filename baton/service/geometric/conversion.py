@@ -20,13 +20,13 @@ made feasible raises :class:`StepInfeasible` naming the semantic arc, for backtr
 from __future__ import annotations
 
 import logging
-import math
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.cartesian import CartesianPlan, FailureReason
 from baton.schemas.common import State
 from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
@@ -41,12 +41,10 @@ from baton.service.geometric.steps import (
     World,
     dominant,
 )
-from baton.service.geometric.transforms import (
+from baton.transforms import (
     Matrix,
     from_pose,
     inverse,
-    make,
-    rot_z,
     to_pose,
     translated,
 )
@@ -233,11 +231,8 @@ class Converter(StepBuilder):
     def _symmetric_variants(self, T: Matrix) -> list[Matrix]:
         """The same physical object pose in every frame its shape's symmetry allows."""
         shape = self.shape
-        if shape is None or shape.type not in ("cylinder", "sphere", "box"):
-            return [T]
-        count = 2 if shape.type == "box" else self.s.symmetry_samples
-        steps = sorted(range(count), key=lambda i: min(i, count - i))
-        return [T @ make(rot_z(2 * math.pi * i / count)) for i in steps]
+        symmetry = Symmetry.of_shape(None if shape is None else shape.type)
+        return [T @ F for F in symmetry.upright_frames(self.s.symmetry_samples)]
 
     def _place(
         self,

@@ -25,7 +25,7 @@ import numpy as np
 
 from baton.scenes.loader import Scene
 from baton.schemas.errors import IKFailure
-from baton.service.geometric.frames import Transform
+from baton.transforms import Transform
 
 logger = logging.getLogger(__name__)
 

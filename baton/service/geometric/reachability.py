@@ -23,9 +23,9 @@ from baton.scenes.loader import Scene
 from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import IKFailure, SceneError
 from baton.service.geometric.collision import CollisionWorld, ObjectState
-from baton.service.geometric.frames import Transform
 from baton.service.geometric.kinematics import IKSolution, IKSolver
 from baton.service.semantic.localize import signed_depth
+from baton.transforms import Transform
 
 LIFT = 0.10
 

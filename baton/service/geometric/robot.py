@@ -14,7 +14,7 @@ from typing import Protocol
 import numpy as np
 from numpy.typing import NDArray
 
-from baton.service.geometric.transforms import Matrix
+from baton.transforms import Matrix
 
 Vector = NDArray[np.float64]
 Joints = Mapping[str, float]

@@ -18,10 +18,9 @@ from baton.scenes.loader import Scene, load_scene
 from baton.schemas.database import Database
 from baton.schemas.errors import IKFailure, SceneError
 from baton.service.geometric.collision import CollisionQuery, CollisionWorld, ObjectState
-from baton.service.geometric.frames import Transform
 from baton.service.geometric.kinematics import IKSolver
 from baton.service.geometric.robot import Joints, ObjectPlacement, Vector
-from baton.service.geometric.transforms import Matrix
+from baton.transforms import Matrix, Transform
 
 DEFAULT_VELOCITY_LIMIT = 1.5
 """rad/s for every arm joint (KUKA LWR 4+ joints reach 1.7 to 2.3 rad/s)."""

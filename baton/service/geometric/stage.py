@@ -27,7 +27,7 @@ from baton.service.geometric.conversion import (
     StepInfeasible,
 )
 from baton.service.geometric.robot import RobotModel
-from baton.service.geometric.transforms import Matrix, from_pose
+from baton.transforms import Matrix, from_pose
 
 if TYPE_CHECKING:
     from baton.service.planner import Planner, SemanticResult

@@ -29,7 +29,7 @@ from baton.service.geometric.motion import JointPath, first_invalid
 from baton.service.geometric.ompl_motion import OmplRRTConnect
 from baton.service.geometric.robot import ObjectPlacement, RobotModel, Vector
 from baton.service.geometric.timing import time_parametrize
-from baton.service.geometric.transforms import Matrix, to_pose, translated
+from baton.transforms import Matrix, to_pose, translated
 
 log = logging.getLogger(__name__)
 

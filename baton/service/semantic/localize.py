@@ -22,6 +22,7 @@ import numpy as np
 from baton.schemas.common import Pose, State
 from baton.schemas.database import Database, WorkspaceRecord
 from baton.schemas.errors import NoMatchingGrasp, PoseOutsideWorkspaces, UnknownObject
+from baton.transforms import up_in_frame
 
 
 @dataclass(frozen=True)
@@ -36,8 +37,7 @@ class Tolerances:
 
 def up_in_object_frame(quaternion_wxyz: tuple[float, float, float, float]) -> np.ndarray:
     """World +z expressed in the object frame: the third row of R_world_object."""
-    w, x, y, z = quaternion_wxyz
-    return np.array([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)])
+    return up_in_frame(quaternion_wxyz)
 
 
 def signed_depth(polygon: list[tuple[float, float]], x: float, y: float) -> float:

@@ -15,7 +15,7 @@ import mujoco
 import numpy as np
 
 from baton.schemas.cartesian import CartesianPlan, CartesianStep
-from baton.service.geometric.transforms import from_pose, inverse, matrix_to_quat
+from baton.transforms import from_pose, inverse, matrix_to_quat
 
 PENETRATION = 0.003
 """Metres of penetration MuJoCo may report before a contact counts as a collision."""

@@ -11,8 +11,8 @@ import pytest
 from baton.demo.experiments import paper_experiments
 from baton.scenes.loader import load_scene
 from baton.schemas.wire import Endpoint, PlanRequest
-from baton.service.geometric.transforms import from_pose
 from baton.service.planner import Planner
+from baton.transforms import from_pose
 from tests.service.geometric.replay import Replayer, continuity, within_limits
 
 

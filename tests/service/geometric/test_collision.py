@@ -11,8 +11,8 @@ import pytest
 from baton.scenes.loader import Scene, load_scene
 from baton.schemas.errors import SceneError
 from baton.service.geometric.collision import CollisionWorld, ObjectState
-from baton.service.geometric.frames import Transform
 from baton.service.geometric.kinematics import IKSolver
+from baton.transforms import Transform
 
 TABLE_TOP = 0.70
 UPRIGHT_ON_TABLE = Transform((0.55, -0.25, TABLE_TOP + 0.10))

@@ -7,8 +7,8 @@ import pytest
 
 from baton.scenes.loader import Scene, load_scene
 from baton.schemas.errors import IKFailure
-from baton.service.geometric.frames import Transform
 from baton.service.geometric.kinematics import IKSettings, IKSolver
+from baton.transforms import Transform
 
 POSITION_TOL = 1e-3
 ROTATION_TOL = 1e-2
