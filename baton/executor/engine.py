@@ -145,12 +145,12 @@ class Executor:
             if self._busy:
                 running = self._run.plan_id if self._run else "?"
                 return self._reject(plan_id, "busy", f"executor is running plan {running}")
-            problems = problems_of(request.plan, self.sim.rig, self.config.scene, request.object)
+            problems = problems_of(request.plan, self.sim.index, self.config.scene, request.object)
             if problems:
                 return self._reject(plan_id, "invalid", "; ".join(problems))
             mismatch = start_mismatch(
                 request.plan,
-                self.sim.rig,
+                self.sim.index,
                 self.sim.snapshot(),
                 request.object,
                 joint_tolerance_rad=self.config.joint_tolerance_rad,
@@ -196,13 +196,13 @@ class Executor:
         with self._lock:
             if self._busy:
                 return self._ack(False, None, "cannot reset while a plan runs", "busy")
-            unknown = sorted(set(objects) - set(self.sim.rig.objects))
+            unknown = sorted(set(objects) - set(self.sim.index.objects))
             if unknown:
                 return self._ack(
                     False,
                     None,
                     f"unknown object(s) {', '.join(unknown)}; objects: "
-                    f"{', '.join(sorted(self.sim.rig.objects))}",
+                    f"{', '.join(sorted(self.sim.index.objects))}",
                     "invalid",
                 )
             self.sim.reset(objects)
@@ -383,7 +383,7 @@ class Executor:
         assert self._replanner is not None
         observed = self.sim.object_pose(run.object_id)
         joints = dict(
-            zip(self.sim.rig.arm_joint_names, self.sim.arm_positions().tolist(), strict=True)
+            zip(self.sim.index.arm_joint_names, self.sim.arm_positions().tolist(), strict=True)
         )
         request = PlanRequest(
             request_id=f"{run.plan_id}-replan-{attempt}",
@@ -412,11 +412,11 @@ class Executor:
                 "plan_failed", reason="planner", attempt=attempt, message=f"replan failed: {text}"
             )
             return None
-        problems = problems_of(reply.plan, self.sim.rig, self.config.scene, run.object_id)
+        problems = problems_of(reply.plan, self.sim.index, self.config.scene, run.object_id)
         if not problems:
             mismatch = start_mismatch(
                 reply.plan,
-                self.sim.rig,
+                self.sim.index,
                 self.sim.snapshot(),
                 run.object_id,
                 joint_tolerance_rad=self.config.joint_tolerance_rad,
@@ -554,7 +554,7 @@ class Executor:
         sim = self.sim
         sim.hold_current()
         self._advance(0.2)
-        hands = list(sim.rig.hands)
+        hands = list(sim.index.hands)
         starts = {h: sim.hand_closure(h) for h in hands}
 
         def open_hands(t: float) -> None:
@@ -566,7 +566,7 @@ class Executor:
         self._wait_for_rest(run.object_id)
         trail = run.trail
         if len(trail) > 1:
-            names = sim.rig.arm_joint_names
+            names = sim.index.arm_joint_names
             rows = [trail[-1][1]] + [q for _, q in reversed(trail)]
             path = _compress(np.array(rows))
             if len(path) > 1:
@@ -576,7 +576,7 @@ class Executor:
                         joint_names=list(names), times=times.tolist(), positions=path.tolist()
                     )
                 )
-                actuators = sim.rig.joint_actuators(names)
+                actuators = sim.index.joint_actuators(names)
 
                 def follow(t: float) -> None:
                     sim.set_arm_targets(actuators, traj.at(t))

@@ -88,14 +88,14 @@ def check_step(
     holder = step.holder
     if holder is None:
         return result(None, where)
-    hands = sim.rig.hands
+    hands = sim.index.hands
     if holder in hands:
         fingers = sim.contacts_of(object_id) & hands[holder].finger_geoms
         if not fingers:
             return result(
                 "dropped", f"{holder} does not hold the object after {step.kind}: {where}"
             )
-        supports = touching & set(sim.rig.surfaces)
+        supports = touching & set(sim.index.surfaces)
         if supports and step.kind not in ON_SUPPORT and not in_tolerance:
             return result(
                 "dropped",
@@ -126,7 +126,7 @@ def check_step(
         )
     if not in_tolerance:
         return result("misplaced", f"the object is not where {step.kind} should leave it: {where}")
-    if holder in sim.rig.surfaces and holder not in touching:
+    if holder in sim.index.surfaces and holder not in touching:
         return result(
             "misplaced", f"the object does not rest on {holder} after {step.kind}: {where}"
         )

@@ -67,11 +67,11 @@ def run_step(
     actuators = np.zeros(0, dtype=np.int64)
     if step.trajectory is not None:
         traj = SampledTrajectory.from_wire(step.trajectory)
-        actuators = sim.rig.joint_actuators(traj.joint_names)
+        actuators = sim.index.joint_actuators(traj.joint_names)
         arm_rows = traj.sample(ts)
     hands = [
         (
-            sim.rig.hand(cmd.end_effector).end_effector,
+            sim.index.hand(cmd.end_effector).end_effector,
             sim.hand_closure(cmd.end_effector),
             cmd.closure,
         )

@@ -26,10 +26,10 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
-from baton.executor.rig import Rig
+from baton.scenes.index import SceneIndex
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose
-from baton.schemas.errors import PhysicsError
+from baton.schemas.errors import PhysicsError, SceneError
 from baton.transforms import pose_from_arrays
 
 log = logging.getLogger(__name__)
@@ -54,12 +54,19 @@ class Snapshot:
 class Simulation:
     """One simulated world; not thread-safe: one thread steps it, others read snapshots."""
 
-    def __init__(self, model: mujoco.MjModel, rig: Rig, *, scene_name: str = "") -> None:
-        self.scene_name = scene_name
+    def __init__(self, model: mujoco.MjModel, index: SceneIndex) -> None:
+        if (model.nq, model.nbody, model.ngeom, model.nu) != (
+            index.model.nq,
+            index.model.nbody,
+            index.model.ngeom,
+            index.model.nu,
+        ):
+            raise SceneError(f"the simulated model is not the model of scene {index.name!r}")
+        self.scene_name = index.name
         """The scene's name, as cartesian plans name it (``CartesianPlan.scene``)."""
         self.model = model
         self.data = mujoco.MjData(model)
-        self.rig = rig
+        self.index = index
         model.opt.disableflags |= int(mujoco.mjtDisableBit.mjDSBL_AUTORESET)
         self._warnings = np.zeros(len(self.data.warning), dtype=np.int64)
         self._lock = threading.Lock()
@@ -79,7 +86,7 @@ class Simulation:
     def reset(self, object_poses: dict[str, Pose] | None = None) -> None:
         """Keyframe ``home`` (or the model's default state), hands open, objects placed."""
         m, d = self.model, self.data
-        key = self.rig.keyframe
+        key = self.index.keyframe
         if key is not None:
             mujoco.mj_resetDataKeyframe(m, d, key)
         else:
@@ -87,15 +94,15 @@ class Simulation:
         for obj_id, pose in (object_poses or {}).items():
             self._place(obj_id, pose)
         self.hold_current()
-        for hand in self.rig.hands.values():
-            d.ctrl[hand.actuators] = hand.ctrl_open
+        for hand in self.index.hands.values():
+            d.ctrl[hand.actuators] = hand.ctrl(0.0)
             self._closures[hand.end_effector] = 0.0
         mujoco.mj_forward(m, d)
         self._warnings[:] = d.warning.number
         self._publish_snapshot()
 
     def _place(self, object_id: str, pose: Pose) -> None:
-        obj = self.rig.object(object_id)
+        obj = self.index.object(object_id)
         adr = obj.qpos_address
         self.data.qpos[adr : adr + 3] = pose.position
         self.data.qpos[adr + 3 : adr + 7] = pose.quaternion_wxyz
@@ -116,24 +123,24 @@ class Simulation:
         return float(self.model.opt.timestep)
 
     def arm_positions(self) -> Vector:
-        """Measured positions of every arm joint, in ``rig.arm_joint_names`` order."""
-        return self.data.qpos[self.rig.arm_qpos].copy()
+        """Measured positions of every arm joint, in ``index.arm_joint_names`` order."""
+        return self.data.qpos[self.index.arm_qpos].copy()
 
     def arm_targets(self) -> Vector:
-        return self.data.ctrl[self.rig.arm_actuators].copy()
+        return self.data.ctrl[self.index.arm_actuators].copy()
 
     def object_pose(self, object_id: str) -> Pose:
-        body = self.rig.object(object_id).body
+        body = self.index.object(object_id).body
         return pose_from_arrays(self.data.xpos[body], self.data.xquat[body])
 
     def object_speed(self, object_id: str) -> tuple[float, float]:
         """Linear (m/s) and angular (rad/s) speed of an object."""
-        adr = self.rig.object(object_id).dof_address
+        adr = self.index.object(object_id).dof_address
         v = self.data.qvel[adr : adr + 6]
         return float(np.linalg.norm(v[:3])), float(np.linalg.norm(v[3:]))
 
     def symmetry(self, object_id: str) -> Symmetry:
-        return self.rig.object(object_id).symmetry
+        return self.index.object(object_id).symmetry
 
     def hand_closure(self, end_effector: str) -> float:
         return self._closures[end_effector]
@@ -141,7 +148,7 @@ class Simulation:
     def contacts_of(self, object_id: str) -> set[int]:
         """Geom ids touching any geom of the object (active contacts only)."""
         d = self.data
-        geoms = self.rig.object(object_id).geoms
+        geoms = self.index.object(object_id).geoms
         touching: set[int] = set()
         for i in range(d.ncon):
             c = d.contact[i]
@@ -155,10 +162,10 @@ class Simulation:
         return touching
 
     def touching(self, object_id: str) -> set[str]:
-        """Names of the rig parts (hand end-effectors, surfaces) touching the object."""
+        """Names of the scene parts (hand end-effectors, surfaces) touching the object."""
         geoms = self.contacts_of(object_id)
-        parts = {h.end_effector for h in self.rig.hands.values() if geoms & h.geoms}
-        parts |= {s.end_effector for s in self.rig.surfaces.values() if s.geom in geoms}
+        parts = {h.end_effector for h in self.index.hands.values() if geoms & h.geoms}
+        parts |= {s.end_effector for s in self.index.surfaces.values() if s.geom in geoms}
         return parts
 
     def geom_names(self, ids: Iterable[int]) -> list[str]:
@@ -175,7 +182,7 @@ class Simulation:
         t, q, closures, poses = raw
         snap = Snapshot(
             sim_time=t,
-            joint_names=self.rig.arm_joint_names,
+            joint_names=self.index.arm_joint_names,
             joint_positions=tuple(float(v) for v in q),
             hands=closures,
             objects={o: pose_from_arrays(p, r) for o, (p, r) in poses.items()},
@@ -187,9 +194,10 @@ class Simulation:
     def _publish_snapshot(self) -> None:
         d = self.data
         poses = {
-            o: (d.xpos[r.body].copy(), d.xquat[r.body].copy()) for o, r in self.rig.objects.items()
+            o: (d.xpos[r.body].copy(), d.xquat[r.body].copy())
+            for o, r in self.index.objects.items()
         }
-        raw = (float(d.time), d.qpos[self.rig.arm_qpos].copy(), dict(self._closures), poses)
+        raw = (float(d.time), d.qpos[self.index.arm_qpos].copy(), dict(self._closures), poses)
         with self._lock:
             self._raw = raw
             self._generation += 1
@@ -197,22 +205,20 @@ class Simulation:
     # ------------------------------------------------------------ commanding
     def hold_current(self) -> None:
         """Arm targets := measured positions (stop where the arms are)."""
-        self.data.ctrl[self.rig.arm_actuators] = self.data.qpos[self.rig.arm_qpos]
+        self.data.ctrl[self.index.arm_actuators] = self.data.qpos[self.index.arm_qpos]
 
     def set_arm_targets(self, actuators: NDArray[np.int64], values: Vector) -> None:
         self.data.ctrl[actuators] = values
 
     def set_hand(self, end_effector: str, closure: float) -> None:
-        hand = self.rig.hand(end_effector)
+        hand = self.index.hand(end_effector)
         closure = min(1.0, max(0.0, closure))
         self._closures[end_effector] = closure
-        self.data.ctrl[hand.actuators] = hand.ctrl_open + closure * (
-            hand.ctrl_closed - hand.ctrl_open
-        )
+        self.data.ctrl[hand.actuators] = hand.ctrl(closure)
 
     def push(self, object_id: str, force: Vector, point_in_object: Vector) -> None:
         """Apply a world-frame force at a point of the object (test hook); zero to release."""
-        obj = self.rig.object(object_id)
+        obj = self.index.object(object_id)
         body = obj.body
         R = self.data.xmat[body].reshape(3, 3)
         point_world = self.data.xpos[body] + R @ np.asarray(point_in_object, dtype=float)

@@ -13,8 +13,8 @@ from __future__ import annotations
 import math
 
 from baton.executor.monitor import Tolerances
-from baton.executor.rig import Rig
 from baton.executor.sim import Snapshot
+from baton.scenes.index import SceneIndex
 from baton.scenes.symmetry import pose_error
 from baton.schemas.errors import SceneError
 from baton.schemas.wire import Plan
@@ -23,7 +23,7 @@ JOINT_TOLERANCE_RAD = 0.05
 CONTINUITY_TOLERANCE_RAD = 0.05
 
 
-def problems_of(plan: Plan, rig: Rig, scene: str, object_id: str) -> list[str]:
+def problems_of(plan: Plan, rig: SceneIndex, scene: str, object_id: str) -> list[str]:
     cart = plan.cartesian
     if cart is None:
         return ["the plan has no cartesian part (plan with level: cartesian)"]
@@ -89,7 +89,7 @@ def problems_of(plan: Plan, rig: Rig, scene: str, object_id: str) -> list[str]:
 
 def start_mismatch(
     plan: Plan,
-    rig: Rig,
+    rig: SceneIndex,
     snapshot: Snapshot,
     object_id: str,
     *,

@@ -10,6 +10,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Iterator
 from dataclasses import dataclass, field
+from functools import cached_property
 from importlib.resources import files
 from pathlib import Path
 
@@ -18,6 +19,8 @@ import numpy as np
 import pydantic
 import yaml
 
+from baton.scenes.index import SceneIndex
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.database import Database
 from baton.schemas.errors import SceneError
 from baton.schemas.scene import HandBinding, SceneBinding, SurfaceBinding
@@ -43,9 +46,14 @@ class Scene:
     mjcf_path: Path
     model: mujoco.MjModel = field(repr=False, compare=False)
 
+    @cached_property
+    def index(self) -> SceneIndex:
+        """Every address into the model, resolved once (``baton.scenes.index``)."""
+        return SceneIndex(self.model, self.binding, name=self.name)
+
     def home_qpos(self) -> np.ndarray:
         """Joint positions of the home keyframe (a copy, length ``model.nq``)."""
-        return np.array(self.model.key(self.binding.home_keyframe).qpos, dtype=float)
+        return self.index.home_qpos.copy()
 
     def make_data(self) -> mujoco.MjData:
         """A fresh ``MjData`` reset to the home keyframe, with ``mj_forward`` done."""
@@ -96,6 +104,15 @@ class Scene:
                     f"object {obj.id!r} of database {db.name!r} is not bound; "
                     f"bound: {', '.join(sorted(self.binding.objects))}"
                 )
+            elif obj.shape is not None:
+                planner = Symmetry.of_shape(obj.shape.type)
+                scene = self.index.symmetry(obj.id)
+                if planner != scene:
+                    problems.append(
+                        f"object {obj.id!r} is a {obj.shape.type} in database {db.name!r} "
+                        f"(symmetry {planner.kind}) but has symmetry {scene.kind} in the scene; "
+                        "set the binding's symmetry or fix the shape"
+                    )
         if problems:
             raise SceneError(
                 f"scene {self.name!r} does not fit database {db.name!r}: " + "; ".join(problems)
@@ -142,17 +159,26 @@ def load_scene(name_or_path: str | Path) -> Scene:
     except ValueError as exc:
         raise SceneError(f"MJCF {mjcf_path} does not load: {exc}") from exc
 
-    problems = list(_binding_problems(binding, model))
-    if problems:
-        raise SceneError(
-            f"scene binding {binding_path} does not match {mjcf_path.name}:\n  "
-            + "\n  ".join(problems)
-        )
+    check_binding(binding, model, f"scene binding {binding_path} does not match {mjcf_path.name}")
     logger.debug("loaded scene %s from %s", binding.scene, mjcf_path)
     return Scene(binding.scene, binding, directory, mjcf_path, model)
 
 
+def bind_model(model: mujoco.MjModel, binding: SceneBinding) -> SceneIndex:
+    """The index of a model compiled elsewhere (a test world from an XML string), with every
+    name of ``binding`` checked as :func:`load_scene` checks a shipped scene's."""
+    check_binding(binding, model, f"scene binding {binding.scene!r} does not match its model")
+    return SceneIndex(model, binding)
+
+
 # ---------------------------------------------------------------- validation against the MJCF
+def check_binding(binding: SceneBinding, model: mujoco.MjModel, what: str) -> None:
+    """SceneError listing every name of ``binding`` that ``model`` does not have."""
+    problems = list(_binding_problems(binding, model))
+    if problems:
+        raise SceneError(f"{what}:\n  " + "\n  ".join(problems))
+
+
 _KINDS = {
     "site": (mujoco.mjtObj.mjOBJ_SITE, "nsite"),
     "joint": (mujoco.mjtObj.mjOBJ_JOINT, "njnt"),

@@ -19,13 +19,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Literal, NamedTuple, get_args
+from typing import NamedTuple, get_args
 
 import mujoco
 import numpy as np
 
 from baton.schemas.common import Pose
 from baton.schemas.errors import SceneError
+from baton.schemas.scene import SymmetryKind
 from baton.transforms import (
     Matrix,
     QuatLike,
@@ -39,7 +40,6 @@ from baton.transforms import (
 
 __all__ = ["PoseError", "Symmetry", "SymmetryKind", "pose_error"]
 
-SymmetryKind = Literal["none", "box", "cylinder", "sphere"]
 SYMMETRY_KINDS: tuple[str, ...] = get_args(SymmetryKind)
 
 _HALF_TURNS = tuple(

@@ -81,10 +81,17 @@ class SurfaceBinding(Strict):
 EndEffectorBinding = Annotated[HandBinding | SurfaceBinding, Field(discriminator="kind")]
 
 
+SymmetryKind = Literal["none", "box", "cylinder", "sphere"]
+"""Which frames of an object are the same physical pose (``baton.scenes.symmetry``)."""
+
+
 class ObjectBinding(Strict):
     body: str
     """A body with a free joint."""
     geoms: NonEmptyNames
+    symmetry: SymmetryKind | None = None
+    """The object's symmetry; by default that of its one colliding geom (box, cylinder,
+    sphere, centred on the body), else none."""
 
 
 class SceneBinding(Strict):

@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from baton.scenes.index import SceneIndex
 from baton.schemas.errors import SceneError
 from baton.schemas.scene import HandBinding
 
@@ -36,8 +37,6 @@ _GEOM_KINDS: dict[int, GeomKind] = {
     int(mujoco.mjtGeom.mjGEOM_MESH): "mesh",
 }
 
-_ONE_DOF = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
-_FREE = int(mujoco.mjtJoint.mjJNT_FREE)
 
 
 @dataclass(frozen=True)
@@ -96,41 +95,28 @@ class SceneModel:
         name: str,
         object_bodies: Mapping[str, str] | None = None,
         end_effector_frames: Mapping[str, FrameRef] | None = None,
-        reference_qpos: NDArray[np.float64] | None = None,
+        index: SceneIndex | None = None,
     ) -> None:
         self.model = model
         self.data = mujoco.MjData(model)
         self.name = name
+        self.index = index if index is not None else SceneIndex(model, name=name)
+        """Every address into the model; a bound scene's home keyframe is the reference pose."""
         self._object_bodies = dict(object_bodies or {})
         self._end_effector_frames = dict(end_effector_frames or {})
-        self._reference_qpos = np.array(
-            model.qpos0 if reference_qpos is None else reference_qpos, dtype=np.float64
-        )
-        if self._reference_qpos.shape != (model.nq,):
-            raise SceneError(
-                f"reference pose of scene {name!r} has {self._reference_qpos.size} values "
-                f"for {model.nq} qpos"
-            )
-        self.body_names: tuple[str, ...] = tuple(
-            _name(model, mujoco.mjtObj.mjOBJ_BODY, b, "body") for b in range(model.nbody)
-        )
+        self.body_names: tuple[str, ...] = self.index.body_names
         self._body_index = {n: i for i, n in enumerate(self.body_names)}
-        self._joint_qpos: dict[str, int] = {}
-        for j in range(model.njnt):
-            if int(model.jnt_type[j]) in _ONE_DOF:
-                self._joint_qpos[_name(model, mujoco.mjtObj.mjOBJ_JOINT, j, "joint")] = int(
-                    model.jnt_qposadr[j]
-                )
         self.free_bodies: tuple[str, ...] = tuple(
-            self.body_names[int(model.jnt_bodyid[j])]
-            for j in range(model.njnt)
-            if int(model.jnt_type[j]) == _FREE
+            self.body_names[b] for b in self.index.free_bodies()
         )
-        self.moving_bodies: tuple[str, ...] = self._moving_robot_bodies()
+        self.moving_bodies: tuple[str, ...] = tuple(
+            self.body_names[b] for b in self.index.robot_bodies()
+        )
+        carried = self.index.free_subtrees()
         self.fixed_bodies: tuple[str, ...] = tuple(
             n
             for i, n in enumerate(self.body_names)
-            if i > 0 and n not in self.moving_bodies and n not in self._free_descendants()
+            if i > 0 and n not in self.moving_bodies and i not in carried
         )
         mujoco.mj_kinematics(self.model, self.data)
 
@@ -168,40 +154,14 @@ class SceneModel:
             name=scene.name,
             object_bodies={o: b.body for o, b in scene.binding.objects.items()},
             end_effector_frames=frames,
-            reference_qpos=scene.home_qpos(),
+            index=scene.index,
         )
 
     # ------------------------------------------------------------------ structure
-    def _free_descendants(self) -> set[str]:
-        free = {self._body_index[b] for b in self.free_bodies}
-        out: set[str] = set()
-        for b in range(1, self.model.nbody):
-            a = b
-            while a > 0:
-                if a in free:
-                    out.add(self.body_names[b])
-                    break
-                a = int(self.model.body_parentid[a])
-        return out
-
-    def _moving_robot_bodies(self) -> tuple[str, ...]:
-        free_desc = self._free_descendants()
-        moving: list[str] = []
-        for b in range(1, self.model.nbody):
-            if self.body_names[b] in free_desc:
-                continue
-            a = b
-            while a > 0:
-                if int(self.model.body_jntnum[a]) > 0:
-                    moving.append(self.body_names[b])
-                    break
-                a = int(self.model.body_parentid[a])
-        return tuple(moving)
-
     @property
     def joint_names(self) -> tuple[str, ...]:
         """The one-degree-of-freedom joints (hinge, slide), the ones plans and states name."""
-        return tuple(self._joint_qpos)
+        return self.index.joint_names
 
     def object_body(self, object_id: str) -> str | None:
         """The MJCF body of a database object, or None when the scene does not have it."""
@@ -267,31 +227,22 @@ class SceneModel:
     # ------------------------------------------------------------------ kinematics
     def default_qpos(self) -> NDArray[np.float64]:
         """The reference pose (a copy): the home keyframe of a bound scene, else ``qpos0``."""
-        return self._reference_qpos.copy()
+        return self.index.home_qpos.copy()
 
     def qpos_with(
         self, joints: Mapping[str, float], base: NDArray[np.float64] | None = None
     ) -> NDArray[np.float64]:
-        """``base`` (default: the model's reference pose) with the named joints set."""
-        qpos = self.default_qpos() if base is None else np.array(base, dtype=np.float64)
-        for name, value in joints.items():
-            adr = self._joint_qpos.get(name)
-            if adr is not None:
-                qpos[adr] = value
-        return qpos
+        """``base`` (default: the model's reference pose) with the named joints set; joints
+        the model does not have are left out (drawn as far as known)."""
+        return self.index.qpos_with(joints, base, ignore_unknown=True)
 
     def qpos_columns(self, joint_names: Sequence[str]) -> tuple[list[int], list[int]]:
         """For ``joint_names``: (indices of those the model has, their qpos addresses)."""
-        cols, adrs = [], []
-        for i, name in enumerate(joint_names):
-            adr = self._joint_qpos.get(name)
-            if adr is not None:
-                cols.append(i)
-                adrs.append(adr)
-        return cols, adrs
+        cols = [i for i, name in enumerate(joint_names) if self.index.has_joint(name)]
+        return cols, [self.index.qpos_address(joint_names[i]) for i in cols]
 
     def unknown_joints(self, joint_names: Iterable[str]) -> list[str]:
-        return [n for n in joint_names if n not in self._joint_qpos]
+        return self.index.unknown_joints(joint_names)
 
     def trajectory_qpos(
         self,

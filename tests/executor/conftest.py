@@ -49,7 +49,7 @@ def gantry_replanner(request: PlanRequest) -> PlanReply:
 @pytest.fixture
 def sim() -> Simulation:
     m = gantry.model()
-    return Simulation(m, gantry.rig(m))
+    return Simulation(m, gantry.index(m))
 
 
 @pytest.fixture

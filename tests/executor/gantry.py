@@ -1,4 +1,7 @@
-"""A small test world for the executor: two gantry grippers, a table and a cylinder.
+"""A small test world for the executor: two gantry grippers, a table and one object.
+
+The object is a cylinder by default, or a box or a sphere (``model(shape)``); its id and body
+name are the shape's name.
 
 Each "arm" is three slide joints (x, y, z: joint values are the base's world coordinates)
 driven by position actuators, so hand-made trajectories need no IK. The right gripper
@@ -12,11 +15,15 @@ whose force is limited: they hold the cylinder by friction only.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from baton.executor.rig import HandSpec, ObjectSpec, Rig, SurfaceSpec, build_rig
+from baton.scenes.index import SceneIndex
+from baton.scenes.loader import bind_model
 from baton.schemas.cartesian import CartesianPlan, CartesianStep, HandCommand, JointTrajectory
 from baton.schemas.common import Pose, State
+from baton.schemas.scene import SceneBinding
 from baton.schemas.wire import Action, Plan
 
 TABLE_Z = 0.70
@@ -29,7 +36,47 @@ START = np.array([0.50, -0.27, UPRIGHT_Z])
 MIDDLE = np.array([0.50, 0.00, 0.95])
 TARGET = np.array([0.50, 0.27, UPRIGHT_Z])
 
-XML = f"""
+
+@dataclass(frozen=True)
+class ObjectShape:
+    geom: str
+    """The MJCF attributes of the object's one geom."""
+    half_height: float
+    top: float
+    """Height of the right (top) grasp's site above the object's centre."""
+    low: float
+    """Height of the left (side) grasp's site relative to the object's centre."""
+
+    def on_table(self, p: np.ndarray) -> np.ndarray:
+        return np.array([p[0], p[1], TABLE_Z + self.half_height])
+
+
+SHAPES = {
+    "cylinder": ObjectShape('type="cylinder" size="0.035 0.1" mass="0.3"', 0.10, 0.07, -0.05),
+    "box": ObjectShape('type="box" size="0.025 0.035 0.1" mass="0.3"', 0.10, 0.07, -0.05),
+    # the pads grip a sphere at its equator; rolling friction keeps it where it is put
+    "sphere": ObjectShape(
+        'type="sphere" size="0.035" mass="0.1" condim="6" friction="1 0.005 0.001"',
+        0.035,
+        -0.01,
+        0.0,
+    ),
+}
+
+
+def xml(shape: str = "cylinder") -> str:
+    obj = SHAPES[shape]
+    start = obj.on_table(START)
+    return _XML.format(
+        name=shape,
+        geom=obj.geom,
+        x=start[0],
+        y=start[1],
+        z=start[2],
+    )
+
+
+_XML = f"""
 <mujoco model="gantry">
   <compiler angle="radian"/>
   <option timestep="0.002" cone="elliptic" impratio="10" integrator="implicitfast"/>
@@ -42,6 +89,7 @@ XML = f"""
     <light pos="0 0 3"/>
     <geom name="floor" type="plane" size="2 2 0.1"/>
     <geom name="table_top" type="box" size="0.3 0.6 0.35" pos="0.5 0 0.35"/>
+    <site name="table_frame" pos="0.5 0 {TABLE_Z}"/>
     <body name="right_base" gravcomp="1">
       <joint name="right_x" class="axis" axis="1 0 0"/>
       <joint name="right_y" class="axis" axis="0 1 0"/>
@@ -72,9 +120,9 @@ XML = f"""
         <geom name="left_pad_b" type="box" size="0.008 0.03 0.015" mass="0.05"/>
       </body>
     </body>
-    <body name="cylinder" pos="{START[0]} {START[1]} {START[2]}">
-      <freejoint name="cylinder_free"/>
-      <geom name="cylinder_geom" type="cylinder" size="0.035 0.1" mass="0.3"/>
+    <body name="{{name}}" pos="{{x}} {{y}} {{z}}">
+      <freejoint name="{{name}}_free"/>
+      <geom name="{{name}}_geom" {{geom}}/>
     </body>
   </worldbody>
   <equality>
@@ -92,7 +140,7 @@ XML = f"""
     <position name="left_hand" joint="left_fa" kp="400" forcerange="-40 40" ctrlrange="0 0.06"/>
   </actuator>
   <keyframe>
-    <key name="home" qpos="{" ".join(f"{v:g}" for v in RIGHT_HOME)} 0 0 {" ".join(f"{v:g}" for v in LEFT_HOME)} 0 0 {START[0]} {START[1]} {START[2]} 1 0 0 0"
+    <key name="home" qpos="{" ".join(f"{v:g}" for v in RIGHT_HOME)} 0 0 {" ".join(f"{v:g}" for v in LEFT_HOME)} 0 0 {{x}} {{y}} {{z}} 1 0 0 0"
          ctrl="{" ".join(f"{v:g}" for v in RIGHT_HOME)} {" ".join(f"{v:g}" for v in LEFT_HOME)} 0 0"/>
   </keyframe>
 </mujoco>
@@ -103,26 +151,47 @@ LEFT_JOINTS = ("left_x", "left_y", "left_z")
 HOME = dict(zip(RIGHT_JOINTS + LEFT_JOINTS, [*RIGHT_HOME, *LEFT_HOME], strict=True))
 
 
-def model():
+XML = xml()
+
+
+def model(shape: str = "cylinder"):
     import mujoco
 
-    return mujoco.MjModel.from_xml_string(XML)
+    return mujoco.MjModel.from_xml_string(xml(shape))
 
 
-def rig(m) -> Rig:
-    return build_rig(
-        m,
-        hands=[
-            HandSpec("right_hand", "right_site", RIGHT_JOINTS, ("right_hand",), (0.0,), (0.06,)),
-            HandSpec("left_hand", "left_site", LEFT_JOINTS, ("left_hand",), (0.0,), (0.06,)),
-        ],
-        surfaces=[SurfaceSpec("table", "table_top")],
-        objects=[ObjectSpec("cylinder", "cylinder")],
+def binding(shape: str = "cylinder") -> SceneBinding:
+    hands = {
+        f"{side}_hand": {
+            "kind": "hand",
+            "site": f"{side}_site",
+            "arm_joints": list(joints),
+            "arm_actuators": list(joints),
+            "hand": {"actuators": [f"{side}_hand"], "open": [0.0], "closed": [0.06]},
+            "finger_geoms": [f"{side}_pad_a", f"{side}_pad_b"],
+        }
+        for side, joints in (("right", RIGHT_JOINTS), ("left", LEFT_JOINTS))
+    }
+    return SceneBinding.model_validate(
+        {
+            "scene": "gantry",
+            "mjcf": "gantry.xml",
+            "end_effectors": {
+                **hands,
+                "table": {"kind": "surface", "geom": "table_top", "frame_site": "table_frame"},
+            },
+            "objects": {shape: {"body": shape, "geoms": [f"{shape}_geom"]}},
+        }
     )
 
 
-def upright(p) -> Pose:
-    return Pose(position=tuple(float(v) for v in p), quaternion_wxyz=(1.0, 0.0, 0.0, 0.0))
+def index(m, shape: str = "cylinder") -> SceneIndex:
+    """The scene index of a gantry model (every binding name checked, as for a shipped scene)."""
+    return bind_model(m, binding(shape))
+
+
+def upright(p, quaternion_wxyz=(1.0, 0.0, 0.0, 0.0)) -> Pose:
+    return Pose(position=tuple(float(v) for v in p), quaternion_wxyz=tuple(quaternion_wxyz))
 
 
 def min_jerk(a, b, duration: float, dt: float = 0.02) -> tuple[list[float], list[list[float]]]:
@@ -137,10 +206,12 @@ def min_jerk(a, b, duration: float, dt: float = 0.02) -> tuple[list[float], list
 class PlanBuilder:
     """Builds steps while tracking where each gantry base is."""
 
-    def __init__(self, start: np.ndarray) -> None:
+    def __init__(self, start: np.ndarray, quaternion_wxyz=(1.0, 0.0, 0.0, 0.0)) -> None:
         self.base = {"right_hand": RIGHT_HOME.copy(), "left_hand": LEFT_HOME.copy()}
         self.steps: list[CartesianStep] = []
-        self.object = upright(start)
+        self.quaternion_wxyz = tuple(quaternion_wxyz)
+        """The object frame the plan expects (a symmetric frame of the real one, say)."""
+        self.object = upright(start, self.quaternion_wxyz)
         self.poses = [self.object]
 
     def move(self, kind, hand, site_target, holder, obj=None, duration=1.0, action=0):
@@ -150,7 +221,7 @@ class PlanBuilder:
         times, rows = min_jerk(self.base[hand], goal, duration)
         self.base[hand] = goal
         if obj is not None:
-            self.object = upright(obj)
+            self.object = upright(obj, self.quaternion_wxyz)
         self.steps.append(
             CartesianStep(
                 kind=kind,
@@ -193,12 +264,16 @@ def _state(e, g, w) -> State:
     return State(end_effector=e, grasp=g, workspace=w)
 
 
-def handoff_plan(start=START, middle=MIDDLE, target=TARGET) -> Plan:
+def handoff_plan(
+    start=START, middle=MIDDLE, target=TARGET, *, shape="cylinder", quaternion_wxyz=(1, 0, 0, 0)
+) -> Plan:
     """Right picks from the top, hands over to the left in the air, left places."""
+    obj = SHAPES[shape]
     start, middle, target = (np.asarray(v, float) for v in (start, middle, target))
-    b = PlanBuilder(start)
-    top = np.array([0.0, 0.0, 0.07])
-    low = np.array([0.0, 0.0, -0.05])
+    start, target = obj.on_table(start), obj.on_table(target)
+    b = PlanBuilder(start, quaternion_wxyz)
+    top = np.array([0.0, 0.0, obj.top])
+    low = np.array([0.0, 0.0, obj.low])
     up = np.array([0.0, 0.0, 0.12])
     side = np.array([0.0, 0.12, 0.0])
     b.move("move", "right_hand", start + top + up, "table", action=0)
@@ -239,7 +314,7 @@ def pick_place_plan(start=START, target=None) -> Plan:
     start = np.asarray(start, float)
     target = np.asarray(target if target is not None else start + np.array([0.0, 0.12, 0.0]), float)
     b = PlanBuilder(start)
-    top = np.array([0.0, 0.0, 0.07])
+    top = np.array([0.0, 0.0, SHAPES["cylinder"].top])
     up = np.array([0.0, 0.0, 0.12])
     b.move("move", "right_hand", start + top + up, "table")
     b.move("approach", "right_hand", start + top, "table")

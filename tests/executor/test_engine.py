@@ -58,8 +58,8 @@ def test_handoff_leaves_only_the_receiver_touching(sim, recorder, make_executor)
     recorder.hooks["step_done"] = after_step
     _run(make_executor(), plan)
     assert recorder.kinds()[-1] == "plan_done"
-    left = sim.rig.hands["left_hand"]
-    right = sim.rig.hands["right_hand"]
+    left = sim.index.hands["left_hand"]
+    right = sim.index.hands["right_hand"]
     assert seen["geoms"], "nothing holds the object after the handoff"
     assert seen["geoms"] <= left.finger_geoms, sim.geom_names(seen["geoms"])
     assert not seen["geoms"] & right.geoms
@@ -84,7 +84,7 @@ def test_mismatched_initial_joints_are_rejected(sim, recorder, make_executor):
     import mujoco
 
     ex = make_executor()
-    adr = sim.rig.qpos_of_joint["right_z"]
+    adr = sim.index.qpos_address("right_z")
     sim.data.qpos[adr] += 0.2  # the robot is not where the plan starts
     mujoco.mj_forward(sim.model, sim.data)
     sim.hold_current()
@@ -173,9 +173,9 @@ def test_stop_halts_the_arms(sim, recorder, make_executor):
     assert recorder.kinds()[-1] == "stopped"
     assert recorder.events[-1].reason == "stopped"
     assert sim.time < 2.0  # stopped within the first steps, not run to the end
-    held = sim.data.qpos[sim.rig.arm_qpos].copy()
+    held = sim.data.qpos[sim.index.arm_qpos].copy()
     sim.run(1.0)
-    assert np.allclose(sim.data.qpos[sim.rig.arm_qpos], held, atol=2e-3)
+    assert np.allclose(sim.data.qpos[sim.index.arm_qpos], held, atol=2e-3)
 
 
 def test_a_push_is_detected_and_the_plan_replanned_from_the_observed_pose(

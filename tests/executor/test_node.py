@@ -52,7 +52,7 @@ def cell(*, test_hooks: bool = False, prefix: str = "baton") -> Iterator[dict]:
             conf = loopback_config(listen=[endpoint(e_port)], connect=[endpoint(p_port)])
             with zenoh.open(conf) as es:
                 m = gantry.model()
-                sim = Simulation(m, gantry.rig(m))
+                sim = Simulation(m, gantry.index(m))
                 ex_settings = ExecutorSettings(
                     scene="gantry", executor_id="sim1", test_hooks=test_hooks
                 )
@@ -169,7 +169,7 @@ def test_state_is_published_and_the_planner_sees_the_object():
     with cell() as c:
         states = [c["states"].get(timeout=5.0) for _ in range(5)]
         assert all("cylinder" in s.objects for s in states)
-        assert states[0].joint_names == list(c["sim"].rig.arm_joint_names)
+        assert states[0].joint_names == list(c["sim"].index.arm_joint_names)
         assert set(states[0].hands) == {"left_hand", "right_hand"}
         end = time.monotonic() + 5
         while c["planner"].observations.pose_of("cylinder") is None and time.monotonic() < end:

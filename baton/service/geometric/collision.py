@@ -144,14 +144,16 @@ class CollisionWorld:
         except ValueError as exc:
             raise SceneError(f"scene {scene.name!r}: {exc}") from exc
 
+        index = scene.index
+        self.index = index
         self._object_geoms: dict[str, list[GeomShape]] = {}
         object_geom_ids: set[int] = set()
         by_id = {s.geom_id: s for s in shapes}
-        for obj_id, obj in scene.binding.objects.items():
-            geoms = [by_id[model.geom(g).id] for g in obj.geoms if model.geom(g).id in by_id]
+        for obj_id, obj in index.objects.items():
+            geoms = [by_id[g] for g in obj.bound_geoms if g in by_id]
             self._object_geoms[obj_id] = geoms
             object_geom_ids.update(s.geom_id for s in geoms)
-        self._object_bodies = {model.body(o.body).id for o in scene.binding.objects.values()}
+        self._object_bodies = {o.body for o in index.objects.values()}
         self.shapes: tuple[GeomShape, ...] = tuple(
             s
             for s in shapes
@@ -162,20 +164,9 @@ class CollisionWorld:
         )
 
         # a hand touching the object may do so with its whole gripper (palm and fingers)
-        self._finger_geoms = {
-            hand: {
-                g
-                for g in range(model.ngeom)
-                if int(model.geom_bodyid[g])
-                in _subtree(model, int(model.site_bodyid[model.site(b.site).id]))
-            }
-            | {model.geom(g).id for g in b.finger_geoms}
-            for hand, b in scene.binding.hands.items()
-        }
-        self._surface_geoms = {
-            sid: model.geom(b.geom).id for sid, b in scene.binding.surfaces.items()
-        }
-        self._site_ids = {hand: model.site(b.site).id for hand, b in scene.binding.hands.items()}
+        self._finger_geoms = {hand: set(h.geoms) for hand, h in index.hands.items()}
+        self._surface_geoms = {sid: s.geom for sid, s in index.surfaces.items()}
+        self._site_ids = {hand: h.site for hand, h in index.hands.items()}
 
         pairs = []
         for i, a in enumerate(self.shapes):
@@ -288,7 +279,7 @@ class CollisionQuery:
         model = world.model
         self.margin = world.margin
         self._data = mujoco.MjData(model)
-        base = world.scene.home_qpos() if qpos is None else np.asarray(qpos, dtype=float)
+        base = world.index.home_qpos if qpos is None else np.asarray(qpos, dtype=float)
         if base.shape != (model.nq,):
             raise ValueError(f"qpos has shape {base.shape}, expected ({model.nq},)")
         self._data.qpos[:] = base
@@ -302,11 +293,10 @@ class CollisionQuery:
             moving_bodies = set()
             adrs = []
             for name in moving:
-                jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
-                if jid < 0:
+                if not world.index.has_joint(name):
                     raise SceneError(f"joint {name!r} is not in scene {world.scene.name!r}")
-                adrs.append(model.jnt_qposadr[jid])
-                moving_bodies |= _subtree(model, int(model.jnt_bodyid[jid]))
+                adrs.append(world.index.qpos_address(name))
+                moving_bodies |= world.index.bodies_moved_by(name)
             self._moving_qpos = np.array(adrs, dtype=int)
         self._moving_names = None if moving is None else tuple(moving)
 
@@ -507,11 +497,3 @@ class CollisionQuery:
             if d < self.margin:
                 colliding.append(pair)  # type: ignore[arg-type]
         return CollisionReport(tuple(sorted(colliding)), float(best), closest, self.margin)  # type: ignore[arg-type]
-
-
-def _subtree(model: mujoco.MjModel, body: int) -> set[int]:
-    out = {body}
-    for b in range(body + 1, model.nbody):
-        if int(model.body_parentid[b]) in out:
-            out.add(b)
-    return out

@@ -93,13 +93,12 @@ class IKSolver:
     def __init__(self, scene: Scene, settings: IKSettings | None = None) -> None:
         self.scene = scene
         self.model = scene.model
+        self.index = scene.index
         self.settings = settings or IKSettings()
         self._sites = {hand: b.site for hand, b in scene.binding.hands.items()}
-        self._site_ids = {hand: self.model.site(site).id for hand, site in self._sites.items()}
+        self._site_ids = {hand: h.site for hand, h in self.index.hands.items()}
         self._arms = {hand: self._arm_group((hand,)) for hand in self._sites}
-        max_velocity = {
-            j: self.settings.max_step for b in scene.binding.hands.values() for j in b.arm_joints
-        }
+        max_velocity = {j: self.settings.max_step for j in self.index.arm_joint_names}
         # Built once: mink rebuilds the limits on every call when none are passed.
         self._limits: list[mink.Limit] = [
             mink.ConfigurationLimit(self.model),
@@ -112,28 +111,17 @@ class IKSolver:
             self._problems[(a,)] = self._problem((a,))
             for b in hands[i + 1 :]:
                 self._problems[(a, b)] = self._problem((a, b))
-        self._range_lower = np.full(self.model.nq, -np.inf)
-        self._range_upper = np.full(self.model.nq, np.inf)
-        for j in range(self.model.njnt):
-            if self.model.jnt_limited[j] and int(self.model.jnt_type[j]) in (
-                int(mujoco.mjtJoint.mjJNT_HINGE),
-                int(mujoco.mjtJoint.mjJNT_SLIDE),
-            ):
-                adr = self.model.jnt_qposadr[j]
-                self._range_lower[adr], self._range_upper[adr] = self.model.jnt_range[j]
+        self._range_lower, self._range_upper = self.index.qpos_ranges()
 
     # ------------------------------------------------------------ set-up
     def _arm_group(self, hands: tuple[str, ...]) -> _ArmGroup:
-        names: list[str] = []
-        for hand in hands:
-            names.extend(self.scene.hand(hand).arm_joints)
-        ids = [self.model.joint(n).id for n in names]
+        arms = [self.index.hand(hand) for hand in hands]
         return _ArmGroup(
-            joint_names=tuple(names),
-            qpos_indices=np.array([self.model.jnt_qposadr[j] for j in ids]),
-            dof_indices=np.array([self.model.jnt_dofadr[j] for j in ids]),
-            lower=self.model.jnt_range[ids, 0].copy(),
-            upper=self.model.jnt_range[ids, 1].copy(),
+            joint_names=tuple(j for arm in arms for j in arm.arm_joints),
+            qpos_indices=np.concatenate([arm.arm_qpos for arm in arms]),
+            dof_indices=np.concatenate([arm.arm_dofs for arm in arms]),
+            lower=np.concatenate([arm.lower for arm in arms]),
+            upper=np.concatenate([arm.upper for arm in arms]),
         )
 
     def _problem(self, hands: tuple[str, ...]) -> _Problem:
@@ -187,7 +175,7 @@ class IKSolver:
         key = tuple(sorted(targets))
         problem = self._problems.get(key) or self._problem(key)
         group = problem.group
-        base = self.scene.home_qpos() if qpos is None else np.array(qpos, dtype=float)
+        base = self.index.home_qpos.copy() if qpos is None else np.array(qpos, dtype=float)
         if base.shape != (self.model.nq,):
             raise IKFailure(f"qpos has shape {base.shape}, expected ({self.model.nq},)")
         base = np.clip(base, self._range_lower, self._range_upper)

@@ -16,11 +16,11 @@ import numpy as np
 
 from baton.scenes.loader import Scene, load_scene
 from baton.schemas.database import Database
-from baton.schemas.errors import IKFailure, SceneError
+from baton.schemas.errors import IKFailure
 from baton.service.geometric.collision import CollisionQuery, CollisionWorld, ObjectState
 from baton.service.geometric.kinematics import IKSolver
 from baton.service.geometric.robot import Joints, ObjectPlacement, Vector
-from baton.transforms import Matrix, Transform
+from baton.transforms import Matrix, T_world_site, Transform
 
 DEFAULT_VELOCITY_LIMIT = 1.5
 """rad/s for every arm joint (KUKA LWR 4+ joints reach 1.7 to 2.3 rad/s)."""
@@ -31,15 +31,11 @@ class SceneRobot:
         self.scene = scene
         self.scene_name = scene.name
         self.model = scene.model
+        self.index = scene.index
         self.ik = IKSolver(scene)
         self.collision = CollisionWorld(scene, margin=margin)
-        self._home_qpos = scene.home_qpos()
-        self._qadr = {
-            self.model.joint(j).name: int(self.model.jnt_qposadr[j]) for j in range(self.model.njnt)
-        }
-        self._arm = {h: list(b.arm_joints) for h, b in scene.binding.hands.items()}
-        self._site = {h: self.model.site(b.site).id for h, b in scene.binding.hands.items()}
-        self._surfaces = frozenset(scene.binding.surfaces)
+        self._home_qpos = self.index.home_qpos
+        self._surfaces = frozenset(self.index.surfaces)
         self._local = threading.local()
 
     @classmethod
@@ -50,33 +46,24 @@ class SceneRobot:
 
     # ------------------------------------------------------------------ structure
     def hands(self) -> Sequence[str]:
-        return sorted(self._arm)
+        return sorted(self.index.hands)
 
     def arm_joints(self, end_effector: str) -> list[str]:
-        joints = self._arm.get(end_effector)
-        if joints is None:
-            raise SceneError(
-                f"scene {self.scene_name!r} has no hand {end_effector!r}; hands: {', '.join(self.hands())}"
-            )
-        return joints
+        return list(self.index.hand(end_effector).arm_joints)
 
     def limits(self, joints: Sequence[str]) -> tuple[Vector, Vector]:
-        ranges = np.array([self.model.joint(j).range for j in joints], dtype=float)
-        return ranges[:, 0].copy(), ranges[:, 1].copy()
+        return self.index.joint_limits(joints)
 
     def velocity_limits(self, joints: Sequence[str]) -> Vector:
         return np.full(len(joints), DEFAULT_VELOCITY_LIMIT)
 
     def home(self) -> dict[str, float]:
-        return {j: float(self._home_qpos[self._qadr[j]]) for js in self._arm.values() for j in js}
+        return self.index.home()
 
     # ------------------------------------------------------------------ kinematics
     def qpos(self, q: Joints) -> np.ndarray:
         """A full MuJoCo qpos: home, with the given joints set."""
-        full = self._home_qpos.copy()
-        for name, value in q.items():
-            full[self._qadr[name]] = value
-        return full
+        return self.index.qpos_with(q)
 
     def site_pose(self, end_effector: str, q: Joints) -> Matrix:
         data = getattr(self._local, "data", None)
@@ -84,11 +71,7 @@ class SceneRobot:
             data = self._local.data = mujoco.MjData(self.model)
         data.qpos[:] = self.qpos(q)
         mujoco.mj_kinematics(self.model, data)
-        sid = self._site[end_effector]
-        T = np.eye(4)
-        T[:3, :3] = data.site_xmat[sid].reshape(3, 3)
-        T[:3, 3] = data.site_xpos[sid]
-        return T
+        return T_world_site(data, self.index.hand(end_effector).site)
 
     def solve_ik(
         self,
