@@ -38,7 +38,6 @@ _GEOM_KINDS: dict[int, GeomKind] = {
 }
 
 
-
 @dataclass(frozen=True)
 class GeomSpec:
     """One drawable geom, in the frame of the body it belongs to.
