@@ -63,22 +63,14 @@ class Scene:
         return data
 
     def hand(self, end_effector: str) -> HandBinding:
-        binding = self.binding.end_effectors.get(end_effector)
-        if not isinstance(binding, HandBinding):
-            raise SceneError(
-                f"scene {self.name!r} has no hand {end_effector!r}; "
-                f"hands: {', '.join(sorted(self.binding.hands))}"
-            )
-        return binding
+        """The binding of a hand (SceneError listing the hands)."""
+        self.index.hand(end_effector)
+        return self.binding.hands[end_effector]
 
     def surface(self, end_effector: str) -> SurfaceBinding:
-        binding = self.binding.end_effectors.get(end_effector)
-        if not isinstance(binding, SurfaceBinding):
-            raise SceneError(
-                f"scene {self.name!r} has no surface {end_effector!r}; "
-                f"surfaces: {', '.join(sorted(self.binding.surfaces))}"
-            )
-        return binding
+        """The binding of a surface (SceneError listing the surfaces)."""
+        self.index.surface(end_effector)
+        return self.binding.surfaces[end_effector]
 
     def check_database(self, db: Database) -> None:
         """Raise SceneError unless every end-effector and object of ``db`` is bound here,

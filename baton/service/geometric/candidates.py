@@ -17,8 +17,23 @@ import numpy as np
 
 from baton.schemas.common import Pose
 from baton.schemas.database import WorkspaceRecord
+from baton.schemas.errors import DatabaseError
 from baton.service.semantic.localize import signed_depth
 from baton.transforms import Matrix, make, quat_to_matrix, rot_axis, rot_z
+
+
+def polygon(ws: WorkspaceRecord) -> list[tuple[float, float]]:
+    """The workspace's polygon (DatabaseError when it has none: no geometry to sample)."""
+    if ws.polygon is None:
+        raise DatabaseError(f"workspace {ws.id!r} has no polygon; geometric planning needs one")
+    return ws.polygon
+
+
+def z_range(ws: WorkspaceRecord) -> tuple[float, float]:
+    """The workspace's height range (DatabaseError when it has none)."""
+    if ws.z is None:
+        raise DatabaseError(f"workspace {ws.id!r} has no z range; geometric planning needs one")
+    return ws.z
 
 
 @dataclass(frozen=True)
@@ -52,8 +67,7 @@ def surface_positions(
     ws: WorkspaceRecord, rng: np.random.Generator, count: int, margin: float
 ) -> list[tuple[float, float]]:
     """Points of the workspace polygon, centroid first, then by distance from it."""
-    assert ws.polygon is not None
-    poly = ws.polygon
+    poly = polygon(ws)
     centroid = polygon_centroid(poly)
     xs = [p[0] for p in poly]
     ys = [p[1] for p in poly]
@@ -72,9 +86,8 @@ def surface_poses(
     ws: WorkspaceRecord, rest: Pose, rng: np.random.Generator, settings: CandidateSettings
 ) -> list[Matrix]:
     """Object poses resting on the surface in ``ws``, best first."""
-    assert ws.z is not None
     r_rest = quat_to_matrix(rest.quaternion_wxyz)
-    z = ws.z[0] + rest.position[2]
+    z = z_range(ws)[0] + rest.position[2]
     angles = sorted(
         (2 * math.pi * k / settings.surface_angles for k in range(settings.surface_angles)),
         key=lambda a: abs(math.remainder(a, 2 * math.pi)),
@@ -88,9 +101,8 @@ def surface_poses(
 
 def on_surface(ws: WorkspaceRecord, rest: Pose, x: float, y: float, theta: float) -> Matrix:
     """The object resting on ``ws``'s surface at (x, y), rotated by theta about the normal."""
-    assert ws.z is not None
     r = rot_z(theta) @ quat_to_matrix(rest.quaternion_wxyz)
-    return make(r, np.array([x, y, ws.z[0] + rest.position[2]]))
+    return make(r, np.array([x, y, z_range(ws)[0] + rest.position[2]]))
 
 
 def _approach_axis(T_object_site: Matrix) -> np.ndarray:
@@ -111,8 +123,8 @@ def handoff_poses(
     ``preferred`` is a unit world direction from the giver towards the receiver: the
     giver's approach should point along it, the receiver's against it.
     """
-    assert ws.polygon is not None and ws.z is not None
-    cx, cy = polygon_centroid(ws.polygon)
+    z_range(ws)
+    cx, cy = polygon_centroid(polygon(ws))
     a_giver = _approach_axis(T_object_giver_site)
     a_receiver = _approach_axis(T_object_receiver_site)
     rotations = []
@@ -141,7 +153,7 @@ def handoff_poses(
     best = [r for _, r in scored[: settings.handoff_orientations]]
     poses = []
     for h in settings.handoff_heights:
-        z = min(ws.z[0] + h, ws.z[1])
+        z = min(z_range(ws)[0] + h, z_range(ws)[1])
         for r in best:
             poses.append(make(r, np.array([cx, cy, z])))
     return poses

@@ -20,12 +20,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from baton.scenes.loader import Scene
+from baton.schemas.common import Pose
 from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
-from baton.schemas.errors import IKFailure, SceneError
+from baton.schemas.errors import DatabaseError, IKFailure, SceneError
+from baton.service.geometric.candidates import z_range
 from baton.service.geometric.collision import CollisionWorld, ObjectState
 from baton.service.geometric.kinematics import IKSolution, IKSolver
 from baton.service.semantic.localize import signed_depth
-from baton.transforms import Transform
+from baton.transforms import T_world_site, Transform
 
 LIFT = 0.10
 
@@ -106,11 +108,8 @@ class Reachability:
         self.end_effectors = {e.id: e for e in db.end_effectors}
         data = scene.make_data()
         self._surfaces = {
-            sid: Transform.from_matrix(
-                data.site_xmat[scene.model.site(b.frame_site).id].reshape(3, 3),
-                data.site_xpos[scene.model.site(b.frame_site).id],
-            )
-            for sid, b in scene.binding.surfaces.items()
+            sid: Transform.from_homogeneous(T_world_site(data, s.frame_site))
+            for sid, s in scene.index.surfaces.items()
         }
         self._home = scene.home_qpos()
 
@@ -144,12 +143,11 @@ class Reachability:
         local = T_world_surface.inverse().apply(
             np.array([xy[0], xy[1], T_world_surface.translation[2]])
         )
-        assert surface_grasp.object_in_end_effector is not None
         return (
             T_world_surface
             @ Transform((float(local[0]), float(local[1]), 0.0))
             @ _spin(angle)
-            @ Transform.from_pose(surface_grasp.object_in_end_effector)
+            @ Transform.from_pose(_object_in_end_effector(surface_grasp))
         )
 
     def _chain(
@@ -163,16 +161,16 @@ class Reachability:
     ) -> list[IKSolution] | None:
         """IK of every approach pose, then the lift, each seeded by the previous solution;
         up to ``attempts`` chains from different first solutions. None when all fail."""
-        assert grasp.approach is not None and grasp.object_in_end_effector is not None
-        joints = list(self.scene.hand(hand).arm_joints)
+        approach = _approach(grasp)
+        joints = list(self.scene.index.hand(hand).arm_joints)
         free = ObjectState.free(
             self.object_id, T_world_object, on_surfaces=[surface], touching=[hand]
         )
         query = self.world.query(self._home, joints, [free])
-        T_site_object = Transform.from_pose(grasp.object_in_end_effector)
+        T_site_object = Transform.from_pose(_object_in_end_effector(grasp))
         held = ObjectState.held(self.object_id, hand, T_site_object)
         lift_query = self.world.query(self._home, joints, [held])
-        targets = [T_world_object @ Transform.from_pose(pose) for pose in grasp.approach]
+        targets = [T_world_object @ Transform.from_pose(pose) for pose in approach]
         lifted = Transform((0.0, 0.0, LIFT)) @ T_world_object @ T_site_object.inverse()
         for attempt in range(attempts):
             chain: list[IKSolution] = []
@@ -263,34 +261,37 @@ class Reachability:
     ) -> HandoffCell:
         """Upright object poses above the workspace at ``heights`` over its z_min."""
         giver, receiver = self._grasp(giver_grasp_id), self._grasp(receiver_grasp_id)
-        assert giver.object_in_end_effector is not None and receiver.approach is not None
+        receiver_approach = _approach(receiver)
         ws = self.workspaces[workspace_id]
-        assert ws.z is not None
+        z_min = z_range(ws)[0]
         g_hand, r_hand = giver.end_effector, receiver.end_effector
-        joints = [*self.scene.hand(g_hand).arm_joints, *self.scene.hand(r_hand).arm_joints]
-        T_site_object = Transform.from_pose(giver.object_in_end_effector)
+        joints = [
+            *self.scene.index.hand(g_hand).arm_joints,
+            *self.scene.index.hand(r_hand).arm_joints,
+        ]
+        T_site_object = Transform.from_pose(_object_in_end_effector(giver))
         held = ObjectState.held(self.object_id, g_hand, T_site_object, touching=[r_hand])
         both = self.world.query(self._home, joints, [held])
         feasible = 0
         points = sample_polygon(ws, rng, samples)
         for i, (x, y) in enumerate(points):
-            z = ws.z[0] + heights[i % len(heights)]
+            z = z_min + heights[i % len(heights)]
             for k in range(rotations):
                 T_world_object = Transform((x, y, z)) @ _spin(2 * math.pi * k / rotations)
                 try:
                     grasped = self.ik.solve(
                         {
                             g_hand: T_world_object @ T_site_object.inverse(),
-                            r_hand: T_world_object @ Transform.from_pose(receiver.approach[-1]),
+                            r_hand: T_world_object @ Transform.from_pose(receiver_approach[-1]),
                         },
                         rng,
                         is_valid=both.is_valid,
                     )
                     receiver_only = self.world.query(
-                        grasped.qpos, list(self.scene.hand(r_hand).arm_joints), [held]
+                        grasped.qpos, list(self.scene.index.hand(r_hand).arm_joints), [held]
                     )
                     self.ik.solve(
-                        {r_hand: T_world_object @ Transform.from_pose(receiver.approach[0])},
+                        {r_hand: T_world_object @ Transform.from_pose(receiver_approach[0])},
                         rng,
                         qpos=grasped.qpos,
                         seeds=2,
@@ -343,3 +344,17 @@ class Reachability:
                 )
                 for ws_id in sorted(shared):
                     yield self.handoff_cell(grasp.id, other.id, ws_id, rng, samples=samples)
+
+
+def _object_in_end_effector(grasp: GraspRecord) -> Pose:
+    if grasp.object_in_end_effector is None:
+        raise DatabaseError(
+            f"grasp {grasp.id!r} has no object_in_end_effector; reachability needs its geometry"
+        )
+    return grasp.object_in_end_effector
+
+
+def _approach(grasp: GraspRecord) -> list[Pose]:
+    if not grasp.approach:
+        raise DatabaseError(f"grasp {grasp.id!r} has no approach poses; reachability needs them")
+    return list(grasp.approach)
