@@ -284,19 +284,21 @@ class SceneIndex:
     ) -> Vector:
         """``base`` (default: home) with the named joints set; an unknown joint is a
         SceneError unless ``ignore_unknown`` (the viewer draws what it knows)."""
-        qpos = np.array(self.home_qpos if base is None else base, dtype=np.float64)
-        if qpos.shape != (self.model.nq,):
-            raise SceneError(
-                f"a qpos of scene {self.name!r} has {self.model.nq} values, got {qpos.size}"
-            )
+        if base is None:
+            qpos = self.home_qpos.copy()
+        else:
+            qpos = np.array(base, dtype=np.float64)
+            if qpos.shape != (self.model.nq,):
+                raise SceneError(
+                    f"a qpos of scene {self.name!r} has {self.model.nq} values, got {qpos.size}"
+                )
+        addresses = self._qpos_of_joint
         for name, value in joints.items():
-            adr = self._qpos_of_joint.get(name)
-            if adr is None:
-                if ignore_unknown:
-                    continue
-                self.qpos_address(name)  # raises, listing the joints
-            else:
+            adr = addresses.get(name)
+            if adr is not None:
                 qpos[adr] = value
+            elif not ignore_unknown:
+                self.qpos_address(name)  # raises, listing the joints
         return qpos
 
     # ------------------------------------------------------------ bodies
