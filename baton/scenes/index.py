@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from typing import TypeVar
 
 import mujoco
 import numpy as np
@@ -84,6 +85,18 @@ class ObjectIndex:
 def _name(model: mujoco.MjModel, obj: mujoco.mjtObj, index: int, fallback: str) -> str:
     name = mujoco.mj_id2name(model, obj, index)
     return name if name else f"{fallback}{index}"
+
+
+T = TypeVar("T")
+
+
+def _lookup(table: Mapping[str, T], key: str, missing: str, kind: str) -> T:
+    try:
+        return table[key]
+    except KeyError:
+        raise SceneError(
+            f"{missing} {key!r}; {kind}: {', '.join(sorted(table)) or 'none'}"
+        ) from None
 
 
 class SceneIndex:
@@ -188,31 +201,15 @@ class SceneIndex:
 
     # ------------------------------------------------------------ lookups
     def hand(self, end_effector: str) -> HandIndex:
-        try:
-            return self.hands[end_effector]
-        except KeyError:
-            raise SceneError(
-                f"scene {self.name!r} has no hand {end_effector!r}; hands: "
-                f"{', '.join(sorted(self.hands)) or 'none'}"
-            ) from None
+        return _lookup(self.hands, end_effector, f"scene {self.name!r} has no hand", "hands")
 
     def surface(self, end_effector: str) -> SurfaceIndex:
-        try:
-            return self.surfaces[end_effector]
-        except KeyError:
-            raise SceneError(
-                f"scene {self.name!r} has no surface {end_effector!r}; surfaces: "
-                f"{', '.join(sorted(self.surfaces)) or 'none'}"
-            ) from None
+        return _lookup(
+            self.surfaces, end_effector, f"scene {self.name!r} has no surface", "surfaces"
+        )
 
     def object(self, object_id: str) -> ObjectIndex:
-        try:
-            return self.objects[object_id]
-        except KeyError:
-            raise SceneError(
-                f"object {object_id!r} is not in scene {self.name!r}; objects: "
-                f"{', '.join(sorted(self.objects)) or 'none'}"
-            ) from None
+        return _lookup(self.objects, object_id, f"scene {self.name!r} has no object", "objects")
 
     def symmetry(self, object_id: str) -> Symmetry:
         return self.object(object_id).symmetry
