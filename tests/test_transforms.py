@@ -136,3 +136,25 @@ def test_degenerate_quaternions_are_refused(bad: tuple[float, ...]) -> None:
         tf.quat_normalized(bad)
     with pytest.raises(ValueError, match="quaternion"):
         Transform((0.0, 0.0, 0.0), bad)  # type: ignore[arg-type]
+
+
+def test_mujoco_frames_are_read_as_T_world_frame() -> None:
+    import mujoco
+
+    model = mujoco.MjModel.from_xml_string(
+        """<mujoco><worldbody>
+        <body name="b" pos="0.1 0.2 0.3" euler="10 20 30">
+          <site name="s" pos="0 0 0.5" euler="0 90 0"/>
+        </body></worldbody></mujoco>"""
+    )
+    data = mujoco.MjData(model)
+    mujoco.mj_kinematics(model, data)
+    T_world_b = tf.T_world_body(data, model.body("b").id)
+    np.testing.assert_allclose(T_world_b[:3, 3], [0.1, 0.2, 0.3])
+    np.testing.assert_allclose(
+        tf.matrix_to_quat(T_world_b[:3, :3]), tf.quat_normalized(data.xquat[1]), atol=1e-9
+    )
+    T_b_s = tf.from_pos_quat(model.site_pos[0], model.site_quat[0])
+    np.testing.assert_allclose(
+        tf.T_world_site(data, model.site("s").id), T_world_b @ T_b_s, atol=1e-9
+    )

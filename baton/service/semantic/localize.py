@@ -35,11 +35,6 @@ class Tolerances:
     """Metres: points this close outside a polygon count as on its border."""
 
 
-def up_in_object_frame(quaternion_wxyz: tuple[float, float, float, float]) -> np.ndarray:
-    """World +z expressed in the object frame: the third row of R_world_object."""
-    return up_in_frame(quaternion_wxyz)
-
-
 def signed_depth(polygon: list[tuple[float, float]], x: float, y: float) -> float:
     """Distance from (x, y) to the polygon boundary, positive inside, negative outside."""
     inside = False
@@ -106,7 +101,7 @@ def localize(db: Database, object_id: str, pose: Pose, tol: Tolerances = Toleran
         raise PoseOutsideWorkspaces(_outside_message(db, pose))
 
     surfaces = {e.id: e for e in db.end_effectors if not e.movable}
-    up = up_in_object_frame(pose.quaternion_wxyz)
+    up = up_in_frame(pose.quaternion_wxyz)  # world +z in the object frame
     candidates: list[tuple[float, float, float, int, State]] = []
     near_misses: list[tuple[float, float, str]] = []
     order = 0
@@ -122,7 +117,7 @@ def localize(db: Database, object_id: str, pose: Pose, tol: Tolerances = Toleran
                 near_misses.append((math.inf, math.inf, f"{g.id} on {ee.id} (no resting pose)"))
                 continue
             rest = g.object_in_end_effector
-            rest_up = up_in_object_frame(rest.quaternion_wxyz)
+            rest_up = up_in_frame(rest.quaternion_wxyz)
             angle = float(np.arccos(np.clip(up @ rest_up, -1.0, 1.0)))
             dh = abs(height - rest.position[2])
             state = State(end_effector=ee.id, grasp=g.id, workspace=ws.id)
