@@ -130,7 +130,13 @@ class SceneIndex:
         self.surfaces: dict[str, SurfaceIndex] = {}
         self.objects: dict[str, ObjectIndex] = {}
         if binding is not None:
-            self._bind(binding)
+            try:
+                self._bind(binding)
+            except KeyError as exc:  # MuJoCo's own message lists the valid names
+                raise SceneError(
+                    f"scene binding {self.name!r} names what its model does not have: {exc}; "
+                    "bind a model with baton.scenes.loader.bind_model to see every problem"
+                ) from None
         self.home_qpos.flags.writeable = False
         self.arm_joint_names: tuple[str, ...] = tuple(
             j for h in self.hands.values() for j in h.arm_joints

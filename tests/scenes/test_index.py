@@ -114,3 +114,10 @@ def test_a_database_shape_with_another_symmetry_than_the_scene_is_refused(
         text.replace("    geoms: [cylinder]", "    geoms: [cylinder]\n    symmetry: box")
     )
     load_scene(folder).check_database(boxed)
+
+
+def test_an_index_built_directly_on_a_wrong_binding_is_a_scene_error() -> None:
+    binding = gantry.binding("box").model_dump()
+    binding["end_effectors"]["right_hand"]["site"] = "no_such_site"
+    with pytest.raises(SceneError, match="no_such_site"):
+        SceneIndex(gantry.model("box"), SceneBinding.model_validate(binding))
