@@ -15,10 +15,10 @@ import pytest
 import zenoh
 
 from baton.client import PlannerClient
-from baton.executor.geometry import pose_error
 from baton.executor.node import ExecutorNode
 from baton.executor.settings import ExecutorSettings
 from baton.executor.sim import Simulation
+from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.common import Pose
 from baton.schemas.execution import (
     ExecuteRequest,
@@ -52,7 +52,7 @@ def cell(*, test_hooks: bool = False, prefix: str = "baton") -> Iterator[dict]:
             conf = loopback_config(listen=[endpoint(e_port)], connect=[endpoint(p_port)])
             with zenoh.open(conf) as es:
                 m = gantry.model()
-                sim = Simulation(m, gantry.rig(m))
+                sim = Simulation(m, gantry.index(m))
                 ex_settings = ExecutorSettings(
                     scene="gantry", executor_id="sim1", test_hooks=test_hooks
                 )
@@ -161,7 +161,7 @@ def test_a_plan_with_execute_true_runs_to_the_target():
         assert last.executor_id == "sim1"
         steps = reply.plan.cartesian.steps
         assert sum(e.kind == "step_done" for e in seen) == len(steps)
-        err = pose_error(last.object_pose, _upright(gantry.TARGET), "cylinder")
+        err = pose_error(last.object_pose, _upright(gantry.TARGET), Symmetry("cylinder"))
         assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
 
 
@@ -169,7 +169,7 @@ def test_state_is_published_and_the_planner_sees_the_object():
     with cell() as c:
         states = [c["states"].get(timeout=5.0) for _ in range(5)]
         assert all("cylinder" in s.objects for s in states)
-        assert states[0].joint_names == list(c["sim"].rig.arm_joint_names)
+        assert states[0].joint_names == list(c["sim"].index.arm_joint_names)
         assert set(states[0].hands) == {"left_hand", "right_hand"}
         end = time.monotonic() + 5
         while c["planner"].observations.pose_of("cylinder") is None and time.monotonic() < end:
@@ -256,5 +256,5 @@ def test_a_knocked_object_is_replanned_by_the_planner_node_with_the_gantry_stage
         assert replan.request_id == "pushed-replan-1"
         observed = next(e for e in seen if e.kind == "replan_requested").object_pose
         assert replan.start.pose == observed
-        err = pose_error(seen[-1].object_pose, _upright(gantry.TARGET), "cylinder")
+        err = pose_error(seen[-1].object_pose, _upright(gantry.TARGET), Symmetry("cylinder"))
         assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
