@@ -15,7 +15,9 @@ The flow of a plan (every transition is an :class:`~baton.schemas.execution.Exec
    plan's start configuration (the reverse of what they executed, which was collision-free),
    the object's pose is observed, and ``replan_requested`` asks the planner for a cartesian
    plan from that observed pose to the original target (the request's ``target_pose``, or
-   the plan's last object pose). ``replanned`` and the new plan runs. After ``max_replans``
+   the plan's last object pose). ``replanned`` and the new plan runs; its message says when
+   the planner localised the observed pose to a workspace it lies just outside (a dropped
+   object at rest past a border, ``Plan.localized``). After ``max_replans``
    attempts: ``plan_failed`` with reason ``gave_up``; a failed replan request: ``plan_failed``
    with reason ``planner``.
 4. ``plan_done`` with the final observed object pose, or ``stopped`` after a stop request
@@ -433,7 +435,11 @@ class Executor:
             return None
         cart = reply.plan.cartesian
         assert cart is not None
-        self._emit("replanned", attempt=attempt, message=f"{len(cart.steps)} steps")
+        self._emit(
+            "replanned",
+            attempt=attempt,
+            message=f"{len(cart.steps)} steps" + _localized_note(reply.plan),
+        )
         return reply.plan
 
     def _run_plan(self, run: _Run, plan: Plan, attempt: int) -> tuple[FailureKind, str] | None:
@@ -609,3 +615,15 @@ def _compress(rows: np.ndarray, eps: float = 1e-4) -> np.ndarray:
     if keep[-1] != len(rows) - 1:
         keep.append(len(rows) - 1)
     return rows[keep]
+
+
+def _localized_note(plan: Plan) -> str:
+    """What the replan event says about poses the planner localised to a workspace they lie
+    just outside (the observed pose of a dropped object, typically), or nothing."""
+    notes = [
+        f"; the observed {p.endpoint} pose lies {p.outside_m * 1e3:.1f} mm outside every "
+        f"workspace and was localised to the nearest, {p.state.workspace} (tolerance "
+        f"{p.tolerance_m * 1e3:.1f} mm), as {p.state}"
+        for p in plan.localized
+    ]
+    return "".join(notes)

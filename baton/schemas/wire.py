@@ -85,12 +85,25 @@ class Action(Strict):
     via: list[Id] = Field(default_factory=list)
 
 
+class LocalizedPose(Strict):
+    """A start or target pose that lay in no workspace but within the planner's localisation
+    tolerance of one, and was localised to that (nearest) workspace."""
+
+    endpoint: Literal["start", "target"]
+    state: State
+    outside_m: NonNegative
+    """How far outside the workspace's region the pose lies."""
+    tolerance_m: NonNegative
+
+
 class Plan(Strict):
     cost: NonNegative
     states: list[State]
     actions: list[Action]
     cartesian: CartesianPlan | None = None
     filtered_arcs: list[FilteredArc] = Field(default_factory=list)
+    localized: list[LocalizedPose] = Field(default_factory=list)
+    """Poses localised to a workspace they lie just outside (empty: none were)."""
 
 
 class ErrorInfo(Strict):
@@ -159,6 +172,9 @@ class ServiceInfo(Strict):
     planner_id: str | None = None
     scene: str | None = None
     reload: ReloadStatus | None = None
+    localize_tolerance_m: NonNegative | None = None
+    """How far outside every workspace a start or target pose may lie and still be localised
+    to the nearest one (reported per plan in ``Plan.localized``)."""
     """The database hot reload (None: not served by a node, e.g. an in-process planner)."""
 
 

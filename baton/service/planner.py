@@ -13,7 +13,7 @@ import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol
+from typing import Literal, Protocol
 
 from baton.schemas.common import Pose, State
 from baton.schemas.database import Database
@@ -22,6 +22,7 @@ from baton.schemas.graph import GraphInfo
 from baton.schemas.wire import (
     Endpoint,
     ErrorInfo,
+    LocalizedPose,
     ObjectInfo,
     Plan,
     PlanReply,
@@ -31,7 +32,7 @@ from baton.schemas.wire import (
 from baton.service import __version__
 from baton.service.semantic.actions import simplify
 from baton.service.semantic.graph import SemanticGraph
-from baton.service.semantic.localize import Tolerances, localize
+from baton.service.semantic.localize import Tolerances, localize_pose
 from baton.service.semantic.search import shortest_path
 
 log = logging.getLogger(__name__)
@@ -147,6 +148,7 @@ class Planner:
             objects=objects,
             version=__version__,
             scene=self.cartesian.scene_name if self.cartesian else None,
+            localize_tolerance_m=self.tolerances.workspace,
         )
 
     # ------------------------------------------------------------------ planning
@@ -217,8 +219,9 @@ class Planner:
                     "(no executor has published one); give 'start' as a state or a pose"
                 )
             start = Endpoint(pose=observed_object_pose)
-        source = graph.index_of(self._state_of(request.object, start))
-        target = graph.index_of(self._state_of(request.object, request.target))
+        localized: list[LocalizedPose] = []
+        source = graph.index_of(self._state_of(request.object, start, "start", localized))
+        target = graph.index_of(self._state_of(request.object, request.target, "target", localized))
         excluded_arcs = set(excluded)
         for arc in request.exclude_arcs:
             excluded_arcs.add((graph.index_of(arc.source), graph.index_of(arc.target)))
@@ -229,14 +232,32 @@ class Planner:
             actions=simplify(graph, path),
             cartesian=None,
             filtered_arcs=[],
+            localized=localized,
         )
         return SemanticResult(graph=graph, plan=plan, nodes=path.nodes)
 
-    def _state_of(self, object_id: str, endpoint: Endpoint) -> State:
+    def _state_of(
+        self,
+        object_id: str,
+        endpoint: Endpoint,
+        which: Literal["start", "target"],
+        localized: list[LocalizedPose],
+    ) -> State:
+        """The endpoint's state; a pose localised just outside a workspace joins ``localized``."""
         if endpoint.state is not None:
             return endpoint.state
         assert endpoint.pose is not None
-        return localize(self.database, object_id, endpoint.pose, self.tolerances)
+        found = localize_pose(self.database, object_id, endpoint.pose, self.tolerances)
+        if found.outside_m > 0:
+            localized.append(
+                LocalizedPose(
+                    endpoint=which,
+                    state=found.state,
+                    outside_m=found.outside_m,
+                    tolerance_m=self.tolerances.workspace,
+                )
+            )
+        return found.state
 
     def _plan_cartesian(
         self,

@@ -301,3 +301,41 @@ def test_the_next_plan_is_accepted_as_soon_as_the_last_event_is_out(sim, recorde
     assert ack.ok, ack.message
     assert ex.wait_idle(RUN_TIMEOUT)
     assert recorder.kinds().count("plan_done") == 2
+
+
+def test_the_replan_event_says_the_observed_pose_was_localised_outside(
+    sim, recorder, make_executor
+):
+    # The planner reports a start pose it localised to a workspace the object lies just
+    # outside (Plan.localized); the executor's `replanned` event says which was done.
+    from baton.schemas.common import State
+    from baton.schemas.wire import LocalizedPose
+    from tests.executor.conftest import gantry_replanner
+
+    def localising(request):
+        reply = gantry_replanner(request)
+        note = LocalizedPose(
+            endpoint="start",
+            state=State(end_effector="table", grasp="upright", workspace="w_right"),
+            outside_m=0.004,
+            tolerance_m=0.02,
+        )
+        return reply.model_copy(
+            update={"plan": reply.plan.model_copy(update={"localized": [note]})}
+        )
+
+    ex = make_executor(replanner=localising)
+    ex.inject(
+        FailureInjection(
+            step_kind="close",
+            at_fraction=0.0,
+            force=(4.0, 0.0, 0.0),
+            point=(0, 0, -0.1),
+            duration_s=0.1,
+        )
+    )
+    _run(ex, gantry.pick_place_plan())
+    (replanned,) = recorder.of("replanned")
+    assert "4.0 mm outside every workspace" in replanned.message
+    assert "localised to the nearest, w_right (tolerance 20.0 mm)" in replanned.message
+    assert recorder.kinds()[-1] == "plan_done"

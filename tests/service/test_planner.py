@@ -202,3 +202,30 @@ def test_exclude_arcs_in_the_request(planner):
     assert second.cost >= first.cost
     pairs = set(zip(second.states, second.states[1:], strict=False))
     assert (handoff.start, handoff.end) not in pairs
+
+
+def test_a_dropped_object_just_outside_a_workspace_is_replanned(vito_path):
+    # The recovery of issue 14: the cylinder dropped to rest lying 4 mm outside `middle`; the
+    # executor's replan request (cartesian, from the observed pose) must succeed and say so.
+    from baton.schemas.common import Pose
+
+    lying = (0.70710678, 0.0, 0.70710678, 0.0)
+    request = PlanRequest(
+        object="cylinder",
+        start=Endpoint(pose=Pose(position=(0.422, -0.124, 0.735), quaternion_wxyz=lying)),
+        target=Endpoint(pose=Pose(position=(0.52, 0.27, 0.735), quaternion_wxyz=lying)),
+        level="cartesian",
+        seed=1,
+    )
+    planner = Planner.from_path(vito_path, scene="vito")
+    reply = planner.plan(request)
+    assert reply.ok, reply.error
+    assert reply.plan is not None and reply.plan.cartesian is not None
+    (localized,) = reply.plan.localized
+    assert (localized.endpoint, str(localized.state)) == ("start", "table:table_lying:middle")
+    assert localized.outside_m == pytest.approx(0.004, abs=1e-6)
+    assert localized.tolerance_m == planner.tolerances.workspace == 0.02
+    assert planner.info().localize_tolerance_m == 0.02
+    # picked where it really lies (not at a point inside the workspace)
+    first = reply.plan.cartesian.steps[0]
+    assert first.expected_object_pose.position == pytest.approx((0.422, -0.124, 0.735))

@@ -142,7 +142,11 @@ class PlannerNode:
 
     def _load(self) -> LoadedPlanner:
         return load_planner(
-            self._settings.db_path, self._settings.scene, self._factory, self.planner_id
+            self._settings.db_path,
+            self._settings.scene,
+            self._factory,
+            self.planner_id,
+            localize_tolerance_m=self._settings.localize_tolerance_m,
         )
 
     def start(self) -> None:

@@ -26,7 +26,7 @@ import os
 import threading
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -80,12 +80,20 @@ def file_digest(path: Path) -> str:
 
 
 def load_planner(
-    path: Path, scene: str | None, factory: PlannerFactory, planner_id: str | None
+    path: Path,
+    scene: str | None,
+    factory: PlannerFactory,
+    planner_id: str | None,
+    *,
+    localize_tolerance_m: float | None = None,
 ) -> LoadedPlanner:
-    """Load and warm up a planner (raises what the factory raises)."""
+    """Load and warm up a planner (raises what the factory raises); ``localize_tolerance_m``
+    overrides the planner's workspace localisation tolerance (``Tolerances.workspace``)."""
     signature = file_signature(path)
     digest = file_digest(path)
     planner = factory(path, scene)
+    if localize_tolerance_m is not None:  # before it serves anything
+        planner.tolerances = replace(planner.tolerances, workspace=localize_tolerance_m)
     info = planner.info().model_copy(update={"planner_id": planner_id})
     return LoadedPlanner(
         planner=planner,

@@ -63,6 +63,10 @@ class NodeSettings(BaseModel):
     reload_settle_s: Annotated[float, Field(ge=0, le=3600)] = 2.0
     """A file rewritten in place is reloaded once unchanged for this long (one replaced by a
     rename, e.g. ``os.replace``, at once), so a half-written file is never served."""
+    localize_tolerance_m: Annotated[float, Field(ge=0, le=1.0)] = 0.02
+    """Metres: a start/target pose (e.g. a dropped object's) in no workspace but this close to
+    one is localised to the nearest; reported in ``PREFIX/info`` and per plan
+    (``Plan.localized``). 0: such a pose is ``pose_outside_workspaces``."""
     shutdown_grace_s: Annotated[float, Field(ge=0)] = 5.0
     """On shutdown, how long requests in flight and queued may still run."""
     execute_timeout_s: Annotated[float, Field(gt=0)] = 5.0

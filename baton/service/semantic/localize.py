@@ -32,6 +32,10 @@ class Tolerances:
     """Metres between the pose's height above the surface and the resting height."""
     border: float = 1e-6
     """Metres: points this close outside a polygon count as on its border."""
+    workspace: float = 0.02
+    """Metres: a pose in no workspace but this close to one (a dropped object that came to
+    rest just past a border) is localised to the nearest such workspace; the plan reports
+    it (``Plan.localized``). 0 turns it off."""
 
 
 def up_in_object_frame(quaternion_wxyz: tuple[float, float, float, float]) -> np.ndarray:
@@ -74,36 +78,71 @@ def containing_workspaces(
     return found
 
 
-def _outside_message(db: Database, pose: Pose) -> str:
+def workspaces_by_distance(db: Database, pose: Pose) -> list[tuple[float, WorkspaceRecord]]:
+    """Workspaces with geometry and the distance (m) of the pose's position from each region
+    (0 inside), nearest first; ties in database order."""
     x, y, z = pose.position
-    geometric = [w for w in db.workspaces if w.polygon is not None and w.z is not None]
-    if not geometric:
-        return (
-            f"pose at ({x:.3f}, {y:.3f}, {z:.3f}) cannot be localised: no workspace of database "
-            f"{db.name!r} has geometry (polygon and z); give the state instead"
-        )
     ranked = []
-    for ws in geometric:
-        assert ws.polygon is not None and ws.z is not None
+    for ws in db.workspaces:
+        if ws.polygon is None or ws.z is None:
+            continue
         depth = signed_depth(ws.polygon, x, y)
         dz = max(ws.z[0] - z, z - ws.z[1], 0.0)
         ranked.append((math.hypot(max(-depth, 0.0), dz), ws))
     ranked.sort(key=lambda item: item[0])
+    return ranked
+
+
+def _outside_message(db: Database, pose: Pose, tol: Tolerances) -> str:
+    x, y, z = pose.position
+    ranked = workspaces_by_distance(db, pose)
+    if not ranked:
+        return (
+            f"pose at ({x:.3f}, {y:.3f}, {z:.3f}) cannot be localised: no workspace of database "
+            f"{db.name!r} has geometry (polygon and z); give the state instead"
+        )
     closest = ", ".join(
         f"{ws.id} ({dist:.3f} m away, z in [{ws.z[0]:.3f}, {ws.z[1]:.3f}])"  # type: ignore[index]
         for dist, ws in ranked[:3]
     )
-    return f"pose at ({x:.3f}, {y:.3f}, {z:.3f}) lies in no workspace; closest: {closest}"
+    return (
+        f"pose at ({x:.3f}, {y:.3f}, {z:.3f}) lies in no workspace (nor within the localisation "
+        f"tolerance of {tol.workspace:.3f} m of one); closest: {closest}"
+    )
+
+
+@dataclass(frozen=True)
+class Localized:
+    """A pose's semantic state, and how far outside its workspace the pose lies (0: inside;
+    > 0: localised to the nearest workspace within ``Tolerances.workspace``)."""
+
+    state: State
+    outside_m: float = 0.0
 
 
 def localize(db: Database, object_id: str, pose: Pose, tol: Tolerances = Tolerances()) -> State:
     """The semantic state of a free object at ``pose`` (world frame)."""
+    return localize_pose(db, object_id, pose, tol).state
+
+
+def localize_pose(
+    db: Database, object_id: str, pose: Pose, tol: Tolerances = Tolerances()
+) -> Localized:
+    """The semantic state of a free object at ``pose`` (world frame), and whether the pose was
+    outside every workspace but within ``tol.workspace`` of the nearest (then localised
+    there: a surface extends a little past a workspace's border)."""
     if object_id not in {o.id for o in db.objects}:
         known = ", ".join(o.id for o in db.objects)
         raise UnknownObject(f"object {object_id!r} is not in database {db.name!r}; known: {known}")
+    outside_m = 0.0
     workspaces = containing_workspaces(db, pose, tol)
+    if not workspaces and tol.workspace > 0:
+        near = [(d, ws) for d, ws in workspaces_by_distance(db, pose) if d <= tol.workspace]
+        if near:
+            outside_m, nearest = near[0]
+            workspaces = [(nearest, -outside_m)]
     if not workspaces:
-        raise PoseOutsideWorkspaces(_outside_message(db, pose))
+        raise PoseOutsideWorkspaces(_outside_message(db, pose, tol))
 
     surfaces = {e.id: e for e in db.end_effectors if not e.movable}
     up = up_in_object_frame(pose.quaternion_wxyz)
@@ -132,9 +171,11 @@ def localize(db: Database, object_id: str, pose: Pose, tol: Tolerances = Toleran
                 near_misses.append((angle, dh, f"{g.id} on {ee.id} in {ws.id}"))
     if candidates:
         candidates.sort(key=lambda c: c[:4])
-        return candidates[0][4]
+        return Localized(state=candidates[0][4], outside_m=outside_m)
 
     in_ws = ", ".join(ws.id for ws, _ in workspaces)
+    if outside_m > 0:
+        in_ws += f" ({outside_m:.3f} m outside it, within {tol.workspace:.3f} m)"
     if not near_misses:
         raise NoMatchingGrasp(
             f"pose of {object_id!r} lies in workspace(s) {in_ws}, but no non-movable end-effector "

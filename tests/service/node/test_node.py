@@ -80,7 +80,9 @@ def test_pose_endpoints_round_trip(fig4_client, local_planner):
 def test_info_round_trip(fig4_node, fig4_client, local_planner):
     node, _ = fig4_node
     info = fig4_client.info(timeout=5)
-    assert info == local_planner.info().model_copy(update={"planner_id": node.planner_id})
+    served = info.model_copy(update={"reload": None})  # the node's own: the reload status
+    assert served == local_planner.info().model_copy(update={"planner_id": node.planner_id})
+    assert info.reload is not None and info.reload.enabled is node._settings.reload
     assert info.database == "paper-fig4" and info.objects[0].states == 21
     assert fig4_client.infos(timeout=1) == [info]
 
@@ -464,7 +466,9 @@ def test_a_synthetic_sqlite_database_over_the_wire(tmp_path, make_client):
     with node_on_port(path) as (node, connect):
         client = make_client(connect)
         client.wait_for_planner(5)
-        assert client.info() == local.info().model_copy(update={"planner_id": node.planner_id})
+        assert client.info().model_copy(update={"reload": None}) == local.info().model_copy(
+            update={"planner_id": node.planner_id}
+        )
         for obj in (o.id for o in db.objects):
             graph = local.graph_of(obj)
             assert client.graph(obj) == local.graph(obj)

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from baton.schemas.common import Pose
 from baton.schemas.errors import NoMatchingGrasp, PoseOutsideWorkspaces, UnknownObject
-from baton.service.semantic.localize import Tolerances, localize
+from baton.service.semantic.localize import Tolerances, localize, localize_pose
 
 TABLE = 0.70
 H = math.sqrt(0.5)
@@ -93,3 +93,36 @@ def test_height_must_match_the_resting_pose(vito_db):
 def test_unknown_object(vito_db):
     with pytest.raises(UnknownObject, match="known: cylinder"):
         localize(vito_db, "mug", Pose(position=(0.52, 0.0, TABLE + 0.1)))
+
+
+# A dropped cylinder of `baton demo --trials 30 --seed 4242` came to rest here, lying on the
+# table 4 mm outside the middle workspace's polygon (issue 14): recovery must not fail for it.
+DROPPED = Pose(position=(0.422, -0.124, 0.735), quaternion_wxyz=LYING)
+
+
+def test_a_pose_just_outside_a_workspace_is_localised_to_the_nearest(vito_db):
+    found = localize_pose(vito_db, "cylinder", DROPPED)
+    assert str(found.state) == "table:table_lying:middle"
+    assert found.outside_m == pytest.approx(0.004, abs=1e-6)
+    inside = localize_pose(
+        vito_db, "cylinder", Pose(position=(0.45, 0.0, 0.735), quaternion_wxyz=LYING)
+    )
+    assert inside.outside_m == 0.0 and inside.state.workspace == "middle"
+
+
+def test_the_workspace_tolerance_bounds_the_localisation(vito_db):
+    with pytest.raises(
+        PoseOutsideWorkspaces, match=r"tolerance of 0\.000 m.*closest: middle \(0\.004"
+    ):
+        localize_pose(vito_db, "cylinder", DROPPED, Tolerances(workspace=0.0))
+    with pytest.raises(PoseOutsideWorkspaces, match=r"tolerance of 0\.003 m"):
+        localize_pose(vito_db, "cylinder", DROPPED, Tolerances(workspace=0.003))
+    far = Pose(position=(0.37, -0.15, 0.735), quaternion_wxyz=LYING)  # 4.2 cm from its corner
+    with pytest.raises(PoseOutsideWorkspaces, match="closest: middle"):
+        localize_pose(vito_db, "cylinder", far)
+
+
+def test_localised_outside_but_resting_wrong_says_where(vito_db):
+    tilted = Pose(position=DROPPED.position, quaternion_wxyz=(math.cos(0.4), math.sin(0.4), 0, 0))
+    with pytest.raises(NoMatchingGrasp, match=r"middle \(0\.004 m outside it, within 0\.020 m\)"):
+        localize_pose(vito_db, "cylinder", tilted)
