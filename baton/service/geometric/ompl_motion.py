@@ -174,9 +174,14 @@ def _solve(
     space.setBounds(bounds)
     setup = og.SimpleSetup(space)
     failure: list[BaseException] = []
+    searching = False
 
     def valid(state: ob.State) -> bool:
-        if failure:
+        if failure or (searching and stop()):
+            # While searching, past the deadline (or cancelled) every state is invalid:
+            # RRTConnect's connect loop does not consult the termination condition (it ran
+            # on for a second past it), this traps it at once. Conservative: no invalid state
+            # is ever reported valid. The simplifier has its own stop (simplify_stop).
             return False
         q = np.empty(dof)
         for j in range(dof):
@@ -205,7 +210,9 @@ def _solve(
             or counter.calls >= checks_limit
         )
 
+    searching = True
     setup.solve(ob.PlannerTerminationCondition(stop))
+    searching = False
     if failure:
         raise failure[0]
     if not setup.haveExactSolutionPath():

@@ -268,3 +268,31 @@ def test_densify_steps_are_at_most_resolution() -> None:
     assert np.all(steps <= 0.1 + 1e-12)
     assert dense.shape[0] == 1 + 10 + 4
     np.testing.assert_array_equal(dense[[0, 10, -1]], points)
+
+
+def test_the_deadline_holds_inside_rrtconnects_connect_loop() -> None:
+    # RRTConnect's connect loop ("extend until trapped") does not consult the termination
+    # condition; with a short range in a wide free region and a slow validity check it ran on
+    # far past the budget. Past the deadline every state is invalid, which traps it at once.
+    problem = free(2)  # but a small box on the straight line, near the start
+
+    def slow(q: np.ndarray) -> bool:
+        time.sleep(0.001)  # a slow collision check: one connect loop takes ~0.2-0.5 s
+        return not (abs(q[0] + 1.35) < 0.05 and abs(q[1]) < 0.05)
+
+    worst = 0.0
+    for seed in range(3):
+        started = time.monotonic()
+        with pytest.raises(NoPathFound) as caught:
+            OmplRRTConnect(range=0.01).plan(
+                problem.start,
+                problem.goal,
+                lower=problem.lower,
+                upper=problem.upper,
+                is_valid=slow,
+                seed=seed,
+                time_budget_s=0.05,
+            )
+        assert caught.value.reason == "timeout"
+        worst = max(worst, time.monotonic() - started)
+    assert worst < 0.05 + 0.1, f"a 0.05 s budget took {worst:.3f} s"
