@@ -18,8 +18,8 @@ a cartesian request goes to the cartesian lane, a bounded queue with its own poo
 ``cartesian_workers`` threads, so a slow cartesian request never occupies a semantic worker
 and never delays a semantic request. Info and graph queryables have one thread each. Each
 request has a deadline (``timeout_s`` or the default, counted from its arrival) passed to
-the planner; one that waited past it in the cartesian queue is answered ``timeout`` without
-planning. Every plan query gets exactly one reply, a PlanReply (errors too, with the
+the planner; one still in the cartesian queue when it passes is answered ``timeout`` then,
+without planning (``lanes.py``), and planning stops at it. Every plan query gets exactly one reply, a PlanReply (errors too, with the
 contract's codes), and is dropped after it so the querier is released at once. Info and graph
 errors are Zenoh error replies carrying an ``ErrorInfo``.
 
@@ -374,6 +374,9 @@ class PlannerNode:
             job = Job(
                 run=partial(self._run_plan, query, key, request, received),
                 reject=partial(self._reject_plan, query, key, request),
+                deadline=received + self._timeout_of(request),
+                # past its deadline _run_plan only answers 'timeout' (on the lane's expiry thread)
+                expire=partial(self._run_plan, query, key, request, received),
             )
             if not self._cartesian.submit(job):
                 self._reject_plan(
@@ -391,13 +394,17 @@ class PlannerNode:
             query, key, codec.error_reply("unavailable", reason, request_id=request.request_id)
         )
 
+    def _timeout_of(self, request: PlanRequest) -> float:
+        """Seconds from arrival to the request's deadline."""
+        return min(
+            request.timeout_s or self._settings.default_timeout_s, self._settings.max_timeout_s
+        )
+
     def _run_plan(
         self, query: zenoh.Query, key: str, request: PlanRequest, received: float
     ) -> None:
         started = time.monotonic()
-        timeout = min(
-            request.timeout_s or self._settings.default_timeout_s, self._settings.max_timeout_s
-        )
+        timeout = self._timeout_of(request)
         deadline = received + timeout
         loaded = self.loaded
         if started >= deadline:
