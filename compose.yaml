@@ -1,9 +1,16 @@
 # Baton as a Zenoh deployment: one router, the planner service, the MuJoCo executor and
 # the viewer, all from the one image of ./Dockerfile, meeting only through the router
-# (explicit TCP endpoints, multicast scouting off; Baton processes are Zenoh clients of it).
+# (explicit TLS endpoints, multicast scouting off; Baton processes are Zenoh clients of it).
 #
-#   docker compose up -d                       # router, planner, executor, viewer (http://localhost:9090)
+#   scripts/make-certs.sh certs               # once: the cell's CA and one certificate per role
+#   docker compose up -d                       # router, planner, executor, viewer (http://127.0.0.1:9090)
 #   docker compose run --rm planner plan --object cylinder --start e1:g3:w3 --target e1:g1:w1
+#
+# Security (deploy/README.md): the router accepts mutual TLS only and grants each role, by
+# its certificate's common name, only the keys it needs (deploy/zenohd.json5, default deny).
+# Each service mounts the CA certificate and its OWN certificate and key, nothing else.
+# Ports are published on 127.0.0.1 only: the router's for `baton` commands on this host
+# (with a client certificate), the viewer's for a browser on this host.
 #
 # Baton reads BATON_* variables for every setting (see baton/settings.py); the healthcheck
 # (`baton info`) reads the same ones as `baton serve`, so they cannot disagree.
@@ -12,8 +19,9 @@
 
 x-baton-zenoh: &baton-zenoh
   BATON_MODE: client
-  BATON_CONNECT: tcp/router:7447
+  BATON_CONNECT: tls/router:7447
   BATON_PREFIX: baton
+  BATON_TLS_ROOT_CA: /etc/baton/certs/ca.pem
 
 services:
   router:
@@ -21,8 +29,11 @@ services:
     command: ["--config", "/etc/zenoh/zenohd.json5"]
     volumes:
       - ./deploy/zenohd.json5:/etc/zenoh/zenohd.json5:ro
+      - ./certs/ca.pem:/etc/baton/certs/ca.pem:ro
+      - ./certs/router.pem:/etc/baton/certs/router.pem:ro
+      - ./certs/router.key:/etc/baton/certs/router.key:ro
     ports:
-      - "7447:7447"
+      - "127.0.0.1:7447:7447"
     environment:
       RUST_LOG: info
     healthcheck:
@@ -39,11 +50,16 @@ services:
     command: ["--log-level", "INFO", "serve"]
     environment:
       <<: *baton-zenoh
+      BATON_TLS_CERTIFICATE: /etc/baton/certs/planner.pem
+      BATON_TLS_PRIVATE_KEY: /etc/baton/certs/planner.key
       BATON_DB: /app/databases/paper_fig4.yaml
       BATON_WORKERS: "2"
     volumes:
       # Edit the databases on the host: the planner reloads a changed file by itself.
       - ./baton/databases:/app/databases:ro
+      - ./certs/ca.pem:/etc/baton/certs/ca.pem:ro
+      - ./certs/planner.pem:/etc/baton/certs/planner.pem:ro
+      - ./certs/planner.key:/etc/baton/certs/planner.key:ro
     healthcheck:
       test: ["CMD", "baton", "info", "--timeout", "3"]
       interval: 10s
@@ -63,20 +79,33 @@ services:
     command: ["execute", "--scene", "vito"]
     environment:
       <<: *baton-zenoh
+      BATON_TLS_CERTIFICATE: /etc/baton/certs/executor.pem
+      BATON_TLS_PRIVATE_KEY: /etc/baton/certs/executor.key
+    volumes:
+      - ./certs/ca.pem:/etc/baton/certs/ca.pem:ro
+      - ./certs/executor.pem:/etc/baton/certs/executor.pem:ro
+      - ./certs/executor.key:/etc/baton/certs/executor.key:ro
     depends_on:
       planner:
         condition: service_healthy
     restart: unless-stopped
 
-  # The Rerun viewer, served headless: open http://localhost:9090 in a browser.
+  # The Rerun viewer, served headless: open http://127.0.0.1:9090 in a browser on this host.
+  # Without --scene it draws the planner's scene, if that is a scene shipped with Baton.
   viewer:
     image: baton:latest
     command: ["viewer", "--serve", "--web-port", "9090", "--grpc-port", "9876"]
     environment:
       <<: *baton-zenoh
+      BATON_TLS_CERTIFICATE: /etc/baton/certs/viewer.pem
+      BATON_TLS_PRIVATE_KEY: /etc/baton/certs/viewer.key
+    volumes:
+      - ./certs/ca.pem:/etc/baton/certs/ca.pem:ro
+      - ./certs/viewer.pem:/etc/baton/certs/viewer.pem:ro
+      - ./certs/viewer.key:/etc/baton/certs/viewer.key:ro
     ports:
-      - "9090:9090"
-      - "9876:9876"
+      - "127.0.0.1:9090:9090"
+      - "127.0.0.1:9876:9876"
     depends_on:
       planner:
         condition: service_healthy

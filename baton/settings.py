@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar, get_origin
 
 import yaml
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from baton.schemas.errors import BatonError
 
@@ -83,6 +83,34 @@ class ZenohSettings(SettingsModel):
     """Key prefix of one robot cell: ``PREFIX/plan``, ``PREFIX/plans/semantic``, ..."""
     multicast: bool = False
     """Multicast scouting; off unless asked for (explicit endpoints are the norm)."""
+    tls_root_ca: Path | None = None
+    """PEM file of the CA that signed the router's (and every peer's) certificate; needed for
+    ``tls/...`` endpoints. Unset: no TLS settings are written (loopback peers, the demo)."""
+    tls_certificate: Path | None = None
+    """PEM certificate of this process (mutual TLS); its common name is the role the router's
+    access control grants rights to (``deploy/zenohd.json5``)."""
+    tls_private_key: Path | None = None
+    """PEM (PKCS#8) private key of ``tls_certificate``."""
+    tls_verify_name: bool = True
+    """Check that the router's certificate names the host dialled (``verify_name_on_connect``)."""
+    username: str | None = Field(default=None, min_length=1, max_length=128)
+    """Zenoh user/password authentication (``transport/auth/usrpwd``), with ``password_file``."""
+    password_file: Path | None = None
+    """A file holding the password of ``username`` (never the password itself in a flag)."""
+
+    @model_validator(mode="after")
+    def _security_files(self) -> ZenohSettings:
+        if (self.tls_certificate is None) != (self.tls_private_key is None):
+            raise ValueError("tls_certificate and tls_private_key must be given together")
+        if self.tls_certificate is not None and self.tls_root_ca is None:
+            raise ValueError("tls_certificate needs tls_root_ca (the CA that signs the cell)")
+        if (self.username is None) != (self.password_file is None):
+            raise ValueError("username and password_file must be given together")
+        for name in ("tls_root_ca", "tls_certificate", "tls_private_key", "password_file"):
+            path = getattr(self, name)
+            if path is not None and not Path(path).is_file():
+                raise ValueError(f"{name} {str(path)!r} is not a readable file")
+        return self
 
 
 M = TypeVar("M", bound=BaseModel)
@@ -176,7 +204,10 @@ def load_settings(
         except ValidationError as exc:
             problems = []
             for err in exc.errors():
-                name = str(err["loc"][0]) if err["loc"] else "?"
+                if not err["loc"]:  # a model validator: a rule across fields
+                    problems.append(f"{model.__name__}: {err['msg']}")
+                    continue
+                name = str(err["loc"][0])
                 origin = sources.get(name, (None, "default"))[1]
                 shown = sources[name][0] if name in sources else "(missing)"
                 problems.append(f"{name}={shown!r} from {origin}: {err['msg']}")

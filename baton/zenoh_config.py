@@ -8,7 +8,16 @@ file (``baton/settings.py``). Config rules, applied in this order:
 2. ``mode`` is set when given; ``listen/endpoints`` and ``connect/endpoints`` are set when
    non-empty (replacing the file's);
 3. ``scouting/multicast/enabled`` is always set: ``false`` unless ``--multicast`` (or
-   ``multicast: true``) asks for it, so that processes only meet through explicit endpoints.
+   ``multicast: true``) asks for it, so that processes only meet through explicit endpoints;
+4. with ``tls_root_ca``, ``transport/link/tls/root_ca_certificate`` is set, and with a
+   certificate and key too, mutual TLS: ``connect_certificate``/``connect_private_key`` (and
+   the ``listen_*`` pair, for a process that listens on ``tls/...``) and ``enable_mtls``;
+   ``verify_name_on_connect`` follows ``tls_verify_name``;
+5. with ``username``/``password_file``, ``transport/auth/usrpwd`` (the password is read from
+   the file here, never passed on a command line).
+
+Nothing of 4-5 is written when they are unset: loopback peers (tests, ``baton demo``) need
+no certificates.
 
 """
 
@@ -44,9 +53,39 @@ def build_config(settings: ZenohSettings) -> zenoh.Config:
         if settings.connect:
             config.insert_json5("connect/endpoints", json.dumps(settings.connect))
         config.insert_json5("scouting/multicast/enabled", json.dumps(settings.multicast))
+        for key, value in security_entries(settings).items():
+            config.insert_json5(key, json.dumps(value))
     except zenoh.ZError as exc:
         raise SettingsError(f"invalid Zenoh settings: {exc}") from exc
     return config
+
+
+def security_entries(settings: ZenohSettings) -> dict[str, str | bool]:
+    """The TLS and authentication entries of rule 4-5, by config path (empty when unset)."""
+    from baton.settings import SettingsError
+
+    entries: dict[str, str | bool] = {}
+    tls = "transport/link/tls/"
+    if settings.tls_root_ca is not None:
+        entries[tls + "root_ca_certificate"] = str(settings.tls_root_ca)
+        entries[tls + "verify_name_on_connect"] = settings.tls_verify_name
+    if settings.tls_certificate is not None and settings.tls_private_key is not None:
+        for side in ("connect", "listen"):
+            entries[f"{tls}{side}_certificate"] = str(settings.tls_certificate)
+            entries[f"{tls}{side}_private_key"] = str(settings.tls_private_key)
+        entries[tls + "enable_mtls"] = True
+    if settings.username is not None and settings.password_file is not None:
+        try:
+            password = settings.password_file.read_text(encoding="utf-8").strip()
+        except OSError as exc:
+            raise SettingsError(
+                f"cannot read password_file {settings.password_file}: {exc.strerror}"
+            ) from exc
+        if not password:
+            raise SettingsError(f"password_file {settings.password_file} is empty")
+        entries["transport/auth/usrpwd/user"] = settings.username
+        entries["transport/auth/usrpwd/password"] = password
+    return entries
 
 
 def loopback_config(

@@ -4,7 +4,8 @@ No container engine runs here. The second test reads compose.yaml and starts eve
 of the default profile as a local process in the same topology, translating only what a
 container provides: the `eclipse/zenoh` image becomes the local zenohd, the Baton image
 becomes `python -m baton.cli`, container paths (`/app/...`, mounted volumes) become
-repository paths, service host names become 127.0.0.1, and every published port (the
+repository paths, the certificates of ./certs are made by scripts/make-certs.sh into the
+test's folder, service host names become 127.0.0.1, and every published port (the
 router's 7447, the viewer's) a free port. Services start in `depends_on` order, each dependency's healthcheck (the compose one,
 translated the same way) passing first. Then a plan request goes through the router.
 """
@@ -32,6 +33,7 @@ from tests.zenoh_util import ROOT, Proc, free_port, require_zenohd, running
 
 COMPOSE = ROOT / "compose.yaml"
 ROUTER_PORT = 7447
+ROLES = ("planner", "executor", "viewer")
 
 
 def _compose() -> dict[str, Any]:
@@ -62,9 +64,17 @@ def test_compose_topology_and_healthchecks():
     services = _compose()["services"]
     assert services["router"]["image"] == "eclipse/zenoh:1.10.2"
     assert (ROOT / "Dockerfile").is_file() and services["planner"]["build"] == "."
-    for name in ("planner", "executor", "viewer"):
+    for name in ROLES:
         assert services[name]["image"] == "baton:latest"
-        assert services[name]["environment"]["BATON_CONNECT"] == "tcp/router:7447"
+        env = services[name]["environment"]
+        assert env["BATON_CONNECT"] == "tls/router:7447"
+        assert env["BATON_TLS_CERTIFICATE"] == f"/etc/baton/certs/{name}.pem"
+        # Each service mounts the CA and its own key pair, no other role's key.
+        keys = [v for v in services[name].get("volumes", []) if ".key:" in v]
+        assert keys == [f"./certs/{name}.key:/etc/baton/certs/{name}.key:ro"]
+    for service in services.values():
+        for mapping in service.get("ports", []):
+            assert str(mapping).startswith("127.0.0.1:"), f"{mapping} is published beyond loopback"
     assert services["planner"]["healthcheck"]["test"][:3] == ["CMD", "baton", "info"]
     assert _subcommand(services["planner"]) == "serve"
     assert _subcommand(services["executor"]) == "execute"
@@ -75,7 +85,9 @@ def test_compose_topology_and_healthchecks():
     assert not any("profiles" in service for service in services.values())
     config = (ROOT / "deploy" / "zenohd.json5").read_text(encoding="utf-8")
     assert re.search(r"multicast:\s*{\s*enabled:\s*false", config)
-    assert "tcp/0.0.0.0:7447" in config
+    assert "tls/0.0.0.0:7447" in config and "tcp/" not in config
+    assert re.search(r"enable_mtls:\s*true", config)
+    assert re.search(r'default_permission:\s*"deny"', config)
 
 
 # ---------------------------------------------------------------- compose as local processes
@@ -84,13 +96,17 @@ class Translation:
 
     def __init__(self, services: dict[str, Any], tmp: Path) -> None:
         self.tmp = tmp
+        self.certs = tmp / "certs"
         self.hosts = set(services)
         published = {ROUTER_PORT}
         self.paths: dict[str, Path] = {"/app": ROOT}  # the Dockerfile's WORKDIR holds the repo
         for service in services.values():
             for volume in service.get("volumes", []):
                 host, container = volume.split(":")[:2]
-                self.paths[container] = (ROOT / host).resolve()
+                if host.startswith("./certs/"):
+                    self.paths[container] = self.certs / host.removeprefix("./certs/")
+                else:
+                    self.paths[container] = (ROOT / host).resolve()
             for mapping in service.get("ports", []):
                 published.add(int(str(mapping).rsplit(":", 1)[-1].split("/")[0]))
         self.ports = {port: free_port() for port in published}
@@ -113,8 +129,20 @@ class Translation:
     def _file(self, path: Path) -> Path:
         """A mounted config file, with its contents translated too."""
         copy = self.tmp / path.name
-        copy.write_text(self.text(path.read_text(encoding="utf-8")), encoding="utf-8")
+        text = self.text(path.read_text(encoding="utf-8"))
+        for container, host in self.paths.items():
+            text = text.replace(f'"{container}"', json.dumps(str(host)))
+        copy.write_text(text, encoding="utf-8")
         return copy
+
+    def client_flags(self) -> list[str]:
+        """`baton` flags of a process on this host with the client certificate."""
+        return [
+            "--mode", "client", "--connect", f"tls/127.0.0.1:{self.port}",
+            "--tls-root-ca", str(self.certs / "ca.pem"),
+            "--tls-certificate", str(self.certs / "client.pem"),
+            "--tls-private-key", str(self.certs / "client.key"),
+        ]  # fmt: skip
 
     def argv(self, service: dict[str, Any], args: list[str]) -> list[str]:
         args = [self.text(str(a)) for a in args]
@@ -194,6 +222,12 @@ def compose_up(tmp_path: Path) -> Iterator[tuple[Translation, dict[str, Proc]]]:
     require_zenohd()
     services = _compose()["services"]
     tr = Translation(services, tmp_path)
+    subprocess.run(
+        ["bash", str(ROOT / "scripts" / "make-certs.sh"), str(tr.certs)],
+        check=True,
+        capture_output=True,
+        timeout=60,
+    )
     commands = _baton_commands()
     started: dict[str, Proc] = {}
     with ExitStack() as stack:
@@ -217,9 +251,8 @@ def compose_up(tmp_path: Path) -> Iterator[tuple[Translation, dict[str, Proc]]]:
 def test_compose_services_run_as_local_processes_and_plan(compose_up):
     tr, started = compose_up
     assert {"router", "planner"} <= set(started)
-    endpoint = f"tcp/127.0.0.1:{tr.port}"
     result = subprocess.run(
-        [sys.executable, "-m", "baton.cli", "plan", "--mode", "client", "--connect", endpoint,
+        [sys.executable, "-m", "baton.cli", "plan", *tr.client_flags(),
          "--object", "cylinder", "--start", "e1:g3:w3", "--target", "e1:g1:w1", "--json"],
         cwd=ROOT, env=_base_env(), capture_output=True, text=True, timeout=30,
     )  # fmt: skip

@@ -21,7 +21,20 @@ if TYPE_CHECKING:
 
     from baton.settings import ZenohSettings
 
-ZENOH_FLAG_NAMES = ("mode", "listen", "connect", "config", "prefix", "multicast")
+ZENOH_FLAG_NAMES = (
+    "mode",
+    "listen",
+    "connect",
+    "config",
+    "prefix",
+    "multicast",
+    "tls_root_ca",
+    "tls_certificate",
+    "tls_private_key",
+    "tls_verify_name",
+    "username",
+    "password_file",
+)
 
 
 def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
@@ -67,6 +80,50 @@ def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
         const=True,
         default=None,
         help="enable multicast scouting (off by default)",
+    )
+    security = parser.add_argument_group(
+        "zenoh security", "TLS and authentication with the router (deploy/README.md)"
+    )
+    security.add_argument(
+        "--tls-root-ca",
+        type=Path,
+        default=None,
+        metavar="PEM",
+        help="CA certificate of the cell (BATON_TLS_ROOT_CA); needed for tls/ endpoints",
+    )
+    security.add_argument(
+        "--tls-certificate",
+        type=Path,
+        default=None,
+        metavar="PEM",
+        help="this process's certificate, for mutual TLS (BATON_TLS_CERTIFICATE)",
+    )
+    security.add_argument(
+        "--tls-private-key",
+        type=Path,
+        default=None,
+        metavar="PEM",
+        help="the certificate's private key (BATON_TLS_PRIVATE_KEY)",
+    )
+    security.add_argument(
+        "--no-tls-verify-name",
+        dest="tls_verify_name",
+        action="store_const",
+        const=False,
+        default=None,
+        help="do not check that the router's certificate names the host dialled",
+    )
+    security.add_argument(
+        "--username",
+        default=None,
+        help="Zenoh user/password authentication: the user name (BATON_USERNAME)",
+    )
+    security.add_argument(
+        "--password-file",
+        type=Path,
+        default=None,
+        metavar="FILE",
+        help="file holding the password of --username (BATON_PASSWORD_FILE)",
     )
     group.add_argument(
         "--settings",

@@ -296,8 +296,11 @@ class Executor:
             self._execute(run, plan)
         except Exception as exc:  # never die silently: report, hold, go idle
             log.exception("executor failed on plan %s", run.plan_id)
-            self._emit("error", message=f"{type(exc).__name__}: {exc}", reason="physics")
-            self._finish("plan_failed", message=f"internal error: {exc}", reason="physics")
+            # Only a domain error's own message goes on the wire; anything else may carry
+            # host data (paths, sizes, memory): the log has it.
+            text = exc.message if isinstance(exc, BatonError) else type(exc).__name__
+            self._emit("error", message=text, reason="physics")
+            self._finish("plan_failed", message=f"internal error: {text}", reason="physics")
             try:
                 self.sim.hold_current()
             except Exception:

@@ -38,6 +38,7 @@ import zenoh
 from pydantic import BaseModel, ValidationError
 
 from baton.client import PlannerClient
+from baton.executor.commands import is_command
 from baton.executor.engine import Executor, ExecutorConfig, FrameHook
 from baton.executor.settings import ExecutorSettings
 from baton.executor.sim import Simulation, Snapshot
@@ -48,6 +49,7 @@ from baton.schemas.execution import (
     ExecutorAck,
     FailureInjection,
     ResetRequest,
+    StopRequest,
 )
 from baton.schemas.keys import Keys
 from baton.schemas.wire import PlanReply, PlanRequest
@@ -173,6 +175,7 @@ class ExecutorNode:
             objects=snap.objects,
             plan_id=plan_id,
             step_index=step_index,
+            executor_id=self.executor_id,
         )
         with self._publish_lock:
             self._pub_state.put(message.model_dump_json(exclude_none=True))
@@ -244,12 +247,14 @@ class ExecutorNode:
             log.exception("handling a query on %s failed", query.key_expr)
             ack = ExecutorAck(
                 ok=False,
-                message=f"internal error: {type(exc).__name__}: {exc}",
+                message=f"internal error ({type(exc).__name__}; the executor's log has details)",
                 executor_id=self.executor_id,
             )
         self._reply(query, ack)
 
     def _on_run(self, query: zenoh.Query) -> None:
+        if not is_command(query, self.keys.execution_run):
+            return
         request = self._decode(query, ExecuteRequest)
         if isinstance(request, str):
             self._refuse(query, request)
@@ -259,10 +264,19 @@ class ExecutorNode:
         self._guard(query, lambda: executor.submit(request))
 
     def _on_stop(self, query: zenoh.Query) -> None:
+        if not is_command(query, self.keys.execution_stop):
+            return
+        if query.payload is not None and len(query.payload) > 0:
+            request = self._decode(query, StopRequest)
+            if isinstance(request, str):
+                self._refuse(query, request)
+                return
         assert self.executor is not None
         self._guard(query, self.executor.stop)
 
     def _on_reset(self, query: zenoh.Query) -> None:
+        if not is_command(query, self.keys.execution_reset):
+            return
         payload = query.payload
         if payload is None or len(payload) == 0:
             request: ResetRequest | str = ResetRequest()
@@ -276,6 +290,8 @@ class ExecutorNode:
         self._guard(query, lambda: executor.reset(objects))
 
     def _on_inject(self, query: zenoh.Query) -> None:
+        if not is_command(query, self.keys.execution_inject):
+            return
         request = self._decode(query, FailureInjection)
         if isinstance(request, str):
             self._refuse(query, request)

@@ -11,6 +11,16 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, State, Strict
+from baton.schemas.limits import (
+    MAX_HANDS,
+    MAX_JOINTS,
+    MAX_MESSAGE_LENGTH,
+    MAX_NAME_LENGTH,
+    MAX_PLAN_DURATION_S,
+    MAX_STEP_DURATION_S,
+    MAX_STEPS,
+    MAX_WAYPOINTS,
+)
 
 StepKind = Literal[
     "move",  # a free or loaded arm motion between two configurations (transit / transfer)
@@ -25,13 +35,21 @@ StepKind = Literal[
 
 FailureReason = Literal["ik", "collision", "no_path", "timeout", "pose"]
 
+Name = Annotated[str, Field(min_length=1, max_length=MAX_NAME_LENGTH)]
+"""An MJCF name (joint, actuator)."""
+StepTime = Annotated[NonNegative, Field(le=MAX_STEP_DURATION_S)]
+"""Seconds from the start of a step (``limits.MAX_STEP_DURATION_S`` at most)."""
+
 
 class JointTrajectory(Strict):
     """Joint positions over time; ``positions[k][j]`` is joint ``joint_names[j]`` at ``times[k]``."""
 
-    joint_names: list[str]
-    times: list[NonNegative]
-    positions: list[list[FiniteFloat]]
+    joint_names: Annotated[list[Name], Field(max_length=MAX_JOINTS)]
+    times: Annotated[list[StepTime], Field(max_length=MAX_WAYPOINTS)]
+    positions: Annotated[
+        list[Annotated[list[FiniteFloat], Field(max_length=MAX_JOINTS)]],
+        Field(max_length=MAX_WAYPOINTS),
+    ]
 
     @model_validator(mode="after")
     def _shapes(self) -> JointTrajectory:
@@ -66,14 +84,16 @@ class CartesianStep(Strict):
     kind: StepKind
     action_index: Annotated[int, Field(ge=0)]
     """Index into ``Plan.actions`` of the action this step belongs to."""
-    end_effectors: list[Id]
+    end_effectors: Annotated[list[Id], Field(max_length=MAX_HANDS)]
     trajectory: JointTrajectory | None = None
-    hand: list[HandCommand] = Field(default_factory=list)
+    hand: Annotated[list[HandCommand], Field(max_length=MAX_HANDS)] = Field(default_factory=list)
     holder: Id | None
     """End-effector holding the object once the step is done (a surface for a placed object)."""
     expected_object_pose: Pose
     """Object pose in the world frame once the step is done."""
-    end_effector_poses: dict[str, Pose] = Field(default_factory=dict)
+    end_effector_poses: Annotated[dict[Name, Pose], Field(max_length=MAX_HANDS)] = Field(
+        default_factory=dict
+    )
     """Frames of the end-effectors involved, in the world frame, at the end of the step."""
 
 
@@ -83,17 +103,27 @@ class FilteredArc(Strict):
     source: State
     target: State
     reason: FailureReason
-    detail: str = ""
+    detail: Annotated[str, Field(max_length=MAX_MESSAGE_LENGTH)] = ""
 
 
 class CartesianPlan(Strict):
-    scene: str
+    scene: Name
     seed: int
-    object_poses: list[Pose]
+    object_poses: Annotated[list[Pose], Field(max_length=MAX_STEPS + 1)]
     """One object pose per semantic state of the plan, in the world frame."""
-    initial_joints: dict[str, FiniteFloat] = Field(default_factory=dict)
+    initial_joints: Annotated[dict[Name, FiniteFloat], Field(max_length=MAX_JOINTS)] = Field(
+        default_factory=dict
+    )
     """Robot joint positions (MJCF names) the plan starts from."""
-    steps: list[CartesianStep]
+    steps: Annotated[list[CartesianStep], Field(max_length=MAX_STEPS)]
+
+    @model_validator(mode="after")
+    def _bounded_duration(self) -> CartesianPlan:
+        if self.duration > MAX_PLAN_DURATION_S:
+            raise ValueError(
+                f"plan lasts {self.duration:.1f} s, over the limit of {MAX_PLAN_DURATION_S:g} s"
+            )
+        return self
 
     @property
     def duration(self) -> float:

@@ -20,6 +20,7 @@ ErrorCode = Literal[
     "geometric_failure",
     "timeout",
     "unavailable",
+    "invalid_observation",
     "internal",
 ]
 
@@ -146,6 +147,13 @@ class MotionCancelled(NoPathFound):
 
     def __init__(self, message: str, *, details: dict[str, Any] | None = None) -> None:
         super().__init__(message, reason="timeout", details=details)
+
+
+class InvalidObservation(BatonError):
+    """What the executor published on ``PREFIX/execution/state`` (used because the request
+    left ``start`` / ``start_joints`` out) cannot be planned from: not the request's fault."""
+
+    code: ErrorCode = "invalid_observation"
 
 
 class PhysicsError(BatonError):

@@ -4,11 +4,33 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field
+from pydantic import AfterValidator, Field
 
-from baton.schemas.cartesian import CartesianPlan, StepKind
+from baton.schemas.cartesian import CartesianPlan, Name, StepKind
 from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, Strict, Vector3
+from baton.schemas.limits import (
+    MAX_HANDS,
+    MAX_ID_LENGTH,
+    MAX_JOINTS,
+    MAX_MESSAGE_LENGTH,
+    MAX_OBJECTS,
+    MAX_STEPS,
+)
 from baton.schemas.wire import Plan
+
+PlanId = Annotated[str, Field(min_length=1, max_length=MAX_ID_LENGTH)]
+"""A plan id (the request id it came from, or a fresh one)."""
+
+
+def _clip(text: str) -> str:
+    if len(text) <= MAX_MESSAGE_LENGTH:
+        return text
+    return text[: MAX_MESSAGE_LENGTH - 1] + "\u2026"
+
+
+Message = Annotated[str, AfterValidator(_clip)]
+"""Free text for people (``limits.MAX_MESSAGE_LENGTH`` characters at most; longer is cut)."""
+StepIndex = Annotated[int, Field(ge=0, lt=MAX_STEPS)]
 
 EventKind = Literal[
     "plan_accepted",
@@ -43,7 +65,7 @@ FailureKind = Literal[
 class ExecuteRequest(Strict):
     """Body of the ``PREFIX/execution/run`` query: a plan to execute."""
 
-    plan_id: str | None = None
+    plan_id: PlanId | None = None
     object: Id
     plan: Plan
     target_pose: Pose | None = None
@@ -55,31 +77,36 @@ class ExecutionState(Strict):
 
     sim_time: NonNegative
     wall_time: float
-    joint_names: list[str]
-    joint_positions: list[FiniteFloat]
-    hands: dict[str, Annotated[float, Field(ge=0.0, le=1.0)]]
+    joint_names: Annotated[list[Name], Field(max_length=MAX_JOINTS)]
+    joint_positions: Annotated[list[FiniteFloat], Field(max_length=MAX_JOINTS)]
+    hands: Annotated[
+        dict[Name, Annotated[float, Field(ge=0.0, le=1.0)]], Field(max_length=MAX_HANDS)
+    ]
     """Closure of every hand actuator command, by end-effector id."""
-    objects: dict[str, Pose]
+    objects: Annotated[dict[Id, Pose], Field(max_length=MAX_OBJECTS)]
     """World-frame pose of every simulated object, by object id."""
-    plan_id: str | None = None
-    step_index: int | None = None
+    plan_id: PlanId | None = None
+    step_index: StepIndex | None = None
+    executor_id: PlanId | None = None
+    """The publishing executor (its token ``PREFIX/alive/executor/<id>``); a planner takes
+    observations only from executors it knows."""
 
 
 class ExecutionEvent(Strict):
     """Published on ``PREFIX/execution/events`` for every step and plan transition."""
 
     kind: EventKind
-    plan_id: str | None = None
-    step_index: int | None = None
-    step_kind: str | None = None
+    plan_id: PlanId | None = None
+    step_index: StepIndex | None = None
+    step_kind: Name | None = None
     sim_time: NonNegative = 0.0
     wall_time: float = 0.0
-    message: str = ""
+    message: Message = ""
     object_pose: Pose | None = None
     attempt: int = 0
     reason: FailureKind | None = None
     """Set on ``plan_rejected``, ``step_failed``, ``plan_failed``, ``stopped``, ``error``."""
-    executor_id: str | None = None
+    executor_id: PlanId | None = None
     object_contacts: list[str] = Field(default_factory=list)
     """On ``step_done`` / ``step_failed``: the MJCF geoms touching the object then."""
 
@@ -88,10 +115,10 @@ class ExecutorAck(Strict):
     """Reply of the executor's queryables (``run``, ``stop``, ``inject``), sent at once."""
 
     ok: bool
-    plan_id: str | None = None
-    message: str = ""
+    plan_id: PlanId | None = None
+    message: Message = ""
     reason: FailureKind | None = None
-    executor_id: str | None = None
+    executor_id: PlanId | None = None
 
 
 class FailureInjection(Strict):
@@ -116,9 +143,14 @@ class ExecuteCartesian(Strict):
     plan: CartesianPlan
 
 
+class StopRequest(Strict):
+    """Body of ``PREFIX/execution/stop``: an empty payload or ``{}``. Only a query on exactly
+    that key stops the robot; a wildcard query (``PREFIX/**``) never does."""
+
+
 class ResetRequest(Strict):
     """Body of ``PREFIX/execution/reset``: the robot back to keyframe ``home``, hands open,
     each listed object placed at its pose (then left to settle). A simulation set-up, never
     part of executing a plan; refused while one runs."""
 
-    objects: dict[Id, Pose] = Field(default_factory=dict)
+    objects: Annotated[dict[Id, Pose], Field(max_length=MAX_OBJECTS)] = Field(default_factory=dict)

@@ -191,12 +191,12 @@ class Planner:
         except BatonError as exc:
             timing["total"] = (time.perf_counter() - t0) * 1e3
             return error_reply(request.request_id, exc.code, exc.message, timing)
-        except Exception as exc:  # a bug: report it, keep serving
+        except Exception:  # a bug: report it, keep serving
             log.exception("internal error planning request %s", request.request_id)
             return error_reply(
                 request.request_id,
                 "internal",
-                f"internal error: {type(exc).__name__}: {exc}",
+                "internal error (the planner's log has the details)",
                 timing,
             )
 

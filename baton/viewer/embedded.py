@@ -11,7 +11,7 @@ from baton.schemas.database import Database
 from baton.viewer.node import ViewerNode, ViewerSettings
 from baton.viewer.output import Output, close_recording, open_recording
 from baton.viewer.recorder import GraphSource, Recorder
-from baton.viewer.scenes import load_scene
+from baton.viewer.scenes import load_scene, load_shipped_scene
 
 
 @contextmanager
@@ -38,7 +38,7 @@ def embedded_viewer(
             graph_source=graph_source,
         )
         with ViewerNode(
-            session, recorder, ViewerSettings(prefix=prefix), scene_loader=load_scene
+            session, recorder, ViewerSettings(prefix=prefix), scene_loader=load_shipped_scene
         ) as node:
             yield node
     finally:

@@ -19,7 +19,7 @@ from tests.viewer.plans import experiment_request, publication, with_cartesian
 from tests.viewer.rrd import read_recording
 from tests.viewer.test_node import PlannerStandIn, _states
 
-ROOT = Path(__file__).resolve().parents[3]
+ROOT = Path(__file__).resolve().parents[2]
 PREFIX = "viewercli"
 
 

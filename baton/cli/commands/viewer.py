@@ -77,7 +77,7 @@ def run(args: argparse.Namespace) -> int:
     from baton.viewer.node import ViewerNode, ViewerSettings
     from baton.viewer.output import close_recording, open_recording
     from baton.viewer.recorder import Recorder
-    from baton.viewer.scenes import load_scene
+    from baton.viewer.scenes import load_scene, load_shipped_scene
     from baton.zenoh_config import build_config
 
     log = logging.getLogger("baton.viewer")
@@ -106,7 +106,7 @@ def run(args: argparse.Namespace) -> int:
     prefix = zenoh_settings.prefix
     settings = ViewerSettings(prefix=prefix, state_queue_size=args.state_queue)
     with zenoh.open(config) as session:
-        node = ViewerNode(session, recorder, settings, scene_loader=load_scene)
+        node = ViewerNode(session, recorder, settings, scene_loader=load_shipped_scene)
         if local_graphs is not None:
             remote = node.queries.graph
 

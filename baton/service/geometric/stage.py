@@ -17,7 +17,13 @@ from typing import TYPE_CHECKING
 from baton.schemas.cartesian import FilteredArc
 from baton.schemas.common import Pose, State
 from baton.schemas.database import Database
-from baton.schemas.errors import GeometricFailure, InvalidRequest, NoPlan, PlanningTimeout
+from baton.schemas.errors import (
+    GeometricFailure,
+    InvalidObservation,
+    InvalidRequest,
+    NoPlan,
+    PlanningTimeout,
+)
 from baton.schemas.wire import Plan, PlanRequest
 from baton.service.geometric.candidates import on_surface, polygon_centroid
 from baton.service.geometric.conversion import (
@@ -162,6 +168,11 @@ class GeometricStage:
             if name in home:
                 lo, hi = self.robot.limits([name])
                 if not lo[0] - 1e-6 <= value <= hi[0] + 1e-6:
+                    if not request.start_joints:  # observed, not requested
+                        raise InvalidObservation(
+                            f"observed joint {name} = {value:.4f} (execution/state) is outside "
+                            f"its limits [{lo[0]:.4f}, {hi[0]:.4f}]; give start_joints"
+                        )
                     raise InvalidRequest(
                         f"start joint {name} = {value:.4f} is outside its limits "
                         f"[{lo[0]:.4f}, {hi[0]:.4f}]"

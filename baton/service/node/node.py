@@ -57,7 +57,7 @@ from baton.schemas.keys import Keys, Service
 from baton.schemas.wire import PlanPublication, PlanReply, PlanRequest
 from baton.service.node import codec
 from baton.service.node.lanes import Job, Lane
-from baton.service.node.observations import Observations
+from baton.service.node.observations import ObservationLimits, Observations, watch_executors
 from baton.service.node.reload import (
     DatabaseWatcher,
     LoadedPlanner,
@@ -97,7 +97,14 @@ class PlannerNode:
         self._keys = Keys(settings.prefix)
         self.planner_id: str = settings.planner_id or str(session.zid())
         self._factory = planner_factory or default_planner_factory
-        self._observations = Observations()
+        self._observations = Observations(
+            ObservationLimits(
+                max_bytes=settings.max_state_bytes,
+                max_age_s=settings.observation_max_age_s,
+                executors=frozenset(settings.executors),
+            )
+        )
+        self._executor_watch: zenoh.Subscriber | None = None
         self._cancel = threading.Event()
         self._cartesian = Lane(
             "cartesian", workers=settings.cartesian_workers, capacity=settings.queue_limit
@@ -161,6 +168,8 @@ class PlannerNode:
             encoding=codec.JSON_ENCODING,
             congestion_control=zenoh.CongestionControl.BLOCK,
         )
+        self._observations.start()
+        self._executor_watch = watch_executors(session, keys, self._observations)
         self._subscriber = session.declare_subscriber(keys.execution_state, self._on_state)
         self._cartesian.start()
         routes: dict[Service, tuple[Callable[[zenoh.Query, str], None], int]] = {
@@ -226,12 +235,19 @@ class PlannerNode:
             self._cancel.set()
         if not self._cartesian.join(2.0):
             log.warning("cartesian lane still busy after the shutdown grace")
-        for entity in (self._token, self._subscriber, self._pub_semantic, self._pub_cartesian):
+        for entity in (
+            self._token,
+            self._subscriber,
+            self._executor_watch,
+            self._pub_semantic,
+            self._pub_cartesian,
+        ):
             if entity is not None:
                 try:
                     entity.undeclare()
                 except zenoh.ZError as exc:
                     log.warning("undeclare failed: %s", exc)
+        self._observations.stop()
         self._state = "stopped"
         log.info(
             "planner_id=%s stopped in %.1f ms (%d queued cartesian requests answered unavailable)",
@@ -292,7 +308,7 @@ class PlannerNode:
                     log.debug("no fallback reply possible on %s", key)
 
     def _on_state(self, sample: zenoh.Sample) -> None:
-        self._observations.update_from_json(sample.payload.to_bytes())
+        self._observations.offer(sample.payload)  # size check and queue; validated off-thread
 
     # ------------------------------------------------------------ replies
     def _reply_plan(self, query: zenoh.Query, key: str, reply: PlanReply) -> None:
@@ -455,11 +471,11 @@ class PlannerNode:
             )
         except BatonError as exc:
             return codec.reply_for_error(exc, request_id=request.request_id)
-        except Exception as exc:
+        except Exception:
             log.exception("planner raised on request_id=%s", request.request_id)
             return codec.error_reply(
                 "internal",
-                f"internal error in the planner: {type(exc).__name__}: {exc}",
+                "internal error in the planner (the planner's log has the details)",
                 request_id=request.request_id,
             )
 
@@ -558,9 +574,9 @@ class PlannerNode:
             except BatonError as exc:
                 self._reply_error(query, exc.code, exc.message)
                 return
-            except Exception as exc:
+            except Exception:
                 log.exception("graph of %r failed", object_id)
-                self._reply_error(query, "internal", f"{type(exc).__name__}: {exc}")
+                self._reply_error(query, "internal", "internal error (see the planner's log)")
                 return
             with self._graph_lock:
                 if len(self._graph_cache) >= GRAPH_CACHE:

@@ -1,71 +1,263 @@
 """The latest object poses and robot joints the executor publishes on
-``PREFIX/execution/state`` ("vision").
+``PREFIX/execution/state`` ("vision"), taken only from executors the planner knows.
 
 A plan request without ``start`` starts from the pose observed last for its object; a
 cartesian plan without ``start_joints`` starts from the joints observed last.
+
+Everything on ``execution/state`` is untrusted input:
+
+- a message is used only when its ``executor_id`` is an executor that is alive (its token
+  ``PREFIX/alive/executor/<id>`` is declared) and, when the planner was given a list of
+  executors (``executors`` setting), one of them; an executor that leaves takes its
+  observations with it;
+- a message over ``max_bytes`` is refused before it is copied out of Zenoh;
+- messages are validated on this module's own thread, never on Zenoh's callback thread: the
+  callback only queues the bytes (a bounded queue; when it is full the message is dropped,
+  the next one is on its way at the executor's rate);
+- observations expire ``max_age_s`` after they arrived, and at most ``max_objects`` object
+  poses are kept (the oldest go first).
 """
 
 from __future__ import annotations
 
 import logging
+import queue
+import threading
 import time
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Protocol
 
 from pydantic import ValidationError
 
 from baton.schemas.common import Pose
 from baton.schemas.execution import ExecutionState
 
+if TYPE_CHECKING:
+    import zenoh
+
+    from baton.schemas.keys import Keys
+
 log = logging.getLogger(__name__)
 
 WARN_EVERY_S = 10.0
+QUEUE_LIMIT = 64
+
+
+class _Sized(Protocol):
+    def __len__(self) -> int: ...
+    def to_bytes(self) -> bytes: ...
+
+
+@dataclass(frozen=True)
+class ObservationLimits:
+    max_bytes: int = 256 * 1024
+    """Largest ``ExecutionState`` message taken (bytes)."""
+    max_age_s: float = 10.0
+    """Observations older than this are forgotten (seconds since they arrived)."""
+    max_objects: int = 256
+    """Object poses kept at most."""
+    executors: frozenset[str] = frozenset()
+    """Executor ids whose messages are taken; empty: any executor that is alive."""
+
+
+@dataclass(frozen=True)
+class _Entry:
+    value: Pose
+    executor_id: str
+    received_at: float
+
+
+@dataclass(frozen=True)
+class _Joints:
+    value: dict[str, float]
+    executor_id: str
+    received_at: float
+
+
+@dataclass
+class ObservationStats:
+    accepted: int = 0
+    invalid: int = 0
+    oversize: int = 0
+    unknown_executor: int = 0
+    dropped: int = 0
+
+    @property
+    def rejected(self) -> int:
+        return self.invalid + self.oversize + self.unknown_executor
 
 
 class Observations:
-    """Latest pose per object id; updated from subscriber callbacks, read by workers."""
+    """Latest pose per object id, from known executors; queued by Zenoh's callback, validated
+    by one worker thread (:meth:`start`), read by the planner's workers."""
 
-    def __init__(self) -> None:
-        self._poses: dict[str, Pose] = {}
-        self._joints: dict[str, float] | None = None
-        self._received_at: float | None = None
+    def __init__(self, limits: ObservationLimits | None = None) -> None:
+        self.limits = limits or ObservationLimits()
+        self._lock = threading.Lock()
+        self._poses: dict[str, _Entry] = {}
+        self._joints: _Joints | None = None
+        self._alive: set[str] = set()
+        self._inbox: queue.Queue[bytes | None] = queue.Queue(QUEUE_LIMIT)
+        self._worker: threading.Thread | None = None
         self._last_warning = 0.0
-        self.rejected = 0
+        self.stats = ObservationStats()
+
+    # ------------------------------------------------------------ lifecycle
+    def start(self) -> None:
+        if self._worker is None:
+            self._worker = threading.Thread(
+                target=self._drain, name="baton-observations", daemon=True
+            )
+            self._worker.start()
+
+    def stop(self) -> None:
+        if self._worker is not None:
+            try:
+                self._inbox.put(None, timeout=1.0)
+            except queue.Full:
+                log.debug("observation queue full at shutdown")
+            self._worker.join(2.0)
+            self._worker = None
+
+    # ------------------------------------------------------------ executors
+    def executor_alive(self, executor_id: str, alive: bool) -> None:
+        """An executor's liveliness token appeared (``alive``) or went away."""
+        with self._lock:
+            if alive:
+                self._alive.add(executor_id)
+                return
+            self._alive.discard(executor_id)
+            self._poses = {k: e for k, e in self._poses.items() if e.executor_id != executor_id}
+            if self._joints is not None and self._joints.executor_id == executor_id:
+                self._joints = None
+
+    def known(self, executor_id: str | None) -> bool:
+        if executor_id is None:
+            return False
+        allowed = self.limits.executors
+        with self._lock:
+            return executor_id in self._alive and (not allowed or executor_id in allowed)
+
+    # ------------------------------------------------------------ input
+    def offer(self, payload: _Sized) -> None:
+        """Zenoh's callback: size check and queue, nothing else."""
+        if len(payload) > self.limits.max_bytes:
+            self.stats.oversize += 1
+            self._warn(f"{len(payload)}-byte state message over {self.limits.max_bytes} bytes")
+            return
+        try:
+            self._inbox.put_nowait(payload.to_bytes())
+        except queue.Full:
+            self.stats.dropped += 1
+
+    def _drain(self) -> None:
+        while True:
+            payload = self._inbox.get()
+            if payload is None:
+                return
+            try:
+                self.update_from_json(payload)
+            except Exception:  # a bug must not end vision for good
+                log.exception("handling a state message failed")
 
     def update_from_json(self, payload: bytes) -> bool:
-        """Take the object poses of one ``ExecutionState`` message; False if it is invalid."""
+        """Take one ``ExecutionState`` message; False if it is invalid or from an unknown
+        executor (counted in :attr:`stats`)."""
+        if len(payload) > self.limits.max_bytes:
+            self.stats.oversize += 1
+            return False
         try:
             state = ExecutionState.model_validate_json(payload)
         except ValidationError as exc:
-            self.rejected += 1
-            now = time.monotonic()
-            if now - self._last_warning > WARN_EVERY_S:
-                self._last_warning = now
-                log.warning(
-                    "ignoring invalid ExecutionState (%d so far): %s",
-                    self.rejected,
-                    exc.errors()[0]["msg"] if exc.errors() else exc,
-                )
+            self.stats.invalid += 1
+            errors = exc.errors()
+            where = ".".join(str(p) for p in errors[0]["loc"]) if errors else "?"
+            self._warn(f"invalid state message at {where or 'payload'}")
             return False
-        self.update(state.objects)
-        self._joints = dict(zip(state.joint_names, state.joint_positions, strict=False))
+        if not self.known(state.executor_id):
+            self.stats.unknown_executor += 1
+            self._warn(f"state message from executor {state.executor_id!r}, not a known one")
+            return False
+        self.stats.accepted += 1
+        assert state.executor_id is not None
+        self._take(state, state.executor_id)
         return True
 
-    def update(self, poses: dict[str, Pose]) -> None:
-        merged = dict(self._poses)
-        merged.update(poses)
-        self._poses = merged  # one reference assignment: readers see old or new, never half
-        self._received_at = time.monotonic()
+    def _take(self, state: ExecutionState, executor_id: str) -> None:
+        now = time.monotonic()
+        joints = dict(zip(state.joint_names, state.joint_positions, strict=False))
+        with self._lock:
+            merged = self._fresh(self._poses.items(), now)
+            for object_id, pose in state.objects.items():
+                merged.pop(object_id, None)  # re-inserted last: the newest
+                merged[object_id] = _Entry(pose, executor_id, now)
+            while len(merged) > self.limits.max_objects:
+                merged.pop(next(iter(merged)))
+            self._poses = merged
+            self._joints = _Joints(joints, executor_id, now)
+
+    def _fresh(self, entries: Iterable[tuple[str, _Entry]], now: float) -> dict[str, _Entry]:
+        return {k: e for k, e in entries if now - e.received_at <= self.limits.max_age_s}
+
+    def update(self, poses: dict[str, Pose], *, executor_id: str = "local") -> None:
+        """Set object poses directly (in-process use and tests), as if ``executor_id`` sent them."""
+        now = time.monotonic()
+        with self._lock:
+            merged = self._fresh(self._poses.items(), now)
+            merged.update({k: _Entry(p, executor_id, now) for k, p in poses.items()})
+            self._poses = merged
+
+    def _warn(self, text: str) -> None:
+        now = time.monotonic()
+        if now - self._last_warning > WARN_EVERY_S:
+            self._last_warning = now
+            log.warning(
+                "ignoring %s (%d state messages rejected so far)", text, self.stats.rejected
+            )
+
+    # ------------------------------------------------------------ reading
+    @property
+    def rejected(self) -> int:
+        return self.stats.rejected
 
     def pose_of(self, object_id: str) -> Pose | None:
-        return self._poses.get(object_id)
+        entry = self._poses.get(object_id)
+        if entry is None or time.monotonic() - entry.received_at > self.limits.max_age_s:
+            return None
+        return entry.value
 
     @property
     def joints(self) -> dict[str, float] | None:
-        """The robot's joint positions last observed (MJCF names), or None."""
-        return self._joints
+        """The robot's joint positions last observed (MJCF names), or None (none, or stale)."""
+        joints = self._joints
+        if joints is None or time.monotonic() - joints.received_at > self.limits.max_age_s:
+            return None
+        return joints.value
 
     @property
     def age_s(self) -> float | None:
-        """Seconds since the last observation, or None if there was none."""
-        if self._received_at is None:
-            return None
-        return time.monotonic() - self._received_at
+        """Seconds since the last accepted observation, or None if there was none."""
+        joints = self._joints
+        return None if joints is None else time.monotonic() - joints.received_at
+
+    def __len__(self) -> int:
+        return len(self._poses)
+
+
+def watch_executors(
+    session: zenoh.Session, keys: Keys, observations: Observations
+) -> zenoh.Subscriber:
+    """Follow the executors' liveliness tokens (history included) into ``observations``."""
+    import zenoh
+
+    prefix = keys.alive_executor("")
+
+    def on_token(sample: zenoh.Sample) -> None:
+        key = str(sample.key_expr)
+        executor_id = key[len(prefix) :] if key.startswith(prefix) else ""
+        if not executor_id or "/" in executor_id:
+            return
+        observations.executor_alive(executor_id, sample.kind == zenoh.SampleKind.PUT)
+
+    return session.liveliness().declare_subscriber(keys.alive_executors, on_token, history=True)

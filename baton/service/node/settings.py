@@ -64,6 +64,14 @@ class NodeSettings(BaseModel):
     """On shutdown, how long requests in flight and queued may still run."""
     execute_timeout_s: Annotated[float, Field(gt=0)] = 5.0
     """How long the forwarded ``PREFIX/execution/run`` query waits for executors' answers."""
+    executors: list[Annotated[str, Field(min_length=1, max_length=128)]] = Field(
+        default_factory=list
+    )
+    """Executor ids whose ``execution/state`` is used; empty: any executor that is alive."""
+    observation_max_age_s: Annotated[float, Field(gt=0)] = 10.0
+    """Observed poses and joints older than this are not used."""
+    max_state_bytes: Annotated[int, Field(ge=1024)] = 256 * 1024
+    """Largest ``execution/state`` message taken."""
 
     @property
     def db_path(self) -> Path:

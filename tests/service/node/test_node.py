@@ -249,17 +249,20 @@ def test_request_without_start_uses_the_observed_pose(fig4_node, fig4_client, lo
         joint_positions=[],
         hands={},
         objects={"cylinder": POSE_G3_W3},
+        executor_id="ex1",
     )
     with zenoh.open(loopback_config(connect=[connect])) as session:
+        token = session.liveliness().declare_token("baton/alive/executor/ex1")
         session.put("baton/execution/state", b"{not json")  # ignored, counted
-        session.put("baton/execution/state", state.model_dump_json())
         end = time.monotonic() + 5
         while node.observations.pose_of("cylinder") is None and time.monotonic() < end:
-            time.sleep(0.02)
-    assert node.observations.pose_of("cylinder") == POSE_G3_W3
-    assert node.observations.rejected >= 1
-    request = PlanRequest(object="cylinder", target=Endpoint(state=TABLE_STATES[0]))
-    reply = fig4_client.plan(request, timeout=5)
+            session.put("baton/execution/state", state.model_dump_json())
+            time.sleep(0.05)
+        assert node.observations.pose_of("cylinder") == POSE_G3_W3
+        assert node.observations.rejected >= 1
+        request = PlanRequest(object="cylinder", target=Endpoint(state=TABLE_STATES[0]))
+        reply = fig4_client.plan(request, timeout=5)
+        token.undeclare()
     assert reply.ok, reply.error
     expected = local_planner.plan(request, observed_object_pose=POSE_G3_W3)
     assert reply.plan == expected.plan
