@@ -128,10 +128,19 @@ def load_scene(name_or_path: str | Path) -> Scene:
     try:
         raw = yaml.safe_load(binding_path.read_text(encoding="utf-8"))
         binding = SceneBinding.model_validate(raw)
-    except (OSError, yaml.YAMLError) as exc:
-        raise SceneError(f"cannot read scene binding {binding_path}: {exc}") from exc
+    # The messages name the fields and lines at fault, never the file's contents.
+    except OSError as exc:
+        raise SceneError(f"cannot read scene binding {binding_path}: {exc.strerror}") from exc
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        raise SceneError(f"scene binding {binding_path} is not valid YAML{where}") from exc
     except pydantic.ValidationError as exc:
-        raise SceneError(f"invalid scene binding {binding_path}: {exc}") from exc
+        problems = "; ".join(
+            f"{'.'.join(str(p) for p in e['loc']) or 'binding'}: {e['msg']}"
+            for e in exc.errors(include_input=False)[:5]
+        )
+        raise SceneError(f"invalid scene binding {binding_path}: {problems}") from exc
 
     directory = binding_path.parent
     mjcf_path = (directory / binding.mjcf).resolve()
