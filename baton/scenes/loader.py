@@ -136,11 +136,11 @@ def load_scene(name_or_path: str | Path) -> Scene:
         where = f" at line {mark.line + 1}" if mark is not None else ""
         raise SceneError(f"scene binding {binding_path} is not valid YAML{where}") from exc
     except pydantic.ValidationError as exc:
-        problems = "; ".join(
+        faults = "; ".join(
             f"{'.'.join(str(p) for p in e['loc']) or 'binding'}: {e['msg']}"
             for e in exc.errors(include_input=False)[:5]
         )
-        raise SceneError(f"invalid scene binding {binding_path}: {problems}") from exc
+        raise SceneError(f"invalid scene binding {binding_path}: {faults}") from exc
 
     directory = binding_path.parent
     mjcf_path = (directory / binding.mjcf).resolve()
