@@ -33,6 +33,7 @@ from baton.schemas.wire import Endpoint, PlanRequest
 from baton.settings import ZenohSettings
 from baton.zenoh_config import build_config
 from tests.conftest import DATABASES
+from tests.secure_util import make_certs, role_flags, role_settings, router_config
 from tests.zenoh_util import (
     ROOT,
     SERVE_READY,
@@ -47,26 +48,6 @@ pytestmark = [pytest.mark.zenohd, pytest.mark.slow]
 
 EXECUTOR_ID = "cell1"
 KEYS = Keys("baton")
-
-
-def make_certs(directory: Path, *roles: str) -> Path:
-    subprocess.run(
-        ["bash", str(ROOT / "scripts" / "make-certs.sh"), str(directory), *roles],
-        check=True,
-        capture_output=True,
-        timeout=60,
-    )
-    return directory
-
-
-def router_config(certs: Path, port: int, out: Path) -> Path:
-    """deploy/zenohd.json5 with its certificate paths and port mapped to this test."""
-    text = (ROOT / "deploy" / "zenohd.json5").read_text(encoding="utf-8")
-    assert "tls/0.0.0.0:7447" in text and "/etc/baton/certs/" in text
-    text = text.replace("tls/0.0.0.0:7447", f"tls/127.0.0.1:{port}")
-    text = text.replace("/etc/baton/certs/", f"{certs}/")
-    out.write_text(text, encoding="utf-8")
-    return out
 
 
 def semantic_request(request_id: str) -> PlanRequest:
@@ -95,18 +76,7 @@ class Cell:
         self.endpoint = f"tls/127.0.0.1:{port}"
 
     def settings(self, role: str | None, *, certs: Path | None = None) -> ZenohSettings:
-        certs = certs or self.certs
-        values: dict[str, object] = {
-            "mode": "client",
-            "connect": [self.endpoint],
-            "tls_root_ca": certs / "ca.pem",
-        }
-        if role is not None:
-            values |= {
-                "tls_certificate": certs / f"{role}.pem",
-                "tls_private_key": certs / f"{role}.key",
-            }
-        return ZenohSettings.model_validate(values)
+        return role_settings(certs or self.certs, self.endpoint, role)
 
     def open(self, role: str | None, *, certs: Path | None = None) -> zenoh.Session:
         return zenoh.open(build_config(self.settings(role, certs=certs)))
@@ -119,11 +89,7 @@ def cell(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Cell]:
     certs = make_certs(tmp / "certs")
     port = free_port()
     c = Cell(certs, port)
-    tls_flags = [
-        "--tls-root-ca", str(certs / "ca.pem"),
-        "--tls-certificate", str(certs / "planner.pem"),
-        "--tls-private-key", str(certs / "planner.key"),
-    ]  # fmt: skip
+    tls_flags = role_flags(certs, "planner")
     serve = baton_argv(
         "serve", "--db", str(DATABASES / "vito_cylinder.yaml"), "--scene", "vito",
         "--no-reload", "--mode", "client", "--connect", c.endpoint, *tls_flags,

@@ -1,12 +1,16 @@
 """Planner service benchmark (issue 3): semantic requests over Zenoh on loopback.
 
-    python -m tests.benchmarks.bench_service [--dbs fig4,large] [--paths peer,zenohd]
+    python -m tests.benchmarks.bench_service [--dbs fig4,large] [--paths peer,zenohd,tls]
                                              [--requests 2000] [--seconds 3]
 
 The planner is a `baton serve` subprocess, as deployed; the clients are threads of this
 process, each with its own Zenoh session and PlannerClient. Two topologies: `peer` (the
 clients connect straight to the planner's listener) and `zenohd` (planner and clients are
-Zenoh clients of the real router). For each database and topology it prints the round trip
+Zenoh clients of the real router), and `tls`: the same through the router of a secure
+cell (deploy/zenohd.json5: mutual TLS and access control, certificates made by
+scripts/make-certs.sh; the planner with its planner certificate, the clients with client
+certificates), so the cost of TLS + ACL is the `tls` row minus the `zenohd` row, measured in
+the same run. For each database and topology it prints the round trip
 p50/p99 of one client sending requests one after another, and the throughput of 1, 4 and 16
 clients in parallel; next to it the in-process `Planner.plan` p50 of the same requests, so
 the service overhead is a measured difference (the in-process figure is taken just before
@@ -22,9 +26,13 @@ import sys
 import tempfile
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import zenoh
 
 ROOT = Path(__file__).resolve().parents[2]
 LARGE = dict(arms=4, surfaces=2, grid=(8, 8), grasps_per_end_effector=100, transition_density=0.05)
@@ -71,8 +79,10 @@ def in_process_times(planner, requests) -> list[float]:
 
 
 @contextmanager
-def topology(path: str, db: Path) -> Iterator[tuple[str, str]]:
-    """Start the planner (and the router); yields (client endpoint, client mode)."""
+def topology(path: str, db: Path) -> Iterator[Callable[[], zenoh.Config]]:
+    """Start the planner (and the router); yields a factory of client configs."""
+    from baton.zenoh_config import build_config, loopback_config
+    from tests.secure_util import make_certs, role_flags, role_settings, router_config
     from tests.zenoh_util import (
         SERVE_READY,
         endpoint,
@@ -82,16 +92,26 @@ def topology(path: str, db: Path) -> Iterator[tuple[str, str]]:
         zenohd,
     )
 
+    port = free_port()
     if path == "peer":
-        port = free_port()
         with running([*serve_argv(db, port=port), "--no-reload"], ready=SERVE_READY):
-            yield endpoint(port), "peer"
-    else:
-        port = free_port()
+            yield lambda: loopback_config(connect=[endpoint(port)], mode="peer")
+    elif path == "zenohd":
         with zenohd(port):
             argv = [*serve_argv(db, connect=port, mode="client"), "--no-reload"]
             with running(argv, ready=SERVE_READY):
-                yield endpoint(port), "client"
+                yield lambda: loopback_config(connect=[endpoint(port)], mode="client")
+    else:
+        with tempfile.TemporaryDirectory() as tmp:
+            certs = make_certs(Path(tmp) / "certs", "router", "planner", "client")
+            tls = f"tls/127.0.0.1:{port}"
+            with zenohd(port, config=router_config(certs, port, Path(tmp) / "zenohd.json5")):
+                argv = [
+                    *serve_argv(db), "--no-reload", "--mode", "client", "--connect", tls,
+                    *role_flags(certs, "planner"),
+                ]  # fmt: skip
+                with running(argv, ready=SERVE_READY):
+                    yield lambda: build_config(role_settings(certs, tls, "client"))
 
 
 def round_trips(client, requests) -> tuple[list[float], int]:
@@ -133,16 +153,12 @@ def throughput(clients, requests, seconds: float) -> tuple[float, int]:
 
 def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> list[dict]:
     from baton.client import PlannerClient
-    from baton.zenoh_config import loopback_config
 
     planner, requests = _requests(db, n)
     rows = []
     for path in paths:
-        with topology(path, db) as (connect, mode):
-            clients = [
-                PlannerClient.open(loopback_config(connect=[connect], mode=mode))
-                for _ in range(max(CLIENTS))
-            ]
+        with topology(path, db) as client_config:
+            clients = [PlannerClient.open(client_config()) for _ in range(max(CLIENTS))]
             try:
                 for c in clients:
                     c.wait_for_planner(10)
@@ -174,7 +190,7 @@ def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> l
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--dbs", default="fig4,large")
-    parser.add_argument("--paths", default="peer,zenohd")
+    parser.add_argument("--paths", default="peer,zenohd,tls")
     parser.add_argument("--requests", type=int, default=2000)
     parser.add_argument("--seconds", type=float, default=3.0)
     args = parser.parse_args()
@@ -184,9 +200,9 @@ def main() -> None:
     from tests.zenoh_util import zenohd_binary
 
     paths = args.paths.split(",")
-    if "zenohd" in paths and zenohd_binary() is None:
-        print("zenohd is not built (scripts/build-zenohd.sh): skipping the zenohd rows")
-        paths.remove("zenohd")
+    if zenohd_binary() is None:
+        print("zenohd is not built (scripts/build-zenohd.sh): skipping the zenohd and tls rows")
+        paths = [p for p in paths if p not in ("zenohd", "tls")]
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.dbs.split(","):
@@ -214,6 +230,15 @@ def main() -> None:
         f"per second with N clients in parallel for {args.seconds:g} s; overhead = rtt p50 - "
         "in-process p50)"
     )
+    by_path = {(r["db"], r["path"]): r for r in rows}
+    for (db_name, path), r in by_path.items():
+        plain = by_path.get((db_name, "zenohd"))
+        if path == "tls" and plain is not None:
+            print(
+                f"  {db_name}: TLS + ACL cost {r['p50_ms'] - plain['p50_ms']:+.3f} ms per plan "
+                f"(rtt p50 {plain['p50_ms']:.3f} -> {r['p50_ms']:.3f} ms), 4 clients "
+                f"{plain['rate_4']:.0f} -> {r['rate_4']:.0f} plans/s"
+            )
     print("floors: overhead p50 <= 1 ms; fig4 with 4 clients >= 2000 plans/s")
     for r in rows:
         if r["db"] == "fig4":
