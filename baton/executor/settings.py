@@ -42,7 +42,7 @@ class ExecutorSettings(BaseModel):
     test_hooks: bool = False
     """Serve ``PREFIX/execution/inject`` (failure injection for tests)."""
     replan_timeout_s: Annotated[float, Field(gt=0)] = 60.0
-    max_payload_bytes: Annotated[int, Field(ge=1024)] = 64 * 1024 * 1024
+    max_payload_bytes: Annotated[int, Field(ge=1024)] = 16 * 1024 * 1024
 
     @property
     def pace(self) -> float | None:

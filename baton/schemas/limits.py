@@ -29,3 +29,5 @@ MAX_OBJECTS = 64
 """Objects in one state message or reset request."""
 MAX_HANDS = 16
 """Hands in one state message or step."""
+MAX_ARCS = 10_000
+"""Arcs a request excludes, or a plan reports as filtered."""

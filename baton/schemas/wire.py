@@ -9,6 +9,7 @@ from pydantic import Field, model_validator
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, State, Strict
 from baton.schemas.errors import ErrorCode
+from baton.schemas.limits import MAX_ARCS, MAX_JOINTS, MAX_NAME_LENGTH, MAX_STEPS
 
 Level = Literal["semantic", "cartesian"]
 ActionKind = Literal["move", "pick", "place", "handoff"]
@@ -52,10 +53,16 @@ class PlanRequest(Strict):
     level: Level = "semantic"
     execute: bool = False
     costs: CostModel | None = None
-    exclude_arcs: list[ArcRef] = Field(default_factory=list)
+    exclude_arcs: Annotated[list[ArcRef], Field(max_length=MAX_ARCS)] = Field(default_factory=list)
     seed: int | None = None
     timeout_s: Positive | None = None
-    start_joints: dict[str, FiniteFloat] | None = None
+    start_joints: (
+        Annotated[
+            dict[Annotated[str, Field(max_length=MAX_NAME_LENGTH)], FiniteFloat],
+            Field(max_length=MAX_JOINTS),
+        ]
+        | None
+    ) = None
     """Robot joint positions (MJCF names) a cartesian plan starts from; omitted: the latest
     observed by the executor, else the scene's home configuration."""
 
@@ -77,10 +84,12 @@ class Action(Strict):
 
 class Plan(Strict):
     cost: NonNegative
-    states: list[State]
-    actions: list[Action]
+    states: Annotated[list[State], Field(max_length=MAX_STEPS + 1)]
+    actions: Annotated[list[Action], Field(max_length=MAX_STEPS)]
     cartesian: CartesianPlan | None = None
-    filtered_arcs: list[FilteredArc] = Field(default_factory=list)
+    filtered_arcs: Annotated[list[FilteredArc], Field(max_length=MAX_ARCS)] = Field(
+        default_factory=list
+    )
 
 
 class ErrorInfo(Strict):

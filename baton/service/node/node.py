@@ -57,7 +57,12 @@ from baton.schemas.keys import Keys, Service
 from baton.schemas.wire import PlanPublication, PlanReply, PlanRequest
 from baton.service.node import codec
 from baton.service.node.lanes import Job, Lane
-from baton.service.node.observations import ObservationLimits, Observations, watch_executors
+from baton.service.node.observations import (
+    ObservationLimits,
+    Observations,
+    observed_start_problem,
+    watch_executors,
+)
 from baton.service.node.reload import (
     DatabaseWatcher,
     LoadedPlanner,
@@ -461,6 +466,9 @@ class PlannerNode:
                     "start.pose, or run an executor that publishes the object's pose",
                     request_id=request.request_id,
                 )
+            problem = observed_start_problem(loaded.planner, request.object, observed)
+            if problem is not None:
+                return codec.reply_for_error(problem, request_id=request.request_id)
         try:
             return loaded.planner.plan(
                 request,

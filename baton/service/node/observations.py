@@ -31,12 +31,14 @@ from typing import TYPE_CHECKING, Protocol
 from pydantic import ValidationError
 
 from baton.schemas.common import Pose
+from baton.schemas.errors import BatonError, InvalidObservation
 from baton.schemas.execution import ExecutionState
 
 if TYPE_CHECKING:
     import zenoh
 
     from baton.schemas.keys import Keys
+    from baton.service.planner import Planner
 
 log = logging.getLogger(__name__)
 
@@ -243,6 +245,21 @@ class Observations:
 
     def __len__(self) -> int:
         return len(self._poses)
+
+
+def observed_start_problem(planner: Planner, object_id: str, pose: Pose) -> BatonError | None:
+    """Why an observed object pose cannot be a request's start, as an ``invalid_observation``
+    (not the request's fault: the request gave no start), or None if it can."""
+    from baton.service.semantic.localize import localize
+
+    try:
+        localize(planner.database, object_id, pose, planner.tolerances)
+    except BatonError as exc:
+        return InvalidObservation(
+            f"the pose of {object_id!r} observed on execution/state cannot be a start: "
+            f"{exc.message}; give 'start'"
+        )
+    return None
 
 
 def watch_executors(

@@ -219,3 +219,28 @@ def test_an_impossible_observed_joint_is_an_observation_error_not_the_requests(m
             reply = client.plan(request, timeout=60.0)
             assert reply.ok, reply.error
             token.undeclare()
+
+
+def test_an_observed_pose_outside_every_workspace_is_an_observation_error(make_client) -> None:
+    with node_on_port(DATABASES / "paper_fig4.yaml") as (node, connect):
+        client = make_client(connect)
+        client.wait_for_planner(5.0)
+        with zenoh.open(loopback_config(connect=[connect])) as executor:
+            token = executor.liveliness().declare_token("baton/alive/executor/ex1")
+            assert _wait(lambda: node.observations.known("ex1"))
+            far = state("ex1", objects={"cylinder": Pose(position=(5.0, 5.0, 5.0))})
+
+            def observed() -> bool:
+                executor.put("baton/execution/state", far, **BLOCK)
+                return node.observations.pose_of("cylinder") is not None
+
+            assert _wait(observed)
+            request = PlanRequest(object="cylinder", target=Endpoint(pose=ELSEWHERE))
+            reply = client.plan(request, timeout=5.0)
+            assert not reply.ok and reply.error.code == "invalid_observation", reply.error
+            assert "observed on execution/state" in reply.error.message
+            # the same pose given as the request's own start is the request's fault
+            given = request.model_copy(update={"start": Endpoint(pose=Pose(position=(5, 5, 5)))})
+            reply = client.plan(given, timeout=5.0)
+            assert not reply.ok and reply.error.code == "pose_outside_workspaces"
+            token.undeclare()
