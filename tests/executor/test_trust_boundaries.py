@@ -126,3 +126,12 @@ def test_an_internal_error_sends_no_exception_text():
         assert not ack.ok and "MemoryError" in ack.message
         assert "secret" not in ack.message and "GiB" not in ack.message
         _after_ok(c)
+
+
+def test_an_oversize_payload_is_refused_before_it_is_read():
+    with cell() as c:
+        limit = c["node"].settings.max_payload_bytes
+        acks = _query(c["session"], c["keys"].execution_run, b" " * (limit + 1))
+        assert len(acks) == 1 and not acks[0].ok and acks[0].reason == "invalid"
+        assert "exceeds the limit" in acks[0].message
+        _after_ok(c)

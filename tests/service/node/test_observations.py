@@ -166,6 +166,8 @@ def test_a_spoofed_pose_from_a_peer_that_is_no_executor_changes_no_start(make_cl
             reply = client.plan(request, timeout=5.0)
         assert not reply.ok and reply.error.code == "invalid_request"
         assert "no pose of object 'cylinder' has been observed" in reply.error.message
+        served = client.plan(request.model_copy(update={"start": Endpoint(pose=POSE)}))
+        assert served.ok, served.error  # and the planner still serves
 
 
 def test_many_big_state_messages_do_not_grow_the_planner(make_client) -> None:
@@ -187,6 +189,12 @@ def test_many_big_state_messages_do_not_grow_the_planner(make_client) -> None:
             assert _wait(lambda: node.observations.stats.oversize == 1)
             assert len(node.observations) <= 256
             token.undeclare()
+        client = make_client(c)
+        client.wait_for_planner(5.0)
+        request = PlanRequest(
+            object="cylinder", start=Endpoint(pose=POSE), target=Endpoint(pose=ELSEWHERE)
+        )
+        assert client.plan(request).ok
 
 
 @pytest.mark.slow
