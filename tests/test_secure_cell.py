@@ -92,7 +92,8 @@ def cell(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Cell]:
     tls_flags = role_flags(certs, "planner")
     serve = baton_argv(
         "serve", "--db", str(DATABASES / "vito_cylinder.yaml"), "--scene", "vito",
-        "--no-reload", "--mode", "client", "--connect", c.endpoint, *tls_flags,
+        "--no-reload", "--executor", EXECUTOR_ID,
+        "--mode", "client", "--connect", c.endpoint, *tls_flags,
     )  # fmt: skip
     execute = baton_argv("execute", "--scene", "vito", "--executor-id", EXECUTOR_ID)
     execute_env = {

@@ -15,6 +15,7 @@ NODE_FLAGS = (
     "queue_limit",
     "max_payload_bytes",
     "default_timeout_s",
+    "executors",
     "reload",
     "shutdown_grace_s",
 )
@@ -64,6 +65,14 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         type=float,
         default=None,
         help="seconds requests in flight may still run on shutdown (default 5)",
+    )
+    p.add_argument(
+        "--executor",
+        dest="executors",
+        action="append",
+        default=None,
+        metavar="ID",
+        help="use execution/state only from this live executor (repeatable; default: any)",
     )
     from baton.cli.zenoh_args import add_zenoh_arguments
 

@@ -202,14 +202,6 @@ class Observations:
     def _fresh(self, entries: Iterable[tuple[str, _Entry]], now: float) -> dict[str, _Entry]:
         return {k: e for k, e in entries if now - e.received_at <= self.limits.max_age_s}
 
-    def update(self, poses: dict[str, Pose], *, executor_id: str = "local") -> None:
-        """Set object poses directly (in-process use and tests), as if ``executor_id`` sent them."""
-        now = time.monotonic()
-        with self._lock:
-            merged = self._fresh(self._poses.items(), now)
-            merged.update({k: _Entry(p, executor_id, now) for k, p in poses.items()})
-            self._poses = merged
-
     def _warn(self, text: str) -> None:
         now = time.monotonic()
         if now - self._last_warning > WARN_EVERY_S:
