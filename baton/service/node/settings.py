@@ -20,7 +20,7 @@ def _database_file(value: Path) -> Path:
     path = resolve_database_path(value)
     if not path.is_file():
         raise ValueError(
-            f"{value} is no database file and no shipped database "
+            f"path does not point to a file, and {value} is no shipped database "
             f"(shipped: {', '.join(shipped_databases())})"
         )
     return path
