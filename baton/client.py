@@ -40,38 +40,24 @@ from typing import Literal, TypeVar
 import zenoh
 from pydantic import BaseModel, ValidationError
 
-from baton.schemas import errors
-from baton.schemas.errors import BatonError, PlanningTimeout, Unavailable
+from baton.schemas.codec import JSON_ENCODING
+from baton.schemas.errors import BatonError, PlanningTimeout, Unavailable, error_class
 from baton.schemas.graph import GraphInfo, GraphQuery
 from baton.schemas.keys import Keys, Service
 from baton.schemas.wire import ErrorInfo, PlanPublication, PlanReply, PlanRequest, ServiceInfo
 
 log = logging.getLogger(__name__)
 
-JSON = "application/json"
 AVOID_S = 2.0
 """How long a replica that failed a request is avoided (unless it is the only one)."""
 BACKOFF_S = (0.02, 0.05, 0.1, 0.2, 0.5)
 
 M = TypeVar("M", bound=BaseModel)
 
-_ERRORS_BY_CODE: dict[str, type[BatonError]] = {
-    "invalid_request": errors.InvalidRequest,
-    "unknown_object": errors.UnknownObject,
-    "unknown_state": errors.UnknownState,
-    "pose_outside_workspaces": errors.PoseOutsideWorkspaces,
-    "no_matching_grasp": errors.NoMatchingGrasp,
-    "no_plan": errors.NoPlan,
-    "geometric_failure": errors.GeometricFailure,
-    "timeout": errors.PlanningTimeout,
-    "unavailable": errors.Unavailable,
-    "internal": BatonError,
-}
-
 
 def error_from_info(info: ErrorInfo) -> BatonError:
-    """The BatonError subclass of a wire error."""
-    return _ERRORS_BY_CODE.get(info.code, BatonError)(info.message)
+    """The BatonError subclass of a wire error (each error class carries its code)."""
+    return error_class(info.code)(info.message)
 
 
 @dataclass(frozen=True)
@@ -209,7 +195,7 @@ class PlannerClient:
             replies = self._session.get(
                 key,
                 payload=payload,
-                encoding=JSON,
+                encoding=JSON_ENCODING,
                 timeout=timeout,
                 consolidation=zenoh.ConsolidationMode.NONE,
                 cancellation_token=token,
@@ -217,9 +203,9 @@ class PlannerClient:
             for reply in replies:
                 if reply.ok is not None:
                     return _Outcome("reply", reply.ok.payload.to_bytes(), replica)
-                err = reply.err
-                assert err is not None
-                data = err.payload.to_bytes()
+                if reply.err is None:  # neither ok nor err: nothing to read
+                    continue
+                data = reply.err.payload.to_bytes()
                 if data.startswith(b"{"):
                     return _Outcome("error", data, replica)
                 if b"timeout" in data.lower():

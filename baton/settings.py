@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import json
 import os
-import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Annotated, Any, Literal, TypeVar, get_origin
@@ -28,29 +27,18 @@ import yaml
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, ValidationError
 
 from baton.schemas.errors import BatonError
+from baton.schemas.keys import Prefix
 
 ENV_PREFIX = "BATON_"
 SETTINGS_FILE_ENV = "BATON_SETTINGS"
 
 Mode = Literal["peer", "client", "router"]
 
-_CHUNK = re.compile(r"^[A-Za-z0-9_.\-]+$")
-
 
 class SettingsError(BatonError):
     """Settings that fail validation at start-up (flag, environment variable or file)."""
 
     code = "invalid_request"
-
-
-def _key_prefix(prefix: str) -> str:
-    chunks = prefix.split("/")
-    if not prefix or any(not _CHUNK.match(c) for c in chunks):
-        raise ValueError(
-            f"prefix {prefix!r} must be one or more '/'-separated chunks of letters, digits, "
-            "'_', '.', '-' (no wildcards, no leading or trailing '/'), e.g. 'baton' or 'cell1/baton'"
-        )
-    return prefix
 
 
 def _endpoint(endpoint: str) -> str:
@@ -60,7 +48,6 @@ def _endpoint(endpoint: str) -> str:
     return endpoint
 
 
-KeyPrefix = Annotated[str, AfterValidator(_key_prefix)]
 Endpoint = Annotated[str, AfterValidator(_endpoint)]
 
 
@@ -79,7 +66,7 @@ class ZenohSettings(SettingsModel):
     connect: list[Endpoint] = Field(default_factory=list)
     config: Path | None = None
     """A Zenoh JSON5 configuration file, applied first; the other settings override it."""
-    prefix: KeyPrefix = "baton"
+    prefix: Prefix = "baton"
     """Key prefix of one robot cell: ``PREFIX/plan``, ``PREFIX/plans/semantic``, ..."""
     multicast: bool = False
     """Multicast scouting; off unless asked for (explicit endpoints are the norm)."""

@@ -35,12 +35,13 @@ from collections.abc import Callable
 from typing import TypeVar
 
 import zenoh
-from pydantic import BaseModel, ValidationError
+from pydantic import BaseModel
 
 from baton.client import PlannerClient
 from baton.executor.engine import Executor, ExecutorConfig, FrameHook
 from baton.executor.settings import ExecutorSettings
 from baton.executor.sim import Simulation, Snapshot
+from baton.schemas import codec
 from baton.schemas.execution import (
     ExecuteRequest,
     ExecutionEvent,
@@ -54,7 +55,6 @@ from baton.schemas.wire import PlanReply, PlanRequest
 
 log = logging.getLogger(__name__)
 
-JSON = "application/json"
 M = TypeVar("M", bound=BaseModel)
 
 
@@ -89,10 +89,14 @@ class ExecutorNode:
     def start(self) -> None:
         s, keys = self._session, self.keys
         self._pub_events = s.declare_publisher(
-            keys.execution_events, encoding=JSON, congestion_control=zenoh.CongestionControl.BLOCK
+            keys.execution_events,
+            encoding=codec.JSON_ENCODING,
+            congestion_control=zenoh.CongestionControl.BLOCK,
         )
         self._pub_state = s.declare_publisher(
-            keys.execution_state, encoding=JSON, congestion_control=zenoh.CongestionControl.DROP
+            keys.execution_state,
+            encoding=codec.JSON_ENCODING,
+            congestion_control=zenoh.CongestionControl.DROP,
         )
         self._entities += [self._pub_events, self._pub_state]
         self._client = PlannerClient(s, prefix=keys.prefix)
@@ -195,26 +199,17 @@ class ExecutorNode:
 
     # ------------------------------------------------------------ queryables
     def _decode(self, query: zenoh.Query, model: type[M]) -> M | str:
-        payload = query.payload
-        if payload is None or len(payload) == 0:
-            return f"empty payload; send a {model.__name__} as UTF-8 JSON"
-        if len(payload) > self.settings.max_payload_bytes:
-            return (
-                f"payload of {len(payload)} bytes exceeds the limit of "
-                f"{self.settings.max_payload_bytes} bytes"
-            )
+        """The request, or why it is refused (``baton.schemas.codec``: size, strict JSON)."""
         try:
-            return model.model_validate_json(payload.to_bytes(), strict=True)
-        except ValidationError as exc:
-            first = "; ".join(
-                f"{'.'.join(str(p) for p in e['loc']) or 'payload'}: {e['msg']}"
-                for e in exc.errors()[:3]
-            )
-            return f"invalid {model.__name__}: {first}"
+            return codec.decode(query.payload, model, max_bytes=self.settings.max_payload_bytes)
+        except codec.RejectedRequest as exc:
+            return exc.message
 
     def _reply(self, query: zenoh.Query, ack: ExecutorAck) -> None:
         try:
-            query.reply(query.key_expr, ack.model_dump_json(exclude_none=True), encoding=JSON)
+            query.reply(
+                query.key_expr, ack.model_dump_json(exclude_none=True), encoding=codec.JSON_ENCODING
+            )
         except zenoh.ZError as exc:
             log.warning("reply on %s failed: %s", query.key_expr, exc)
         finally:

@@ -6,21 +6,11 @@ file (``baton/settings.py``); flags win.
 
 from __future__ import annotations
 
-import re
 from typing import Annotated
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field
 
-_ID = re.compile(r"^[A-Za-z0-9_.\-]{1,64}$")
-
-
-def _executor_id(value: str) -> str:
-    if not _ID.match(value):
-        raise ValueError(
-            f"executor id {value!r} must be 1-64 letters, digits, '_', '.', '-' "
-            "(it is a key chunk of PREFIX/alive/executor/<id>)"
-        )
-    return value
+from baton.schemas.keys import KeyChunk
 
 
 class ExecutorSettings(BaseModel):
@@ -28,7 +18,7 @@ class ExecutorSettings(BaseModel):
 
     scene: str = "vito"
     """Scene to simulate (``baton/scenes/<scene>/scene.xml``), the one the planner plans for."""
-    executor_id: Annotated[str, AfterValidator(_executor_id)] | None = None
+    executor_id: KeyChunk | None = None
     """Id in ``PREFIX/alive/executor/<id>``; unset: the Zenoh session id."""
     realtime: bool = False
     """Pace the simulation to the wall clock (default: as fast as it runs)."""

@@ -19,7 +19,7 @@ import pydantic
 import yaml
 
 from baton.schemas.database import Database
-from baton.schemas.errors import SceneError
+from baton.schemas.errors import SceneError, SceneMismatch
 from baton.schemas.scene import HandBinding, SceneBinding, SurfaceBinding
 
 logger = logging.getLogger(__name__)
@@ -97,7 +97,7 @@ class Scene:
                     f"bound: {', '.join(sorted(self.binding.objects))}"
                 )
         if problems:
-            raise SceneError(
+            raise SceneMismatch(
                 f"scene {self.name!r} does not fit database {db.name!r}: " + "; ".join(problems)
             )
 

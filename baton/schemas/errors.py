@@ -8,7 +8,10 @@ alternatives.
 
 from __future__ import annotations
 
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, ClassVar, Literal, get_args
+
+if TYPE_CHECKING:
+    from baton.schemas.cartesian import FilteredArc
 
 ErrorCode = Literal[
     "invalid_request",
@@ -18,6 +21,7 @@ ErrorCode = Literal[
     "no_matching_grasp",
     "no_plan",
     "geometric_failure",
+    "scene_mismatch",
     "timeout",
     "unavailable",
     "internal",
@@ -35,10 +39,27 @@ REQUEST_ERROR_CODES: frozenset[str] = frozenset(
 """Codes caused by the request itself (``baton plan`` exits 2 for these, 1 otherwise)."""
 
 
-class BatonError(Exception):
-    """Root of all Baton errors."""
+_BY_CODE: dict[str, type[BatonError]] = {}
 
-    code: ErrorCode = "internal"
+
+class BatonError(Exception):
+    """Root of all Baton errors.
+
+    A subclass declared with ``wire=True`` is THE class of its ``code``: a client turns a
+    wire error with that code back into it (:func:`error_class`). Exactly one class per code.
+    """
+
+    code: ClassVar[ErrorCode] = "internal"
+
+    def __init_subclass__(cls, *, wire: bool = False, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if wire:
+            if cls.code in _BY_CODE:
+                raise TypeError(
+                    f"{cls.__name__} and {_BY_CODE[cls.code].__name__} both claim wire code "
+                    f"{cls.code!r}"
+                )
+            _BY_CODE[cls.code] = cls
 
     def __init__(self, message: str, *, details: dict[str, Any] | None = None) -> None:
         super().__init__(message)
@@ -49,55 +70,76 @@ class BatonError(Exception):
 class DatabaseError(BatonError):
     """A grasp database that cannot be read, validated or written."""
 
-    code: ErrorCode = "invalid_request"
+    code: ClassVar[ErrorCode] = "invalid_request"
 
 
 class SceneError(BatonError):
     """A scene (MJCF or binding) that does not load or does not match the database."""
 
-    code: ErrorCode = "internal"
+    code: ClassVar[ErrorCode] = "internal"
 
 
-class InvalidRequest(BatonError):
-    code: ErrorCode = "invalid_request"
+class SceneMismatch(SceneError, wire=True):
+    """The scene and the database do not fit: an end-effector, object or surface of the
+    database (or of a request) that the scene binding does not bind."""
+
+    code: ClassVar[ErrorCode] = "scene_mismatch"
 
 
-class UnknownObject(BatonError):
-    code: ErrorCode = "unknown_object"
+class InvalidRequest(BatonError, wire=True):
+    code: ClassVar[ErrorCode] = "invalid_request"
 
 
-class UnknownState(BatonError):
-    code: ErrorCode = "unknown_state"
+class UnknownChoice(InvalidRequest, ValueError):
+    """A name that is not one of a registry's (a motion planner, ...); the message lists the
+    known names. A ValueError too, so pydantic validators report it as a validation error."""
 
 
-class PoseOutsideWorkspaces(BatonError):
-    code: ErrorCode = "pose_outside_workspaces"
+class UnknownObject(BatonError, wire=True):
+    code: ClassVar[ErrorCode] = "unknown_object"
 
 
-class NoMatchingGrasp(BatonError):
-    code: ErrorCode = "no_matching_grasp"
+class UnknownState(BatonError, wire=True):
+    code: ClassVar[ErrorCode] = "unknown_state"
 
 
-class NoPlan(BatonError):
-    code: ErrorCode = "no_plan"
+class PoseOutsideWorkspaces(BatonError, wire=True):
+    code: ClassVar[ErrorCode] = "pose_outside_workspaces"
 
 
-class GeometricFailure(BatonError):
-    code: ErrorCode = "geometric_failure"
+class NoMatchingGrasp(BatonError, wire=True):
+    code: ClassVar[ErrorCode] = "no_matching_grasp"
+
+
+class NoPlan(BatonError, wire=True):
+    code: ClassVar[ErrorCode] = "no_plan"
+
+
+class GeometricFailure(BatonError, wire=True):
+    code: ClassVar[ErrorCode] = "geometric_failure"
 
 
 class IKFailure(GeometricFailure):
     """Inverse kinematics found no accurate, collision-free solution."""
 
 
-class PlanningTimeout(BatonError):
-    code: ErrorCode = "timeout"
+class ArcInfeasible(GeometricFailure):
+    """One arc of a semantic plan has no feasible geometric realisation (``arc`` names it
+    and the reason); the planner facade filters the arc and searches again."""
+
+    def __init__(self, arc: FilteredArc, *, details: dict[str, Any] | None = None) -> None:
+        super().__init__(arc.detail, details=details)
+        self.arc = arc
 
 
-class Unavailable(BatonError):
+class PlanningTimeout(BatonError, wire=True):
+    code: ClassVar[ErrorCode] = "timeout"
+
+
+class Unavailable(BatonError, wire=True):
     """No planner answered (service not running, wrong prefix or endpoint)."""
 
-    code: ErrorCode = "unavailable"
+    code: ClassVar[ErrorCode] = "unavailable"
 
 
 MotionFailureReason = Literal["collision", "no_path", "timeout"]
@@ -152,11 +194,24 @@ class PhysicsError(BatonError):
     """The simulation became unstable: a MuJoCo warning (bad qacc, contact buffer full, ...)
     or a non-finite state. Raised at the step boundary, as dm_control does."""
 
-    code: ErrorCode = "internal"
+    code: ClassVar[ErrorCode] = "internal"
 
 
 class ExecutionRejected(BatonError):
     """A plan the executor will not run: malformed for the scene, or its start does not
     match the robot's and the object's current state, or the executor is busy."""
 
-    code: ErrorCode = "invalid_request"
+    code: ClassVar[ErrorCode] = "invalid_request"
+
+
+_BY_CODE["internal"] = BatonError
+
+
+def error_class(code: str) -> type[BatonError]:
+    """The error class of a wire code (:class:`BatonError`, i.e. ``internal``, if unknown)."""
+    return _BY_CODE.get(code, BatonError)
+
+
+def wire_codes() -> tuple[str, ...]:
+    """Every code of :data:`ErrorCode`."""
+    return get_args(ErrorCode)

@@ -8,10 +8,45 @@ replica (load balancing and fail-over, see ``baton/client.py``).
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
-from typing import Literal
+from typing import Annotated, Literal
+
+from pydantic import AfterValidator
 
 Service = Literal["plan", "info", "graph"]
+
+_CHUNK = re.compile(r"[A-Za-z0-9_.\-]+")
+MAX_CHUNK = 64
+"""Characters of an id used as one key chunk (a planner, executor or viewer id)."""
+
+
+def key_chunk(value: str) -> str:
+    """``value`` if it is one Zenoh key chunk Baton accepts as an id: 1-64 letters, digits,
+    '_', '.', '-' (no '/', no wildcard '*' or '$', no '**'); else ValueError."""
+    if len(value) > MAX_CHUNK or not _CHUNK.fullmatch(value):
+        raise ValueError(
+            f"id {value!r} must be 1-{MAX_CHUNK} letters, digits, '_', '.', '-' "
+            "(it is one key chunk, e.g. of PREFIX/alive/planner/<id>; no '/' or wildcards)"
+        )
+    return value
+
+
+def key_prefix(value: str) -> str:
+    """``value`` if it is a key prefix: '/'-separated chunks of letters, digits, '_', '.',
+    '-' (no wildcards, no empty chunk); else ValueError."""
+    if not value or any(not _CHUNK.fullmatch(c) for c in value.split("/")):
+        raise ValueError(
+            f"prefix {value!r} must be one or more '/'-separated chunks of letters, digits, "
+            "'_', '.', '-' (no wildcards, no leading or trailing '/'), e.g. 'baton' or 'cell1/baton'"
+        )
+    return value
+
+
+KeyChunk = Annotated[str, AfterValidator(key_chunk)]
+"""An id that is one key chunk (validated in pydantic models)."""
+Prefix = Annotated[str, AfterValidator(key_prefix)]
+"""A key prefix of one robot cell (validated in pydantic models)."""
 
 
 @dataclass(frozen=True)

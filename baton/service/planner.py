@@ -1,9 +1,17 @@
 """The ``Planner`` facade: request model in, reply model out.
 
 It composes the stages of the method (database -> semantic graph -> search -> actions, and
-the geometric layer for cartesian plans). The CLI and the Zenoh node only translate to and
-from calls of this class. A bad request never raises: every :class:`BatonError` becomes an
-error reply with its wire code, anything else an ``internal`` error (logged).
+the geometric layer for cartesian plans) and owns every decision about a request: its
+deadline, where its start comes from, and geometric backtracking (a cartesian stage converts
+ONE semantic plan or raises :class:`~baton.schemas.errors.ArcInfeasible`; the facade filters
+that arc and searches again). The CLI and the Zenoh node only translate to and from calls of
+this class. A bad request never raises: :meth:`Planner.plan` is the one place where errors
+become replies (``baton.schemas.codec``), a BatonError with its wire code, anything else an
+``internal`` error (logged, its text never sent).
+
+The geometric stage is injected (``cartesian=``) by a composition root
+(``baton.service.factory``, used by ``baton serve`` and ``baton plan``); this module imports
+nothing of ``baton.service.geometric``.
 """
 
 from __future__ import annotations
@@ -11,17 +19,26 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
 
+from baton.schemas import codec
+from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose, State
 from baton.schemas.database import Database
-from baton.schemas.errors import BatonError, GeometricFailure, InvalidRequest, PlanningTimeout
+from baton.schemas.errors import (
+    ArcInfeasible,
+    BatonError,
+    GeometricFailure,
+    InvalidRequest,
+    NoPlan,
+    PlanningTimeout,
+)
 from baton.schemas.graph import GraphInfo
 from baton.schemas.wire import (
     Endpoint,
-    ErrorInfo,
     ObjectInfo,
     Plan,
     PlanReply,
@@ -46,23 +63,52 @@ class SemanticResult:
     nodes: tuple[int, ...]
 
 
+@dataclass(frozen=True)
+class Timeouts:
+    """How a request's deadline is set: its ``timeout_s``, else ``default_s`` (None: no
+    deadline), never more than ``max_s``; counted from when the request was received."""
+
+    default_s: float | None = None
+    max_s: float | None = None
+
+    def deadline(self, request: PlanRequest, received: float) -> tuple[float | None, float | None]:
+        """(the timeout in seconds, the ``time.monotonic()`` deadline), or (None, None)."""
+        timeout = request.timeout_s if request.timeout_s is not None else self.default_s
+        if timeout is None:
+            return None, None
+        if self.max_s is not None:
+            timeout = min(timeout, self.max_s)
+        return timeout, received + timeout
+
+
+DEFAULT_MAX_ROUNDS = 10
+"""Semantic plans tried for one cartesian request before giving up."""
+
+
 class CartesianStage(Protocol):
-    """The geometric layer as the facade sees it (baton/service/geometric implements it)."""
+    """The geometric layer as the facade sees it (``baton.service.geometric`` implements it)."""
 
     scene_name: str
 
-    def plan(
+    def remembered_failures(self) -> Sequence[FilteredArc]:
+        """Arcs earlier requests found infeasible wherever the object started."""
+        ...
+
+    def convert(
         self,
-        planner: Planner,
         request: PlanRequest,
-        semantic: SemanticResult,
+        plan: Plan,
         *,
         start_pose: Pose | None,
         target_pose: Pose | None,
         deadline: float | None,
         cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None = None,
-    ) -> Plan: ...
+        initial_joints: dict[str, float] | None,
+    ) -> CartesianPlan:
+        """The cartesian plan of ONE semantic plan; raises ArcInfeasible naming the arc that
+        has no feasible realisation (reason ``timeout`` when the deadline or ``cancel``
+        stopped it), other BatonErrors for bad input."""
+        ...
 
 
 class Planner:
@@ -76,27 +122,39 @@ class Planner:
         path: Path | None = None,
         cartesian: CartesianStage | None = None,
         tolerances: Tolerances = Tolerances(),
+        max_rounds: int = DEFAULT_MAX_ROUNDS,
     ) -> None:
+        if max_rounds < 1:
+            raise ValueError(f"max_rounds must be >= 1, got {max_rounds}")
         self.database = database
         self.database_version = version
         self.database_path = path
         self.cartesian = cartesian
         self.tolerances = tolerances
+        self.max_rounds = max_rounds
         self._graphs: dict[str, SemanticGraph] = {}
         self._lock = threading.Lock()
 
     @classmethod
-    def from_path(cls, db_path: Path | str, *, scene: str | None = None) -> Planner:
-        """Load a ``.db`` (or ``.yaml``, compiled in memory) and optionally a scene."""
+    def from_path(
+        cls,
+        db_path: Path | str,
+        *,
+        cartesian: CartesianStage | None = None,
+        max_rounds: int = DEFAULT_MAX_ROUNDS,
+    ) -> Planner:
+        """Load a ``.db`` (or ``.yaml``, compiled in memory); ``cartesian``: the geometric
+        stage (``baton.service.factory.build_planner`` builds one for a scene)."""
         from baton.service.database import load_database
 
         loaded = load_database(Path(db_path))
-        cartesian = None
-        if scene is not None:
-            from baton.service.geometric.stage import build_cartesian_stage
-
-            cartesian = build_cartesian_stage(loaded.db, scene)
-        return cls(loaded.db, version=loaded.version, path=loaded.path, cartesian=cartesian)
+        return cls(
+            loaded.db,
+            version=loaded.version,
+            path=loaded.path,
+            cartesian=cartesian,
+            max_rounds=max_rounds,
+        )
 
     # ------------------------------------------------------------------ graphs
     def graph_of(self, object_id: str) -> SemanticGraph:
@@ -154,22 +212,36 @@ class Planner:
         self,
         request: PlanRequest,
         *,
+        received: float | None = None,
+        timeouts: Timeouts = Timeouts(),
         observed_object_pose: Pose | None = None,
         observed_joints: dict[str, float] | None = None,
-        deadline: float | None = None,
         cancel: threading.Event | None = None,
     ) -> PlanReply:
         """Plan for ``request``; never raises for a bad request.
 
-        ``observed_object_pose`` / ``observed_joints``: what the executor last published, used
-        when the request omits ``start`` / ``start_joints``.
+        ``received``: the ``time.monotonic()`` the request arrived (default: now); its
+        deadline is set from it by ``timeouts``, and a request already past it (it waited in
+        a queue) is answered ``timeout`` without planning. ``observed_object_pose`` /
+        ``observed_joints``: what the executor last published, used when the request omits
+        ``start`` / ``start_joints``.
         """
         t0 = time.perf_counter()
         timing: dict[str, float] = {}
         try:
-            if request.timeout_s is not None:
-                own = time.monotonic() + request.timeout_s
-                deadline = own if deadline is None else min(deadline, own)
+            now = time.monotonic()
+            arrived = now if received is None else received
+            timeout, deadline = timeouts.deadline(request, arrived)
+            if deadline is not None and now >= deadline:
+                raise PlanningTimeout(
+                    f"request waited {(now - arrived) * 1e3:.0f} ms for a worker, "
+                    f"past its deadline of {timeout:g} s"
+                )
+            if request.execute and request.level != "cartesian":
+                raise InvalidRequest(
+                    "execute: true needs level: 'cartesian' (a semantic plan has no motions "
+                    "to execute)"
+                )
             result = self.plan_semantic(request, observed_object_pose=observed_object_pose)
             timing["semantic"] = (time.perf_counter() - t0) * 1e3
             plan = result.plan
@@ -188,17 +260,11 @@ class Planner:
                 timing_ms=timing,
                 planner_id=None,
             )
-        except BatonError as exc:
+        except Exception as exc:  # the one place a failure becomes a reply
+            if not isinstance(exc, BatonError):  # a bug: report it, keep serving
+                log.exception("internal error planning request %s", request.request_id)
             timing["total"] = (time.perf_counter() - t0) * 1e3
-            return error_reply(request.request_id, exc.code, exc.message, timing)
-        except Exception as exc:  # a bug: report it, keep serving
-            log.exception("internal error planning request %s", request.request_id)
-            return error_reply(
-                request.request_id,
-                "internal",
-                f"internal error: {type(exc).__name__}: {exc}",
-                timing,
-            )
+            return codec.reply_for_exception(exc, request_id=request.request_id, timing_ms=timing)
 
     def plan_semantic(
         self,
@@ -213,8 +279,9 @@ class Planner:
         if start is None:
             if observed_object_pose is None:
                 raise InvalidRequest(
-                    "request has no 'start' and no observed object pose is available "
-                    "(no executor has published one); give 'start' as a state or a pose"
+                    f"the request gives no 'start' and no pose of object {request.object!r} "
+                    "has been observed (no executor has published one); give start.state or "
+                    "start.pose, or run an executor that publishes the object's pose"
                 )
             start = Endpoint(pose=observed_object_pose)
         source = graph.index_of(self._state_of(request.object, start))
@@ -235,9 +302,11 @@ class Planner:
     def _state_of(self, object_id: str, endpoint: Endpoint) -> State:
         if endpoint.state is not None:
             return endpoint.state
-        assert endpoint.pose is not None
+        if endpoint.pose is None:  # the Endpoint model forbids it; a constructed one may not
+            raise InvalidRequest("an endpoint needs a 'state' or a 'pose'")
         return localize(self.database, object_id, endpoint.pose, self.tolerances)
 
+    # ------------------------------------------------------------------ backtracking
     def _plan_cartesian(
         self,
         request: PlanRequest,
@@ -248,7 +317,10 @@ class Planner:
         deadline: float | None,
         cancel: threading.Event | None,
     ) -> Plan:
-        if self.cartesian is None:
+        """Convert semantic plans until one converts: each infeasible arc is filtered out of
+        the graph and the search runs again (paper Sec. IV-E), at most ``max_rounds`` times."""
+        stage = self.cartesian
+        if stage is None:
             raise GeometricFailure(
                 "cartesian planning needs a scene: this planner was started without one "
                 "(give --scene, e.g. --scene vito)"
@@ -256,24 +328,72 @@ class Planner:
         if deadline is not None and time.monotonic() > deadline:
             raise PlanningTimeout("deadline passed before cartesian planning started")
         start_pose = request.start.pose if request.start is not None else observed
-        return self.cartesian.plan(
-            self,
-            request,
-            semantic,
-            start_pose=start_pose,
-            target_pose=request.target.pose,
-            deadline=deadline,
-            cancel=cancel,
-            initial_joints=joints,
+        graph = semantic.graph
+        filtered: list[FilteredArc] = []
+        excluded: set[tuple[int, int]] = set()
+        on_path = set(zip(semantic.nodes, semantic.nodes[1:], strict=False))
+        for known in stage.remembered_failures():
+            pair = (graph.index_of(known.source), graph.index_of(known.target))
+            if pair in on_path:
+                excluded.add(pair)
+                filtered.append(known.model_copy(update={"detail": known.detail + " (remembered)"}))
+        result = semantic
+        if excluded:
+            result = self._replan(request, start_pose, excluded, filtered)
+        for _ in range(self.max_rounds):
+            try:
+                cartesian = stage.convert(
+                    request,
+                    result.plan,
+                    start_pose=start_pose,
+                    target_pose=request.target.pose,
+                    deadline=deadline,
+                    cancel=cancel,
+                    initial_joints=joints,
+                )
+            except ArcInfeasible as exc:
+                arc = exc.arc
+                log.info(
+                    "filtered arc %s -> %s: %s (%s)", arc.source, arc.target, arc.reason, arc.detail
+                )
+                if arc.reason == "timeout":
+                    raise PlanningTimeout(
+                        f"cartesian planning ran out of time at {arc.source} -> {arc.target}: "
+                        f"{arc.detail}" + _listing(filtered)
+                    ) from exc
+                filtered.append(arc)
+                excluded.add((graph.index_of(arc.source), graph.index_of(arc.target)))
+                result = self._replan(request, start_pose, excluded, filtered)
+                continue
+            return result.plan.model_copy(
+                update={"cartesian": cartesian, "filtered_arcs": filtered}
+            )
+        raise GeometricFailure(
+            f"no semantic plan converted to a cartesian one in {self.max_rounds} rounds"
+            + _listing(filtered)
         )
 
+    def _replan(
+        self,
+        request: PlanRequest,
+        start_pose: Pose | None,
+        excluded: set[tuple[int, int]],
+        filtered: list[FilteredArc],
+    ) -> SemanticResult:
+        try:
+            return self.plan_semantic(
+                request, observed_object_pose=start_pose, excluded=frozenset(excluded)
+            )
+        except NoPlan as exc:
+            raise NoPlan(
+                "no geometrically feasible plan: every semantic plan uses an infeasible arc"
+                + _listing(filtered)
+            ) from exc
 
-def error_reply(
-    request_id: str | None, code: str, message: str, timing: dict[str, float] | None = None
-) -> PlanReply:
-    return PlanReply(
-        ok=False,
-        request_id=request_id,
-        error=ErrorInfo.model_validate({"code": code, "message": message}),
-        timing_ms=timing or {},
+
+def _listing(filtered: list[FilteredArc]) -> str:
+    if not filtered:
+        return ""
+    return "; filtered arcs: " + ", ".join(
+        f"{a.source} -> {a.target} ({a.reason})" for a in filtered
     )

@@ -24,6 +24,7 @@ from typing import Literal
 import zenoh
 from pydantic import BaseModel, ValidationError
 
+from baton.schemas import codec
 from baton.schemas.errors import SceneError
 from baton.schemas.execution import ExecutionEvent, ExecutionState
 from baton.schemas.graph import GraphInfo, GraphQuery
@@ -35,7 +36,6 @@ from baton.viewer.recorder import Recorder
 
 log = logging.getLogger(__name__)
 
-JSON = zenoh.Encoding.APPLICATION_JSON
 
 MALFORMED_NOTE_INTERVAL_S = 1.0
 """At most one note in the recording per key and interval about malformed messages."""
@@ -233,7 +233,7 @@ class ViewerNode:
             )
 
     def _on_status_query(self, query: zenoh.Query) -> None:
-        query.reply(query.key_expr, self.status().model_dump_json(), encoding=JSON)
+        query.reply(query.key_expr, self.status().model_dump_json(), encoding=codec.JSON_ENCODING)
 
     def _on_alive_sample(self, sample: zenoh.Sample) -> None:
         key = str(sample.key_expr)
@@ -307,11 +307,7 @@ class ViewerNode:
 
     def _malformed(self, item: Inbound, exc: ValidationError) -> None:
         self.stats.malformed += 1
-        detail = "; ".join(
-            f"{'.'.join(str(p) for p in e['loc']) or 'payload'}: {e['msg']}"
-            for e in exc.errors()[:3]
-        )
-        text = f"skipped a malformed message on {item.key}: {detail}"
+        text = f"skipped a malformed message on {item.key}: {codec.describe(exc)}"
         log.warning(text)
         now = time.monotonic()
         if now - self._last_malformed_note.get(item.key, -1e9) >= MALFORMED_NOTE_INTERVAL_S:

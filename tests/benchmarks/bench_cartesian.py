@@ -22,6 +22,7 @@ import numpy as np
 from baton.demo.experiments import default_database, paper_experiments, random_pair
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.factory import build_planner
 from baton.service.geometric import ompl_motion, scene_robot
 from baton.service.planner import Planner
 
@@ -105,7 +106,7 @@ def main() -> None:
     args = parser.parse_args()
     _instrument()
     t0 = time.perf_counter()
-    planner = Planner.from_path(default_database(), scene="vito")
+    planner = build_planner(default_database(), "vito")
     print(f"planner with the vito scene loaded in {time.perf_counter() - t0:.2f} s")
     for exp in paper_experiments():
         cold = [

@@ -10,10 +10,11 @@ from pathlib import Path
 
 import numpy as np
 
+from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose
 from baton.schemas.errors import GeometricFailure
 from baton.schemas.wire import Plan, PlanRequest
-from baton.service.planner import Planner, SemanticResult
+from baton.service.planner import Planner
 from tests.executor import gantry
 
 
@@ -23,20 +24,22 @@ class GantryStage:
     def __init__(self) -> None:
         self.requests: list[PlanRequest] = []
 
-    def plan(
+    def remembered_failures(self) -> list[FilteredArc]:
+        return []
+
+    def convert(
         self,
-        planner: Planner,
         request: PlanRequest,
-        semantic: SemanticResult,
+        plan: Plan,
         *,
         start_pose: Pose | None,
         target_pose: Pose | None,
-        initial_joints: dict[str, float] | None = None,
         deadline: float | None,
         cancel: threading.Event | None,
-    ) -> Plan:
+        initial_joints: dict[str, float] | None,
+    ) -> CartesianPlan:
         self.requests.append(request)
-        kinds = [a.kind for a in semantic.plan.actions]
+        kinds = [a.kind for a in plan.actions]
         if kinds != ["pick", "move", "handoff", "move", "place"] or not (
             start_pose and target_pose
         ):
@@ -46,7 +49,7 @@ class GantryStage:
         made = gantry.handoff_plan(
             start=np.array(start_pose.position), target=np.array(target_pose.position)
         )
-        return semantic.plan.model_copy(update={"cartesian": made.cartesian})
+        return made.cartesian
 
 
 def gantry_factory(stage: GantryStage):

@@ -85,9 +85,9 @@ def build_request(args: argparse.Namespace) -> dict[str, object]:
 def run(args: argparse.Namespace) -> int:
     from pydantic import ValidationError
 
+    from baton.schemas.codec import error_reply, reply_for_exception
     from baton.schemas.errors import BatonError
     from baton.schemas.wire import PlanRequest
-    from baton.service.planner import error_reply
 
     raw = build_request(args)
     try:
@@ -95,7 +95,9 @@ def run(args: argparse.Namespace) -> int:
     except ValidationError as exc:
         first = exc.errors()[0]
         where = ".".join(str(p) for p in first["loc"])
-        reply = error_reply(args.request_id, "invalid_request", f"{where}: {first['msg']}")
+        reply = error_reply(
+            "invalid_request", f"{where}: {first['msg']}", request_id=args.request_id
+        )
         return _emit(reply, args.json)
     try:
         if args.db is not None:
@@ -103,15 +105,14 @@ def run(args: argparse.Namespace) -> int:
         else:
             reply = _plan_remote(args, request)
     except BatonError as exc:
-        reply = error_reply(request.request_id, exc.code, exc.message)
+        reply = reply_for_exception(exc, request_id=request.request_id)
     return _emit(reply, args.json)
 
 
 def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
-    from baton.service.planner import Planner
+    from baton.service.factory import build_planner
 
-    planner = Planner.from_path(args.db, scene=args.scene)
-    return planner.plan(request)
+    return build_planner(args.db, args.scene).plan(request)
 
 
 def _plan_remote(args: argparse.Namespace, request: PlanRequest) -> PlanReply:

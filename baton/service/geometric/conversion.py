@@ -31,8 +31,9 @@ from baton.schemas.cartesian import CartesianPlan, FailureReason
 from baton.schemas.common import State
 from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import GeometricFailure
+from baton.schemas.wire import Action
 from baton.service.geometric import candidates as cand
-from baton.service.geometric.robot import Held, RobotModel
+from baton.service.geometric.robot import Held
 from baton.service.geometric.steps import (
     Attempt,
     ConversionSettings,
@@ -72,44 +73,33 @@ class PoseMemory:
             self.poses[key] = pose
 
 
-class Converter(StepBuilder):
-    """Converts one semantic plan; single use (it carries the state of the robot)."""
+class Converter:
+    """Converts one semantic plan with the steps its :class:`StepBuilder` makes; single use
+    (the builder carries the state of the robot)."""
 
     def __init__(
         self,
-        robot: RobotModel,
         db: Database,
+        build: StepBuilder,
         *,
-        seed: int,
-        settings: ConversionSettings,
         memory: PoseMemory,
-        deadline: float | None,
-        cancel: threading.Event | None,
         initial_joints: dict[str, float],
-        object_id: str,
     ) -> None:
-        super().__init__(
-            robot,
-            seed=seed,
-            settings=settings,
-            deadline=deadline,
-            cancel=cancel,
-            object_id=object_id,
-        )
         self.db = db
+        self.build = build
+        self.robot = build.robot
+        self.s = build.s
         self.memory = memory
         self.initial = dict(initial_joints)
         self.grasps = {g.id: g for g in db.grasps}
         self.workspaces = {w.id: w for w in db.workspaces}
         self.movable = {e.id: e.movable for e in db.end_effectors}
-        self.shape = next((o.shape for o in db.objects if o.id == object_id), None)
+        self.shape = next((o.shape for o in db.objects if o.id == build.object_id), None)
 
     # ------------------------------------------------------------------ entry
     def convert(
-        self, states: Sequence[State], actions: Sequence[object], T_start: Matrix, T_target: Matrix
+        self, states: Sequence[State], actions: Sequence[Action], T_start: Matrix, T_target: Matrix
     ) -> CartesianPlan:
-        from baton.schemas.wire import Action
-
         first = states[0]
         world = World(dict(self.initial), T_start, first.end_effector, None)
         if self.movable[first.end_effector]:
@@ -120,7 +110,6 @@ class Converter(StepBuilder):
         state_at = 0
         pending_move: int | None = None
         for k, action in enumerate(actions):
-            assert isinstance(action, Action)
             end_index = state_at + (len(action.via) - 1 if action.kind == "move" else 1)
             last = k == len(actions) - 1
             if action.kind == "move":
@@ -143,10 +132,10 @@ class Converter(StepBuilder):
         filled = [p if p is not None else world.T_world_object for p in poses]
         return CartesianPlan(
             scene=self.robot.scene_name,
-            seed=self.seed,
+            seed=self.build.seed,
             object_poses=[to_pose(p) for p in filled],
             initial_joints=self.initial,
-            steps=self.steps,
+            steps=self.build.steps,
         )
 
     # ------------------------------------------------------------------ grasps
@@ -183,18 +172,18 @@ class Converter(StepBuilder):
         reasons: list[FailureReason] = []
         motions = 0
         for P in self._symmetric_variants(world.T_world_object):
-            self._check_time(arc)
-            chain = self._ik_chain(hand, [P @ a for a in approach], world.q)
+            self.build.check_time(arc)
+            chain = self.build.ik_chain(hand, [P @ a for a in approach], world.q)
             if chain is None:
                 reasons.append("ik")
                 continue
-            free = self._placement(T_world_object=P, on_surface=True)
-            if not self._config_valid(world.q, hand, chain[0], free):
+            free = self.build.placement(T_world_object=P, on_surface=True)
+            if not self.build.config_valid(world.q, hand, chain[0], free):
                 reasons.append("collision")
                 continue
             motions += 1
-            with Attempt(self, world, reasons) as attempt:
-                self._motion_step(
+            with Attempt(self.build, world, reasons) as attempt:
+                self.build.motion_step(
                     "move",
                     k,
                     [hand],
@@ -202,22 +191,24 @@ class Converter(StepBuilder):
                     {hand: chain[0]},
                     free,
                     arc=arc,
-                    budget=self._attempt_budget(motions),
+                    budget=self.build.attempt_budget(motions),
                 )
-                touch = self._placement(
+                touch = self.build.placement(
                     T_world_object=P, touching=frozenset({hand}), on_surface=True
                 )
-                self._straight_step("approach", k, hand, world, chain, touch, arc=arc)
-                self._hold_step("close", k, hand, world, self._closure(g))
+                self.build.straight_step("approach", k, hand, world, chain, touch, arc=arc)
+                self.build.hold_step("close", k, hand, world, self._closure(g))
                 site = self.robot.site_pose(hand, world.q)
                 T_so = inverse(site) @ P
-                lift = self._ik_chain(hand, [translated(site, (0, 0, self.s.lift_height))], world.q)
+                lift = self.build.ik_chain(
+                    hand, [translated(site, (0, 0, self.s.lift_height))], world.q
+                )
                 if lift is None:
                     raise StepInfeasible(f"no IK lifting {g.id} with {hand}", arc=arc, reason="ik")
-                held = self._placement(
+                held = self.build.placement(
                     held=Held(hand, T_so), touching=frozenset({hand}), on_surface=True
                 )
-                self._straight_step("lift", k, hand, world, lift, held, arc=arc)
+                self.build.straight_step("lift", k, hand, world, lift, held, arc=arc)
             if attempt.failed:
                 if motions >= self.s.motion_tries:
                     break
@@ -251,8 +242,12 @@ class Converter(StepBuilder):
         hand, g_hand, g_table = start.end_effector, self.grasps[start.grasp], self.grasps[end.grasp]
         arc = (start, end)
         ws = self._workspace(end.workspace)
-        assert world.T_site_object is not None and g_table.object_in_end_effector is not None
-        T_so = world.T_site_object
+        T_so = _held(world, arc=arc)
+        if g_table.object_in_end_effector is None:
+            raise GeometricFailure(
+                f"grasp {g_table.id!r} has no object_in_end_effector: the object cannot be "
+                "placed on its surface"
+            )
         T_os = inverse(T_so)
         key = ("place", g_hand.id, g_table.id, ws.id)
         if final is not None:
@@ -260,32 +255,32 @@ class Converter(StepBuilder):
         else:
             remembered = self.memory.get(key)
             poses = ([remembered] if remembered is not None else []) + cand.surface_poses(
-                ws, g_table.object_in_end_effector, self.rng, self.s.candidates
+                ws, g_table.object_in_end_effector, self.build.rng, self.s.candidates
             )
         approach = self._approach(g_hand)
-        held = self._placement(held=Held(hand, world.T_site_object))
+        held = self.build.placement(held=Held(hand, T_so))
         reasons: list[FailureReason] = []
         motions = 0
         for P in poses[: self.s.surface_tries]:
-            self._check_time(arc)
+            self.build.check_time(arc)
             site = P @ T_os
-            chain = self._ik_chain(
+            chain = self.build.ik_chain(
                 hand, [translated(site, (0, 0, self.s.lift_height)), site], world.q
             )
             if chain is None:
                 reasons.append("ik")
                 continue
-            retreat = self._ik_chain(
+            retreat = self.build.ik_chain(
                 hand,
                 [P @ a for a in reversed(approach[:-1])],
-                dict(world.q) | self._named(hand, chain[1]),
+                dict(world.q) | self.build.named(hand, chain[1]),
             )
-            if not self._config_valid(world.q, hand, chain[0], held):
+            if not self.build.config_valid(world.q, hand, chain[0], held):
                 reasons.append("collision")
                 continue
             motions += 1
-            with Attempt(self, world, reasons) as attempt:
-                self._motion_step(
+            with Attempt(self.build, world, reasons) as attempt:
+                self.build.motion_step(
                     "carry",
                     move if move is not None else k,
                     [hand],
@@ -293,26 +288,26 @@ class Converter(StepBuilder):
                     {hand: chain[0]},
                     held,
                     arc=arc,
-                    budget=self._attempt_budget(motions),
+                    budget=self.build.attempt_budget(motions),
                 )
-                lowered = self._placement(
+                lowered = self.build.placement(
                     held=Held(hand, T_so),
                     touching=frozenset({hand}),
                     on_surface=True,
                 )
-                self._straight_step("lower", k, hand, world, chain[1:], lowered, arc=arc)
+                self.build.straight_step("lower", k, hand, world, chain[1:], lowered, arc=arc)
                 world.T_world_object = P
-                self._hold_step("open", k, hand, world, 0.0, holder=end.end_effector)
+                self.build.hold_step("open", k, hand, world, 0.0, holder=end.end_effector)
                 world.holder, world.T_site_object = end.end_effector, None
-                free = self._placement(
+                free = self.build.placement(
                     T_world_object=P, touching=frozenset({hand}), on_surface=True
                 )
-                self._retreat(k, hand, world, retreat, free, arc)
+                self.build.retreat(k, hand, world, retreat, free, arc)
             if attempt.failed:
                 if motions >= self.s.motion_tries:
                     break
                 continue
-            self._park(k, hand, world, self._placement(T_world_object=P, on_surface=True))
+            self.build.park(k, hand, world, self.build.placement(T_world_object=P, on_surface=True))
             if final is None:
                 self.memory.put(key, P)
             return
@@ -328,8 +323,7 @@ class Converter(StepBuilder):
         g_giver, g_receiver = self.grasps[start.grasp], self.grasps[end.grasp]
         arc = (start, end)
         ws = self._workspace(end.workspace)
-        assert world.T_site_object is not None
-        T_so_giver = world.T_site_object
+        T_so_giver = _held(world, arc=(start, end))
         approach_r = self._approach(g_receiver)
         approach_g = self._approach(g_giver)
         home = self.robot.home()
@@ -339,7 +333,7 @@ class Converter(StepBuilder):
         key = ("handoff", g_giver.id, g_receiver.id, ws.id)
         remembered = self.memory.get(key)
         seeds = cand.handoff_poses(
-            ws, inverse(T_so_giver), approach_r[-1], preferred, self.rng, self.s.candidates
+            ws, inverse(T_so_giver), approach_r[-1], preferred, self.build.rng, self.s.candidates
         )
         poses = ([remembered] if remembered is not None else []) + seeds
         reasons: list[FailureReason] = []
@@ -347,29 +341,29 @@ class Converter(StepBuilder):
         tried = 0
         queue = list(poses)
         while queue and tried < self.s.handoff_tries:
-            self._check_time(arc)
+            self.build.check_time(arc)
             P = queue.pop(0)
             tried += 1
-            q_g = self._ik_chain(giver, [P @ inverse(T_so_giver)], world.q)
+            q_g = self.build.ik_chain(giver, [P @ inverse(T_so_giver)], world.q)
             if q_g is None:
                 reasons.append("ik")
                 continue
-            q_mid = dict(world.q) | self._named(giver, q_g[0])
-            q_r = self._ik_chain(receiver, [P @ a for a in approach_r], q_mid)
+            q_mid = dict(world.q) | self.build.named(giver, q_g[0])
+            q_r = self.build.ik_chain(receiver, [P @ a for a in approach_r], q_mid)
             if q_r is None:
                 reasons.append("ik")
                 if tried <= 6:  # local search around the best-scored candidates
-                    queue[:0] = [cand.jitter(P, self.rng, 0.03, 0.25) for _ in range(2)]
+                    queue[:0] = [cand.jitter(P, self.build.rng, 0.03, 0.25) for _ in range(2)]
                 continue
-            held = self._placement(held=Held(giver, T_so_giver))
-            both = dict(q_mid) | self._named(receiver, q_r[0])
+            held = self.build.placement(held=Held(giver, T_so_giver))
+            both = dict(q_mid) | self.build.named(receiver, q_r[0])
             check = self.robot.validity(both, [], held)
             if not check(np.zeros(0)):
                 reasons.append("collision")
                 continue
             motions += 1
-            with Attempt(self, world, reasons) as attempt:
-                self._motion_step(
+            with Attempt(self.build, world, reasons) as attempt:
+                self.build.motion_step(
                     "move",
                     move if move is not None else k,
                     [giver, receiver],
@@ -377,27 +371,31 @@ class Converter(StepBuilder):
                     {giver: q_g[0], receiver: q_r[0]},
                     held,
                     arc=arc,
-                    budget=self._attempt_budget(motions),
+                    budget=self.build.attempt_budget(motions),
                 )
-                touch = self._placement(
+                touch = self.build.placement(
                     held=Held(giver, T_so_giver), touching=frozenset({receiver})
                 )
-                self._straight_step("approach", k, receiver, world, q_r, touch, arc=arc)
+                self.build.straight_step("approach", k, receiver, world, q_r, touch, arc=arc)
                 world.T_world_object = P
-                self._hold_step("close", k, receiver, world, self._closure(g_receiver))
+                self.build.hold_step("close", k, receiver, world, self._closure(g_receiver))
                 T_so_receiver = inverse(self.robot.site_pose(receiver, world.q)) @ P
-                self._hold_step("open", k, giver, world, 0.0, holder=receiver)
+                self.build.hold_step("open", k, giver, world, 0.0, holder=receiver)
                 world.holder, world.T_site_object = receiver, T_so_receiver
-                retreat = self._ik_chain(giver, [P @ a for a in reversed(approach_g[:-1])], world.q)
-                held_r = self._placement(
+                retreat = self.build.ik_chain(
+                    giver, [P @ a for a in reversed(approach_g[:-1])], world.q
+                )
+                held_r = self.build.placement(
                     held=Held(receiver, T_so_receiver), touching=frozenset({giver})
                 )
-                self._retreat(k, giver, world, retreat, held_r, arc)
+                self.build.retreat(k, giver, world, retreat, held_r, arc)
             if attempt.failed:
                 if motions >= self.s.motion_tries:
                     break
                 continue
-            self._park(k, giver, world, self._placement(held=Held(receiver, T_so_receiver)))
+            self.build.park(
+                k, giver, world, self.build.placement(held=Held(receiver, T_so_receiver))
+            )
             self.memory.put(key, P)
             return
         raise StepInfeasible(
@@ -412,15 +410,28 @@ class Converter(StepBuilder):
         """A plan ending in a hand: carry the object into the target workspace."""
         hand, arc = end.end_effector, (start, end)
         ws = self._workspace(end.workspace)
-        assert world.T_site_object is not None
-        cx, cy = cand.polygon_centroid(ws.polygon or [])
-        assert ws.z is not None
+        T_so = _held(world, arc=arc)
+        if ws.z is None or not ws.polygon:
+            raise GeometricFailure(
+                f"workspace {ws.id!r} has no polygon and z range to carry the object into"
+            )
+        cx, cy = cand.polygon_centroid(ws.polygon)
         target = world.T_world_object.copy()
         target[:3, 3] = (cx, cy, min(ws.z[0] + 0.25, ws.z[1]))
-        held = self._placement(held=Held(hand, world.T_site_object))
-        for P in [target] + [cand.jitter(target, self.rng, 0.04, 0.2) for _ in range(8)]:
-            chain = self._ik_chain(hand, [P @ inverse(world.T_site_object)], world.q)
-            if chain is not None and self._config_valid(world.q, hand, chain[0], held):
-                self._motion_step("carry", k, [hand], world, {hand: chain[0]}, held, arc=arc)
+        held = self.build.placement(held=Held(hand, T_so))
+        for P in [target] + [cand.jitter(target, self.build.rng, 0.04, 0.2) for _ in range(8)]:
+            chain = self.build.ik_chain(hand, [P @ inverse(T_so)], world.q)
+            if chain is not None and self.build.config_valid(world.q, hand, chain[0], held):
+                self.build.motion_step("carry", k, [hand], world, {hand: chain[0]}, held, arc=arc)
                 return
         raise StepInfeasible(f"{hand} cannot carry the object into {ws.id}", arc=arc, reason="ik")
+
+
+def _held(world: World, *, arc: tuple[State, State]) -> Matrix:
+    """The held object's pose in the holding hand's site frame; a plan that carries an
+    object no hand holds is not a plan of this database."""
+    if world.T_site_object is None:
+        raise GeometricFailure(
+            f"the plan carries the object at {arc[0]} -> {arc[1]} but no hand holds it"
+        )
+    return world.T_site_object

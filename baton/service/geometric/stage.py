@@ -1,36 +1,33 @@
-"""The geometric stage of the planner: cartesian plans with geometric backtracking.
+"""The geometric stage of the planner: ONE semantic plan in, its cartesian plan out.
 
-For a semantic plan the stage runs the semantic -> cartesian conversion; when a step cannot
-be made feasible, the arc that failed is filtered out of the graph and the semantic search
-runs again, until a plan converts or no plan is left. The reply lists every filtered arc
-with the reason. Poses that worked and arcs that failed independently of where the object
-started are remembered per database and scene, so repeated requests are fast.
+For a semantic plan the stage runs the semantic -> cartesian conversion. When a step cannot
+be made feasible it raises :class:`~baton.schemas.errors.ArcInfeasible` naming the arc and
+the reason; the planner facade (``baton/service/planner.py``) filters that arc and searches
+again, so backtracking lives in one place and this module does not know the facade. Poses
+that worked and arcs that failed independently of where the object started are remembered
+per database and scene, so repeated requests are fast.
 """
 
 from __future__ import annotations
 
 import logging
 import threading
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
-from baton.schemas.cartesian import FilteredArc
+from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose, State
 from baton.schemas.database import Database
-from baton.schemas.errors import GeometricFailure, InvalidRequest, NoPlan, PlanningTimeout
+from baton.schemas.errors import ArcInfeasible, GeometricFailure, InvalidRequest, SceneMismatch
 from baton.schemas.wire import Plan, PlanRequest
 from baton.service.geometric.candidates import on_surface, polygon_centroid
-from baton.service.geometric.conversion import (
-    ConversionSettings,
-    Converter,
-    PoseMemory,
-    StepInfeasible,
-)
+from baton.service.geometric.conversion import Converter, PoseMemory
+from baton.service.geometric.motion import MotionPlanner
+from baton.service.geometric.registry import motion_planner
 from baton.service.geometric.robot import RobotModel
+from baton.service.geometric.settings import GeometricSettings
+from baton.service.geometric.steps import ConversionSettings, StepBuilder, StepInfeasible
 from baton.service.geometric.transforms import Matrix, from_pose
-
-if TYPE_CHECKING:
-    from baton.service.planner import Planner, SemanticResult
 
 log = logging.getLogger(__name__)
 
@@ -64,87 +61,87 @@ class GeometricStage:
         self,
         robot: RobotModel,
         db: Database,
+        motion: MotionPlanner,
         *,
         settings: ConversionSettings | None = None,
-        max_rounds: int = 10,
+        bound_objects: Iterable[str] | None = None,
     ) -> None:
         self.robot = robot
         self.db = db
+        self.motion = motion
         self.settings = settings or ConversionSettings()
-        self.max_rounds = max_rounds
+        self.bound_objects = None if bound_objects is None else frozenset(bound_objects)
+        """Objects the scene binds (None: not known, not checked)."""
         self.cache = FeasibilityCache()
         self.scene_name = robot.scene_name
+        self._movable = {e.id for e in db.end_effectors if e.movable}
+        self._known = {e.id for e in db.end_effectors}
 
-    def plan(
+    def remembered_failures(self) -> Sequence[FilteredArc]:
+        return self.cache.known_failures()
+
+    def convert(
         self,
-        planner: Planner,
         request: PlanRequest,
-        semantic: SemanticResult,
+        plan: Plan,
         *,
         start_pose: Pose | None,
         target_pose: Pose | None,
         deadline: float | None,
         cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None = None,
-    ) -> Plan:
-        graph = semantic.graph
-        filtered: list[FilteredArc] = []
-        excluded: set[tuple[int, int]] = set()
-        for known in self.cache.known_failures():
-            pair = (graph.index_of(known.source), graph.index_of(known.target))
-            if pair in set(zip(semantic.nodes, semantic.nodes[1:], strict=False)):
-                excluded.add(pair)
-                filtered.append(known.model_copy(update={"detail": known.detail + " (remembered)"}))
-        result = semantic
-        if excluded:
-            result = self._replan(planner, request, start_pose, excluded, filtered)
-        seed = request.seed if request.seed is not None else DEFAULT_SEED
+        initial_joints: dict[str, float] | None,
+    ) -> CartesianPlan:
+        states, actions = plan.states, plan.actions
+        self._check_bound(request.object, states)
         joints = self._initial_joints(request, initial_joints)
-        for _ in range(self.max_rounds):
-            states, actions = result.plan.states, result.plan.actions
-            T_start = from_pose(start_pose) if start_pose else self._resting_pose(states[0])
-            T_target = from_pose(target_pose) if target_pose else self._resting_pose(states[-1])
-            converter = Converter(
-                self.robot,
-                self.db,
-                seed=seed,
-                settings=self.settings,
-                memory=self.cache.poses,
-                deadline=deadline,
-                cancel=cancel,
-                initial_joints=joints,
-                object_id=request.object,
-            )
-            try:
-                cartesian = converter.convert(states, actions, T_start, T_target)
-            except StepInfeasible as exc:
-                arc = FilteredArc(
-                    source=exc.arc[0], target=exc.arc[1], reason=exc.reason, detail=exc.message
-                )
-                log.info(
-                    "filtered arc %s -> %s: %s (%s)", arc.source, arc.target, arc.reason, arc.detail
-                )
-                if exc.reason == "timeout":
-                    raise PlanningTimeout(
-                        f"cartesian planning ran out of time at {arc.source} -> {arc.target}: "
-                        f"{exc.message}" + _listing(filtered)
-                    ) from exc
-                filtered.append(arc)
-                first_arc = exc.arc[0] == states[0]
-                self.cache.remember_failure(
-                    arc,
-                    start_independent=exc.exhaustive and not first_arc and exc.arc[1] != states[-1],
-                )
-                excluded.add((graph.index_of(exc.arc[0]), graph.index_of(exc.arc[1])))
-                result = self._replan(planner, request, start_pose, excluded, filtered)
-                continue
-            return result.plan.model_copy(
-                update={"cartesian": cartesian, "filtered_arcs": filtered}
-            )
-        raise GeometricFailure(
-            f"no semantic plan converted to a cartesian one in {self.max_rounds} rounds"
-            + _listing(filtered)
+        seed = request.seed if request.seed is not None else DEFAULT_SEED
+        T_start = from_pose(start_pose) if start_pose else self._resting_pose(states[0])
+        T_target = from_pose(target_pose) if target_pose else self._resting_pose(states[-1])
+        steps = StepBuilder(
+            self.robot,
+            self.motion,
+            seed=seed,
+            settings=self.settings,
+            deadline=deadline,
+            cancel=cancel,
+            object_id=request.object,
         )
+        converter = Converter(self.db, steps, memory=self.cache.poses, initial_joints=joints)
+        try:
+            return converter.convert(states, actions, T_start, T_target)
+        except StepInfeasible as exc:
+            arc = FilteredArc(
+                source=exc.arc[0], target=exc.arc[1], reason=exc.reason, detail=exc.message
+            )
+            self.cache.remember_failure(
+                arc,
+                start_independent=exc.exhaustive
+                and exc.arc[0] != states[0]
+                and exc.arc[1] != states[-1],
+            )
+            raise ArcInfeasible(arc) from exc
+
+    def _check_bound(self, object_id: str, states: Sequence[State]) -> None:
+        """A SceneMismatch if the plan needs a hand or an object the scene does not bind."""
+        if self.bound_objects is not None and object_id not in self.bound_objects:
+            raise SceneMismatch(
+                f"object {object_id!r} is not bound in scene {self.scene_name!r}; bound: "
+                f"{', '.join(sorted(self.bound_objects)) or 'none'}"
+            )
+        hands = set(self.robot.hands())
+        missing = sorted(
+            {
+                s.end_effector
+                for s in states
+                if s.end_effector not in hands
+                and (s.end_effector in self._movable or s.end_effector not in self._known)
+            }
+        )
+        if missing:
+            raise SceneMismatch(
+                f"end-effector(s) {', '.join(missing)} of the plan are not bound as hands in "
+                f"scene {self.scene_name!r}; hands: {', '.join(sorted(hands))}"
+            )
 
     def _initial_joints(
         self, request: PlanRequest, given: dict[str, float] | None
@@ -168,28 +165,15 @@ class GeometricStage:
                     )
         return home | {k: float(v) for k, v in (given or {}).items() if k in home}
 
-    def _replan(
-        self,
-        planner: Planner,
-        request: PlanRequest,
-        start_pose: Pose | None,
-        excluded: set[tuple[int, int]],
-        filtered: list[FilteredArc],
-    ) -> SemanticResult:
-        try:
-            return planner.plan_semantic(
-                request, observed_object_pose=start_pose, excluded=frozenset(excluded)
-            )
-        except NoPlan as exc:
-            raise NoPlan(
-                "no geometrically feasible plan: every semantic plan uses an infeasible arc"
-                + _listing(filtered)
-            ) from exc
-
     def _resting_pose(self, state: State) -> Matrix:
         """A concrete pose for a state given without one: the workspace centroid."""
-        ws = next(w for w in self.db.workspaces if w.id == state.workspace)
-        grasp = next(g for g in self.db.grasps if g.id == state.grasp)
+        ws = next((w for w in self.db.workspaces if w.id == state.workspace), None)
+        grasp = next((g for g in self.db.grasps if g.id == state.grasp), None)
+        if ws is None or grasp is None:
+            raise SceneMismatch(
+                f"state {state} names a workspace or grasp that database {self.db.name!r} of "
+                f"scene {self.scene_name!r} does not have"
+            )
         if ws.polygon is None or ws.z is None or grasp.object_in_end_effector is None:
             raise GeometricFailure(
                 f"state {state} has no geometry to place the object (workspace polygon/z and "
@@ -199,16 +183,22 @@ class GeometricStage:
         return on_surface(ws, grasp.object_in_end_effector, x, y, 0.0)
 
 
-def _listing(filtered: list[FilteredArc]) -> str:
-    if not filtered:
-        return ""
-    return "; filtered arcs: " + ", ".join(
-        f"{a.source} -> {a.target} ({a.reason})" for a in filtered
-    )
-
-
-def build_cartesian_stage(db: Database, scene: str) -> GeometricStage:
-    """The stage for a named scene (``baton/scenes/<scene>``) and a database."""
+def build_cartesian_stage(
+    db: Database, scene: str, settings: GeometricSettings | None = None
+) -> GeometricStage:
+    """The stage for a named scene (``baton/scenes/<scene>``) and a database, configured by
+    the node's ``geometric`` settings (motion planner by name, budgets, margins)."""
+    from baton.scenes.loader import load_scene
     from baton.service.geometric.scene_robot import SceneRobot
 
-    return GeometricStage(SceneRobot.load(scene, db), db)
+    settings = settings or GeometricSettings()
+    loaded = load_scene(scene)
+    loaded.check_database(db)
+    robot = SceneRobot(loaded, margin=settings.collision_margin)
+    return GeometricStage(
+        robot,
+        db,
+        motion_planner(settings.motion_planner, max_checks=settings.max_checks),
+        settings=settings.conversion(),
+        bound_objects=loaded.binding.objects,
+    )

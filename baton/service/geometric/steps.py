@@ -25,8 +25,7 @@ from baton.schemas.cartesian import (
 from baton.schemas.common import State
 from baton.schemas.errors import GeometricFailure, InvalidEndpoint, NoPathFound
 from baton.service.geometric import candidates as cand
-from baton.service.geometric.motion import JointPath, first_invalid
-from baton.service.geometric.ompl_motion import OmplRRTConnect
+from baton.service.geometric.motion import JointPath, MotionPlanner, first_invalid
 from baton.service.geometric.robot import ObjectPlacement, RobotModel, Vector
 from baton.service.geometric.timing import time_parametrize
 from baton.service.geometric.transforms import Matrix, to_pose, translated
@@ -123,11 +122,13 @@ class Attempt:
 
 
 class StepBuilder:
-    """Makes the steps of one conversion (single use: it tracks the robot's state)."""
+    """Makes the steps of one conversion (single use: it tracks the robot's state), with
+    the motion planner it is given (``geometric.motion_planner`` in the settings)."""
 
     def __init__(
         self,
         robot: RobotModel,
+        motion: MotionPlanner,
         *,
         seed: int,
         settings: ConversionSettings,
@@ -142,11 +143,11 @@ class StepBuilder:
         self.s = settings
         self.deadline = deadline
         self.cancel = cancel
-        self.motion = OmplRRTConnect()
+        self.motion = motion
         self.steps: list[CartesianStep] = []
         self._motions = 0
 
-    def _park(self, k: int, hand: str, world: World, placement: ObjectPlacement) -> None:
+    def park(self, k: int, hand: str, world: World, placement: ObjectPlacement) -> None:
         if not self.s.park:
             return
         joints = self.robot.arm_joints(hand)
@@ -156,7 +157,7 @@ class StepBuilder:
             return
         mark = len(self.steps)
         try:
-            self._motion_step(
+            self.motion_step(
                 "move",
                 k,
                 [hand],
@@ -171,7 +172,7 @@ class StepBuilder:
             log.debug("not parking %s: %s", hand, exc)
 
     # ------------------------------------------------------------------ building blocks
-    def _retreat(
+    def retreat(
         self,
         k: int,
         hand: str,
@@ -183,24 +184,24 @@ class StepBuilder:
         """Back the empty hand away: along its approach reversed, else along its own axis."""
         if chain:
             try:
-                self._straight_step("retreat", k, hand, world, chain, placement, arc=arc)
+                self.straight_step("retreat", k, hand, world, chain, placement, arc=arc)
                 return
             except StepInfeasible:
                 log.debug("approach-reversed retreat of %s blocked; backing off", hand)
         site = self.robot.site_pose(hand, world.q)
         back = translated(site, -self.s.backoff * site[:3, 2])
-        backoff = self._ik_chain(hand, [back], world.q)
+        backoff = self.ik_chain(hand, [back], world.q)
         if backoff is None:
             raise StepInfeasible(f"no IK for the retreat of {hand}", arc=arc, reason="ik")
-        self._straight_step("retreat", k, hand, world, backoff, placement, arc=arc)
+        self.straight_step("retreat", k, hand, world, backoff, placement, arc=arc)
 
-    def _placement(self, **fields: object) -> ObjectPlacement:
+    def placement(self, **fields: object) -> ObjectPlacement:
         return ObjectPlacement(object_id=self.object_id, **fields)  # type: ignore[arg-type]
 
-    def _named(self, hand: str, q_arm: Vector) -> dict[str, float]:
+    def named(self, hand: str, q_arm: Vector) -> dict[str, float]:
         return dict(zip(self.robot.arm_joints(hand), (float(v) for v in q_arm), strict=True))
 
-    def _ik_chain(
+    def ik_chain(
         self, hand: str, targets: list[Matrix], q_seed: dict[str, float]
     ) -> list[Vector] | None:
         chain: list[Vector] = []
@@ -211,22 +212,22 @@ class StepBuilder:
             if q is None:
                 return None
             chain.append(q)
-            seed |= self._named(hand, q)
+            seed |= self.named(hand, q)
         return chain
 
-    def _config_valid(
+    def config_valid(
         self, q: dict[str, float], hand: str, q_arm: Vector, placement: ObjectPlacement
     ) -> bool:
-        check = self.robot.validity(dict(q) | self._named(hand, q_arm), [], placement)
+        check = self.robot.validity(dict(q) | self.named(hand, q_arm), [], placement)
         return check(np.zeros(0))
 
-    def _check_time(self, arc: tuple[State, State]) -> None:
+    def check_time(self, arc: tuple[State, State]) -> None:
         if self.cancel is not None and self.cancel.is_set():
             raise StepInfeasible("cancelled", arc=arc, reason="timeout")
         if self.deadline is not None and time.monotonic() > self.deadline:
             raise StepInfeasible("the planning deadline passed", arc=arc, reason="timeout")
 
-    def _attempt_budget(self, attempt: int) -> float:
+    def attempt_budget(self, attempt: int) -> float:
         """Motion budget of the n-th candidate: short ones first, the full one last, so an
         awkward candidate costs little when an easier one follows."""
         if attempt >= self.s.motion_tries:
@@ -238,7 +239,7 @@ class StepBuilder:
             return self.s.motion_budget_s
         return max(0.05, min(self.s.motion_budget_s, self.deadline - time.monotonic()))
 
-    def _motion_step(
+    def motion_step(
         self,
         kind: StepKind,
         k: int,
@@ -278,7 +279,7 @@ class StepBuilder:
             ) from exc
         self._emit(kind, k, hands, joints, path, self.s.vmax, world, placement)
 
-    def _straight_step(
+    def straight_step(
         self,
         kind: StepKind,
         k: int,
@@ -298,7 +299,7 @@ class StepBuilder:
             kind, k, [hand], joints, JointPath(waypoints), self.s.vmax_slow, world, placement
         )
 
-    def _hold_step(
+    def hold_step(
         self,
         kind: StepKind,
         k: int,

@@ -50,12 +50,12 @@ from typing import TYPE_CHECKING
 
 import zenoh
 
+from baton.schemas import codec
 from baton.schemas.errors import BatonError, ErrorCode
 from baton.schemas.execution import ExecuteRequest
 from baton.schemas.graph import GraphQuery
 from baton.schemas.keys import Keys, Service
 from baton.schemas.wire import PlanPublication, PlanReply, PlanRequest
-from baton.service.node import codec
 from baton.service.node.lanes import Job, Lane
 from baton.service.node.observations import Observations
 from baton.service.node.reload import (
@@ -66,6 +66,7 @@ from baton.service.node.reload import (
     load_planner,
 )
 from baton.service.node.settings import NodeSettings
+from baton.service.planner import Timeouts
 
 if TYPE_CHECKING:
     from baton.service.planner import Planner
@@ -77,9 +78,10 @@ GRAPH_CACHE = 8
 
 
 def default_planner_factory(path: Path, scene: str | None) -> Planner:
-    from baton.service.planner import Planner
+    """A planner with the default geometric settings (``baton.service.factory``)."""
+    from baton.service.factory import build_planner
 
-    return Planner.from_path(path, scene=scene)
+    return build_planner(path, scene)
 
 
 class PlannerNode:
@@ -96,7 +98,14 @@ class PlannerNode:
         self._settings = settings
         self._keys = Keys(settings.prefix)
         self.planner_id: str = settings.planner_id or str(session.zid())
-        self._factory = planner_factory or default_planner_factory
+        if planner_factory is None:
+            from baton.service.factory import planner_factory as factory_for
+
+            planner_factory = factory_for(settings.geometric)
+        self._factory = planner_factory
+        self._timeouts = Timeouts(
+            default_s=settings.default_timeout_s, max_s=settings.max_timeout_s
+        )
         self._observations = Observations()
         self._cancel = threading.Event()
         self._cartesian = Lane(
@@ -282,7 +291,7 @@ class PlannerNode:
                 route(query, key)
             except Exception:
                 log.exception("serving a query on %s failed", key)
-                message = "internal error while serving the request"
+                message = codec.INTERNAL_MESSAGE
                 try:
                     if key.endswith("/plan"):
                         self._reply_plan(query, key, codec.error_reply("internal", message))
@@ -295,10 +304,27 @@ class PlannerNode:
         self._observations.update_from_json(sample.payload.to_bytes())
 
     # ------------------------------------------------------------ replies
-    def _reply_plan(self, query: zenoh.Query, key: str, reply: PlanReply) -> None:
-        if reply.planner_id is None:
-            reply = reply.model_copy(update={"planner_id": self.planner_id})
-        self._reply_bytes(query, key, reply.model_dump_json().encode())
+    def _reply_plan(
+        self,
+        query: zenoh.Query,
+        key: str,
+        reply: PlanReply,
+        *,
+        request_id: str | None = None,
+        timing_ms: dict[str, float] | None = None,
+    ) -> None:
+        """Stamp (the replica's id, the request's id, the node's timings) and send."""
+        self._reply_bytes(query, key, codec.encode(self._stamp(reply, request_id, timing_ms)))
+
+    def _stamp(
+        self, reply: PlanReply, request_id: str | None, timing_ms: dict[str, float] | None
+    ) -> PlanReply:
+        update: dict[str, object] = {"planner_id": self.planner_id}
+        if request_id is not None:
+            update["request_id"] = request_id
+        if timing_ms:
+            update["timing_ms"] = reply.timing_ms | timing_ms
+        return reply.model_copy(update=update)
 
     def _reply_bytes(self, query: zenoh.Query, key: str, payload: bytes) -> None:
         try:
@@ -316,43 +342,18 @@ class PlannerNode:
         finally:
             query.drop()
 
-    def _payload(self, query: zenoh.Query) -> bytes | None:
-        """The query's payload; oversize ones are refused before being copied."""
-        payload = query.payload
-        if payload is None:
-            return None
-        limit = self._settings.max_payload_bytes
-        if len(payload) > limit:
-            raise codec.RejectedRequest(
-                f"payload of {len(payload)} bytes exceeds the limit of {limit} bytes"
-            )
-        return payload.to_bytes()
-
     # ------------------------------------------------------------ plan
     def _route_plan(self, query: zenoh.Query, key: str) -> None:
         received = time.monotonic()
         try:
             request = codec.decode(
-                self._payload(query),
-                PlanRequest,
-                max_bytes=self._settings.max_payload_bytes,
+                query.payload, PlanRequest, max_bytes=self._settings.max_payload_bytes
             )
         except codec.RejectedRequest as exc:
             log.info(
                 "plan request_id=%s rejected code=%s: %s", exc.request_id, exc.code, exc.message
             )
-            self._reply_plan(query, key, codec.reply_for_error(exc))
-            return
-        if request.execute and request.level != "cartesian":
-            self._reply_plan(
-                query,
-                key,
-                codec.error_reply(
-                    "invalid_request",
-                    "execute: true needs level: 'cartesian' (a semantic plan has no motions to execute)",
-                    request_id=request.request_id,
-                ),
-            )
+            self._reply_plan(query, key, codec.reply_for_exception(exc))
             return
         if self._turn_away:
             self._reject_plan(query, key, request, f"planner {self.planner_id} is shutting down")
@@ -389,35 +390,26 @@ class PlannerNode:
         self, query: zenoh.Query, key: str, request: PlanRequest, received: float
     ) -> None:
         started = time.monotonic()
-        timeout = min(
-            request.timeout_s or self._settings.default_timeout_s, self._settings.max_timeout_s
-        )
-        deadline = received + timeout
         loaded = self.loaded
-        if started >= deadline:
-            reply = codec.error_reply(
-                "timeout",
-                f"request waited {(started - received) * 1e3:.0f} ms for a worker, "
-                f"past its deadline of {timeout:g} s",
-                request_id=request.request_id,
-            )
-        else:
-            reply = self._plan(loaded, request, deadline)
-        timing = dict(reply.timing_ms)
-        timing["queue"] = (started - received) * 1e3
-        timing["service"] = (time.monotonic() - received) * 1e3
-        reply = reply.model_copy(
-            update={
-                "planner_id": self.planner_id,
-                "request_id": request.request_id,
-                "timing_ms": timing,
-            }
+        observed = self._observations.pose_of(request.object) if request.start is None else None
+        reply = loaded.planner.plan(
+            request,
+            received=received,
+            timeouts=self._timeouts,
+            observed_object_pose=observed,
+            observed_joints=self._observations.joints,
+            cancel=self._cancel,
+        )
+        reply = self._stamp(
+            reply,
+            request.request_id,
+            {"queue": (started - received) * 1e3, "service": (time.monotonic() - received) * 1e3},
         )
         if reply.ok:
             # Publish before replying: a client that got its reply and sends the next request
             # never sees the next plan published before this one.
             self._publish(loaded, request, reply)
-        self._reply_plan(query, key, reply)
+        self._reply_bytes(query, key, codec.encode(reply))
         if reply.ok and request.execute and reply.plan is not None and reply.plan.cartesian:
             self._execute(request, reply)
         log.info(
@@ -428,45 +420,15 @@ class PlannerNode:
             request.level,
             reply.ok,
             reply.error.code if reply.error else "-",
-            timing["queue"],
-            timing["service"],
+            reply.timing_ms["queue"],
+            reply.timing_ms["service"],
             loaded.database_version,
         )
 
-    def _plan(self, loaded: LoadedPlanner, request: PlanRequest, deadline: float) -> PlanReply:
-        observed = None
-        if request.start is None and request.object in loaded.objects:
-            observed = self._observations.pose_of(request.object)
-            if observed is None:
-                return codec.error_reply(
-                    "invalid_request",
-                    f"the request gives no 'start' and no pose of object {request.object!r} has "
-                    f"been observed on {self._keys.execution_state}; give start.state or "
-                    "start.pose, or run an executor that publishes the object's pose",
-                    request_id=request.request_id,
-                )
-        try:
-            return loaded.planner.plan(
-                request,
-                observed_object_pose=observed,
-                observed_joints=self._observations.joints,
-                deadline=deadline,
-                cancel=self._cancel,
-            )
-        except BatonError as exc:
-            return codec.reply_for_error(exc, request_id=request.request_id)
-        except Exception as exc:
-            log.exception("planner raised on request_id=%s", request.request_id)
-            return codec.error_reply(
-                "internal",
-                f"internal error in the planner: {type(exc).__name__}: {exc}",
-                request_id=request.request_id,
-            )
-
     def _publish(self, loaded: LoadedPlanner, request: PlanRequest, reply: PlanReply) -> None:
         plan = reply.plan
-        assert plan is not None
-        assert self._pub_semantic is not None and self._pub_cartesian is not None
+        if plan is None or self._pub_semantic is None or self._pub_cartesian is None:
+            return  # an error reply, or a node stopped meanwhile: nothing to publish
         try:
             # Nobody subscribed: skip building the publication (matching_status is local).
             to_semantic = _has_subscribers(self._pub_semantic)
@@ -495,7 +457,8 @@ class PlannerNode:
 
     # ------------------------------------------------------------ execution
     def _execute(self, request: PlanRequest, reply: PlanReply) -> None:
-        assert reply.plan is not None
+        if reply.plan is None:
+            return
         plan_id = request.request_id or uuid.uuid4().hex
         body = ExecuteRequest(
             plan_id=plan_id,
@@ -538,9 +501,7 @@ class PlannerNode:
     def _route_graph(self, query: zenoh.Query, key: str) -> None:
         try:
             request = codec.decode(
-                self._payload(query),
-                GraphQuery,
-                max_bytes=self._settings.max_payload_bytes,
+                query.payload, GraphQuery, max_bytes=self._settings.max_payload_bytes
             )
         except codec.RejectedRequest as exc:
             self._reply_error(query, exc.code, exc.message)
@@ -555,12 +516,11 @@ class PlannerNode:
         if payload is None:
             try:
                 payload = loaded.planner.graph(object_id).model_dump_json().encode()
-            except BatonError as exc:
-                self._reply_error(query, exc.code, exc.message)
-                return
             except Exception as exc:
-                log.exception("graph of %r failed", object_id)
-                self._reply_error(query, "internal", f"{type(exc).__name__}: {exc}")
+                if not isinstance(exc, BatonError):
+                    log.exception("graph of %r failed", object_id)
+                info = codec.error_info(exc)
+                self._reply_error(query, info.code, info.message)
                 return
             with self._graph_lock:
                 if len(self._graph_cache) >= GRAPH_CACHE:

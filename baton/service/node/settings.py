@@ -2,33 +2,14 @@
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 from typing import Annotated
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, FilePath
+from pydantic import BaseModel, ConfigDict, Field, FilePath
 
-_PLANNER_ID = re.compile(r"^[A-Za-z0-9_.\-]{1,64}$")
-
-DEFAULT_MAX_PAYLOAD = 256 * 1024
-
-
-def _planner_id(value: str) -> str:
-    if not _PLANNER_ID.match(value):
-        raise ValueError(
-            f"planner id {value!r} must be 1-64 letters, digits, '_', '.', '-' "
-            "(it is a key chunk of PREFIX/alive/planner/<id>)"
-        )
-    return value
-
-
-def _prefix(value: str) -> str:
-    chunks = value.split("/")
-    if any(not re.match(r"^[A-Za-z0-9_.\-]+$", c) for c in chunks):
-        raise ValueError(
-            f"prefix {value!r} must be '/'-separated chunks of letters, digits, '_', '.', '-'"
-        )
-    return value
+from baton.schemas.codec import DEFAULT_MAX_PAYLOAD
+from baton.schemas.keys import KeyChunk, Prefix
+from baton.service.geometric.settings import GeometricSettings
 
 
 class NodeSettings(BaseModel):
@@ -41,8 +22,8 @@ class NodeSettings(BaseModel):
     """The grasp database: SQLite (``.db``) or YAML (compiled in memory). Reloaded on change."""
     scene: str | None = None
     """Scene for cartesian planning (``baton/scenes/<scene>``); unset: the planner's default."""
-    prefix: Annotated[str, AfterValidator(_prefix)] = "baton"
-    planner_id: Annotated[str, AfterValidator(_planner_id)] | None = None
+    prefix: Prefix = "baton"
+    planner_id: KeyChunk | None = None
     """Replica id in ``PREFIX/alive/planner/<id>``; unset: the Zenoh session id."""
     workers: Annotated[int, Field(ge=1, le=256)] = 2
     """Threads draining each plan queryable and planning semantic requests. Semantic planning
@@ -64,6 +45,9 @@ class NodeSettings(BaseModel):
     """On shutdown, how long requests in flight and queued may still run."""
     execute_timeout_s: Annotated[float, Field(gt=0)] = 5.0
     """How long the forwarded ``PREFIX/execution/run`` query waits for executors' answers."""
+    geometric: GeometricSettings = GeometricSettings()
+    """Cartesian planning: motion planner by name, budgets, margins (a mapping in the
+    settings file, e.g. ``geometric: {motion_planner: rrt_connect, motion_budget_s: 2}``)."""
 
     @property
     def db_path(self) -> Path:

@@ -11,14 +11,14 @@ import pytest
 from baton.demo.experiments import paper_experiments
 from baton.scenes.loader import load_scene
 from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.factory import build_planner
 from baton.service.geometric.transforms import from_pose
-from baton.service.planner import Planner
 from tests.service.geometric.replay import Replayer, continuity, within_limits
 
 
 @pytest.fixture(scope="module")
 def planner(vito_path):
-    return Planner.from_path(vito_path, scene="vito")
+    return build_planner(vito_path, "vito")
 
 
 @pytest.fixture(scope="module")

@@ -8,11 +8,11 @@ import threading
 import time
 from pathlib import Path
 
-from baton.schemas.cartesian import CartesianPlan
+from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose
 from baton.schemas.errors import PlanningTimeout
 from baton.schemas.wire import Plan, PlanRequest
-from baton.service.planner import Planner, SemanticResult
+from baton.service.planner import Planner
 
 
 class DelayedPoseStage:
@@ -23,18 +23,20 @@ class DelayedPoseStage:
         self.running = 0
         self._lock = threading.Lock()
 
-    def plan(
+    def remembered_failures(self) -> list[FilteredArc]:
+        return []
+
+    def convert(
         self,
-        planner: Planner,
         request: PlanRequest,
-        semantic: SemanticResult,
+        plan: Plan,
         *,
         start_pose: Pose | None,
         target_pose: Pose | None,
         deadline: float | None,
         cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None = None,
-    ) -> Plan:
+        initial_joints: dict[str, float] | None,
+    ) -> CartesianPlan:
         with self._lock:
             self.running += 1
         try:
@@ -48,11 +50,10 @@ class DelayedPoseStage:
         finally:
             with self._lock:
                 self.running -= 1
-        poses = [start_pose or Pose(position=(0.0, 0.0, 0.0))] * len(semantic.plan.states)
-        cartesian = CartesianPlan(
+        poses = [start_pose or Pose(position=(0.0, 0.0, 0.0))] * len(plan.states)
+        return CartesianPlan(
             scene=self.scene_name, seed=request.seed or 0, object_poses=poses, steps=[]
         )
-        return semantic.plan.model_copy(update={"cartesian": cartesian})
 
 
 def factory_with_stage(stage: DelayedPoseStage):

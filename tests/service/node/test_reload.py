@@ -11,6 +11,7 @@ from baton.schemas.common import State
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.database import write_sqlite
 from baton.service.database.yaml_io import read_yaml
+from baton.service.factory import build_planner
 from baton.service.node.reload import DatabaseWatcher, PlannerSlot, load_planner
 from baton.service.planner import Planner
 from tests.zenoh_util import node_on_port
@@ -40,7 +41,7 @@ def _wait(predicate, timeout: float = 10.0) -> bool:
 
 
 def _factory(path: Path, scene: str | None) -> Planner:
-    return Planner.from_path(path, scene=scene)
+    return build_planner(path, scene)
 
 
 def test_watcher_swaps_on_change_and_ignores_a_broken_file(fig4_copy: Path):

@@ -1,0 +1,47 @@
+"""The planner's composition root inside the service: a database file and a scene name in,
+a :class:`~baton.service.planner.Planner` with its geometric stage injected out.
+
+The facade (``planner.py``) and the geometric stage (``geometric/stage.py``) do not import
+each other; this module wires them, for ``baton serve`` (the node's planner factory) and
+``baton plan --db``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from functools import partial
+from pathlib import Path
+
+from baton.service.database import load_database
+from baton.service.geometric.settings import GeometricSettings
+from baton.service.planner import Planner
+
+__all__ = ["build_planner", "planner_factory"]
+
+
+def build_planner(
+    db_path: Path | str, scene: str | None, geometric: GeometricSettings | None = None
+) -> Planner:
+    """Load the database; with a ``scene``, build the geometric stage for it (``geometric``
+    settings: motion planner, budgets, margins, backtracking rounds)."""
+    geometric = geometric or GeometricSettings()
+    loaded = load_database(Path(db_path))
+    cartesian = None
+    if scene is not None:
+        from baton.service.geometric.stage import build_cartesian_stage
+
+        cartesian = build_cartesian_stage(loaded.db, scene, geometric)
+    return Planner(
+        loaded.db,
+        version=loaded.version,
+        path=loaded.path,
+        cartesian=cartesian,
+        max_rounds=geometric.max_rounds,
+    )
+
+
+def planner_factory(
+    geometric: GeometricSettings | None = None,
+) -> Callable[[Path, str | None], Planner]:
+    """A node's planner factory ``(path, scene) -> Planner`` with these geometric settings."""
+    return partial(build_planner, geometric=geometric)

@@ -1,0 +1,45 @@
+"""The ``geometric`` section of the planner node's settings: which motion planner, its
+budgets, the collision margin and the conversion's distances, validated at start-up and
+passed down to the geometric stage (``build_cartesian_stage``)."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+
+from baton.service.geometric.registry import known_motion_planner
+from baton.service.geometric.steps import ConversionSettings
+
+_DEFAULTS = ConversionSettings()
+
+
+class GeometricSettings(BaseModel):
+    """Settings of cartesian planning (a ``geometric:`` mapping in the settings file)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    motion_planner: Annotated[str, AfterValidator(known_motion_planner)] = "rrt_connect"
+    """Registered motion planner (``baton/service/geometric/registry.py``)."""
+    max_checks: Annotated[int, Field(ge=1)] = 200_000
+    """Validity checks after which one motion plan gives up (reason ``no_path``)."""
+    motion_budget_s: Annotated[float, Field(gt=0)] = _DEFAULTS.motion_budget_s
+    """Seconds one joint-space motion may take (the request's deadline may cut it)."""
+    park_budget_s: Annotated[float, Field(gt=0)] = _DEFAULTS.park_budget_s
+    """Seconds for parking a released hand (optional, skipped when it fails)."""
+    collision_margin: Annotated[float, Field(ge=0, le=0.2)] = 0.01
+    """Metres robot geometry must keep from obstacles."""
+    lift_height: Annotated[float, Field(ge=0, le=0.5)] = _DEFAULTS.lift_height
+    """Metres the object is lifted after a pick and lowered before a place."""
+    backoff: Annotated[float, Field(gt=0, le=0.5)] = _DEFAULTS.backoff
+    """Metres a hand backs away when its approach-reversed retreat is blocked."""
+    max_rounds: Annotated[int, Field(ge=1, le=1000)] = 10
+    """Semantic plans tried (geometric backtracking) before a request fails."""
+
+    def conversion(self) -> ConversionSettings:
+        return ConversionSettings(
+            lift_height=self.lift_height,
+            motion_budget_s=self.motion_budget_s,
+            park_budget_s=self.park_budget_s,
+            backoff=self.backoff,
+        )
