@@ -34,6 +34,12 @@ SETTINGS_FILE_ENV = "BATON_SETTINGS"
 
 Mode = Literal["peer", "client", "router"]
 
+DEFAULT_SCENE = "vito"
+"""The scene a command uses when none is given (``--scene``, ``BATON_SCENE``, the settings
+file): the one shipped scene, which binds the shipped databases. A grasp database names no
+scene (``contracts/db-yaml.md``), so this is the one place the default is written.
+``baton serve`` without a scene plans semantically only."""
+
 
 class SettingsError(BatonError):
     """Settings that fail validation at start-up (flag, environment variable or file)."""

@@ -42,7 +42,6 @@ from baton.service.database import load_database
 from baton.service.node import NodeSettings, PlannerNode
 from baton.zenoh_config import loopback_config
 
-SCENE = "vito"
 PREFIX = "baton"
 
 
@@ -71,7 +70,7 @@ def _viewer(session: zenoh.Session, args: argparse.Namespace, db: Database) -> I
     else:
         output = Output(kind="save", path=Path(args.record))
         where = str(args.record)
-    with embedded_viewer(session, output, prefix=PREFIX, scene=SCENE, database=db):
+    with embedded_viewer(session, output, prefix=PREFIX, scene=args.scene, database=db):
         yield where
 
 
@@ -84,7 +83,7 @@ def demo_cell(
     node_settings = NodeSettings.model_validate(
         {
             "db": db_path,
-            "scene": SCENE,
+            "scene": args.scene,
             "prefix": PREFIX,
             "planner_id": "demo-planner",
             "reload": False,
@@ -93,7 +92,7 @@ def demo_cell(
         }
     )
     executor_settings = ExecutorSettings(
-        scene=SCENE,
+        scene=args.scene,
         executor_id="demo-executor",
         realtime=args.realtime,
         max_replans=args.max_replans,
@@ -106,7 +105,7 @@ def demo_cell(
         es = stack.enter_context(
             zenoh.open(loopback_config(listen=[_endpoint(e_port)], connect=[_endpoint(p_port)]))
         )
-        executor = ExecutorNode(es, executor_settings, load_simulation(SCENE), prefix=PREFIX)
+        executor = ExecutorNode(es, executor_settings, load_simulation(args.scene), prefix=PREFIX)
         executor.start()
         stack.callback(executor.stop)
         cs = stack.enter_context(
@@ -248,7 +247,7 @@ def run_demo(args: argparse.Namespace) -> int:
     if args.json:
         doc = {
             "database": db.name,
-            "scene": SCENE,
+            "scene": args.scene,
             "recording": recording,
             "experiments": [r.to_json() for r in results],
             "summary": summary,

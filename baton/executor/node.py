@@ -239,7 +239,7 @@ class ExecutorNode:
             log.exception("handling a query on %s failed", query.key_expr)
             ack = ExecutorAck(
                 ok=False,
-                message=f"internal error: {type(exc).__name__}: {exc}",
+                message=codec.INTERNAL_MESSAGE,
                 executor_id=self.executor_id,
             )
         self._reply(query, ack)

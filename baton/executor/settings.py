@@ -11,12 +11,13 @@ from typing import Annotated
 from pydantic import BaseModel, ConfigDict, Field
 
 from baton.schemas.keys import KeyChunk
+from baton.settings import DEFAULT_SCENE
 
 
 class ExecutorSettings(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    scene: str = "vito"
+    scene: str = DEFAULT_SCENE
     """Scene to simulate (``baton/scenes/<scene>/scene.xml``), the one the planner plans for."""
     executor_id: KeyChunk | None = None
     """Id in ``PREFIX/alive/executor/<id>``; unset: the Zenoh session id."""

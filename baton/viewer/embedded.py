@@ -8,6 +8,7 @@ from contextlib import contextmanager
 import zenoh
 
 from baton.schemas.database import Database
+from baton.settings import DEFAULT_SCENE
 from baton.viewer.node import ViewerNode, ViewerSettings
 from baton.viewer.output import Output, close_recording, open_recording
 from baton.viewer.recorder import GraphSource, Recorder
@@ -20,7 +21,7 @@ def embedded_viewer(
     output: Output,
     *,
     prefix: str = "baton",
-    scene: str | None = "vito",
+    scene: str | None = DEFAULT_SCENE,
     database: Database | None = None,
     graph_source: GraphSource | None = None,
 ) -> Iterator[ViewerNode]:

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import argparse
 
+from baton.settings import DEFAULT_SCENE
+
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     from baton.cli.commands.plan import _pose
@@ -21,6 +23,11 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         ),
     )
     p.add_argument("--db", default=None, help="database (default: databases/vito_cylinder.yaml)")
+    p.add_argument(
+        "--scene",
+        default=DEFAULT_SCENE,
+        help=f"scene the planner plans for and the executor simulates (default {DEFAULT_SCENE})",
+    )
     p.add_argument("--json", action="store_true", help="print the summary as one JSON document")
     p.add_argument("--start-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")
     p.add_argument("--target-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")

@@ -29,7 +29,11 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
             "replan through the planner when a step fails. Runs until SIGINT/SIGTERM."
         ),
     )
-    p.add_argument("--scene", default=None, help="scene to simulate (default: vito)")
+    p.add_argument(
+        "--scene",
+        default=None,
+        help="scene to simulate (default: baton.settings.DEFAULT_SCENE, vito)",
+    )
     p.add_argument("--executor-id", default=None, help="id (default: the Zenoh session id)")
     p.add_argument(
         "--realtime",

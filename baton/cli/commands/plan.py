@@ -56,7 +56,12 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--request-id", default=None)
     p.add_argument("--json", action="store_true", help="print exactly the PlanReply JSON")
     p.add_argument("--db", default=None, help="plan in-process from this .db or .yaml")
-    p.add_argument("--scene", default=None, help="scene for cartesian plans with --db (e.g. vito)")
+    p.add_argument(
+        "--scene",
+        default=None,
+        help="scene for cartesian plans with --db (default for --level cartesian: "
+        "baton.settings.DEFAULT_SCENE, vito)",
+    )
     from baton.cli.zenoh_args import add_zenoh_arguments
 
     add_zenoh_arguments(p)
@@ -112,7 +117,12 @@ def run(args: argparse.Namespace) -> int:
 def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
     from baton.service.factory import build_planner
 
-    return build_planner(args.db, args.scene).plan(request)
+    from baton.settings import DEFAULT_SCENE
+
+    scene = args.scene
+    if scene is None and request.level == "cartesian":
+        scene = DEFAULT_SCENE
+    return build_planner(args.db, scene).plan(request)
 
 
 def _plan_remote(args: argparse.Namespace, request: PlanRequest) -> PlanReply:

@@ -16,6 +16,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from baton.settings import DEFAULT_SCENE
+
 DEFAULT_DB = Path("vito_cylinder")  # the shipped database of that name
 
 
@@ -29,7 +31,9 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--db", type=Path, default=DEFAULT_DB, help=f"DB.yaml or DB.db (default {DEFAULT_DB})"
     )
-    p.add_argument("--scene", default="vito", help="scene name or folder (default vito)")
+    p.add_argument(
+        "--scene", default=DEFAULT_SCENE, help=f"scene name or folder (default {DEFAULT_SCENE})"
+    )
     p.add_argument("--object", help="object id (default: the database's first object)")
     p.add_argument(
         "--positions", type=int, default=10, help="object positions per workspace (default 10)"

@@ -1,0 +1,76 @@
+"""The one wire codec: size limit before copying, strict decoding, error replies."""
+
+from __future__ import annotations
+
+import pytest
+
+from baton.schemas import codec
+from baton.schemas.errors import NoPlan
+from baton.schemas.graph import GraphQuery
+from baton.schemas.wire import PlanRequest
+
+
+class TransportBuffer:
+    """A payload still in the transport (as a Zenoh ZBytes): copying it is observable."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+        self.copied = 0
+
+    def __len__(self) -> int:
+        return len(self.data)
+
+    def to_bytes(self) -> bytes:
+        self.copied += 1
+        return self.data
+
+
+def test_oversize_payload_is_refused_before_it_is_copied():
+    big = TransportBuffer(b'{"object": "' + b"x" * 5000 + b'"}')
+    with pytest.raises(codec.RejectedRequest, match="exceeds the limit of 4096 bytes") as caught:
+        codec.decode(big, GraphQuery, max_bytes=4096)
+    assert big.copied == 0
+    assert caught.value.code == "invalid_request"
+
+
+def test_payload_at_the_limit_is_decoded():
+    body = b'{"object": "cylinder"}'
+    buffer = TransportBuffer(body)
+    assert codec.decode(buffer, GraphQuery, max_bytes=len(body)).object == "cylinder"
+    assert buffer.copied == 1
+    with pytest.raises(codec.RejectedRequest, match="exceeds"):
+        codec.decode(body, GraphQuery, max_bytes=len(body) - 1)
+
+
+@pytest.mark.parametrize(
+    ("payload", "problem"),
+    [
+        (None, "empty payload"),
+        (b"", "empty payload"),
+        (b"{", "malformed JSON"),
+        (b'{"object": 3}', "object: Input should be a valid string"),
+        (b'{"object": "c", "colour": 1}', "unknown field 'colour' (known: object)"),
+    ],
+)
+def test_invalid_payloads_are_rejected_with_a_reason(payload, problem):
+    with pytest.raises(
+        codec.RejectedRequest, match=problem.replace("(", r"\(").replace(")", r"\)")
+    ):
+        codec.decode(payload, GraphQuery, max_bytes=1024)
+
+
+def test_a_rejected_request_keeps_its_readable_request_id():
+    payload = b'{"request_id": "r-7", "object": "cylinder", "level": "fast"}'
+    with pytest.raises(codec.RejectedRequest) as caught:
+        codec.decode(payload, PlanRequest, max_bytes=1024)
+    reply = codec.reply_for_exception(caught.value, request_id="ignored")
+    assert reply.request_id == "r-7"
+    assert reply.error is not None and reply.error.code == "invalid_request"
+
+
+def test_error_replies_carry_the_code_and_hide_unexpected_text():
+    assert codec.reply_for_exception(NoPlan("no path"), request_id="a").error.code == "no_plan"
+    internal = codec.reply_for_exception(KeyError("/etc/secret"), request_id="a")
+    assert internal.error is not None and internal.error.code == "internal"
+    assert "secret" not in internal.error.message
+    assert codec.error_info_bytes("timeout", "late").startswith(b'{"code":"timeout"')
