@@ -235,7 +235,7 @@ class ExecutorNode:
     def _guard(self, query: zenoh.Query, handle: Callable[[], ExecutorAck]) -> None:
         try:
             ack = handle()
-        except Exception as exc:  # a query must never go unanswered, nor kill the node
+        except Exception:  # a query must never go unanswered, nor kill the node
             log.exception("handling a query on %s failed", query.key_expr)
             ack = ExecutorAck(
                 ok=False,

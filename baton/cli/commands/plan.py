@@ -116,7 +116,6 @@ def run(args: argparse.Namespace) -> int:
 
 def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
     from baton.service.factory import build_planner
-
     from baton.settings import DEFAULT_SCENE
 
     scene = args.scene
