@@ -63,3 +63,15 @@ def loopback_config(
     # An explicit empty list: a session that only connects opens no listener of its own.
     config.insert_json5("listen/endpoints", json.dumps(listen or []))
     return config
+
+
+def json_publisher(session: zenoh.Session, key: str, *, drop: bool = False) -> zenoh.Publisher:
+    """A publisher of the codec's JSON payloads (``baton.schemas.codec``) on ``key``: every
+    message delivered (congestion control BLOCK), or, with ``drop``, the latest ones only
+    (DROP: for high-rate state whose next sample supersedes the last)."""
+    import zenoh
+
+    from baton.schemas.codec import JSON_ENCODING
+
+    congestion = zenoh.CongestionControl.DROP if drop else zenoh.CongestionControl.BLOCK
+    return session.declare_publisher(key, encoding=JSON_ENCODING, congestion_control=congestion)

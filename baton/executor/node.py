@@ -52,6 +52,7 @@ from baton.schemas.execution import (
 )
 from baton.schemas.keys import Keys
 from baton.schemas.wire import PlanReply, PlanRequest
+from baton.zenoh_config import json_publisher
 
 log = logging.getLogger(__name__)
 
@@ -88,16 +89,8 @@ class ExecutorNode:
     # ------------------------------------------------------------ lifecycle
     def start(self) -> None:
         s, keys = self._session, self.keys
-        self._pub_events = s.declare_publisher(
-            keys.execution_events,
-            encoding=codec.JSON_ENCODING,
-            congestion_control=zenoh.CongestionControl.BLOCK,
-        )
-        self._pub_state = s.declare_publisher(
-            keys.execution_state,
-            encoding=codec.JSON_ENCODING,
-            congestion_control=zenoh.CongestionControl.DROP,
-        )
+        self._pub_events = json_publisher(s, keys.execution_events)
+        self._pub_state = json_publisher(s, keys.execution_state, drop=True)
         self._entities += [self._pub_events, self._pub_state]
         self._client = PlannerClient(s, prefix=keys.prefix)
         self.executor = Executor(

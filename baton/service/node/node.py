@@ -67,6 +67,7 @@ from baton.service.node.reload import (
 )
 from baton.service.node.settings import NodeSettings
 from baton.service.planner import Timeouts
+from baton.zenoh_config import json_publisher
 
 if TYPE_CHECKING:
     from baton.service.planner import Planner
@@ -160,16 +161,8 @@ class PlannerNode:
         started = time.perf_counter()
         self._slot = PlannerSlot(self._load())
         session, keys = self._session, self._keys
-        self._pub_semantic = session.declare_publisher(
-            keys.plans_semantic,
-            encoding=codec.JSON_ENCODING,
-            congestion_control=zenoh.CongestionControl.BLOCK,
-        )
-        self._pub_cartesian = session.declare_publisher(
-            keys.plans_cartesian,
-            encoding=codec.JSON_ENCODING,
-            congestion_control=zenoh.CongestionControl.BLOCK,
-        )
+        self._pub_semantic = json_publisher(session, keys.plans_semantic)
+        self._pub_cartesian = json_publisher(session, keys.plans_cartesian)
         self._subscriber = session.declare_subscriber(keys.execution_state, self._on_state)
         self._cartesian.start()
         routes: dict[Service, tuple[Callable[[zenoh.Query, str], None], int]] = {
