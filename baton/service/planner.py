@@ -9,7 +9,7 @@ this class. A bad request never raises: :meth:`Planner.plan` is the one place wh
 become replies (``baton.schemas.codec``), a BatonError with its wire code, anything else an
 ``internal`` error (logged, its text never sent).
 
-The geometric stage is injected (``cartesian=``) by a composition root
+The geometric stage (``baton.service.cartesian.CartesianStage``) is injected (``cartesian=``) by a composition root
 (``baton.service.factory``, used by ``baton serve`` and ``baton plan``); this module imports
 nothing of ``baton.service.geometric``.
 """
@@ -19,13 +19,11 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol
 
 from baton.schemas import codec
-from baton.schemas.cartesian import CartesianPlan, FilteredArc
+from baton.schemas.cartesian import FilteredArc
 from baton.schemas.common import Pose, State
 from baton.schemas.database import Database
 from baton.schemas.errors import (
@@ -46,10 +44,13 @@ from baton.schemas.wire import (
     ServiceInfo,
 )
 from baton.service import __version__
+from baton.service.cartesian import CartesianStage, Conversion
 from baton.service.semantic.actions import simplify
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.localize import Tolerances, localize
 from baton.service.semantic.search import shortest_path
+
+__all__ = ["CartesianStage", "Conversion", "Planner", "SemanticResult", "Timeouts"]
 
 log = logging.getLogger(__name__)
 
@@ -83,32 +84,6 @@ class Timeouts:
 
 DEFAULT_MAX_ROUNDS = 10
 """Semantic plans tried for one cartesian request before giving up."""
-
-
-class CartesianStage(Protocol):
-    """The geometric layer as the facade sees it (``baton.service.geometric`` implements it)."""
-
-    scene_name: str
-
-    def remembered_failures(self) -> Sequence[FilteredArc]:
-        """Arcs earlier requests found infeasible wherever the object started."""
-        ...
-
-    def convert(
-        self,
-        request: PlanRequest,
-        plan: Plan,
-        *,
-        start_pose: Pose | None,
-        target_pose: Pose | None,
-        deadline: float | None,
-        cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None,
-    ) -> CartesianPlan:
-        """The cartesian plan of ONE semantic plan; raises ArcInfeasible naming the arc that
-        has no feasible realisation (reason ``timeout`` when the deadline or ``cancel``
-        stopped it), other BatonErrors for bad input."""
-        ...
 
 
 class Planner:
@@ -343,13 +318,15 @@ class Planner:
         for _ in range(self.max_rounds):
             try:
                 cartesian = stage.convert(
-                    request,
-                    result.plan,
-                    start_pose=start_pose,
-                    target_pose=request.target.pose,
-                    deadline=deadline,
-                    cancel=cancel,
-                    initial_joints=joints,
+                    Conversion(
+                        request=request,
+                        plan=result.plan,
+                        start_pose=start_pose,
+                        target_pose=request.target.pose,
+                        deadline=deadline,
+                        cancel=cancel,
+                        initial_joints=joints,
+                    )
                 )
             except ArcInfeasible as exc:
                 arc = exc.arc

@@ -5,16 +5,12 @@ real planner node over Zenoh before (and independently of) the geometric planner
 
 from __future__ import annotations
 
-import threading
-from pathlib import Path
-
 import numpy as np
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
-from baton.schemas.common import Pose
 from baton.schemas.errors import GeometricFailure
-from baton.schemas.wire import Plan, PlanRequest
-from baton.service.planner import Planner
+from baton.schemas.wire import PlanRequest
+from baton.service.cartesian import Conversion
 from tests.executor import gantry
 
 
@@ -27,19 +23,10 @@ class GantryStage:
     def remembered_failures(self) -> list[FilteredArc]:
         return []
 
-    def convert(
-        self,
-        request: PlanRequest,
-        plan: Plan,
-        *,
-        start_pose: Pose | None,
-        target_pose: Pose | None,
-        deadline: float | None,
-        cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None,
-    ) -> CartesianPlan:
-        self.requests.append(request)
-        kinds = [a.kind for a in plan.actions]
+    def convert(self, job: Conversion) -> CartesianPlan:
+        self.requests.append(job.request)
+        kinds = [a.kind for a in job.plan.actions]
+        start_pose, target_pose = job.start_pose, job.target_pose
         if kinds != ["pick", "move", "handoff", "move", "place"] or not (
             start_pose and target_pose
         ):
@@ -50,12 +37,3 @@ class GantryStage:
             start=np.array(start_pose.position), target=np.array(target_pose.position)
         )
         return made.cartesian
-
-
-def gantry_factory(stage: GantryStage):
-    def make(path: Path, scene: str | None) -> Planner:
-        planner = Planner.from_path(path)
-        planner.cartesian = stage
-        return planner
-
-    return make

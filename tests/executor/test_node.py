@@ -33,7 +33,8 @@ from baton.service.node import NodeSettings, PlannerNode
 from baton.zenoh_config import loopback_config
 from tests.conftest import DATABASES
 from tests.executor import gantry
-from tests.executor.gantry_stage import GantryStage, gantry_factory
+from tests.executor.gantry_stage import GantryStage
+from tests.service.node.stages import factory_with_stage
 from tests.zenoh_util import endpoint, free_port
 
 
@@ -46,7 +47,7 @@ def cell(*, test_hooks: bool = False, prefix: str = "baton") -> Iterator[dict]:
         {"db": DATABASES / "vito_cylinder.yaml", "reload": False, "prefix": prefix}
     )
     with zenoh.open(loopback_config(listen=[endpoint(p_port)])) as ps:
-        planner = PlannerNode(ps, settings, planner_factory=gantry_factory(stage))
+        planner = PlannerNode(ps, settings, planner_factory=factory_with_stage(stage))
         planner.start()
         try:
             conf = loopback_config(listen=[endpoint(e_port)], connect=[endpoint(p_port)])

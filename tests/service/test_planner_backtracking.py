@@ -8,7 +8,6 @@ real ones, on the paper's Fig. 4 database.
 
 from __future__ import annotations
 
-import threading
 import time
 from collections.abc import Sequence
 
@@ -17,7 +16,8 @@ import pytest
 from baton.schemas.cartesian import CartesianPlan, FailureReason, FilteredArc
 from baton.schemas.common import Pose, State
 from baton.schemas.errors import ArcInfeasible, SceneMismatch
-from baton.schemas.wire import Plan, PlanRequest
+from baton.schemas.wire import PlanRequest
+from baton.service.cartesian import Conversion
 from baton.service.planner import Planner, Timeouts
 
 START = State(end_effector="e1", grasp="g3", workspace="w3")
@@ -44,26 +44,17 @@ class RejectingStage:
     def remembered_failures(self) -> list[FilteredArc]:
         return self.remembered
 
-    def convert(
-        self,
-        request: PlanRequest,
-        plan: Plan,
-        *,
-        start_pose: Pose | None,
-        target_pose: Pose | None,
-        deadline: float | None,
-        cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None,
-    ) -> CartesianPlan:
-        self.converted.append(list(plan.states))
-        for arc in zip(plan.states, plan.states[1:], strict=False):
+    def convert(self, job: Conversion) -> CartesianPlan:
+        states = job.plan.states
+        self.converted.append(list(states))
+        for arc in zip(states, states[1:], strict=False):
             if arc in self.rejects:
                 raise ArcInfeasible(
                     FilteredArc(
                         source=arc[0], target=arc[1], reason=self.reason, detail="test rejects it"
                     )
                 )
-        poses = [Pose(position=(0.0, 0.0, 0.0))] * len(plan.states)
+        poses = [Pose(position=(0.0, 0.0, 0.0))] * len(states)
         return CartesianPlan(scene=self.scene_name, seed=0, object_poses=poses, steps=[])
 
 
@@ -166,7 +157,7 @@ def test_remembered_failures_are_excluded_before_converting(fig4_path, semantic_
 
 def test_stage_errors_become_replies_with_their_code(fig4_path):
     class Mismatched(RejectingStage):
-        def convert(self, *args: object, **kwargs: object) -> CartesianPlan:  # type: ignore[override]
+        def convert(self, job: Conversion) -> CartesianPlan:
             raise SceneMismatch("end-effector e1 is not bound")
 
     planner = Planner.from_path(fig4_path, cartesian=Mismatched(set()))
@@ -176,7 +167,7 @@ def test_stage_errors_become_replies_with_their_code(fig4_path):
 
 def test_internal_errors_never_send_their_text(fig4_path):
     class Broken(RejectingStage):
-        def convert(self, *args: object, **kwargs: object) -> CartesianPlan:  # type: ignore[override]
+        def convert(self, job: Conversion) -> CartesianPlan:
             raise RuntimeError("secret /home/someone/path")
 
     reply = Planner.from_path(fig4_path, cartesian=Broken(set())).plan(_request())

@@ -1,6 +1,6 @@
 """The geometric stage of the planner: ONE semantic plan in, its cartesian plan out.
 
-For a semantic plan the stage runs the semantic -> cartesian conversion. When a step cannot
+It implements ``baton.service.cartesian.CartesianStage``. For a semantic plan the stage runs the semantic -> cartesian conversion. When a step cannot
 be made feasible it raises :class:`~baton.schemas.errors.ArcInfeasible` naming the arc and
 the reason; the planner facade (``baton/service/planner.py``) filters that arc and searches
 again, so backtracking lives in one place and this module does not know the facade. Poses
@@ -16,10 +16,11 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
-from baton.schemas.common import Pose, State
+from baton.schemas.common import State
 from baton.schemas.database import Database
 from baton.schemas.errors import ArcInfeasible, GeometricFailure, InvalidRequest, SceneMismatch
-from baton.schemas.wire import Plan, PlanRequest
+from baton.schemas.wire import PlanRequest
+from baton.service.cartesian import Conversion
 from baton.service.geometric.candidates import on_surface, polygon_centroid
 from baton.service.geometric.conversion import Converter, PoseMemory
 from baton.service.geometric.motion import MotionPlanner
@@ -80,30 +81,20 @@ class GeometricStage:
     def remembered_failures(self) -> Sequence[FilteredArc]:
         return self.cache.known_failures()
 
-    def convert(
-        self,
-        request: PlanRequest,
-        plan: Plan,
-        *,
-        start_pose: Pose | None,
-        target_pose: Pose | None,
-        deadline: float | None,
-        cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None,
-    ) -> CartesianPlan:
-        states, actions = plan.states, plan.actions
+    def convert(self, job: Conversion) -> CartesianPlan:
+        request, states, actions = job.request, job.plan.states, job.plan.actions
         self._check_bound(request.object, states)
-        joints = self._initial_joints(request, initial_joints)
+        joints = self._initial_joints(request, job.initial_joints)
         seed = request.seed if request.seed is not None else DEFAULT_SEED
-        T_start = from_pose(start_pose) if start_pose else self._resting_pose(states[0])
-        T_target = from_pose(target_pose) if target_pose else self._resting_pose(states[-1])
+        T_start = from_pose(job.start_pose) if job.start_pose else self._resting_pose(states[0])
+        T_target = from_pose(job.target_pose) if job.target_pose else self._resting_pose(states[-1])
         steps = StepBuilder(
             self.robot,
             self.motion,
             seed=seed,
             settings=self.settings,
-            deadline=deadline,
-            cancel=cancel,
+            deadline=job.deadline,
+            cancel=job.cancel,
             object_id=request.object,
         )
         converter = Converter(self.db, steps, memory=self.cache.poses, initial_joints=joints)

@@ -6,12 +6,13 @@ from __future__ import annotations
 
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose
 from baton.schemas.errors import PlanningTimeout
-from baton.schemas.wire import Plan, PlanRequest
+from baton.service.cartesian import CartesianStage, Conversion
 from baton.service.planner import Planner
 
 
@@ -26,40 +27,26 @@ class DelayedPoseStage:
     def remembered_failures(self) -> list[FilteredArc]:
         return []
 
-    def convert(
-        self,
-        request: PlanRequest,
-        plan: Plan,
-        *,
-        start_pose: Pose | None,
-        target_pose: Pose | None,
-        deadline: float | None,
-        cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None,
-    ) -> CartesianPlan:
+    def convert(self, job: Conversion) -> CartesianPlan:
         with self._lock:
             self.running += 1
         try:
             end = time.monotonic() + self.delay_s
             while time.monotonic() < end:
-                if cancel is not None and cancel.is_set():
+                if job.cancel is not None and job.cancel.is_set():
                     raise PlanningTimeout("cancelled")
-                if deadline is not None and time.monotonic() > deadline:
+                if job.deadline is not None and time.monotonic() > job.deadline:
                     raise PlanningTimeout("deadline passed during cartesian planning")
                 time.sleep(0.01)
         finally:
             with self._lock:
                 self.running -= 1
-        poses = [start_pose or Pose(position=(0.0, 0.0, 0.0))] * len(plan.states)
+        poses = [job.start_pose or Pose(position=(0.0, 0.0, 0.0))] * len(job.plan.states)
         return CartesianPlan(
-            scene=self.scene_name, seed=request.seed or 0, object_poses=poses, steps=[]
+            scene=self.scene_name, seed=job.request.seed or 0, object_poses=poses, steps=[]
         )
 
 
-def factory_with_stage(stage: DelayedPoseStage):
-    def make(path: Path, scene: str | None) -> Planner:
-        planner = Planner.from_path(path)
-        planner.cartesian = stage
-        return planner
-
-    return make
+def factory_with_stage(stage: CartesianStage) -> Callable[[Path, str | None], Planner]:
+    """A node's planner factory: the real database, ``stage`` injected as the geometry."""
+    return lambda path, _scene: Planner.from_path(path, cartesian=stage)
