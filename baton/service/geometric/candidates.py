@@ -15,8 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from baton.schemas.common import Pose
+from baton.schemas.common import Pose, Vector2
 from baton.schemas.database import WorkspaceRecord
+from baton.schemas.errors import GeometricFailure
 from baton.service.geometric.transforms import Matrix, make, quat_to_matrix, rot_axis, rot_z
 from baton.service.semantic.localize import signed_depth
 
@@ -48,12 +49,22 @@ def polygon_centroid(polygon: list[tuple[float, float]]) -> tuple[float, float]:
     return (cx / (3 * a), cy / (3 * a))
 
 
+def geometry_of(ws: WorkspaceRecord) -> tuple[list[Vector2], tuple[float, float]]:
+    """The workspace's polygon and z range; GeometricFailure if the database gives none
+    (a workspace without geometry can be planned semantically, not geometrically)."""
+    if ws.polygon is None or ws.z is None:
+        raise GeometricFailure(
+            f"workspace {ws.id!r} has no {'polygon' if ws.polygon is None else 'z range'}: "
+            "cartesian planning needs both"
+        )
+    return ws.polygon, ws.z
+
+
 def surface_positions(
     ws: WorkspaceRecord, rng: np.random.Generator, count: int, margin: float
 ) -> list[tuple[float, float]]:
     """Points of the workspace polygon, centroid first, then by distance from it."""
-    assert ws.polygon is not None
-    poly = ws.polygon
+    poly, _z = geometry_of(ws)
     centroid = polygon_centroid(poly)
     xs = [p[0] for p in poly]
     ys = [p[1] for p in poly]
@@ -72,9 +83,9 @@ def surface_poses(
     ws: WorkspaceRecord, rest: Pose, rng: np.random.Generator, settings: CandidateSettings
 ) -> list[Matrix]:
     """Object poses resting on the surface in ``ws``, best first."""
-    assert ws.z is not None
+    _poly, (z_low, _z_high) = geometry_of(ws)
     r_rest = quat_to_matrix(rest.quaternion_wxyz)
-    z = ws.z[0] + rest.position[2]
+    z = z_low + rest.position[2]
     angles = sorted(
         (2 * math.pi * k / settings.surface_angles for k in range(settings.surface_angles)),
         key=lambda a: abs(math.remainder(a, 2 * math.pi)),
@@ -88,9 +99,9 @@ def surface_poses(
 
 def on_surface(ws: WorkspaceRecord, rest: Pose, x: float, y: float, theta: float) -> Matrix:
     """The object resting on ``ws``'s surface at (x, y), rotated by theta about the normal."""
-    assert ws.z is not None
+    _poly, (z_low, _z_high) = geometry_of(ws)
     r = rot_z(theta) @ quat_to_matrix(rest.quaternion_wxyz)
-    return make(r, np.array([x, y, ws.z[0] + rest.position[2]]))
+    return make(r, np.array([x, y, z_low + rest.position[2]]))
 
 
 def _approach_axis(T_object_site: Matrix) -> np.ndarray:
@@ -111,8 +122,8 @@ def handoff_poses(
     ``preferred`` is a unit world direction from the giver towards the receiver: the
     giver's approach should point along it, the receiver's against it.
     """
-    assert ws.polygon is not None and ws.z is not None
-    cx, cy = polygon_centroid(ws.polygon)
+    polygon, (z_low, z_high) = geometry_of(ws)
+    cx, cy = polygon_centroid(polygon)
     a_giver = _approach_axis(T_object_giver_site)
     a_receiver = _approach_axis(T_object_receiver_site)
     rotations = []
@@ -141,9 +152,9 @@ def handoff_poses(
     best = [r for _, r in scored[: settings.handoff_orientations]]
     poses = []
     for h in settings.handoff_heights:
-        z = min(ws.z[0] + h, ws.z[1])
+        height = min(z_low + h, z_high)
         for r in best:
-            poses.append(make(r, np.array([cx, cy, z])))
+            poses.append(make(r, np.array([cx, cy, height])))
     return poses
 
 

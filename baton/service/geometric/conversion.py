@@ -411,13 +411,10 @@ class Converter:
         hand, arc = end.end_effector, (start, end)
         ws = self._workspace(end.workspace)
         T_so = _held(world, arc=arc)
-        if ws.z is None or not ws.polygon:
-            raise GeometricFailure(
-                f"workspace {ws.id!r} has no polygon and z range to carry the object into"
-            )
-        cx, cy = cand.polygon_centroid(ws.polygon)
+        polygon, (z_low, z_high) = cand.geometry_of(ws)
+        cx, cy = cand.polygon_centroid(polygon)
         target = world.T_world_object.copy()
-        target[:3, 3] = (cx, cy, min(ws.z[0] + 0.25, ws.z[1]))
+        target[:3, 3] = (cx, cy, min(z_low + 0.25, z_high))
         held = self.build.placement(held=Held(hand, T_so))
         for P in [target] + [cand.jitter(target, self.build.rng, 0.04, 0.2) for _ in range(8)]:
             chain = self.build.ik_chain(hand, [P @ inverse(T_so)], world.q)
