@@ -38,7 +38,8 @@ def key_prefix(value: str) -> str:
     if not value or any(not _CHUNK.fullmatch(c) for c in value.split("/")):
         raise ValueError(
             f"prefix {value!r} must be one or more '/'-separated chunks of letters, digits, "
-            "'_', '.', '-' (no wildcards, no leading or trailing '/'), e.g. 'baton' or 'cell1/baton'"
+            "'_', '.', '-' (no wildcards, no leading or trailing '/'), e.g. 'baton' or "
+            "'cell1/baton'"
         )
     return value
 

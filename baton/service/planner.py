@@ -9,9 +9,9 @@ this class. A bad request never raises: :meth:`Planner.plan` is the one place wh
 become replies (``baton.schemas.codec``), a BatonError with its wire code, anything else an
 ``internal`` error (logged, its text never sent).
 
-The geometric stage (``baton.service.cartesian.CartesianStage``) is injected (``cartesian=``) by a composition root
-(``baton.service.factory``, used by ``baton serve`` and ``baton plan``); this module imports
-nothing of ``baton.service.geometric``.
+The geometric stage (``baton.service.cartesian.CartesianStage``) is injected
+(``cartesian=``) by a composition root (``baton.service.factory``, used by ``baton serve``
+and ``baton plan``); this module imports nothing of ``baton.service.geometric``.
 """
 
 from __future__ import annotations

@@ -1,11 +1,12 @@
 """The geometric stage of the planner: ONE semantic plan in, its cartesian plan out.
 
-It implements ``baton.service.cartesian.CartesianStage``. For a semantic plan the stage runs the semantic -> cartesian conversion. When a step cannot
-be made feasible it raises :class:`~baton.schemas.errors.ArcInfeasible` naming the arc and
-the reason; the planner facade (``baton/service/planner.py``) filters that arc and searches
-again, so backtracking lives in one place and this module does not know the facade. Poses
-that worked and arcs that failed independently of where the object started are remembered
-per database and scene, so repeated requests are fast.
+It implements ``baton.service.cartesian.CartesianStage``: for a semantic plan it runs the
+semantic -> cartesian conversion, and when a step cannot be made feasible it raises
+:class:`~baton.schemas.errors.ArcInfeasible` naming the arc and the reason; the planner
+facade (``baton/service/planner.py``) filters that arc and searches again, so backtracking
+lives in one place and this module does not know the facade. Poses that worked and arcs
+that failed independently of where the object started are remembered per database and
+scene, so repeated requests are fast.
 """
 
 from __future__ import annotations

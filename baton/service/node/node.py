@@ -297,21 +297,18 @@ class PlannerNode:
         self._observations.update_from_json(sample.payload.to_bytes())
 
     # ------------------------------------------------------------ replies
-    def _reply_plan(
-        self,
-        query: zenoh.Query,
-        key: str,
-        reply: PlanReply,
-        *,
-        request_id: str | None = None,
-        timing_ms: dict[str, float] | None = None,
-    ) -> None:
-        """Stamp (the replica's id, the request's id, the node's timings) and send."""
-        self._reply_bytes(query, key, codec.encode(self._stamp(reply, request_id, timing_ms)))
+    def _reply_plan(self, query: zenoh.Query, key: str, reply: PlanReply) -> None:
+        """Stamp a refusal with the replica's id and send it."""
+        self._reply_bytes(query, key, codec.encode(self._stamp(reply)))
 
     def _stamp(
-        self, reply: PlanReply, request_id: str | None, timing_ms: dict[str, float] | None
+        self,
+        reply: PlanReply,
+        request_id: str | None = None,
+        timing_ms: dict[str, float] | None = None,
     ) -> PlanReply:
+        """The reply as sent: the replica's id, the request's id, the node's timings (every
+        reply is stamped here, once)."""
         update: dict[str, object] = {"planner_id": self.planner_id}
         if request_id is not None:
             update["request_id"] = request_id
