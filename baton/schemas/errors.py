@@ -45,21 +45,24 @@ _BY_CODE: dict[str, type[BatonError]] = {}
 class BatonError(Exception):
     """Root of all Baton errors.
 
-    A subclass declared with ``wire=True`` is THE class of its ``code``: a client turns a
-    wire error with that code back into it (:func:`error_class`). Exactly one class per code.
+    A subclass declared with ``wire_code=`` (``class NoPlan(BatonError, wire_code="no_plan")``)
+    is THE class of that code: a client turns a wire error with that code back into it
+    (:func:`error_class`). Exactly one class per code; other subclasses inherit their code or
+    set ``code`` without claiming it.
     """
 
     code: ClassVar[ErrorCode] = "internal"
 
-    def __init_subclass__(cls, *, wire: bool = False, **kwargs: Any) -> None:
+    def __init_subclass__(cls, *, wire_code: ErrorCode | None = None, **kwargs: Any) -> None:
         super().__init_subclass__(**kwargs)
-        if wire:
-            if cls.code in _BY_CODE:
+        if wire_code is not None:
+            if wire_code in _BY_CODE:
                 raise TypeError(
-                    f"{cls.__name__} and {_BY_CODE[cls.code].__name__} both claim wire code "
-                    f"{cls.code!r}"
+                    f"{cls.__name__} and {_BY_CODE[wire_code].__name__} both claim wire code "
+                    f"{wire_code!r}"
                 )
-            _BY_CODE[cls.code] = cls
+            cls.code = wire_code
+            _BY_CODE[wire_code] = cls
 
     def __init__(self, message: str, *, details: dict[str, Any] | None = None) -> None:
         super().__init__(message)
@@ -79,15 +82,13 @@ class SceneError(BatonError):
     code: ClassVar[ErrorCode] = "internal"
 
 
-class SceneMismatch(SceneError, wire=True):
+class SceneMismatch(SceneError, wire_code="scene_mismatch"):
     """The scene and the database do not fit: an end-effector, object or surface of the
     database (or of a request) that the scene binding does not bind."""
 
-    code: ClassVar[ErrorCode] = "scene_mismatch"
 
-
-class InvalidRequest(BatonError, wire=True):
-    code: ClassVar[ErrorCode] = "invalid_request"
+class InvalidRequest(BatonError, wire_code="invalid_request"):
+    """A request that is malformed or inconsistent (the message says which field)."""
 
 
 class UnknownChoice(InvalidRequest, ValueError):
@@ -95,28 +96,28 @@ class UnknownChoice(InvalidRequest, ValueError):
     known names. A ValueError too, so pydantic validators report it as a validation error."""
 
 
-class UnknownObject(BatonError, wire=True):
-    code: ClassVar[ErrorCode] = "unknown_object"
+class UnknownObject(BatonError, wire_code="unknown_object"):
+    """An object id the database does not have (the message lists the known ones)."""
 
 
-class UnknownState(BatonError, wire=True):
-    code: ClassVar[ErrorCode] = "unknown_state"
+class UnknownState(BatonError, wire_code="unknown_state"):
+    """A state the object's semantic graph does not have."""
 
 
-class PoseOutsideWorkspaces(BatonError, wire=True):
-    code: ClassVar[ErrorCode] = "pose_outside_workspaces"
+class PoseOutsideWorkspaces(BatonError, wire_code="pose_outside_workspaces"):
+    """A pose that lies in no workspace (the message names the closest)."""
 
 
-class NoMatchingGrasp(BatonError, wire=True):
-    code: ClassVar[ErrorCode] = "no_matching_grasp"
+class NoMatchingGrasp(BatonError, wire_code="no_matching_grasp"):
+    """A pose that no grasp of the workspace explains (the message names the closest)."""
 
 
-class NoPlan(BatonError, wire=True):
-    code: ClassVar[ErrorCode] = "no_plan"
+class NoPlan(BatonError, wire_code="no_plan"):
+    """No semantic plan connects the start and the target."""
 
 
-class GeometricFailure(BatonError, wire=True):
-    code: ClassVar[ErrorCode] = "geometric_failure"
+class GeometricFailure(BatonError, wire_code="geometric_failure"):
+    """A plan or step with no feasible geometric realisation."""
 
 
 class IKFailure(GeometricFailure):
@@ -132,14 +133,13 @@ class ArcInfeasible(GeometricFailure):
         self.arc = arc
 
 
-class PlanningTimeout(BatonError, wire=True):
-    code: ClassVar[ErrorCode] = "timeout"
+class PlanningTimeout(BatonError, wire_code="timeout"):
+    """The request's deadline passed (or it was cancelled) before a plan was found."""
 
 
-class Unavailable(BatonError, wire=True):
-    """No planner answered (service not running, wrong prefix or endpoint)."""
-
-    code: ClassVar[ErrorCode] = "unavailable"
+class Unavailable(BatonError, wire_code="unavailable"):
+    """No planner answered (service not running, wrong prefix or endpoint), or the replica
+    could not take the request (overloaded, shutting down)."""
 
 
 MotionFailureReason = Literal["collision", "no_path", "timeout"]

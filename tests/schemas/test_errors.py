@@ -28,8 +28,8 @@ def test_the_client_maps_every_error_code_to_its_class(code):
 def test_no_two_classes_claim_a_code():
     with pytest.raises(TypeError, match="both claim wire code 'no_plan'"):
 
-        class AnotherNoPlan(BatonError, wire=True):
-            code = "no_plan"
+        class AnotherNoPlan(BatonError, wire_code="no_plan"):
+            pass
 
 
 def test_scene_mismatch_has_its_own_code_and_is_a_scene_error():
