@@ -35,13 +35,14 @@ from collections.abc import Callable
 from typing import TypeVar
 
 import zenoh
-from pydantic import BaseModel, ValidationError
+from pydantic import BaseModel
 
 from baton.client import PlannerClient
 from baton.executor.commands import is_command
 from baton.executor.engine import Executor, ExecutorConfig, FrameHook
 from baton.executor.settings import ExecutorSettings
 from baton.executor.sim import Simulation, Snapshot
+from baton.schemas import codec
 from baton.schemas.execution import (
     ExecuteRequest,
     ExecutionEvent,
@@ -53,10 +54,10 @@ from baton.schemas.execution import (
 )
 from baton.schemas.keys import Keys
 from baton.schemas.wire import PlanReply, PlanRequest
+from baton.zenoh_config import json_publisher
 
 log = logging.getLogger(__name__)
 
-JSON = "application/json"
 M = TypeVar("M", bound=BaseModel)
 
 
@@ -90,12 +91,8 @@ class ExecutorNode:
     # ------------------------------------------------------------ lifecycle
     def start(self) -> None:
         s, keys = self._session, self.keys
-        self._pub_events = s.declare_publisher(
-            keys.execution_events, encoding=JSON, congestion_control=zenoh.CongestionControl.BLOCK
-        )
-        self._pub_state = s.declare_publisher(
-            keys.execution_state, encoding=JSON, congestion_control=zenoh.CongestionControl.DROP
-        )
+        self._pub_events = json_publisher(s, keys.execution_events)
+        self._pub_state = json_publisher(s, keys.execution_state, drop=True)
         self._entities += [self._pub_events, self._pub_state]
         self._client = PlannerClient(s, prefix=keys.prefix)
         self.executor = Executor(
@@ -198,26 +195,17 @@ class ExecutorNode:
 
     # ------------------------------------------------------------ queryables
     def _decode(self, query: zenoh.Query, model: type[M]) -> M | str:
-        payload = query.payload
-        if payload is None or len(payload) == 0:
-            return f"empty payload; send a {model.__name__} as UTF-8 JSON"
-        if len(payload) > self.settings.max_payload_bytes:
-            return (
-                f"payload of {len(payload)} bytes exceeds the limit of "
-                f"{self.settings.max_payload_bytes} bytes"
-            )
+        """The request, or why it is refused (``baton.schemas.codec``: size, strict JSON)."""
         try:
-            return model.model_validate_json(payload.to_bytes(), strict=True)
-        except ValidationError as exc:
-            first = "; ".join(
-                f"{'.'.join(str(p) for p in e['loc']) or 'payload'}: {e['msg']}"
-                for e in exc.errors()[:3]
-            )
-            return f"invalid {model.__name__}: {first}"
+            return codec.decode(query.payload, model, max_bytes=self.settings.max_payload_bytes)
+        except codec.RejectedRequest as exc:
+            return exc.message
 
     def _reply(self, query: zenoh.Query, ack: ExecutorAck) -> None:
         try:
-            query.reply(query.key_expr, ack.model_dump_json(exclude_none=True), encoding=JSON)
+            query.reply(
+                query.key_expr, ack.model_dump_json(exclude_none=True), encoding=codec.JSON_ENCODING
+            )
         except zenoh.ZError as exc:
             log.warning("reply on %s failed: %s", query.key_expr, exc)
         finally:
@@ -243,11 +231,11 @@ class ExecutorNode:
     def _guard(self, query: zenoh.Query, handle: Callable[[], ExecutorAck]) -> None:
         try:
             ack = handle()
-        except Exception as exc:  # a query must never go unanswered, nor kill the node
+        except Exception:  # a query must never go unanswered, nor kill the node
             log.exception("handling a query on %s failed", query.key_expr)
             ack = ExecutorAck(
                 ok=False,
-                message=f"internal error ({type(exc).__name__}; the executor's log has details)",
+                message=codec.INTERNAL_MESSAGE,
                 executor_id=self.executor_id,
             )
         self._reply(query, ack)

@@ -22,7 +22,7 @@ import yaml
 from baton.scenes.index import SceneIndex
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.database import Database
-from baton.schemas.errors import SceneError
+from baton.schemas.errors import SceneError, SceneMismatch
 from baton.schemas.scene import HandBinding, SceneBinding, SurfaceBinding
 
 logger = logging.getLogger(__name__)
@@ -106,7 +106,7 @@ class Scene:
                         "set the binding's symmetry or fix the shape"
                     )
         if problems:
-            raise SceneError(
+            raise SceneMismatch(
                 f"scene {self.name!r} does not fit database {db.name!r}: " + "; ".join(problems)
             )
 

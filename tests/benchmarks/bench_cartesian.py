@@ -34,6 +34,7 @@ from baton.cli.progress import progress
 from baton.demo.experiments import default_database, paper_experiments, random_pair
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.factory import build_planner
 from baton.service.geometric import ompl_motion, scene_robot
 from baton.service.planner import Planner
 from tests.benchmarks.floors import Floor, report_floors
@@ -136,7 +137,7 @@ def main(argv: list[str] | None = None) -> int:
     runs, n_pairs = (2, 5) if args.check else (args.runs, args.pairs)
     _instrument()
     t0 = time.perf_counter()
-    planner = Planner.from_path(default_database(), scene="vito")
+    planner = build_planner(default_database(), "vito")
     print(f"planner with the vito scene loaded in {time.perf_counter() - t0:.2f} s")
     rng = np.random.default_rng(2026)
     workspaces = [w for w in planner.database.workspaces if w.polygon is not None]

@@ -5,15 +5,12 @@ real planner node over Zenoh before (and independently of) the geometric planner
 
 from __future__ import annotations
 
-import threading
-from pathlib import Path
-
 import numpy as np
 
-from baton.schemas.common import Pose
+from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.errors import GeometricFailure
-from baton.schemas.wire import Plan, PlanRequest
-from baton.service.planner import Planner, SemanticResult
+from baton.schemas.wire import PlanRequest
+from baton.service.cartesian import Conversion
 from tests.executor import gantry
 
 
@@ -23,20 +20,13 @@ class GantryStage:
     def __init__(self) -> None:
         self.requests: list[PlanRequest] = []
 
-    def plan(
-        self,
-        planner: Planner,
-        request: PlanRequest,
-        semantic: SemanticResult,
-        *,
-        start_pose: Pose | None,
-        target_pose: Pose | None,
-        initial_joints: dict[str, float] | None = None,
-        deadline: float | None,
-        cancel: threading.Event | None,
-    ) -> Plan:
-        self.requests.append(request)
-        kinds = [a.kind for a in semantic.plan.actions]
+    def remembered_failures(self) -> list[FilteredArc]:
+        return []
+
+    def convert(self, job: Conversion) -> CartesianPlan:
+        self.requests.append(job.request)
+        kinds = [a.kind for a in job.plan.actions]
+        start_pose, target_pose = job.start_pose, job.target_pose
         if kinds != ["pick", "move", "handoff", "move", "place"] or not (
             start_pose and target_pose
         ):
@@ -46,13 +36,4 @@ class GantryStage:
         made = gantry.handoff_plan(
             start=np.array(start_pose.position), target=np.array(target_pose.position)
         )
-        return semantic.plan.model_copy(update={"cartesian": made.cartesian})
-
-
-def gantry_factory(stage: GantryStage):
-    def make(path: Path, scene: str | None) -> Planner:
-        planner = Planner.from_path(path)
-        planner.cartesian = stage
-        return planner
-
-    return make
+        return made.cartesian

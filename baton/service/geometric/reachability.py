@@ -23,7 +23,7 @@ from baton.scenes.loader import Scene
 from baton.schemas.common import Pose
 from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import DatabaseError, IKFailure, SceneError
-from baton.service.geometric.candidates import z_range
+from baton.service.geometric.candidates import geometry_of
 from baton.service.geometric.collision import CollisionWorld, ObjectState
 from baton.service.geometric.kinematics import IKSolution, IKSolver
 from baton.service.semantic.localize import signed_depth
@@ -263,7 +263,7 @@ class Reachability:
         giver, receiver = self._grasp(giver_grasp_id), self._grasp(receiver_grasp_id)
         receiver_approach = _approach(receiver)
         ws = self.workspaces[workspace_id]
-        z_min = z_range(ws)[0]
+        z_min = geometry_of(ws)[1][0]
         g_hand, r_hand = giver.end_effector, receiver.end_effector
         joints = [
             *self.scene.index.hand(g_hand).arm_joints,
