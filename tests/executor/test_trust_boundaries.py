@@ -9,6 +9,7 @@ import time
 
 import numpy as np
 
+from baton.schemas import codec
 from baton.schemas.execution import ExecuteRequest, ExecutorAck
 from baton.schemas.limits import MAX_ID_LENGTH, MAX_MESSAGE_LENGTH, MAX_STEP_DURATION_S
 from tests.executor import gantry
@@ -123,7 +124,7 @@ def test_an_internal_error_sends_no_exception_text():
             (ack,) = _query(c["session"], c["keys"].execution_run, body)
         finally:
             executor.submit = real  # type: ignore[method-assign]
-        assert not ack.ok and "MemoryError" in ack.message
+        assert not ack.ok and ack.message == codec.INTERNAL_MESSAGE
         assert "secret" not in ack.message and "GiB" not in ack.message
         _after_ok(c)
 

@@ -10,10 +10,10 @@ import math
 import pytest
 from pydantic import ValidationError
 
+from baton.schemas.codec import RejectedRequest, decode
 from baton.schemas.common import MAX_COST, Pose, State
 from baton.schemas.database import TransitionRecord
 from baton.schemas.wire import CostModel, PlanRequest
-from baton.service.node.codec import RejectedRequest, decode
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.search import shortest_path
 

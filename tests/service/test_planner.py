@@ -6,6 +6,7 @@ import pytest
 
 from baton.demo.experiments import paper_experiments
 from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.factory import build_planner
 from baton.service.planner import Planner
 
 
@@ -217,7 +218,7 @@ def test_a_dropped_object_just_outside_a_workspace_is_replanned(vito_path):
         level="cartesian",
         seed=1,
     )
-    planner = Planner.from_path(vito_path, scene="vito")
+    planner = build_planner(vito_path, "vito")
     reply = planner.plan(request)
     assert reply.ok, reply.error
     assert reply.plan is not None and reply.plan.cartesian is not None

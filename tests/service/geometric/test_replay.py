@@ -10,7 +10,7 @@ from baton.scenes.loader import load_scene
 from baton.schemas.cartesian import CartesianPlan
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
-from baton.service.planner import Planner
+from baton.service.factory import build_planner
 from tests.service.geometric.replay import Replayer
 
 SINK_M = 0.06
@@ -25,7 +25,7 @@ def scene():
 @pytest.fixture(scope="module")
 def plan(vito_path) -> CartesianPlan:
     exp = paper_experiments()[0]
-    reply = Planner.from_path(vito_path, scene="vito").plan(
+    reply = build_planner(vito_path, "vito").plan(
         PlanRequest(
             object="cylinder",
             start=Endpoint(pose=exp.start_pose),
