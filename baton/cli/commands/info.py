@@ -58,7 +58,7 @@ def render_reload(status: ReloadStatus) -> str:
     if status.last_attempt_at is not None:
         parts.append(f"last attempt {_when(status.last_attempt_at)} {status.last_result}")
         if status.last_error:
-            parts[-1] += f": {status.last_error}"
+            parts[-1] += ": " + " ".join(status.last_error.split())  # one line
     if status.pending_since is not None:
         parts.append(f"a change seen {_when(status.pending_since)} is settling")
     return "; ".join(parts)
