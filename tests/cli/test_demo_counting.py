@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import json
 import re
-import threading
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -15,12 +15,12 @@ import pytest
 from baton.cli.demo_runner import run_demo
 from baton.cli.main import build_parser
 from baton.demo.experiments import default_database
-from baton.schemas.common import Pose
+from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.errors import GeometricFailure
-from baton.schemas.wire import Plan, PlanRequest
+from baton.schemas.wire import PlanRequest
 from baton.service.database import dump_yaml, load_database
 from baton.service.node import default_planner_factory
-from baton.service.planner import CartesianStage, Planner, SemanticResult
+from baton.service.planner import CartesianStage, Conversion, Planner
 
 pytestmark = pytest.mark.slow
 
@@ -36,32 +36,15 @@ class FailingStage:
         self.scene_name = real.scene_name
         self.failed: list[str] = []
 
-    def plan(
-        self,
-        planner: Planner,
-        request: PlanRequest,
-        semantic: SemanticResult,
-        *,
-        start_pose: Pose | None,
-        target_pose: Pose | None,
-        deadline: float | None,
-        cancel: threading.Event | None,
-        initial_joints: dict[str, float] | None = None,
-    ) -> Plan:
-        m = TRIAL.fullmatch(request.request_id or "")
+    def remembered_failures(self) -> Sequence[FilteredArc]:
+        return self._real.remembered_failures()
+
+    def convert(self, job: Conversion) -> CartesianPlan:
+        m = TRIAL.fullmatch(job.request.request_id or "")
         if m is not None and int(m.group(1)) % 5 in (0, 2):
             self.failed.append(m.group(0))
             raise GeometricFailure(f"injected failure for {m.group(0)}")
-        return self._real.plan(
-            planner,
-            request,
-            semantic,
-            start_pose=start_pose,
-            target_pose=target_pose,
-            deadline=deadline,
-            cancel=cancel,
-            initial_joints=initial_joints,
-        )
+        return self._real.convert(job)
 
 
 def test_a_planner_failing_40_percent_gives_about_60_percent_and_a_non_zero_exit(capsys):
