@@ -3,11 +3,14 @@
 For random configurations of every arm joint of a scene (seeded, uniform in the joint
 ranges, cold: no configuration repeats), per configuration:
 
-- ``baton``: the planner's checker today, ``CollisionWorld.query(...).is_valid(q)``
-  (python-fcl primitives, a vectorised AABB broad phase, ``fcl.collide`` per candidate pair);
-- ``mujoco``: ``mj_kinematics`` + ``mj_collision`` on a per-thread ``MjData`` of a copy of the
-  scene's model whose geom margins are the checker's margin, the contacts filtered by the
-  same allowed-collision matrix;
+- ``baton``: the planner's checker, ``CollisionWorld.query(...).is_valid(q)`` with its
+  default backend (MuJoCo's ``mj_collision``, ``baton/service/geometric/mj_validity.py``);
+- ``baton-fcl``: the same query with the ``fcl`` backend (python-fcl primitives inflated by
+  half the margin, a vectorised AABB broad phase, ``fcl.collide`` per candidate pair): the
+  checker before issue 12;
+- ``mujoco``: bare ``mj_kinematics`` + ``mj_collision`` on a per-thread ``MjData`` of a copy of
+  the scene's model whose geom margins are the checker's margin, the contacts filtered by the
+  same allowed-collision matrix (the floor of what the planner's wrapper can cost);
 - ``fcl-bp``: python-fcl with one dynamic-AABB-tree broad-phase manager of every robot and
   static shape, geometry placed from MuJoCo's forward kinematics, one ``collide`` call.
 
@@ -155,8 +158,11 @@ def main(argv: list[str] | None = None) -> int:
     joints = arm_joints(scene)
     configs = random_configurations(scene, joints, args.n, args.seed)
     query = world.query(scene.home_qpos(), joints)
+    fcl_world = CollisionWorld(scene, margin=args.margin, backend="fcl")
+    fcl_query = fcl_world.query(scene.home_qpos(), joints)
     checkers: dict[str, Callable[[np.ndarray], bool]] = {
         "baton": lambda q: query.is_valid(q),
+        "baton-fcl": lambda q: fcl_query.is_valid(q),
         "mujoco": mujoco_checker(world),
         "fcl-bp": fcl_broadphase_checker(world),
     }
@@ -165,7 +171,7 @@ def main(argv: list[str] | None = None) -> int:
         f"pairs, {len(joints)} moving joints, {args.n} random configurations (cold), "
         f"margin {args.margin} m"
     )
-    print(f"{'checker':8} {'mean us':>9} {'p50 us':>9} {'p90 us':>9} {'valid':>7} {'agree':>7}")
+    print(f"{'checker':9} {'mean us':>9} {'p50 us':>9} {'p90 us':>9} {'valid':>7} {'agree':>7}")
     reference: list[bool] | None = None
     baton_p50 = float("nan")
     for name, check in checkers.items():
@@ -175,7 +181,7 @@ def main(argv: list[str] | None = None) -> int:
             reference, baton_p50 = answers, float(np.median(times) * 1e6)
         agree = np.mean(np.array(answers) == np.array(reference))
         print(
-            f"{name:8} {times.mean() * 1e6:9.1f} {np.median(times) * 1e6:9.1f} "
+            f"{name:9} {times.mean() * 1e6:9.1f} {np.median(times) * 1e6:9.1f} "
             f"{np.percentile(times, 90) * 1e6:9.1f} {np.mean(answers):7.1%} {agree:7.1%}"
         )
     met = baton_p50 <= FLOOR_US

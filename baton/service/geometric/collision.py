@@ -24,6 +24,7 @@ from __future__ import annotations
 import logging
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import fcl
 import mujoco
@@ -37,11 +38,17 @@ from baton.service.geometric.collision_geometry import (
     colliding_geoms,
     mujoco_never_collides,
 )
+from baton.service.geometric.mj_validity import MujocoValidity, PlacedObject
 from baton.transforms import Transform
 
 logger = logging.getLogger(__name__)
 
 Pair = tuple[str, str]
+
+CollisionBackend = Literal["mujoco", "fcl"]
+"""How ``is_valid`` decides: MuJoCo's ``mj_collision`` (fast, margins as true distances) or
+python-fcl's inflated primitives (``tests/benchmarks/bench_collision.py`` compares them)."""
+COLLISION_BACKENDS: tuple[CollisionBackend, ...] = ("mujoco", "fcl")
 
 
 @dataclass(frozen=True)
@@ -132,9 +139,16 @@ class _Item:
 class CollisionWorld:
     """The scene's collision geometry and allowed-collision matrix (immutable)."""
 
-    def __init__(self, scene: Scene, margin: float = 0.01) -> None:
+    def __init__(
+        self, scene: Scene, margin: float = 0.01, backend: CollisionBackend = "mujoco"
+    ) -> None:
         if margin < 0.0:
             raise ValueError(f"margin must be >= 0, got {margin}")
+        if backend not in COLLISION_BACKENDS:
+            raise ValueError(
+                f"unknown collision backend {backend!r}; known: {', '.join(COLLISION_BACKENDS)}"
+            )
+        self.backend: CollisionBackend = backend
         self.scene = scene
         self.model = scene.model
         self.margin = margin
@@ -400,6 +414,37 @@ class CollisionQuery:
         ]
         self._update_poses(np.arange(len(items)))
         self._fixed_collides = self._any_collision(self._fixed_pairs)
+        self._fast = self._mujoco_validity(base) if world.backend == "mujoco" else None
+
+    def _mujoco_validity(self, base: np.ndarray) -> MujocoValidity:
+        """The same question (pairs, objects, margin) for MuJoCo's collision pipeline."""
+        model = self.world.model
+        gid = self._geom_ids
+        pairs = [(int(gid[i]), int(gid[j])) for i, j in self._moving_pairs]
+        pairs += [(int(gid[i]), int(gid[j])) for i, j in self._fixed_pairs]
+        placed: dict[str, PlacedObject] = {}
+        for k, item in enumerate(self._items):
+            if item.source == "model" or item.object_id is None:
+                continue
+            known = placed.get(item.object_id)
+            if known is not None:
+                placed[item.object_id] = PlacedObject(
+                    (*known.geom_ids, int(gid[k])), known.qpos_adr, known.T_object, known.site_id
+                )
+                continue
+            T_object = self._T_object[k]
+            if T_object is None:  # an object item always has its pose (see __init__)
+                raise SceneError(f"object {item.object_id!r} has no pose in this query")
+            body = int(model.geom_bodyid[gid[k]])
+            placed[item.object_id] = PlacedObject(
+                (int(gid[k]),),
+                int(model.jnt_qposadr[model.body_jntadr[body]]),
+                T_object,
+                item.hand_site if item.source == "held" else None,
+            )
+        return MujocoValidity(
+            model, base, self._moving_qpos, pairs, self.margin, list(placed.values())
+        )
 
     # ------------------------------------------------------------ poses
     def _update_poses(self, which: np.ndarray) -> None:
@@ -474,6 +519,8 @@ class CollisionQuery:
 
     def is_valid(self, q: np.ndarray) -> bool:
         """True when no checked pair is closer than the margin at ``q``."""
+        if self._fast is not None:  # MuJoCo checks the fixed pairs too, exactly
+            return self._fast.is_valid(q)
         if self._fixed_collides:
             return False
         self._set_configuration(q)

@@ -5,8 +5,8 @@ geoms come closer than the margin at this configuration? MuJoCo answers it in C:
 ``mj_kinematics`` then ``mj_collision`` on a private ``MjData`` of a copy of the scene's
 model whose geom margins are the checker's margin, so a contact exists exactly for the pairs
 closer than the margin; the contacts are then filtered by the query's allowed-collision
-matrix. Objects that a query places (free at a world pose, or held by a hand and moving with
-its site) get their free-joint poses written after a first kinematics pass and before a
+matrix. Objects that a query places are put there through their free joints: a free one
+once, a held one (moving with its hand's site) after a first kinematics pass and before a
 second one (``mj_kinematics`` costs about 1.5 us), so MuJoCo's broad phase sees them where
 they are.
 
@@ -75,7 +75,15 @@ class MujocoValidity:
         for a, b in checked_pairs:
             self._checked[a, b] = self._checked[b, a] = True
         self._objects = tuple(objects)
+        # the placed objects' free joints are the query's to set, never the configuration's
+        owned = {a for obj in self._objects for a in range(obj.qpos_adr, obj.qpos_adr + 7)}
+        self._write = np.array([k for k, a in enumerate(self._moving) if a not in owned], int)
+        self._moving_kept = self._moving[self._write]
         self._quat = np.zeros(4)
+        self._held = tuple(obj for obj in self._objects if obj.site_id is not None)
+        for obj in self._objects:  # a free object stays where the query puts it
+            if obj.site_id is None:
+                self._write_pose(obj, obj.T_object[:3, :3], obj.T_object[:3, 3])
         # geoms of objects the query does not place never count
         placed = {g for obj in self._objects for g in obj.geom_ids}
         body_of = model.geom_bodyid
@@ -88,40 +96,37 @@ class MujocoValidity:
             if int(body_of[g]) in free_bodies and g not in placed:
                 self._checked[g, :] = self._checked[:, g] = False
 
-    def _place_objects(self) -> bool:
-        """Write the placed objects' free-joint poses; True when one moved."""
+    def _write_pose(self, obj: PlacedObject, rotation: np.ndarray, position: np.ndarray) -> None:
+        adr = obj.qpos_adr
+        self._data.qpos[adr : adr + 3] = position
+        mujoco.mju_mat2Quat(self._quat, rotation.ravel())
+        self._data.qpos[adr + 3 : adr + 7] = self._quat
+
+    def _place_held(self) -> None:
+        """Write the held objects' free-joint poses from their hands' sites."""
         data = self._data
-        moved = False
-        for obj in self._objects:
-            if obj.site_id is None:
-                T_world_object = obj.T_object
-            else:
-                T_world_site = np.eye(4)
-                T_world_site[:3, :3] = data.site_xmat[obj.site_id].reshape(3, 3)
-                T_world_site[:3, 3] = data.site_xpos[obj.site_id]
-                T_world_object = T_world_site @ obj.T_object
-            adr = obj.qpos_adr
-            data.qpos[adr : adr + 3] = T_world_object[:3, 3]
-            mujoco.mju_mat2Quat(self._quat, T_world_object[:3, :3].ravel())
-            data.qpos[adr + 3 : adr + 7] = self._quat
-            moved = True
-        return moved
+        for obj in self._held:
+            r_site = data.site_xmat[obj.site_id].reshape(3, 3)
+            rotation = r_site @ obj.T_object[:3, :3]
+            position = r_site @ obj.T_object[:3, 3] + data.site_xpos[obj.site_id]
+            self._write_pose(obj, rotation, position)
 
     def is_valid(self, q: np.ndarray) -> bool:
         """``q``: a full ``qpos`` or the values of the moving joints, in order."""
         q = np.asarray(q, dtype=float)
         data = self._data
         if q.shape == (self._model.nq,):
-            data.qpos[self._moving] = q[self._moving]
+            data.qpos[self._moving_kept] = q[self._moving_kept]
         elif q.shape == (len(self._moving),):
-            data.qpos[self._moving] = q
+            data.qpos[self._moving_kept] = q[self._write]
         else:
             raise ValueError(
                 f"configuration has shape {q.shape}; give a full qpos ({self._model.nq},) or "
                 f"the {len(self._moving)} moving joints"
             )
         mujoco.mj_kinematics(self._model, data)
-        if self._place_objects():  # a second pass puts the objects' geoms (and bounds) there
+        if self._held:  # a second pass puts the held objects' geoms (and bounds) there
+            self._place_held()
             mujoco.mj_kinematics(self._model, data)
         mujoco.mj_collision(self._model, data)
         n = data.ncon
