@@ -23,6 +23,7 @@ from typing import Literal
 import numpy as np
 import numpy.typing as npt
 import scipy.sparse as sp
+from scipy.sparse.csgraph import dijkstra
 
 from baton.schemas.common import State
 from baton.schemas.database import Database
@@ -36,7 +37,11 @@ ArcKind = Literal["move", "transition"]
 _KIND_NAMES: tuple[ArcKind, ArcKind] = ("move", "transition")
 
 IntArray = npt.NDArray[np.int32]
+Int64Array = npt.NDArray[np.int64]
 FloatArray = npt.NDArray[np.float64]
+
+_CACHED_STATES = 65_536
+"""Graphs with at most this many nodes keep a State object per node for :meth:`state`."""
 
 
 def _known(ids: list[str]) -> str:
@@ -46,21 +51,59 @@ def _known(ids: list[str]) -> str:
 
 @dataclass(frozen=True, eq=False)
 class Weighted:
-    """Arc weights under one cost model, as an array and as a CSR adjacency matrix."""
+    """Arc weights under one cost model (in the graph's CSR arc order), with what search needs.
+
+    ``class_arcs`` is the graph quotiented by (end-effector, workspace) under the same cost
+    model (each quotient arc weighs the least of the arcs it stands for), transposed, so the
+    distance from a quotient node to the target's is a lower bound of a state's remaining cost:
+    the A* heuristic of :mod:`.search`.
+    """
 
     weights: FloatArray
-    matrix: sp.csr_matrix
+    indptr: npt.NDArray[np.int64]
+    indices: IntArray
+    class_arcs_transposed: sp.csr_matrix
+    min_transition: float
+    """Least weight of a transition arc (0 when there is none): a lower bound of the cost of
+    changing grasp."""
+    _bounds: dict[int, FloatArray] = field(default_factory=dict, repr=False)
+
+    @cached_property
+    def matrix(self) -> sp.csr_matrix:
+        """The weighted adjacency matrix (shares the graph's arrays)."""
+        n = self.indptr.size - 1
+        return sp.csr_matrix((self.weights, self.indices, self.indptr), shape=(n, n), copy=False)
 
     @cached_property
     def adjacency(self) -> tuple[list[int], list[int], list[float]]:
         """CSR arrays as Python lists (indptr, targets, weights), for small-graph search."""
-        m = self.matrix
-        return m.indptr.tolist(), m.indices.tolist(), m.data.tolist()
+        return self.indptr.tolist(), self.indices.tolist(), self.weights.tolist()
+
+    def class_bound(self, target_class: int) -> FloatArray:
+        """Least cost from every (end-effector, workspace) class to ``target_class``."""
+        bound = self._bounds.get(target_class)
+        if bound is None:
+            bound = np.asarray(
+                dijkstra(self.class_arcs_transposed, directed=True, indices=target_class),
+                dtype=np.float64,
+            )
+            if len(self._bounds) >= _MAX_CACHED_BOUNDS:
+                self._bounds.clear()
+            self._bounds[target_class] = bound
+        return bound
+
+
+_MAX_CACHED_BOUNDS = 512
 
 
 @dataclass(frozen=True, eq=False)
 class SemanticGraph:
-    """The state graph of one object of a database."""
+    """The state graph of one object of a database.
+
+    Arcs are stored once, in CSR order (sorted by source, then target): ``arc_indptr[v]`` to
+    ``arc_indptr[v + 1]`` are the arcs leaving node v. A transition arc keeps the index of its
+    database transition (``arc_transition``), whose cost and receiving grasp give its weight.
+    """
 
     object_id: str
     grasp_ids: list[str]
@@ -68,18 +111,26 @@ class SemanticGraph:
     workspace_ids: list[str]
     end_effector_ids: list[str]
     end_effector_movable: npt.NDArray[np.bool_]
+    end_effector_reach: npt.NDArray[np.bool_]
+    """``end_effector_reach[e, w]``: end-effector e reaches workspace w."""
+    workspace_pairs: IntArray
+    """Adjacent workspace pairs (both directions), shape (k, 2)."""
     grasp_end_effector: IntArray
     grasp_quality: FloatArray
     state_grasp: IntArray
     state_workspace: IntArray
+    arc_indptr: npt.NDArray[np.int64]
     arc_source: IntArray
     arc_target: IntArray
     arc_kind: npt.NDArray[np.uint8]
-    arc_extra_cost: FloatArray
-    """A transition's own ``cost`` from the database (0 for moves)."""
-    arc_target_quality: FloatArray
-    """Quality of the receiving grasp (1 where not given, and for moves)."""
-    _state_index: dict[tuple[str, str, str], int] = field(repr=False)
+    arc_transition: IntArray
+    """Index into ``transition_*`` of a transition arc, -1 for a move."""
+    transition_from: IntArray
+    transition_to: IntArray
+    transition_cost: FloatArray
+    """A transition's own ``cost`` from the database."""
+    _grasp_index: dict[str, int] = field(repr=False)
+    _workspace_index: dict[str, int] = field(repr=False)
     _state_table: IntArray = field(repr=False)
     """``_state_table[grasp, workspace]`` is the node index, -1 where e does not reach w."""
     _weighted: dict[CostModel | None, Weighted] = field(default_factory=dict, repr=False)
@@ -114,8 +165,9 @@ class SemanticGraph:
         # Nodes: one per (grasp, reached workspace), grasp-major order.
         grasp_reach = reach[grasp_ee] if grasps else np.zeros((0, n_ws), dtype=bool)
         state_grasp, state_ws = np.nonzero(grasp_reach)
+        n_states = int(state_grasp.size)
         table = np.full((len(grasps), n_ws), -1, dtype=np.int32)
-        table[state_grasp, state_ws] = np.arange(state_grasp.size, dtype=np.int32)
+        table[state_grasp, state_ws] = np.arange(n_states, dtype=np.int32)
 
         # Move arcs: every grasp of a movable end-effector, every adjacent pair, both ways.
         pairs: set[tuple[int, int]] = set()
@@ -129,9 +181,12 @@ class SemanticGraph:
         m_src = table[np.ix_(movable_grasps, adj[:, 0])].ravel()
         m_dst = table[np.ix_(movable_grasps, adj[:, 1])].ravel()
         keep = (m_src >= 0) & (m_dst >= 0)
-        m_src, m_dst = m_src[keep], m_dst[keep]
+        src_parts, dst_parts = [m_src[keep]], [m_dst[keep]]
+        row_parts = [np.full(src_parts[0].size, -1, np.int32)]
+        del m_src, m_dst, keep
 
-        # Transition arcs: every allowed g_k -> g_l, in every workspace both reach.
+        # Transition arcs: every allowed g_k -> g_l, in every workspace both reach. Grouped
+        # by end-effector pair, so only real arcs are ever materialised.
         t_from, t_to, t_cost = [], [], []
         for g in grasps:
             for t in g.transitions:
@@ -142,40 +197,51 @@ class SemanticGraph:
         tf = np.array(t_from, dtype=np.int32)
         tt = np.array(t_to, dtype=np.int32)
         tc = np.array(t_cost, dtype=np.float64)
-        s_src = table[tf] if tf.size else np.zeros((0, n_ws), np.int32)
-        s_dst = table[tt] if tt.size else np.zeros((0, n_ws), np.int32)
-        both = (s_src >= 0) & (s_dst >= 0)
-        rows, _ = np.nonzero(both)
-        x_src, x_dst = s_src[both], s_dst[both]
+        if tf.size:
+            ee_pair = grasp_ee[tf].astype(np.int64) * len(ee_ids) + grasp_ee[tt]
+            for code in np.unique(ee_pair).tolist():
+                rows = np.nonzero(ee_pair == code)[0].astype(np.int32)
+                common = np.nonzero(reach[code // len(ee_ids)] & reach[code % len(ee_ids)])[0]
+                if not common.size:
+                    continue
+                src_parts.append(table[np.ix_(tf[rows], common)].ravel())
+                dst_parts.append(table[np.ix_(tt[rows], common)].ravel())
+                row_parts.append(np.repeat(rows, common.size))
 
-        arc_source = np.concatenate([m_src, x_src]).astype(np.int32)
-        arc_target = np.concatenate([m_dst, x_dst]).astype(np.int32)
-        arc_kind = np.concatenate(
-            [np.full(m_src.size, MOVE, np.uint8), np.full(x_src.size, TRANSITION, np.uint8)]
-        )
-        arc_extra = np.concatenate([np.zeros(m_src.size), tc[rows]])
-        arc_quality = np.concatenate([np.ones(m_src.size), quality[tt[rows]]])
+        arc_source = np.concatenate(src_parts).astype(np.int32, copy=False)
+        arc_target = np.concatenate(dst_parts).astype(np.int32, copy=False)
+        arc_row = np.concatenate(row_parts).astype(np.int32, copy=False)
+        del src_parts, dst_parts, row_parts
+        # CSR order: by source, then target (the order scipy's CSR matrix has).
+        order = np.argsort(arc_source.astype(np.int64) * max(n_states, 1) + arc_target)
+        arc_source, arc_target, arc_row = arc_source[order], arc_target[order], arc_row[order]
+        del order
+        indptr = np.zeros(n_states + 1, dtype=np.int64)
+        np.cumsum(np.bincount(arc_source, minlength=n_states), out=indptr[1:])
+        arc_kind = np.where(arc_row < 0, MOVE, TRANSITION).astype(np.uint8)
 
-        index = {
-            (ee_ids[grasp_ee[g]], grasp_ids[g], ws_ids[w]): i
-            for i, (g, w) in enumerate(zip(state_grasp.tolist(), state_ws.tolist(), strict=True))
-        }
         return cls(
             object_id=object_id,
             grasp_ids=grasp_ids,
             workspace_ids=ws_ids,
             end_effector_ids=ee_ids,
             end_effector_movable=movable,
+            end_effector_reach=reach,
+            workspace_pairs=adj,
             grasp_end_effector=grasp_ee,
             grasp_quality=quality,
             state_grasp=state_grasp.astype(np.int32),
             state_workspace=state_ws.astype(np.int32),
+            arc_indptr=indptr,
             arc_source=arc_source,
             arc_target=arc_target,
             arc_kind=arc_kind,
-            arc_extra_cost=arc_extra,
-            arc_target_quality=arc_quality,
-            _state_index=index,
+            arc_transition=arc_row,
+            transition_from=tf,
+            transition_to=tt,
+            transition_cost=tc,
+            _grasp_index=grasp_index,
+            _workspace_index=ws_index,
             _state_table=table,
         )
 
@@ -186,14 +252,24 @@ class SemanticGraph:
 
     @property
     def num_arcs(self) -> int:
-        return int(self.arc_source.size)
+        return int(self.arc_target.size)
 
     def state(self, node: int) -> State:
-        return self.states[node]
+        if self.num_states <= _CACHED_STATES:
+            return self.states[node]
+        g = int(self.state_grasp[node])
+        return State.model_construct(
+            end_effector=self.end_effector_ids[int(self.grasp_end_effector[g])],
+            grasp=self.grasp_ids[g],
+            workspace=self.workspace_ids[int(self.state_workspace[node])],
+        )
 
     @cached_property
     def states(self) -> list[State]:
-        """Node index -> state (built once; states are immutable)."""
+        """Node index -> state, every node (built once on first use; states are immutable).
+
+        Large graphs do not keep this list for :meth:`state` (it costs ~0.5 kB per node).
+        """
         ee = self.grasp_end_effector[self.state_grasp].tolist()
         return [
             State.model_construct(
@@ -207,35 +283,45 @@ class SemanticGraph:
         ]
 
     def is_movable(self, node: int) -> bool:
-        return self.movable[node]
+        if self.num_states <= _CACHED_STATES:
+            return self.movable[node]
+        return bool(self.end_effector_movable[self.grasp_end_effector[self.state_grasp[node]]])
 
     @cached_property
     def movable(self) -> list[bool]:
         """Node index -> whether its end-effector is movable."""
         return self.end_effector_movable[self.grasp_end_effector[self.state_grasp]].tolist()
 
+    @cached_property
+    def node_class(self) -> IntArray:
+        """Node index -> its (end-effector, workspace) class, ``e * n_workspaces + w``."""
+        ee = self.grasp_end_effector[self.state_grasp].astype(np.int32)
+        return ee * np.int32(len(self.workspace_ids)) + self.state_workspace
+
     def index_of(self, state: State) -> int:
         """Node index of ``state``; raises :class:`UnknownState` saying what is wrong."""
-        key = (state.end_effector, state.grasp, state.workspace)
-        node = self._state_index.get(key)
-        if node is not None:
-            return node
+        g = self._grasp_index.get(state.grasp)
+        w = self._workspace_index.get(state.workspace)
+        if g is not None and w is not None:
+            node = int(self._state_table[g, w])
+            owner = self.end_effector_ids[int(self.grasp_end_effector[g])]
+            if node >= 0 and owner == state.end_effector:
+                return node
         if state.end_effector not in self.end_effector_ids:
             raise UnknownState(
                 f"state {state}: end-effector {state.end_effector!r} is not in the database; "
                 f"known: {_known(self.end_effector_ids)}"
             )
-        if state.grasp not in self.grasp_ids:
+        if g is None:
             raise UnknownState(
                 f"state {state}: grasp {state.grasp!r} is not a grasp of object "
                 f"{self.object_id!r}; known: {_known(self.grasp_ids)}"
             )
-        if state.workspace not in self.workspace_ids:
+        if w is None:
             raise UnknownState(
                 f"state {state}: workspace {state.workspace!r} is not in the database; "
                 f"known: {_known(self.workspace_ids)}"
             )
-        g = self.grasp_ids.index(state.grasp)
         owner = self.end_effector_ids[int(self.grasp_end_effector[g])]
         if owner != state.end_effector:
             raise UnknownState(
@@ -250,14 +336,15 @@ class SemanticGraph:
 
     def node_for(self, grasp: str, workspace: str) -> int:
         """Node of (the grasp's end-effector, grasp, workspace), -1 if not a state."""
-        if grasp not in self.grasp_ids or workspace not in self.workspace_ids:
+        g = self._grasp_index.get(grasp)
+        w = self._workspace_index.get(workspace)
+        if g is None or w is None:
             return -1
-        g = self.grasp_ids.index(grasp)
-        return int(self._state_table[g, self.workspace_ids.index(workspace)])
+        return int(self._state_table[g, w])
 
     # ------------------------------------------------------------------ arcs
     def arcs(self) -> Iterator[tuple[int, int, ArcKind, float]]:
-        """Every arc as (source, target, kind, default cost)."""
+        """Every arc as (source, target, kind, default cost), in CSR order."""
         weights = self.weights(None)
         for s, t, k, w in zip(
             self.arc_source.tolist(),
@@ -268,25 +355,83 @@ class SemanticGraph:
         ):
             yield s, t, _KIND_NAMES[k], w
 
+    def _transition_weights(self, c: CostModel) -> FloatArray:
+        """The weight of each database transition of this object under ``c``."""
+        weights = c.transition + self.transition_cost
+        if c.quality_weight:
+            weights = weights + c.quality_weight * (1.0 - self.grasp_quality[self.transition_to])
+        return weights
+
     def weights(self, costs: CostModel | None) -> FloatArray:
         """Arc weights under ``costs`` (the contract's defaults when None)."""
         c = costs or CostModel()
-        transition = c.transition + self.arc_extra_cost
-        if c.quality_weight:
-            transition = transition + c.quality_weight * (1.0 - self.arc_target_quality)
-        return np.where(self.arc_kind == MOVE, c.move, transition)
+        per_transition = np.append(self._transition_weights(c), 0.0)  # [-1] for moves
+        return np.where(self.arc_kind == MOVE, c.move, per_transition[self.arc_transition])
 
     def weighted(self, costs: CostModel | None) -> Weighted:
-        """Weights and adjacency under ``costs``, built once per cost model."""
+        """Weights and search data under ``costs``, built once per cost model."""
         cached = self._weighted.get(costs)
         if cached is None:
+            c = costs or CostModel()
             weights = self.weights(costs)
-            cached = Weighted(weights=weights, matrix=self.matrix(weights))
+            transition = self._transition_weights(c)
+            cached = Weighted(
+                weights=weights,
+                indptr=self.arc_indptr,
+                indices=self.arc_target,
+                class_arcs_transposed=self._class_arcs_transposed(c, transition),
+                min_transition=float(transition.min()) if transition.size else 0.0,
+            )
             with self._lock:
                 if len(self._weighted) > 32:
                     self._weighted.clear()
                 self._weighted[costs] = cached
         return cached
+
+    def _class_arcs_transposed(self, c: CostModel, transition: FloatArray) -> sp.csr_matrix:
+        """The (end-effector, workspace) quotient graph, transposed, least weight per arc.
+
+        Moves: (e, w_i) -> (e, w_j) for a movable e with grasps of this object reaching both
+        adjacent workspaces. Transitions: (e_i, w) -> (e_j, w) in every w both reach, weighing
+        the least transition weight from a grasp of e_i to one of e_j.
+        """
+        n_ee, n_ws = len(self.end_effector_ids), len(self.workspace_ids)
+        src: list[npt.NDArray[np.int64]] = []
+        dst: list[npt.NDArray[np.int64]] = []
+        wts: list[FloatArray] = []
+        has_grasps = np.zeros(n_ee, dtype=bool)
+        has_grasps[self.grasp_end_effector] = True
+        a, b = self.workspace_pairs[:, 0], self.workspace_pairs[:, 1]
+        for e in np.nonzero(self.end_effector_movable & has_grasps)[0].tolist():
+            ok = self.end_effector_reach[e, a] & self.end_effector_reach[e, b]
+            src.append(e * n_ws + a[ok].astype(np.int64))
+            dst.append(e * n_ws + b[ok].astype(np.int64))
+            wts.append(np.full(int(ok.sum()), c.move))
+        if transition.size:
+            pair = (
+                self.grasp_end_effector[self.transition_from].astype(np.int64) * n_ee
+                + self.grasp_end_effector[self.transition_to]
+            )
+            least = np.full(n_ee * n_ee, np.inf)
+            np.minimum.at(least, pair, transition)
+            for code in np.nonzero(np.isfinite(least))[0].tolist():
+                ei, ej = divmod(code, n_ee)
+                common = np.nonzero(self.end_effector_reach[ei] & self.end_effector_reach[ej])[0]
+                src.append(ei * n_ws + common.astype(np.int64))
+                dst.append(ej * n_ws + common.astype(np.int64))
+                wts.append(np.full(common.size, least[code]))
+        n = n_ee * n_ws
+        if not src:
+            return sp.csr_matrix((n, n))
+        s, d, w = np.concatenate(src), np.concatenate(dst), np.concatenate(wts)
+        # Least weight per quotient arc (a CSR built from duplicates would sum them).
+        order = np.lexsort((w, d, s))
+        s, d, w = s[order], d[order], w[order]
+        first = np.ones(s.size, dtype=bool)
+        first[1:] = (s[1:] != s[:-1]) | (d[1:] != d[:-1])
+        # Transposed: the search asks for distances *to* the target's class (scipy's
+        # csgraph keeps explicit zero weights as arcs).
+        return sp.csr_matrix((w[first], (d[first], s[first])), shape=(n, n))
 
     def matrix(
         self, weights: FloatArray, keep: npt.NDArray[np.bool_] | None = None
@@ -298,14 +443,15 @@ class SemanticGraph:
         n = self.num_states
         return sp.csr_matrix((weights, (src, dst)), shape=(n, n))
 
-    def arc_mask(self, excluded: set[tuple[int, int]]) -> npt.NDArray[np.bool_] | None:
-        """A keep-mask dropping the ``excluded`` (source, target) node pairs, or None."""
-        if not excluded:
-            return None
-        n = np.int64(self.num_states)
-        codes = self.arc_source.astype(np.int64) * n + self.arc_target
-        drop = np.array([s * int(n) + t for s, t in excluded], dtype=np.int64)
-        return ~np.isin(codes, drop)
+    def arc_positions(
+        self, excluded: set[tuple[int, int]] | frozenset[tuple[int, int]]
+    ) -> Int64Array:
+        """Sorted CSR positions of the (source, target) arcs in ``excluded`` that exist."""
+        found: list[int] = []
+        for s, t in excluded:
+            lo, hi = int(self.arc_indptr[s]), int(self.arc_indptr[s + 1])
+            found.extend((lo + np.nonzero(self.arc_target[lo:hi] == t)[0]).tolist())
+        return np.array(sorted(found), dtype=np.int64)
 
     # ------------------------------------------------------------------ export
     def to_info(self, database_name: str) -> GraphInfo:

@@ -1,17 +1,22 @@
-"""Minimum-cost paths on the semantic graph (paper Sec. IV-C): Dijkstra, with arc filters.
+"""Minimum-cost paths on the semantic graph (paper Sec. IV-C), with arc filters.
 
-Two implementations of the same algorithm: a heap-based Dijkstra in Python that stops at
-the target (lowest latency on small graphs such as the paper's), and scipy's compiled
-Dijkstra over the CSR matrix for large graphs. Both return a minimum-cost path.
+Two exact searches that stop at the target: a heap-based Dijkstra in Python (lowest
+latency on small graphs such as the paper's, no compiled call to make), and a compiled A*
+(:mod:`.kernels`) for large graphs. The A* heuristic is the least cost from the state's
+(end-effector, workspace) class to the target's in the quotient graph (every path of the
+graph maps to a path there that costs no more), raised to the least transition weight when
+the grasp still has to change: admissible and consistent, so the first time the target is
+taken from the heap its cost is minimal. Ties go to the lowest node index in both searches.
 """
 
 from __future__ import annotations
 
 import heapq
+import threading
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse.csgraph import dijkstra
+import numpy.typing as npt
 
 from baton.schemas.errors import NoPlan
 from baton.schemas.wire import CostModel
@@ -19,6 +24,8 @@ from baton.service.semantic.graph import SemanticGraph, Weighted
 
 SMALL_GRAPH_ARCS = 4096
 """Graphs with at most this many arcs are searched with the early-exit Python Dijkstra."""
+
+_scratch = threading.local()
 
 
 @dataclass(frozen=True)
@@ -49,7 +56,7 @@ def shortest_path(
     if graph.num_arcs <= SMALL_GRAPH_ARCS:
         found = _heap_dijkstra(weighted.adjacency, source, target, excluded)
     else:
-        found = _scipy_dijkstra(graph, weighted, source, target, excluded)
+        found = astar_path(graph, weighted, source, target, excluded)
     if found is None:
         raise NoPlan(
             f"no sequence of moves and grasp transitions takes object {graph.object_id!r} "
@@ -92,21 +99,64 @@ def _heap_dijkstra(
     return None
 
 
-def _scipy_dijkstra(
+class _Scratch:
+    """One thread's search arrays for one graph size (valid where ``stamp == generation``)."""
+
+    def __init__(self, n: int) -> None:
+        self.dist = np.empty(n, dtype=np.float64)
+        self.pred = np.empty(n, dtype=np.int32)
+        self.stamp = np.zeros(n, dtype=np.int32)
+        self.generation = 0
+
+    def next_generation(self) -> int:
+        if self.generation >= np.iinfo(np.int32).max - 1:
+            self.stamp.fill(0)
+            self.generation = 0
+        self.generation += 1
+        return self.generation
+
+
+def _scratch_for(n: int) -> _Scratch:
+    scratch: _Scratch | None = getattr(_scratch, "arrays", None)
+    if scratch is None or scratch.dist.size != n:
+        scratch = _Scratch(n)
+        _scratch.arrays = scratch
+    return scratch
+
+
+def astar_path(
     graph: SemanticGraph,
     weighted: Weighted,
     source: int,
     target: int,
-    excluded: set[tuple[int, int]] | frozenset[tuple[int, int]],
+    excluded: set[tuple[int, int]] | frozenset[tuple[int, int]] = frozenset(),
 ) -> Path | None:
-    matrix = weighted.matrix
-    if excluded:
-        matrix = graph.matrix(weighted.weights, graph.arc_mask(set(excluded)))
-    dist, pred = dijkstra(matrix, directed=True, indices=source, return_predecessors=True)
-    if not np.isfinite(dist[target]):
+    """The compiled A* search (any graph size); None when the target is unreachable."""
+    from baton.service.semantic.kernels import astar
+
+    scratch = _scratch_for(graph.num_states)
+    node_class = graph.node_class
+    bound = weighted.class_bound(int(node_class[target]))
+    skipped: npt.NDArray[np.int64] = (
+        graph.arc_positions(excluded) if excluded else np.zeros(0, dtype=np.int64)
+    )
+    cost, nodes = astar(
+        weighted.indptr,
+        weighted.indices,
+        weighted.weights,
+        source,
+        target,
+        node_class,
+        bound,
+        graph.state_grasp,
+        weighted.min_transition,
+        skipped,
+        scratch.dist,
+        scratch.pred,
+        scratch.stamp,
+        scratch.next_generation(),
+    )
+    if not np.isfinite(cost):
         return None
-    nodes = [target]
-    while nodes[-1] != source:
-        nodes.append(int(pred[nodes[-1]]))
-    nodes.reverse()
-    return Path(float(dist[target]), tuple(nodes), tuple(dist[nodes].tolist()))
+    path = nodes.tolist()
+    return Path(float(cost), tuple(path), tuple(scratch.dist[nodes].tolist()))

@@ -4,13 +4,16 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.sparse.csgraph import dijkstra
 
 from baton.schemas.common import State
 from baton.schemas.database import Database
 from baton.schemas.errors import NoPlan
 from baton.schemas.wire import CostModel
+from baton.service.semantic import search
 from baton.service.semantic.actions import simplify
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.search import SMALL_GRAPH_ARCS, shortest_path
@@ -101,24 +104,128 @@ def test_dijkstra_matches_brute_force(db, data, move):
     assert math.isclose(sum(a.cost for a in actions), path.cost, abs_tol=1e-9)
 
 
-def test_large_graphs_use_the_compiled_search_with_the_same_answer():
-    """Both Dijkstra implementations agree (the large-graph one is scipy's)."""
+@settings(max_examples=150, deadline=None)
+@given(db=databases(), data=st.data(), move=st.sampled_from([0.0, 1.0, 2.5]), q=st.booleans())
+def test_compiled_astar_matches_brute_force_and_the_heap_search(db, data, move, q):
+    """The large-graph A* on small random graphs: the oracle's cost, the heap search's path."""
+    graph = SemanticGraph.build(db, "obj")
+    if not graph.num_states:
+        return
+    costs = CostModel(move=move, quality_weight=0.5 if q else 0.0)
+    nodes, arcs = contract_arcs(db, "obj", move=move)
+    ordered = sorted(nodes)
+    source = data.draw(st.sampled_from(ordered))
+    target = data.draw(st.sampled_from(ordered))
+    excluded_keys = data.draw(st.sets(st.sampled_from(sorted(arcs)), max_size=4)) if arcs else set()
+    s = graph.index_of(State(end_effector=source[0], grasp=source[1], workspace=source[2]))
+    t = graph.index_of(State(end_effector=target[0], grasp=target[1], workspace=target[2]))
+    excluded = {
+        (graph.index_of(State.parse(":".join(a))), graph.index_of(State.parse(":".join(b))))
+        for a, b in excluded_keys
+    }
+    weighted = graph.weighted(costs)
+    fast = search.astar_path(graph, weighted, s, t, excluded)
+    heap = search._heap_dijkstra(weighted.adjacency, s, t, excluded)
+    assert (fast is None) == (heap is None)
+    if not q:
+        expected = bellman_ford(nodes, arcs, source, frozenset(excluded_keys))[target]
+        assert math.isinf(expected) == (fast is None)
+    if fast is None or heap is None:
+        return
+    assert math.isclose(fast.cost, heap.cost, abs_tol=1e-9)
+    if not q:
+        assert math.isclose(fast.cost, expected, abs_tol=1e-9)
+    assert fast.nodes[0] == s and fast.nodes[-1] == t
+    for (u, v), du, dv in zip(
+        zip(fast.nodes, fast.nodes[1:], strict=False),
+        fast.distances,
+        fast.distances[1:],
+        strict=False,
+    ):
+        assert (u, v) not in excluded
+        lo, hi = int(graph.arc_indptr[u]), int(graph.arc_indptr[u + 1])
+        k = lo + [int(x) for x in graph.arc_target[lo:hi]].index(v)
+        assert math.isclose(dv - du, float(weighted.weights[k]), abs_tol=1e-9)
+
+
+def _large_graph() -> SemanticGraph:
     from baton.service.database.synth import synthesize
-    from baton.service.semantic import search
 
     db = synthesize(
         arms=2, surfaces=1, grid=(4, 4), grasps_per_end_effector=30, transition_density=0.1, seed=3
     )
-    graph = SemanticGraph.build(db, db.objects[0].id)
-    assert graph.num_arcs > SMALL_GRAPH_ARCS
-    weighted = graph.weighted(None)
-    import numpy as np
+    return SemanticGraph.build(db, db.objects[0].id)
 
+
+def test_large_graphs_use_the_compiled_search_with_scipys_costs():
+    """On a graph above the threshold, shortest_path gives scipy's full-Dijkstra costs."""
+    graph = _large_graph()
+    assert graph.num_arcs > SMALL_GRAPH_ARCS
     rng = np.random.default_rng(0)
-    for _ in range(30):
+    for costs in (None, CostModel(move=0.0), CostModel(move=2.0, quality_weight=1.0)):
+        weighted = graph.weighted(costs)
+        for _ in range(25):
+            s, t = (int(x) for x in rng.integers(graph.num_states, size=2))
+            dist = dijkstra(weighted.matrix, directed=True, indices=s)
+            try:
+                path = shortest_path(graph, s, t, costs=costs)
+            except NoPlan:
+                assert math.isinf(dist[t])
+                continue
+            assert math.isclose(path.cost, float(dist[t]), abs_tol=1e-9)
+            steps = zip(path.nodes, path.nodes[1:], strict=False)
+            total = sum(float(weighted.matrix[u, v]) for u, v in steps)
+            assert math.isclose(total, path.cost, abs_tol=1e-9), "not a path of that cost"
+            assert shortest_path(graph, s, t, costs=costs).nodes == path.nodes, "not repeatable"
+
+
+def test_large_graph_exclusions_give_the_cost_without_those_arcs():
+    graph = _large_graph()
+    weighted = graph.weighted(None)
+    rng = np.random.default_rng(1)
+    checked = 0
+    while checked < 10:
         s, t = (int(x) for x in rng.integers(graph.num_states, size=2))
-        a = search._heap_dijkstra(weighted.adjacency, s, t, frozenset())
-        b = search._scipy_dijkstra(graph, weighted, s, t, frozenset())
-        assert (a is None) == (b is None)
-        if a is not None and b is not None:
-            assert math.isclose(a.cost, b.cost)
+        try:
+            first = shortest_path(graph, s, t)
+        except NoPlan:
+            continue
+        if len(first.nodes) < 2:
+            continue
+        excluded = {(first.nodes[0], first.nodes[1]), (first.nodes[-2], first.nodes[-1])}
+        keep = np.ones(graph.num_arcs, dtype=bool)
+        keep[graph.arc_positions(excluded)] = False
+        dist = dijkstra(graph.matrix(weighted.weights, keep), directed=True, indices=s)
+        try:
+            second = shortest_path(graph, s, t, excluded=excluded)
+        except NoPlan:
+            assert math.isinf(dist[t])
+        else:
+            assert math.isclose(second.cost, float(dist[t]), abs_tol=1e-9)
+            pairs = set(zip(second.nodes, second.nodes[1:], strict=False))
+            assert not pairs & excluded
+        checked += 1
+
+
+def test_searches_are_deterministic_across_threads():
+    """Concurrent searches (per-thread scratch arrays) give each thread the same answers."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    graph = _large_graph()
+    rng = np.random.default_rng(2)
+    pairs = [tuple(int(x) for x in rng.integers(graph.num_states, size=2)) for _ in range(40)]
+
+    def run(_: int) -> list[tuple[float, tuple[int, ...]] | None]:
+        out: list[tuple[float, tuple[int, ...]] | None] = []
+        for s, t in pairs:
+            try:
+                p = shortest_path(graph, s, t)
+            except NoPlan:
+                out.append(None)
+            else:
+                out.append((p.cost, p.nodes))
+        return out
+
+    with ThreadPoolExecutor(4) as pool:
+        results = list(pool.map(run, range(4)))
+    assert all(r == results[0] for r in results)

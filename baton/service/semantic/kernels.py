@@ -1,0 +1,148 @@
+"""Compiled A* over a CSR adjacency (numba), the large-graph search of :mod:`.search`.
+
+One function, :func:`astar`, compiled on its first call (cached on disk by numba, so later
+processes load it) and run without the GIL, so concurrent lanes search in parallel. The
+heap is a binary heap on flat arrays ordered by ``(f, node)``, so equal-priority entries pop
+in node order and the answer is deterministic. Per-thread scratch arrays are reused between
+calls through a generation stamp (no O(states) reset per search).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import numpy.typing as npt
+from numba import njit
+
+Int32Array = npt.NDArray[np.int32]
+Int64Array = npt.NDArray[np.int64]
+FloatArray = npt.NDArray[np.float64]
+
+
+@njit(cache=True, nogil=True)
+def _less(fa: float, na: int, fb: float, nb: int) -> bool:  # pragma: no cover - compiled
+    return fa < fb or (fa == fb and na < nb)
+
+
+@njit(cache=True, nogil=True)
+def astar(  # pragma: no cover - compiled; tested through search.shortest_path
+    indptr: Int64Array,
+    indices: Int32Array,
+    weights: FloatArray,
+    source: int,
+    target: int,
+    node_class: Int32Array,
+    class_bound: FloatArray,
+    node_grasp: Int32Array,
+    grasp_bound: float,
+    excluded: Int64Array,
+    dist: FloatArray,
+    pred: Int32Array,
+    stamp: Int32Array,
+    generation: int,
+) -> tuple[float, Int32Array]:
+    """Minimum cost and node path ``source`` -> ``target``; ``(inf, empty)`` if unreachable.
+
+    The heuristic of node v is ``max(class_bound[node_class[v]], grasp_bound if
+    node_grasp[v] != node_grasp[target] else 0)``: both parts must be lower bounds of the
+    cost from v to the target that change by at most an arc's weight along it (consistent),
+    which keeps A* exact. ``excluded`` is a sorted array of arc positions not to use.
+    ``dist``/``pred`` entries are valid only where ``stamp == generation``.
+    """
+    inf = np.inf
+    target_grasp = node_grasp[target]
+    n_excluded = excluded.size
+    cap = 1024
+    heap_f = np.empty(cap, np.float64)
+    heap_n = np.empty(cap, np.int32)
+    size = 0
+
+    stamp[source] = generation
+    dist[source] = 0.0
+    pred[source] = -1
+    h0 = class_bound[node_class[source]]
+    heap_f[0] = h0
+    heap_n[0] = source
+    size = 1
+    found = False
+    while size > 0:
+        f = heap_f[0]
+        u = heap_n[0]
+        # pop: move the last entry to the root and sift it down
+        size -= 1
+        if size > 0:
+            lf = heap_f[size]
+            ln = heap_n[size]
+            i = 0
+            while True:
+                c = 2 * i + 1
+                if c >= size:
+                    break
+                if c + 1 < size and _less(heap_f[c + 1], heap_n[c + 1], heap_f[c], heap_n[c]):
+                    c += 1
+                if _less(heap_f[c], heap_n[c], lf, ln):
+                    heap_f[i] = heap_f[c]
+                    heap_n[i] = heap_n[c]
+                    i = c
+                else:
+                    break
+            heap_f[i] = lf
+            heap_n[i] = ln
+        du = dist[u]
+        hu = class_bound[node_class[u]]
+        if node_grasp[u] != target_grasp and grasp_bound > hu:
+            hu = grasp_bound
+        if f > du + hu:
+            continue  # a stale entry
+        if u == target:
+            found = True
+            break
+        for k in range(indptr[u], indptr[u + 1]):
+            v = indices[k]
+            nd = du + weights[k]
+            if stamp[v] == generation and nd >= dist[v]:
+                continue
+            if n_excluded > 0:
+                j = np.searchsorted(excluded, k)
+                if j < n_excluded and excluded[j] == k:
+                    continue
+            stamp[v] = generation
+            dist[v] = nd
+            pred[v] = u
+            hv = class_bound[node_class[v]]
+            if node_grasp[v] != target_grasp and grasp_bound > hv:
+                hv = grasp_bound
+            fv = nd + hv
+            if size == cap:
+                cap *= 2
+                grown_f = np.empty(cap, np.float64)
+                grown_n = np.empty(cap, np.int32)
+                grown_f[:size] = heap_f[:size]
+                grown_n[:size] = heap_n[:size]
+                heap_f = grown_f
+                heap_n = grown_n
+            # push: sift the new entry up
+            i = size
+            size += 1
+            while i > 0:
+                p = (i - 1) // 2
+                if _less(fv, v, heap_f[p], heap_n[p]):
+                    heap_f[i] = heap_f[p]
+                    heap_n[i] = heap_n[p]
+                    i = p
+                else:
+                    break
+            heap_f[i] = fv
+            heap_n[i] = v
+    if not found:
+        return inf, np.empty(0, np.int32)
+    length = 1
+    n = target
+    while n != source:
+        n = pred[n]
+        length += 1
+    path = np.empty(length, np.int32)
+    n = target
+    for i in range(length - 1, -1, -1):
+        path[i] = n
+        n = pred[n]
+    return dist[target], path
