@@ -30,6 +30,7 @@ from baton.schemas.wire import (
 )
 from baton.service import __version__
 from baton.service.semantic.actions import simplify
+from baton.service.semantic.construct import construct
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.localize import Tolerances, localize
 from baton.service.semantic.search import shortest_path
@@ -180,13 +181,16 @@ class Planner:
                 )
                 timing["cartesian"] = (time.perf_counter() - t0) * 1e3 - timing["semantic"]
             timing["total"] = (time.perf_counter() - t0) * 1e3
-            return PlanReply.model_construct(
-                ok=True,
-                request_id=request.request_id,
-                plan=plan,
-                error=None,
-                timing_ms=timing,
-                planner_id=None,
+            return construct(
+                PlanReply,
+                {
+                    "ok": True,
+                    "request_id": request.request_id,
+                    "plan": plan,
+                    "error": None,
+                    "timing_ms": timing,
+                    "planner_id": None,
+                },
             )
         except BatonError as exc:
             timing["total"] = (time.perf_counter() - t0) * 1e3
@@ -223,12 +227,15 @@ class Planner:
         for arc in request.exclude_arcs:
             excluded_arcs.add((graph.index_of(arc.source), graph.index_of(arc.target)))
         path = shortest_path(graph, source, target, costs=request.costs, excluded=excluded_arcs)
-        plan = Plan.model_construct(
-            cost=path.cost,
-            states=[graph.state(n) for n in path.nodes],
-            actions=simplify(graph, path),
-            cartesian=None,
-            filtered_arcs=[],
+        plan = construct(
+            Plan,
+            {
+                "cost": path.cost,
+                "states": [graph.state(n) for n in path.nodes],
+                "actions": simplify(graph, path),
+                "cartesian": None,
+                "filtered_arcs": [],
+            },
         )
         return SemanticResult(graph=graph, plan=plan, nodes=path.nodes)
 

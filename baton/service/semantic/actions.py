@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from baton.schemas.database import primitive_of
 from baton.schemas.wire import Action
+from baton.service.semantic.construct import construct
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.search import Path
 
@@ -16,34 +17,42 @@ from baton.service.semantic.search import Path
 def simplify(graph: SemanticGraph, path: Path) -> list[Action]:
     """The actions of a path; each action's cost is the sum of its arcs' costs."""
     nodes, dist = path.nodes, path.distances
+    states = [graph.state(n) for n in nodes]
+    grasps = [s.grasp for s in states]
+    last = len(nodes) - 1
     actions: list[Action] = []
     i = 0
-    while i < len(nodes) - 1:
-        here = graph.state(nodes[i])
-        if graph.state(nodes[i + 1]).grasp == here.grasp:  # same grasp: a move arc
-            j = i
-            while j < len(nodes) - 1 and graph.state(nodes[j + 1]).grasp == here.grasp:
+    while i < last:
+        here = states[i]
+        if grasps[i + 1] == grasps[i]:  # same grasp: a move arc
+            j = i + 1
+            while j < last and grasps[j + 1] == grasps[i]:
                 j += 1
-            via = [graph.state(n).workspace for n in nodes[i : j + 1]]
             actions.append(
-                Action.model_construct(
-                    kind="move",
-                    start=here,
-                    end=graph.state(nodes[j]),
-                    cost=dist[j] - dist[i],
-                    via=via,
+                construct(
+                    Action,
+                    {
+                        "kind": "move",
+                        "start": here,
+                        "end": states[j],
+                        "cost": dist[j] - dist[i],
+                        "via": [s.workspace for s in states[i : j + 1]],
+                    },
                 )
             )
             i = j
         else:
-            giver, receiver = nodes[i], nodes[i + 1]
+            kind = primitive_of(graph.is_movable(nodes[i]), graph.is_movable(nodes[i + 1]))
             actions.append(
-                Action.model_construct(
-                    kind=primitive_of(graph.is_movable(giver), graph.is_movable(receiver)),
-                    start=here,
-                    end=graph.state(receiver),
-                    cost=dist[i + 1] - dist[i],
-                    via=[here.workspace],
+                construct(
+                    Action,
+                    {
+                        "kind": kind,
+                        "start": here,
+                        "end": states[i + 1],
+                        "cost": dist[i + 1] - dist[i],
+                        "via": [here.workspace],
+                    },
                 )
             )
             i += 1

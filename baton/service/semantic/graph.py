@@ -67,6 +67,8 @@ class Weighted:
     """Least weight of a transition arc (0 when there is none): a lower bound of the cost of
     changing grasp."""
     _bounds: dict[int, FloatArray] = field(default_factory=dict, repr=False)
+    trees: dict[int, tuple[list[float], list[int]]] = field(default_factory=dict, repr=False)
+    """Shortest-path trees by source (small graphs, no excluded arcs), kept by the search."""
 
     @cached_property
     def matrix(self) -> sp.csr_matrix:

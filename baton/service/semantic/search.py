@@ -54,7 +54,10 @@ def shortest_path(
         return Path(0.0, (source,), (0.0,))
     weighted = graph.weighted(costs)
     if graph.num_arcs <= SMALL_GRAPH_ARCS:
-        found = _heap_dijkstra(weighted.adjacency, source, target, excluded)
+        if excluded:
+            found = _heap_dijkstra(weighted.adjacency, source, target, excluded)
+        else:
+            found = _tree_path(weighted, source, target)
     else:
         found = astar_path(graph, weighted, source, target, excluded)
     if found is None:
@@ -64,6 +67,59 @@ def shortest_path(
             + (f" with {len(excluded)} arc(s) excluded" if excluded else "")
         )
     return found
+
+
+_MAX_TREES = 256
+"""Shortest-path trees kept per cost model of a small graph (one per source asked for)."""
+
+
+def _tree_path(weighted: Weighted, source: int, target: int) -> Path | None:
+    """The path from the source's shortest-path tree (computed once per source and kept).
+
+    The tree is the heap Dijkstra run to the end: nodes are taken from the heap in the same
+    order as by the early-exit search, and a taken node's predecessor never changes, so the
+    path is the one :func:`_heap_dijkstra` returns.
+    """
+    tree = weighted.trees.get(source)
+    if tree is None:
+        tree = _heap_tree(weighted.adjacency, source)
+        if len(weighted.trees) >= _MAX_TREES:
+            weighted.trees.clear()
+        weighted.trees[source] = tree
+    dist, pred = tree
+    cost = dist[target]
+    if cost == float("inf"):
+        return None
+    nodes = [target]
+    while nodes[-1] != source:
+        nodes.append(pred[nodes[-1]])
+    nodes.reverse()
+    return Path(cost, tuple(nodes), tuple([dist[n] for n in nodes]))
+
+
+def _heap_tree(
+    adjacency: tuple[list[int], list[int], list[float]], source: int
+) -> tuple[list[float], list[int]]:
+    """Distances and predecessors from ``source`` to every node (heap Dijkstra to the end)."""
+    indptr, targets, weights = adjacency
+    inf = float("inf")
+    dist = [inf] * (len(indptr) - 1)
+    pred = [-1] * len(dist)
+    dist[source] = 0.0
+    heap = [(0.0, source)]
+    pop, push = heapq.heappop, heapq.heappush
+    while heap:
+        d, u = pop(heap)
+        if d > dist[u]:
+            continue  # a stale entry
+        for k in range(indptr[u], indptr[u + 1]):
+            v = targets[k]
+            nd = d + weights[k]
+            if nd < dist[v]:
+                dist[v] = nd
+                pred[v] = u
+                push(heap, (nd, v))
+    return dist, pred
 
 
 def _heap_dijkstra(
