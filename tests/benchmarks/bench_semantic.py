@@ -2,7 +2,8 @@
 
     python -m tests.benchmarks.bench_semantic [--sizes small,large,huge] [--pairs 300]
 
-Each size runs in a fresh subprocess so that its peak RSS is its own. Plan latency is the
+Each size runs in a fresh subprocess so that its peak RSS is its own (the synthetic database
+is written by another subprocess before, so the figure is a planner's: load, build, plan). Plan latency is the
 in-process ``Planner.plan`` of a validated request (state to state, random pairs drawn with
 a fixed seed), the number a service adds its transport to. The whole-process figure runs
 ``baton plan --db large.db`` end to end (interpreter start-up, imports, loading the
@@ -42,21 +43,18 @@ def _percentile(values: list[float], q: float) -> float:
 
 def child(size: str, pairs: int, workdir: Path) -> dict[str, object]:
     import numpy as np
+    from scipy.sparse.csgraph import dijkstra
 
     from baton.schemas.common import State
     from baton.schemas.wire import Endpoint, PlanRequest
-    from baton.service.database import load_database, write_sqlite
-    from baton.service.database.synth import synthesize
+    from baton.service.database import load_database
     from baton.service.planner import Planner
     from baton.service.semantic.graph import SemanticGraph
 
-    t0 = time.perf_counter()
     if SIZES[size] is None:
         db_path = ROOT / "baton" / "databases" / "paper_fig4.yaml"
     else:
         db_path = workdir / f"{size}.db"
-        write_sqlite(synthesize(seed=1, **SIZES[size]), db_path)  # type: ignore[arg-type]
-    synth_s = time.perf_counter() - t0
 
     t0 = time.perf_counter()
     loaded = load_database(db_path)
@@ -83,29 +81,48 @@ def child(size: str, pairs: int, workdir: Path) -> dict[str, object]:
             )
         )
     planner.plan(requests[0])  # warm the per-cost-model adjacency once
-    latencies, ok = [], 0
-    for req in requests:
+    latencies, ok, no_plan = [], 0, []
+    for i, req in enumerate(requests):
         t0 = time.perf_counter()
         reply = planner.plan(req)
         latencies.append(time.perf_counter() - t0)
         ok += reply.ok
+        if not reply.ok and reply.error is not None and reply.error.code == "no_plan":
+            no_plan.append(i)
     rss_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    # Every "no plan" is checked against scipy's full Dijkstra (after the RSS reading).
+    matrix = graph.weighted(None).matrix
+    unreachable = 0
+    for i in no_plan:
+        req = requests[i]
+        assert req.start is not None and req.start.state is not None
+        assert req.target.state is not None
+        s, t = graph.index_of(req.start.state), graph.index_of(req.target.state)
+        unreachable += int(not np.isfinite(dijkstra(matrix, indices=s)[t]))
     return {
         "size": size,
         "states": graph.num_states,
         "arcs": graph.num_arcs,
         "grasps": len(loaded.db.grasps),
         "transitions": sum(len(g.transitions) for g in loaded.db.grasps),
-        "synth_and_compile_s": synth_s,
         "load_s": load_s,
         "build_s": min(builds),
         "plan_p50_ms": statistics.median(latencies) * 1e3,
         "plan_p99_ms": _percentile(latencies, 0.99) * 1e3,
         "pairs": pairs,
         "plans_found": ok,
+        "unreachable": unreachable,
         "peak_rss_mb": rss_mb,
         "db_path": str(db_path),
     }
+
+
+def synth(size: str, workdir: Path) -> None:
+    """Write the size's synthetic database (its own process: its memory is not the planner's)."""
+    from baton.service.database import write_sqlite
+    from baton.service.database.synth import synthesize
+
+    write_sqlite(synthesize(seed=1, **SIZES[size]), workdir / f"{size}.db")  # type: ignore[arg-type]
 
 
 def whole_process(db_path: str, runs: int = 5) -> float:
@@ -146,14 +163,29 @@ def main() -> None:
     parser.add_argument("--sizes", default="small,large,huge")
     parser.add_argument("--pairs", type=int, default=300)
     parser.add_argument("--child", default=None, help=argparse.SUPPRESS)
+    parser.add_argument("--synth", default=None, help=argparse.SUPPRESS)
     parser.add_argument("--workdir", default=None, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.child:
         print(json.dumps(child(args.child, args.pairs, Path(args.workdir))))
         return
+    if args.synth:
+        synth(args.synth, Path(args.workdir))
+        return
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
     with tempfile.TemporaryDirectory() as tmp:
         rows = []
         for size in args.sizes.split(","):
+            t0 = time.perf_counter()
+            if SIZES[size] is not None:
+                command = [sys.executable, "-m", "tests.benchmarks.bench_semantic"]
+                subprocess.run(
+                    [*command, "--synth", size, "--workdir", tmp],
+                    cwd=ROOT,
+                    check=True,
+                    env=env,
+                )
+            synth_s = time.perf_counter() - t0
             out = subprocess.run(
                 [
                     sys.executable,
@@ -170,22 +202,23 @@ def main() -> None:
                 capture_output=True,
                 text=True,
                 check=True,
-                env={**os.environ, "PYTHONPATH": str(ROOT)},
+                env=env,
             )
             row = json.loads(out.stdout.strip().splitlines()[-1])
+            row["synth_and_compile_s"] = synth_s
             if size == "large":
                 row["baton_plan_process_s"] = whole_process(row["db_path"])
             rows.append(row)
         print(
             f"{'size':<6} {'grasps':>7} {'trans':>8} {'states':>7} {'arcs':>9} {'load s':>7} "
-            f"{'build s':>8} {'p50 ms':>8} {'p99 ms':>8} {'found':>6} {'RSS MB':>7}"
+            f"{'build s':>8} {'p50 ms':>8} {'p99 ms':>8} {'found':>7} {'unreach':>7} {'RSS MB':>7}"
         )
         for r in rows:
             print(
                 f"{r['size']:<6} {r['grasps']:>7} {r['transitions']:>8} {r['states']:>7} "
                 f"{r['arcs']:>9} {r['load_s']:>7.3f} {r['build_s']:>8.4f} "
                 f"{r['plan_p50_ms']:>8.4f} {r['plan_p99_ms']:>8.4f} "
-                f"{r['plans_found']:>3}/{r['pairs']:<3} {r['peak_rss_mb']:>6.0f}"
+                f"{r['plans_found']:>3}/{r['pairs']:<3} {r['unreachable']:>7} {r['peak_rss_mb']:>7.0f}"
             )
         for r in rows:
             if "baton_plan_process_s" in r:
@@ -194,8 +227,14 @@ def main() -> None:
                     f"{r['baton_plan_process_s']:.3f} s (median of 5)"
                 )
         print(
-            "floors: small p50 <= 0.050 ms; large build <= 1 s, p50 <= 10 ms, "
-            "RSS <= 500 MB, process <= 1.5 s"
+            "floors: small p50 <= 0.015 ms; large build <= 1 s, p50 <= 10 ms, "
+            "RSS <= 500 MB, process <= 1.5 s; huge p50 <= 30 ms, p99 <= 100 ms, "
+            "found + unreach = pairs, RSS <= 800 MB"
+        )
+        print(
+            "found: plans found; unreach: 'no plan' replies confirmed unreachable by scipy's "
+            "full Dijkstra; RSS: peak of a process that loads, builds and plans (the database "
+            "is synthesised in another process)"
         )
 
 
