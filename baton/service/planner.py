@@ -33,7 +33,8 @@ from baton.service.semantic.actions import simplify
 from baton.service.semantic.construct import construct
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.localize import Tolerances, localize
-from baton.service.semantic.search import shortest_path
+from baton.service.semantic.poses import same_place
+from baton.service.semantic.search import shortest_cycle, shortest_path
 
 log = logging.getLogger(__name__)
 
@@ -226,7 +227,10 @@ class Planner:
         excluded_arcs = set(excluded)
         for arc in request.exclude_arcs:
             excluded_arcs.add((graph.index_of(arc.source), graph.index_of(arc.target)))
-        path = shortest_path(graph, source, target, costs=request.costs, excluded=excluded_arcs)
+        if source == target and _must_move(start, request.target, self.tolerances):
+            path = shortest_cycle(graph, source, costs=request.costs, excluded=excluded_arcs)
+        else:
+            path = shortest_path(graph, source, target, costs=request.costs, excluded=excluded_arcs)
         plan = construct(
             Plan,
             {
@@ -273,6 +277,13 @@ class Planner:
             cancel=cancel,
             initial_joints=joints,
         )
+
+
+def _must_move(start: Endpoint, target: Endpoint, tolerances: Tolerances) -> bool:
+    """Both ends are poses of one state but different places: the object must still move."""
+    if start.pose is None or target.pose is None:
+        return False
+    return not same_place(start.pose, target.pose, tolerances)
 
 
 def error_reply(

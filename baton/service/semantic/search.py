@@ -52,14 +52,7 @@ def shortest_path(
     """
     if source == target:
         return Path(0.0, (source,), (0.0,))
-    weighted = graph.weighted(costs)
-    if graph.num_arcs <= SMALL_GRAPH_ARCS:
-        if excluded:
-            found = _heap_dijkstra(weighted.adjacency, source, target, excluded)
-        else:
-            found = _tree_path(weighted, source, target)
-    else:
-        found = astar_path(graph, weighted, source, target, excluded)
+    found = _search(graph, graph.weighted(costs), source, target, excluded)
     if found is None:
         raise NoPlan(
             f"no sequence of moves and grasp transitions takes object {graph.object_id!r} "
@@ -67,6 +60,56 @@ def shortest_path(
             + (f" with {len(excluded)} arc(s) excluded" if excluded else "")
         )
     return found
+
+
+def shortest_cycle(
+    graph: SemanticGraph,
+    node: int,
+    *,
+    costs: CostModel | None = None,
+    excluded: set[tuple[int, int]] | frozenset[tuple[int, int]] = frozenset(),
+) -> Path:
+    """The least-cost path of at least one arc from ``node`` back to ``node``.
+
+    The plan for an object that must go elsewhere within its own state (a new pose in the
+    same workspace and grasp): from a resting state that is at least a pick and a place.
+    Every arc leaving ``node`` is tried, followed by the least-cost path back; ties go to the
+    first such arc in CSR order. Raises :class:`NoPlan` when no arc leads back.
+    """
+    weighted = graph.weighted(costs)
+    best: Path | None = None
+    lo, hi = int(graph.arc_indptr[node]), int(graph.arc_indptr[node + 1])
+    for k in range(lo, hi):
+        v = int(graph.arc_target[k])
+        w = float(weighted.weights[k])
+        if (node, v) in excluded or (best is not None and w >= best.cost):
+            continue
+        back = Path(0.0, (v,), (0.0,)) if v == node else _search(graph, weighted, v, node, excluded)
+        if back is None or (best is not None and w + back.cost >= best.cost):
+            continue
+        nodes = (node, *back.nodes) if v != node else (node, node)
+        best = Path(w + back.cost, nodes, (0.0, *(w + d for d in back.distances)))
+    if best is None:
+        raise NoPlan(
+            f"object {graph.object_id!r} must move within state {graph.state(node)}, but no "
+            "sequence of moves and grasp transitions leaves that state and comes back"
+            + (f" with {len(excluded)} arc(s) excluded" if excluded else "")
+        )
+    return best
+
+
+def _search(
+    graph: SemanticGraph,
+    weighted: Weighted,
+    source: int,
+    target: int,
+    excluded: set[tuple[int, int]] | frozenset[tuple[int, int]],
+) -> Path | None:
+    if graph.num_arcs <= SMALL_GRAPH_ARCS:
+        if excluded:
+            return _heap_dijkstra(weighted.adjacency, source, target, excluded)
+        return _tree_path(weighted, source, target)
+    return astar_path(graph, weighted, source, target, excluded)
 
 
 _MAX_TREES = 256
