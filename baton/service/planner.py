@@ -34,7 +34,7 @@ from baton.service.semantic.construct import construct
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.localize import Tolerances, localize
 from baton.service.semantic.poses import same_place
-from baton.service.semantic.search import shortest_cycle, shortest_path
+from baton.service.semantic.search import shortest_cycle, shortest_path, warm_up
 
 log = logging.getLogger(__name__)
 
@@ -109,6 +109,7 @@ class Planner:
                 graph = self._graphs.get(object_id)
                 if graph is None:
                     graph = SemanticGraph.build(self.database, object_id)
+                    warm_up(graph)
                     self._graphs[object_id] = graph
         return graph
 

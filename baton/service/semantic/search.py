@@ -223,6 +223,17 @@ def _scratch_for(n: int) -> _Scratch:
     return scratch
 
 
+def warm_up(graph: SemanticGraph) -> None:
+    """Make the first search of a large graph as fast as the next ones.
+
+    Compiles the A* kernel (or loads numba's on-disk cache of it: seconds the first time on
+    a machine) and builds the default cost model's weights, so that a service pays this when
+    it loads a database rather than on its first request. Nothing to do for small graphs.
+    """
+    if graph.num_arcs > SMALL_GRAPH_ARCS and graph.num_states:
+        astar_path(graph, graph.weighted(None), 0, 0)
+
+
 def astar_path(
     graph: SemanticGraph,
     weighted: Weighted,
