@@ -63,10 +63,15 @@ class Weighted:
     indptr: npt.NDArray[np.int64]
     indices: IntArray
     class_arcs_transposed: sp.csr_matrix
+    move_cost: float
+    """The weight of every move arc."""
     min_transition: float
     """Least weight of a transition arc (0 when there is none): a lower bound of the cost of
     changing grasp."""
+    grasp_arcs_transposed: sp.csr_matrix
+    """The object's grasp transitions (grasp -> grasp, this cost model's weights), transposed."""
     _bounds: dict[int, FloatArray] = field(default_factory=dict, repr=False)
+    _grasp_distances: dict[int, FloatArray] = field(default_factory=dict, repr=False)
     trees: dict[int, tuple[list[float], list[int]]] = field(default_factory=dict, repr=False)
     """Shortest-path trees by source (small graphs, no excluded arcs), kept by the search."""
 
@@ -93,6 +98,23 @@ class Weighted:
                 self._bounds.clear()
             self._bounds[target_class] = bound
         return bound
+
+    def grasp_distance(self, target_grasp: int) -> FloatArray:
+        """Least total transition weight from every grasp to ``target_grasp``.
+
+        A path's transition arcs take its grasp from the first to the last, so their weights
+        add up to at least this (moves never change the grasp).
+        """
+        distance = self._grasp_distances.get(target_grasp)
+        if distance is None:
+            distance = np.asarray(
+                dijkstra(self.grasp_arcs_transposed, directed=True, indices=target_grasp),
+                dtype=np.float64,
+            )
+            if len(self._grasp_distances) >= _MAX_CACHED_BOUNDS:
+                self._grasp_distances.clear()
+            self._grasp_distances[target_grasp] = distance
+        return distance
 
 
 _MAX_CACHED_BOUNDS = 512
@@ -136,6 +158,7 @@ class SemanticGraph:
     _state_table: IntArray = field(repr=False)
     """``_state_table[grasp, workspace]`` is the node index, -1 where e does not reach w."""
     _weighted: dict[CostModel | None, Weighted] = field(default_factory=dict, repr=False)
+    _hops: dict[int, FloatArray] = field(default_factory=dict, repr=False)
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     # ------------------------------------------------------------------ build
@@ -300,6 +323,25 @@ class SemanticGraph:
         ee = self.grasp_end_effector[self.state_grasp].astype(np.int32)
         return ee * np.int32(len(self.workspace_ids)) + self.state_workspace
 
+    def workspace_hops(self, target_workspace: int) -> FloatArray:
+        """Least number of adjacency hops from every workspace to ``target_workspace``."""
+        hops = self._hops.get(target_workspace)
+        if hops is None:
+            n = len(self.workspace_ids)
+            a, b = self.workspace_pairs[:, 0], self.workspace_pairs[:, 1]
+            adjacency = sp.csr_matrix((np.ones(a.size), (b, a)), shape=(n, n))
+            hops = np.asarray(
+                dijkstra(adjacency, directed=True, indices=target_workspace, unweighted=True),
+                dtype=np.float64,
+            )
+            self._hops[target_workspace] = hops
+        return hops
+
+    @cached_property
+    def in_degree(self) -> IntArray:
+        """Node index -> number of arcs entering it."""
+        return np.bincount(self.arc_target, minlength=self.num_states).astype(np.int32)
+
     def index_of(self, state: State) -> int:
         """Node index of ``state``; raises :class:`UnknownState` saying what is wrong."""
         g = self._grasp_index.get(state.grasp)
@@ -382,7 +424,12 @@ class SemanticGraph:
                 indptr=self.arc_indptr,
                 indices=self.arc_target,
                 class_arcs_transposed=self._class_arcs_transposed(c, transition),
+                grasp_arcs_transposed=sp.csr_matrix(
+                    (transition, (self.transition_to, self.transition_from)),
+                    shape=(len(self.grasp_ids), len(self.grasp_ids)),
+                ),
                 min_transition=float(transition.min()) if transition.size else 0.0,
+                move_cost=c.move,
             )
             with self._lock:
                 if len(self._weighted) > 32:

@@ -35,6 +35,9 @@ def astar(  # pragma: no cover - compiled; tested through search.shortest_path
     node_grasp: Int32Array,
     grasp_bound: float,
     excluded: Int64Array,
+    node_workspace: Int32Array,
+    workspace_bound: FloatArray,
+    grasp_distance: FloatArray,
     dist: FloatArray,
     pred: Int32Array,
     stamp: Int32Array,
@@ -42,10 +45,12 @@ def astar(  # pragma: no cover - compiled; tested through search.shortest_path
 ) -> tuple[float, Int32Array]:
     """Minimum cost and node path ``source`` -> ``target``; ``(inf, empty)`` if unreachable.
 
-    The heuristic of node v is ``max(class_bound[node_class[v]], grasp_bound if
-    node_grasp[v] != node_grasp[target] else 0)``: both parts must be lower bounds of the
-    cost from v to the target that change by at most an arc's weight along it (consistent),
-    which keeps A* exact. ``excluded`` is a sorted array of arc positions not to use.
+    The heuristic of node v is the largest of ``class_bound[node_class[v]]``,
+    ``grasp_bound`` if v's grasp is not the target's, and
+    ``workspace_bound[node_workspace[v]] + grasp_distance[node_grasp[v]]``. Each must be a
+    lower bound of the cost from v to the target that changes by at most an arc's weight
+    along it (consistent), which keeps A* exact: the first time the target is taken from the
+    heap its cost is the least. ``excluded`` is a sorted array of arc positions not to use.
     ``dist``/``pred`` entries are valid only where ``stamp == generation``.
     """
     inf = np.inf
@@ -56,10 +61,17 @@ def astar(  # pragma: no cover - compiled; tested through search.shortest_path
     heap_n = np.empty(cap, np.int32)
     size = 0
 
+    h0 = class_bound[node_class[source]]
+    if node_grasp[source] != target_grasp and grasp_bound > h0:
+        h0 = grasp_bound
+    hs = workspace_bound[node_workspace[source]] + grasp_distance[node_grasp[source]]
+    if hs > h0:
+        h0 = hs
+    if h0 == inf:
+        return inf, np.empty(0, np.int32)  # nothing from the source reaches the target
     stamp[source] = generation
     dist[source] = 0.0
     pred[source] = -1
-    h0 = class_bound[node_class[source]]
     heap_f[0] = h0
     heap_n[0] = source
     size = 1
@@ -91,6 +103,9 @@ def astar(  # pragma: no cover - compiled; tested through search.shortest_path
         hu = class_bound[node_class[u]]
         if node_grasp[u] != target_grasp and grasp_bound > hu:
             hu = grasp_bound
+        hs = workspace_bound[node_workspace[u]] + grasp_distance[node_grasp[u]]
+        if hs > hu:
+            hu = hs
         if f > du + hu:
             continue  # a stale entry
         if u == target:
@@ -101,6 +116,16 @@ def astar(  # pragma: no cover - compiled; tested through search.shortest_path
             nd = du + weights[k]
             if stamp[v] == generation and nd >= dist[v]:
                 continue
+            hv = class_bound[node_class[v]]
+            if hv == inf:
+                continue  # v's class cannot reach the target's: never on a path
+            if node_grasp[v] != target_grasp and grasp_bound > hv:
+                hv = grasp_bound
+            hs = workspace_bound[node_workspace[v]] + grasp_distance[node_grasp[v]]
+            if hs == inf:
+                continue
+            if hs > hv:
+                hv = hs
             if n_excluded > 0:
                 j = np.searchsorted(excluded, k)
                 if j < n_excluded and excluded[j] == k:
@@ -108,9 +133,6 @@ def astar(  # pragma: no cover - compiled; tested through search.shortest_path
             stamp[v] = generation
             dist[v] = nd
             pred[v] = u
-            hv = class_bound[node_class[v]]
-            if node_grasp[v] != target_grasp and grasp_bound > hv:
-                hv = grasp_bound
             fv = nd + hv
             if size == cap:
                 cap *= 2

@@ -2,11 +2,19 @@
 
 Two exact searches that stop at the target: a heap-based Dijkstra in Python (lowest
 latency on small graphs such as the paper's, no compiled call to make), and a compiled A*
-(:mod:`.kernels`) for large graphs. The A* heuristic is the least cost from the state's
-(end-effector, workspace) class to the target's in the quotient graph (every path of the
-graph maps to a path there that costs no more), raised to the least transition weight when
-the grasp still has to change: admissible and consistent, so the first time the target is
-taken from the heap its cost is minimal. Ties go to the lowest node index in both searches.
+(:mod:`.kernels`) for large graphs. The A* heuristic of a state is the largest of three
+lower bounds of its remaining cost, each consistent (it drops by at most an arc's weight
+along an arc), so the first time the target is taken from the heap its cost is minimal:
+
+* the least cost from the state's (end-effector, workspace) class to the target's in the
+  quotient graph (every path of the graph maps to a path there that costs no more);
+* the least transition weight, when the grasp still has to change;
+* ``move`` times the workspace hops to the target's workspace, plus the least total
+  transition weight from the state's grasp to the target's in the grasp graph (a path's
+  moves and its transitions are separate parts of its cost; moves never change the grasp
+  and transitions never change the workspace).
+
+Ties go to the lowest node index in both searches.
 """
 
 from __future__ import annotations
@@ -244,12 +252,17 @@ def astar_path(
     """The compiled A* search (any graph size); None when the target is unreachable."""
     from baton.service.semantic.kernels import astar
 
+    if source != target and not graph.in_degree[target]:
+        return None  # nothing leads to the target
     scratch = _scratch_for(graph.num_states)
     node_class = graph.node_class
     bound = weighted.class_bound(int(node_class[target]))
     skipped: npt.NDArray[np.int64] = (
         graph.arc_positions(excluded) if excluded else np.zeros(0, dtype=np.int64)
     )
+
+    move = weighted.move_cost
+    hops = graph.workspace_hops(int(graph.state_workspace[target]))
     cost, nodes = astar(
         weighted.indptr,
         weighted.indices,
@@ -261,6 +274,9 @@ def astar_path(
         graph.state_grasp,
         weighted.min_transition,
         skipped,
+        graph.state_workspace,
+        hops * move if move else np.zeros_like(hops),
+        weighted.grasp_distance(int(graph.state_grasp[target])),
         scratch.dist,
         scratch.pred,
         scratch.stamp,

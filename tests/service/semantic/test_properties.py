@@ -124,28 +124,25 @@ def test_compiled_astar_matches_brute_force_and_the_heap_search(db, data, move, 
         for a, b in excluded_keys
     }
     weighted = graph.weighted(costs)
-    fast = search.astar_path(graph, weighted, s, t, excluded)
     heap = search._heap_dijkstra(weighted.adjacency, s, t, excluded)
-    assert (fast is None) == (heap is None)
-    if not q:
-        expected = bellman_ford(nodes, arcs, source, frozenset(excluded_keys))[target]
-        assert math.isinf(expected) == (fast is None)
-    if fast is None or heap is None:
-        return
-    assert math.isclose(fast.cost, heap.cost, abs_tol=1e-9)
-    if not q:
-        assert math.isclose(fast.cost, expected, abs_tol=1e-9)
-    assert fast.nodes[0] == s and fast.nodes[-1] == t
-    for (u, v), du, dv in zip(
-        zip(fast.nodes, fast.nodes[1:], strict=False),
-        fast.distances,
-        fast.distances[1:],
-        strict=False,
-    ):
-        assert (u, v) not in excluded
-        lo, hi = int(graph.arc_indptr[u]), int(graph.arc_indptr[u + 1])
-        k = lo + [int(x) for x in graph.arc_target[lo:hi]].index(v)
-        assert math.isclose(dv - du, float(weighted.weights[k]), abs_tol=1e-9)
+    expected = bellman_ford(nodes, arcs, source, frozenset(excluded_keys))[target]
+    for _ in range(2):  # the second time with every bound cached
+        fast = search.astar_path(graph, weighted, s, t, excluded)
+        assert (fast is None) == (heap is None)
+        if not q:
+            assert math.isinf(expected) == (fast is None)
+        if fast is None or heap is None:
+            continue
+        assert math.isclose(fast.cost, heap.cost, abs_tol=1e-9)
+        if not q:
+            assert math.isclose(fast.cost, expected, abs_tol=1e-9)
+        assert fast.nodes[0] == s and fast.nodes[-1] == t
+        steps = zip(fast.nodes, fast.nodes[1:], strict=False)
+        for (u, v), du, dv in zip(steps, fast.distances, fast.distances[1:], strict=False):
+            assert (u, v) not in excluded
+            lo, hi = int(graph.arc_indptr[u]), int(graph.arc_indptr[u + 1])
+            k = lo + [int(x) for x in graph.arc_target[lo:hi]].index(v)
+            assert math.isclose(dv - du, float(weighted.weights[k]), abs_tol=1e-9)
 
 
 def _large_graph() -> SemanticGraph:
