@@ -123,7 +123,7 @@ def main() -> None:
 
         def rustworkx_search(s: int, t: int) -> float:
             found = rx.digraph_dijkstra_shortest_path_lengths(rg, s, edge_cost_fn=float, goal=t)
-            return 0.0 if s == t else float(found.get(t, np.inf))
+            return 0.0 if s == t else float(found[t]) if t in found else np.inf
 
         candidates.append(("rustworkx", rustworkx_search, args.slow_pairs))
 
