@@ -232,12 +232,13 @@ class Planner:
             path = shortest_cycle(graph, source, costs=request.costs, excluded=excluded_arcs)
         else:
             path = shortest_path(graph, source, target, costs=request.costs, excluded=excluded_arcs)
+        states = [graph.state(n) for n in path.nodes]
         plan = construct(
             Plan,
             {
                 "cost": path.cost,
-                "states": [graph.state(n) for n in path.nodes],
-                "actions": simplify(graph, path),
+                "states": states,
+                "actions": simplify(graph, path, states),
                 "cartesian": None,
                 "filtered_arcs": [],
             },

@@ -7,6 +7,7 @@ transition becomes a ``pick`` (surface -> hand), ``place`` (hand -> surface) or
 
 from __future__ import annotations
 
+from baton.schemas.common import State
 from baton.schemas.database import primitive_of
 from baton.schemas.wire import Action
 from baton.service.semantic.construct import construct
@@ -14,10 +15,14 @@ from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.search import Path
 
 
-def simplify(graph: SemanticGraph, path: Path) -> list[Action]:
-    """The actions of a path; each action's cost is the sum of its arcs' costs."""
+def simplify(graph: SemanticGraph, path: Path, states: list[State] | None = None) -> list[Action]:
+    """The actions of a path; each action's cost is the sum of its arcs' costs.
+
+    ``states``: the path's states, when the caller has them already.
+    """
     nodes, dist = path.nodes, path.distances
-    states = [graph.state(n) for n in nodes]
+    if states is None:
+        states = [graph.state(n) for n in nodes]
     grasps = [s.grasp for s in states]
     last = len(nodes) - 1
     actions: list[Action] = []

@@ -280,14 +280,20 @@ class SemanticGraph:
         return int(self.arc_target.size)
 
     def state(self, node: int) -> State:
-        if self.num_states <= _CACHED_STATES:
-            return self.states[node]
+        kept = self._kept_states
+        if kept is not None:
+            return kept[node]
         g = int(self.state_grasp[node])
         return State.model_construct(
             end_effector=self.end_effector_ids[int(self.grasp_end_effector[g])],
             grasp=self.grasp_ids[g],
             workspace=self.workspace_ids[int(self.state_workspace[node])],
         )
+
+    @cached_property
+    def _kept_states(self) -> list[State] | None:
+        """:attr:`states` for graphs small enough to keep them, else None."""
+        return self.states if self.num_states <= _CACHED_STATES else None
 
     @cached_property
     def states(self) -> list[State]:
