@@ -20,7 +20,6 @@ Ties go to the lowest node index in both searches.
 from __future__ import annotations
 
 import heapq
-import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,8 +31,6 @@ from baton.service.semantic.graph import SemanticGraph, Weighted
 
 SMALL_GRAPH_ARCS = 4096
 """Graphs with at most this many arcs are searched with the early-exit Python Dijkstra."""
-
-_scratch = threading.local()
 
 
 @dataclass(frozen=True)
@@ -207,7 +204,7 @@ def _heap_dijkstra(
 
 
 class _Scratch:
-    """One thread's search arrays for one graph size (valid where ``stamp == generation``)."""
+    """One search's arrays for one graph size (valid where ``stamp == generation``)."""
 
     def __init__(self, n: int) -> None:
         self.dist = np.empty(n, dtype=np.float64)
@@ -223,12 +220,26 @@ class _Scratch:
         return self.generation
 
 
-def _scratch_for(n: int) -> _Scratch:
-    scratch: _Scratch | None = getattr(_scratch, "arrays", None)
-    if scratch is None or scratch.dist.size != n:
-        scratch = _Scratch(n)
-        _scratch.arrays = scratch
-    return scratch
+_MAX_POOLED = 8
+"""Idle scratch sets kept per graph size (one per concurrent search is ever needed)."""
+
+_pools: dict[int, list[_Scratch]] = {}
+
+
+def _take_scratch(n: int) -> _Scratch:
+    """The most recently returned scratch set for ``n`` nodes (its arrays still in cache:
+    a service's workers take turns, so a per-thread set would be cold), or a new one."""
+    pool = _pools.setdefault(n, [])
+    try:
+        return pool.pop()
+    except IndexError:
+        return _Scratch(n)
+
+
+def _give_back(scratch: _Scratch) -> None:
+    pool = _pools.setdefault(scratch.dist.size, [])
+    if len(pool) < _MAX_POOLED:
+        pool.append(scratch)
 
 
 def warm_up(graph: SemanticGraph) -> None:
@@ -254,7 +265,6 @@ def astar_path(
 
     if source != target and not graph.in_degree[target]:
         return None  # nothing leads to the target
-    scratch = _scratch_for(graph.num_states)
     node_class = graph.node_class
     bound = weighted.class_bound(int(node_class[target]))
     skipped: npt.NDArray[np.int64] = (
@@ -263,26 +273,31 @@ def astar_path(
 
     move = weighted.move_cost
     hops = graph.workspace_hops(int(graph.state_workspace[target]))
-    cost, nodes = astar(
-        weighted.indptr,
-        weighted.indices,
-        weighted.weights,
-        source,
-        target,
-        node_class,
-        bound,
-        graph.state_grasp,
-        weighted.min_transition,
-        skipped,
-        graph.state_workspace,
-        hops * move if move else np.zeros_like(hops),
-        weighted.grasp_distance(int(graph.state_grasp[target])),
-        scratch.dist,
-        scratch.pred,
-        scratch.stamp,
-        scratch.next_generation(),
-    )
-    if not np.isfinite(cost):
-        return None
-    path = nodes.tolist()
-    return Path(float(cost), tuple(path), tuple(scratch.dist[nodes].tolist()))
+    grasp_distance = weighted.grasp_distance(int(graph.state_grasp[target]))
+    scratch = _take_scratch(graph.num_states)
+    try:
+        cost, nodes = astar(
+            weighted.indptr,
+            weighted.indices,
+            weighted.weights,
+            source,
+            target,
+            node_class,
+            bound,
+            graph.state_grasp,
+            weighted.min_transition,
+            skipped,
+            graph.state_workspace,
+            hops * move if move else np.zeros_like(hops),
+            grasp_distance,
+            scratch.dist,
+            scratch.pred,
+            scratch.stamp,
+            scratch.next_generation(),
+        )
+        if not np.isfinite(cost):
+            return None
+        distances = tuple(scratch.dist[nodes].tolist())
+    finally:
+        _give_back(scratch)
+    return Path(float(cost), tuple(nodes.tolist()), distances)
