@@ -86,8 +86,21 @@ class Weighted:
         """CSR arrays as Python lists (indptr, targets, weights), for small-graph search."""
         return self.indptr.tolist(), self.indices.tolist(), self.weights.tolist()
 
+    @cached_property
+    def _class_table(self) -> FloatArray | None:
+        """Every class's bound row at once, for quotients small enough (see _ALL_PAIRS_MAX)."""
+        return _all_pairs(self.class_arcs_transposed)
+
+    @cached_property
+    def _grasp_table(self) -> FloatArray | None:
+        """Every grasp's distance row at once, for grasp graphs small enough."""
+        return _all_pairs(self.grasp_arcs_transposed)
+
     def class_bound(self, target_class: int) -> FloatArray:
         """Least cost from every (end-effector, workspace) class to ``target_class``."""
+        table = self._class_table
+        if table is not None:
+            return table[target_class]
         bound = self._bounds.get(target_class)
         if bound is None:
             bound = np.asarray(
@@ -105,6 +118,9 @@ class Weighted:
         A path's transition arcs take its grasp from the first to the last, so their weights
         add up to at least this (moves never change the grasp).
         """
+        table = self._grasp_table
+        if table is not None:
+            return table[target_grasp]
         distance = self._grasp_distances.get(target_grasp)
         if distance is None:
             distance = np.asarray(
@@ -118,6 +134,16 @@ class Weighted:
 
 
 _MAX_CACHED_BOUNDS = 512
+
+_ALL_PAIRS_MAX = 2048
+"""Bound graphs with at most this many nodes get all their rows at once (<= 32 MB), the
+first time a search needs one; larger ones compute rows on demand and keep the latest."""
+
+
+def _all_pairs(transposed: sp.csr_matrix) -> FloatArray | None:
+    if transposed.shape[0] > _ALL_PAIRS_MAX:
+        return None
+    return np.asarray(dijkstra(transposed, directed=True), dtype=np.float64)
 
 
 @dataclass(frozen=True, eq=False)

@@ -226,3 +226,23 @@ def test_searches_are_deterministic_across_threads():
     with ThreadPoolExecutor(4) as pool:
         results = list(pool.map(run, range(4)))
     assert all(r == results[0] for r in results)
+
+
+def test_bound_rows_on_demand_give_the_same_costs(monkeypatch):
+    """Graphs too large for all-pairs bound tables compute each row when a search needs it."""
+    from baton.service.semantic import graph as graph_module
+
+    big = _large_graph()
+    monkeypatch.setattr(graph_module, "_ALL_PAIRS_MAX", 0)
+    small = _large_graph()
+    tables, rows = big.weighted(None), small.weighted(None)
+    rng = np.random.default_rng(4)
+    for _ in range(25):
+        s, t = (int(x) for x in rng.integers(big.num_states, size=2))
+        a = search.astar_path(big, tables, s, t)
+        b = search.astar_path(small, rows, s, t)
+        assert (a is None) == (b is None)
+        if a is not None and b is not None:
+            assert math.isclose(a.cost, b.cost, abs_tol=1e-9) and a.nodes == b.nodes
+    assert tables._class_table is not None and rows._class_table is None
+    assert rows._bounds and rows._grasp_distances
