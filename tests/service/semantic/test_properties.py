@@ -233,9 +233,11 @@ def test_bound_rows_on_demand_give_the_same_costs(monkeypatch):
     from baton.service.semantic import graph as graph_module
 
     big = _large_graph()
+    tables = big.weighted(None)
+    assert tables._class_table is not None and tables._grasp_table is not None
     monkeypatch.setattr(graph_module, "_ALL_PAIRS_MAX", 0)
     small = _large_graph()
-    tables, rows = big.weighted(None), small.weighted(None)
+    rows = small.weighted(None)
     rng = np.random.default_rng(4)
     for _ in range(25):
         s, t = (int(x) for x in rng.integers(big.num_states, size=2))
@@ -244,5 +246,5 @@ def test_bound_rows_on_demand_give_the_same_costs(monkeypatch):
         assert (a is None) == (b is None)
         if a is not None and b is not None:
             assert math.isclose(a.cost, b.cost, abs_tol=1e-9) and a.nodes == b.nodes
-    assert tables._class_table is not None and rows._class_table is None
+    assert rows._class_table is None and rows._grasp_table is None
     assert rows._bounds and rows._grasp_distances
