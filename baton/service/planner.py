@@ -51,9 +51,11 @@ from baton.schemas.wire import (
 from baton.service import __version__
 from baton.service.cartesian import CartesianStage, Conversion
 from baton.service.semantic.actions import simplify
+from baton.service.semantic.construct import construct
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.localize import Tolerances, localize_pose
-from baton.service.semantic.search import shortest_path
+from baton.service.semantic.poses import same_place
+from baton.service.semantic.search import shortest_cycle, shortest_path, warm_up
 
 __all__ = ["CartesianStage", "Conversion", "Planner", "SemanticResult", "Timeouts"]
 
@@ -145,6 +147,7 @@ class Planner:
                 graph = self._graphs.get(object_id)
                 if graph is None:
                     graph = SemanticGraph.build(self.database, object_id)
+                    warm_up(graph)
                     self._graphs[object_id] = graph
         return graph
 
@@ -233,13 +236,16 @@ class Planner:
                 )
                 timing["cartesian"] = (time.perf_counter() - t0) * 1e3 - timing["semantic"]
             timing["total"] = (time.perf_counter() - t0) * 1e3
-            return PlanReply.model_construct(
-                ok=True,
-                request_id=request.request_id,
-                plan=plan,
-                error=None,
-                timing_ms=timing,
-                planner_id=None,
+            return construct(
+                PlanReply,
+                {
+                    "ok": True,
+                    "request_id": request.request_id,
+                    "plan": plan,
+                    "error": None,
+                    "timing_ms": timing,
+                    "planner_id": None,
+                },
             )
         except Exception as exc:  # the one place a failure becomes a reply
             if not isinstance(exc, BatonError):  # a bug: report it, keep serving
@@ -282,14 +288,21 @@ class Planner:
         excluded_arcs = set(excluded)
         for arc in request.exclude_arcs:
             excluded_arcs.add((graph.index_of(arc.source), graph.index_of(arc.target)))
-        path = shortest_path(graph, source, target, costs=request.costs, excluded=excluded_arcs)
-        plan = Plan.model_construct(
-            cost=path.cost,
-            states=[graph.state(n) for n in path.nodes],
-            actions=simplify(graph, path),
-            cartesian=None,
-            filtered_arcs=[],
-            localized=localized,
+        if source == target and _must_move(start, request.target, self.tolerances):
+            path = shortest_cycle(graph, source, costs=request.costs, excluded=excluded_arcs)
+        else:
+            path = shortest_path(graph, source, target, costs=request.costs, excluded=excluded_arcs)
+        states = [graph.state(n) for n in path.nodes]
+        plan = construct(
+            Plan,
+            {
+                "cost": path.cost,
+                "states": states,
+                "actions": simplify(graph, path, states),
+                "cartesian": None,
+                "filtered_arcs": [],
+                "localized": localized,
+            },
         )
         return SemanticResult(graph=graph, plan=plan, nodes=path.nodes)
 
@@ -410,3 +423,10 @@ def _listing(filtered: list[FilteredArc]) -> str:
     return "; filtered arcs: " + ", ".join(
         f"{a.source} -> {a.target} ({a.reason})" for a in filtered
     )
+
+
+def _must_move(start: Endpoint, target: Endpoint, tolerances: Tolerances) -> bool:
+    """Both ends are poses of one state but different places: the object must still move."""
+    if start.pose is None or target.pose is None:
+        return False
+    return not same_place(start.pose, target.pose, tolerances)

@@ -1,8 +1,20 @@
-"""Minimum-cost paths on the semantic graph (paper Sec. IV-C): Dijkstra, with arc filters.
+"""Minimum-cost paths on the semantic graph (paper Sec. IV-C), with arc filters.
 
-Two implementations of the same algorithm: a heap-based Dijkstra in Python that stops at
-the target (lowest latency on small graphs such as the paper's), and scipy's compiled
-Dijkstra over the CSR matrix for large graphs. Both return a minimum-cost path.
+Two exact searches that stop at the target: a heap-based Dijkstra in Python (lowest
+latency on small graphs such as the paper's, no compiled call to make), and a compiled A*
+(:mod:`.kernels`) for large graphs. The A* heuristic of a state is the largest of three
+lower bounds of its remaining cost, each consistent (it drops by at most an arc's weight
+along an arc), so the first time the target is taken from the heap its cost is minimal:
+
+* the least cost from the state's (end-effector, workspace) class to the target's in the
+  quotient graph (every path of the graph maps to a path there that costs no more);
+* the least transition weight, when the grasp still has to change;
+* ``move`` times the workspace hops to the target's workspace, plus the least total
+  transition weight from the state's grasp to the target's in the grasp graph (a path's
+  moves and its transitions are separate parts of its cost; moves never change the grasp
+  and transitions never change the workspace).
+
+Ties go to the lowest node index in both searches.
 """
 
 from __future__ import annotations
@@ -11,7 +23,7 @@ import heapq
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.sparse.csgraph import dijkstra
+import numpy.typing as npt
 
 from baton.schemas.errors import NoPlan
 from baton.schemas.wire import CostModel
@@ -45,11 +57,7 @@ def shortest_path(
     """
     if source == target:
         return Path(0.0, (source,), (0.0,))
-    weighted = graph.weighted(costs)
-    if graph.num_arcs <= SMALL_GRAPH_ARCS:
-        found = _heap_dijkstra(weighted.adjacency, source, target, excluded)
-    else:
-        found = _scipy_dijkstra(graph, weighted, source, target, excluded)
+    found = _search(graph, graph.weighted(costs), source, target, excluded)
     if found is None:
         raise NoPlan(
             f"no sequence of moves and grasp transitions takes object {graph.object_id!r} "
@@ -57,6 +65,109 @@ def shortest_path(
             + (f" with {len(excluded)} arc(s) excluded" if excluded else "")
         )
     return found
+
+
+def shortest_cycle(
+    graph: SemanticGraph,
+    node: int,
+    *,
+    costs: CostModel | None = None,
+    excluded: set[tuple[int, int]] | frozenset[tuple[int, int]] = frozenset(),
+) -> Path:
+    """The least-cost path of at least one arc from ``node`` back to ``node``.
+
+    The plan for an object that must go elsewhere within its own state (a new pose in the
+    same workspace and grasp): from a resting state that is at least a pick and a place.
+    Every arc leaving ``node`` is tried, followed by the least-cost path back; ties go to the
+    first such arc in CSR order. Raises :class:`NoPlan` when no arc leads back.
+    """
+    weighted = graph.weighted(costs)
+    best: Path | None = None
+    lo, hi = int(graph.arc_indptr[node]), int(graph.arc_indptr[node + 1])
+    for k in range(lo, hi):
+        v = int(graph.arc_target[k])
+        w = float(weighted.weights[k])
+        if (node, v) in excluded or (best is not None and w >= best.cost):
+            continue
+        back = Path(0.0, (v,), (0.0,)) if v == node else _search(graph, weighted, v, node, excluded)
+        if back is None or (best is not None and w + back.cost >= best.cost):
+            continue
+        nodes = (node, *back.nodes) if v != node else (node, node)
+        best = Path(w + back.cost, nodes, (0.0, *(w + d for d in back.distances)))
+    if best is None:
+        raise NoPlan(
+            f"object {graph.object_id!r} must move within state {graph.state(node)}, but no "
+            "sequence of moves and grasp transitions leaves that state and comes back"
+            + (f" with {len(excluded)} arc(s) excluded" if excluded else "")
+        )
+    return best
+
+
+def _search(
+    graph: SemanticGraph,
+    weighted: Weighted,
+    source: int,
+    target: int,
+    excluded: set[tuple[int, int]] | frozenset[tuple[int, int]],
+) -> Path | None:
+    if graph.num_arcs <= SMALL_GRAPH_ARCS:
+        if excluded:
+            return _heap_dijkstra(weighted.adjacency, source, target, excluded)
+        return _tree_path(weighted, source, target)
+    return astar_path(graph, weighted, source, target, excluded)
+
+
+_MAX_TREES = 256
+"""Shortest-path trees kept per cost model of a small graph (one per source asked for)."""
+
+
+def _tree_path(weighted: Weighted, source: int, target: int) -> Path | None:
+    """The path from the source's shortest-path tree (computed once per source and kept).
+
+    The tree is the heap Dijkstra run to the end: nodes are taken from the heap in the same
+    order as by the early-exit search, and a taken node's predecessor never changes, so the
+    path is the one :func:`_heap_dijkstra` returns.
+    """
+    tree = weighted.trees.get(source)
+    if tree is None:
+        tree = _heap_tree(weighted.adjacency, source)
+        if len(weighted.trees) >= _MAX_TREES:
+            weighted.trees.clear()
+        weighted.trees[source] = tree
+    dist, pred = tree
+    cost = dist[target]
+    if cost == float("inf"):
+        return None
+    nodes = [target]
+    while nodes[-1] != source:
+        nodes.append(pred[nodes[-1]])
+    nodes.reverse()
+    return Path(cost, tuple(nodes), tuple([dist[n] for n in nodes]))
+
+
+def _heap_tree(
+    adjacency: tuple[list[int], list[int], list[float]], source: int
+) -> tuple[list[float], list[int]]:
+    """Distances and predecessors from ``source`` to every node (heap Dijkstra to the end)."""
+    indptr, targets, weights = adjacency
+    inf = float("inf")
+    dist = [inf] * (len(indptr) - 1)
+    pred = [-1] * len(dist)
+    dist[source] = 0.0
+    heap = [(0.0, source)]
+    pop, push = heapq.heappop, heapq.heappush
+    while heap:
+        d, u = pop(heap)
+        if d > dist[u]:
+            continue  # a stale entry
+        for k in range(indptr[u], indptr[u + 1]):
+            v = targets[k]
+            nd = d + weights[k]
+            if nd < dist[v]:
+                dist[v] = nd
+                pred[v] = u
+                push(heap, (nd, v))
+    return dist, pred
 
 
 def _heap_dijkstra(
@@ -92,21 +203,101 @@ def _heap_dijkstra(
     return None
 
 
-def _scipy_dijkstra(
+class _Scratch:
+    """One search's arrays for one graph size (valid where ``stamp == generation``)."""
+
+    def __init__(self, n: int) -> None:
+        self.dist = np.empty(n, dtype=np.float64)
+        self.pred = np.empty(n, dtype=np.int32)
+        self.stamp = np.zeros(n, dtype=np.int32)
+        self.generation = 0
+
+    def next_generation(self) -> int:
+        if self.generation >= np.iinfo(np.int32).max - 1:
+            self.stamp.fill(0)
+            self.generation = 0
+        self.generation += 1
+        return self.generation
+
+
+_MAX_POOLED = 8
+"""Idle scratch sets kept per graph size (one per concurrent search is ever needed)."""
+
+_pools: dict[int, list[_Scratch]] = {}
+
+
+def _take_scratch(n: int) -> _Scratch:
+    """The most recently returned scratch set for ``n`` nodes (its arrays still in cache:
+    a service's workers take turns, so a per-thread set would be cold), or a new one."""
+    pool = _pools.setdefault(n, [])
+    try:
+        return pool.pop()
+    except IndexError:
+        return _Scratch(n)
+
+
+def _give_back(scratch: _Scratch) -> None:
+    pool = _pools.setdefault(scratch.dist.size, [])
+    if len(pool) < _MAX_POOLED:
+        pool.append(scratch)
+
+
+def warm_up(graph: SemanticGraph) -> None:
+    """Make the first search of a large graph as fast as the next ones.
+
+    Compiles the A* kernel (or loads numba's on-disk cache of it: seconds the first time on
+    a machine) and builds the default cost model's weights, so that a service pays this when
+    it loads a database rather than on its first request. Nothing to do for small graphs.
+    """
+    if graph.num_arcs > SMALL_GRAPH_ARCS and graph.num_states:
+        astar_path(graph, graph.weighted(None), 0, 0)
+
+
+def astar_path(
     graph: SemanticGraph,
     weighted: Weighted,
     source: int,
     target: int,
-    excluded: set[tuple[int, int]] | frozenset[tuple[int, int]],
+    excluded: set[tuple[int, int]] | frozenset[tuple[int, int]] = frozenset(),
 ) -> Path | None:
-    matrix = weighted.matrix
-    if excluded:
-        matrix = graph.matrix(weighted.weights, graph.arc_mask(set(excluded)))
-    dist, pred = dijkstra(matrix, directed=True, indices=source, return_predecessors=True)
-    if not np.isfinite(dist[target]):
-        return None
-    nodes = [target]
-    while nodes[-1] != source:
-        nodes.append(int(pred[nodes[-1]]))
-    nodes.reverse()
-    return Path(float(dist[target]), tuple(nodes), tuple(dist[nodes].tolist()))
+    """The compiled A* search (any graph size); None when the target is unreachable."""
+    from baton.service.semantic.kernels import astar
+
+    if source != target and not graph.in_degree[target]:
+        return None  # nothing leads to the target
+    node_class = graph.node_class
+    bound = weighted.class_bound(int(node_class[target]))
+    skipped: npt.NDArray[np.int64] = (
+        graph.arc_positions(excluded) if excluded else np.zeros(0, dtype=np.int64)
+    )
+
+    move = weighted.move_cost
+    hops = graph.workspace_hops(int(graph.state_workspace[target]))
+    grasp_distance = weighted.grasp_distance(int(graph.state_grasp[target]))
+    scratch = _take_scratch(graph.num_states)
+    try:
+        cost, nodes = astar(
+            weighted.indptr,
+            weighted.indices,
+            weighted.weights,
+            source,
+            target,
+            node_class,
+            bound,
+            graph.state_grasp,
+            weighted.min_transition,
+            skipped,
+            graph.state_workspace,
+            hops * move if move else np.zeros_like(hops),
+            grasp_distance,
+            scratch.dist,
+            scratch.pred,
+            scratch.stamp,
+            scratch.next_generation(),
+        )
+        if not np.isfinite(cost):
+            return None
+        distances = tuple(scratch.dist[nodes].tolist())
+    finally:
+        _give_back(scratch)
+    return Path(float(cost), tuple(nodes.tolist()), distances)
