@@ -2,7 +2,8 @@
 # Sets Baton up on a fresh machine (idempotent, fast when already done):
 #   graphviz (Debian package, for `baton db graph`) and a virtual environment .venv with
 #   Baton and its dev tools: all that `baton demo` (embedded Zenoh peers) needs.
-# --with-router adds what the tests need on top: docker-compose (to validate compose.yaml)
+# --with-router adds what the tests need on top: docker-compose (to validate compose.yaml),
+#   openssl (the secure cell's certificates)
 #   and the real zenohd router (built once with cargo into ~/.cache/baton, reused afterwards).
 # Each long step prints a line first; pip's and cargo's own progress go to stderr.
 set -euo pipefail
@@ -27,6 +28,8 @@ need_apt=()
 command -v dot >/dev/null 2>&1 || need_apt+=(graphviz)
 if [ "$with_router" = 1 ]; then
   command -v docker-compose >/dev/null 2>&1 || need_apt+=(docker-compose)
+  # scripts/make-certs.sh (the secure cell's certificates, made by its tests) uses openssl
+  command -v openssl >/dev/null 2>&1 || need_apt+=(openssl)
 fi
 if [ ${#need_apt[@]} -gt 0 ]; then
   if command -v apt-get >/dev/null 2>&1 && [ "$(id -u)" = 0 ]; then
