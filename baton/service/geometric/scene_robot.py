@@ -17,7 +17,12 @@ import numpy as np
 from baton.scenes.loader import Scene, load_scene
 from baton.schemas.database import Database
 from baton.schemas.errors import IKFailure
-from baton.service.geometric.collision import CollisionQuery, CollisionWorld, ObjectState
+from baton.service.geometric.collision import (
+    CollisionBackend,
+    CollisionQuery,
+    CollisionWorld,
+    ObjectState,
+)
 from baton.service.geometric.kinematics import IKSolver
 from baton.service.geometric.robot import Joints, ObjectPlacement, Vector
 from baton.transforms import Matrix, T_world_site, Transform
@@ -27,13 +32,15 @@ DEFAULT_VELOCITY_LIMIT = 1.5
 
 
 class SceneRobot:
-    def __init__(self, scene: Scene, *, margin: float = 0.01) -> None:
+    def __init__(
+        self, scene: Scene, *, margin: float = 0.01, backend: CollisionBackend = "mujoco"
+    ) -> None:
         self.scene = scene
         self.scene_name = scene.name
         self.model = scene.model
         self.index = scene.index
         self.ik = IKSolver(scene)
-        self.collision = CollisionWorld(scene, margin=margin)
+        self.collision = CollisionWorld(scene, margin=margin, backend=backend)
         self._home_qpos = self.index.home_qpos
         self._surfaces = frozenset(self.index.surfaces)
         self._local = threading.local()

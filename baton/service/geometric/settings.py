@@ -8,6 +8,7 @@ from typing import Annotated
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
+from baton.service.geometric.collision import CollisionBackend
 from baton.service.geometric.registry import known_motion_planner
 from baton.service.geometric.steps import ConversionSettings
 
@@ -29,6 +30,9 @@ class GeometricSettings(BaseModel):
     """Seconds for parking a released hand (optional, skipped when it fails)."""
     collision_margin: Annotated[float, Field(ge=0, le=0.2)] = 0.01
     """Metres robot geometry must keep from obstacles."""
+    collision_backend: CollisionBackend = "mujoco"
+    """The motion planner's validity check: ``mujoco`` (``mj_collision``, fast, margins as
+    true distances) or ``fcl`` (python-fcl's inflated primitives); distances are FCL's."""
     lift_height: Annotated[float, Field(ge=0, le=0.5)] = _DEFAULTS.lift_height
     """Metres the object is lifted after a pick and lowered before a place."""
     backoff: Annotated[float, Field(gt=0, le=0.5)] = _DEFAULTS.backoff

@@ -197,7 +197,7 @@ def build_cartesian_stage(
     settings = settings or GeometricSettings()
     loaded = load_scene(scene)
     loaded.check_database(db)
-    robot = SceneRobot(loaded, margin=settings.collision_margin)
+    robot = SceneRobot(loaded, margin=settings.collision_margin, backend=settings.collision_backend)
     return GeometricStage(
         robot,
         db,

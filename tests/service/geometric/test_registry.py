@@ -40,15 +40,22 @@ def test_geometric_settings_reach_the_stage(vito_db, tmp_path, vito_path):
     file.write_text(
         f"db: {vito_path}\ngeometric:\n  max_checks: 777\n  motion_budget_s: 0.4\n"
         "  collision_margin: 0.02\n  lift_height: 0.05\n  max_rounds: 3\n"
+        "  collision_backend: fcl\n"
     )
     settings = load_one(NodeSettings, settings_file=file, environ={}).geometric
     assert settings == GeometricSettings(
-        max_checks=777, motion_budget_s=0.4, collision_margin=0.02, lift_height=0.05, max_rounds=3
+        max_checks=777,
+        motion_budget_s=0.4,
+        collision_margin=0.02,
+        lift_height=0.05,
+        max_rounds=3,
+        collision_backend="fcl",
     )
     stage = build_cartesian_stage(vito_db, "vito", settings)
     assert isinstance(stage.motion, OmplRRTConnect) and stage.motion.max_checks == 777
     assert stage.settings.motion_budget_s == 0.4 and stage.settings.lift_height == 0.05
     assert stage.robot.collision.margin == 0.02  # type: ignore[attr-defined]
+    assert stage.robot.collision.backend == "fcl"  # type: ignore[attr-defined]
 
     from baton.service.factory import build_planner
 
