@@ -218,6 +218,35 @@ class GraspRecord(Strict):
         return hand
 
 
+# ---------------------------------------------------------------- derivation header
+Parameter = float | int | str | bool | list[float] | list[str]
+
+
+class CapabilityRecord(Strict):
+    """One cell of a derived capability map: the IK success fraction of a hand's grasp
+    over the object poses sampled in a workspace."""
+
+    end_effector: Id
+    grasp: Id
+    workspace: Id
+    placement: Id | None = None
+    """The surface grasp the object rested in (None: a summary over placements)."""
+    fraction: UnitInterval
+    samples: Annotated[int, Field(ge=0)]
+
+
+class DerivedHeader(Strict):
+    """How a database was derived (``baton db derive``): informative, never planned on."""
+
+    tool: str
+    version: str
+    scene: str
+    seed: int
+    stages: list[str] = Field(default_factory=list)
+    parameters: dict[str, Parameter] = Field(default_factory=dict)
+    capability: list[CapabilityRecord] = Field(default_factory=list)
+
+
 # ---------------------------------------------------------------- the document
 class Database(Strict):
     """A whole grasp database, as authored in YAML and stored in SQLite."""
@@ -229,6 +258,7 @@ class Database(Strict):
     end_effectors: Annotated[list[EndEffectorRecord], Field(min_length=1)]
     workspaces: Annotated[list[WorkspaceRecord], Field(min_length=1)]
     grasps: list[GraspRecord] = Field(default_factory=list)
+    derived: DerivedHeader | None = None
 
     @model_validator(mode="after")
     def _references(self, info: ValidationInfo) -> Database:

@@ -38,4 +38,7 @@ def content_version(db: Database) -> str:
     The JSON is pydantic's (fields in schema order, shortest round-trip floats), so the
     version also changes when the schema of the records does.
     """
-    return hashlib.sha256(canonical(db).model_dump_json().encode("utf-8")).hexdigest()
+    # A database without a derivation header hashes as it did before the header existed.
+    exclude = {"derived"} if db.derived is None else None
+    text = canonical(db).model_dump_json(exclude=exclude)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import sqlite3
 from collections import defaultdict
 from typing import Any
@@ -105,6 +106,7 @@ def database_from_rows(conn: sqlite3.Connection, meta: dict[str, str]) -> Databa
         end_effectors=end_effectors,
         workspaces=workspaces,
         grasps=grasps,
+        derived=json.loads(meta["derived"]) if "derived" in meta else None,
     )
 
 

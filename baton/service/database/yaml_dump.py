@@ -14,10 +14,12 @@ from baton.schemas.database import (
     BoxShape,
     CylinderShape,
     Database,
+    DerivedHeader,
     EndEffectorRecord,
     GraspRecord,
     MeshShape,
     ObjectRecord,
+    Parameter,
     SphereShape,
     TransitionRecord,
     WorkspaceRecord,
@@ -45,7 +47,45 @@ def dump_yaml(db: Database) -> str:
         out.extend(line for g in db.grasps for line in _grasp(g))
     else:
         out.append("grasps: []")
+    if db.derived is not None:
+        out.extend(_derived(db.derived))
     return "\n".join(out) + "\n"
+
+
+def _derived(d: DerivedHeader) -> list[str]:
+    lines = [
+        "derived:",
+        f"  tool: {_str(d.tool)}",
+        f"  version: {_str(d.version)}",
+        f"  scene: {_str(d.scene)}",
+        f"  seed: {d.seed}",
+        f"  stages: {_ids(d.stages)}",
+    ]
+    if d.parameters:
+        lines.append("  parameters:")
+        lines.extend(f"    {_str(k)}: {_scalar(v)}" for k, v in d.parameters.items())
+    if d.capability:
+        lines.append("  capability:")
+        for c in d.capability:
+            placement = "" if c.placement is None else f", placement: {_str(c.placement)}"
+            lines.append(
+                f"    - {{end_effector: {_str(c.end_effector)}, grasp: {_str(c.grasp)}, "
+                f"workspace: {_str(c.workspace)}{placement}, fraction: {_num(c.fraction)}, "
+                f"samples: {c.samples}}}"
+            )
+    return lines
+
+
+def _scalar(value: Parameter) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, int):
+        return str(value)
+    if isinstance(value, float):
+        return _num(value)
+    if isinstance(value, str):
+        return _str(value)
+    return "[" + ", ".join(_scalar(v) for v in value) + "]"
 
 
 def _record(fields: list[tuple[str, str | None]]) -> list[str]:

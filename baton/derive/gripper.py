@@ -1,0 +1,170 @@
+"""A hand's gripper as rigid geometry in its end-effector site frame, read from the MJCF.
+
+The gripper is every colliding geom from the site's body down (palm and fingers), posed
+at the home keyframe with the fingers open. From it: the opening range (inner gap between
+the finger pads, open and closed), the fingertips' depth beyond the site, the pads' length,
+and FCL distances of the gripper placed in an object's frame against another gripper or a
+support surface. This is the paper's "absence of collisions between the end-effectors when
+both grasps are performed at the same time", without the arms.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import fcl
+import numpy as np
+
+from baton.scenes.loader import Scene
+from baton.schemas.errors import SceneError
+from baton.service.geometric.collision import pair_distance
+from baton.service.geometric.collision_geometry import GeomShape, aabb_extents, colliding_geoms
+
+SURFACE_HALF_EXTENT = 5.0
+SURFACE_HALF_THICKNESS = 0.25
+
+
+@dataclass(frozen=True)
+class GripperPart:
+    shape: GeomShape
+    T_site_geom: np.ndarray = field(repr=False)
+    """4x4 pose of the geom in the site frame."""
+    finger: bool
+
+
+@dataclass(frozen=True)
+class Gripper:
+    hand: str
+    parts: tuple[GripperPart, ...]
+    open_width: float
+    """Inner gap between the finger pads, fully open (metres)."""
+    closed_width: float
+    """Inner gap with the fingers at the end of their travel."""
+    tip_depth: float
+    """How far the fingertips reach beyond the site along the approach (site z)."""
+    pad_length: float
+    """Length of the finger pads along the approach."""
+    pad_half_height: float
+    """Half extent of a pad along site y (across the approach and the closing axis)."""
+    palm_gap: float
+    """Distance along the approach from the site back to the nearest non-finger geom."""
+    _objects: list[fcl.CollisionObject] = field(default_factory=list, repr=False, compare=False)
+
+    def spans(self, width: float, margin: float = 0.005) -> bool:
+        """True when a part of ``width`` fits between the open pads and is gripped closed."""
+        return self.closed_width + margin <= width <= self.open_width - margin
+
+    def width_margin(self, width: float) -> float:
+        """0 at either end of the opening range, 1 in its middle."""
+        half = (self.open_width - self.closed_width) / 2
+        return max(0.0, min(width - self.closed_width, self.open_width - width) / half)
+
+    def placed(self, T_frame_site: np.ndarray) -> list[fcl.CollisionObject]:
+        """FCL objects of the gripper with its site at ``T_frame_site`` (fresh objects)."""
+        out = []
+        for part in self.parts:
+            T = T_frame_site @ part.T_site_geom
+            obj = fcl.CollisionObject(part.shape.fcl_geometry(), fcl.Transform())
+            obj.setRotation(T[:3, :3])
+            obj.setTranslation(T[:3, 3])
+            out.append(obj)
+        return out
+
+
+def gripper_of(scene: Scene, hand: str) -> Gripper:
+    """The gripper of ``hand``: the colliding geoms of the site body's subtree."""
+    binding = scene.hand(hand)
+    model = scene.model
+    data = scene.make_data()
+    site = model.site(binding.site).id
+    root = int(model.site_bodyid[site])
+    subtree = {root}
+    for b in range(root + 1, model.nbody):
+        if int(model.body_parentid[b]) in subtree:
+            subtree.add(b)
+    T_world_site = _pose(data.site_xmat[site], data.site_xpos[site])
+    T_site_world = np.linalg.inv(T_world_site)
+    fingers = set(binding.finger_geoms)
+    parts = []
+    for shape in colliding_geoms(model):
+        if shape.body_id not in subtree:
+            continue
+        g = shape.geom_id
+        T_site_geom = T_site_world @ _pose(data.geom_xmat[g], data.geom_xpos[g])
+        parts.append(GripperPart(shape, T_site_geom, shape.name in fingers))
+    pads = [p for p in parts if p.finger]
+    if len(pads) < 2:
+        raise SceneError(
+            f"hand {hand!r}: derivation needs two colliding finger geoms, found "
+            f"{', '.join(p.shape.name for p in pads) or 'none'}"
+        )
+    bounds = [_extent(p) for p in pads]
+    negative = [hi[0] for lo, hi in bounds if lo[0] + hi[0] < 0]
+    positive = [lo[0] for lo, hi in bounds if lo[0] + hi[0] > 0]
+    if not negative or not positive:
+        raise SceneError(
+            f"hand {hand!r}: the finger pads are not on both sides of the site's x axis"
+        )
+    inner_neg, inner_pos = max(negative), min(positive)
+    open_width = float(inner_pos - inner_neg)
+    travel = 0.0
+    for name in binding.finger_geoms:
+        body = int(model.geom_bodyid[model.geom(name).id])
+        for j in range(model.njnt):
+            if int(model.jnt_bodyid[j]) == body and model.jnt_limited[j]:
+                travel += float(model.jnt_range[j][1] - model.jnt_range[j][0])
+    tip = max(hi[2] for _, hi in bounds)
+    pad_bottom = min(lo[2] for lo, _ in bounds)
+    others = [p for p in parts if not p.finger]
+    palm_gap = -max((_extent(p)[1][2] for p in others), default=-np.inf)
+    return Gripper(
+        hand=hand,
+        parts=tuple(parts),
+        open_width=open_width,
+        closed_width=max(0.0, open_width - travel),
+        tip_depth=float(tip),
+        pad_length=float(tip - pad_bottom),
+        pad_half_height=float(max((hi[1] - lo[1]) / 2 for lo, hi in bounds)),
+        palm_gap=float(palm_gap),
+    )
+
+
+def gripper_distance(
+    a: Gripper, T_frame_site_a: np.ndarray, b: Gripper, T_frame_site_b: np.ndarray
+) -> float:
+    """Smallest signed distance between two grippers posed in one frame (negative: overlap)."""
+    objs_a, objs_b = a.placed(T_frame_site_a), b.placed(T_frame_site_b)
+    return min(pair_distance(oa, ob) for oa in objs_a for ob in objs_b)
+
+
+def surface_distance(gripper: Gripper, T_surface_site: np.ndarray) -> float:
+    """Smallest signed distance of the gripper to the surface (the half-space z <= 0 of the
+    surface frame, as a large slab)."""
+    slab = fcl.CollisionObject(
+        fcl.Box(2 * SURFACE_HALF_EXTENT, 2 * SURFACE_HALF_EXTENT, 2 * SURFACE_HALF_THICKNESS),
+        fcl.Transform(np.eye(3), np.array([0.0, 0.0, -SURFACE_HALF_THICKNESS])),
+    )
+    return min(pair_distance(o, slab) for o in gripper.placed(T_surface_site))
+
+
+def _pose(xmat: np.ndarray, xpos: np.ndarray) -> np.ndarray:
+    T = np.eye(4)
+    T[:3, :3] = np.asarray(xmat).reshape(3, 3)
+    T[:3, 3] = xpos
+    return T
+
+
+def _extent(part: GripperPart) -> tuple[np.ndarray, np.ndarray]:
+    """Axis-aligned bounds (lo, hi) of a part in the site frame."""
+    box, axis, radius, disc = part.shape.bound_terms()
+    R = part.T_site_geom[:3, :3][None]
+    half = _aabb(R, box, axis, radius, disc)
+    centre = part.T_site_geom[:3, 3]
+    return centre - half, centre + half
+
+
+def _aabb(R: np.ndarray, box: np.ndarray, axis: float, radius: float, disc: bool) -> np.ndarray:
+    return aabb_extents(R, box[None], np.array([axis]), np.array([radius]), np.array([disc]))[0]
+
+
+__all__ = ["Gripper", "GripperPart", "gripper_distance", "gripper_of", "surface_distance"]

@@ -1,0 +1,130 @@
+"""Stage ``transitions``: picks, places and handoffs between the derived grasps.
+
+- Pick and place (a surface and a hand): kept when the reachability stage found the hand
+  grasp feasible on that placement (share >= ``threshold``) in a workspace both the
+  surface and the hand keep; both directions are written.
+- Handoff (two hands): first the grippers alone, in the object frame: the receiver coming
+  in along its approach must stay ``margin`` clear of the giver holding the object (FCL
+  distance); then, in each workspace both hands keep, object poses in the air above it
+  are sampled and both arms solved at once with collisions (the planner's handoff check).
+  Kept when at least one sampled pose works.
+
+Each kept transition's extra cost comes from its clearance and the two grasps' qualities
+(:func:`baton.derive.quality.transition_cost`).
+"""
+
+from __future__ import annotations
+
+import time
+from collections import defaultdict
+
+from baton.derive.cells import HandoffCell
+from baton.derive.clearance import pair_clearance, surface_clearance
+from baton.derive.context import Context
+from baton.derive.poses import from_pose
+from baton.derive.quality import transition_cost
+from baton.derive.tables import handoff_cell_db
+from baton.schemas.database import Database, GraspRecord, TransitionRecord
+from baton.schemas.errors import SceneError
+
+
+def derive_transitions(ctx: Context, db: Database) -> Database:
+    start = time.perf_counter()
+    if db.derived is None or not db.derived.capability:
+        raise SceneError("the database has no capability map; run the reachability stage first")
+    movable = {e.id: e.movable for e in db.end_effectors}
+    ee_ws = {e.id: set(e.workspaces) for e in db.end_effectors}
+    grasps = {g.id: g for g in db.grasps}
+    arcs: dict[str, dict[str, float]] = defaultdict(dict)  # from -> to -> cost
+
+    # ------------------------------------------------------------ picks and places
+    for c in db.derived.capability:
+        g, p = grasps.get(c.grasp), grasps.get(c.placement or "")
+        if g is None or p is None or c.fraction < ctx.reach.threshold:
+            continue
+        if c.workspace not in ee_ws[g.end_effector] or c.workspace not in ee_ws[p.end_effector]:
+            continue
+        if g.id in arcs[p.id]:
+            continue
+        assert p.object_in_end_effector is not None
+        clearance = surface_clearance(
+            ctx.grippers[g.end_effector], from_pose(p.object_in_end_effector), g
+        )
+        cost = transition_cost(clearance, g.quality or 1.0, 1.0)
+        arcs[p.id][g.id] = cost
+        arcs[g.id][p.id] = cost
+        ctx.report.keep(
+            "transitions", f"{p.id} <-> {g.id}", f"pick/place in {c.workspace}, cost +{cost}"
+        )
+
+    # ------------------------------------------------------------ handoffs
+    cells: list[HandoffCell] = []
+    clearances: dict[tuple[str, str], float] = {}
+    hand_grasps = sorted((g for g in db.grasps if movable[g.end_effector]), key=lambda g: g.id)
+    workspaces = {w.id: w for w in db.workspaces}
+    for giver in hand_grasps:
+        for receiver in hand_grasps:
+            if giver.object != receiver.object or giver.end_effector == receiver.end_effector:
+                continue
+            label = f"{giver.id} -> {receiver.id}"
+            shared = sorted(ee_ws[giver.end_effector] & ee_ws[receiver.end_effector])
+            if not shared:
+                ctx.report.drop("transitions", label, "no workspace both hands reach")
+                continue
+            d = pair_clearance(
+                ctx.grippers[giver.end_effector],
+                giver,
+                ctx.grippers[receiver.end_effector],
+                receiver,
+            )
+            if d < ctx.reach.margin:
+                ctx.report.drop("transitions", label, f"grippers {1000 * d:.0f} mm apart")
+                continue
+            clearances[(giver.id, receiver.id)] = d
+            for wid in shared:
+                cells.append(
+                    HandoffCell(
+                        key=f"handoff/{giver.id}/{receiver.id}/{wid}",
+                        db_json=handoff_cell_db(db, giver, receiver, workspaces[wid]),
+                        giver=giver.id,
+                        receiver=receiver.id,
+                        workspace=wid,
+                        samples=ctx.handoff.samples,
+                        rotations=ctx.handoff.rotations,
+                    )
+                )
+    results = ctx.pool.run("transitions", cells, ctx.progress)
+    feasible: dict[tuple[str, str], list[str]] = defaultdict(list)
+    for cell, r in zip(cells, results, strict=True):
+        ctx.report.count("IK solves", r.ik_solves)
+        if r.successes:
+            feasible[(cell.giver, cell.receiver)].append(
+                f"{cell.workspace} {r.successes}/{r.samples}"
+            )
+    for (a, b), d in clearances.items():
+        label = f"{a} -> {b}"
+        if not feasible[(a, b)]:
+            ctx.report.drop("transitions", label, "no sampled handoff pose with collision-free IK")
+            continue
+        cost = transition_cost(d, grasps[a].quality or 1.0, grasps[b].quality or 1.0)
+        arcs[a][b] = cost
+        ctx.report.keep(
+            "transitions",
+            label,
+            f"handoff, grippers {1000 * d:.0f} mm apart, IK {'; '.join(feasible[(a, b)])}, "
+            f"cost +{cost}",
+        )
+
+    out: list[GraspRecord] = []
+    for g in db.grasps:
+        ts = [TransitionRecord(to=to, cost=cost) for to, cost in sorted(arcs[g.id].items())]
+        out.append(g.model_copy(update={"transitions": ts}))
+    ctx.report.timings["transitions"] = time.perf_counter() - start
+    previous = db.derived.model_dump()
+    return Database.model_validate(
+        {
+            **db.model_dump(exclude={"grasps", "derived"}),
+            "grasps": [g.model_dump() for g in out],
+            "derived": ctx.header("transitions", previous),
+        }
+    )

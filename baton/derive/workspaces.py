@@ -1,0 +1,327 @@
+"""Stage ``workspaces``: segment each surface into a grid and merge cells by which hands
+reach them.
+
+Every cell of a surface's top face gets a signature, the set of hands that can pick the
+object resting in it (one random position in the cell, ``rotations`` rotations about the
+normal, the hand's best surface-clear grasp, the planner's IK with collisions). Cells out
+of an arm's length are skipped without IK. Connected cells of one non-empty signature
+form a region; a region's outline (or, if it has a hole or a pinch, its convex hull)
+is a workspace polygon, regions sharing a cell edge are adjacent. Regions are named
+by their lateral order as seen by the robot (``left``, ``middle``, ``right`` for three).
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from baton.derive.cells import TableCell
+from baton.derive.clearance import surface_clearance
+from baton.derive.context import Context
+from baton.derive.outline import cell_outline, convex_hull
+from baton.derive.poses import from_pose
+from baton.derive.tables import table_cell_db
+from baton.schemas.database import Database, EndEffectorRecord, GraspRecord, WorkspaceRecord
+from baton.schemas.errors import SceneError
+
+Cell = tuple[int, int]
+
+PROBE_BORDER = 0.02
+"""The inset of Reachability's polygon sampler."""
+
+LATERAL_NAMES = {1: ["middle"], 2: ["left", "right"], 3: ["left", "middle", "right"]}
+
+
+@dataclass(frozen=True)
+class SurfaceGrid:
+    surface: str
+    T_world_surface: np.ndarray
+    origin: tuple[float, float]
+    """Surface-frame (x, y) of the grid's corner (0, 0)."""
+    size: float
+    shape: tuple[int, int]
+
+    def corner_world(self, i: float, j: float) -> tuple[float, float]:
+        local = np.array([self.origin[0] + i * self.size, self.origin[1] + j * self.size, 0.0, 1.0])
+        world = self.T_world_surface @ local
+        return (round(float(world[0]), 4), round(float(world[1]), 4))
+
+    def cell_polygon(self, cell: Cell, shrink: float = 0.0) -> list[tuple[float, float]]:
+        """The cell's corners in the world; ``shrink`` (0..0.5 of the cell) moves them in."""
+        i, j = cell
+        a, b = shrink, 1.0 - shrink
+        return [self.corner_world(i + u, j + v) for u, v in ((a, a), (b, a), (b, b), (a, b))]
+
+
+def surface_grid(ctx: Context, surface: str) -> SurfaceGrid:
+    scene = ctx.scene
+    binding = scene.surface(surface)
+    model, data = scene.model, scene.make_data()
+    site = model.site(binding.frame_site).id
+    T = np.eye(4)
+    T[:3, :3] = data.site_xmat[site].reshape(3, 3)
+    T[:3, 3] = data.site_xpos[site]
+    if abs(T[2, 2] - 1.0) > 1e-6:
+        raise SceneError(f"surface {surface!r}: workspaces need a horizontal surface (z up)")
+    gid = model.geom(binding.geom).id
+    if int(model.geom_type[gid]) != 6:  # mjGEOM_BOX
+        raise SceneError(
+            f"surface {surface!r}: geom {binding.geom!r} must be a box to be segmented"
+        )
+    centre = np.linalg.inv(T) @ np.append(data.geom_xpos[gid], 1.0)
+    half = model.geom_size[gid][:2]
+    n = np.maximum(1, np.floor(2 * half / ctx.workspace.cell).astype(int))
+    origin = centre[:2] - n * ctx.workspace.cell / 2
+    return SurfaceGrid(
+        surface, T, (float(origin[0]), float(origin[1])), ctx.workspace.cell, (int(n[0]), int(n[1]))
+    )
+
+
+def arm_reach(ctx: Context, hand: str) -> tuple[np.ndarray, float]:
+    """(world position of the first arm joint, an upper bound of the site's distance to it)."""
+    scene = ctx.scene
+    model, data = scene.model, scene.make_data()
+    joints = [model.joint(j).id for j in scene.hand(hand).arm_joints]
+    anchors = [data.xanchor[j].copy() for j in joints]
+    site = data.site_xpos[model.site(scene.hand(hand).site).id]
+    points = [*anchors, site]
+    reach = sum(float(np.linalg.norm(b - a)) for a, b in zip(points, points[1:], strict=False))
+    return anchors[0], reach
+
+
+def probe_grasps(ctx: Context, db: Database) -> dict[str, tuple[GraspRecord, GraspRecord]]:
+    """Per hand: (placement, grasp) used to test cells: the first object's first placement,
+    and the hand's grasp clear of the surface whose approach is most nearly straight down
+    (the one least sensitive to the object's rotation about the normal)."""
+    obj = db.objects[0].id
+    placements = [g for g in db.grasps if g.object == obj and not _movable(db, g.end_effector)]
+    if not placements:
+        raise SceneError(f"object {obj!r} has no placements; run the placements stage first")
+    placement = placements[0]
+    assert placement.object_in_end_effector is not None
+    T_surface_object = from_pose(placement.object_in_end_effector)
+    out = {}
+    for hand, gripper in ctx.grippers.items():
+        candidates = []
+        for g in db.grasps:
+            if g.object != obj or g.end_effector != hand or g.approach is None:
+                continue
+            if surface_clearance(gripper, T_surface_object, g) < ctx.reach.margin:
+                continue
+            T_surface_site = T_surface_object @ from_pose(g.approach[-1])
+            candidates.append((float(T_surface_site[2, 2]), g.id, g))  # approach z, down = -1
+        if candidates:
+            out[hand] = (placement, min(candidates, key=lambda c: (c[0], c[1]))[2])
+        else:
+            ctx.report.drop("workspaces", hand, f"no grasp clear of the surface in {placement.id}")
+    return out
+
+
+def derive_workspaces(ctx: Context, db: Database) -> Database:
+    start = time.perf_counter()
+    probes = probe_grasps(ctx, db)
+    surfaces = sorted(e.id for e in db.end_effectors if not e.movable)
+    workspaces: list[WorkspaceRecord] = []
+    reached: dict[str, list[str]] = {e.id: [] for e in db.end_effectors}
+    for surface in surfaces:
+        grid = surface_grid(ctx, surface)
+        signatures = _smooth(_signatures(ctx, db, grid, probes))
+        kept = _merge_small(_regions(signatures), signatures, ctx)
+        names = _names(grid, kept, surface, len(surfaces) > 1)
+        for (cells, hands), wid in zip(kept, names, strict=True):
+            outline = cell_outline(cells)
+            if outline is not None:
+                polygon = [grid.corner_world(*c) for c in outline]
+            else:
+                corners = [c for cell in cells for c in grid.cell_polygon(cell)]
+                polygon = convex_hull(corners)
+                ctx.report.keep("workspaces", wid, "outline not simple: convex hull used")
+            z0 = float(grid.T_world_surface[2, 3])
+            workspaces.append(
+                WorkspaceRecord(
+                    id=wid,
+                    name=wid.replace("_", " ").title(),
+                    adjacent=[
+                        names[k]
+                        for k, (other, _) in enumerate(kept)
+                        if other is not cells and _touch(cells, other)
+                    ],
+                    polygon=polygon,
+                    z=(round(z0, 4), round(z0 + ctx.workspace.height, 4)),
+                )
+            )
+            reached[surface].append(wid)
+            for h in sorted(hands):
+                reached[h].append(wid)
+            ctx.report.keep(
+                "workspaces", wid, f"{len(cells)} cells reached by {', '.join(sorted(hands))}"
+            )
+    if not workspaces:
+        raise SceneError("no surface cell is reached by any hand; no workspace can be derived")
+    end_effectors = [e.model_copy(update={"workspaces": reached[e.id]}) for e in db.end_effectors]
+    ctx.report.timings["workspaces"] = time.perf_counter() - start
+    return _with(db, workspaces, end_effectors)
+
+
+def _with(
+    db: Database, workspaces: list[WorkspaceRecord], end_effectors: list[EndEffectorRecord]
+) -> Database:
+    return Database.model_validate(
+        {
+            **db.model_dump(exclude={"workspaces", "end_effectors"}),
+            "workspaces": [w.model_dump() for w in workspaces],
+            "end_effectors": [e.model_dump() for e in end_effectors],
+        }
+    )
+
+
+def _movable(db: Database, ee: str) -> bool:
+    return next(e.movable for e in db.end_effectors if e.id == ee)
+
+
+def _signatures(
+    ctx: Context,
+    db: Database,
+    grid: SurfaceGrid,
+    probes: dict[str, tuple[GraspRecord, GraspRecord]],
+) -> dict[Cell, frozenset[str]]:
+    reach = {h: arm_reach(ctx, h) for h in probes}
+    tasks: list[TableCell] = []
+    for i in range(grid.shape[0]):
+        for j in range(grid.shape[1]):
+            cx, cy = grid.corner_world(i + 0.5, j + 0.5)
+            top = np.array([cx, cy, grid.T_world_surface[2, 3]])
+            for hand, (placement, grasp) in probes.items():
+                base, length = reach[hand]
+                if np.linalg.norm(top - base) > length:
+                    ctx.report.count("workspace cells out of arm's length")
+                    continue
+                # a square 5 mm beyond the sampler's border: the probe lands near the centre
+                shrink = max(0.0, 0.5 - (PROBE_BORDER + 0.005) / grid.size)
+                ws = WorkspaceRecord(
+                    id="cell",
+                    polygon=grid.cell_polygon((i, j), shrink),
+                    z=(float(top[2]), float(top[2]) + ctx.workspace.height),
+                )
+                tasks.append(
+                    TableCell(
+                        key=f"workspaces/{grid.surface}/{i}/{j}/{hand}",
+                        db_json=table_cell_db(db, hand, grasp, placement, ws),
+                        hand=hand,
+                        grasp=grasp.id,
+                        workspace="cell",
+                        positions=1,
+                        rotations=ctx.workspace.rotations,
+                        probe=True,
+                    )
+                )
+    results = ctx.pool.run("workspaces", tasks, ctx.progress)
+    hands: dict[Cell, set[str]] = {}
+    for task, result in zip(tasks, results, strict=True):
+        ctx.report.count("IK solves", result.ik_solves)
+        if result.successes:
+            _, _, si, sj, hand = task.key.split("/")
+            hands.setdefault((int(si), int(sj)), set()).add(hand)
+    return {cell: frozenset(h) for cell, h in hands.items()}
+
+
+def _regions(signatures: dict[Cell, frozenset[str]]) -> list[tuple[set[Cell], frozenset[str]]]:
+    seen: set[Cell] = set()
+    out = []
+    for cell in sorted(signatures):
+        if cell in seen:
+            continue
+        sig = signatures[cell]
+        component, queue = {cell}, deque([cell])
+        seen.add(cell)
+        while queue:
+            i, j = queue.popleft()
+            for n in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
+                if n not in seen and signatures.get(n) == sig:
+                    seen.add(n)
+                    component.add(n)
+                    queue.append(n)
+        out.append((component, sig))
+    return out
+
+
+def _smooth(signatures: dict[Cell, frozenset[str]]) -> dict[Cell, frozenset[str]]:
+    """One pass of a majority filter over each cell and its four neighbours (sampling noise
+    at region borders); a tie keeps the cell's own signature. Unreached cells count too."""
+    out: dict[Cell, frozenset[str]] = {}
+    empty: frozenset[str] = frozenset()
+    for i, j in set(signatures) | {
+        (i + di, j + dj) for i, j in signatures for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1))
+    }:
+        own = signatures.get((i, j), empty)
+        votes: dict[frozenset[str], int] = {}
+        for n in ((i, j), (i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
+            sig = signatures.get(n, empty)
+            votes[sig] = votes.get(sig, 0) + 1
+        top = max(votes.values())
+        winner = (
+            own
+            if votes.get(own) == top
+            else min((s for s, v in votes.items() if v == top), key=lambda s: sorted(s))
+        )
+        if winner and (i, j) in signatures:
+            out[(i, j)] = winner
+    return out
+
+
+def _merge_small(
+    regions: list[tuple[set[Cell], frozenset[str]]],
+    signatures: dict[Cell, frozenset[str]],
+    ctx: Context,
+) -> list[tuple[set[Cell], frozenset[str]]]:
+    """Regions under ``min_cells`` join the neighbouring region they share most edges with
+    (with that region's signature); isolated ones are dropped."""
+    sig = dict(signatures)
+    for _ in range(len(regions)):
+        small = [r for r in regions if len(r[0]) < ctx.workspace.min_cells]
+        if not small:
+            break
+        cells, hands = min(small, key=lambda r: (len(r[0]), sorted(r[0])))
+        borders: dict[frozenset[str], int] = {}
+        for i, j in cells:
+            for n in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
+                if n in sig and n not in cells:
+                    borders[sig[n]] = borders.get(sig[n], 0) + 1
+        label = f"{len(cells)} cells reached by {', '.join(sorted(hands))}"
+        if borders:
+            target = max(borders, key=lambda s: (borders[s], sorted(s)))
+            for c in cells:
+                sig[c] = target
+            ctx.report.keep(
+                "workspaces", label, f"merged into the region of {', '.join(sorted(target))}"
+            )
+        else:
+            for c in cells:
+                del sig[c]
+            ctx.report.drop(
+                "workspaces", label, f"isolated, fewer than {ctx.workspace.min_cells} cells"
+            )
+        regions = _regions(sig)
+    return regions
+
+
+def _touch(a: set[Cell], b: set[Cell]) -> bool:
+    return any((i + di, j + dj) in b for i, j in a for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)))
+
+
+def _names(
+    grid: SurfaceGrid, regions: list[tuple[set[Cell], frozenset[str]]], surface: str, many: bool
+) -> list[str]:
+    """Names by lateral order: +y of the world is the robot's left."""
+    centroids = [
+        np.mean([grid.corner_world(i + 0.5, j + 0.5)[1] for i, j in cells]) for cells, _ in regions
+    ]
+    order = sorted(range(len(regions)), key=lambda k: -centroids[k])
+    labels = LATERAL_NAMES.get(len(regions), [f"w{k + 1}" for k in range(len(regions))])
+    names = [""] * len(regions)
+    for rank, k in enumerate(order):
+        names[k] = f"{surface}_{labels[rank]}" if many else labels[rank]
+    return names

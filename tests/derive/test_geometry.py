@@ -1,0 +1,163 @@
+"""The derivation's geometric pieces on the real Vito scene: gripper, grasps, placements,
+outlines, and the gripper clearances (FCL)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from baton.databases import shipped_database
+from baton.derive.clearance import pair_clearance, surface_clearance
+from baton.derive.grasps import GraspParams, derive_grasps
+from baton.derive.gripper import Gripper, gripper_of
+from baton.derive.outline import cell_outline, convex_hull
+from baton.derive.placements import derive_placements, resting_poses
+from baton.derive.poses import from_pose
+from baton.derive.report import Report
+from baton.derive.shapes import object_records, object_shape
+from baton.scenes.loader import Scene, load_scene
+from baton.schemas.database import BoxShape, GraspRecord, ObjectRecord
+from baton.schemas.errors import SceneError
+from baton.service.database import read_yaml
+
+
+@pytest.fixture(scope="module")
+def scene() -> Scene:
+    return load_scene("vito")
+
+
+@pytest.fixture(scope="module")
+def grippers(scene: Scene) -> dict[str, Gripper]:
+    return {h: gripper_of(scene, h) for h in ("left_hand", "right_hand")}
+
+
+def _grasps(
+    grippers: dict[str, Gripper], obj: ObjectRecord, **kw: object
+) -> dict[str, GraspRecord]:
+    return {g.id: g for g in derive_grasps(obj, grippers, GraspParams(**kw), Report())}  # type: ignore[arg-type]
+
+
+def test_gripper_read_from_the_mjcf(grippers: dict[str, Gripper]) -> None:
+    g = grippers["right_hand"]
+    # pads at x = +-0.061 with 6 mm half-thickness, 50 mm travel each (scene.xml)
+    assert g.open_width == pytest.approx(0.110)
+    assert g.closed_width == pytest.approx(0.010)
+    assert g.tip_depth == pytest.approx(0.015)
+    assert g.pad_length == pytest.approx(0.060)
+    assert g.palm_gap == pytest.approx(0.045)
+    assert {p.shape.name for p in g.parts} == {"right_palm", "right_finger_a", "right_finger_b"}
+
+
+def test_object_shape_from_the_mjcf(scene: Scene) -> None:
+    (obj,) = object_records(scene, None)
+    assert obj.shape is not None and obj.shape.model_dump() == {
+        "type": "cylinder",
+        "radius": pytest.approx(0.035),
+        "height": pytest.approx(0.20),
+    }
+    with pytest.raises(SceneError, match="no object 'mug'; objects: cylinder"):
+        object_shape(scene, "mug")
+
+
+def test_cylinder_grasps_reproduce_the_hand_written_poses(
+    grippers: dict[str, Gripper], scene: Scene
+) -> None:
+    (obj,) = object_records(scene, None)
+    derived = _grasps(grippers, obj)
+    written = {g.id: g for g in read_yaml(shipped_database("vito_cylinder")).grasps}
+    # hand-written top / side / bottom = derived top / side_1 / side_0 (a third, side_2, is new)
+    for hand in ("left", "right"):
+        for mine, theirs in (("top", "top"), ("side_1", "side"), ("side_0", "bottom")):
+            d, w = derived[f"{hand}_{mine}"], written[f"{hand}_{theirs}"]
+            assert d.approach is not None and w.approach is not None
+            for a, b in zip(d.approach, w.approach, strict=True):
+                assert np.allclose(from_pose(a), from_pose(b), atol=1e-6)
+            assert d.object_in_end_effector is not None and w.object_in_end_effector is not None
+            assert np.allclose(
+                from_pose(d.object_in_end_effector), from_pose(w.object_in_end_effector), atol=1e-6
+            )
+    assert sorted(derived) == sorted(
+        f"{h}_{k}" for h in ("left", "right") for k in ("top", "base", "side_0", "side_1", "side_2")
+    )
+    # the centred side grasp is the best: its closing line passes through the centre of mass
+    q = {k: g.quality for k, g in derived.items()}
+    assert q["right_side_1"] > q["right_side_0"] == q["right_side_2"] > q["right_top"]
+
+
+def test_symmetric_and_angles_multiply_grasps(grippers: dict[str, Gripper], scene: Scene) -> None:
+    (obj,) = object_records(scene, None)
+    base = _grasps(grippers, obj)
+    assert len(_grasps(grippers, obj, angles=4)) == len(base) + 2 * 3 * 3
+    assert len(_grasps(grippers, obj, symmetric=2)) == 2 * len(base)
+
+
+def test_box_grasps_only_across_faces_the_gripper_spans(grippers: dict[str, Gripper]) -> None:
+    box = ObjectRecord(id="box", shape=BoxShape(type="box", size=(0.05, 0.05, 0.15)))
+    report = Report()
+    grasps = derive_grasps(box, {"right_hand": grippers["right_hand"]}, GraspParams(), report)
+    kinds = sorted(g.id.removeprefix("right_") for g in grasps)
+    # close along x or y (5 cm), from the four directions across each; never along z (15 cm)
+    assert kinds == sorted(f"{a}_from_{s}{b}" for a in "xy" for b in "xyz" if b != a for s in "pm")
+    assert sum(e.verdict == "dropped" for e in report.entries) == 4
+    too_wide = ObjectRecord(id="crate", shape=BoxShape(type="box", size=(0.3, 0.3, 0.3)))
+    with pytest.raises(SceneError, match="no hand can grasp it"):
+        derive_grasps(too_wide, grippers, GraspParams(), Report())
+
+
+def test_placements(scene: Scene) -> None:
+    (obj,) = object_records(scene, None)
+    placements = derive_placements(obj, ["table"], Report())
+    written = {g.id: g for g in read_yaml(shipped_database("vito_cylinder")).grasps}
+    for p in placements:
+        assert p.object_in_end_effector is not None
+        w = written[p.id].object_in_end_effector
+        assert w is not None
+        assert np.allclose(from_pose(p.object_in_end_effector), from_pose(w), atol=1e-6)
+    box = ObjectRecord(id="box", shape=BoxShape(type="box", size=(0.05, 0.06, 0.15)))
+    poses = resting_poses(box)
+    assert len(poses) == 6
+    for name, T in poses.items():
+        # the named face is the lowest point, at the surface
+        axis, sign = "xyz".index(name[-1]), (1 if name[-2] == "p" else -1)
+        face_centre = T @ np.append(sign * np.eye(3)[axis] * np.array(box.shape.size) / 2, 1.0)  # type: ignore[union-attr]
+        assert face_centre[2] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_surface_and_pair_clearances(grippers: dict[str, Gripper], scene: Scene) -> None:
+    (obj,) = object_records(scene, None)
+    g = _grasps(grippers, obj)
+    rest = {
+        p.id: from_pose(p.object_in_end_effector)  # type: ignore[arg-type]
+        for p in derive_placements(obj, ["table"], Report())
+    }
+    upright, lying = rest["table_upright"], rest["table_lying"]
+    left, right = grippers["left_hand"], grippers["right_hand"]
+    assert surface_clearance(right, upright, g["right_top"]) > 0.05
+    assert surface_clearance(right, upright, g["right_base"]) < 0  # under the table
+    assert surface_clearance(right, lying, g["right_top"]) < 0  # fingers close vertically
+    assert surface_clearance(right, lying, g["right_side_1"]) > 0.01
+    assert pair_clearance(left, g["left_top"], right, g["right_top"]) < 0
+    assert pair_clearance(left, g["left_top"], right, g["right_side_0"]) > 0.02
+
+
+def test_outline_and_hull() -> None:
+    assert cell_outline({(0, 0), (1, 0), (0, 1)}) == [
+        (0, 0),
+        (2, 0),
+        (2, 1),
+        (1, 1),
+        (1, 2),
+        (0, 2),
+    ]
+    assert cell_outline({(0, 0), (1, 1)}) is None  # touching at a corner only
+    ring = {(i, j) for i in range(3) for j in range(3)} - {(1, 1)}
+    assert cell_outline(ring) is None  # a hole
+    hull = convex_hull([(0, 0), (1, 0), (1, 1), (0, 1), (0.5, 0.5)])
+    assert sorted(hull) == [(0, 0), (0, 1), (1, 0), (1, 1)]
+    assert math.isclose(
+        abs(sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(hull, hull[1:] + hull[:1], strict=True)))
+        / 2,
+        1.0,
+    )
