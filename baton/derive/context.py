@@ -38,7 +38,7 @@ class WorkspaceParams:
 
 @dataclass(frozen=True)
 class ReachParams:
-    positions: int = 4
+    positions: int = 6
     rotations: int = 2
     threshold: float = 0.5
     """Keep a (hand, grasp, workspace) when at least this share of positions succeeds."""

@@ -60,7 +60,9 @@ def derive_reachability(ctx: Context, db: Database) -> Database:
                         f"(margin {1000 * ctx.reach.margin:.0f} mm)",
                     )
                     continue
-                for wid in ee_ws[p.end_effector]:
+                # the hand's workspaces from the workspaces stage, if it assigned any
+                candidates = [w for w in ee_ws[p.end_effector] if w in ee_ws[g.end_effector]]
+                for wid in candidates or ee_ws[p.end_effector]:
                     ws = workspaces[wid]
                     if not ws.has_geometry:
                         raise SceneError(f"workspace {wid!r} has no polygon; derive workspaces")

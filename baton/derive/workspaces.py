@@ -163,17 +163,25 @@ def derive_workspaces(ctx: Context, db: Database) -> Database:
         raise SceneError("no surface cell is reached by any hand; no workspace can be derived")
     end_effectors = [e.model_copy(update={"workspaces": reached[e.id]}) for e in db.end_effectors]
     ctx.report.timings["workspaces"] = time.perf_counter() - start
-    return _with(db, workspaces, end_effectors)
+    return _with(ctx, db, workspaces, end_effectors)
 
 
 def _with(
-    db: Database, workspaces: list[WorkspaceRecord], end_effectors: list[EndEffectorRecord]
+    ctx: Context,
+    db: Database,
+    workspaces: list[WorkspaceRecord],
+    end_effectors: list[EndEffectorRecord],
 ) -> Database:
+    previous = db.derived.model_dump() if db.derived else None
+    # grasps keep no transitions: the reachability and transitions stages redo them
+    grasps = [g.model_copy(update={"transitions": []}) for g in db.grasps]
     return Database.model_validate(
         {
-            **db.model_dump(exclude={"workspaces", "end_effectors"}),
+            **db.model_dump(exclude={"workspaces", "end_effectors", "grasps", "derived"}),
             "workspaces": [w.model_dump() for w in workspaces],
             "end_effectors": [e.model_dump() for e in end_effectors],
+            "grasps": [g.model_dump() for g in grasps],
+            "derived": ctx.header("workspaces", {**(previous or {}), "capability": []}),
         }
     )
 

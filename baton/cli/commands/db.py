@@ -12,6 +12,8 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from baton.cli.derive_cli import register_derive
+
 EXIT_OK, EXIT_FAILURE, EXIT_INVALID = 0, 1, 2
 
 
@@ -57,6 +59,7 @@ def register(subparsers: Any) -> None:
     p.add_argument("--plan-to", metavar="E:G:W", help="... to here")
     p.add_argument("--max-nodes", type=int, default=2000, help="refuse larger graphs")
     p.set_defaults(func=_guarded(_graph))
+    register_derive(sub, _guarded)  # baton/cli/derive_cli.py
 
 
 def _guarded(command: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Namespace], int]:

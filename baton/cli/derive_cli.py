@@ -1,0 +1,226 @@
+"""``baton db derive``: derive a whole database from a scene, or one stage of it.
+
+    baton db derive --scene vito -o vito.yaml              # every stage
+    baton db derive grasps --scene vito -o 1.yaml          # the skeleton and the grasps
+    baton db derive placements 1.yaml -o 2.yaml            # ... then stage by stage,
+    baton db derive workspaces 2.yaml -o 3.yaml            # editing in between if wanted
+    baton db derive reachability 3.yaml -o 4.yaml
+    baton db derive transitions 4.yaml -o vito.yaml
+
+Deterministic for a given ``--seed``; ``--jobs`` processes share the IK sampling. Progress
+goes to stderr (a bar on a terminal, plain lines otherwise); the report of what was kept
+and dropped, and why, to stdout (``--json`` for JSON). The output is written only when the
+derivation completes (atomically); Ctrl-C stops it and writes nothing. Exit 0 on success,
+2 for bad input (unknown scene or object, an unsupported shape, no grasp fits), 130 when
+interrupted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+STAGE_NAMES = ("grasps", "placements", "workspaces", "reachability", "transitions")
+
+
+def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], int]], Any]) -> None:
+    """Add ``derive`` (and its stage subcommands) to the ``baton db`` subparsers."""
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--scene", help="scene name or folder (stages: default the input's)")
+    common.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    common.add_argument(
+        "--jobs",
+        type=int,
+        default=min(2, os.cpu_count() or 1),
+        help="processes for the IK sampling (default: up to 2)",
+    )
+    common.add_argument("--json", action="store_true", help="print the report as JSON")
+    common.add_argument("-v", "--verbose", action="store_true", help="list kept items too")
+    common.add_argument("-o", "--output", type=Path, help="the YAML file to write (required)")
+    g = common.add_argument_group("grasps")
+    g.add_argument("--side-heights", type=int, default=3, help="side grasp heights (default 3)")
+    g.add_argument("--side-band", type=float, default=0.3, help="of the half-height (default 0.3)")
+    g.add_argument("--angles", type=int, default=1, help="side approach directions (default 1)")
+    g.add_argument("--symmetric", type=int, default=1, help="copies about the z axis (default 1)")
+    g.add_argument("--pregrasp", type=float, default=0.12, help="pre-grasp distance, m")
+    w = common.add_argument_group("workspaces")
+    w.add_argument("--cell", type=float, default=0.08, help="grid cell size, m (default 0.08)")
+    w.add_argument("--height", type=float, default=0.6, help="workspace height band, m")
+    w.add_argument("--cell-rotations", type=int, default=4, help="rotations per cell probe")
+    w.add_argument("--min-cells", type=int, default=3, help="smallest region kept (cells)")
+    r = common.add_argument_group("reachability and transitions")
+    r.add_argument("--positions", type=int, default=6, help="object positions per cell")
+    r.add_argument("--rotations", type=int, default=2, help="rotations per position")
+    r.add_argument("--threshold", type=float, default=0.5, help="share of positions to keep")
+    r.add_argument("--margin", type=float, default=0.01, help="gripper clearance kept, m")
+    r.add_argument("--handoff-samples", type=int, default=3, help="poses per handoff cell")
+    r.add_argument("--handoff-rotations", type=int, default=6, help="rotations per handoff pose")
+
+    p = sub.add_parser(
+        "derive",
+        parents=[common],
+        help="derive a database from a scene: grasps, placements, workspaces, reachability, transitions",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("--objects", nargs="+", metavar="ID", help="objects (default: every bound one)")
+    p.add_argument("--name", help="database name (default: the output file's stem)")
+    p.set_defaults(func=guard(_derive_all), stage=None)
+    stages = p.add_subparsers(dest="stage", metavar="STAGE")
+    for name in STAGE_NAMES:
+        s = stages.add_parser(name, parents=[common], help=f"run the {name} stage only")
+        if name == "grasps":
+            s.add_argument("source", type=Path, nargs="?", help="input YAML (default: the scene)")
+            s.add_argument("--objects", nargs="+", metavar="ID")
+            s.add_argument("--name", help="database name (default: the output file's stem)")
+        else:
+            s.add_argument("source", type=Path, help="the input YAML (the previous stage's)")
+        s.set_defaults(func=guard(_derive_stage), stage=name)
+
+
+def _derive_all(args: argparse.Namespace) -> int:
+    from baton.derive.pipeline import derive
+
+    def body(ctx: Any) -> Any:
+        return derive(ctx, args.objects, args.name or _name(args.output))
+
+    return _run(args, args.scene or "vito", body)
+
+
+def _derive_stage(args: argparse.Namespace) -> int:
+    from baton.derive.pipeline import STAGES, start
+    from baton.schemas.errors import DatabaseError
+    from baton.service.database import read_database
+
+    source = None
+    if args.source is not None:
+        if not Path(args.source).is_file():
+            raise DatabaseError(f"{args.source}: no such file")
+        source = read_database(args.source)
+    scene = args.scene or (source.derived.scene if source and source.derived else None)
+    if scene is None:
+        raise DatabaseError(f"{args.source}: no derived header naming its scene; give --scene")
+
+    def body(ctx: Any) -> Any:
+        db = source
+        if db is None:
+            db = start(ctx, getattr(args, "objects", None), args.name or _name(args.output))
+        return STAGES[args.stage](ctx, db)
+
+    return _run(args, scene, body)
+
+
+def _name(path: Path) -> str:
+    stem = "".join(c if c.isalnum() or c in "_.-" else "_" for c in path.stem)
+    return stem if stem[:1].isalpha() else f"db_{stem}"
+
+
+def _run(args: argparse.Namespace, scene_name: str, body: Callable[[Any], Any]) -> int:
+    from baton.derive.cells import CellPool
+    from baton.derive.context import (
+        DERIVE_IK,
+        Context,
+        HandoffParams,
+        ReachParams,
+        WorkspaceParams,
+    )
+    from baton.derive.grasps import GraspParams
+    from baton.derive.report import Report
+    from baton.scenes.loader import load_scene
+    from baton.schemas.errors import SceneError
+    from baton.service.database import dump_yaml, parse_database
+    from baton.service.database.atomic import write_bytes_atomically
+
+    if args.output is None:
+        raise SceneError("give the output file: -o DB.yaml")
+    if args.jobs < 1:
+        raise SceneError(f"--jobs must be at least 1, got {args.jobs}")
+    if not args.output.parent.is_dir():
+        raise SceneError(f"{args.output}: the folder {args.output.parent} does not exist")
+    scene = load_scene(scene_name)
+    grasp = GraspParams(
+        side_heights=args.side_heights,
+        side_band=args.side_band,
+        angles=args.angles,
+        symmetric=args.symmetric,
+        pregrasp=args.pregrasp,
+    )
+    workspace = WorkspaceParams(
+        cell=args.cell,
+        height=args.height,
+        rotations=args.cell_rotations,
+        min_cells=args.min_cells,
+    )
+    reach = ReachParams(
+        positions=args.positions,
+        rotations=args.rotations,
+        threshold=args.threshold,
+        margin=args.margin,
+    )
+    handoff = HandoffParams(samples=args.handoff_samples, rotations=args.handoff_rotations)
+    report = Report()
+    started = time.perf_counter()
+    with _Progress() as progress, CellPool(scene, DERIVE_IK, args.seed, args.jobs) as pool:
+        ctx = Context(
+            scene=scene,
+            seed=args.seed,
+            pool=pool,
+            report=report,
+            progress=progress,
+            grasp=grasp,
+            workspace=workspace,
+            reach=reach,
+            handoff=handoff,
+        )
+        db = body(ctx)
+    report.timings.setdefault("total", time.perf_counter() - started)
+    text = dump_yaml(db)
+    parse_database(text, file=str(args.output))  # what we write reads back
+    write_bytes_atomically(args.output, text.encode("utf-8"))
+    if args.json:
+        print(report.to_json())
+    else:
+        print(report.to_text(verbose=args.verbose))
+        print(
+            f"wrote {args.output}: {len(db.grasps)} grasps, "
+            f"{sum(len(g.transitions) for g in db.grasps)} transitions, "
+            f"{len(db.workspaces)} workspaces"
+        )
+    return 0
+
+
+class _Progress:
+    """Progress per stage on stderr: a tqdm bar on a terminal, plain lines otherwise."""
+
+    def __init__(self) -> None:
+        self._bars: dict[str, Any] = {}
+        self._tty = sys.stderr.isatty()
+        self._last: dict[str, int] = {}
+
+    def __enter__(self) -> _Progress:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for bar in self._bars.values():
+            bar.close()
+
+    def __call__(self, stage: str, done: int, total: int) -> None:
+        if self._tty:
+            from tqdm import tqdm
+
+            bar = self._bars.get(stage)
+            if bar is None:
+                bar = self._bars[stage] = tqdm(
+                    total=total, desc=stage, unit="cell", file=sys.stderr
+                )
+            bar.update(done - bar.n)
+            return
+        step = max(1, total // 4)
+        if done == total or done - self._last.get(stage, -step) >= step:
+            self._last[stage] = done
+            print(f"{stage}: {done}/{total} cells", file=sys.stderr, flush=True)

@@ -1,0 +1,139 @@
+"""``baton db derive`` as a user runs it: subprocesses, real scene files, exit codes."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from baton.scenes.loader import scenes_dir
+from baton.service.database import read_yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _baton(*args: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "baton.cli", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        check=False,
+    )
+
+
+def _scene_copy(tmp_path: Path, old: str, new: str) -> Path:
+    folder = tmp_path / "scene"
+    shutil.copytree(scenes_dir() / "vito", folder)
+    xml = folder / "scene.xml"
+    text = xml.read_text()
+    assert old in text
+    xml.write_text(text.replace(old, new))
+    return folder
+
+
+CYLINDER_GEOM = '<geom name="cylinder" type="cylinder" size="0.035 0.10"'
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--scene", "atlantis"], "known scenes: vito"),
+        (["--scene", "vito", "--objects", "mug"], "no object 'mug'; objects: cylinder"),
+        (["--scene", "vito", "--side-heights", "0"], "--side-heights"),
+        (["--scene", "vito", "--threshold", "1.5"], "--threshold must be in (0, 1]"),
+    ],
+)
+def test_bad_input_fails_clearly_and_writes_nothing(
+    tmp_path: Path, args: list[str], message: str
+) -> None:
+    out = tmp_path / "db.yaml"
+    result = _baton("db", "derive", *args, "-o", str(out))
+    assert result.returncode == 2, result.stderr
+    assert message in result.stderr
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "message"),
+    [
+        (
+            CYLINDER_GEOM,
+            '<geom name="cylinder" type="capsule" size="0.035 0.10"',
+            "has a capsule geom; derivation supports box, cylinder, sphere",
+        ),
+        (
+            CYLINDER_GEOM,
+            '<geom name="cylinder" type="cylinder" size="0.08 0.10"',
+            "no hand can grasp it",
+        ),
+    ],
+)
+def test_unsupported_objects_fail_before_any_ik(
+    tmp_path: Path, old: str, new: str, message: str
+) -> None:
+    scene = _scene_copy(tmp_path, old, new)
+    out = tmp_path / "db.yaml"
+    result = _baton("db", "derive", "--scene", str(scene), "-o", str(out))
+    assert result.returncode == 2, result.stderr
+    assert message in result.stderr
+    assert "workspaces:" not in result.stderr  # no stage with IK started
+    assert not out.exists()
+
+
+def test_stages_chain_through_yaml(tmp_path: Path) -> None:
+    grasps, placements = tmp_path / "1.yaml", tmp_path / "2.yaml"
+    result = _baton("db", "derive", "grasps", "--scene", "vito", "-o", str(grasps))
+    assert result.returncode == 0, result.stderr
+    assert "grasps: kept 10, dropped 0" in result.stdout
+    result = _baton("db", "derive", "placements", str(grasps), "-o", str(placements), "--json")
+    assert result.returncode == 0, result.stderr
+    assert '"placements": {' in result.stdout
+    db = read_yaml(placements)
+    assert db.derived is not None and db.derived.scene == "vito"
+    assert db.derived.stages == ["start", "grasps", "placements"]
+    assert sorted(g.id for g in db.grasps if g.end_effector == "table") == [
+        "table_lying",
+        "table_upright",
+    ]
+    # the stage output is a database the other tools accept
+    assert _baton("db", "check", str(placements)).returncode == 0
+    # a stage before its inputs exist says which stage to run
+    result = _baton("db", "derive", "transitions", str(placements), "-o", str(tmp_path / "3.yaml"))
+    assert result.returncode == 2 and "run the reachability stage first" in result.stderr
+
+
+def test_ctrl_c_stops_cleanly_and_writes_nothing(tmp_path: Path) -> None:
+    out = tmp_path / "db.yaml"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "baton.cli", "db", "derive", "--scene", "vito", "-o", str(out)],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    assert proc.stderr is not None
+    deadline = time.monotonic() + 60
+    seen = ""
+    while time.monotonic() < deadline:
+        line = proc.stderr.readline()
+        seen += line
+        if line.startswith("workspaces:"):
+            break
+    assert "workspaces:" in seen, seen
+    os.killpg(proc.pid, signal.SIGINT)  # what a terminal's Ctrl-C does: the whole group
+    try:
+        proc.wait(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 130, seen + proc.stderr.read()
+    assert not out.exists() and list(tmp_path.iterdir()) == []
