@@ -137,3 +137,21 @@ def test_ctrl_c_stops_cleanly_and_writes_nothing(tmp_path: Path) -> None:
             proc.kill()
     assert proc.returncode == 130, seen + proc.stderr.read()
     assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_readme_derive_commands_parse() -> None:
+    """Every ``baton db derive`` line of the README's section is a valid command line."""
+    from baton.cli.main import build_parser
+
+    text = (ROOT / "README.md").read_text(encoding="utf-8")
+    section = text.split("## Deriving a database", 1)[1].split("\n## ", 1)[0]
+    lines = [
+        line.split("#", 1)[0].split()
+        for line in section.splitlines()
+        if line.startswith("baton db derive")
+    ]
+    assert len(lines) >= 6
+    parser = build_parser()
+    for words in lines:
+        args = parser.parse_args(words[1:])
+        assert args.output is not None and callable(args.func)
