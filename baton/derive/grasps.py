@@ -144,7 +144,7 @@ def _end_depth(gripper: Gripper, extent: float) -> float:
     """How far the fingertips go past an end face: the pads minus slack, no deeper than
     the palm allows, and not through the object."""
     reach = min(gripper.pad_length, gripper.palm_gap + gripper.tip_depth) - DEPTH_SLACK
-    return max(0.0, min(reach, extent - DEPTH_SLACK))
+    return max(0.0, min(reach, extent - 2 * DEPTH_SLACK))
 
 
 def _stand_off(gripper: Gripper, half_depth: float) -> float:

@@ -1,0 +1,113 @@
+"""The shipped, derived ``vito_objects`` database (cylinder, 5 x 5 x 15 cm box, sphere on
+the ``vito_objects`` scene): it is what ``baton db derive`` writes, and it plans at the
+cartesian level what the cylinder-only database cannot, such as turning the box over."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from baton.databases import shipped_database
+from baton.schemas.common import Pose
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.database import read_yaml
+from baton.service.planner import Planner
+
+ROOT = Path(__file__).resolve().parents[2]
+H = math.sqrt(0.5)
+
+
+@pytest.fixture(scope="module")
+def planner() -> Planner:
+    return Planner.from_path(shipped_database("vito_objects"), scene="vito_objects")
+
+
+def _plan(planner: Planner, obj: str, start: Pose, target: Pose):  # type: ignore[no-untyped-def]
+    reply = planner.plan(
+        PlanRequest(
+            object=obj,
+            start=Endpoint(pose=start),
+            target=Endpoint(pose=target),
+            level="cartesian",
+            seed=1,
+        )
+    )
+    assert reply.ok, reply.error
+    assert reply.plan.cartesian is not None and reply.plan.cartesian.steps
+    return reply.plan
+
+
+def test_the_box_is_turned_over_by_a_table_regrasp(planner: Planner) -> None:
+    plan = _plan(
+        planner,
+        "box",
+        Pose(position=(0.52, -0.27, 0.775)),
+        Pose(position=(0.55, -0.30, 0.775), quaternion_wxyz=(0.0, 1.0, 0.0, 0.0)),
+    )
+    assert plan.states[0].grasp == "box.table_face_mz"
+    assert plan.states[-1].grasp == "box.table_face_pz"
+
+
+def test_the_box_goes_from_standing_right_to_lying_left(planner: Planner) -> None:
+    plan = _plan(
+        planner,
+        "box",
+        Pose(position=(0.52, -0.27, 0.775)),
+        Pose(position=(0.52, 0.27, 0.725), quaternion_wxyz=(H, 0.0, -H, 0.0)),
+    )
+    assert plan.states[-1].workspace == "left" and plan.states[-1].grasp == "box.table_face_mx"
+
+
+def test_cylinder_upright_to_lying_which_the_hand_written_database_cannot(
+    planner: Planner, vito_path: Path
+) -> None:
+    start = Pose(position=(0.52, -0.27, 0.80))
+    target = Pose(position=(0.52, 0.27, 0.735), quaternion_wxyz=(H, 0.0, H, 0.0))
+    plan = _plan(planner, "cylinder", start, target)
+    assert plan.states[-1].grasp == "cylinder.table_lying"
+    old = Planner.from_path(vito_path).plan(
+        PlanRequest(object="cylinder", start=Endpoint(pose=start), target=Endpoint(pose=target))
+    )
+    assert not old.ok and old.error is not None and old.error.code == "no_plan"
+
+
+def test_the_sphere_moves_across(planner: Planner) -> None:
+    plan = _plan(
+        planner, "sphere", Pose(position=(0.52, -0.27, 0.74)), Pose(position=(0.52, 0.27, 0.74))
+    )
+    assert plan.states[-1].workspace == "left"
+
+
+@pytest.mark.slow
+def test_the_shipped_file_is_what_derive_writes(tmp_path: Path) -> None:
+    out = tmp_path / "vito_objects.yaml"
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "baton.cli",
+            "db",
+            "derive",
+            "--scene",
+            "vito_objects",
+            "--seed",
+            "0",
+            "-o",
+            str(out),
+        ],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
+    )
+    assert result.returncode == 0, result.stderr
+    fresh, shipped = read_yaml(out), read_yaml(shipped_database("vito_objects"))
+    assert fresh.derived is not None and shipped.derived is not None
+    assert fresh.model_dump(exclude={"derived": {"version"}}) == shipped.model_dump(
+        exclude={"derived": {"version"}}
+    )
