@@ -1,0 +1,38 @@
+"""Derived grasp qualities give the semantic graph's quality-weighted costs data: with a
+quality weight, a plan avoids a lower-quality grasp when a better one of the same length
+exists (the paper's future work)."""
+
+from __future__ import annotations
+
+from baton.databases import shipped_database
+from baton.demo.experiments import paper_experiments
+from baton.schemas.wire import CostModel, Endpoint, PlanRequest
+from baton.service.database import read_yaml
+from baton.service.planner import Planner
+
+
+def test_quality_weight_prefers_the_better_derived_grasp() -> None:
+    path = shipped_database("vito_objects")
+    quality = {g.id: g.quality for g in read_yaml(path).grasps}
+    planner = Planner.from_path(path)
+    exp = paper_experiments()[0]
+
+    def plan(weight: float) -> list[str]:
+        reply = planner.plan(
+            PlanRequest(
+                object="cylinder",
+                start=Endpoint(pose=exp.start_pose),
+                target=Endpoint(pose=exp.target_pose),
+                costs=CostModel(quality_weight=weight),
+            )
+        )
+        assert reply.ok, reply.error
+        return [a.end.grasp for a in reply.plan.actions]
+
+    plain, weighted = plan(0.0), plan(1.0)
+    assert len(plain) == len(weighted)
+    changed = [(a, b) for a, b in zip(plain, weighted, strict=True) if a != b]
+    assert changed, "the quality weight changed nothing"
+    for a, b in changed:
+        qa, qb = quality[a], quality[b]
+        assert qa is not None and qb is not None and qb > qa
