@@ -155,3 +155,26 @@ def test_readme_derive_commands_parse() -> None:
     for words in lines:
         args = parser.parse_args(words[1:])
         assert args.output is not None and callable(args.func)
+
+
+SMALL = [
+    "--cell", "0.16", "--cell-rotations", "2", "--min-cells", "1", "--positions", "2",
+    "--rotations", "1", "--handoff-samples", "1", "--handoff-rotations", "2",
+]  # fmt: skip
+
+
+def test_same_seed_same_file_whatever_the_jobs(tmp_path: Path) -> None:
+    texts = []
+    for jobs in ("1", "2"):
+        out = tmp_path / f"small{jobs}.yaml"
+        result = _baton(
+            "db", "derive", "--scene", "vito", "--seed", "3", "--name", "small",
+            "--jobs", jobs, *SMALL, "-o", str(out),
+        )  # fmt: skip
+        assert result.returncode == 0, result.stderr
+        texts.append(out.read_text())
+    assert texts[0] == texts[1]
+    db = read_yaml(tmp_path / "small1.yaml")
+    assert db.derived is not None and db.derived.seed == 3
+    assert db.derived.parameters["reachability.positions"] == 2
+    assert sum(len(g.transitions) for g in db.grasps) > 0
