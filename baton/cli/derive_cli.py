@@ -36,8 +36,7 @@ def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], in
     common.add_argument(
         "--jobs",
         type=int,
-        default=min(2, os.cpu_count() or 1),
-        help="processes for the IK sampling (default: up to 2)",
+        help="processes for the IK sampling (default: up to 2, the cores)",
     )
     common.add_argument("--json", action="store_true", help="print the report as JSON")
     common.add_argument("-v", "--verbose", action="store_true", help="list kept items too")
@@ -84,6 +83,7 @@ def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], in
 
 
 def _derive_all(args: argparse.Namespace) -> int:
+    single_threaded_blas()
     from baton.derive.pipeline import derive
 
     def body(ctx: Any) -> Any:
@@ -93,6 +93,7 @@ def _derive_all(args: argparse.Namespace) -> int:
 
 
 def _derive_stage(args: argparse.Namespace) -> int:
+    single_threaded_blas()
     from baton.derive.pipeline import STAGES, start
     from baton.schemas.errors import DatabaseError
     from baton.service.database import read_database
@@ -120,6 +121,21 @@ def _name(path: Path) -> str:
     return stem if stem[:1].isalpha() else f"db_{stem}"
 
 
+def default_jobs() -> int:
+    """Both cores, up to two processes (measured with single-threaded BLAS, load average
+    3.2 from other work on 2 cores: 8.5 s with two, 13.9 s with one)."""
+    return max(1, min(2, os.cpu_count() or 1))
+
+
+def single_threaded_blas() -> None:
+    """IK solves small systems: threaded BLAS only adds contention (one process: 12.9 s
+    instead of 17.4 s for the Vito derivation; two workers: 8.5 s instead of 19.7 s).
+    Effective while numpy is not yet imported; spawned workers inherit it."""
+    if "numpy" not in sys.modules:
+        for name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+            os.environ.setdefault(name, "1")
+
+
 def _run(args: argparse.Namespace, scene_name: str, body: Callable[[Any], Any]) -> int:
     from baton.derive.cells import CellPool
     from baton.derive.context import (
@@ -138,6 +154,8 @@ def _run(args: argparse.Namespace, scene_name: str, body: Callable[[Any], Any]) 
 
     if args.output is None:
         raise SceneError("give the output file: -o DB.yaml")
+    if args.jobs is None:
+        args.jobs = default_jobs()
     if args.jobs < 1:
         raise SceneError(f"--jobs must be at least 1, got {args.jobs}")
     if not args.output.parent.is_dir():

@@ -11,8 +11,10 @@ ignores Ctrl-C, which the parent turns into cancelling every pending cell.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import logging
+import os
 import signal
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import Future, ProcessPoolExecutor
@@ -148,6 +150,25 @@ def _run_in_worker(cell: Cell) -> CellResult:
     return _runner.run(cell)
 
 
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@contextlib.contextmanager
+def _single_threaded_children() -> Iterator[None]:
+    """Spawned workers get one BLAS/OpenMP thread each: the pool already fills the cores,
+    and threaded BLAS on IK's small matrices only contends with the other workers."""
+    saved = {k: os.environ.get(k) for k in THREAD_VARIABLES}
+    os.environ.update({k: "1" for k in THREAD_VARIABLES})
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
 class CellPool:
     """Runs batches of cells, in this process (``jobs == 1``) or a process pool."""
 
@@ -193,7 +214,10 @@ class CellPool:
                 initializer=_init_worker,
                 initargs=(str(self.scene.directory), self.ik_settings, self.seed),
             )
-        futures: list[Future[CellResult]] = [self._pool.submit(_run_in_worker, c) for c in cells]
+        with _single_threaded_children():  # workers start at the first submit
+            futures: list[Future[CellResult]] = [
+                self._pool.submit(_run_in_worker, c) for c in cells
+            ]
         try:
             for done, future in enumerate(futures, start=1):
                 result = future.result()

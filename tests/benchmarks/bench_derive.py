@@ -24,10 +24,16 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scene", default="vito")
     parser.add_argument("--objects", nargs="+")
-    parser.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1))
+    parser.add_argument("--jobs", type=int, help="default: as baton db derive (idle cores)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--check", action="store_true", help="exit 1 when the floor is missed")
     args = parser.parse_args(argv)
+
+    from baton.cli.derive_cli import default_jobs, single_threaded_blas
+
+    single_threaded_blas()  # as the command does, before numpy loads
+    if args.jobs is None:
+        args.jobs = default_jobs()
 
     from baton.derive.cells import CellPool
     from baton.derive.context import DERIVE_IK, Context
