@@ -100,16 +100,16 @@ def _derive_stage(args: argparse.Namespace) -> int:
 
     source = None
     if args.source is not None:
-        if not Path(args.source).is_file():
-            raise DatabaseError(f"{args.source}: no such file")
-        source = read_database(args.source)
+        source = read_database(args.source)  # a file, or a shipped database by name
     scene = args.scene or (source.derived.scene if source and source.derived else None)
     if scene is None:
         raise DatabaseError(f"{args.source}: no derived header naming its scene; give --scene")
 
     def body(ctx: Any) -> Any:
         db = source
-        if db is None:
+        if db is not None:
+            ctx.scene.check_database(db)  # every end-effector and object bound, before any IK
+        else:
             db = start(ctx, getattr(args, "objects", None), args.name or _name(args.output))
         return STAGES[args.stage](ctx, db)
 

@@ -75,11 +75,15 @@ def derive_grasps(
     obj: ObjectRecord, grippers: dict[str, Gripper], params: GraspParams, report: Report
 ) -> list[GraspRecord]:
     """Every hand's grasps of ``obj``; raises SceneError when no hand can grasp it."""
-    assert obj.shape is not None and not isinstance(obj.shape, str)
+    if not isinstance(obj.shape, CylinderShape | BoxShape | SphereShape):
+        kind = "no shape" if obj.shape is None else f"a {obj.shape.type} shape"
+        raise SceneError(
+            f"object {obj.id!r} has {kind}; grasps are derived for box, cylinder, sphere"
+        )
     out: list[GraspRecord] = []
     for hand in sorted(grippers):
         gripper = grippers[hand]
-        for c in _candidates(obj.shape, gripper, params):  # type: ignore[arg-type]
+        for c in _candidates(obj.shape, gripper, params):
             gid = f"{hand_prefix(hand)}_{c.kind}"
             if not gripper.spans(c.width, params.width_margin):
                 report.drop(

@@ -178,3 +178,26 @@ def test_same_seed_same_file_whatever_the_jobs(tmp_path: Path) -> None:
     assert db.derived is not None and db.derived.seed == 3
     assert db.derived.parameters["reachability.positions"] == 2
     assert sum(len(g.transitions) for g in db.grasps) > 0
+
+
+def test_reachability_and_transitions_check_a_hand_written_database(tmp_path: Path) -> None:
+    """The later stages also run on a hand-written database (a shipped one, by name): its
+    reachability and transitions are re-derived from IK and the grippers."""
+    reach, trans = tmp_path / "r.yaml", tmp_path / "t.yaml"
+    result = _baton(
+        "db", "derive", "reachability", "vito_cylinder", "--scene", "vito",
+        "--positions", "2", "--rotations", "1", "-o", str(reach),
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    result = _baton("db", "derive", "transitions", str(reach), "--handoff-samples", "1",
+                    "--handoff-rotations", "2", "-o", str(trans))  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    db = read_yaml(trans)
+    assert db.derived is not None and db.derived.stages[-2:] == ["reachability", "transitions"]
+    arcs = {(g.id, t.to) for g in db.grasps for t in g.transitions}
+    # the hand-written picks of the upright cylinder by the top grasps are confirmed by IK
+    assert {("table_upright", "right_top"), ("table_upright", "left_top")} <= arcs
+    # a database bound to another scene is refused before any IK
+    result = _baton("db", "derive", "reachability", "paper_fig4", "--scene", "vito",
+                    "-o", str(tmp_path / "x.yaml"))  # fmt: skip
+    assert result.returncode == 2 and "is not bound" in result.stderr
