@@ -183,19 +183,23 @@ def _run(args: argparse.Namespace, scene_name: str, body: Callable[[Any], Any]) 
     handoff = HandoffParams(samples=args.handoff_samples, rotations=args.handoff_rotations)
     report = Report()
     started = time.perf_counter()
-    with _Progress() as progress, CellPool(scene, DERIVE_IK, args.seed, args.jobs) as pool:
-        ctx = Context(
-            scene=scene,
-            seed=args.seed,
-            pool=pool,
-            report=report,
-            progress=progress,
-            grasp=grasp,
-            workspace=workspace,
-            reach=reach,
-            handoff=handoff,
-        )
-        db = body(ctx)
+    try:
+        with _Progress() as progress, CellPool(scene, DERIVE_IK, args.seed, args.jobs) as pool:
+            ctx = Context(
+                scene=scene,
+                seed=args.seed,
+                pool=pool,
+                report=report,
+                progress=progress,
+                grasp=grasp,
+                workspace=workspace,
+                reach=reach,
+                handoff=handoff,
+            )
+            db = body(ctx)
+    except KeyboardInterrupt:
+        print(f"interrupted: nothing written to {args.output}", file=sys.stderr)
+        raise
     report.timings.setdefault("total", time.perf_counter() - started)
     text = dump_yaml(db)
     parse_database(text, file=str(args.output))  # what we write reads back

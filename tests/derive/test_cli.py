@@ -135,7 +135,9 @@ def test_ctrl_c_stops_cleanly_and_writes_nothing(tmp_path: Path) -> None:
     finally:
         if proc.poll() is None:
             proc.kill()
-    assert proc.returncode == 130, seen + proc.stderr.read()
+    rest = proc.stderr.read()
+    assert proc.returncode == 130, seen + rest
+    assert "interrupted: nothing written" in rest and "Traceback" not in rest
     assert not out.exists() and list(tmp_path.iterdir()) == []
 
 
