@@ -36,3 +36,25 @@ def test_quality_weight_prefers_the_better_derived_grasp() -> None:
     for a, b in changed:
         qa, qb = quality[a], quality[b]
         assert qa is not None and qb is not None and qb > qa
+
+
+def test_baton_plan_quality_weight_option() -> None:
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    def grasps(*extra: str) -> list[str]:
+        done = subprocess.run(
+            [sys.executable, "-m", "baton.cli", "plan", "--db", "vito_objects",
+             "--object", "cylinder", "--start-pose", "0.52,-0.27,0.80",
+             "--target-pose", "0.52,0.27,0.80", "--json", *extra],
+            cwd=Path(__file__).resolve().parents[2], capture_output=True, text=True,
+            timeout=120, check=False,
+        )  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        return [a["end"]["grasp"] for a in json.loads(done.stdout)["plan"]["actions"]]
+
+    assert "cylinder.left_side_0" in grasps()
+    weighted = grasps("--quality-weight", "1")
+    assert "cylinder.left_side_0" not in weighted and "cylinder.left_side_1" in weighted

@@ -54,6 +54,12 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--execute", action="store_true", help="also execute (service only)")
     p.add_argument("--seed", type=int, default=None, help="seed of the cartesian planning")
     p.add_argument("--request-id", default=None)
+    p.add_argument(
+        "--quality-weight",
+        type=float,
+        default=None,
+        help="add W * (1 - quality) of the receiving grasp to each transition (costs)",
+    )
     p.add_argument("--json", action="store_true", help="print exactly the PlanReply JSON")
     p.add_argument("--db", default=None, help="plan in-process from this .db or .yaml")
     p.add_argument("--scene", default=None, help="scene for cartesian plans with --db (e.g. vito)")
@@ -79,6 +85,8 @@ def build_request(args: argparse.Namespace) -> dict[str, object]:
         request["seed"] = args.seed
     if args.request_id is not None:
         request["request_id"] = args.request_id
+    if args.quality_weight is not None:
+        request["costs"] = {"quality_weight": args.quality_weight}
     return request
 
 
