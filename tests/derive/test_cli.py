@@ -142,7 +142,7 @@ def test_ctrl_c_stops_cleanly_and_writes_nothing(tmp_path: Path) -> None:
 
 
 def test_readme_derive_commands_parse() -> None:
-    """Every ``baton db derive`` line of the README's section is a valid command line."""
+    """Every ``baton db derive`` and ``baton plan`` line of the README's section parses."""
     from baton.cli.main import build_parser
 
     text = (ROOT / "README.md").read_text(encoding="utf-8")
@@ -150,13 +150,15 @@ def test_readme_derive_commands_parse() -> None:
     lines = [
         line.split("#", 1)[0].split()
         for line in section.splitlines()
-        if line.startswith("baton db derive")
+        if line.startswith(("baton db derive", "baton plan"))
     ]
-    assert len(lines) >= 6
+    assert sum(w[1] == "db" for w in lines) >= 6 and sum(w[1] == "plan" for w in lines) >= 3
     parser = build_parser()
     for words in lines:
         args = parser.parse_args(words[1:])
-        assert args.output is not None and callable(args.func)
+        assert callable(args.func)
+        if words[1] == "db":
+            assert args.output is not None
 
 
 SMALL = [
