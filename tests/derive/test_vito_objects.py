@@ -111,3 +111,35 @@ def test_the_shipped_file_is_what_derive_writes(tmp_path: Path) -> None:
     assert fresh.model_dump(exclude={"derived": {"version"}}) == shipped.model_dump(
         exclude={"derived": {"version"}}
     )
+
+
+@pytest.mark.parametrize(
+    ("obj", "target"),
+    [
+        # turn the box over where it stands (a table regrasp)
+        ("box", Pose(position=(0.55, 0.30, 0.775), quaternion_wxyz=(0.0, 1.0, 0.0, 0.0))),
+        # the cylinder across the table, clear of the box standing there (the
+        # planner checks collisions with the object it moves only)
+        ("cylinder", Pose(position=(0.62, 0.42, 0.80))),
+    ],
+)
+def test_derived_plans_execute_physically(planner: Planner, obj: str, target: Pose) -> None:
+    from baton.executor.engine import Executor, ExecutorConfig
+    from baton.executor.geometry import pose_error
+    from baton.executor.scene import load_simulation
+    from baton.schemas.execution import ExecuteRequest
+
+    sim = load_simulation("vito_objects")
+    plan = _plan(planner, obj, sim.object_pose(obj), target)  # from where MuJoCo has it
+    events: list = []  # type: ignore[type-arg]
+    executor = Executor(
+        sim, ExecutorConfig(scene="vito_objects", max_replans=0), events=events.append
+    )
+    try:
+        assert executor.submit(ExecuteRequest(object=obj, plan=plan)).ok
+        assert executor.wait_idle(300)
+    finally:
+        executor.close()
+    assert events[-1].kind == "plan_done", [(e.kind, e.message) for e in events if "fail" in e.kind]
+    err = pose_error(sim.object_pose(obj), target, obj)
+    assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
