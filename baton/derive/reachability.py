@@ -10,7 +10,9 @@ positions that succeed is recorded per (hand, grasp, placement, workspace) in th
 A hand keeps a workspace when at least half of its grasps reach it (share >=
 ``threshold``); a grasp that misses one of its hand's kept workspaces is dropped, so every
 node of the semantic graph can be made cartesian. A grasp's quality becomes its shape
-quality times its mean share over the hand's workspaces.
+quality times its mean share over the hand's workspaces (so run this stage on grasps with
+shape qualities: the grasps or workspaces stage's output, or a hand-written file; on its
+own output it would scale them twice).
 """
 
 from __future__ import annotations
