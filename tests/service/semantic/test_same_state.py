@@ -168,7 +168,7 @@ def test_shortest_cycle_matches_brute_force(db, data, move):
 
 
 def test_the_cartesian_plan_places_the_object_at_the_target_pose(vito_path):
-    from baton.service.geometric.transforms import from_pose
+    from baton.transforms import from_pose
 
     planner = Planner.from_path(vito_path, scene="vito")
     reply = _plan(planner, START, TARGET, level="cartesian", seed=1)
