@@ -28,12 +28,12 @@ workspaces:
   - id: middle
     name: Middle
     adjacent: [right, left]
-    polygon: [[0.28, -0.16], [0.36, -0.16], [0.36, -0.24], [0.44, -0.24], [0.44, -0.16], [0.6, -0.16], [0.6, -0.08], [0.68, -0.08], [0.68, 0.08], [0.6, 0.08], [0.6, 0.16], [0.52, 0.16], [0.52, 0.24], [0.36, 0.24], [0.36, 0.16], [0.28, 0.16]]
+    polygon: [[0.28, -0.16], [0.36, -0.16], [0.36, -0.24], [0.52, -0.24], [0.52, -0.16], [0.6, -0.16], [0.6, -0.08], [0.68, -0.08], [0.68, 0.08], [0.6, 0.08], [0.6, 0.16], [0.52, 0.16], [0.52, 0.24], [0.36, 0.24], [0.36, 0.16], [0.28, 0.16]]
     z: [0.7, 1.3]
   - id: right
     name: Right
     adjacent: [middle, left]
-    polygon: [[0.44, -0.64], [0.84, -0.64], [0.84, -0.16], [0.76, -0.16], [0.76, 0.0], [0.68, 0.0], [0.68, -0.08], [0.6, -0.08], [0.6, -0.16], [0.44, -0.16]]
+    polygon: [[0.44, -0.64], [0.84, -0.64], [0.84, -0.16], [0.76, -0.16], [0.76, 0.0], [0.68, 0.0], [0.68, -0.08], [0.6, -0.08], [0.6, -0.16], [0.52, -0.16], [0.52, -0.24], [0.44, -0.24]]
     z: [0.7, 1.3]
   - id: left
     name: Left
@@ -48,9 +48,9 @@ grasps:
     transitions: [{to: box.right_x_from_pz, cost: 0.555}, {to: box.table_face_my, cost: 0.382}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_pz, cost: 0.082}]
     quality: 0.7
     approach:
-      - {position: [0.0, 0.13, 0.0], quaternion_wxyz: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}
-      - {position: [0.0, 0.01, 0.0], quaternion_wxyz: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.01], quaternion_wxyz: [0.7071067811865476, -0.7071067811865476, 0.0, 0.0]}
+      - {position: [0.0, 0.13, 0.0], quaternion_wxyz: [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]}
+      - {position: [0.0, 0.01, 0.0], quaternion_wxyz: [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.01], quaternion_wxyz: [0.7071067811865475, -0.7071067811865475, 0.0, 0.0]}
     hand: [0.0, 1.0]
   - id: box.left_x_from_my
     object: box
@@ -59,9 +59,9 @@ grasps:
     transitions: [{to: box.right_x_from_pz, cost: 0.555}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_py, cost: 0.382}, {to: box.table_face_pz, cost: 0.082}]
     quality: 0.7
     approach:
-      - {position: [0.0, -0.13, 0.0], quaternion_wxyz: [0.7071067811865476, -0.7071067811865476, 0.0, 0.0]}
-      - {position: [0.0, -0.01, 0.0], quaternion_wxyz: [0.7071067811865476, -0.7071067811865476, 0.0, 0.0]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.01], quaternion_wxyz: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}
+      - {position: [0.0, -0.13, 0.0], quaternion_wxyz: [0.7071067811865475, -0.7071067811865475, 0.0, 0.0]}
+      - {position: [0.0, -0.01, 0.0], quaternion_wxyz: [0.7071067811865475, -0.7071067811865475, 0.0, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.01], quaternion_wxyz: [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]}
     hand: [0.0, 1.0]
   - id: box.left_x_from_pz
     object: box
@@ -114,9 +114,9 @@ grasps:
     transitions: [{to: box.right_y_from_mx, cost: 0.555}, {to: box.right_y_from_px, cost: 0.555}, {to: box.table_face_mz, cost: 0.124}]
     quality: 0.567
     approach:
-      - {position: [0.0, 0.0, 0.16], quaternion_wxyz: [0.0, 0.7071067811865476, 0.7071067811865476, 0.0]}
-      - {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865476, 0.7071067811865476, 0.0]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865476, 0.7071067811865476, 0.0]}
+      - {position: [0.0, 0.0, 0.16], quaternion_wxyz: [0.0, 0.7071067811865475, 0.7071067811865475, 0.0]}
+      - {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865475, 0.7071067811865475, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865475, 0.7071067811865475, 0.0]}
     hand: [0.0, 1.0]
   - id: box.left_y_from_mz
     object: box
@@ -125,20 +125,20 @@ grasps:
     transitions: [{to: box.table_face_pz, cost: 0.124}]
     quality: 0.567
     approach:
-      - {position: [0.0, 0.0, -0.16], quaternion_wxyz: [0.7071067811865476, 0.0, 0.0, 0.7071067811865476]}
-      - {position: [0.0, 0.0, -0.04], quaternion_wxyz: [0.7071067811865476, 0.0, 0.0, 0.7071067811865476]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.7071067811865476, 0.0, 0.0, -0.7071067811865476]}
+      - {position: [0.0, 0.0, -0.16], quaternion_wxyz: [0.7071067811865475, 0.0, 0.0, 0.7071067811865475]}
+      - {position: [0.0, 0.0, -0.04], quaternion_wxyz: [0.7071067811865475, 0.0, 0.0, 0.7071067811865475]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.7071067811865475, 0.0, 0.0, -0.7071067811865475]}
     hand: [0.0, 1.0]
   - id: box.right_x_from_py
     object: box
     end_effector: right_hand
     name: right_x_from_py
-    transitions: [{to: box.table_face_my, cost: 0.382}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_pz, cost: 0.082}]
+    transitions: [{to: box.left_x_from_pz, cost: 0.555}, {to: box.table_face_my, cost: 0.382}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_pz, cost: 0.082}]
     quality: 0.7
     approach:
-      - {position: [0.0, 0.13, 0.0], quaternion_wxyz: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}
-      - {position: [0.0, 0.01, 0.0], quaternion_wxyz: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.01], quaternion_wxyz: [0.7071067811865476, -0.7071067811865476, 0.0, 0.0]}
+      - {position: [0.0, 0.13, 0.0], quaternion_wxyz: [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]}
+      - {position: [0.0, 0.01, 0.0], quaternion_wxyz: [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.01], quaternion_wxyz: [0.7071067811865475, -0.7071067811865475, 0.0, 0.0]}
     hand: [0.0, 1.0]
   - id: box.right_x_from_my
     object: box
@@ -147,9 +147,9 @@ grasps:
     transitions: [{to: box.left_x_from_pz, cost: 0.555}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_py, cost: 0.382}, {to: box.table_face_pz, cost: 0.082}]
     quality: 0.7
     approach:
-      - {position: [0.0, -0.13, 0.0], quaternion_wxyz: [0.7071067811865476, -0.7071067811865476, 0.0, 0.0]}
-      - {position: [0.0, -0.01, 0.0], quaternion_wxyz: [0.7071067811865476, -0.7071067811865476, 0.0, 0.0]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.01], quaternion_wxyz: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}
+      - {position: [0.0, -0.13, 0.0], quaternion_wxyz: [0.7071067811865475, -0.7071067811865475, 0.0, 0.0]}
+      - {position: [0.0, -0.01, 0.0], quaternion_wxyz: [0.7071067811865475, -0.7071067811865475, 0.0, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.01], quaternion_wxyz: [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]}
     hand: [0.0, 1.0]
   - id: box.right_x_from_pz
     object: box
@@ -202,9 +202,9 @@ grasps:
     transitions: [{to: box.left_y_from_mx, cost: 0.555}, {to: box.left_y_from_px, cost: 0.555}, {to: box.table_face_mz, cost: 0.124}]
     quality: 0.567
     approach:
-      - {position: [0.0, 0.0, 0.16], quaternion_wxyz: [0.0, 0.7071067811865476, 0.7071067811865476, 0.0]}
-      - {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865476, 0.7071067811865476, 0.0]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865476, 0.7071067811865476, 0.0]}
+      - {position: [0.0, 0.0, 0.16], quaternion_wxyz: [0.0, 0.7071067811865475, 0.7071067811865475, 0.0]}
+      - {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865475, 0.7071067811865475, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865475, 0.7071067811865475, 0.0]}
     hand: [0.0, 1.0]
   - id: box.right_y_from_mz
     object: box
@@ -213,16 +213,16 @@ grasps:
     transitions: [{to: box.table_face_pz, cost: 0.124}]
     quality: 0.567
     approach:
-      - {position: [0.0, 0.0, -0.16], quaternion_wxyz: [0.7071067811865476, 0.0, 0.0, 0.7071067811865476]}
-      - {position: [0.0, 0.0, -0.04], quaternion_wxyz: [0.7071067811865476, 0.0, 0.0, 0.7071067811865476]}
-    object_in_end_effector: {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.7071067811865476, 0.0, 0.0, -0.7071067811865476]}
+      - {position: [0.0, 0.0, -0.16], quaternion_wxyz: [0.7071067811865475, 0.0, 0.0, 0.7071067811865475]}
+      - {position: [0.0, 0.0, -0.04], quaternion_wxyz: [0.7071067811865475, 0.0, 0.0, 0.7071067811865475]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.7071067811865475, 0.0, 0.0, -0.7071067811865475]}
     hand: [0.0, 1.0]
   - id: cylinder.left_top
     object: cylinder
     end_effector: left_hand
     name: left_top
-    transitions: [{to: cylinder.right_side_0, cost: 0.2}, {to: cylinder.right_side_1, cost: 0.421}, {to: cylinder.table_upright, cost: 0.153}]
-    quality: 0.481
+    transitions: [{to: cylinder.right_side_0, cost: 0.213}, {to: cylinder.right_side_1, cost: 0.436}, {to: cylinder.table_upright, cost: 0.169}]
+    quality: 0.438
     approach:
       - {position: [0.0, 0.0, 0.185], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
       - {position: [0.0, 0.0, 0.065], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
@@ -276,7 +276,7 @@ grasps:
     object: cylinder
     end_effector: right_hand
     name: right_side_0
-    transitions: [{to: cylinder.left_top, cost: 0.2}, {to: cylinder.table_lying, cost: 0.367}, {to: cylinder.table_upright, cost: 0.117}]
+    transitions: [{to: cylinder.left_top, cost: 0.213}, {to: cylinder.table_lying, cost: 0.367}, {to: cylinder.table_upright, cost: 0.117}]
     quality: 0.75
     approach:
       - {position: [-0.12, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -287,7 +287,7 @@ grasps:
     object: cylinder
     end_effector: right_hand
     name: right_side_1
-    transitions: [{to: cylinder.left_top, cost: 0.421}, {to: cylinder.table_lying, cost: 0.326}]
+    transitions: [{to: cylinder.left_top, cost: 0.436}, {to: cylinder.table_lying, cost: 0.326}]
     quality: 0.9
     approach:
       - {position: [-0.12, 0.0, 0.0], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -344,37 +344,37 @@ grasps:
     end_effector: table
     name: box.table_face_mx
     transitions: [{to: box.left_y_from_px, cost: 0.382}, {to: box.right_y_from_px, cost: 0.382}]
-    object_in_end_effector: {position: [0.0, 0.0, 0.025], quaternion_wxyz: [0.7071067811865476, 0.0, -0.7071067811865476, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.025], quaternion_wxyz: [0.7071067811865475, 0.0, -0.7071067811865475, 0.0]}
   - id: box.table_face_px
     object: box
     end_effector: table
     name: box.table_face_px
     transitions: [{to: box.left_y_from_mx, cost: 0.382}, {to: box.right_y_from_mx, cost: 0.382}]
-    object_in_end_effector: {position: [0.0, 0.0, 0.025], quaternion_wxyz: [0.7071067811865476, 0.0, 0.7071067811865476, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.025], quaternion_wxyz: [0.7071067811865475, 0.0, 0.7071067811865475, 0.0]}
   - id: box.table_face_my
     object: box
     end_effector: table
     name: box.table_face_my
     transitions: [{to: box.left_x_from_py, cost: 0.382}, {to: box.right_x_from_py, cost: 0.382}]
-    object_in_end_effector: {position: [0.0, 0.0, 0.025], quaternion_wxyz: [0.7071067811865476, 0.7071067811865476, 0.0, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.025], quaternion_wxyz: [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]}
   - id: box.table_face_py
     object: box
     end_effector: table
     name: box.table_face_py
     transitions: [{to: box.left_x_from_my, cost: 0.382}, {to: box.right_x_from_my, cost: 0.382}]
-    object_in_end_effector: {position: [0.0, 0.0, 0.025], quaternion_wxyz: [0.7071067811865476, -0.7071067811865476, 0.0, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.025], quaternion_wxyz: [0.7071067811865475, -0.7071067811865475, 0.0, 0.0]}
   - id: cylinder.table_upright
     object: cylinder
     end_effector: table
     name: cylinder.table_upright
-    transitions: [{to: cylinder.left_side_0, cost: 0.117}, {to: cylinder.left_side_1, cost: 0.026}, {to: cylinder.left_side_2, cost: 0.067}, {to: cylinder.left_top, cost: 0.153}, {to: cylinder.right_side_0, cost: 0.117}, {to: cylinder.right_side_2, cost: 0.067}, {to: cylinder.right_top, cost: 0.138}]
+    transitions: [{to: cylinder.left_side_0, cost: 0.117}, {to: cylinder.left_side_1, cost: 0.026}, {to: cylinder.left_side_2, cost: 0.067}, {to: cylinder.left_top, cost: 0.169}, {to: cylinder.right_side_0, cost: 0.117}, {to: cylinder.right_side_2, cost: 0.067}, {to: cylinder.right_top, cost: 0.138}]
     object_in_end_effector: {position: [0.0, 0.0, 0.1], quaternion_wxyz: [1.0, 0.0, 0.0, 0.0]}
   - id: cylinder.table_lying
     object: cylinder
     end_effector: table
     name: cylinder.table_lying
     transitions: [{to: cylinder.left_side_0, cost: 0.367}, {to: cylinder.left_side_1, cost: 0.326}, {to: cylinder.left_side_2, cost: 0.367}, {to: cylinder.right_side_0, cost: 0.367}, {to: cylinder.right_side_1, cost: 0.326}, {to: cylinder.right_side_2, cost: 0.367}]
-    object_in_end_effector: {position: [0.0, 0.0, 0.035], quaternion_wxyz: [0.7071067811865476, 0.0, 0.7071067811865476, 0.0]}
+    object_in_end_effector: {position: [0.0, 0.0, 0.035], quaternion_wxyz: [0.7071067811865475, 0.0, 0.7071067811865475, 0.0]}
   - id: sphere.table_resting
     object: sphere
     end_effector: table
@@ -415,16 +415,16 @@ derived:
     - {end_effector: left_hand, grasp: box.left_x_from_py, workspace: middle, placement: box.table_face_my, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_py, workspace: left, placement: box.table_face_my, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: middle, placement: box.table_face_mz, fraction: 0.833, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: left, placement: box.table_face_mz, fraction: 0.5, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: middle, placement: box.table_face_pz, fraction: 0.833, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: left, placement: box.table_face_pz, fraction: 0.167, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: left, placement: box.table_face_mz, fraction: 0.667, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: left, placement: box.table_face_pz, fraction: 0.333, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: middle, placement: box.table_face_py, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: left, placement: box.table_face_py, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_pz, workspace: middle, placement: box.table_face_mz, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_pz, workspace: left, placement: box.table_face_mz, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_mz, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_mz, workspace: left, placement: box.table_face_pz, fraction: 1.0, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: middle, placement: box.table_face_mz, fraction: 0.167, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: middle, placement: box.table_face_mz, fraction: 0.333, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: left, placement: box.table_face_mz, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: middle, placement: box.table_face_pz, fraction: 0.167, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: left, placement: box.table_face_pz, fraction: 0.833, samples: 6}
@@ -432,7 +432,7 @@ derived:
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: left, placement: box.table_face_mx, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: middle, placement: box.table_face_mz, fraction: 0.167, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: left, placement: box.table_face_mz, fraction: 0.833, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: middle, placement: box.table_face_pz, fraction: 0.333, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: middle, placement: box.table_face_pz, fraction: 0.167, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: left, placement: box.table_face_pz, fraction: 0.833, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: middle, placement: box.table_face_px, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: left, placement: box.table_face_px, fraction: 1.0, samples: 6}
@@ -446,8 +446,8 @@ derived:
     - {end_effector: right_hand, grasp: box.right_x_from_py, workspace: right, placement: box.table_face_pz, fraction: 0.667, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_py, workspace: middle, placement: box.table_face_my, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_py, workspace: right, placement: box.table_face_my, fraction: 1.0, samples: 6}
-    - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: middle, placement: box.table_face_mz, fraction: 1.0, samples: 6}
-    - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: right, placement: box.table_face_mz, fraction: 0.667, samples: 6}
+    - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: middle, placement: box.table_face_mz, fraction: 0.833, samples: 6}
+    - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: right, placement: box.table_face_mz, fraction: 0.5, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: right, placement: box.table_face_pz, fraction: 0.5, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: middle, placement: box.table_face_py, fraction: 1.0, samples: 6}
@@ -472,9 +472,9 @@ derived:
     - {end_effector: right_hand, grasp: box.right_y_from_pz, workspace: right, placement: box.table_face_mz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mz, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mz, workspace: right, placement: box.table_face_pz, fraction: 1.0, samples: 6}
-    - {end_effector: left_hand, grasp: cylinder.left_top, workspace: middle, placement: cylinder.table_upright, fraction: 1.0, samples: 6}
+    - {end_effector: left_hand, grasp: cylinder.left_top, workspace: middle, placement: cylinder.table_upright, fraction: 0.833, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_top, workspace: left, placement: cylinder.table_upright, fraction: 0.833, samples: 6}
-    - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: middle, placement: cylinder.table_upright, fraction: 0.5, samples: 6}
+    - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: middle, placement: cylinder.table_upright, fraction: 0.167, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: left, placement: cylinder.table_upright, fraction: 0.5, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: middle, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: left, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
@@ -488,7 +488,7 @@ derived:
     - {end_effector: left_hand, grasp: cylinder.left_side_2, workspace: left, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_top, workspace: middle, placement: cylinder.table_upright, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_top, workspace: right, placement: cylinder.table_upright, fraction: 1.0, samples: 6}
-    - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: middle, placement: cylinder.table_upright, fraction: 0.333, samples: 6}
+    - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: middle, placement: cylinder.table_upright, fraction: 0.167, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: right, placement: cylinder.table_upright, fraction: 0.833, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: middle, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: right, placement: cylinder.table_lying, fraction: 1.0, samples: 6}

@@ -17,7 +17,7 @@ from baton.demo.experiments import paper_experiments
 from baton.schemas.database import Database
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.database import read_yaml
-from baton.service.planner import Planner
+from baton.service.factory import build_planner
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -41,6 +41,11 @@ EXPLAINED_EXTRAS = {
     ("left_side_1", "table_upright"),
     ("table_upright", "right_side_1"),
     ("right_side_1", "table_upright"),
+    # the high side grasp picks an upright cylinder for the left hand too: IK with MuJoCo's
+    # collision check (margins as true distances) keeps positions near the table that FCL's
+    # inflated primitives rejected; the right hand stays under the 50% threshold
+    ("table_upright", "left_side_2"),
+    ("left_side_2", "table_upright"),
     # on a lying cylinder every side grasp is a pick: the low one (the hand-written
     # "bottom") and the new high one too
     ("table_lying", "left_side_0"),
@@ -131,7 +136,7 @@ def test_paper_experiments_plan_cartesian_on_the_derived_database(
     derived: tuple[Path, dict[str, object]], index: int
 ) -> None:
     path, _ = derived
-    planner = Planner.from_path(path, scene="vito")
+    planner = build_planner(path, "vito")
     exp = paper_experiments()[index]
     reply = planner.plan(
         PlanRequest(

@@ -15,6 +15,7 @@ from baton.databases import shipped_database
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.database import read_yaml
+from baton.service.factory import build_planner
 from baton.service.planner import Planner
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -23,7 +24,7 @@ H = math.sqrt(0.5)
 
 @pytest.fixture(scope="module")
 def planner() -> Planner:
-    return Planner.from_path(shipped_database("vito_objects"), scene="vito_objects")
+    return build_planner(shipped_database("vito_objects"), "vito_objects")
 
 
 def _plan(planner: Planner, obj: str, start: Pose, target: Pose):  # type: ignore[no-untyped-def]
@@ -123,13 +124,15 @@ def test_the_shipped_file_is_what_derive_writes(tmp_path: Path) -> None:
         ("cylinder", Pose(position=(0.62, 0.42, 0.80))),
     ],
 )
-def test_derived_plans_execute_physically(planner: Planner, obj: str, target: Pose) -> None:
+def test_derived_plans_execute_physically(obj: str, target: Pose) -> None:
+    """Planned by a fresh planner (no pose memory from the other tests), executed in MuJoCo."""
     from baton.executor.engine import Executor, ExecutorConfig
     from baton.executor.scene import load_simulation
     from baton.scenes.symmetry import pose_error
     from baton.schemas.execution import ExecuteRequest
 
     sim = load_simulation("vito_objects")
+    planner = build_planner(shipped_database("vito_objects"), "vito_objects")
     plan = _plan(planner, obj, sim.object_pose(obj), target)  # from where MuJoCo has it
     events: list = []  # type: ignore[type-arg]
     executor = Executor(

@@ -249,18 +249,7 @@ def _solve(
                 or time.monotonic() >= simplify_deadline
             )
 
-        # Shortcuts only: OMPL's full simplify() adds B-spline smoothing rounds until its
-        # time share runs out, which took half of a handoff's planning time (measured:
-        # experiment 1, 0.56 of 1.16 s) for paths the time parametrisation smooths anyway.
-        shorteners = (
-            simplifier.reduceVertices,
-            simplifier.ropeShortcutPath,
-            simplifier.reduceVertices,
-        )
-        for shorten in shorteners:
-            if simplify_stop():
-                break
-            shorten(path)
+        simplifier.simplify(path, ob.PlannerTerminationCondition(simplify_stop), True)
         if failure:
             raise failure[0]
     return raw, _waypoints(path, dof)
