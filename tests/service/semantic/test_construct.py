@@ -18,6 +18,7 @@ PLAN = {
     "actions": [construct(Action, dict(ACTION))],
     "cartesian": None,
     "filtered_arcs": [],
+    "localized": [],
 }
 REPLY = {
     "ok": True,

@@ -16,6 +16,7 @@ from hypothesis import strategies as st
 from baton.schemas.common import Pose, State
 from baton.schemas.errors import NoPlan
 from baton.schemas.wire import ArcRef, Endpoint, PlanRequest
+from baton.service.factory import build_planner
 from baton.service.planner import Planner
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.localize import Tolerances
@@ -170,7 +171,7 @@ def test_shortest_cycle_matches_brute_force(db, data, move):
 def test_the_cartesian_plan_places_the_object_at_the_target_pose(vito_path):
     from baton.transforms import from_pose
 
-    planner = Planner.from_path(vito_path, scene="vito")
+    planner = build_planner(vito_path, "vito")
     reply = _plan(planner, START, TARGET, level="cartesian", seed=1)
     assert reply.ok, reply.error
     cartesian = reply.plan.cartesian
