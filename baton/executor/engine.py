@@ -213,6 +213,7 @@ class Executor:
             except PhysicsError as exc:
                 self.sim.reset()
                 return self._ack(False, None, f"placing the objects: {exc.message}", "physics")
+            self._next_state_at = self.sim.time  # publish the new state now, before the ack
             self._frame()
             placed = {o: self.sim.object_pose(o) for o in objects}
         return self._ack(

@@ -35,6 +35,7 @@ from baton.transforms import (
     quat_angle,
     quat_multiply,
     quat_to_matrix,
+    rot_x,
     rot_z,
 )
 
@@ -105,6 +106,18 @@ class Symmetry:
         count = 2 if self.kind == "box" else max(1, samples)
         steps = sorted(range(count), key=lambda i: min(i, count - i))
         return [make(rot_z(2 * math.pi * i / count)) for i in steps]
+
+    def symmetric_frames(self, samples: int) -> list[Matrix]:
+        """Every frame the planner may try for one physical pose: the upright frames, then
+        (for a cylinder or a box) the same composed with a half turn about the object's x
+        axis, which turns it end over end: the other end up, the same body in the same
+        place. A lying cylinder can then be taken from either side; the monitor forgives
+        the same turns."""
+        upright = self.upright_frames(samples)
+        if self.kind not in ("cylinder", "box"):
+            return upright
+        flip = make(rot_x(math.pi))
+        return upright + [F @ flip for F in upright]
 
     # ------------------------------------------------------------ the monitor's question
     def orientation_error(self, actual: QuatLike, expected: QuatLike) -> float:

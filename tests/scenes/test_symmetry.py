@@ -83,3 +83,20 @@ def test_the_rule_of_an_mjcf_object_is_its_one_centred_geom() -> None:
 def test_an_unknown_symmetry_lists_the_known_ones() -> None:
     with pytest.raises(SceneError, match="box, cylinder, sphere"):
         Symmetry("cone")  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("kind", ["box", "cylinder"])
+def test_the_end_over_end_frames_the_planner_tries_are_no_error_for_the_monitor(kind: str) -> None:
+    symmetry = Symmetry.of_shape(kind)
+    upright, frames = symmetry.upright_frames(8), symmetry.symmetric_frames(8)
+    assert len(frames) == 2 * len(upright)
+    flipped = frames[len(upright) :]
+    for F in flipped:
+        assert F[2, 2] == pytest.approx(-1.0)  # the other end up
+        rotated = TILTED @ F[:3, :3]
+        assert symmetry.orientation_error(_quat_of(rotated), _quat_of(TILTED)) < 1e-6
+
+
+def test_a_mesh_or_a_sphere_gets_no_end_over_end_frames() -> None:
+    assert len(Symmetry.of_shape("mesh").symmetric_frames(8)) == 1
+    assert len(Symmetry.of_shape("sphere").symmetric_frames(8)) == 8

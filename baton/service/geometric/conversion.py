@@ -223,7 +223,7 @@ class Converter:
         """The same physical object pose in every frame its shape's symmetry allows."""
         shape = self.shape
         symmetry = Symmetry.of_shape(None if shape is None else shape.type)
-        return [T @ F for F in symmetry.upright_frames(self.s.symmetry_samples)]
+        return [T @ F for F in symmetry.symmetric_frames(self.s.symmetry_samples)]
 
     def _place(
         self,

@@ -79,6 +79,10 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
+OBSERVATION_SETTLE_S = 0.05
+"""Longest a plan request that uses the executor's observations waits for the state
+messages already received to be validated (they are, off Zenoh's thread)."""
+
 DISPATCH_CHANNEL = 4096
 GRAPH_CACHE = 8
 
@@ -410,6 +414,8 @@ class PlannerNode:
     ) -> None:
         started = time.monotonic()
         loaded = self.loaded
+        if request.start is None or (request.level == "cartesian" and not request.start_joints):
+            self._observations.settle(OBSERVATION_SETTLE_S)  # what the executor just published
         observed = self._observations.pose_of(request.object) if request.start is None else None
         reply = loaded.planner.plan(
             request,

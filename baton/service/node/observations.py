@@ -155,11 +155,28 @@ class Observations:
         while True:
             payload = self._inbox.get()
             if payload is None:
+                self._inbox.task_done()
                 return
             try:
                 self.update_from_json(payload)
             except Exception:  # a bug must not end vision for good
                 log.exception("handling a state message failed")
+            finally:
+                self._inbox.task_done()
+
+    def settle(self, timeout_s: float) -> bool:
+        """Wait (at most ``timeout_s``) until every state message received so far has been
+        taken, so that a plan request sent after the executor published (e.g. right after a
+        reset) sees that state; False if the queue did not empty in time."""
+        end = time.monotonic() + timeout_s
+        done = self._inbox.all_tasks_done
+        with done:
+            while self._inbox.unfinished_tasks:
+                remaining = end - time.monotonic()
+                if remaining <= 0 or self._worker is None:
+                    return False
+                done.wait(remaining)
+        return True
 
     def update_from_json(self, payload: bytes) -> bool:
         """Take one ``ExecutionState`` message; False if it is invalid or from an unknown
