@@ -38,7 +38,7 @@ from baton.service.geometric.collision_geometry import (
     colliding_geoms,
     mujoco_never_collides,
 )
-from baton.service.geometric.mj_validity import MujocoValidity, PlacedObject
+from baton.service.geometric.mj_validity import MujocoValidity, PlacedObject, margin_model
 from baton.transforms import Transform
 
 logger = logging.getLogger(__name__)
@@ -150,6 +150,8 @@ class CollisionWorld:
             )
         self.backend: CollisionBackend = backend
         self.scene = scene
+        # the fast check's model (margins set), once per world, shared by its queries
+        self.margin_model = margin_model(scene.model, margin) if backend == "mujoco" else None
         self.model = scene.model
         self.margin = margin
         model = self.model
@@ -413,15 +415,15 @@ class CollisionQuery:
             for item in items
         ]
         self._update_poses(np.arange(len(items)))
-        self._fixed_collides = self._any_collision(self._fixed_pairs)
-        self._fast = self._mujoco_validity(base) if world.backend == "mujoco" else None
+        self._fast = self._mujoco_validity(base) if world.margin_model is not None else None
+        # MuJoCo checks the fixed pairs on every call; FCL's check does them once, here
+        self._fixed_collides = self._fast is None and self._any_collision(self._fixed_pairs)
 
     def _mujoco_validity(self, base: np.ndarray) -> MujocoValidity:
         """The same question (pairs, objects, margin) for MuJoCo's collision pipeline."""
         model = self.world.model
         gid = self._geom_ids
-        pairs = [(int(gid[i]), int(gid[j])) for i, j in self._moving_pairs]
-        pairs += [(int(gid[i]), int(gid[j])) for i, j in self._fixed_pairs]
+        pairs = gid[np.vstack([self._moving_pairs, self._fixed_pairs])]  # geom-id pairs
         placed: dict[str, PlacedObject] = {}
         for k, item in enumerate(self._items):
             if item.source == "model" or item.object_id is None:
@@ -442,8 +444,14 @@ class CollisionQuery:
                 T_object,
                 item.hand_site if item.source == "held" else None,
             )
+        assert self.world.margin_model is not None  # only called for the mujoco backend
         return MujocoValidity(
-            model, base, self._moving_qpos, pairs, self.margin, list(placed.values())
+            self.world.margin_model,
+            base,
+            self._moving_qpos,
+            pairs,
+            self.margin,
+            list(placed.values()),
         )
 
     # ------------------------------------------------------------ poses

@@ -28,7 +28,17 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-__all__ = ["MujocoValidity", "PlacedObject"]
+__all__ = ["MujocoValidity", "PlacedObject", "margin_model"]
+
+
+def margin_model(model: mujoco.MjModel, margin: float) -> mujoco.MjModel:
+    """A copy of ``model`` whose every geom has the checker's margin and no gap, so a
+    contact exists exactly for the pairs closer than the margin (built once per world; the
+    queries share it read-only, each with its own ``MjData``)."""
+    copy = model.__copy__()
+    copy.geom_margin[:] = margin
+    copy.geom_gap[:] = 0.0
+    return copy
 
 
 @dataclass(frozen=True)
@@ -47,22 +57,23 @@ class PlacedObject:
 
 
 class MujocoValidity:
-    """``is_valid(q)``: no checked geom pair closer than ``margin`` at ``q``."""
+    """``is_valid(q)``: no checked geom pair closer than ``margin`` at ``q``; ``model`` is
+    :func:`margin_model` of the scene's model for that margin."""
 
     def __init__(
         self,
         model: mujoco.MjModel,
         base_qpos: np.ndarray,
         moving_qpos: np.ndarray,
-        checked_pairs: Sequence[tuple[int, int]],
+        checked_pairs: Sequence[tuple[int, int]] | np.ndarray,
         margin: float,
         objects: Sequence[PlacedObject] = (),
     ) -> None:
         if margin < 0.0:
             raise ValueError(f"margin must be >= 0, got {margin}")
-        self._model = model.__copy__()
-        self._model.geom_margin[:] = margin
-        self._model.geom_gap[:] = 0.0
+        if not np.allclose(model.geom_margin, margin) or np.any(model.geom_gap != 0.0):
+            raise ValueError("give the model of margin_model(scene_model, margin)")
+        self._model = model
         self._data = mujoco.MjData(self._model)
         base = np.asarray(base_qpos, dtype=float)
         if base.shape != (model.nq,):
@@ -72,8 +83,9 @@ class MujocoValidity:
         self._margin = float(margin)
         n = model.ngeom
         self._checked = np.zeros((n, n), dtype=bool)
-        for a, b in checked_pairs:
-            self._checked[a, b] = self._checked[b, a] = True
+        pairs = np.asarray(checked_pairs, dtype=int).reshape(-1, 2)
+        self._checked[pairs[:, 0], pairs[:, 1]] = True
+        self._checked[pairs[:, 1], pairs[:, 0]] = True
         self._objects = tuple(objects)
         # the placed objects' free joints are the query's to set, never the configuration's
         owned = {a for obj in self._objects for a in range(obj.qpos_adr, obj.qpos_adr + 7)}

@@ -138,6 +138,11 @@ def _tree_path(weighted: Weighted, source: int, target: int) -> Path | None:
     cost = dist[target]
     if cost == float("inf"):
         return None
+    return _walk_back(dist, pred, source, target, cost)
+
+
+def _walk_back(dist: list[float], pred: list[int], source: int, target: int, cost: float) -> Path:
+    """The path to ``target`` read back along the predecessors."""
     nodes = [target]
     while nodes[-1] != source:
         nodes.append(pred[nodes[-1]])
@@ -188,11 +193,7 @@ def _heap_dijkstra(
         if d > dist[u]:
             continue  # a stale entry
         if u == target:
-            nodes = [target]
-            while nodes[-1] != source:
-                nodes.append(pred[nodes[-1]])
-            nodes.reverse()
-            return Path(d, tuple(nodes), tuple(dist[n] for n in nodes))
+            return _walk_back(dist, pred, source, target, d)
         for k in range(indptr[u], indptr[u + 1]):
             v = targets[k]
             nd = d + weights[k]
