@@ -9,7 +9,8 @@ Plans, in one process on the Vito scene:
   workspaces), COLD (caches cleared before each pair), then the same pairs WARM (after every
   run above has filled the pose memory: what a long-running service sees).
 Every row is over ALL its runs: success = plans returned / runs, p50/p90 of every run's
-planning time (failed runs included). Time shares do not overlap: each is the time spent in
+planning time (failed runs included); "checks p50": the median number of validity checks per
+plan (independent of machine load, unlike the times). Time shares do not overlap: each is the time spent in
 that kind of work and not in a nested one (collision checks made inside OMPL or inside IK
 count as collision only); "other" is the rest (semantic search, steps, bookkeeping).
 Floors (issue 12, which tightens issue 4's 2 s / 95 %) set the exit code: experiment 1 cold
@@ -41,6 +42,8 @@ from tests.benchmarks.floors import Floor, report_floors
 
 SHARES = ("ik", "collision", "motion")
 TIMERS: dict[str, float] = defaultdict(float)
+CHECKS = "validity checks"
+"""Key in ``TIMERS`` of the validity checks counted (not timed) during one plan."""
 _STACK = threading.local()
 
 
@@ -70,7 +73,13 @@ def _instrument() -> None:
     original_validity = robot.validity
 
     def validity(self: Any, *args: Any, **kwargs: Any) -> Callable[[Any], bool]:
-        return _timed("collision", original_validity(self, *args, **kwargs))
+        timed = _timed("collision", original_validity(self, *args, **kwargs))
+
+        def counted(q: Any) -> bool:
+            TIMERS[CHECKS] += 1
+            return bool(timed(q))
+
+        return counted
 
     robot.validity = validity  # type: ignore[method-assign]
     ompl_motion.OmplRRTConnect.plan = _timed("motion", ompl_motion.OmplRRTConnect.plan)  # type: ignore[method-assign]
@@ -116,9 +125,11 @@ def _report(name: str, rows: list[Row]) -> dict[str, float]:
     shares = {k: sum(r[2].get(k, 0.0) for r in rows) / total for k in SHARES}
     other = max(0.0, 1.0 - sum(shares.values()))
     p50, p90 = statistics.median(times), _percentile(times, 0.9)
+    checks = statistics.median(r[2].get(CHECKS, 0.0) for r in rows)
     print(
         f"{name:<36} runs {len(rows):>3}  success {ok:>3}/{len(rows):<3} "
         f"({100 * ok / len(rows):5.1f}%)  p50 {p50:6.3f} s  p90 {p90:6.3f} s  "
+        f"checks p50 {checks:7.0f}  "
         f"IK {100 * shares['ik']:4.1f}%  collision {100 * shares['collision']:4.1f}%  "
         f"OMPL (without its checks) {100 * shares['motion']:4.1f}%  other {100 * other:4.1f}%"
     )

@@ -294,12 +294,10 @@ class CollisionQuery:
         self.world = world
         model = world.model
         self.margin = world.margin
-        self._data = mujoco.MjData(model)
         base = world.index.home_qpos if qpos is None else np.asarray(qpos, dtype=float)
         if base.shape != (model.nq,):
             raise ValueError(f"qpos has shape {base.shape}, expected ({model.nq},)")
-        self._data.qpos[:] = base
-        mujoco.mj_kinematics(model, self._data)
+        self._base = base.copy()
 
         # which bodies move
         if moving is None:
@@ -385,6 +383,31 @@ class CollisionQuery:
         self._fixed_pairs = pair_array[~involves_moving]
         self._moving_items = np.flatnonzero(is_moving)
 
+        self._geom_ids = np.array([item.shape.geom_id for item in items], dtype=int)
+        self._T_object = [
+            (item.T_site_object or item.T_world_object).homogeneous()  # type: ignore[union-attr]
+            if item.source != "model"
+            else None
+            for item in items
+        ]
+        self._fast = self._mujoco_validity(base) if world.margin_model is not None else None
+        self._fcl_built = False
+        self._fixed_collides = False
+        if self._fast is None:
+            self._build_fcl()
+            # MuJoCo checks the fixed pairs on every call; FCL's check does them once, here
+            self._fixed_collides = self._any_collision(self._fixed_pairs)
+
+    def _build_fcl(self) -> None:
+        """The FCL side of the query (shapes, bounds, poses), built on first use: the
+        MuJoCo backend's boolean check never needs it, only ``check`` (distances) does."""
+        if self._fcl_built:
+            return
+        model = self.world.model
+        items = self._items
+        self._data = mujoco.MjData(model)
+        self._data.qpos[:] = self._base
+        mujoco.mj_kinematics(model, self._data)
         inflation = self.margin / 2.0
         self._fcl = [_fcl_object(item.shape, inflation) for item in items]
         self._fcl_exact: list[fcl.CollisionObject] | None = None
@@ -398,7 +421,6 @@ class CollisionQuery:
         self._ext = np.zeros((len(items), 3))
         self._placed = np.zeros(len(items), dtype=bool)
         self._from_model = np.array([item.source == "model" for item in items], dtype=bool)
-        self._geom_ids = np.array([item.shape.geom_id for item in items], dtype=int)
         self._offset = np.array([item.shape.local_offset() for item in items]).reshape(-1, 3)
         # object items' poses as 4x4 matrices: the hot loop below stays in numpy
         self._T_body_geom = [
@@ -408,16 +430,8 @@ class CollisionQuery:
             ).homogeneous()
             for item in items
         ]
-        self._T_object = [
-            (item.T_site_object or item.T_world_object).homogeneous()  # type: ignore[union-attr]
-            if item.source != "model"
-            else None
-            for item in items
-        ]
         self._update_poses(np.arange(len(items)))
-        self._fast = self._mujoco_validity(base) if world.margin_model is not None else None
-        # MuJoCo checks the fixed pairs on every call; FCL's check does them once, here
-        self._fixed_collides = self._fast is None and self._any_collision(self._fixed_pairs)
+        self._fcl_built = True
 
     def _mujoco_validity(self, base: np.ndarray) -> MujocoValidity:
         """The same question (pairs, objects, margin) for MuJoCo's collision pipeline."""
@@ -536,6 +550,7 @@ class CollisionQuery:
 
     def check(self, q: np.ndarray) -> CollisionReport:
         """Every pair closer than the margin and the smallest signed distance (exact shapes)."""
+        self._build_fcl()
         self._set_configuration(q)
         if self._fcl_exact is None:
             self._fcl_exact = [_fcl_object(item.shape, 0.0) for item in self._items]

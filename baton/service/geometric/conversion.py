@@ -189,7 +189,7 @@ class Converter:
                     {hand: chain[0]},
                     free,
                     arc=arc,
-                    budget=self.build.attempt_budget(motions),
+                    checks=self.build.attempt_budget(motions),
                 )
                 touch = self.build.placement(
                     T_world_object=P, touching=frozenset({hand}), on_surface=True
@@ -283,7 +283,7 @@ class Converter:
                     {hand: chain[0]},
                     held,
                     arc=arc,
-                    budget=self.build.attempt_budget(motions),
+                    checks=self.build.attempt_budget(motions),
                 )
                 lowered = self.build.placement(
                     held=Held(hand, T_so),
@@ -366,7 +366,7 @@ class Converter:
                     {giver: q_g[0], receiver: q_r[0]},
                     held,
                     arc=arc,
-                    budget=self.build.attempt_budget(motions),
+                    checks=self.build.attempt_budget(motions),
                 )
                 touch = self.build.placement(
                     held=Held(giver, T_so_giver), touching=frozenset({receiver})

@@ -17,11 +17,19 @@ further than the margin, so it rejects some configurations whose true clearance 
 above the margin; MuJoCo's margin is a true distance. Distances and reports (``check``)
 stay with FCL, which computes them exactly.
 
+Scratch data. An ``MjData`` costs about a millisecond to allocate (MuJoCo reserves its
+arena), more than a hundred checks; a plan makes hundreds of queries. So every check runs on
+one scratch ``MjData`` per model and thread, and writes the whole ``qpos`` it needs (its
+base with the free objects placed, then the moving joints) before ``mj_kinematics``: nothing
+a previous check of another query left there is read.
+
 Not thread-safe: one instance per query and thread, like the query itself.
 """
 
 from __future__ import annotations
 
+import threading
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -39,6 +47,23 @@ def margin_model(model: mujoco.MjModel, margin: float) -> mujoco.MjModel:
     copy.geom_margin[:] = margin
     copy.geom_gap[:] = 0.0
     return copy
+
+
+_SCRATCH = threading.local()
+
+
+def scratch_data(model: mujoco.MjModel) -> mujoco.MjData:
+    """This thread's scratch ``MjData`` of ``model`` (made on first use, dropped with the
+    model)."""
+    cache: weakref.WeakKeyDictionary[mujoco.MjModel, mujoco.MjData] | None = getattr(
+        _SCRATCH, "data", None
+    )
+    if cache is None:
+        cache = _SCRATCH.data = weakref.WeakKeyDictionary()
+    data = cache.get(model)
+    if data is None:
+        data = cache[model] = mujoco.MjData(model)
+    return data
 
 
 @dataclass(frozen=True)
@@ -74,11 +99,11 @@ class MujocoValidity:
         if not np.allclose(model.geom_margin, margin) or np.any(model.geom_gap != 0.0):
             raise ValueError("give the model of margin_model(scene_model, margin)")
         self._model = model
-        self._data = mujoco.MjData(self._model)
-        base = np.asarray(base_qpos, dtype=float)
+        base = np.array(base_qpos, dtype=float)
         if base.shape != (model.nq,):
             raise ValueError(f"qpos has shape {base.shape}, expected ({model.nq},)")
-        self._data.qpos[:] = base
+        self._base = base
+        """The qpos every check starts from: the fixed joints, the free objects placed."""
         self._moving = np.asarray(moving_qpos, dtype=int)
         self._margin = float(margin)
         n = model.ngeom
@@ -95,7 +120,7 @@ class MujocoValidity:
         self._held = tuple(obj for obj in self._objects if obj.site_id is not None)
         for obj in self._objects:  # a free object stays where the query puts it
             if obj.site_id is None:
-                self._write_pose(obj, obj.T_object[:3, :3], obj.T_object[:3, 3])
+                self._write_pose(self._base, obj, obj.T_object[:3, :3], obj.T_object[:3, 3])
         # geoms of objects the query does not place never count
         placed = {g for obj in self._objects for g in obj.geom_ids}
         body_of = model.geom_bodyid
@@ -108,25 +133,27 @@ class MujocoValidity:
             if int(body_of[g]) in free_bodies and g not in placed:
                 self._checked[g, :] = self._checked[:, g] = False
 
-    def _write_pose(self, obj: PlacedObject, rotation: np.ndarray, position: np.ndarray) -> None:
+    def _write_pose(
+        self, qpos: np.ndarray, obj: PlacedObject, rotation: np.ndarray, position: np.ndarray
+    ) -> None:
         adr = obj.qpos_adr
-        self._data.qpos[adr : adr + 3] = position
+        qpos[adr : adr + 3] = position
         mujoco.mju_mat2Quat(self._quat, rotation.ravel())
-        self._data.qpos[adr + 3 : adr + 7] = self._quat
+        qpos[adr + 3 : adr + 7] = self._quat
 
-    def _place_held(self) -> None:
+    def _place_held(self, data: mujoco.MjData) -> None:
         """Write the held objects' free-joint poses from their hands' sites."""
-        data = self._data
         for obj in self._held:
             r_site = data.site_xmat[obj.site_id].reshape(3, 3)
             rotation = r_site @ obj.T_object[:3, :3]
             position = r_site @ obj.T_object[:3, 3] + data.site_xpos[obj.site_id]
-            self._write_pose(obj, rotation, position)
+            self._write_pose(data.qpos, obj, rotation, position)
 
     def is_valid(self, q: np.ndarray) -> bool:
         """``q``: a full ``qpos`` or the values of the moving joints, in order."""
         q = np.asarray(q, dtype=float)
-        data = self._data
+        data = scratch_data(self._model)
+        data.qpos[:] = self._base
         if q.shape == (self._model.nq,):
             data.qpos[self._moving_kept] = q[self._moving_kept]
         elif q.shape == (len(self._moving),):
@@ -138,7 +165,7 @@ class MujocoValidity:
             )
         mujoco.mj_kinematics(self._model, data)
         if self._held:  # a second pass puts the held objects' geoms (and bounds) there
-            self._place_held()
+            self._place_held(data)
             mujoco.mj_kinematics(self._model, data)
         mujoco.mj_collision(self._model, data)
         n = data.ncon

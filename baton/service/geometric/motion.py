@@ -114,7 +114,13 @@ class MotionPlanner(Protocol):
         time_budget_s: float,
         cancel: threading.Event | None = None,
         resolution: float = DEFAULT_RESOLUTION,
-    ) -> JointPath: ...
+        check_budget: int | None = None,
+    ) -> JointPath:
+        """``check_budget``: validity checks the search may spend before it gives up with
+        reason ``no_path`` (None: the planner's own limit). It is the budget that decides
+        the outcome; ``time_budget_s`` is a wall-clock cap of last resort, so a plan that
+        succeeds on an idle machine does not fail on a busy one."""
+        ...
 
 
 class CountingValidity:

@@ -12,10 +12,15 @@ function anyway, so little concurrency is lost). Same seed, same problem -> same
 one process and across processes, provided the simplifier converges before its share of
 the budget runs out (it takes milliseconds; under a time cut it may stop earlier).
 
-Termination. RRTConnect cannot prove a problem infeasible: it stops when the time budget
-runs out (reason ``timeout``), when ``cancel`` is set (:class:`MotionCancelled`), or when
-it has spent ``max_checks`` validity checks without connecting start and goal (reason
-``no_path``: the search effort is exhausted, the problem is most likely infeasible).
+Termination. RRTConnect cannot prove a problem infeasible: it stops when it has spent its
+check budget (``check_budget``, at most ``max_checks``) without connecting start and goal
+(reason ``no_path``: the search effort is exhausted, the problem is most likely
+infeasible), when ``cancel`` is set (:class:`MotionCancelled`), or, as a last resort, when
+the wall-clock cap ``time_budget_s`` runs out (reason ``timeout``). Budgets are counted in
+validity checks, not seconds, so the outcome of a plan does not depend on machine load: the
+same seed gives the same path on an idle and on a busy machine (unless the cap cuts it).
+The simplifier runs one full round (deterministic), then more rounds while it improves the
+path, within ``simplify_share`` of the check budget.
 Approximate solutions are never returned.
 """
 
@@ -69,7 +74,8 @@ class OmplRRTConnect:
     """RRTConnect's extension length (radians, Euclidean); None: OMPL's default (20% of the
     joint-space diagonal)."""
     simplify_share: float = 0.25
-    """Longest share of ``time_budget_s`` the path simplifier may take after a solution."""
+    """Share of the check budget (and of the time cap) the path simplifier may take, after
+    its first full round, once a solution is found."""
     max_checks: int = 200_000
     """Validity checks after which RRTConnect gives up with reason ``no_path``."""
 
@@ -93,8 +99,12 @@ class OmplRRTConnect:
         time_budget_s: float,
         cancel: threading.Event | None = None,
         resolution: float = DEFAULT_RESOLUTION,
+        check_budget: int | None = None,
     ) -> JointPath:
         started = time.monotonic()
+        if check_budget is not None and check_budget < 1:
+            raise ValueError(f"check_budget must be >= 1 or None, got {check_budget}")
+        budget = self.max_checks if check_budget is None else min(check_budget, self.max_checks)
         if time_budget_s <= 0.0 or not math.isfinite(time_budget_s):
             raise ValueError(f"time_budget_s must be finite and > 0, got {time_budget_s}")
         if resolution <= 0.0:
@@ -111,7 +121,17 @@ class OmplRRTConnect:
             _raise_stopped(cancel, "waiting for another plan to finish", counter.calls)
         try:
             raw, simplified = _solve(
-                self, q_start, q_goal, lower, upper, counter, seed, deadline, cancel, resolution
+                self,
+                q_start,
+                q_goal,
+                lower,
+                upper,
+                counter,
+                seed,
+                deadline,
+                cancel,
+                resolution,
+                budget,
             )
         finally:
             _OMPL_SEED_LOCK.release()
@@ -162,6 +182,7 @@ def _solve(
     deadline: float,
     cancel: threading.Event | None,
     resolution: float,
+    budget: int,
 ) -> tuple[Vector, Vector]:
     """Run RRTConnect then the simplifier; return (raw, simplified) waypoints."""
     dof = start.size
@@ -200,7 +221,7 @@ def _solve(
         planner.setRange(config.range)
     setup.setPlanner(planner)
     setup.setStartAndGoalStates(_state(space, start), _state(space, goal))
-    checks_limit = counter.calls + config.max_checks
+    checks_limit = budget  # the whole plan's checks: straight line and endpoints included
 
     def stop() -> bool:
         return (
@@ -222,7 +243,7 @@ def _solve(
             )
         if counter.calls >= checks_limit:
             raise NoPathFound(
-                f"RRTConnect found no path within {config.max_checks} validity checks "
+                f"RRTConnect found no path within {budget} validity checks "
                 "(the problem is likely infeasible)",
                 reason="no_path",
                 details={"validity_checks": counter.calls},
@@ -239,6 +260,7 @@ def _solve(
     simplify_deadline = min(
         deadline, time.monotonic() + config.simplify_share * (deadline - time.monotonic())
     )
+    simplify_checks = counter.calls + max(1, int(config.simplify_share * budget))
     if config.simplify_share > 0.0:
         simplifier = og.PathSimplifier(info)
 
@@ -246,6 +268,7 @@ def _solve(
             return (
                 bool(failure)
                 or (cancel is not None and cancel.is_set())
+                or counter.calls >= simplify_checks
                 or time.monotonic() >= simplify_deadline
             )
 

@@ -24,10 +24,16 @@ class GeometricSettings(BaseModel):
     """Registered motion planner (``baton/service/geometric/registry.py``)."""
     max_checks: Annotated[int, Field(ge=1)] = 200_000
     """Validity checks after which one motion plan gives up (reason ``no_path``)."""
+    motion_checks: Annotated[int, Field(ge=1)] = _DEFAULTS.motion_checks
+    """Validity checks one joint-space motion may spend (the budget that decides: the same
+    plans come out on an idle and on a busy machine)."""
+    park_checks: Annotated[int, Field(ge=1)] = _DEFAULTS.park_checks
+    """Validity checks for parking a released hand (optional, skipped when it fails)."""
     motion_budget_s: Annotated[float, Field(gt=0)] = _DEFAULTS.motion_budget_s
-    """Seconds one joint-space motion may take (the request's deadline may cut it)."""
+    """Wall-clock cap of one joint-space motion, a last resort (the request's deadline may
+    cut it too)."""
     park_budget_s: Annotated[float, Field(gt=0)] = _DEFAULTS.park_budget_s
-    """Seconds for parking a released hand (optional, skipped when it fails)."""
+    """Wall-clock cap of parking, a last resort."""
     collision_margin: Annotated[float, Field(ge=0, le=0.2)] = 0.01
     """Metres robot geometry must keep from obstacles."""
     collision_backend: CollisionBackend = "mujoco"
@@ -43,6 +49,8 @@ class GeometricSettings(BaseModel):
     def conversion(self) -> ConversionSettings:
         return ConversionSettings(
             lift_height=self.lift_height,
+            motion_checks=self.motion_checks,
+            park_checks=self.park_checks,
             motion_budget_s=self.motion_budget_s,
             park_budget_s=self.park_budget_s,
             backoff=self.backoff,

@@ -60,11 +60,17 @@ class ConversionSettings:
     vmax_slow: float = 0.35
     amax: float = 2.0
     dt: float = 0.02
-    motion_budget_s: float = 1.5
+    motion_checks: int = 40_000
+    """Validity checks one joint-space motion may spend: the budget that decides whether a
+    motion is found, the same on an idle and on a busy machine."""
     early_budget_share: float = 0.25
-    """Share of ``motion_budget_s`` the first candidates of a transition get."""
-    park_budget_s: float = 0.25
-    """Parking a released hand is optional: a short budget, skipped when it fails."""
+    """Share of ``motion_checks`` the first candidates of a transition get."""
+    park_checks: int = 4_000
+    """Parking a released hand is optional: a small budget, skipped when it fails."""
+    motion_budget_s: float = 10.0
+    """Wall-clock cap of one motion, a last resort (the request's deadline may cut it)."""
+    park_budget_s: float = 2.0
+    """Wall-clock cap of parking, a last resort."""
     backoff: float = 0.10
     """Metres a hand backs away along its approach axis when the approach-reversed retreat
     is blocked."""
@@ -165,7 +171,8 @@ class StepBuilder:
                 {hand: goal},
                 placement,
                 arc=None,
-                budget=self.s.park_budget_s,
+                checks=self.s.park_checks,
+                cap_s=self.s.park_budget_s,
             )
         except (StepInfeasible, GeometricFailure) as exc:
             del self.steps[mark:]
@@ -227,17 +234,18 @@ class StepBuilder:
         if self.deadline is not None and time.monotonic() > self.deadline:
             raise StepInfeasible("the planning deadline passed", arc=arc, reason="timeout")
 
-    def attempt_budget(self, attempt: int) -> float:
-        """Motion budget of the n-th candidate: short ones first, the full one last, so an
-        awkward candidate costs little when an easier one follows."""
+    def attempt_budget(self, attempt: int) -> int:
+        """Validity checks of the n-th candidate's motion: small budgets first, the full one
+        last, so an awkward candidate costs little when an easier one follows."""
         if attempt >= self.s.motion_tries:
-            return self.s.motion_budget_s
-        return self.s.motion_budget_s * self.s.early_budget_share
+            return self.s.motion_checks
+        return max(1, int(self.s.motion_checks * self.s.early_budget_share))
 
-    def _budget(self) -> float:
+    def _cap(self, cap_s: float) -> float:
+        """The wall-clock cap of one motion, cut by the request's deadline."""
         if self.deadline is None:
-            return self.s.motion_budget_s
-        return max(0.05, min(self.s.motion_budget_s, self.deadline - time.monotonic()))
+            return cap_s
+        return max(0.05, min(cap_s, self.deadline - time.monotonic()))
 
     def motion_step(
         self,
@@ -249,8 +257,11 @@ class StepBuilder:
         placement: ObjectPlacement,
         *,
         arc: tuple[State, State] | None,
-        budget: float | None = None,
+        checks: int | None = None,
+        cap_s: float | None = None,
     ) -> None:
+        """A planned joint motion of ``hands`` to ``goals``: ``checks`` validity checks at
+        most (default ``motion_checks``), ``cap_s`` seconds as a last resort."""
         joints = [j for h in hands for j in self.robot.arm_joints(h)]
         start = np.array([world.q[j] for j in joints])
         goal = np.concatenate([goals[h] for h in hands])
@@ -265,9 +276,10 @@ class StepBuilder:
                 upper=upper,
                 is_valid=is_valid,
                 seed=self.seed * 1009 + self._motions,
-                time_budget_s=min(budget, self._budget()) if budget else self._budget(),
+                time_budget_s=self._cap(cap_s or self.s.motion_budget_s),
                 cancel=self.cancel,
                 resolution=self.s.resolution,
+                check_budget=checks or self.s.motion_checks,
             )
         except InvalidEndpoint as exc:
             raise StepInfeasible(

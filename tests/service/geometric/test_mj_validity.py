@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 import pytest
 
 from baton.scenes.loader import load_scene
+from baton.service.geometric import mj_validity
 from baton.service.geometric.collision import CollisionWorld, ObjectState
 from baton.transforms import Transform
 
@@ -69,3 +71,27 @@ def test_mujoco_answers_as_the_exact_distances_say(scene, situation: str, all_jo
 def test_an_unknown_backend_lists_the_known_ones(scene) -> None:
     with pytest.raises(ValueError, match="known: mujoco, fcl"):
         CollisionWorld(scene, backend="bullet")  # type: ignore[arg-type]
+
+
+def test_queries_sharing_the_scratch_data_answer_as_alone(scene, monkeypatch) -> None:
+    """Every query of a thread checks on one scratch MjData: interleaved checks of queries
+    with different fixed joints and objects answer as checks on a fresh MjData each do."""
+    world = CollisionWorld(scene, margin=MARGIN, backend="mujoco")
+    arms = {h: list(b.arm_joints) for h, b in scene.binding.hands.items()}
+    situations = list(_situations().values())
+    bases = _configurations(scene, 3, seed=5)
+    queries = [
+        world.query(base, arms[hand], objects)
+        for base, objects in zip(bases, situations, strict=True)
+        for hand in sorted(arms)
+    ]
+    configs = _configurations(scene, 60, seed=6)
+    with monkeypatch.context() as m:
+        m.setattr(mj_validity, "scratch_data", mujoco.MjData)  # a fresh MjData per check
+        alone = [[q.is_valid(c) for c in configs] for q in queries]
+    interleaved = [[False] * len(configs) for _ in queries]
+    for k, c in enumerate(configs):
+        for i, q in enumerate(queries):
+            interleaved[i][k] = q.is_valid(c)
+    assert interleaved == alone
+    assert any(any(row) for row in alone) and not all(all(row) for row in alone)

@@ -296,3 +296,47 @@ def test_the_deadline_holds_inside_rrtconnects_connect_loop() -> None:
         assert caught.value.reason == "timeout"
         worst = max(worst, time.monotonic() - started)
     assert worst < 0.05 + 0.1, f"a 0.05 s budget took {worst:.3f} s"
+
+
+def _plan_with(problem: ToyProblem, is_valid: object, check_budget: int | None) -> JointPath:
+    return OmplRRTConnect().plan(
+        problem.start,
+        problem.goal,
+        lower=problem.lower,
+        upper=problem.upper,
+        is_valid=is_valid,  # type: ignore[arg-type]
+        seed=11,
+        time_budget_s=60.0,
+        check_budget=check_budget,
+    )
+
+
+def test_check_budget_exhausted_is_no_path_naming_the_budget() -> None:
+    with pytest.raises(NoPathFound) as caught:
+        _plan_with(enclosed_goal(7), enclosed_goal(7).is_valid, 3_000)
+    assert caught.value.reason == "no_path"
+    assert "3000 validity checks" in caught.value.message
+    assert caught.value.details["validity_checks"] <= 3_000 + 20  # one extension past it
+
+
+def test_a_slow_machine_plans_the_same_path() -> None:
+    """Budgets are counted in checks: a validity check made 20x slower (a busy machine)
+    yields the very same path for the same seed."""
+    problem = zigzag(7)
+
+    def slow(q: np.ndarray) -> bool:
+        until = time.perf_counter() + 20e-6
+        while time.perf_counter() < until:
+            pass
+        return problem.is_valid(q)
+
+    fast_path = _plan_with(problem, problem.is_valid, 20_000)
+    slow_path = _plan_with(problem, slow, 20_000)
+    np.testing.assert_array_equal(fast_path.waypoints, slow_path.waypoints)
+    assert fast_path.stats is not None and slow_path.stats is not None
+    assert fast_path.stats.validity_checks == slow_path.stats.validity_checks
+
+
+def test_check_budget_must_be_positive() -> None:
+    with pytest.raises(ValueError, match="check_budget"):
+        _plan_with(wall(2), wall(2).is_valid, 0)
