@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import mujoco
-
 from baton.executor.sim import Simulation
 from baton.scenes.index import SceneIndex
 from baton.scenes.loader import load_scene
@@ -13,6 +11,7 @@ def load_simulation(name: str) -> Simulation:
     """A fresh simulation of scene ``name`` (or a scene folder / binding file path) at its
     home keyframe (raises SceneError)."""
     scene = load_scene(name)
-    # a model of our own: the executor changes options (auto-reset off) and must not share
-    model = mujoco.MjModel.from_xml_path(str(scene.mjcf_path))
+    # a model of our own: the executor changes options (auto-reset off) and must not share;
+    # a copy of the loader's, which holds what the binding added to the MJCF
+    model = scene.fresh_model()
     return Simulation(model, SceneIndex(model, scene.binding, name=scene.name))

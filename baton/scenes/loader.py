@@ -2,13 +2,16 @@
 
 Scenes live in ``baton/scenes/<name>/`` (``binding.yaml`` next to the MJCF file it names).
 ``load_scene("vito")`` finds ``baton/scenes/vito/binding.yaml``; a path to a folder or to a
-binding file works too.
+binding file works too. The user's binding is resolved to the canonical one
+(``baton.scenes.resolve``, ``contracts/scene-binding.md``): every process that loads a scene
+gets the same compiled model (``Scene.model``, or :meth:`Scene.fresh_model` for a copy of its
+own), never the MJCF file compiled again by itself.
 """
 
 from __future__ import annotations
 
+import copy
 import logging
-from collections.abc import Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
 from importlib.resources import files
@@ -19,11 +22,13 @@ import numpy as np
 import pydantic
 import yaml
 
+from baton.scenes.checks import check_binding
 from baton.scenes.index import SceneIndex
+from baton.scenes.resolve import SurfaceTop, parse_mjcf, resolve_binding
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.database import Database
 from baton.schemas.errors import SceneError, SceneMismatch
-from baton.schemas.scene import HandBinding, SceneBinding, SurfaceBinding
+from baton.schemas.scene import HandBinding, SceneBinding, SceneBindingFile, SurfaceBinding
 
 logger = logging.getLogger(__name__)
 
@@ -38,13 +43,27 @@ BINDING_FILE = "binding.yaml"
 
 @dataclass(frozen=True)
 class Scene:
-    """A validated scene: binding, files, and the compiled MuJoCo model (read-only)."""
+    """A validated scene: binding, files, and the compiled MuJoCo model (read-only).
+
+    ``binding`` is the canonical binding (every frame a site, every actuator named, the home a
+    keyframe) the rest of Baton uses; ``user_binding`` what the binding file says (for
+    messages and ``baton scene check``); ``model`` the MJCF with what the canonical binding
+    needs added under ``baton/`` (``added`` names it)."""
 
     name: str
     binding: SceneBinding
     directory: Path
     mjcf_path: Path
     model: mujoco.MjModel = field(repr=False, compare=False)
+    user_binding: SceneBindingFile | None = field(default=None, repr=False, compare=False)
+    tops: dict[str, SurfaceTop] = field(default_factory=dict, repr=False, compare=False)
+    """Each surface's top face in the world (outline and height)."""
+    added: tuple[str, ...] = ()
+    """Names of the elements the loader added to the model (under ``baton/``)."""
+
+    def fresh_model(self) -> mujoco.MjModel:
+        """A copy of :attr:`model` of the caller's own (the executor changes options)."""
+        return copy.copy(self.model)
 
     @cached_property
     def index(self) -> SceneIndex:
@@ -136,7 +155,7 @@ def load_scene(name_or_path: str | Path) -> Scene:
     binding_path = _binding_path(name_or_path)
     try:
         raw = yaml.safe_load(binding_path.read_text(encoding="utf-8"))
-        binding = SceneBinding.model_validate(raw)
+        user = SceneBindingFile.model_validate(raw)
     # The messages name the fields and lines at fault, never the file's contents.
     except OSError as exc:
         raise SceneError(f"cannot read scene binding {binding_path}: {exc.strerror}") from exc
@@ -152,17 +171,23 @@ def load_scene(name_or_path: str | Path) -> Scene:
         raise SceneError(f"invalid scene binding {binding_path}: {faults}") from exc
 
     directory = binding_path.parent
-    mjcf_path = (directory / binding.mjcf).resolve()
+    mjcf_path = (directory / user.mjcf).resolve()
     if not mjcf_path.is_file():
-        raise SceneError(f"scene binding {binding_path} names MJCF {binding.mjcf!r}, not found")
-    try:
-        model = mujoco.MjModel.from_xml_path(str(mjcf_path))
-    except ValueError as exc:
-        raise SceneError(f"MJCF {mjcf_path} does not load: {exc}") from exc
-
-    check_binding(binding, model, f"scene binding {binding_path} does not match {mjcf_path.name}")
-    logger.debug("loaded scene %s from %s", binding.scene, mjcf_path)
-    return Scene(binding.scene, binding, directory, mjcf_path, model)
+        raise SceneError(f"scene binding {binding_path} names MJCF {user.mjcf!r}, not found")
+    what = f"scene binding {binding_path} does not match {mjcf_path.name}"
+    resolved = resolve_binding(user, parse_mjcf(mjcf_path), what)
+    check_binding(resolved.binding, resolved.model, what)
+    logger.debug("loaded scene %s from %s", user.scene, mjcf_path)
+    return Scene(
+        user.scene,
+        resolved.binding,
+        directory,
+        mjcf_path,
+        resolved.model,
+        user_binding=user,
+        tops=resolved.tops,
+        added=resolved.added,
+    )
 
 
 def bind_model(model: mujoco.MjModel, binding: SceneBinding) -> SceneIndex:
@@ -170,109 +195,3 @@ def bind_model(model: mujoco.MjModel, binding: SceneBinding) -> SceneIndex:
     name of ``binding`` checked as :func:`load_scene` checks a shipped scene's."""
     check_binding(binding, model, f"scene binding {binding.scene!r} does not match its model")
     return SceneIndex(model, binding)
-
-
-# ---------------------------------------------------------------- validation against the MJCF
-def check_binding(binding: SceneBinding, model: mujoco.MjModel, what: str) -> None:
-    """SceneError listing every name of ``binding`` that ``model`` does not have."""
-    problems = list(_binding_problems(binding, model))
-    if problems:
-        raise SceneError(f"{what}:\n  " + "\n  ".join(problems))
-
-
-_KINDS = {
-    "site": (mujoco.mjtObj.mjOBJ_SITE, "nsite"),
-    "joint": (mujoco.mjtObj.mjOBJ_JOINT, "njnt"),
-    "actuator": (mujoco.mjtObj.mjOBJ_ACTUATOR, "nu"),
-    "geom": (mujoco.mjtObj.mjOBJ_GEOM, "ngeom"),
-    "body": (mujoco.mjtObj.mjOBJ_BODY, "nbody"),
-    "keyframe": (mujoco.mjtObj.mjOBJ_KEY, "nkey"),
-}
-
-
-def _names(model: mujoco.MjModel, kind: str) -> list[str]:
-    obj, count = _KINDS[kind]
-    names = (mujoco.mj_id2name(model, obj, i) for i in range(getattr(model, count)))
-    return [n for n in names if n]
-
-
-def _id(model: mujoco.MjModel, kind: str, name: str) -> int:
-    return int(mujoco.mj_name2id(model, _KINDS[kind][0], name))
-
-
-def _missing(model: mujoco.MjModel, kind: str, name: str, where: str) -> str | None:
-    if _id(model, kind, name) >= 0:
-        return None
-    valid = _names(model, kind)
-    shown = ", ".join(valid[:40]) + (", ..." if len(valid) > 40 else "")
-    return f"{where}: {kind} {name!r} is not in the MJCF; {kind}s: {shown}"
-
-
-def _binding_problems(binding: SceneBinding, model: mujoco.MjModel) -> Iterator[str]:
-    if p := _missing(model, "keyframe", binding.home_keyframe, "home_keyframe"):
-        yield p
-    for ee_id, ee in binding.end_effectors.items():
-        where = f"end_effectors.{ee_id}"
-        if isinstance(ee, HandBinding):
-            yield from _hand_problems(model, ee, where)
-        else:
-            for kind, name in (("geom", ee.geom), ("site", ee.frame_site)):
-                if p := _missing(model, kind, name, where):
-                    yield p
-    for obj_id, obj in binding.objects.items():
-        where = f"objects.{obj_id}"
-        if p := _missing(model, "body", obj.body, where):
-            yield p
-            continue
-        body_id = _id(model, "body", obj.body)
-        free = [
-            j
-            for j in range(
-                model.body_jntadr[body_id], model.body_jntadr[body_id] + model.body_jntnum[body_id]
-            )
-            if int(model.jnt_type[j]) == int(mujoco.mjtJoint.mjJNT_FREE)
-        ]
-        if not free:
-            yield f"{where}: body {obj.body!r} has no free joint; an object must move freely"
-        for g in obj.geoms:
-            if p := _missing(model, "geom", g, where):
-                yield p
-            elif model.geom_bodyid[_id(model, "geom", g)] != body_id:
-                yield f"{where}: geom {g!r} does not belong to body {obj.body!r}"
-
-
-def _hand_problems(model: mujoco.MjModel, hand: HandBinding, where: str) -> Iterator[str]:
-    if p := _missing(model, "site", hand.site, where):
-        yield p
-    for name in hand.arm_joints:
-        if p := _missing(model, "joint", name, where):
-            yield p
-        elif int(model.jnt_type[_id(model, "joint", name)]) not in (
-            int(mujoco.mjtJoint.mjJNT_HINGE),
-            int(mujoco.mjtJoint.mjJNT_SLIDE),
-        ):
-            yield f"{where}: arm joint {name!r} must be a hinge or slide joint"
-    for joint, act in zip(hand.arm_joints, hand.arm_actuators, strict=True):
-        if p := _missing(model, "actuator", act, where):
-            yield p
-            continue
-        a = _id(model, "actuator", act)
-        j = _id(model, "joint", joint)
-        if j >= 0 and (
-            int(model.actuator_trntype[a]) != int(mujoco.mjtTrn.mjTRN_JOINT)
-            or model.actuator_trnid[a, 0] != j
-        ):
-            yield f"{where}: arm actuator {act!r} does not drive joint {joint!r}"
-    for i, act in enumerate(hand.hand.actuators):
-        if p := _missing(model, "actuator", act, where):
-            yield p
-            continue
-        a = _id(model, "actuator", act)
-        if model.actuator_ctrllimited[a]:
-            lo, hi = model.actuator_ctrlrange[a]
-            for label, value in (("open", hand.hand.open[i]), ("closed", hand.hand.closed[i])):
-                if not lo - 1e-9 <= value <= hi + 1e-9:
-                    yield f"{where}: hand {label} ctrl {value} of {act!r} is outside its ctrlrange [{lo}, {hi}]"
-    for g in hand.finger_geoms:
-        if p := _missing(model, "geom", g, where):
-            yield p

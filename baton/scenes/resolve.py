@@ -1,0 +1,532 @@
+"""Resolve a user's binding (``SceneBindingFile``) against its MJCF into the canonical
+``SceneBinding`` the planner, executor, viewer and derivation use.
+
+The MJCF file is never edited: the model is parsed into a ``mujoco.MjSpec``, the elements a
+canonical binding needs and the model lacks are added under the reserved prefix ``baton/``
+(``contracts/scene-binding.md``), and the spec is compiled once:
+
+- a site ``baton/<ee>/tool`` for a tool frame given as a body plus an offset;
+- a site ``baton/<ee>/frame`` for a surface frame given as a body plus an offset, a world
+  pose, or left to its default (the top face's centre, world axes);
+- a non-colliding, invisible box geom ``baton/<ee>/surface`` for a polygon surface without geom;
+- a keyframe ``baton/home`` for a home given as joint values (or qpos0 when the model has no
+  ``home`` keyframe and the binding names none);
+- the name ``baton/<joint>`` for an unnamed actuator found as the one driving a joint, and
+  ``baton/<ee>/finger<k>`` for an unnamed finger geom found below the hand.
+
+Every name is checked against the model first; problems are collected and raised together
+(:class:`SceneError`, listing what the model has), and nothing is added then.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+from mink.utils import get_subtree_body_ids
+
+from baton.scenes.checks import (
+    arm_actuator_problems,
+    ctrl_problems,
+    element_id,
+    missing,
+    names,
+    object_problems,
+)
+from baton.schemas.errors import SceneError
+from baton.schemas.scene import (
+    RESERVED_PREFIX,
+    BodyFrame,
+    EndEffectorBinding,
+    HandActuation,
+    HandBinding,
+    HandSpec,
+    Offset,
+    SceneBinding,
+    SceneBindingFile,
+    SurfaceBinding,
+    SurfaceSpec,
+)
+
+__all__ = ["Resolved", "SurfaceTop", "parse_mjcf", "resolve_binding"]
+
+logger = logging.getLogger(__name__)
+
+_ONE_DOF = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+_TOP_FACE_GEOMS = {
+    int(mujoco.mjtGeom.mjGEOM_BOX): "box",
+    int(mujoco.mjtGeom.mjGEOM_MESH): "mesh",
+    int(mujoco.mjtGeom.mjGEOM_CYLINDER): "cylinder",
+}
+MARKER_HALF_THICKNESS = 0.0005
+"""Half the thickness (m) of the invisible marker box of a polygon surface."""
+
+
+@dataclass(frozen=True)
+class SurfaceTop:
+    """A surface's top face in the world: its outline, (x, y) vertices in order, at ``height``."""
+
+    outline: tuple[tuple[float, float], ...]
+    height: float
+
+    @property
+    def bounds(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """((x min, y min), (x max, y max)) of the outline."""
+        xy = np.array(self.outline)
+        lo, hi = xy.min(axis=0), xy.max(axis=0)
+        return (float(lo[0]), float(lo[1])), (float(hi[0]), float(hi[1]))
+
+
+@dataclass(frozen=True)
+class Resolved:
+    """The compiled model with everything the canonical binding names, and that binding."""
+
+    model: mujoco.MjModel = field(repr=False)
+    binding: SceneBinding
+    tops: dict[str, SurfaceTop]
+    added: tuple[str, ...]
+    """Names of the elements added under the reserved prefix (and names given)."""
+
+
+# ---------------------------------------------------------------- parsing (includes, assets)
+_ASSET_DIRS = {
+    "meshes": "meshdir",
+    "hfields": "meshdir",
+    "skins": "meshdir",
+    "textures": "texturedir",
+}
+
+
+def parse_mjcf(path: Path) -> mujoco.MjSpec:
+    """The spec of an MJCF file and the files it ``<include>``s, with every asset file that
+    MuJoCo would look for relative to the main file resolved relative to the file that names it
+    (an included robot's ``meshdir`` applies to its own folder)."""
+    try:
+        spec = mujoco.MjSpec.from_file(str(path))
+    except (ValueError, FileNotFoundError) as exc:
+        raise SceneError(f"MJCF {path} does not load: {exc}") from exc
+    root = path.parent
+    for collection, dir_attr in _ASSET_DIRS.items():
+        asset_dir = str(getattr(spec, dir_attr) or "")
+        for asset in getattr(spec, collection):
+            name = str(getattr(asset, "file", "") or "")
+            if not name or Path(name).is_absolute():
+                continue
+            found = _asset_file(root, asset_dir, name)
+            if found is not None:
+                asset.file = str(found)
+    return spec
+
+
+def _asset_file(root: Path, asset_dir: str, name: str) -> Path | None:
+    """Where an asset named ``name`` (MuJoCo prefixes the including file's folder) lives: as
+    MuJoCo looks (``root/asset_dir/name``) if there, else with ``asset_dir`` applied below the
+    included file's folder, else relative to ``root``."""
+    native = root / asset_dir / name
+    if native.is_file():
+        return None  # MuJoCo finds it itself
+    parts = Path(name).parts
+    for k in range(len(parts) - 1, -1, -1):
+        candidate = root.joinpath(*parts[:k], asset_dir, *parts[k:])
+        if candidate.is_file():
+            return candidate.resolve()
+    plain = root / name
+    return plain.resolve() if plain.is_file() else None
+
+
+def compile_spec(spec: mujoco.MjSpec, what: str) -> mujoco.MjModel:
+    try:
+        return spec.compile()
+    except ValueError as exc:
+        raise SceneError(f"{what} does not compile: {exc}") from exc
+
+
+_OBJ = {"actuator": mujoco.mjtObj.mjOBJ_ACTUATOR, "geom": mujoco.mjtObj.mjOBJ_GEOM}
+_ALL_KINDS = ("site", "joint", "actuator", "geom", "body", "keyframe")
+
+
+def _label(model: mujoco.MjModel, kind: str, index: int) -> str:
+    name = mujoco.mj_id2name(model, _OBJ[kind], index)
+    return repr(name) if name else f"#{index} (unnamed)"
+
+
+# ---------------------------------------------------------------- the resolution
+@dataclass
+class _Edits:
+    """What to add to the spec once every problem is known to be absent."""
+
+    sites: list[tuple[str, str | None, Offset]] = field(default_factory=list)
+    """(name, body or None for the world, offset in the body frame)."""
+    markers: list[tuple[str, tuple[float, float, float], tuple[float, float, float]]] = field(
+        default_factory=list
+    )
+    """(name, world centre, half sizes) of invisible non-colliding boxes."""
+    actuator_names: dict[int, str] = field(default_factory=dict)
+    geom_names: dict[int, str] = field(default_factory=dict)
+    key: tuple[str, np.ndarray, np.ndarray] | None = None
+
+    def added(self) -> tuple[str, ...]:
+        out = [s[0] for s in self.sites] + [m[0] for m in self.markers]
+        out += list(self.actuator_names.values()) + list(self.geom_names.values())
+        if self.key is not None:
+            out.append(self.key[0])
+        return tuple(out)
+
+
+class _Resolver:
+    def __init__(self, user: SceneBindingFile, model: mujoco.MjModel) -> None:
+        self.user = user
+        self.m = model
+        self.data = mujoco.MjData(model)
+        mujoco.mj_kinematics(model, self.data)
+        self.problems: list[str] = []
+        self.edits = _Edits()
+        self.tops: dict[str, SurfaceTop] = {}
+
+    # -------------------------------------------------------- helpers
+    def has(self, kind: str, name: str, where: str) -> bool:
+        p = missing(self.m, kind, name, where)
+        if p:
+            self.problems.append(p)
+        return p is None
+
+    def one_dof_joint(self, name: str, where: str, role: str) -> int | None:
+        if not self.has("joint", name, where):
+            return None
+        j = element_id(self.m, "joint", name)
+        if int(self.m.jnt_type[j]) not in _ONE_DOF:
+            self.problems.append(f"{where}: {role} {name!r} must be a hinge or slide joint")
+            return None
+        return j
+
+    def actuator_of(self, joint: str, j: int, where: str) -> str | None:
+        """The name of the one position actuator driving joint ``j`` (named if unnamed)."""
+        m = self.m
+        driving = [
+            a
+            for a in range(m.nu)
+            if int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_JOINT)
+            and int(m.actuator_trnid[a, 0]) == j
+        ]
+        if len(driving) > 1:  # a position servo next to a velocity or motor actuator
+            servos = [a for a in driving if _is_position_servo(m, a)]
+            driving = servos if len(servos) == 1 else driving
+        if len(driving) != 1:
+            shown = ", ".join(_label(m, "actuator", a) for a in driving) or "none"
+            self.problems.append(
+                f"{where}: joint {joint!r} must be driven by exactly one position actuator to be "
+                f"found, but {len(driving)} drive it ({shown}); name the actuator in the binding"
+            )
+            return None
+        a = driving[0]
+        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, a)
+        if name:
+            return str(name)
+        self.edits.actuator_names[a] = f"{RESERVED_PREFIX}{joint}"
+        return self.edits.actuator_names[a]
+
+    def geom_name(self, g: int, default: str) -> str:
+        name = mujoco.mj_id2name(self.m, mujoco.mjtObj.mjOBJ_GEOM, g)
+        if name:
+            return str(name)
+        self.edits.geom_names.setdefault(g, default)
+        return self.edits.geom_names[g]
+
+    def frame_site(self, ee: str, suffix: str, frame: BodyFrame, where: str) -> str | None:
+        if not self.has("body", frame.body, where):
+            return None
+        name = f"{RESERVED_PREFIX}{ee}/{suffix}"
+        self.edits.sites.append((name, frame.body, frame.offset))
+        return name
+
+    # -------------------------------------------------------- the parts
+    def reserved_names(self) -> None:
+        for kind in _ALL_KINDS:
+            taken = [n for n in names(self.m, kind) if n.startswith(RESERVED_PREFIX)]
+            if taken:
+                self.problems.append(
+                    f"the MJCF names {kind}(s) {', '.join(map(repr, taken[:10]))} with the "
+                    f"prefix {RESERVED_PREFIX!r}, which Baton reserves for what it adds; rename them"
+                )
+
+    def hand(self, ee: str, h: HandSpec) -> HandBinding | None:
+        where = f"end_effectors.{ee}"
+        before = len(self.problems)
+        if h.site is not None:
+            self.has("site", h.site, where)
+            site = h.site
+            tool_body = (
+                int(self.m.site_bodyid[element_id(self.m, "site", h.site)])
+                if element_id(self.m, "site", h.site) >= 0
+                else -1
+            )
+        else:
+            assert h.tool is not None  # the schema wants one of the two
+            site = self.frame_site(ee, "tool", h.tool, f"{where}.tool") or ""
+            tool_body = element_id(self.m, "body", h.tool.body)
+        joints = [self.one_dof_joint(n, where, "arm joint") for n in h.arm_joints]
+        if h.arm_actuators is not None:
+            arm_actuators = list(h.arm_actuators)
+            self.problems += arm_actuator_problems(self.m, h.arm_joints, arm_actuators, where)
+        else:
+            found = [
+                self.actuator_of(n, j, f"{where}.arm_actuators") if j is not None else None
+                for n, j in zip(h.arm_joints, joints, strict=True)
+            ]
+            arm_actuators = [a or "" for a in found]
+        finger_bodies: list[int] = []
+        if h.hand.actuators is not None:
+            hand_actuators = list(h.hand.actuators)
+            for a in hand_actuators:
+                if not self.has("actuator", a, f"{where}.hand"):
+                    continue
+                aid = element_id(self.m, "actuator", a)
+                if int(self.m.actuator_trntype[aid]) == int(mujoco.mjtTrn.mjTRN_JOINT):
+                    finger_bodies.append(int(self.m.jnt_bodyid[self.m.actuator_trnid[aid, 0]]))
+        else:
+            assert h.hand.joints is not None
+            hand_actuators = []
+            for n in h.hand.joints:
+                j = self.one_dof_joint(n, f"{where}.hand", "finger joint")
+                if j is None:
+                    continue
+                finger_bodies.append(int(self.m.jnt_bodyid[j]))
+                hand_actuators.append(self.actuator_of(n, j, f"{where}.hand") or "")
+        self.problems += ctrl_problems(
+            self.m, [a for a in hand_actuators if a], h.hand.open, h.hand.closed, f"{where}.hand"
+        )
+        if h.finger_geoms is not None:
+            finger_geoms = list(h.finger_geoms)
+            for g in finger_geoms:
+                self.has("geom", g, where)
+        else:
+            finger_geoms = self.default_fingers(ee, finger_bodies, tool_body, where)
+        if len(self.problems) > before:
+            return None
+        return HandBinding(
+            site=site,
+            arm_joints=list(h.arm_joints),
+            arm_actuators=arm_actuators,
+            hand=HandActuation(actuators=hand_actuators, open=h.hand.open, closed=h.hand.closed),
+            finger_geoms=finger_geoms,
+        )
+
+    def default_fingers(
+        self, ee: str, finger_bodies: Sequence[int], tool_body: int, where: str
+    ) -> list[str]:
+        roots = list(finger_bodies) or ([tool_body] if tool_body >= 0 else [])
+        if not roots:
+            return []
+        bodies = {b for r in roots for b in get_subtree_body_ids(self.m, r)}
+        geoms = [g for g in range(self.m.ngeom) if int(self.m.geom_bodyid[g]) in bodies]
+        colliding = [g for g in geoms if self.m.geom_contype[g] or self.m.geom_conaffinity[g]]
+        chosen = colliding or geoms
+        if not chosen:
+            self.problems.append(
+                f"{where}: no finger geoms found below the finger joints or the tool frame's "
+                "body; name them in finger_geoms"
+            )
+            return []
+        return [self.geom_name(g, f"{RESERVED_PREFIX}{ee}/finger{k}") for k, g in enumerate(chosen)]
+
+    def surface(self, ee: str, s: SurfaceSpec) -> SurfaceBinding | None:
+        where = f"end_effectors.{ee}"
+        before = len(self.problems)
+        top: SurfaceTop | None = None
+        geom = s.geom
+        if s.geom is not None and self.has("geom", s.geom, where):
+            g = element_id(self.m, "geom", s.geom)
+            body = int(self.m.geom_bodyid[g])
+            if int(self.m.body_weldid[body]) != 0:
+                self.problems.append(
+                    f"{where}: surface geom {s.geom!r} is on a body that moves (a joint moves "
+                    "it or a body above it); a surface must be fixed to the world"
+                )
+            elif int(self.m.geom_type[g]) not in _TOP_FACE_GEOMS and s.polygon is None:
+                kind = mujoco.mjtGeom(int(self.m.geom_type[g])).name.removeprefix("mjGEOM_")
+                self.problems.append(
+                    f"{where}: surface geom {s.geom!r} is a {kind.lower()}; a surface geom must "
+                    f"be a {', '.join(sorted(_TOP_FACE_GEOMS.values()))} (or give a polygon "
+                    "and height)"
+                )
+            elif s.polygon is None:
+                top = self.geom_top(g)
+        if s.polygon is not None and s.height is not None:
+            top = SurfaceTop(tuple((float(x), float(y)) for x, y in s.polygon), float(s.height))
+        if top is not None and geom is None:
+            (x0, y0), (x1, y1) = top.bounds
+            geom = f"{RESERVED_PREFIX}{ee}/surface"
+            centre = ((x0 + x1) / 2, (y0 + y1) / 2, top.height - MARKER_HALF_THICKNESS)
+            self.edits.markers.append(
+                (geom, centre, ((x1 - x0) / 2, (y1 - y0) / 2, MARKER_HALF_THICKNESS))
+            )
+        frame: str | None
+        if s.frame_site is not None:
+            frame = s.frame_site if self.has("site", s.frame_site, where) else None
+        elif s.frame is not None:
+            frame = self.frame_site(ee, "frame", s.frame, f"{where}.frame")
+        else:
+            offset = s.pose
+            if offset is None and top is not None:
+                (x0, y0), (x1, y1) = top.bounds
+                offset = Offset(position=((x0 + x1) / 2, (y0 + y1) / 2, top.height))
+            frame = None
+            if offset is not None:
+                frame = f"{RESERVED_PREFIX}{ee}/frame"
+                self.edits.sites.append((frame, None, offset))
+        if len(self.problems) > before or geom is None or frame is None or top is None:
+            return None
+        self.tops[ee] = top
+        return SurfaceBinding(geom=geom, frame_site=frame)
+
+    def geom_top(self, g: int) -> SurfaceTop:
+        """The top face of a fixed geom from its extent: the world bounding box of its mesh
+        vertices, or of the corners of its bounding box in the geom frame."""
+        m, d = self.m, self.data
+        if int(m.geom_type[g]) == int(mujoco.mjtGeom.mjGEOM_MESH) and m.geom_dataid[g] >= 0:
+            mesh = int(m.geom_dataid[g])
+            start, count = int(m.mesh_vertadr[mesh]), int(m.mesh_vertnum[mesh])
+            local = np.asarray(m.mesh_vert[start : start + count], dtype=np.float64)
+        else:
+            centre, half = m.geom_aabb[g, :3], m.geom_aabb[g, 3:]
+            signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+            local = centre + signs * half
+        world = local @ d.geom_xmat[g].reshape(3, 3).T + d.geom_xpos[g]
+        lo, hi = world.min(axis=0), world.max(axis=0)
+        outline = (
+            (float(lo[0]), float(lo[1])),
+            (float(hi[0]), float(lo[1])),
+            (float(hi[0]), float(hi[1])),
+            (float(lo[0]), float(hi[1])),
+        )
+        return SurfaceTop(outline, float(hi[2]))
+
+    def home(self) -> str:
+        u, m = self.user, self.m
+        if u.home_keyframe is not None:
+            self.has("keyframe", u.home_keyframe, "home_keyframe")
+            return u.home_keyframe
+        if u.home is None and element_id(m, "keyframe", "home") >= 0:
+            return "home"
+        qpos = np.array(m.qpos0, dtype=np.float64)
+        for name, value in (u.home or {}).items():
+            j = self.one_dof_joint(name, "home", "joint")
+            if j is None:
+                continue
+            if m.jnt_limited[j]:
+                lo, hi = m.jnt_range[j]
+                if not lo - 1e-9 <= value <= hi + 1e-9:
+                    self.problems.append(
+                        f"home: joint {name!r} value {value} is outside its range [{lo}, {hi}]"
+                    )
+            qpos[int(m.jnt_qposadr[j])] = value
+        self.edits.key = (f"{RESERVED_PREFIX}home", qpos, self.home_ctrl(qpos))
+        return self.edits.key[0]
+
+    def home_ctrl(self, qpos: np.ndarray) -> np.ndarray:
+        """Controls holding ``qpos``: each position servo's target at its joint's value."""
+        m = self.m
+        ctrl = np.zeros(m.nu)
+        for a in range(m.nu):
+            if int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_JOINT) and _is_position_servo(
+                m, a
+            ):
+                j = int(m.actuator_trnid[a, 0])
+                if int(m.jnt_type[j]) in _ONE_DOF:
+                    ctrl[a] = qpos[int(m.jnt_qposadr[j])]
+            if m.actuator_ctrllimited[a]:
+                ctrl[a] = np.clip(ctrl[a], *m.actuator_ctrlrange[a])
+        return ctrl
+
+    def resolve(self) -> SceneBinding | None:
+        self.reserved_names()
+        home = self.home()
+        ees: dict[str, EndEffectorBinding] = {}
+        for ee, spec in self.user.end_effectors.items():
+            resolved = self.hand(ee, spec) if isinstance(spec, HandSpec) else self.surface(ee, spec)
+            if resolved is not None:
+                ees[ee] = resolved
+        self.problems += object_problems(self.user.objects, self.m)
+        if self.problems:
+            self.problems = list(dict.fromkeys(self.problems))
+            return None
+        # the open ctrl of each hand at home (the keyframe's hand actuators start open)
+        if self.edits.key is not None:
+            name, qpos, ctrl = self.edits.key
+            for hand in (b for b in ees.values() if isinstance(b, HandBinding)):
+                for act, value in zip(hand.hand.actuators, hand.hand.open, strict=True):
+                    a = element_id(self.m, "actuator", act)
+                    if a >= 0:
+                        ctrl[a] = value
+            self.edits.key = (name, qpos, ctrl)
+        return SceneBinding(
+            scene=self.user.scene,
+            mjcf=self.user.mjcf,
+            home_keyframe=home,
+            end_effectors=ees,
+            objects=dict(self.user.objects),
+        )
+
+
+def _is_position_servo(m: mujoco.MjModel, a: int) -> bool:
+    """An actuator whose force is kp * (ctrl - length): affine bias with a negative slope."""
+    return int(m.actuator_biastype[a]) == int(mujoco.mjtBias.mjBIAS_AFFINE) and bool(
+        m.actuator_biasprm[a, 1] < 0
+    )
+
+
+def _apply(spec: mujoco.MjSpec, edits: _Edits) -> None:
+    for a, name in edits.actuator_names.items():
+        spec.actuators[a].name = name
+    for g, name in edits.geom_names.items():
+        spec.geoms[g].name = name
+    for name, body, offset in edits.sites:
+        parent = spec.worldbody if body is None else spec.body(body)
+        parent.add_site(
+            name=name,
+            pos=list(offset.position),
+            quat=list(offset.quaternion_wxyz),
+            group=5,
+            rgba=[0.0, 0.0, 0.0, 0.0],
+        )
+    for name, centre, half in edits.markers:
+        spec.worldbody.add_geom(
+            name=name,
+            type=mujoco.mjtGeom.mjGEOM_BOX,
+            pos=list(centre),
+            size=list(half),
+            contype=0,
+            conaffinity=0,
+            group=5,
+            rgba=[0.0, 0.0, 0.0, 0.0],
+        )
+    if edits.key is not None:
+        name, qpos, ctrl = edits.key
+        spec.add_key(name=name, qpos=qpos.tolist(), ctrl=ctrl.tolist())
+
+
+def resolve_binding(user: SceneBindingFile, spec: mujoco.MjSpec, what: str) -> Resolved:
+    """Resolve ``user`` against ``spec`` (which this extends); SceneError listing every problem,
+    the spec untouched then."""
+    model = compile_spec(spec, what)
+    resolver = _Resolver(user, model)
+    binding = resolver.resolve()
+    if binding is None:
+        raise SceneError(f"{what}:\n  " + "\n  ".join(resolver.problems))
+    if not resolver.edits.added():
+        return Resolved(model, binding, resolver.tops, ())
+    _apply(spec, resolver.edits)
+    resolved_model = compile_spec(spec, what)
+    for a, name in resolver.edits.actuator_names.items():  # ids are kept by naming
+        if element_id(resolved_model, "actuator", name) != a:
+            raise SceneError(f"{what}: naming actuator #{a} {name!r} moved it (internal error)")
+    for g, name in resolver.edits.geom_names.items():
+        k = element_id(resolved_model, "geom", name)
+        if not np.array_equal(resolved_model.geom_size[k], model.geom_size[g]):
+            raise SceneError(f"{what}: naming geom #{g} {name!r} named another (internal error)")
+    logger.debug("scene %s: added %s", user.scene, ", ".join(resolver.edits.added()))
+    return Resolved(resolved_model, binding, resolver.tops, resolver.edits.added())
