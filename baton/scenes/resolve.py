@@ -114,27 +114,32 @@ def parse_mjcf(path: Path) -> mujoco.MjSpec:
         asset_dir = str(getattr(spec, dir_attr) or "")
         for asset in getattr(spec, collection):
             name = str(getattr(asset, "file", "") or "")
-            if not name or Path(name).is_absolute():
-                continue
-            found = _asset_file(root, asset_dir, name)
+            found = _asset_file(root, asset_dir, name) if name else None
             if found is not None:
                 asset.file = str(found)
     return spec
 
 
 def _asset_file(root: Path, asset_dir: str, name: str) -> Path | None:
-    """Where an asset named ``name`` (MuJoCo prefixes the including file's folder) lives: as
-    MuJoCo looks (``root/asset_dir/name``) if there, else with ``asset_dir`` applied below the
-    included file's folder, else relative to ``root``."""
-    native = root / asset_dir / name
+    """Where an asset file lives when MuJoCo would not find it (None: it would).
+
+    MuJoCo prefixes a file named in an included MJCF with that file's folder and then looks in
+    ``root/asset_dir/name`` (or at ``name`` itself when that is absolute), so an included
+    robot's own ``meshdir`` is applied above its folder, and a scene's assets get the included
+    robot's ``meshdir``. This tries ``asset_dir`` below each folder of ``name``, then ``name``
+    relative to ``root``."""
+    named = Path(name)
+    native = named if named.is_absolute() else root / asset_dir / named
     if native.is_file():
-        return None  # MuJoCo finds it itself
-    parts = Path(name).parts
-    for k in range(len(parts) - 1, -1, -1):
-        candidate = root.joinpath(*parts[:k], asset_dir, *parts[k:])
+        return None
+    parts = named.parts
+    first = 1 if named.is_absolute() else 0
+    for k in range(len(parts) - 1, first - 1, -1):
+        candidate = Path(*parts[:k], asset_dir, *parts[k:])
+        candidate = candidate if candidate.is_absolute() else root / candidate
         if candidate.is_file():
             return candidate.resolve()
-    plain = root / name
+    plain = named if named.is_absolute() else root / named
     return plain.resolve() if plain.is_file() else None
 
 
@@ -296,9 +301,10 @@ class _Resolver:
                     continue
                 finger_bodies.append(int(self.m.jnt_bodyid[j]))
                 hand_actuators.append(self.actuator_of(n, j, f"{where}.hand") or "")
-        self.problems += ctrl_problems(
-            self.m, [a for a in hand_actuators if a], h.hand.open, h.hand.closed, f"{where}.hand"
-        )
+        if len(hand_actuators) == len(h.hand.open) and all(hand_actuators):
+            self.problems += ctrl_problems(
+                self.m, hand_actuators, h.hand.open, h.hand.closed, f"{where}.hand"
+            )
         if h.finger_geoms is not None:
             finger_geoms = list(h.finger_geoms)
             for g in finger_geoms:
@@ -396,7 +402,8 @@ class _Resolver:
             signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
             local = centre + signs * half
         world = local @ d.geom_xmat[g].reshape(3, 3).T + d.geom_xpos[g]
-        lo, hi = world.min(axis=0), world.max(axis=0)
+        # mesh vertices are float32: keep the micrometre, not the float noise below it
+        lo, hi = np.round(world.min(axis=0), 6), np.round(world.max(axis=0), 6)
         outline = (
             (float(lo[0]), float(lo[1])),
             (float(hi[0]), float(lo[1])),
