@@ -50,7 +50,8 @@ def missing(model: mujoco.MjModel, kind: str, name: str, where: str) -> str | No
         return None
     valid = names(model, kind)
     shown = ", ".join(valid[:40]) + (", ..." if len(valid) > 40 else "")
-    return f"{where}: {kind} {name!r} is not in the MJCF; {kind}s: {shown or 'none'}"
+    plural = "bodies" if kind == "body" else f"{kind}s"
+    return f"{where}: {kind} {name!r} is not in the MJCF; {plural}: {shown or 'none'}"
 
 
 def check_binding(binding: SceneBinding, model: mujoco.MjModel, what: str) -> None:

@@ -1,0 +1,303 @@
+"""What ``baton scene check`` reports about a loaded scene: its hands (arm joints, tool frame,
+gripper actuators, fingers, reach by a seeded IK sample), surfaces (top face, height, frame),
+objects (shape, size, symmetry) and home configuration, as plain data for text or JSON."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from baton.scenes.loader import Scene
+from baton.scenes.resolve import SurfaceTop
+from baton.schemas.errors import IKFailure
+from baton.schemas.scene import HandSpec, SurfaceSpec
+
+REACH_CLEARANCE = 0.10
+"""Height (m) of the sampled tool positions above each surface's top face."""
+
+
+def _geom_type(model: mujoco.MjModel, g: int) -> str:
+    return str(mujoco.mjtGeom(int(model.geom_type[g])).name).removeprefix("mjGEOM_").lower()
+
+
+def _joint_type(model: mujoco.MjModel, j: int) -> str:
+    return str(mujoco.mjtJoint(int(model.jnt_type[j])).name).removeprefix("mjJNT_").lower()
+
+
+def _r(x: float, digits: int = 4) -> float:
+    return round(float(x), digits)
+
+
+def _name(model: mujoco.MjModel, obj: mujoco.mjtObj, i: int) -> str:
+    return mujoco.mj_id2name(model, obj, i) or f"#{i}"
+
+
+def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
+    """The whole report; ``samples`` tool poses per hand and surface for the reach (0: none)."""
+    data = scene.make_data()
+    return {
+        "scene": scene.name,
+        "directory": str(scene.directory),
+        "mjcf": scene.mjcf_path.name,
+        "added": list(scene.added),
+        "home": _home(scene),
+        "hands": {
+            ee: _hand(scene, data, ee, samples=samples, seed=seed)
+            for ee in sorted(scene.binding.hands)
+        },
+        "surfaces": {ee: _surface(scene, data, ee) for ee in sorted(scene.binding.surfaces)},
+        "objects": {o: _object(scene, o) for o in sorted(scene.binding.objects)},
+    }
+
+
+def _home(scene: Scene) -> dict[str, Any]:
+    user = scene.user_binding
+    if user is not None and user.home is not None:
+        source = "joint values"
+    elif user is not None and user.home_keyframe is None and scene.binding.home_keyframe != "home":
+        source = "qpos0 (the model has no 'home' keyframe)"
+    else:
+        source = f"keyframe {scene.binding.home_keyframe!r}"
+    return {
+        "source": source,
+        "keyframe": scene.binding.home_keyframe,
+        "joints": {j: _r(v) for j, v in scene.index.home().items()},
+    }
+
+
+def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int) -> dict[str, Any]:
+    m, h, b = scene.model, scene.index.hand(ee), scene.binding.hands[ee]
+    user = scene.user_binding.end_effectors.get(ee) if scene.user_binding else None
+    if isinstance(user, HandSpec) and user.tool is not None:
+        offset = user.tool.offset
+        tool = (
+            f"body {user.tool.body} + offset {list(offset.position)} "
+            f"quaternion_wxyz {list(offset.quaternion_wxyz)}"
+        )
+    else:
+        tool = f"site {b.site}"
+    joints = []
+    for name in h.arm_joints:
+        j = m.joint(name).id
+        joints.append(
+            {
+                "name": name,
+                "type": _joint_type(m, j),
+                "range": [_r(m.jnt_range[j, 0]), _r(m.jnt_range[j, 1])]
+                if m.jnt_limited[j]
+                else None,
+                "actuator": b.arm_actuators[h.arm_joints.index(name)],
+            }
+        )
+    gripper = []
+    for k, a in enumerate(h.actuators):
+        driven = (
+            _name(m, mujoco.mjtObj.mjOBJ_JOINT, int(m.actuator_trnid[a, 0]))
+            if int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_JOINT)
+            else None
+        )
+        gripper.append(
+            {
+                "actuator": b.hand.actuators[k],
+                "joint": driven,
+                "open": _r(h.ctrl_open[k]),
+                "closed": _r(h.ctrl_closed[k]),
+            }
+        )
+    fingers = [
+        {
+            "geom": _name(m, mujoco.mjtObj.mjOBJ_GEOM, g),
+            "body": scene.index.body_names[int(m.geom_bodyid[g])],
+        }
+        for g in sorted(h.finger_geoms)
+    ]
+    anchors = [data.xanchor[m.joint(j).id].copy() for j in h.arm_joints]
+    tip = data.site_xpos[h.site].copy()
+    chain = [*anchors, tip]
+    radius = sum(float(np.linalg.norm(q - p)) for p, q in zip(chain, chain[1:], strict=False))
+    return {
+        "arm_joints": joints,
+        "tool_frame": tool,
+        "tool_site": b.site,
+        "tool_at_home": [_r(x) for x in tip],
+        "gripper": gripper,
+        "fingers": fingers,
+        "reach": {
+            "base": [_r(x) for x in anchors[0]],
+            "radius": _r(radius, 3),
+            **_reach(scene, ee, samples=samples, seed=seed),
+        },
+    }
+
+
+def _reach(scene: Scene, hand: str, *, samples: int, seed: int) -> dict[str, Any]:
+    """The fraction of sampled tool poses above each surface the hand reaches by IK (tool z
+    pointing down, a random yaw; kinematics only, no collision check)."""
+    if samples <= 0 or not scene.tops:
+        return {"samples": 0, "reached": 0, "fraction": None, "per_surface": {}}
+    from baton.service.geometric.kinematics import IKSettings, IKSolver
+    from baton.transforms import Transform, rot_x, rot_z
+
+    ik = IKSolver(scene, IKSettings(seeds=4))
+    rng = np.random.default_rng(seed)
+    per_surface: dict[str, dict[str, int]] = {}
+    for surface, top in sorted(scene.tops.items()):
+        reached = 0
+        for point in _points_in(top, samples, rng):
+            R = rot_z(float(rng.uniform(-math.pi, math.pi)))[:3, :3] @ rot_x(math.pi)[:3, :3]
+            target = Transform.from_matrix(R, [point[0], point[1], top.height + REACH_CLEARANCE])
+            try:
+                ik.solve({hand: target}, rng)
+            except IKFailure:
+                continue
+            reached += 1
+        per_surface[surface] = {"samples": samples, "reached": reached}
+    total = sum(s["samples"] for s in per_surface.values())
+    hits = sum(s["reached"] for s in per_surface.values())
+    return {
+        "samples": total,
+        "reached": hits,
+        "fraction": _r(hits / total, 3),
+        "per_surface": per_surface,
+    }
+
+
+def _points_in(top: SurfaceTop, count: int, rng: np.random.Generator) -> list[np.ndarray]:
+    """``count`` points uniform in the outline (rejection from its bounds)."""
+    (x0, y0), (x1, y1) = top.bounds
+    polygon = np.array(top.outline)
+    out: list[np.ndarray] = []
+    for _ in range(1000 * count):
+        if len(out) == count:
+            break
+        p = rng.uniform([x0, y0], [x1, y1])
+        if _inside(polygon, p):
+            out.append(p)
+    return out
+
+
+def _inside(polygon: np.ndarray, p: np.ndarray) -> bool:
+    """Even-odd rule."""
+    inside = False
+    n = len(polygon)
+    for i in range(n):
+        (xa, ya), (xb, yb) = polygon[i], polygon[(i + 1) % n]
+        if (ya > p[1]) != (yb > p[1]) and p[0] < xa + (p[1] - ya) * (xb - xa) / (yb - ya):
+            inside = not inside
+    return inside
+
+
+def _surface(scene: Scene, data: mujoco.MjData, ee: str) -> dict[str, Any]:
+    m, s, b = scene.model, scene.index.surface(ee), scene.binding.surfaces[ee]
+    user = scene.user_binding.end_effectors.get(ee) if scene.user_binding else None
+    top = scene.tops.get(ee)
+    if isinstance(user, SurfaceSpec) and user.polygon is not None:
+        face = "polygon"
+    else:
+        face = f"{_geom_type(m, s.geom)} geom {b.geom}"
+    out: dict[str, Any] = {
+        "geom": b.geom,
+        "top_face": face,
+        "frame_site": b.frame_site,
+        "frame_origin": [_r(x) for x in data.site_xpos[s.frame_site]],
+    }
+    if top is not None:
+        (x0, y0), (x1, y1) = top.bounds
+        out |= {
+            "height": _r(top.height),
+            "extent": {"x": [_r(x0), _r(x1)], "y": [_r(y0), _r(y1)]},
+            "size": [_r(x1 - x0), _r(y1 - y0)],
+            "outline": [[_r(x), _r(y)] for x, y in top.outline],
+        }
+    return out
+
+
+def _object(scene: Scene, object_id: str) -> dict[str, Any]:
+    m, o = scene.model, scene.index.object(object_id)
+    geoms = []
+    for g in o.bound_geoms:
+        kind = _geom_type(m, g)
+        size = m.geom_size[g]
+        if kind == "box":
+            dims: dict[str, Any] = {"half_sizes": [_r(x) for x in size]}
+        elif kind in ("cylinder", "capsule"):
+            dims = {"radius": _r(size[0]), "half_length": _r(size[1])}
+        elif kind == "sphere":
+            dims = {"radius": _r(size[0])}
+        else:
+            dims = {"aabb_half_sizes": [_r(x) for x in m.geom_aabb[g, 3:]]}
+        geoms.append({"geom": _name(m, mujoco.mjtObj.mjOBJ_GEOM, g), "shape": kind, **dims})
+    return {
+        "body": scene.binding.objects[object_id].body,
+        "mass": _r(m.body_subtreemass[o.body]),
+        "geoms": geoms,
+        "symmetry": o.symmetry.kind,
+    }
+
+
+# ---------------------------------------------------------------- text
+def render(report: dict[str, Any]) -> str:
+    lines = [f"scene {report['scene']}: {report['directory']}/{report['mjcf']}"]
+    if report["added"]:
+        lines.append(f"  added to the model (not to the file): {', '.join(report['added'])}")
+    home = report["home"]
+    lines.append(
+        f"home: {home['source']}: " + ", ".join(f"{j} {v:g}" for j, v in home["joints"].items())
+    )
+    lines.append("hands:")
+    for ee, h in report["hands"].items():
+        lines.append(f"  {ee}: {len(h['arm_joints'])} arm joints")
+        for j in h["arm_joints"]:
+            rng = f"[{j['range'][0]:g}, {j['range'][1]:g}]" if j["range"] else "unlimited"
+            lines.append(f"    {j['name']:<20} {j['type']:<6} {rng:<22} actuator {j['actuator']}")
+        lines.append(
+            f"    tool frame: {h['tool_frame']} (site {h['tool_site']}), at home {h['tool_at_home']}"
+        )
+        for g in h["gripper"]:
+            lines.append(
+                f"    gripper: {g['actuator']} (joint {g['joint'] or '-'}) open {g['open']:g} "
+                f"closed {g['closed']:g}"
+            )
+        lines.append(
+            "    fingers: " + ", ".join(f"{f['geom']} ({f['body']})" for f in h["fingers"])
+        )
+        r = h["reach"]
+        if r["samples"]:
+            per = ", ".join(
+                f"{s} {v['reached']}/{v['samples']}" for s, v in r["per_surface"].items()
+            )
+            lines.append(
+                f"    reach: {r['reached']}/{r['samples']} sampled poses {REACH_CLEARANCE:g} m above "
+                f"the surfaces, tool z down ({100 * r['fraction']:.0f}%: {per}); radius "
+                f"{r['radius']:g} m from {r['base']}"
+            )
+        else:
+            lines.append(f"    reach: radius {r['radius']:g} m from {r['base']} (not sampled)")
+    lines.append("surfaces:")
+    for ee, s in report["surfaces"].items():
+        if "extent" in s:
+            e = s["extent"]
+            lines.append(
+                f"  {ee}: {s['top_face']}, top face x [{e['x'][0]:g}, {e['x'][1]:g}] "
+                f"y [{e['y'][0]:g}, {e['y'][1]:g}] ({s['size'][0]:g} x {s['size'][1]:g} m, "
+                f"{len(s['outline'])} vertices) at height {s['height']:g}; frame {s['frame_site']} "
+                f"at {s['frame_origin']}"
+            )
+        else:
+            lines.append(
+                f"  {ee}: geom {s['geom']}; frame {s['frame_site']} at {s['frame_origin']}"
+            )
+    lines.append("objects:")
+    for o, v in report["objects"].items():
+        shapes = "; ".join(
+            f"{g['geom']} {g['shape']} "
+            + " ".join(f"{k} {val}" for k, val in g.items() if k not in ("geom", "shape"))
+            for g in v["geoms"]
+        )
+        lines.append(
+            f"  {o}: body {v['body']} ({v['mass']:g} kg), {shapes}; symmetry {v['symmetry']}"
+        )
+    return "\n".join(lines)

@@ -1,0 +1,91 @@
+"""``baton scene list`` and ``baton scene check`` on the shipped scenes, the bring-your-own
+test scene and a bad binding (exit 2 with the loader's message)."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from baton.cli.main import main
+
+BYO = Path(__file__).parent / "data" / "byo"
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_list_names_the_shipped_scenes(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["scene", "list", "--json"]) == 0
+    listed = {s["scene"] for s in json.loads(capsys.readouterr().out)}
+    assert {"vito", "vito_objects"} <= listed
+
+
+def test_check_reports_hands_surfaces_objects_and_home(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["scene", "check", str(BYO), "--json", "--samples", "12", "--seed", "3"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    arm = report["hands"]["arm"]
+    assert [j["name"] for j in arm["arm_joints"]][:2] == ["shoulder_pan", "shoulder_lift"]
+    assert arm["tool_site"] == "baton/arm/tool" and arm["tool_frame"].startswith("body arm6_hand")
+    assert [g["joint"] for g in arm["gripper"]] == ["finger_left", "finger_right"]
+    assert {f["body"] for f in arm["fingers"]} == {"arm6_finger_left", "arm6_finger_right"}
+    reach = arm["reach"]
+    assert reach["samples"] == 12 and 0 < reach["reached"] < 12  # the far corners are out of reach
+    assert reach["fraction"] == pytest.approx(reach["reached"] / 12, abs=1e-3)
+    assert 0.8 < reach["radius"] < 0.9  # 0.08 + 0.32 + 0.28 + 0.05 + 0.04 + 0.09 m of links
+    table = report["surfaces"]["table"]
+    assert table["height"] == pytest.approx(0.4) and table["size"] == pytest.approx([0.6, 0.8])
+    assert table["top_face"] == "mesh geom table"
+    can = report["objects"]["can"]
+    assert can["symmetry"] == "cylinder" and can["geoms"][0]["radius"] == pytest.approx(0.03)
+    assert report["home"]["source"] == "joint values"
+    assert report["home"]["joints"]["elbow"] == pytest.approx(1.2)
+
+
+def test_the_reach_sample_is_seeded(capsys: pytest.CaptureFixture[str]) -> None:
+    runs = []
+    for _ in range(2):
+        assert main(["scene", "check", str(BYO), "--json", "--samples", "6", "--seed", "9"]) == 0
+        runs.append(json.loads(capsys.readouterr().out)["hands"]["arm"]["reach"])
+    assert runs[0] == runs[1]
+
+
+def test_check_prints_text_for_a_shipped_scene(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["scene", "check", "vito", "--samples", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "left_hand: 7 arm joints" in out and "right_hand: 7 arm joints" in out
+    assert "tool frame: site left_ee" in out
+    assert "table: box geom table_top, top face x [0.25, 0.95] y [-0.65, 0.65]" in out
+    assert "home: keyframe 'home'" in out
+    assert "(not sampled)" in out
+
+
+def test_a_bad_binding_exits_2_with_the_loaders_message(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    folder = tmp_path / "byo"
+    shutil.copytree(BYO, folder)
+    binding = folder / "binding.yaml"
+    binding.write_text(binding.read_text().replace("body: arm6_hand", "body: arm6_palm"))
+    assert main(["scene", "check", str(folder)]) == 2
+    err = capsys.readouterr().err
+    assert "baton scene: error: scene binding" in err
+    assert "end_effectors.arm.tool: body 'arm6_palm' is not in the MJCF; bodies: world" in err
+
+
+def test_check_runs_as_a_program() -> None:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    done = subprocess.run(
+        [sys.executable, "-m", "baton.cli", "scene", "check", str(BYO), "--samples", "2"],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env=env,
+        timeout=120,
+        check=False,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "arm: 6 arm joints" in done.stdout and "surfaces:" in done.stdout
