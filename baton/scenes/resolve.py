@@ -62,6 +62,8 @@ _TOP_FACE_GEOMS = {
     int(mujoco.mjtGeom.mjGEOM_MESH): "mesh",
     int(mujoco.mjtGeom.mjGEOM_CYLINDER): "cylinder",
 }
+TOP_FACE_GEOM_NAMES = tuple(sorted(_TOP_FACE_GEOMS.values()))
+"""The geom types a surface's top face can be read from (``contracts/scene-binding.md``)."""
 MARKER_HALF_THICKNESS = 0.0005
 """Half the thickness (m) of the invisible marker box of a polygon surface."""
 
@@ -356,7 +358,7 @@ class _Resolver:
                 kind = mujoco.mjtGeom(int(self.m.geom_type[g])).name.removeprefix("mjGEOM_")
                 self.problems.append(
                     f"{where}: surface geom {s.geom!r} is a {kind.lower()}; a surface geom must "
-                    f"be a {', '.join(sorted(_TOP_FACE_GEOMS.values()))} (or give a polygon "
+                    f"be a {', '.join(TOP_FACE_GEOM_NAMES)} (or give a polygon "
                     "and height)"
                 )
             elif s.polygon is None:
