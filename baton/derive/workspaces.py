@@ -67,12 +67,19 @@ def surface_grid(ctx: Context, surface: str) -> SurfaceGrid:
     if abs(T[2, 2] - 1.0) > 1e-6:
         raise SceneError(f"surface {surface!r}: workspaces need a horizontal surface (z up)")
     gid = model.geom(binding.geom).id
-    if int(model.geom_type[gid]) != 6:  # mjGEOM_BOX
+    if int(model.geom_type[gid]) == 6:  # mjGEOM_BOX
+        centre = np.linalg.inv(T) @ np.append(data.geom_xpos[gid], 1.0)
+        half = model.geom_size[gid][:2]
+    elif surface in scene.tops:  # a mesh or polygon: the top face the loader read
+        top = scene.tops[surface]
+        corners = np.array([[x, y, top.height, 1.0] for x, y in top.outline])
+        local = (np.linalg.inv(T) @ corners.T).T[:, :2]
+        lo, hi = local.min(axis=0), local.max(axis=0)
+        centre, half = (lo + hi) / 2, (hi - lo) / 2
+    else:
         raise SceneError(
-            f"surface {surface!r}: geom {binding.geom!r} must be a box to be segmented"
+            f"surface {surface!r}: geom {binding.geom!r} has no top face to be segmented"
         )
-    centre = np.linalg.inv(T) @ np.append(data.geom_xpos[gid], 1.0)
-    half = model.geom_size[gid][:2]
     n = np.maximum(1, np.floor(2 * half / ctx.workspace.cell).astype(int))
     origin = centre[:2] - n * ctx.workspace.cell / 2
     return SurfaceGrid(

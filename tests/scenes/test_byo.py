@@ -59,7 +59,9 @@ def test_a_body_plus_offset_tool_frame_becomes_a_site(scene: Scene) -> None:
     assert m.site_bodyid[site] == body
     expected = d.xpos[body] + d.xmat[body].reshape(3, 3) @ np.array([0.0, 0.0, 0.09])
     np.testing.assert_allclose(d.site_xpos[site], expected, atol=1e-12)
-    np.testing.assert_allclose(d.site_xmat[site], d.xmat[body], atol=1e-12)
+    R_body, R_site = d.xmat[body].reshape(3, 3), d.site_xmat[site].reshape(3, 3)
+    np.testing.assert_allclose(R_site[:, 0], R_body[:, 1], atol=1e-8)  # x: the closing axis
+    np.testing.assert_allclose(R_site[:, 2], R_body[:, 2], atol=1e-8)  # z: the approach
 
 
 def test_unnamed_actuators_are_found_from_their_joints(scene: Scene) -> None:

@@ -3,20 +3,20 @@
 Every colliding geom of the model (``contype | conaffinity`` non-zero) becomes a
 ``GeomShape``: its primitive and sizes, read from ``mj_model.geom_type/geom_size``, so
 FCL checks exactly what MuJoCo simulates. A plane (the floor) becomes a large thin box
-under it. ``mujoco_never_collides`` reproduces MuJoCo's own pair filter (same body,
+under it; a mesh becomes the convex hull of its vertices (what MuJoCo collides too). ``mujoco_never_collides`` reproduces MuJoCo's own pair filter (same body,
 contype/conaffinity, welded parent-child, explicit ``<exclude>``) so FCL skips the same pairs.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 import fcl
 import mujoco
 import numpy as np
 
-ShapeKind = Literal["box", "capsule", "cylinder", "sphere", "plane"]
+ShapeKind = Literal["box", "capsule", "cylinder", "sphere", "plane", "mesh"]
 
 _KINDS: dict[int, ShapeKind] = {
     int(mujoco.mjtGeom.mjGEOM_BOX): "box",
@@ -24,6 +24,7 @@ _KINDS: dict[int, ShapeKind] = {
     int(mujoco.mjtGeom.mjGEOM_CYLINDER): "cylinder",
     int(mujoco.mjtGeom.mjGEOM_SPHERE): "sphere",
     int(mujoco.mjtGeom.mjGEOM_PLANE): "plane",
+    int(mujoco.mjtGeom.mjGEOM_MESH): "mesh",
 }
 
 PLANE_HALF_EXTENT = 50.0
@@ -40,6 +41,21 @@ class GeomShape:
     kind: ShapeKind
     size: tuple[float, float, float]
     """MuJoCo ``geom_size``: box half-sizes; capsule/cylinder (radius, half-length); sphere radius."""
+    hull: np.ndarray | None = field(default=None, repr=False, compare=False)
+    """A mesh's convex hull vertices in the geom frame (n, 3), else None."""
+
+    def _hull(self, inflation: float) -> np.ndarray:
+        """The hull scaled about its centroid so that every face moves out by >= inflation
+        (each face plane at distance d from the centroid moves to d * (1 + inflation / d_min))."""
+        assert self.hull is not None
+        if inflation <= 0.0:
+            return self.hull
+        from scipy.spatial import ConvexHull
+
+        centre = self.hull.mean(axis=0)
+        planes = ConvexHull(self.hull).equations  # unit normal n, offset b: n.x + b <= 0 inside
+        d_min = max(float(np.min(-(planes[:, :3] @ centre + planes[:, 3]))), 1e-6)
+        return centre + (self.hull - centre) * (1.0 + inflation / d_min)
 
     def fcl_geometry(self, inflation: float = 0.0) -> fcl.CollisionGeometry:
         """The FCL primitive, every surface pushed out by ``inflation`` metres."""
@@ -52,6 +68,8 @@ class GeomShape:
             return fcl.Cylinder(s[0] + e, 2 * (s[1] + e))
         if self.kind == "sphere":
             return fcl.Sphere(s[0] + e)
+        if self.kind == "mesh":
+            return _convex(self._hull(e))
         half = PLANE_HALF_EXTENT
         return fcl.Box(2 * half, 2 * half, 2 * (PLANE_HALF_THICKNESS + e))
 
@@ -76,6 +94,8 @@ class GeomShape:
             return np.zeros(3), s[1] + e, s[0] + e, True
         if self.kind == "sphere":
             return np.zeros(3), 0.0, s[0] + e, False
+        if self.kind == "mesh":  # a box about the geom origin holding the hull
+            return np.abs(self._hull(e)).max(axis=0), 0.0, 0.0, False
         half = PLANE_HALF_EXTENT
         return np.array([half, half, PLANE_HALF_THICKNESS + e]), 0.0, 0.0, False
 
@@ -101,9 +121,38 @@ def colliding_geoms(model: mujoco.MjModel) -> list[GeomShape]:
                 int(model.geom_bodyid[g]),
                 kind,
                 (float(size[0]), float(size[1]), float(size[2])),
+                hull=_mesh_hull(model, g) if kind == "mesh" else None,
             )
         )
     return shapes
+
+
+def _mesh_hull(model: mujoco.MjModel, g: int) -> np.ndarray:
+    """The vertices of a mesh geom's convex hull, in the geom frame."""
+    from scipy.spatial import ConvexHull
+
+    mesh = int(model.geom_dataid[g])
+    start, count = int(model.mesh_vertadr[mesh]), int(model.mesh_vertnum[mesh])
+    vertices = np.asarray(model.mesh_vert[start : start + count], dtype=np.float64)
+    return np.ascontiguousarray(vertices[ConvexHull(vertices).vertices])
+
+
+def _convex(vertices: np.ndarray) -> fcl.Convex:
+    """An FCL convex polytope of points (their hull, faces outward)."""
+    from scipy.spatial import ConvexHull
+
+    hull = ConvexHull(vertices)
+    points = np.ascontiguousarray(vertices[hull.vertices])
+    renumber = {int(v): k for k, v in enumerate(hull.vertices)}
+    centre = points.mean(axis=0)
+    faces = []
+    for tri in hull.simplices:
+        a, b, c = (renumber[int(v)] for v in tri)
+        normal = np.cross(points[b] - points[a], points[c] - points[a])
+        if np.dot(normal, points[a] - centre) < 0:
+            b, c = c, b
+        faces += [3, a, b, c]
+    return fcl.Convex(points, len(hull.simplices), np.array(faces, dtype=np.int32))
 
 
 def mujoco_never_collides(model: mujoco.MjModel, g1: int, g2: int) -> bool:

@@ -12,7 +12,9 @@ end_effectors:
     kind: hand
     tool:
       body: arm6_hand
-      offset: {position: [0.0, 0.0, 0.09]}
+      # Baton's tool frame: z along the approach (out of the palm), x along the closing axis
+      # (this gripper closes along the hand body's y: a quarter turn about z)
+      offset: {position: [0.0, 0.0, 0.09], quaternion_wxyz: [0.70710678, 0.0, 0.0, 0.70710678]}
     arm_joints: [shoulder_pan, shoulder_lift, elbow, wrist_roll, wrist_pitch, wrist_twist]
     hand:
       joints: [finger_left, finger_right]

@@ -28,7 +28,7 @@
           <geom fromto="0 0 0 0 0 0.32" size="0.04"/>
           <body name="arm6_link3" pos="0 0 0.32">
             <joint name="elbow" axis="0 1 0" range="-2.6 2.6"/>
-            <geom fromto="0 0 0 0 0 0.28" size="0.035"/>
+            <geom fromto="0 0 0 0 0 0.24" size="0.035"/>
             <body name="arm6_link4" pos="0 0 0.28">
               <joint name="wrist_roll" axis="0 0 1" range="-3.1 3.1"/>
               <geom fromto="0 0 0 0 0 0.05" size="0.03"/>
@@ -37,7 +37,8 @@
                 <geom fromto="0 0 0 0 0 0.04" size="0.03"/>
                 <body name="arm6_hand" pos="0 0 0.04">
                   <joint name="wrist_twist" axis="0 0 1" range="-3.1 3.1"/>
-                  <geom type="mesh" mesh="palm" rgba="0.3 0.3 0.35 1"/>
+                  <geom type="mesh" mesh="palm" rgba="0.3 0.3 0.35 1" contype="0" conaffinity="0" group="2"/>
+                  <geom type="box" size="0.04 0.06 0.02" pos="0 0 0.02" group="3"/>
                   <body name="arm6_finger_left" pos="0 0.05 0.07">
                     <joint name="finger_left" class="finger" axis="0 -1 0"/>
                     <geom class="finger"/>
