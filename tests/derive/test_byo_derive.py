@@ -32,6 +32,7 @@ def test_derive_runs_on_a_mesh_table_scene(tmp_path: Path) -> None:
     assert {e.id for e in db.end_effectors} == {"arm", "table"}
     assert db.workspaces, "no workspace derived on the mesh table"
     for ws in db.workspaces:  # inside the mesh's top face, x [0.3, 0.9], y [-0.4, 0.4]
+        assert ws.polygon is not None and ws.z is not None
         assert all(
             0.3 - 1e-6 <= x <= 0.9 + 1e-6 and -0.4 - 1e-6 <= y <= 0.4 + 1e-6 for x, y in ws.polygon
         )
