@@ -107,6 +107,7 @@ def parse_mjcf(path: Path) -> mujoco.MjSpec:
     """The spec of an MJCF file and the files it ``<include>``s, with every asset file that
     MuJoCo would look for relative to the main file resolved relative to the file that names it
     (an included robot's ``meshdir`` applies to its own folder)."""
+    path = path.resolve()  # MuJoCo prefixes included files' assets with the path as given
     try:
         spec = mujoco.MjSpec.from_file(str(path))
     except (ValueError, FileNotFoundError) as exc:

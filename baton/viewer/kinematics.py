@@ -127,10 +127,14 @@ class SceneModel:
         object_bodies: Mapping[str, str] | None = None,
         end_effector_frames: Mapping[str, FrameRef] | None = None,
     ) -> SceneModel:
+        from baton.scenes.resolve import parse_mjcf  # included files' assets resolved as a scene's
+
         try:
-            model = mujoco.MjModel.from_xml_path(str(path))
+            model = parse_mjcf(path).compile()
         except (ValueError, FileNotFoundError) as exc:
             raise SceneError(f"cannot load MJCF scene {str(path)!r}: {exc}") from exc
+        except SceneError as exc:
+            raise SceneError(f"cannot load MJCF scene {str(path)!r}: {exc.message}") from exc
         return cls(
             model,
             name=path.parent.name if path.name == "scene.xml" else path.stem,

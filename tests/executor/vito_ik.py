@@ -31,7 +31,7 @@ def _mat(q_wxyz):
 class VitoIK:
     def __init__(self) -> None:
         self.scene = load_scene("vito")
-        self.model = mujoco.MjModel.from_xml_path(str(self.scene.mjcf_path))
+        self.model = self.scene.fresh_model()  # its own: the wrist ranges are narrowed below
         for side in ("left", "right"):  # beyond ~1.55 rad the wrist's links 5 and 7 touch
             j6 = self.model.joint(f"{side}_j6").id
             self.model.jnt_range[j6] = (-1.45, 1.45)

@@ -322,3 +322,15 @@ def test_named_hand_actuators_and_finger_geoms_still_work(tmp_path: Path) -> Non
         scene.model.body("arm6_finger_left").id,
         scene.model.body("arm6_finger_right").id,
     }
+
+
+def test_the_bare_mjcf_compiles_from_a_relative_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    """MuJoCo alone cannot: it looks for the robot's mesh under the scene's folder with the
+    robot's meshdir, and for the scene's table under the robot's meshdir."""
+    from baton.scenes.resolve import parse_mjcf
+
+    monkeypatch.chdir(BYO.parent)
+    with pytest.raises(ValueError, match="Error opening file"):
+        mujoco.MjModel.from_xml_path("byo/scene.xml")
+    model = parse_mjcf(Path("byo/scene.xml")).compile()
+    assert model.nmesh == 2
