@@ -452,8 +452,26 @@ class _Resolver:
                 ctrl[a] = np.clip(ctrl[a], *m.actuator_ctrlrange[a])
         return ctrl
 
+    def shared_joints(self) -> None:
+        """A joint belongs to one hand, as an arm joint or a finger joint, never to two."""
+        owner: dict[str, str] = {}
+        for ee, h in self.user.hands.items():
+            for joint in [*h.arm_joints, *(h.hand.joints or [])]:
+                other = owner.setdefault(joint, ee)
+                if other != ee:
+                    self.problems.append(
+                        f"end_effectors.{ee}: joint {joint!r} is also a joint of hand {other!r}; "
+                        "each joint belongs to one hand"
+                    )
+            fingers = set(h.hand.joints or []) & set(h.arm_joints)
+            if fingers:
+                self.problems.append(
+                    f"end_effectors.{ee}: {', '.join(sorted(fingers))} both arm and finger joint"
+                )
+
     def resolve(self) -> SceneBinding | None:
         self.reserved_names()
+        self.shared_joints()
         home = self.home()
         ees: dict[str, EndEffectorBinding] = {}
         for ee, spec in self.user.end_effectors.items():

@@ -334,3 +334,28 @@ def test_the_bare_mjcf_compiles_from_a_relative_path(monkeypatch: pytest.MonkeyP
         mujoco.MjModel.from_xml_path("byo/scene.xml")
     model = parse_mjcf(Path("byo/scene.xml")).compile()
     assert model.nmesh == 2
+
+
+def test_a_joint_in_two_hands(tmp_path: Path) -> None:
+    folder = _copy(
+        tmp_path, {"joints: [finger_left, finger_right]": "joints: [finger_left, wrist_twist]"}
+    )
+    assert "end_effectors.arm: wrist_twist both arm and finger joint" in _error(folder)
+
+
+def test_a_joint_shared_by_two_hands(tmp_path: Path) -> None:
+    from baton.scenes.loader import scenes_dir
+
+    folder = tmp_path / "vito"
+    shutil.copytree(scenes_dir() / "vito", folder)
+    binding = folder / "binding.yaml"
+    text = binding.read_text()
+    binding.write_text(
+        text.replace(
+            "right_j6, right_j7]\n    arm_actuators", "right_j6, left_j7]\n    arm_actuators"
+        )
+    )
+    message = _error(folder)
+    assert (
+        "end_effectors.right_hand: joint 'left_j7' is also a joint of hand 'left_hand'" in message
+    )
