@@ -27,20 +27,25 @@ import zenoh
 
 from baton.cli.progress import progress
 from baton.cli.render import render_reply
-from baton.demo.experiments import Experiment, default_database, paper_experiments, random_pair
+from baton.demo.experiments import Experiment, random_pair
+from baton.demo.resting import RestingPlaces
 from baton.demo.runner import ExperimentClient, ExperimentResult
+from baton.demo.scene_demo import SceneDemo, load_scene_demo
 from baton.demo.summary import summarize, summary_lines
 from baton.executor.node import ExecutorNode
 from baton.executor.scene import load_simulation
 from baton.executor.settings import ExecutorSettings
+from baton.scenes.loader import load_scene
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose
 from baton.schemas.database import Database
-from baton.schemas.errors import BatonError
+from baton.schemas.errors import BatonError, DemoError
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.database import load_database
 from baton.service.node import NodeSettings, PlannerNode
 from baton.service.node.reload import PlannerFactory
 from baton.service.planner import Planner
+from baton.settings import DEFAULT_SCENE
 from baton.zenoh_config import loopback_config
 
 PREFIX = "baton"
@@ -119,14 +124,48 @@ def demo_cell(
             zenoh.open(loopback_config(connect=[_endpoint(p_port), _endpoint(e_port)]))
         )
         recording = stack.enter_context(_viewer(cs, args, db))
+        symmetries = {
+            o.id: Symmetry.of_shape(None if o.shape is None else o.shape.type) for o in db.objects
+        }
         client = stack.enter_context(
-            ExperimentClient(cs, prefix=PREFIX, plan_timeout_s=args.plan_timeout)
+            ExperimentClient(
+                cs, prefix=PREFIX, plan_timeout_s=args.plan_timeout, symmetries=symmetries
+            )
         )
         client.wait_ready(30.0)
         yield client, recording
 
 
-def _experiments(args: argparse.Namespace, db: Database) -> list[Experiment]:
+def _scene_demo(args: argparse.Namespace) -> SceneDemo | None:
+    """The scene's demo file; None when the scene has none and the run does not need it
+    (``--db`` with ``--trials`` or with ``--start-pose``/``--target-pose``)."""
+    custom = args.trials or args.start_pose is not None or args.target_pose is not None
+    try:
+        return load_scene_demo(args.scene)
+    except DemoError:
+        if args.db and custom:
+            return None
+        raise
+
+
+def _object(args: argparse.Namespace, demo: SceneDemo | None, db: Database) -> str:
+    """The object of custom poses and random pairs: ``--object``, else the scene demo's
+    first experiment's, else the database's only object."""
+    if getattr(args, "object", None):
+        return str(args.object)
+    objects = [o.id for o in db.objects]
+    if demo is not None and demo.experiments and demo.experiments[0].object in objects:
+        return demo.experiments[0].object
+    if len(db.objects) == 1:
+        return db.objects[0].id
+    raise DemoError(
+        f"database {db.name!r} has several objects ({', '.join(objects)}); choose one with --object"
+    )
+
+
+def _experiments(
+    args: argparse.Namespace, demo: SceneDemo | None, db: Database
+) -> list[Experiment]:
     if args.start_pose is not None or args.target_pose is not None:
         if args.start_pose is None or args.target_pose is None:
             raise SystemExit("baton demo: give both --start-pose and --target-pose")
@@ -134,12 +173,14 @@ def _experiments(args: argparse.Namespace, db: Database) -> list[Experiment]:
             Experiment(
                 "custom",
                 "the chosen start and target",
-                "cylinder",
+                _object(args, demo, db),
                 Pose.model_validate(args.start_pose),
                 Pose.model_validate(args.target_pose),
             )
         ]
-    return paper_experiments()
+    assert demo is not None  # _scene_demo returns None only for custom poses or trials
+    demo.check_objects(db)
+    return list(demo.experiments)
 
 
 def _fmt_pose(p: Pose) -> str:
@@ -222,11 +263,10 @@ def _skipped(exp: Experiment, reason: str) -> ExperimentResult:
 
 
 def _run_trials(
-    args: argparse.Namespace, db: Database, client: ExperimentClient
+    args: argparse.Namespace, places: RestingPlaces, db: Database, client: ExperimentClient
 ) -> list[ExperimentResult]:
     """``--trials N``: draw random pairs until N have a semantic path, run those N."""
     rng = np.random.default_rng(args.seed)
-    workspaces = [w for w in db.workspaces if w.polygon]
     check = SemanticCheck(db)
     results: list[ExperimentResult] = []
     counted = drawn = 0
@@ -237,7 +277,7 @@ def _run_trials(
                     f"only {counted} of {drawn} random pairs have a semantic path on database "
                     f"{db.name!r}; asked for {args.trials}"
                 )
-            exp = random_pair(rng, workspaces, index=drawn)
+            exp = random_pair(rng, places, index=drawn)
             drawn += 1
             reason = check.no_path(exp)
             if reason is not None:
@@ -255,16 +295,31 @@ def _run_trials(
 
 
 def run_demo(args: argparse.Namespace, *, planner_factory: PlannerFactory | None = None) -> int:
-    """Run the demo; ``planner_factory`` replaces the planner node's (tests inject doubles)."""
-    db_path = Path(args.db) if args.db else default_database()
+    """Run the demo; ``planner_factory`` replaces the planner node's (tests inject doubles).
+
+    ``--scene`` (default ``DEFAULT_SCENE``) names the scene; without ``--db`` the database
+    is the one its ``demo.yaml`` names, and without custom poses or ``--trials`` its
+    experiments are run."""
+    if getattr(args, "scene", None) is None:
+        args.scene = DEFAULT_SCENE
+    demo = _scene_demo(args)
+    db_path = Path(args.db) if args.db else demo.database if demo is not None else None
+    if db_path is None:  # _scene_demo raised already; kept for the type checker
+        raise DemoError(f"scene {args.scene!r} has no demo file; give --db")
     db = load_database(db_path).db
+    places: RestingPlaces | None = None
+    experiments: list[Experiment] = []
+    if args.trials:
+        places = RestingPlaces(db, load_scene(args.scene), _object(args, demo, db))
+    else:
+        experiments = _experiments(args, demo, db)
     results: list[ExperimentResult] = []
     started = time.perf_counter()
     with demo_cell(args, db_path, db, planner_factory=planner_factory) as (client, recording):
-        if args.trials:
-            results = _run_trials(args, db, client)
+        if places is not None:
+            results = _run_trials(args, places, db, client)
         else:
-            for exp in _experiments(args, db):
+            for exp in experiments:
                 result = client.run(exp)
                 results.append(result)
                 if not args.json:

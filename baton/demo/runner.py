@@ -23,7 +23,7 @@ import zenoh
 from pydantic import ValidationError
 
 from baton.client import PlannerClient
-from baton.demo.experiments import Experiment
+from baton.demo.experiment import Experiment
 from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.common import Pose
 from baton.schemas.errors import BatonError
@@ -137,6 +137,7 @@ class ExperimentClient:
         plan_timeout_s: float = 120.0,
         execution_timeout_s: float = 900.0,
         symmetry: Symmetry | None = None,
+        symmetries: dict[str, Symmetry] | None = None,
     ) -> None:
         self.session = session
         self.keys = Keys(prefix)
@@ -144,6 +145,9 @@ class ExperimentClient:
         self.plan_timeout_s = plan_timeout_s
         self.execution_timeout_s = execution_timeout_s
         self.symmetry = symmetry if symmetry is not None else Symmetry("cylinder")
+        """The symmetry of an object missing from ``symmetries`` (the final error is taken
+        modulo the object's symmetry)."""
+        self.symmetries = dict(symmetries or {})
         self._events: queue.SimpleQueue[ExecutionEvent] = queue.SimpleQueue()
         self._subscriber = session.declare_subscriber(self.keys.execution_events, self._on_event)
 
@@ -249,7 +253,8 @@ class ExperimentClient:
             result.execution_wall_s = event.wall_time - accepted.wall_time
         if event.object_pose is not None:
             result.final_pose = event.object_pose
-            err = pose_error(event.object_pose, spec.target_pose, self.symmetry)
+            symmetry = self.symmetries.get(spec.object, self.symmetry)
+            err = pose_error(event.object_pose, spec.target_pose, symmetry)
             result.position_error_m = err.position_m
             result.orientation_error_rad = err.orientation_rad
             result.success = event.kind == "plan_done" and err.within(

@@ -88,6 +88,11 @@ class SceneMismatch(SceneError, wire_code="scene_mismatch"):
     database (or of a request) that the scene binding does not bind."""
 
 
+class DemoError(SceneError):
+    """A scene's demo file (``demo.yaml``) that is missing, malformed, or does not fit its
+    scene or database."""
+
+
 class InvalidRequest(BatonError, wire_code="invalid_request"):
     """A request that is malformed or inconsistent (the message says which field)."""
 

@@ -32,6 +32,8 @@ import numpy as np
 
 from baton.cli.progress import progress
 from baton.demo.experiments import default_database, paper_experiments, random_pair
+from baton.demo.resting import RestingPlaces
+from baton.scenes.loader import load_scene
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.factory import build_planner
@@ -140,8 +142,8 @@ def main(argv: list[str] | None = None) -> int:
     planner = build_planner(default_database(), "vito")
     print(f"planner with the vito scene loaded in {time.perf_counter() - t0:.2f} s")
     rng = np.random.default_rng(2026)
-    workspaces = [w for w in planner.database.workspaces if w.polygon is not None]
-    pairs = [random_pair(rng, workspaces, index=i) for i in range(n_pairs)]
+    places = RestingPlaces(planner.database, load_scene("vito"), "cylinder")
+    pairs = [random_pair(rng, places, index=i) for i in range(n_pairs)]
     rows: dict[str, dict[str, float]] = {}
     with progress("bench_cartesian plans", 4 * runs + 2 * n_pairs) as bar:
 

@@ -1,7 +1,9 @@
 """Benchmark: ``baton demo --trials N`` (random start/target pairs, planned and executed in
 MuJoCo), end to end.
 
-Run: ``python -m tests.benchmarks.bench_demo [--trials 50] [--seed 0] [--check]``. Runs the
+Run: ``python -m tests.benchmarks.bench_demo [--scene vito] [--trials 50] [--seed 0] [--check]``
+(``--scene S``: the scene's own database, from its ``demo.yaml``; random pairs rest on its
+surfaces as the database's placements say). Runs the
 demo as a user does (a subprocess, ``--json --no-record``; its progress goes to stderr) and
 prints, over ALL drawn pairs (a pair is skipped only when no semantic path exists between its
 states, decided by the semantic planner alone):
@@ -41,7 +43,10 @@ def _pct(rate: float | None) -> str:
 
 def report(doc: dict[str, Any], trials: int, seed: int, wall: float) -> list[Floor]:
     s = doc["summary"]
-    print(f"baton demo --trials {trials} --seed {seed}: {wall:.1f} s wall in total")
+    print(
+        f"baton demo --scene {doc['scene']} --trials {trials} --seed {seed} (database "
+        f"{doc['database']}): {wall:.1f} s wall in total"
+    )
     print(
         f"pairs: {s['pairs_drawn']} drawn, {s['skipped_no_semantic_path']} skipped (no semantic "
         f"path), {s['counted']} counted"
@@ -94,6 +99,7 @@ def report(doc: dict[str, Any], trials: int, seed: int, wall: float) -> list[Flo
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scene", default=None, help="scene (default: baton demo's, vito)")
     parser.add_argument("--trials", type=int, default=50)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--check", action="store_true", help=f"{CHECK_TRIALS} trials, floors")
@@ -101,6 +107,8 @@ def main(argv: list[str] | None = None) -> int:
     trials = CHECK_TRIALS if args.check else args.trials
     cmd = [sys.executable, "-m", "baton.cli", "demo", "--json", "--no-record"]
     cmd += ["--trials", str(trials), "--seed", str(args.seed)]
+    if args.scene is not None:
+        cmd += ["--scene", args.scene]
     started = time.perf_counter()
     done = subprocess.run(cmd, stdout=subprocess.PIPE, text=True, check=False)
     wall = time.perf_counter() - started

@@ -1,5 +1,5 @@
-"""``baton demo``: the paper's experiments, end to end, in one process (planner, executor
-and viewer on an embedded peer-to-peer Zenoh)."""
+"""``baton demo``: a scene's experiments (the paper's on Vito by default), end to end, in one
+process (planner, executor and viewer on an embedded peer-to-peer Zenoh)."""
 
 from __future__ import annotations
 
@@ -13,20 +13,36 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
     p = sub.add_parser(
         "demo",
-        help="run the paper's experiments: plan, execute in MuJoCo, measure (one process)",
+        help="run a scene's experiments: plan, execute in MuJoCo, measure (one process)",
         description=(
-            "Starts a planner on the Vito cylinder database and scene, a MuJoCo executor and a "
-            "Rerun recorder on an embedded peer-to-peer Zenoh, then runs experiment 1 (upright "
-            "cylinder right -> left, aerial handoff) and experiment 2 (lying cylinder, the "
-            "table as temporary support) through Zenoh, as a client would. Exits non-zero if "
-            "an experiment fails."
+            "Starts a planner on a scene and its database, a MuJoCo executor and a Rerun "
+            "recorder on an embedded peer-to-peer Zenoh, then runs the scene's experiments "
+            "(its demo.yaml) through Zenoh, as a client would. Without --scene: the paper's "
+            f"experiments on {DEFAULT_SCENE} (experiment 1: upright cylinder right -> left, "
+            "aerial handoff; experiment 2: lying cylinder, the table as temporary support). "
+            "Exits non-zero if an experiment fails."
         ),
     )
-    p.add_argument("--db", default=None, help="database (default: databases/vito_cylinder.yaml)")
+    p.add_argument(
+        "--db",
+        default=None,
+        help="database (default: the one the scene's demo.yaml names; vito_cylinder for vito)",
+    )
     p.add_argument(
         "--scene",
-        default=DEFAULT_SCENE,
-        help=f"scene the planner plans for and the executor simulates (default {DEFAULT_SCENE})",
+        default=None,
+        help=(
+            "scene the planner plans for and the executor simulates, a shipped name or a "
+            f"folder (default {DEFAULT_SCENE})"
+        ),
+    )
+    p.add_argument(
+        "--object",
+        default=None,
+        help=(
+            "object of --start-pose/--target-pose and --trials (default: the scene demo's, "
+            "else the database's only object)"
+        ),
     )
     p.add_argument("--json", action="store_true", help="print the summary as one JSON document")
     p.add_argument("--start-pose", type=_pose, default=None, metavar="X,Y,Z[,QW,QX,QY,QZ]")

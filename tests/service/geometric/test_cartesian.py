@@ -75,15 +75,16 @@ def test_same_seed_same_plan(planner):
 @pytest.mark.slow
 def test_random_pairs(planner, scene):
     from baton.demo.experiments import random_pair
+    from baton.demo.resting import RestingPlaces
 
-    workspaces = [w for w in planner.database.workspaces if w.polygon is not None]
+    places = RestingPlaces(planner.database, scene, "cylinder")
     rng = np.random.default_rng(11)
     ok = 0
     failures = []
     for i in range(20):
         # feasible pairs: both upright or both lying (the database has no grasp sequence
         # that turns an upright cylinder onto its side), in two different workspaces
-        pair = random_pair(rng, workspaces, index=i)
+        pair = random_pair(rng, places, index=i)
         reply = planner.plan(_request(pair.start_pose, pair.target_pose, seed=i))
         if reply.ok:
             _assert_sound(scene, reply, pair.target_pose)

@@ -1,0 +1,71 @@
+"""``baton demo --scene S``: a scene's own experiments and database; clear errors before
+anything starts when a scene has no demo file."""
+
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from baton.cli.main import main
+from baton.scenes.loader import scenes_dir
+from tests.zenoh_util import ROOT, baton_argv
+
+
+def _scene_without_demo(tmp_path: Path) -> Path:
+    folder = tmp_path / "bare"
+    shutil.copytree(scenes_dir() / "vito", folder)
+    (folder / "demo.yaml").unlink()
+    return folder
+
+
+def test_a_scene_without_a_demo_file_is_a_clear_error(tmp_path: Path, capsys) -> None:
+    folder = _scene_without_demo(tmp_path)
+    assert main(["demo", "--scene", str(folder), "--no-record"]) == 2
+    err = capsys.readouterr().err
+    assert "scene 'vito' has no demo.yaml" in err
+    assert "vito_pair" in err  # the scenes that have one
+    # --db alone does not help: there are still no experiments to run
+    assert main(["demo", "--scene", str(folder), "--db", "vito_cylinder", "--no-record"]) == 2
+    assert "has no demo.yaml" in capsys.readouterr().err
+
+
+def test_several_objects_need_object(capsys) -> None:
+    code = main(
+        ["demo", "--db", "vito_objects", "--scene", "vito_objects", "--trials", "1", "--no-record"]
+    )
+    assert code == 2
+    assert "several objects (box, cylinder, sphere); choose one with --object" in (
+        capsys.readouterr().err
+    )
+
+
+@pytest.mark.slow
+def test_vito_pair_demo_hands_the_cylinder_across_four_arms(tmp_path: Path) -> None:
+    """``baton demo --scene vito_pair``: one plan with >= 2 handoffs, executed in MuJoCo
+    within 1 cm / 5 deg, recorded by the viewer."""
+    record = tmp_path / "pair.rrd"
+    done = subprocess.run(
+        baton_argv("demo", "--scene", "vito_pair", "--json", "--record", str(record)),
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
+    )
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    doc = json.loads(done.stdout)
+    assert doc["database"] == "vito_pair" and doc["scene"] == "vito_pair"
+    (e,) = doc["experiments"]
+    assert e["success"], e
+    assert e["position_error_m"] <= 0.01
+    assert e["orientation_error_rad"] <= math.radians(5)
+    kinds = [a["kind"] for a in e["semantic_plan"]]
+    assert kinds.count("handoff") >= 2, kinds
+    hands = {ee for s in e["steps"] for ee in s["end_effectors"]}
+    assert hands == {"a_right_hand", "a_left_hand", "b_right_hand", "b_left_hand"}
+    assert record.is_file() and record.stat().st_size > 10_000

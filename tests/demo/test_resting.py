@@ -1,0 +1,52 @@
+"""Random start/target pairs on any scene: resting poses from the database's placements and
+the scene's surface frames, never from one robot's numbers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from baton.databases import shipped_database
+from baton.demo.experiments import random_pair
+from baton.demo.resting import RestingPlaces
+from baton.scenes.loader import load_scene
+from baton.schemas.errors import DemoError
+from baton.service.database import load_database
+from baton.service.semantic.localize import localize
+from baton.transforms import from_pose
+
+
+def _places(scene: str, db: str, obj: str = "cylinder") -> RestingPlaces:
+    return RestingPlaces(load_database(shipped_database(db)).db, load_scene(scene), obj)
+
+
+@pytest.mark.parametrize(("scene", "db"), [("vito", "vito_cylinder"), ("vito_pair", "vito_pair")])
+def test_random_pairs_rest_on_the_table_in_two_workspaces(scene: str, db: str) -> None:
+    places = _places(scene, db)
+    database = load_database(shipped_database(db)).db
+    heights = {"table_upright": 0.80, "table_lying": 0.735}
+    rng = np.random.default_rng(3)
+    for i in range(30):
+        pair = random_pair(rng, places, index=i)
+        kind = pair.description.split()[1]
+        for pose in (pair.start_pose, pair.target_pose):
+            assert pose.position[2] == pytest.approx(heights[kind], abs=1e-9)
+            # the object's axis: up when upright, level when lying
+            axis_z = from_pose(pose)[2, 2]
+            assert abs(axis_z) == pytest.approx(1.0 if kind == "table_upright" else 0.0, abs=1e-9)
+        a = localize(database, "cylinder", pair.start_pose)
+        b = localize(database, "cylinder", pair.target_pose)
+        assert a.workspace != b.workspace
+        assert a.end_effector == b.end_effector == "table"
+
+
+def test_pairs_are_seeded() -> None:
+    places = _places("vito_pair", "vito_pair")
+    one = [random_pair(np.random.default_rng(5), places, index=i) for i in range(3)]
+    two = [random_pair(np.random.default_rng(5), places, index=i) for i in range(3)]
+    assert one == two
+
+
+def test_an_unknown_object_lists_the_databases_objects() -> None:
+    with pytest.raises(DemoError, match="no object 'teapot'; its objects: cylinder"):
+        _places("vito", "vito_cylinder", "teapot")
