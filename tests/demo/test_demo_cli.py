@@ -13,6 +13,7 @@ import pytest
 
 from baton.cli.main import main
 from baton.scenes.loader import scenes_dir
+from tests.viewer.rrd import read_recording
 from tests.zenoh_util import ROOT, baton_argv
 
 
@@ -69,3 +70,8 @@ def test_vito_pair_demo_hands_the_cylinder_across_four_arms(tmp_path: Path) -> N
     hands = {ee for s in e["steps"] for ee in s["end_effectors"]}
     assert hands == {"a_right_hand", "a_left_hand", "b_right_hand", "b_left_hand"}
     assert record.is_file() and record.stat().st_size > 10_000
+    # the viewer drew all four arms, and moved each of them on the simulation's clock
+    r = read_recording(record)
+    for arm in ("a_left", "a_right", "b_left", "b_right"):
+        assert f"/world/scene/{arm}_link7" in r.entity_paths()
+        assert "sim_time" in r.timelines(f"/world/scene/{arm}_link7"), arm
