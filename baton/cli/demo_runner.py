@@ -108,6 +108,7 @@ def demo_cell(
         executor_id="demo-executor",
         realtime=args.realtime,
         max_replans=args.max_replans,
+        test_hooks=getattr(args, "test_hooks", False),  # tests inject failures
     )
     with contextlib.ExitStack() as stack:
         ps = stack.enter_context(zenoh.open(loopback_config(listen=[_endpoint(p_port)])))
