@@ -9,7 +9,6 @@ the lying cylinder (the table as temporary support).
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
@@ -36,16 +35,6 @@ PAPER_SCENE = "vito"
 def default_database() -> Path:
     """The path of the experiments' database inside the installed package."""
     return shipped_database(DEFAULT_DATABASE_NAME)
-
-
-# The Vito scene's numbers, for tests that build poses on its table by hand; random pairs
-# take theirs from the database and the scene (``baton.demo.resting``).
-TABLE_TOP_Z = 0.70
-UPRIGHT_Z = TABLE_TOP_Z + 0.10
-LYING_Z = TABLE_TOP_Z + 0.035
-_H = math.sqrt(0.5)
-LYING = (_H, 0.0, _H, 0.0)  # axis along world x
-UPRIGHT = (1.0, 0.0, 0.0, 0.0)
 
 
 def paper_experiments() -> list[Experiment]:

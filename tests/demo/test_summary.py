@@ -5,11 +5,12 @@ from __future__ import annotations
 import pytest
 
 from baton.cli.demo_runner import SemanticCheck
-from baton.demo.experiments import LYING, LYING_Z, UPRIGHT, UPRIGHT_Z, Experiment
+from baton.demo.experiments import Experiment
 from baton.demo.runner import ExperimentResult
 from baton.demo.summary import summarize, summary_lines
 from baton.schemas.common import Pose
 from baton.service.database import load_database
+from tests.vito_poses import LYING, LYING_Z, UPRIGHT, UPRIGHT_Z
 
 START = Pose(position=(0.52, -0.27, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
 TARGET = Pose(position=(0.52, 0.27, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)

@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import pytest
 
-from baton.demo.experiments import TABLE_TOP_Z, paper_experiments
+from baton.demo.experiments import paper_experiments
 from baton.scenes.loader import load_scene
 from baton.schemas.cartesian import CartesianPlan
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.factory import build_planner
 from tests.service.geometric.replay import Replayer
+from tests.vito_poses import TABLE_TOP_Z
 
 SINK_M = 0.06
 HALF_HEIGHT_M = 0.10  # the cylinder of vito_cylinder.yaml is 0.20 m tall
