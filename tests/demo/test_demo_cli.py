@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 from baton.cli.main import main
+from baton.demo.scene_demo import scenes_with_demos
 from baton.scenes.loader import scenes_dir
 from tests.viewer.rrd import read_recording
 from tests.zenoh_util import ROOT, baton_argv
@@ -35,10 +36,11 @@ def test_a_scene_without_a_demo_file_is_a_clear_error(tmp_path: Path, capsys) ->
     assert "has no demo.yaml" in capsys.readouterr().err
 
 
-def test_several_objects_need_object(capsys) -> None:
-    code = main(
-        ["demo", "--db", "vito_objects", "--scene", "vito_objects", "--trials", "1", "--no-record"]
-    )
+def test_several_objects_need_object(tmp_path: Path, capsys) -> None:
+    folder = tmp_path / "objects"
+    shutil.copytree(scenes_dir() / "vito_objects", folder)
+    (folder / "demo.yaml").unlink()  # no demo experiment to take the object from
+    code = main(["demo", "--db", "vito_objects", "--scene", str(folder), "--trials", "1"])
     assert code == 2
     assert "several objects (box, cylinder, sphere); choose one with --object" in (
         capsys.readouterr().err
@@ -75,3 +77,26 @@ def test_vito_pair_demo_hands_the_cylinder_across_four_arms(tmp_path: Path) -> N
     for arm in ("a_left", "a_right", "b_left", "b_right"):
         assert f"/world/scene/{arm}_link7" in r.entity_paths()
         assert "sim_time" in r.timelines(f"/world/scene/{arm}_link7"), arm
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "scene", [s for s in scenes_with_demos() if s not in ("vito", "vito_pair")]
+)
+def test_every_other_shipped_scene_runs_its_own_demo(scene: str) -> None:
+    """Scenes without a dedicated test (vito: tests/cli/test_demo.py; vito_pair: above)."""
+    done = subprocess.run(
+        baton_argv("demo", "--scene", scene, "--json", "--no-record"),
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=900,
+        check=False,
+    )
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    doc = json.loads(done.stdout)
+    assert doc["scene"] == scene
+    for e in doc["experiments"]:
+        assert e["success"], e
+        assert e["position_error_m"] <= 0.01
+        assert e["orientation_error_rad"] <= math.radians(5)
