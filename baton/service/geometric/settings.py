@@ -39,6 +39,10 @@ class GeometricSettings(BaseModel):
     """Metres a hand backs away when its approach-reversed retreat is blocked."""
     max_rounds: Annotated[int, Field(ge=1, le=1000)] = 10
     """Semantic plans tried (geometric backtracking) before a request fails."""
+    simultaneous: bool = _DEFAULTS.simultaneous
+    """Run independent steps of different hands at once (one merged step) when a joint
+    collision check allows it; ``false``: one step after another, as the conversion builds
+    them (to measure the difference)."""
 
     def conversion(self) -> ConversionSettings:
         return ConversionSettings(
@@ -46,4 +50,5 @@ class GeometricSettings(BaseModel):
             motion_budget_s=self.motion_budget_s,
             park_budget_s=self.park_budget_s,
             backoff=self.backoff,
+            simultaneous=self.simultaneous,
         )

@@ -33,6 +33,7 @@ from baton.service.geometric.conversion import Converter, PoseMemory
 from baton.service.geometric.motion import MotionPlanner
 from baton.service.geometric.registry import motion_planner
 from baton.service.geometric.robot import RobotModel
+from baton.service.geometric.schedule import schedule_plan
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.geometric.steps import ConversionSettings, StepBuilder, StepInfeasible
 from baton.transforms import Matrix, from_pose
@@ -106,7 +107,7 @@ class GeometricStage:
         )
         converter = Converter(self.db, steps, memory=self.cache.poses, initial_joints=joints)
         try:
-            return converter.convert(states, actions, T_start, T_target)
+            plan = converter.convert(states, actions, T_start, T_target)
         except StepInfeasible as exc:
             arc = FilteredArc(
                 source=exc.arc[0], target=exc.arc[1], reason=exc.reason, detail=exc.message
@@ -118,6 +119,16 @@ class GeometricStage:
                 and exc.arc[1] != states[-1],
             )
             raise ArcInfeasible(arc) from exc
+        if not self.settings.simultaneous:
+            return plan
+        scheduled, _stats = schedule_plan(
+            plan,
+            self.robot,
+            holder=states[0].end_effector,
+            object_id=request.object,
+            resolution=self.settings.resolution,
+        )
+        return scheduled
 
     def _check_bound(self, object_id: str, states: Sequence[State]) -> None:
         """A SceneMismatch if the plan needs a hand or an object the scene does not bind."""

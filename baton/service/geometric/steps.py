@@ -79,6 +79,9 @@ class ConversionSettings:
     """Frames tried for an object symmetric about its z axis (a cylinder)."""
     park: bool = True
     """Send a hand that released the object back to its home configuration."""
+    simultaneous: bool = True
+    """Merge independent steps of different hands into one motion when a joint collision
+    check allows it (``schedule.py``); off: every step runs after the one before."""
     candidates: cand.CandidateSettings = field(default_factory=cand.CandidateSettings)
 
 

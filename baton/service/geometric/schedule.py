@@ -1,0 +1,306 @@
+"""Simultaneous motions: steps of different hands that do not depend on each other run at
+once, merged into one multi-hand step.
+
+The conversion builds a cartesian plan one step after another. This scheduler walks it in
+order and lets a step start alongside the steps before it (a *group*) when
+
+* it is a motion (picks, closes, opens and handoffs order the holder and stay alone),
+* it is independent of every step of the group it does not follow on the same hands
+  (``step_effects.independent``: no shared hand or joint, at most one of them involves the
+  object: a hand that neither holds it nor is about to touch it may move meanwhile), and
+* a joint collision check of the merged motion allows it: the robot's validity check,
+  sampled along the merged trajectories at the planner's resolution, with the object where
+  the step that involves it has it (attached to the hand holding it, or resting).
+
+Steps of the same hands in a group run one after another (a *chain*); the group is one
+:class:`CartesianStep` over the union of its joints on one time grid, a chain that ends
+early held at its end. After a group every arm is where the plan, run sequentially, leaves
+it, so the steps that follow were checked in the situation they run in; a park that would
+block another arm's motion fails the joint check and stays sequential. The merged step
+keeps the final holder and object pose of its last step and the kind (and action) of the
+step that involves the object, so the executor and its monitor run it unchanged.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from baton.schemas.cartesian import CartesianPlan, CartesianStep, JointTrajectory
+from baton.schemas.common import Pose
+from baton.schemas.limits import MAX_WAYPOINTS
+from baton.service.geometric.robot import RobotModel, Vector
+from baton.service.geometric.step_effects import StepEffect, independent, step_effects
+from baton.transforms import Matrix, from_pose
+
+log = logging.getLogger(__name__)
+
+__all__ = ["MergedMotion", "ScheduleStats", "merge_chains", "schedule_plan"]
+
+_EPS_S = 1e-9
+
+
+@dataclass(frozen=True)
+class ScheduleStats:
+    steps_before: int
+    steps_after: int
+    groups: int
+    """Merged steps (each of two steps or more)."""
+    rejected: int
+    """Merges the joint collision check refused."""
+    checks: int
+    """Configurations the joint collision checks visited."""
+    duration_before_s: float
+    duration_after_s: float
+    time_s: float
+
+
+@dataclass(frozen=True)
+class MergedMotion:
+    """Chains of steps on one time grid: ``positions[k]`` holds ``joint_names`` at ``times[k]``."""
+
+    joint_names: list[str]
+    times: Vector
+    positions: Vector
+    intervals: dict[int, tuple[float, float]]
+    """Each member step's start and end on the grid."""
+
+    def active(self, chain: Sequence[int], t: float) -> int:
+        """The member of ``chain`` running at ``t`` (the last one once the chain is done)."""
+        for m in chain:
+            if t <= self.intervals[m][1] + _EPS_S:
+                return m
+        return chain[-1]
+
+
+def merge_chains(
+    steps: Sequence[CartesianStep], chains: Sequence[Sequence[int]], q_before: dict[str, float]
+) -> MergedMotion:
+    """The chains' trajectories side by side, every chain starting at 0 with ``q_before``."""
+    names: list[str] = []
+    samples: dict[str, tuple[list[float], list[float]]] = {}
+    intervals: dict[int, tuple[float, float]] = {}
+    for chain in chains:
+        chain_joints: list[str] = []
+        for m in chain:
+            traj = steps[m].trajectory
+            assert traj is not None  # only motions are merged
+            chain_joints += [j for j in traj.joint_names if j not in chain_joints]
+        names += chain_joints
+        for j in chain_joints:
+            samples[j] = ([0.0], [q_before[j]])
+        t0 = 0.0
+        for m in chain:
+            traj = steps[m].trajectory
+            assert traj is not None
+            ts = np.asarray(traj.times, dtype=np.float64) - traj.times[0]
+            columns = dict(zip(traj.joint_names, np.asarray(traj.positions).T, strict=True))
+            for j in chain_joints:
+                xs, ys = samples[j]
+                if j in columns:
+                    xs += (t0 + ts).tolist()
+                    ys += columns[j].tolist()
+                else:
+                    xs.append(t0 + float(ts[-1]))
+                    ys.append(ys[-1])
+            intervals[m] = (t0, t0 + float(ts[-1]))
+            t0 += float(ts[-1])
+    grid = np.unique(np.round(np.concatenate([samples[j][0] for j in names]), 9))
+    positions = np.stack([np.interp(grid, *samples[j]) for j in names], axis=1)
+    return MergedMotion(names, grid, positions, intervals)
+
+
+class _Scheduler:
+    def __init__(
+        self,
+        robot: RobotModel,
+        steps: Sequence[CartesianStep],
+        effects: Sequence[StepEffect],
+        q_at: Sequence[dict[str, float]],
+        resolution: float,
+    ) -> None:
+        self.robot, self.steps, self.effects, self.q_at = robot, steps, effects, q_at
+        self.resolution = resolution
+        self.rejected = 0
+        self.checks = 0
+
+    def run(self) -> tuple[list[CartesianStep], int]:
+        out: list[CartesianStep] = []
+        groups = 0
+        i = 0
+        while i < len(self.steps):
+            chains = self._group_from(i)
+            if len(chains) < 2:
+                out.append(self.steps[i])
+                i += 1
+                continue
+            members = sorted(m for chain in chains for m in chain)
+            out.append(self._merged_step(chains, members))
+            groups += 1
+            i = members[-1] + 1
+        return out, groups
+
+    def _group_from(self, i: int) -> list[list[int]]:
+        """The longest group of steps i, i+1, ... the rules and the joint check allow."""
+        effects = self.effects
+        if not effects[i].mergeable:
+            return [[i]]
+        chains: list[list[int]] = [[i]]
+        accepted: list[list[int]] = [[i]]
+        for j in range(i + 1, len(self.steps)):
+            e = effects[j]
+            if not e.mergeable:
+                break
+            touching = [
+                c for c, chain in enumerate(chains) if any(_shares(effects[m], e) for m in chain)
+            ]
+            if len(touching) > 1:
+                break
+            own = touching[0] if touching else None
+            others = [m for c, chain in enumerate(chains) if c != own for m in chain]
+            if not all(independent(effects[m], e) for m in others):
+                break
+            if own is None:
+                candidate = [*chains, [j]]
+            else:
+                candidate = [[*chain, j] if c == own else chain for c, chain in enumerate(chains)]
+            if len(candidate) >= 2:
+                if own is not None and not self._gains(chains, own):
+                    break
+                if not self._allowed(candidate):
+                    self.rejected += 1
+                    break
+                accepted = candidate
+            chains = candidate
+        return accepted
+
+    def _gains(self, chains: list[list[int]], own: int) -> bool:
+        """Extending chain ``own`` shortens the plan: it ends before the group does."""
+        durations = [sum(_duration(self.steps[m]) for m in chain) for chain in chains]
+        return durations[own] + _EPS_S < max(durations)
+
+    def _allowed(self, chains: list[list[int]]) -> bool:
+        """The joint collision check of the merged motion."""
+        first = min(m for chain in chains for m in chain)
+        motion = merge_chains(self.steps, chains, self.q_at[first])
+        if motion.times.size > MAX_WAYPOINTS:
+            return False
+        involved = [c for c in chains if any(self.effects[m].involves for m in c)]
+        reference = involved[0] if involved else chains[0]
+        checks: dict[int, Callable[[Vector], bool]] = {}
+        for t, q in _samples(motion.times, motion.positions, self.resolution):
+            m = motion.active(reference, t)
+            check = checks.get(m)
+            if check is None:
+                placement = self.effects[m].placement
+                check = self.robot.validity(self.q_at[first], motion.joint_names, placement)
+                checks[m] = check
+            self.checks += 1
+            if not check(q):
+                log.debug("steps %s stay sequential: collision at t=%.2f s", chains, t)
+                return False
+        return True
+
+    def _merged_step(self, chains: list[list[int]], members: list[int]) -> CartesianStep:
+        motion = merge_chains(self.steps, chains, self.q_at[members[0]])
+        last = self.steps[members[-1]]
+        involving = [m for m in members if self.effects[m].involves]
+        primary = self.steps[involving[-1]] if involving else last
+        hands: list[str] = []
+        poses: dict[str, Pose] = {}
+        for m in members:
+            hands += [h for h in self.steps[m].end_effectors if h not in hands]
+            poses |= self.steps[m].end_effector_poses
+        return CartesianStep(
+            kind=primary.kind,
+            action_index=primary.action_index,
+            end_effectors=hands,
+            trajectory=JointTrajectory(
+                joint_names=motion.joint_names,
+                times=motion.times.tolist(),
+                positions=motion.positions.tolist(),
+            ),
+            hand=[],
+            holder=last.holder,
+            expected_object_pose=last.expected_object_pose,
+            end_effector_poses=poses,
+        )
+
+
+def schedule_plan(
+    plan: CartesianPlan,
+    robot: RobotModel,
+    *,
+    holder: str | None,
+    object_id: str,
+    resolution: float,
+) -> tuple[CartesianPlan, ScheduleStats]:
+    """The plan with independent steps merged; ``holder`` holds the object at the start."""
+    started = time.perf_counter()
+    steps = plan.steps
+    T_start: Matrix = from_pose(plan.object_poses[0])
+    effects = step_effects(
+        robot,
+        steps,
+        initial_joints=plan.initial_joints,
+        T_world_object=T_start,
+        holder=holder,
+        object_id=object_id,
+    )
+    q = dict(robot.home()) | dict(plan.initial_joints)
+    q_at: list[dict[str, float]] = []
+    for step in steps:
+        q_at.append(dict(q))
+        if step.trajectory is not None:
+            q |= dict(zip(step.trajectory.joint_names, step.trajectory.positions[-1], strict=True))
+    scheduler = _Scheduler(robot, steps, effects, q_at, resolution)
+    scheduled, groups = scheduler.run()
+    out = plan.model_copy(update={"steps": scheduled})
+    stats = ScheduleStats(
+        steps_before=len(steps),
+        steps_after=len(scheduled),
+        groups=groups,
+        rejected=scheduler.rejected,
+        checks=scheduler.checks,
+        duration_before_s=plan.duration,
+        duration_after_s=out.duration,
+        time_s=time.perf_counter() - started,
+    )
+    log.info(
+        "simultaneous motions: %d -> %d steps (%d merged, %d refused by the joint check), "
+        "%.2f -> %.2f s of motion, scheduled in %.1f ms",
+        stats.steps_before,
+        stats.steps_after,
+        stats.groups,
+        stats.rejected,
+        stats.duration_before_s,
+        stats.duration_after_s,
+        stats.time_s * 1e3,
+    )
+    return out, stats
+
+
+def _shares(a: StepEffect, b: StepEffect) -> bool:
+    return bool(a.hands & b.hands or a.joints & b.joints)
+
+
+def _duration(step: CartesianStep) -> float:
+    return step.trajectory.duration if step.trajectory is not None else 0.0
+
+
+def _samples(times: Vector, positions: Vector, resolution: float) -> list[tuple[float, Vector]]:
+    """Configurations every ``resolution`` (joint-space Euclidean) along the merged motion,
+    with their times; the grid's own points included."""
+    out = [(float(times[0]), positions[0])]
+    for k in range(len(times) - 1):
+        a, b = positions[k], positions[k + 1]
+        n = max(1, math.ceil(float(np.linalg.norm(b - a)) / resolution))
+        for s in range(1, n + 1):
+            f = s / n
+            out.append((float(times[k] + f * (times[k + 1] - times[k])), a + f * (b - a)))
+    return out
