@@ -79,7 +79,14 @@ class Replayer:
         for n, v in zip(names, values, strict=True):
             self.data.qpos[self.model.joint(n).qposadr[0]] = v
 
-    def check(self, plan: CartesianPlan, samples_per_second: float = 100.0) -> list[Finding]:
+    def check(
+        self,
+        plan: CartesianPlan,
+        samples_per_second: float = 100.0,
+        touching: dict[int, set[str]] | None = None,
+    ) -> list[Finding]:
+        """Contacts of the plan's steps; ``touching`` overrides, per step index, the hands
+        that may touch the object (else :func:`touching_hands` of the step)."""
         findings: list[Finding] = []
         mujoco.mj_resetDataKeyframe(
             self.model, self.data, self.model.key(self.scene.binding.home_keyframe).id
@@ -87,11 +94,14 @@ class Replayer:
         self._set_joints(list(plan.initial_joints), list(plan.initial_joints.values()))
         T_obj = from_pose(plan.object_poses[0])
         for i, step in enumerate(plan.steps):
-            findings += self._check_step(i, step, T_obj, samples_per_second)
+            allowed = touching.get(i) if touching is not None else None
+            findings += self._check_step(i, step, T_obj, samples_per_second, allowed)
             T_obj = from_pose(step.expected_object_pose)
         return findings
 
-    def _check_step(self, i: int, step: CartesianStep, T_obj_before, rate) -> list[Finding]:
+    def _check_step(
+        self, i: int, step: CartesianStep, T_obj_before, rate, allowed: set[str] | None
+    ) -> list[Finding]:
         traj = step.trajectory
         if traj is None:
             return []
@@ -107,13 +117,7 @@ class Replayer:
             if moving_holder
             else None
         )
-        touching = (
-            set(step.end_effectors)
-            if step.kind in ("approach", "close", "lift", "lower", "open", "retreat")
-            else set()
-        )
-        if step.kind in ("close", "open") or step.hand:
-            touching |= {h.end_effector for h in step.hand}
+        touching = touching_hands(step) if allowed is None else allowed
         # the object may touch the table only while it rests there: no moving hand holds it
         # (a carried object that sinks into the table is a collision whatever the step's kind)
         surface_ok = not moving_holder and step.kind in RESTING_CONTACT_KINDS
@@ -153,6 +157,18 @@ class Replayer:
                 if hand is not None and hand in touching:
                     return True
         return False
+
+
+def touching_hands(step: CartesianStep) -> set[str]:
+    """Hands whose fingers may touch the object during the step (grasping or releasing)."""
+    touching = (
+        set(step.end_effectors)
+        if step.kind in ("approach", "close", "lift", "lower", "open", "retreat")
+        else set()
+    )
+    if step.kind in ("close", "open") or step.hand:
+        touching |= {h.end_effector for h in step.hand}
+    return touching
 
 
 def within_limits(scene, plan: CartesianPlan, tol: float = 1e-6) -> list[str]:

@@ -1,0 +1,406 @@
+"""Simultaneous motions (issue 10): the scheduler merges independent steps of different hands.
+
+The sequential plans are the real planner's (mink IK, OMPL, MuJoCo collision checks) for the
+paper's two experiments; the scheduled plans are checked independently of the scheduler: by
+MuJoCo's own contacts along the merged trajectories (each merged step allowed exactly the
+object contacts its sequential steps were allowed), by aligning them with the sequential
+steps they run (holders and object poses at step ends, each hand's motions unchanged and in
+order), and physically, by executing them in MuJoCo. Constructed plans make a pair of
+motions that collide only when run together.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from baton.demo.experiments import paper_experiments
+from baton.executor.engine import Executor, ExecutorConfig
+from baton.executor.scene import load_simulation
+from baton.scenes.loader import load_scene
+from baton.scenes.symmetry import pose_error
+from baton.schemas.cartesian import CartesianPlan, CartesianStep
+from baton.schemas.execution import ExecuteRequest
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.factory import build_planner
+from baton.service.geometric.motion import JointPath, first_invalid
+from baton.service.geometric.robot import ObjectPlacement
+from baton.service.geometric.schedule import merge_chains, schedule_plan
+from baton.service.geometric.settings import GeometricSettings
+from baton.service.geometric.step_effects import independent, step_effects
+from baton.service.geometric.timing import time_parametrize
+from baton.transforms import from_pose
+from tests.service.geometric.replay import Replayer, continuity, touching_hands, within_limits
+
+RESOLUTION = 0.02
+
+
+def _request(exp, **kw):
+    return PlanRequest(
+        object=exp.object,
+        start=Endpoint(pose=exp.start_pose),
+        target=Endpoint(pose=exp.target_pose),
+        level="cartesian",
+        seed=1,
+        **kw,
+    )
+
+
+@pytest.fixture(scope="module")
+def scene():
+    return load_scene("vito")
+
+
+@pytest.fixture(scope="module")
+def sequential_planner(vito_path):
+    return build_planner(vito_path, "vito", GeometricSettings(simultaneous=False))
+
+
+@pytest.fixture(scope="module")
+def robot(sequential_planner):
+    return sequential_planner.cartesian.robot
+
+
+@pytest.fixture(scope="module")
+def plans(sequential_planner, robot):
+    """Per experiment: (the sequential plan, its scheduled version, the scheduler's stats)."""
+    out = []
+    for exp in paper_experiments():
+        reply = sequential_planner.plan(_request(exp))
+        assert reply.ok, reply.error
+        off = reply.plan.cartesian
+        on, stats = schedule_plan(
+            off,
+            robot,
+            holder=reply.plan.states[0].end_effector,
+            object_id=exp.object,
+            resolution=RESOLUTION,
+        )
+        out.append((reply.plan, off, on, stats))
+    return out
+
+
+def _end(step: CartesianStep) -> dict[str, float]:
+    traj = step.trajectory
+    return dict(zip(traj.joint_names, traj.positions[-1], strict=True)) if traj else {}
+
+
+def covered(off: CartesianPlan, on: CartesianPlan) -> list[list[int]]:
+    """For each step of the scheduled plan, the sequential steps it runs (aligned by the
+    joint positions every arm has at its end)."""
+    out: list[list[int]] = []
+    k = 0
+    q = dict(off.initial_joints)
+    for step in on.steps:
+        if off.steps[k] == step:
+            out.append([k])
+            q |= _end(step)
+            k += 1
+            continue
+        target = q | _end(step)
+        members: list[int] = []
+        q_off = dict(q)
+        while True:
+            q_off |= _end(off.steps[k])
+            members.append(k)
+            k += 1
+            if len(members) >= 2 and all(abs(q_off[j] - target[j]) < 1e-9 for j in target):
+                break
+        out.append(members)
+        q = target
+    assert k == len(off.steps), "the scheduled plan does not run every sequential step"
+    return out
+
+
+@pytest.mark.parametrize("index", [0, 1])
+def test_scheduling_merges_steps_of_different_hands_and_shortens_the_plan(plans, index):
+    _, off, on, stats = plans[index]
+    groups = [g for g in covered(off, on) if len(g) > 1]
+    assert groups and stats.groups == len(groups)
+    assert on.duration < off.duration - 0.5, (off.duration, on.duration)
+    assert stats.duration_before_s == pytest.approx(off.duration)
+    assert stats.duration_after_s == pytest.approx(on.duration)
+    for group in groups:
+        hands = {h for m in group for h in off.steps[m].end_effectors}
+        assert len(hands) >= 2  # steps of one hand alone are never merged
+
+
+@pytest.mark.parametrize("index", [0, 1])
+def test_a_merged_plan_is_collision_free_at_every_sampled_instant(plans, scene, index):
+    _, off, on, _ = plans[index]
+    allowed = {
+        i: set().union(*(touching_hands(off.steps[m]) for m in group))
+        for i, group in enumerate(covered(off, on))
+    }
+    assert Replayer(scene).check(on, samples_per_second=200.0, touching=allowed) == []
+    assert within_limits(scene, on) == [] and continuity(on) == []
+
+
+@pytest.mark.parametrize("index", [0, 1])
+def test_no_merged_step_changes_who_holds_the_object_when(plans, index):
+    plan, off, on, _ = plans[index]
+    holder = plan.states[0].end_effector
+    before = [holder] + [s.holder for s in off.steps]
+    for i, group in enumerate(covered(off, on)):
+        last = off.steps[group[-1]]
+        assert on.steps[i].holder == last.holder
+        assert on.steps[i].expected_object_pose == last.expected_object_pose
+        if len(group) > 1:
+            for m in group:
+                assert off.steps[m].hand == []  # no close or open inside a merged step
+                assert off.steps[m].holder == before[group[0]]  # the holder stays
+    assert [s.holder for s in on.steps][-1] == off.steps[-1].holder
+    assert on.object_poses == off.object_poses
+
+
+@pytest.mark.parametrize("index", [0, 1])
+def test_steps_sharing_a_hand_run_one_after_another_unchanged(plans, robot, index):
+    """In a merged step, each hand's joints follow that hand's sequential steps one after
+    the other from the start, each as planned, then hold: no two steps of a hand overlap."""
+    _, off, on, _ = plans[index]
+    for i, group in enumerate(covered(off, on)):
+        if len(group) == 1:
+            continue
+        merged = on.steps[i].trajectory
+        times = np.asarray(merged.times)
+        columns = dict(zip(merged.joint_names, np.asarray(merged.positions).T, strict=True))
+        for hand in {h for m in group for h in off.steps[m].end_effectors}:
+            mine = [m for m in group if hand in off.steps[m].end_effectors]
+            t0 = 0.0
+            for m in mine:
+                traj = off.steps[m].trajectory
+                ts = np.asarray(traj.times) - traj.times[0]
+                for j, name in enumerate(traj.joint_names):
+                    got = np.interp(t0 + ts, times, columns[name])
+                    expected = np.asarray(traj.positions)[:, j]
+                    assert np.allclose(got, expected, atol=1e-9), (i, hand, m, name)
+                t0 += ts[-1]
+        assert merged.times[-1] == pytest.approx(
+            max(
+                sum(
+                    off.steps[m].trajectory.duration
+                    for m in group
+                    if h in off.steps[m].end_effectors
+                )
+                for h in on.steps[i].end_effectors
+            )
+        )
+
+
+def test_a_hand_about_to_touch_the_object_waits_for_another_hand_releasing_it(plans, robot):
+    """Experiment 2: the right hand retreats from the cylinder it placed, then parks; the left
+    hand moves to its pre-grasp. The park may overlap that move, the retreat may not."""
+    plan, off, _, _ = plans[1]
+    effects = step_effects(
+        robot,
+        off.steps,
+        initial_joints=off.initial_joints,
+        T_world_object=from_pose(off.object_poses[0]),
+        holder=plan.states[0].end_effector,
+        object_id="cylinder",
+    )
+    kinds = [(s.kind, tuple(s.end_effectors)) for s in off.steps]
+    retreat = kinds.index(("retreat", ("right_hand",)))
+    park, pregrasp = retreat + 1, retreat + 2
+    assert kinds[park] == ("move", ("right_hand",))
+    assert kinds[pregrasp] == ("move", ("left_hand",))
+    assert kinds[pregrasp + 1] == ("approach", ("left_hand",))
+    assert effects[retreat].involves and effects[pregrasp].involves
+    assert not effects[park].involves
+    assert not independent(effects[retreat], effects[pregrasp])
+    assert independent(effects[park], effects[pregrasp])
+    close = kinds.index(("close", ("right_hand",)))
+    assert effects[close].holder_changes and not effects[close].mergeable
+
+
+# ---------------------------------------------------------------- constructed plans
+def _out_and_back(robot, hand: str, target_xyz) -> CartesianStep:
+    """A move of ``hand`` from home to a pose at ``target_xyz`` and back (IK by mink)."""
+    home = robot.home()
+    T = robot.site_pose(hand, home).copy()
+    T[:3, 3] = target_xyz
+    q = robot.solve_ik(hand, T, home, np.random.default_rng(0), placement=ObjectPlacement())
+    assert q is not None
+    joints = robot.arm_joints(hand)
+    q_home = np.array([home[j] for j in joints])
+    timed = time_parametrize(JointPath(np.stack([q_home, q, q_home])), 1.0, 2.0, 0.02)
+    return CartesianStep(
+        kind="move",
+        action_index=0,
+        end_effectors=[hand],
+        trajectory=timed.to_joint_trajectory(joints),
+        holder="table",
+        expected_object_pose=paper_experiments()[0].start_pose,
+    )
+
+
+def _plan(robot, steps) -> CartesianPlan:
+    return CartesianPlan(
+        scene="vito",
+        seed=0,
+        object_poses=[paper_experiments()[0].start_pose],
+        initial_joints=robot.home(),
+        steps=steps,
+    )
+
+
+def _sequentially_valid(robot, step: CartesianStep) -> bool:
+    placement = ObjectPlacement(
+        object_id="cylinder",
+        T_world_object=from_pose(step.expected_object_pose),
+        on_surface=True,
+    )
+    traj = step.trajectory
+    check = robot.validity(robot.home(), traj.joint_names, placement)
+    return first_invalid(np.asarray(traj.positions), check, RESOLUTION) is None
+
+
+def _schedule(robot, plan):
+    return schedule_plan(plan, robot, holder="table", object_id="cylinder", resolution=RESOLUTION)
+
+
+def test_a_pair_that_collides_only_when_run_together_stays_sequential(robot, scene):
+    right = _out_and_back(robot, "right_hand", (0.45, 0.0, 1.0))
+    left = _out_and_back(robot, "left_hand", (0.45, 0.0, 1.0))
+    assert _sequentially_valid(robot, right) and _sequentially_valid(robot, left)
+    plan = _plan(robot, [right, left])
+    assert Replayer(scene).check(plan) == []  # one after the other: sound
+    together = merge_chains(plan.steps, [[0], [1]], robot.home())
+    naive = plan.model_copy(
+        update={
+            "steps": [
+                right.model_copy(
+                    update={
+                        "end_effectors": ["right_hand", "left_hand"],
+                        "trajectory": right.trajectory.model_copy(
+                            update={
+                                "joint_names": together.joint_names,
+                                "times": together.times.tolist(),
+                                "positions": together.positions.tolist(),
+                            }
+                        ),
+                    }
+                )
+            ]
+        }
+    )
+    assert Replayer(scene).check(naive) != []  # run together, the hands meet
+    scheduled, stats = _schedule(robot, plan)
+    assert scheduled.steps == plan.steps
+    assert stats.groups == 0 and stats.rejected == 1
+
+
+def test_a_pair_clear_of_each_other_is_merged_and_stays_collision_free(robot, scene):
+    right = _out_and_back(robot, "right_hand", (0.45, -0.15, 1.0))
+    left = _out_and_back(robot, "left_hand", (0.45, 0.15, 1.0))
+    plan = _plan(robot, [right, left])
+    scheduled, stats = _schedule(robot, plan)
+    assert stats.groups == 1 and len(scheduled.steps) == 1
+    (step,) = scheduled.steps
+    assert set(step.end_effectors) == {"right_hand", "left_hand"}
+    assert step.trajectory.duration == pytest.approx(
+        max(right.trajectory.duration, left.trajectory.duration)
+    )
+    assert Replayer(scene).check(scheduled, touching={0: set()}) == []
+    assert continuity(scheduled) == []
+
+
+def test_steps_sharing_a_hand_are_never_merged(robot):
+    right = _out_and_back(robot, "right_hand", (0.45, -0.15, 1.0))
+    again = _out_and_back(robot, "right_hand", (0.45, -0.25, 1.0))
+    scheduled, stats = _schedule(robot, _plan(robot, [right, again]))
+    assert len(scheduled.steps) == 2 and stats.groups == 0
+    left = _out_and_back(robot, "left_hand", (0.45, 0.15, 1.0))
+    both = merge_chains([right, left], [[0], [1]], robot.home())
+    two_hands = right.model_copy(
+        update={
+            "end_effectors": ["right_hand", "left_hand"],
+            "trajectory": right.trajectory.model_copy(
+                update={
+                    "joint_names": both.joint_names,
+                    "times": both.times.tolist(),
+                    "positions": both.positions.tolist(),
+                }
+            ),
+        }
+    )
+    scheduled, stats = _schedule(robot, _plan(robot, [two_hands, left]))
+    assert len(scheduled.steps) == 2 and stats.groups == 0  # left_hand is in both
+
+
+def test_a_move_before_an_approach_does_not_overlap_a_retreat(robot):
+    """Both involve the object (one is about to touch it, the other has just released it):
+    they stay sequential even though their motions are clear of each other."""
+    retreat = _out_and_back(robot, "right_hand", (0.45, -0.15, 1.0)).model_copy(
+        update={"kind": "retreat"}
+    )
+    move = _out_and_back(robot, "left_hand", (0.45, 0.15, 1.0))
+    approach = move.model_copy(update={"kind": "approach"})
+    approach = approach.model_copy(
+        update={
+            "trajectory": approach.trajectory.model_copy(
+                update={
+                    "times": [0.0, 0.5],
+                    "positions": [approach.trajectory.positions[-1]] * 2,
+                }
+            )
+        }
+    )
+    scheduled, stats = _schedule(robot, _plan(robot, [retreat, move, approach]))
+    assert len(scheduled.steps) == 3 and stats.groups == 0
+    park = retreat.model_copy(update={"kind": "move"})
+    scheduled, stats = _schedule(robot, _plan(robot, [park, move, approach]))
+    assert stats.groups == 1 and set(scheduled.steps[0].end_effectors) == {
+        "right_hand",
+        "left_hand",
+    }
+
+
+# ---------------------------------------------------------------- settings and physics
+def test_the_setting_switches_it_off_and_on(vito_path, plans):
+    on_planner = build_planner(vito_path, "vito")
+    assert on_planner.cartesian.settings.simultaneous
+    _, off, _, _ = plans[0]
+    reply = on_planner.plan(_request(paper_experiments()[0]))
+    assert reply.ok, reply.error
+    assert len(reply.plan.cartesian.steps) < len(off.steps)
+    assert reply.plan.cartesian.duration < off.duration
+
+
+@pytest.mark.parametrize("index", [0, 1])
+def test_scheduled_vito_experiments_succeed_in_mujoco_and_finish_sooner(
+    vito_path, sequential_planner, index
+):
+    exp = paper_experiments()[index]
+    simulated = {}
+    for name, planner in (
+        ("sequential", sequential_planner),
+        ("simultaneous", build_planner(vito_path, "vito")),
+    ):
+        reply = planner.plan(_request(exp))
+        assert reply.ok, reply.error
+        sim = load_simulation("vito")
+        events: list = []
+        executor = Executor(
+            sim,
+            ExecutorConfig(scene="vito", max_replans=0),
+            events=events.append,
+        )
+        try:
+            assert executor.reset({exp.object: exp.start_pose}).ok
+            ack = executor.submit(
+                ExecuteRequest(object=exp.object, plan=reply.plan, target_pose=exp.target_pose)
+            )
+            assert ack.ok, ack.message
+            assert executor.wait_idle(300.0)
+        finally:
+            executor.close()
+        last = events[-1]
+        assert last.kind == "plan_done", [(e.kind, e.message) for e in events if e.reason]
+        err = pose_error(sim.object_pose(exp.object), exp.target_pose, sim.symmetry(exp.object))
+        assert err.position_m < 0.01 and err.orientation_rad < math.radians(5), err
+        accepted = next(e for e in events if e.kind == "plan_accepted")
+        simulated[name] = last.sim_time - accepted.sim_time
+    assert simulated["simultaneous"] < simulated["sequential"] - 1.0, simulated
