@@ -12,9 +12,11 @@ order and lets a step start alongside the steps before it (a *group*) when
   sampled along the merged trajectories at the planner's resolution, with the object where
   the step that involves it has it (attached to the hand holding it, or resting).
 
-Steps of the same hands in a group run one after another (a *chain*); the group is one
-:class:`CartesianStep` over the union of its joints on one time grid, a chain that ends
-early held at its end. After a group every arm is where the plan, run sequentially, leaves
+Steps of the same hands in a group run one after another (a *chain*); a chain that collides
+when it starts with the group may start a little later (after a share of the group's
+duration, ``DELAYS``), still overlapping the rest. The group is one :class:`CartesianStep`
+over the union of its joints on one time grid, a chain held at its start before it starts
+and at its end once it is done. After a group every arm is where the plan, run sequentially, leaves
 it, so the steps that follow were checked in the situation they run in; a park that would
 block another arm's motion fails the joint check and stays sequential. The merged step
 keeps the final holder and object pose of its last step and the kind (and action) of the
@@ -43,6 +45,9 @@ log = logging.getLogger(__name__)
 __all__ = ["MergedMotion", "ScheduleStats", "merge_chains", "schedule_plan"]
 
 _EPS_S = 1e-9
+DELAYS = (0.0, 0.25, 0.5, 0.75)
+"""Shares of a group's duration after which a new chain may start when starting at once
+collides (a later start still overlaps the rest of the group)."""
 
 
 @dataclass(frozen=True)
@@ -79,22 +84,26 @@ class MergedMotion:
 
 
 def merge_chains(
-    steps: Sequence[CartesianStep], chains: Sequence[Sequence[int]], q_before: dict[str, float]
+    steps: Sequence[CartesianStep],
+    chains: Sequence[Sequence[int]],
+    q_before: dict[str, float],
+    offsets: Sequence[float] | None = None,
 ) -> MergedMotion:
-    """The chains' trajectories side by side, every chain starting at 0 with ``q_before``."""
+    """The chains' trajectories side by side from ``q_before``, chain ``c`` starting at
+    ``offsets[c]`` seconds (0 for all by default) and holding still before."""
     names: list[str] = []
     samples: dict[str, tuple[list[float], list[float]]] = {}
     intervals: dict[int, tuple[float, float]] = {}
-    for chain in chains:
+    for c, chain in enumerate(chains):
         chain_joints: list[str] = []
         for m in chain:
             traj = steps[m].trajectory
             assert traj is not None  # only motions are merged
             chain_joints += [j for j in traj.joint_names if j not in chain_joints]
         names += chain_joints
+        t0 = 0.0 if offsets is None else float(offsets[c])
         for j in chain_joints:
-            samples[j] = ([0.0], [q_before[j]])
-        t0 = 0.0
+            samples[j] = ([0.0, t0], [q_before[j], q_before[j]])
         for m in chain:
             traj = steps[m].trajectory
             assert traj is not None
@@ -115,6 +124,24 @@ def merge_chains(
     return MergedMotion(names, grid, positions, intervals)
 
 
+@dataclass(frozen=True)
+class _Group:
+    """Chains of steps (each of one set of hands, run in order) and when each chain starts."""
+
+    chains: list[list[int]]
+    offsets: list[float]
+
+    def ends(self, steps: Sequence[CartesianStep]) -> list[float]:
+        return [
+            offset + sum(_duration(steps[m]) for m in chain)
+            for chain, offset in zip(self.chains, self.offsets, strict=True)
+        ]
+
+    @property
+    def members(self) -> list[int]:
+        return sorted(m for chain in self.chains for m in chain)
+
+
 class _Scheduler:
     def __init__(
         self,
@@ -123,9 +150,11 @@ class _Scheduler:
         effects: Sequence[StepEffect],
         q_at: Sequence[dict[str, float]],
         resolution: float,
+        dt: float,
+        delays: Sequence[float],
     ) -> None:
         self.robot, self.steps, self.effects, self.q_at = robot, steps, effects, q_at
-        self.resolution = resolution
+        self.resolution, self.dt, self.delays = resolution, dt, tuple(delays)
         self.rejected = 0
         self.checks = 0
 
@@ -134,28 +163,31 @@ class _Scheduler:
         groups = 0
         i = 0
         while i < len(self.steps):
-            chains = self._group_from(i)
-            if len(chains) < 2:
+            group = self._group_from(i)
+            if len(group.chains) < 2:
                 out.append(self.steps[i])
                 i += 1
                 continue
-            members = sorted(m for chain in chains for m in chain)
-            out.append(self._merged_step(chains, members))
+            out.append(self._merged_step(group))
             groups += 1
-            i = members[-1] + 1
+            i = group.members[-1] + 1
         return out, groups
 
-    def _group_from(self, i: int) -> list[list[int]]:
-        """The longest group of steps i, i+1, ... the rules and the joint check allow."""
+    def _group_from(self, i: int) -> _Group:
+        """The longest group of steps i, i+1, ... the rules and the joint check allow.
+
+        Steps of hands already in the group extend their chain (tentatively while the group
+        has one chain only); a step of other hands starts a chain, at once or, when that
+        collides, a little later (``delays``: shares of the group's duration)."""
         effects = self.effects
+        group = accepted = _Group([[i]], [0.0])
         if not effects[i].mergeable:
-            return [[i]]
-        chains: list[list[int]] = [[i]]
-        accepted: list[list[int]] = [[i]]
+            return group
         for j in range(i + 1, len(self.steps)):
             e = effects[j]
             if not e.mergeable:
                 break
+            chains = group.chains
             touching = [
                 c for c, chain in enumerate(chains) if any(_shares(effects[m], e) for m in chain)
             ]
@@ -165,33 +197,47 @@ class _Scheduler:
             others = [m for c, chain in enumerate(chains) if c != own for m in chain]
             if not all(independent(effects[m], e) for m in others):
                 break
-            if own is None:
-                candidate = [*chains, [j]]
-            else:
-                candidate = [[*chain, j] if c == own else chain for c, chain in enumerate(chains)]
-            if len(candidate) >= 2:
-                if own is not None and not self._gains(chains, own):
-                    break
-                if not self._allowed(candidate):
-                    self.rejected += 1
-                    break
-                accepted = candidate
-            chains = candidate
+            if own is not None:
+                extended = [[*chain, j] if c == own else chain for c, chain in enumerate(chains)]
+                candidate = _Group(extended, group.offsets)
+                if len(chains) >= 2:
+                    ends = group.ends(self.steps)
+                    if ends[own] + _EPS_S >= max(ends):
+                        break  # no gain: it would end after the group
+                    if not self._allowed(candidate):
+                        self.rejected += 1
+                        break
+                    accepted = candidate
+                group = candidate
+                continue
+            started = self._start_chain(group, j)
+            if started is None:
+                self.rejected += 1
+                break
+            group = accepted = started
         return accepted
 
-    def _gains(self, chains: list[list[int]], own: int) -> bool:
-        """Extending chain ``own`` shortens the plan: it ends before the group does."""
-        durations = [sum(_duration(self.steps[m]) for m in chain) for chain in chains]
-        return durations[own] + _EPS_S < max(durations)
+    def _start_chain(self, group: _Group, j: int) -> _Group | None:
+        """The group with step ``j`` starting a chain of its own, at the earliest delay the
+        joint check allows, or None."""
+        duration = max(group.ends(self.steps))
+        delays = sorted({round(duration * share / self.dt) * self.dt for share in self.delays})
+        for delay in delays:
+            if delay >= duration - _EPS_S:
+                break
+            candidate = _Group([*group.chains, [j]], [*group.offsets, delay])
+            if self._allowed(candidate):
+                return candidate
+        return None
 
-    def _allowed(self, chains: list[list[int]]) -> bool:
+    def _allowed(self, group: _Group) -> bool:
         """The joint collision check of the merged motion."""
-        first = min(m for chain in chains for m in chain)
-        motion = merge_chains(self.steps, chains, self.q_at[first])
+        first = group.members[0]
+        motion = merge_chains(self.steps, group.chains, self.q_at[first], group.offsets)
         if motion.times.size > MAX_WAYPOINTS:
             return False
-        involved = [c for c in chains if any(self.effects[m].involves for m in c)]
-        reference = involved[0] if involved else chains[0]
+        involved = [c for c in group.chains if any(self.effects[m].involves for m in c)]
+        reference = involved[0] if involved else group.chains[0]
         checks: dict[int, Callable[[Vector], bool]] = {}
         for t, q in _samples(motion.times, motion.positions, self.resolution):
             m = motion.active(reference, t)
@@ -202,12 +248,13 @@ class _Scheduler:
                 checks[m] = check
             self.checks += 1
             if not check(q):
-                log.debug("steps %s stay sequential: collision at t=%.2f s", chains, t)
+                log.debug("steps %s stay sequential: collision at t=%.2f s", group.chains, t)
                 return False
         return True
 
-    def _merged_step(self, chains: list[list[int]], members: list[int]) -> CartesianStep:
-        motion = merge_chains(self.steps, chains, self.q_at[members[0]])
+    def _merged_step(self, group: _Group) -> CartesianStep:
+        members = group.members
+        motion = merge_chains(self.steps, group.chains, self.q_at[members[0]], group.offsets)
         last = self.steps[members[-1]]
         involving = [m for m in members if self.effects[m].involves]
         primary = self.steps[involving[-1]] if involving else last
@@ -239,8 +286,14 @@ def schedule_plan(
     holder: str | None,
     object_id: str,
     resolution: float,
+    dt: float = 0.02,
+    delays: Sequence[float] = DELAYS,
 ) -> tuple[CartesianPlan, ScheduleStats]:
-    """The plan with independent steps merged; ``holder`` holds the object at the start."""
+    """The plan with independent steps merged; ``holder`` holds the object at the start.
+
+    ``resolution``: the joint-space step (radians) of the joint collision check; ``dt``: the
+    trajectories' sampling period, to which a delayed chain's start is rounded; ``delays``:
+    the shares of a group's duration a new chain may start after (``DELAYS``)."""
     started = time.perf_counter()
     steps = plan.steps
     T_start: Matrix = from_pose(plan.object_poses[0])
@@ -258,7 +311,7 @@ def schedule_plan(
         q_at.append(dict(q))
         if step.trajectory is not None:
             q |= dict(zip(step.trajectory.joint_names, step.trajectory.positions[-1], strict=True))
-    scheduler = _Scheduler(robot, steps, effects, q_at, resolution)
+    scheduler = _Scheduler(robot, steps, effects, q_at, resolution, dt, delays)
     scheduled, groups = scheduler.run()
     out = plan.model_copy(update={"steps": scheduled})
     stats = ScheduleStats(

@@ -127,6 +127,7 @@ class GeometricStage:
             holder=states[0].end_effector,
             object_id=request.object,
             resolution=self.settings.resolution,
+            dt=self.settings.dt,
         )
         return scheduled
 

@@ -27,7 +27,7 @@ from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.factory import build_planner
 from baton.service.geometric.motion import JointPath, first_invalid
 from baton.service.geometric.robot import ObjectPlacement
-from baton.service.geometric.schedule import merge_chains, schedule_plan
+from baton.service.geometric.schedule import DELAYS, merge_chains, schedule_plan
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.geometric.step_effects import independent, step_effects
 from baton.service.geometric.timing import time_parametrize
@@ -261,35 +261,72 @@ def _schedule(robot, plan):
     return schedule_plan(plan, robot, holder="table", object_id="cylinder", resolution=RESOLUTION)
 
 
-def test_a_pair_that_collides_only_when_run_together_stays_sequential(robot, scene):
-    right = _out_and_back(robot, "right_hand", (0.45, 0.0, 1.0))
+def _merged_naively(plan: CartesianPlan, offsets) -> CartesianPlan:
+    """Both steps of ``plan`` in one step, the second starting ``offsets[1]`` s later,
+    however they collide (what the scheduler must not emit unchecked)."""
+    first = plan.steps[0]
+    together = merge_chains(plan.steps, [[0], [1]], plan.initial_joints, offsets)
+    trajectory = first.trajectory.model_copy(
+        update={
+            "joint_names": together.joint_names,
+            "times": together.times.tolist(),
+            "positions": together.positions.tolist(),
+        }
+    )
+    step = first.model_copy(
+        update={"end_effectors": ["right_hand", "left_hand"], "trajectory": trajectory}
+    )
+    return plan.model_copy(update={"steps": [step]})
+
+
+def _hover(robot, hand: str, target_xyz, dwell_s: float) -> CartesianStep:
+    """``hand`` from home to a pose at ``target_xyz`` (1.5 s), held there ``dwell_s``, back."""
+    step = _out_and_back(robot, hand, target_xyz)
+    traj = step.trajectory
+    home, there = traj.positions[0], traj.positions[len(traj.positions) // 2]
+    times = [0.0, 1.5, 1.5 + dwell_s, 3.0 + dwell_s]
+    hovering = traj.model_copy(update={"times": times, "positions": [home, there, there, home]})
+    return step.model_copy(update={"trajectory": hovering})
+
+
+def test_a_pair_that_collides_whenever_it_overlaps_stays_sequential(robot, scene):
+    """The right hand holds still between the arms for 8 s; the left hand's trip there and
+    back, started at once or after any of the delays, meets it."""
+    right = _hover(robot, "right_hand", (0.45, 0.0, 1.0), dwell_s=8.0)
     left = _out_and_back(robot, "left_hand", (0.45, 0.0, 1.0))
     assert _sequentially_valid(robot, right) and _sequentially_valid(robot, left)
     plan = _plan(robot, [right, left])
     assert Replayer(scene).check(plan) == []  # one after the other: sound
-    together = merge_chains(plan.steps, [[0], [1]], robot.home())
-    naive = plan.model_copy(
-        update={
-            "steps": [
-                right.model_copy(
-                    update={
-                        "end_effectors": ["right_hand", "left_hand"],
-                        "trajectory": right.trajectory.model_copy(
-                            update={
-                                "joint_names": together.joint_names,
-                                "times": together.times.tolist(),
-                                "positions": together.positions.tolist(),
-                            }
-                        ),
-                    }
-                )
-            ]
-        }
-    )
-    assert Replayer(scene).check(naive) != []  # run together, the hands meet
+    for share in DELAYS:
+        delay = share * right.trajectory.duration
+        assert Replayer(scene).check(_merged_naively(plan, [0.0, delay])) != [], share
     scheduled, stats = _schedule(robot, plan)
     assert scheduled.steps == plan.steps
     assert stats.groups == 0 and stats.rejected == 1
+
+
+def test_a_pair_that_collides_when_started_together_starts_later(robot, scene):
+    right = _out_and_back(robot, "right_hand", (0.45, 0.0, 1.0))
+    left = _out_and_back(robot, "left_hand", (0.45, 0.0, 1.0))
+    plan = _plan(robot, [right, left])
+    assert Replayer(scene).check(_merged_naively(plan, [0.0, 0.0])) != []  # the hands meet
+    at_once, stats = schedule_plan(
+        plan, robot, holder="table", object_id="cylinder", resolution=RESOLUTION, delays=[0.0]
+    )
+    assert at_once.steps == plan.steps and stats.rejected == 1
+    scheduled, stats = _schedule(robot, plan)
+    assert stats.groups == 1 and stats.rejected == 0
+    (step,) = scheduled.steps
+    assert Replayer(scene).check(scheduled, touching={0: set()}) == []
+    traj = step.trajectory
+    left_columns = [traj.joint_names.index(j) for j in robot.arm_joints("left_hand")]
+    home = np.array([robot.home()[j] for j in robot.arm_joints("left_hand")])
+    rows = np.asarray(traj.positions)[:, left_columns]
+    moving = np.flatnonzero(np.any(np.abs(rows - home) > 1e-9, axis=1))
+    starts = traj.times[int(moving[0]) - 1]
+    assert starts >= 0.25 * right.trajectory.duration - 0.03  # the left hand waits, then goes
+    duration = right.trajectory.duration + left.trajectory.duration
+    assert traj.duration < duration - 0.5
 
 
 def test_a_pair_clear_of_each_other_is_merged_and_stays_collision_free(robot, scene):
