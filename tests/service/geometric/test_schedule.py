@@ -441,3 +441,118 @@ def test_scheduled_vito_experiments_succeed_in_mujoco_and_finish_sooner(
         accepted = next(e for e in events if e.kind == "plan_accepted")
         simulated[name] = last.sim_time - accepted.sim_time
     assert simulated["simultaneous"] < simulated["sequential"] - 1.0, simulated
+
+
+# ---------------------------------------------------------------- any number of hands
+class LineRobot:
+    """Three one-joint arms sliding along x (hand ``hk`` at x = its joint); two hands closer
+    than 0.1 m collide. Only the grouping rules are under test here: the real robot's
+    checks are the Vito tests above."""
+
+    scene_name = "line"
+    HANDS = ("h0", "h1", "h2")
+
+    def hands(self):
+        return list(self.HANDS)
+
+    def arm_joints(self, hand):
+        return [f"{hand}_x"]
+
+    def home(self):
+        return {f"{h}_x": float(k) for k, h in enumerate(self.HANDS)}
+
+    def site_pose(self, hand, q):
+        T = np.eye(4)
+        T[0, 3] = q[f"{hand}_x"]
+        return T
+
+    def validity(self, q_fixed, moving, placement):
+        def check(values):
+            q = dict(q_fixed) | dict(zip(moving, values, strict=True))
+            xs = sorted(q[f"{h}_x"] for h in self.HANDS)
+            return all(b - a >= 0.1 for a, b in zip(xs, xs[1:], strict=False))
+
+        return check
+
+
+def _slide(hand: str, xs, *, kind="move", holder="table", object_x=5.0) -> CartesianStep:
+    from baton.schemas.cartesian import JointTrajectory
+    from baton.schemas.common import Pose
+
+    return CartesianStep(
+        kind=kind,
+        action_index=0,
+        end_effectors=[hand],
+        trajectory=JointTrajectory(
+            joint_names=[f"{hand}_x"],
+            times=[float(k) for k in range(len(xs))],
+            positions=[[float(x)] for x in xs],
+        ),
+        holder=holder,
+        expected_object_pose=Pose(position=(object_x, 0.0, 0.0), quaternion_wxyz=(1, 0, 0, 0)),
+    )
+
+
+def _line_plan(steps, holder_object_x=2.0) -> CartesianPlan:
+    from baton.schemas.common import Pose
+
+    return CartesianPlan(
+        scene="line",
+        seed=0,
+        object_poses=[Pose(position=(holder_object_x, 0, 0), quaternion_wxyz=(1, 0, 0, 0))],
+        initial_joints=LineRobot().home(),
+        steps=steps,
+    )
+
+
+def _line_schedule(plan, holder, delays=DELAYS):
+    return schedule_plan(
+        plan,
+        LineRobot(),
+        holder=holder,
+        object_id="box",
+        resolution=0.01,
+        dt=0.5,
+        delays=delays,
+    )
+
+
+def test_three_hands_run_at_once_when_independent():
+    steps = [
+        _slide("h0", [0.0, -0.5, 0.0], object_x=2.0, holder="h2"),
+        _slide("h1", [1.0, 1.4, 1.0], object_x=2.0, holder="h2"),
+        _slide("h2", [2.0, 2.5], kind="carry", holder="h2", object_x=2.5),
+    ]
+    plan = _line_plan(steps)
+    scheduled, stats = _line_schedule(plan, holder="h2")
+    assert stats.groups == 1 and len(scheduled.steps) == 1
+    (step,) = scheduled.steps
+    assert step.kind == "carry" and step.holder == "h2"  # the step that handles the object
+    assert sorted(step.end_effectors) == ["h0", "h1", "h2"]
+    assert step.trajectory.duration == 2.0
+
+
+def test_three_hands_a_colliding_pair_stays_apart_the_third_joins_the_free_one():
+    steps = [
+        _slide("h0", [0.0, 0.85, 0.0], object_x=2.0, holder="h2"),  # towards h1's home
+        _slide("h1", [1.0, 0.15, 1.0], object_x=2.0, holder="h2"),  # towards h0's home
+        _slide("h2", [2.0, 2.5], kind="carry", holder="h2", object_x=2.5),
+    ]
+    plan = _line_plan(steps)
+    scheduled, stats = _line_schedule(plan, holder="h2", delays=[0.0])
+    assert [s.end_effectors for s in scheduled.steps] == [["h0"], ["h1", "h2"]]
+    assert stats.rejected == 1
+
+
+def test_three_hands_one_about_to_touch_the_object_waits_for_the_carry():
+    steps = [
+        _slide("h2", [2.0, 2.5], kind="carry", holder="h2", object_x=2.5),
+        _slide("h1", [1.0, 1.3], object_x=2.5, holder="h2"),  # to its pre-grasp ...
+        _slide("h1", [1.3, 1.3], kind="approach", object_x=2.5, holder="h2"),  # ... then on
+        _slide("h0", [0.0, -0.5], object_x=2.5, holder="h2"),
+    ]
+    scheduled, _ = _line_schedule(_line_plan(steps), holder="h2")
+    # h1's move waits for the carry; h0, which never touches the object, joins h1's steps
+    assert [s.end_effectors for s in scheduled.steps] == [["h2"], ["h1", "h0"]]
+    assert scheduled.steps[1].kind == "approach"
+    assert scheduled.steps[1].trajectory.duration == 2.0  # h1's move and approach, in turn
