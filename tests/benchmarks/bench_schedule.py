@@ -1,15 +1,17 @@
 """Benchmark: simultaneous motions (``geometric.simultaneous``) on the paper's two Vito
 experiments, off and on, side by side in one run.
 
-Run: ``python -m tests.benchmarks.bench_schedule [--seeds 1] [--check]``. For every
+Run: ``python -m tests.benchmarks.bench_schedule [--seeds 1] [--pairs 0] [--check]``
+(``--pairs N``: also N random start/target pairs drawn as ``baton demo --trials`` does). For every
 experiment and seed, the planner (the real one: mink IK, OMPL, MuJoCo collision checks) plans
 it twice, with the scheduler off and on, and the executor (the real MuJoCo executor, in
 process, replanning through the same planner) runs each plan from a fresh simulation. Printed
 per run: the outcome, the final error, the plan's steps and motion time, the simulated
 execution time (``plan_accepted`` -> ``plan_done``, settling included) and the planning time;
-then the scheduler's own time (its joint collision checks) over all plans. Floors: every run
-succeeds (<= 1 cm / 5 deg), and simultaneous motions do not lengthen execution (sum over the
-runs, on <= off). ``--check``: seed 1 only (the default).
+then the scheduler's own time (its joint collision checks) over all plans. Floors: >= 90 % of
+the runs with simultaneous motions succeed (<= 1 cm / 5 deg, issue 10's floor), no fewer than
+without, and simultaneous motions do not lengthen execution (sum over the runs that succeeded
+both ways, on <= off). ``--check``: the two experiments, seed 1.
 """
 
 from __future__ import annotations
@@ -20,13 +22,16 @@ import sys
 import time
 from dataclasses import dataclass
 
+import numpy as np
+
 from baton.cli.progress import progress
-from baton.demo.experiments import Experiment, default_database, paper_experiments
+from baton.demo.experiments import Experiment, default_database, paper_experiments, random_pair
 from baton.executor.engine import Executor, ExecutorConfig
 from baton.executor.scene import load_simulation
 from baton.scenes.symmetry import pose_error
 from baton.schemas.execution import ExecuteRequest, ExecutionEvent
 from baton.schemas.wire import Endpoint, Plan, PlanRequest
+from baton.service.database import load_database
 from baton.service.factory import build_planner
 from baton.service.geometric.schedule import schedule_plan
 from baton.service.geometric.settings import GeometricSettings
@@ -53,6 +58,13 @@ class Run:
     execution_sim_s: float
     planning_s: float
     replans: int
+
+
+def _random_pairs(n: int) -> list[Experiment]:
+    """``n`` random pairs as ``baton demo --trials`` draws them (generator seeded 0)."""
+    workspaces = [w for w in load_database(default_database()).db.workspaces if w.polygon]
+    rng = np.random.default_rng(0)
+    return [random_pair(rng, workspaces, index=k) for k in range(n)]
 
 
 def _scheduler_time(planner: Planner, plan: Plan, object_id: str) -> float:
@@ -137,6 +149,9 @@ def _run(
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=1, help="plan seeds 1..N per experiment")
+    parser.add_argument(
+        "--pairs", type=int, default=0, help="also N random start/target pairs (seed 1 each)"
+    )
     parser.add_argument("--check", action="store_true", help="seed 1 only; the same floors")
     args = parser.parse_args(argv)
     seeds = [1] if args.check else list(range(1, args.seeds + 1))
@@ -145,7 +160,7 @@ def main(argv: list[str] | None = None) -> int:
         for on in (False, True)
     }
     runs: list[Run] = []
-    experiments = paper_experiments()
+    experiments = paper_experiments() + _random_pairs(0 if args.check else args.pairs)
     scheduler_s: list[float] = []
     with progress("bench_schedule runs", 2 * len(seeds) * len(experiments)) as bar:
         for exp in experiments:
@@ -156,7 +171,10 @@ def main(argv: list[str] | None = None) -> int:
                     if not on and plan is not None:
                         scheduler_s.append(_scheduler_time(planners[on], plan, exp.object))
                     bar.advance(1)
-    print(f"simultaneous motions on scene {SCENE!r}, {len(seeds)} seed(s) per experiment")
+    print(
+        f"simultaneous motions on scene {SCENE!r}: {len(experiments)} experiment(s) (the "
+        f"paper's 2 and {len(experiments) - 2} random pair(s)), {len(seeds)} seed(s) each"
+    )
     print(
         f"{'experiment':<13} {'seed':>4} {'simult.':>7} {'outcome':<10} {'error':>14} "
         f"{'steps':>5} {'motion s':>8} {'exec sim s':>10} {'plan s':>6} {'replans':>7}"
@@ -189,14 +207,28 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"scheduler overhead: {len(scheduler_s)} sequential plan(s) scheduled in "
         f"{sum(scheduler_s) * 1e3:.1f} ms total ({max(scheduler_s, default=0.0) * 1e3:.1f} ms "
-        f"the slowest); planning time per request {sum(planning[False]):.2f} s off, "
-        f"{sum(planning[True]):.2f} s on (whole requests, first one cold)"
+        f"the slowest); planning time over all requests {sum(planning[False]):.2f} s off, "
+        f"{sum(planning[True]):.2f} s on (whole requests, each planner's first one cold)"
     )
-    total = {s: sum(r.execution_sim_s for r in runs if r.simultaneous is s) for s in (False, True)}
-    successes = sum(r.success for r in runs)
+    success = {s: [r for r in runs if r.simultaneous is s and r.success] for s in (False, True)}
+    both = {(r.experiment, r.seed) for r in success[False]} & {
+        (r.experiment, r.seed) for r in success[True]
+    }
+    total = {
+        s: sum(r.execution_sim_s for r in success[s] if (r.experiment, r.seed) in both)
+        for s in (False, True)
+    }
+    count = len(runs) // 2
+    print(
+        f"succeeded: {len(success[False])}/{count} sequential, {len(success[True])}/{count} "
+        f"simultaneous; execution of the {len(both)} run(s) both succeeded: "
+        f"{total[False]:.2f} s simulated sequential -> {total[True]:.2f} s simultaneous"
+    )
+    rate = {s: len(success[s]) / count for s in (False, True)}
     return report_floors(
         [
-            Floor("runs succeeded (share)", successes / len(runs), ">=", 1.0, "{:.2f}"),
+            Floor("success, simultaneous on (share)", rate[True], ">=", 0.9, "{:.2f}"),
+            Floor("success, on minus off (share)", rate[True] - rate[False], ">=", 0.0, "{:+.2f}"),
             Floor(
                 "simultaneous / sequential execution time",
                 total[True] / total[False] if total[False] else math.inf,
