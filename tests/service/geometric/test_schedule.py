@@ -396,6 +396,22 @@ def test_a_move_before_an_approach_does_not_overlap_a_retreat(robot):
 
 
 # ---------------------------------------------------------------- settings and physics
+def test_a_settings_file_switches_it_off_and_a_bad_value_is_refused(vito_path, vito_db, tmp_path):
+    from baton.service.geometric.stage import build_cartesian_stage
+    from baton.service.node.settings import NodeSettings
+    from baton.settings import SettingsError, load_one
+
+    file = tmp_path / "serve.yaml"
+    file.write_text(f"db: {vito_path}\ngeometric:\n  simultaneous: false\n")
+    settings = load_one(NodeSettings, settings_file=file, environ={}).geometric
+    assert settings.simultaneous is False
+    assert build_cartesian_stage(vito_db, "vito", settings).settings.simultaneous is False
+    assert GeometricSettings().conversion().simultaneous is True
+    file.write_text(f"db: {vito_path}\ngeometric:\n  simultaneous: sometimes\n")
+    with pytest.raises(SettingsError, match="simultaneous"):
+        load_one(NodeSettings, settings_file=file, environ={})
+
+
 def test_the_setting_switches_it_off_and_on(vito_path, plans):
     on_planner = build_planner(vito_path, "vito")
     assert on_planner.cartesian.settings.simultaneous
