@@ -182,7 +182,8 @@ def main(argv: list[str] | None = None) -> int:
     for r in runs:
         print(
             f"{r.experiment:<13} {r.seed:>4} {'on' if r.simultaneous else 'off':>7} "
-            f"{r.outcome[:10]:<10} {r.position_error_m * 100:>5.2f} cm {r.orientation_error_deg:>4.1f}d "
+            f"{r.outcome[:10]:<10} {r.position_error_m * 100:>5.2f} cm "
+            f"{r.orientation_error_deg:>4.1f}d "
             f"{r.steps:>5} {r.motion_s:>8.2f} {r.execution_sim_s:>10.2f} {r.planning_s:>6.2f} "
             f"{r.replans:>7}"
         )

@@ -16,9 +16,10 @@ Steps of the same hands in a group run one after another (a *chain*); a chain th
 when it starts with the group may start a little later (after a share of the group's
 duration, ``DELAYS``), still overlapping the rest. The group is one :class:`CartesianStep`
 over the union of its joints on one time grid, a chain held at its start before it starts
-and at its end once it is done. After a group every arm is where the plan, run sequentially, leaves
-it, so the steps that follow were checked in the situation they run in; a park that would
-block another arm's motion fails the joint check and stays sequential. The merged step
+and at its end once it is done. After a group every arm is where the plan, run
+sequentially, leaves it, so the steps that follow were checked in the situation they run
+in; a park that would block another arm's motion fails the joint check and stays
+sequential. The merged step
 keeps the final holder and object pose of its last step and the kind (and action) of the
 step that involves the object, so the executor and its monitor run it unchanged.
 """
@@ -42,7 +43,7 @@ from baton.transforms import Matrix, from_pose
 
 log = logging.getLogger(__name__)
 
-__all__ = ["MergedMotion", "ScheduleStats", "merge_chains", "schedule_plan"]
+__all__ = ["DELAYS", "MergedMotion", "ScheduleStats", "merge_chains", "schedule_plan"]
 
 _EPS_S = 1e-9
 DELAYS = (0.0, 0.25, 0.5, 0.75)
@@ -294,6 +295,10 @@ def schedule_plan(
     ``resolution``: the joint-space step (radians) of the joint collision check; ``dt``: the
     trajectories' sampling period, to which a delayed chain's start is rounded; ``delays``:
     the shares of a group's duration a new chain may start after (``DELAYS``)."""
+    if not (resolution > 0.0 and dt > 0.0):
+        raise ValueError(f"resolution and dt must be > 0, got {resolution} and {dt}")
+    if not all(0.0 <= share < 1.0 for share in delays):
+        raise ValueError(f"delays are shares of a group's duration in [0, 1), got {delays}")
     started = time.perf_counter()
     steps = plan.steps
     T_start: Matrix = from_pose(plan.object_poses[0])
