@@ -21,7 +21,15 @@ PROGRESS = re.compile(r"^[\w ]+: \d+(/\d+)? \(\d+\.\d s\)", re.M)
 
 
 @pytest.mark.parametrize(
-    "benchmark", ["bench_semantic", "bench_service", "scene_step", "ik_collision", "bench_demo"]
+    "benchmark",
+    [
+        "bench_semantic",
+        "bench_service",
+        "scene_step",
+        "ik_collision",
+        "bench_demo",
+        "bench_schedule",
+    ],
 )
 def test_check_mode_prints_its_floors_and_its_exit_code_follows_them(benchmark):
     done = subprocess.run(

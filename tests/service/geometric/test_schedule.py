@@ -572,3 +572,14 @@ def test_three_hands_one_about_to_touch_the_object_waits_for_the_carry():
     assert [s.end_effectors for s in scheduled.steps] == [["h2"], ["h1", "h0"]]
     assert scheduled.steps[1].kind == "approach"
     assert scheduled.steps[1].trajectory.duration == 2.0  # h1's move and approach, in turn
+
+
+@pytest.mark.parametrize(
+    ("kw", "match"),
+    [({"resolution": 0.0}, "resolution and dt"), ({"delays": [0.5, 1.0]}, r"\[0, 1\)")],
+)
+def test_bad_scheduler_arguments_are_refused(kw, match):
+    plan = _line_plan([_slide("h0", [0.0, -0.5], holder="h2")])
+    args = {"holder": "h2", "object_id": "box", "resolution": 0.01} | kw
+    with pytest.raises(ValueError, match=match):
+        schedule_plan(plan, LineRobot(), **args)
