@@ -12,16 +12,16 @@ order and lets a step start alongside the steps before it (a *group*) when
   sampled along the merged trajectories at the planner's resolution, with the object where
   the step that involves it has it (attached to the hand holding it, or resting).
 
-Steps of the same hands in a group run one after another (a *chain*); a chain that collides
-when it starts with the group may start a little later (after a share of the group's
-duration, ``DELAYS``), still overlapping the rest. The group is one :class:`CartesianStep`
-over the union of its joints on one time grid, a chain held at its start before it starts
-and at its end once it is done. After a group every arm is where the plan, run
-sequentially, leaves it, so the steps that follow were checked in the situation they run
-in; a park that would block another arm's motion fails the joint check and stays
-sequential. The merged step
-keeps the final holder and object pose of its last step and the kind (and action) of the
-step that involves the object, so the executor and its monitor run it unchanged.
+Steps of the same hands in a group run one after another (a *chain*; a lift, after which
+the executor checks the grasp more tightly, ends its chain); a chain that collides when it
+starts with the group may start a little later (after a share of the group's duration,
+``DELAYS``), still overlapping the rest. The group is one :class:`CartesianStep` over the
+union of its joints on one time grid, a chain held at its start before it starts and at
+its end once it is done. After a group every arm is where the plan, run sequentially,
+leaves it, so the steps that follow were checked in the situation they run in; a park that
+would block another arm's motion fails the joint check and stays sequential. The merged
+step keeps the final holder and object pose of its last step and the kind (and action) of
+the step that involves the object, so the executor and its monitor run it unchanged.
 """
 
 from __future__ import annotations
@@ -46,6 +46,9 @@ log = logging.getLogger(__name__)
 __all__ = ["DELAYS", "MergedMotion", "ScheduleStats", "merge_chains", "schedule_plan"]
 
 _EPS_S = 1e-9
+CHECKPOINTS = frozenset({"lift"})
+"""Steps after which the executor checks the grasp more tightly: they end their chain, so a
+merge never skips that check (a lift may still run beside another hand's motion)."""
 DELAYS = (0.0, 0.25, 0.5, 0.75)
 """Shares of a group's duration after which a new chain may start when starting at once
 collides (a later start still overlaps the rest of the group)."""
@@ -199,6 +202,8 @@ class _Scheduler:
             if not all(independent(effects[m], e) for m in others):
                 break
             if own is not None:
+                if self.steps[chains[own][-1]].kind in CHECKPOINTS:
+                    break
                 extended = [[*chain, j] if c == own else chain for c, chain in enumerate(chains)]
                 candidate = _Group(extended, group.offsets)
                 if len(chains) >= 2:

@@ -583,3 +583,16 @@ def test_bad_scheduler_arguments_are_refused(kw, match):
     args = {"holder": "h2", "object_id": "box", "resolution": 0.01} | kw
     with pytest.raises(ValueError, match=match):
         schedule_plan(plan, LineRobot(), **args)
+
+
+def test_a_lift_ends_its_chain_so_the_grasp_is_still_checked_after_it():
+    steps = [
+        _slide("h2", [2.0, 2.2], kind="lift", holder="h2", object_x=2.2),
+        _slide("h2", [2.2, 2.6], kind="carry", holder="h2", object_x=2.6),
+        _slide("h0", [0.0, -0.5, 0.0], object_x=2.6, holder="h2"),
+    ]
+    scheduled, _ = _line_schedule(_line_plan(steps), holder="h2")
+    assert [(s.kind, s.end_effectors) for s in scheduled.steps] == [
+        ("lift", ["h2"]),
+        ("carry", ["h2", "h0"]),
+    ]
