@@ -1,0 +1,77 @@
+"""The Twin6 demo experiment (``baton/scenes/twin6/demo.yaml``) end to end on the real parts:
+planned at the cartesian level on the derived ``twin6_cylinder`` database (mink IK, MuJoCo
+collision checks, OMPL), executed physically in MuJoCo by the executor (position actuators,
+friction grasps, no welds), from where only the right hand reaches to where only the left
+hand does: one handoff through the air, final error <= 1 cm / 5 deg."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import pytest
+import yaml
+
+from baton.databases import shipped_database
+from baton.scenes.loader import scenes_dir
+from baton.schemas.common import Pose
+from baton.schemas.wire import Endpoint, PlanRequest
+
+
+@pytest.mark.slow
+def test_twin6_hands_the_cylinder_over_physically(capsys: pytest.CaptureFixture[str]) -> None:
+    from baton.executor.engine import Executor, ExecutorConfig
+    from baton.executor.scene import load_simulation
+    from baton.scenes.symmetry import pose_error
+    from baton.schemas.execution import ExecuteRequest
+    from baton.service.factory import build_planner
+
+    demo = yaml.safe_load((scenes_dir() / "twin6" / "demo.yaml").read_text(encoding="utf-8"))
+    (experiment,) = demo["experiments"]
+    start, target = Pose(**experiment["start"]), Pose(**experiment["target"])
+
+    sim = load_simulation("twin6")
+    # the scene places the cylinder at the experiment's start
+    assert (
+        pose_error(sim.object_pose("cylinder"), start, sim.index.symmetry("cylinder")).position_m
+        < 1e-3
+    )
+    planner = build_planner(shipped_database(demo["database"]), "twin6")
+    began = time.perf_counter()
+    reply = planner.plan(
+        PlanRequest(
+            object=experiment["object"],
+            start=Endpoint(pose=sim.object_pose("cylinder")),
+            target=Endpoint(pose=target),
+            level="cartesian",
+            seed=1,
+        )
+    )
+    planning_s = time.perf_counter() - began
+    assert reply.ok, reply.error
+    plan = reply.plan
+    assert plan is not None and plan.cartesian is not None
+    cartesian = plan.cartesian
+    kinds = [a.kind for a in plan.actions]
+    assert kinds.count("handoff") == 1, kinds
+    assert plan.states[0].end_effector == "table" and plan.states[-1].end_effector == "table"
+    hands = [s.end_effector for s in plan.states if s.end_effector != "table"]
+    assert hands[0] == "right_hand" and hands[-1] == "left_hand"
+
+    events: list = []  # type: ignore[type-arg]
+    executor = Executor(sim, ExecutorConfig(scene="twin6", max_replans=0), events=events.append)
+    try:
+        assert executor.submit(ExecuteRequest(object="cylinder", plan=plan)).ok
+        assert executor.wait_idle(300)
+    finally:
+        executor.close()
+    assert events[-1].kind == "plan_done", [(e.kind, e.message) for e in events if "fail" in e.kind]
+    err = pose_error(sim.object_pose("cylinder"), target, sim.index.symmetry("cylinder"))
+    assert err.position_m <= 0.01 and err.orientation_rad <= math.radians(5)
+    assert sim.touching("cylinder") == {"table"}
+    with capsys.disabled():
+        print(
+            f"\ntwin6 handoff: {' -> '.join(kinds)}; planning {planning_s:.2f} s, "
+            f"plan {cartesian.duration:.2f} s simulated, final error "
+            f"{1000 * err.position_m:.1f} mm / {math.degrees(err.orientation_rad):.2f} deg"
+        )
