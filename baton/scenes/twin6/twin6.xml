@@ -50,7 +50,7 @@
       </default>
       <default class="pad">
         <joint type="hinge" range="-0.9 0" armature="0.001" damping="0.05"/>
-        <geom type="box" size="0.006 0.012 0.025" rgba="0.15 0.15 0.15 1" friction="1.5 0.02 0.001" condim="4" solref="0.005 1"/>
+        <geom type="box" size="0.006 0.02 0.025" rgba="0.15 0.15 0.15 1" friction="1.5 0.02 0.001" condim="4" solref="0.005 1"/>
       </default>
       <default class="finger">
         <joint type="hinge" range="0 0.9" armature="0.002" damping="0.05"/>

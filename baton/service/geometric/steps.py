@@ -25,7 +25,7 @@ from baton.schemas.cartesian import (
 from baton.schemas.common import State
 from baton.schemas.errors import GeometricFailure, InvalidEndpoint, NoPathFound
 from baton.service.geometric import candidates as cand
-from baton.service.geometric.motion import JointPath, MotionPlanner, first_invalid
+from baton.service.geometric.motion import JointPath, MotionPlanner, densify, first_invalid
 from baton.service.geometric.robot import ObjectPlacement, RobotModel, Vector
 from baton.service.geometric.timing import time_parametrize
 from baton.transforms import Matrix, to_pose, translated
@@ -69,6 +69,12 @@ class ConversionSettings:
     """Metres a hand backs away along its approach axis when the approach-reversed retreat
     is blocked."""
     resolution: float = 0.02
+    straight_deviation: float = 0.02
+    """Metres the hand's site may stray from the straight segment between the waypoints of
+    a straight step (approach, lift, lower, retreat). A 6-joint arm has no redundancy to
+    stay near a seed: two IK solutions of nearby poses may lie on different branches, and
+    the joint line between them then swings the hand (dragging a placed object across the
+    table); such a step is infeasible, as a colliding one is."""
     hold_s: float = 0.6
     """Duration of a hand closing or opening (the arm holds still)."""
     surface_tries: int = 24
@@ -295,9 +301,40 @@ class StepBuilder:
         is_valid = self.robot.validity(world.q, joints, placement)
         if first_invalid(waypoints, is_valid, self.s.resolution) is not None:
             raise StepInfeasible(f"{kind} of {hand} collides", arc=arc, reason="collision")
+        stray = self.straight_stray(hand, world.q, joints, waypoints)
+        if stray > self.s.straight_deviation:
+            raise StepInfeasible(
+                f"{kind} of {hand} strays {100 * stray:.1f} cm from a straight line (its IK "
+                f"solutions lie on different branches; at most "
+                f"{100 * self.s.straight_deviation:.1f} cm)",
+                arc=arc,
+                reason="ik",
+            )
         self._emit(
             kind, k, [hand], joints, JointPath(waypoints), self.s.vmax_slow, world, placement
         )
+
+    def straight_stray(
+        self, hand: str, q: dict[str, float], joints: list[str], waypoints: Vector
+    ) -> float:
+        """Largest distance of the hand's site, along the joint-space line through
+        ``waypoints``, from the straight segment between the sites of each pair of them."""
+        base = dict(q)
+
+        def site(q_arm: Vector) -> Vector:
+            named = base | dict(zip(joints, (float(v) for v in q_arm), strict=True))
+            return np.asarray(self.robot.site_pose(hand, named)[:3, 3])
+
+        worst = 0.0
+        for qa, qb in zip(waypoints[:-1], waypoints[1:], strict=True):
+            pa, pb = site(qa), site(qb)
+            seg = pb - pa
+            length2 = float(seg @ seg)
+            for qi in densify(np.array([qa, qb]), self.s.resolution)[1:-1]:
+                p = site(qi)
+                t = 0.0 if length2 == 0.0 else min(1.0, max(0.0, float((p - pa) @ seg) / length2))
+                worst = max(worst, float(np.linalg.norm(p - (pa + t * seg))))
+        return worst
 
     def hold_step(
         self,

@@ -1,0 +1,85 @@
+"""Straight steps (approach, lift, lower, retreat) stay straight: on a 6-joint arm (the Twin6
+scene) two IK solutions of poses 8 cm apart may lie on different branches, and the joint
+line between them swings the hand far off the segment; such a step is infeasible, one on
+the seed's branch is kept."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from baton.scenes.loader import load_scene
+from baton.schemas.common import State
+from baton.service.geometric.registry import motion_planner
+from baton.service.geometric.robot import ObjectPlacement
+from baton.service.geometric.scene_robot import SceneRobot
+from baton.service.geometric.steps import ConversionSettings, StepBuilder, StepInfeasible, World
+from baton.transforms import translated
+
+HAND = "right_hand"
+ARC = (
+    State(end_effector="right_hand", grasp="right_top", workspace="right"),
+    State(end_effector="table", grasp="table_upright", workspace="right"),
+)
+
+
+@pytest.fixture(scope="module")
+def robot() -> SceneRobot:
+    return SceneRobot(load_scene("twin6"))
+
+
+def _builder(robot: SceneRobot) -> StepBuilder:
+    return StepBuilder(
+        robot,
+        motion_planner("rrt_connect", max_checks=1000),
+        seed=0,
+        settings=ConversionSettings(),
+        deadline=None,
+        cancel=None,
+        object_id="cylinder",
+    )
+
+
+def _poses_and_branches(robot: SceneRobot) -> tuple[dict[str, float], np.ndarray, np.ndarray]:
+    """Joints above a place pose, and two IK solutions of the pose 8 cm lower: one on the
+    same branch, one on another (found from random seeds)."""
+    joints = robot.arm_joints(HAND)
+    rng = np.random.default_rng(0)
+    down = np.diag([1.0, -1.0, -1.0, 1.0])
+    down[:3, 3] = (0.50, -0.50, 0.95)
+    q_above = robot.solve_ik(HAND, down, robot.home(), rng, placement=ObjectPlacement())
+    assert q_above is not None
+    start = robot.home() | dict(zip(joints, map(float, q_above), strict=True))
+    lowered = translated(down, (0.0, 0.0, -0.08))
+    near = robot.solve_ik(HAND, lowered, start, rng, attempts=1, placement=ObjectPlacement())
+    assert near is not None
+    for _ in range(200):
+        seed = dict(zip(joints, rng.uniform(-np.pi, np.pi, len(joints)), strict=True))
+        far = robot.solve_ik(HAND, lowered, start | seed, rng, attempts=1)
+        if far is not None and np.max(np.abs(far - q_above)) > 1.5:
+            return start, near, far
+    raise AssertionError("no IK solution on another branch found")
+
+
+def test_a_step_on_the_seeds_branch_is_straight_and_kept(robot: SceneRobot) -> None:
+    start, near, _ = _poses_and_branches(robot)
+    builder = _builder(robot)
+    joints = robot.arm_joints(HAND)
+    line = np.array([[start[j] for j in joints], near])
+    assert builder.straight_stray(HAND, start, joints, line) < 0.01
+    world = World(dict(start), np.eye(4), "table", None)
+    builder.straight_step("lower", 0, HAND, world, [near], ObjectPlacement(), arc=ARC)
+    assert [s.kind for s in builder.steps] == ["lower"]
+
+
+def test_a_step_across_ik_branches_is_infeasible(robot: SceneRobot) -> None:
+    start, _, far = _poses_and_branches(robot)
+    builder = _builder(robot)
+    joints = robot.arm_joints(HAND)
+    line = np.array([[start[j] for j in joints], far])
+    assert builder.straight_stray(HAND, start, joints, line) > 0.05
+    world = World(dict(start), np.eye(4), "table", None)
+    with pytest.raises(StepInfeasible, match="strays .* from a straight line") as info:
+        builder.straight_step("lower", 0, HAND, world, [far], ObjectPlacement(), arc=ARC)
+    assert info.value.reason == "ik"
+    assert builder.steps == [] and world.q == start  # nothing emitted, the world unchanged
