@@ -62,6 +62,8 @@ _TOP_FACE_GEOMS = {
     int(mujoco.mjtGeom.mjGEOM_MESH): "mesh",
     int(mujoco.mjtGeom.mjGEOM_CYLINDER): "cylinder",
 }
+TOP_FACE_GEOM_NAMES = tuple(sorted(_TOP_FACE_GEOMS.values()))
+"""The geom types a surface's top face can be read from (``contracts/scene-binding.md``)."""
 MARKER_HALF_THICKNESS = 0.0005
 """Half the thickness (m) of the invisible marker box of a polygon surface."""
 
@@ -105,6 +107,7 @@ def parse_mjcf(path: Path) -> mujoco.MjSpec:
     """The spec of an MJCF file and the files it ``<include>``s, with every asset file that
     MuJoCo would look for relative to the main file resolved relative to the file that names it
     (an included robot's ``meshdir`` applies to its own folder)."""
+    path = path.resolve()  # MuJoCo prefixes included files' assets with the path as given
     try:
         spec = mujoco.MjSpec.from_file(str(path))
     except (ValueError, FileNotFoundError) as exc:
@@ -356,7 +359,7 @@ class _Resolver:
                 kind = mujoco.mjtGeom(int(self.m.geom_type[g])).name.removeprefix("mjGEOM_")
                 self.problems.append(
                     f"{where}: surface geom {s.geom!r} is a {kind.lower()}; a surface geom must "
-                    f"be a {', '.join(sorted(_TOP_FACE_GEOMS.values()))} (or give a polygon "
+                    f"be a {', '.join(TOP_FACE_GEOM_NAMES)} (or give a polygon "
                     "and height)"
                 )
             elif s.polygon is None:
@@ -449,8 +452,26 @@ class _Resolver:
                 ctrl[a] = np.clip(ctrl[a], *m.actuator_ctrlrange[a])
         return ctrl
 
+    def shared_joints(self) -> None:
+        """A joint belongs to one hand, as an arm joint or a finger joint, never to two."""
+        owner: dict[str, str] = {}
+        for ee, h in self.user.hands.items():
+            for joint in [*h.arm_joints, *(h.hand.joints or [])]:
+                other = owner.setdefault(joint, ee)
+                if other != ee:
+                    self.problems.append(
+                        f"end_effectors.{ee}: joint {joint!r} is also a joint of hand {other!r}; "
+                        "each joint belongs to one hand"
+                    )
+            fingers = set(h.hand.joints or []) & set(h.arm_joints)
+            if fingers:
+                self.problems.append(
+                    f"end_effectors.{ee}: {', '.join(sorted(fingers))} both arm and finger joint"
+                )
+
     def resolve(self) -> SceneBinding | None:
         self.reserved_names()
+        self.shared_joints()
         home = self.home()
         ees: dict[str, EndEffectorBinding] = {}
         for ee, spec in self.user.end_effectors.items():

@@ -59,7 +59,9 @@ def test_a_body_plus_offset_tool_frame_becomes_a_site(scene: Scene) -> None:
     assert m.site_bodyid[site] == body
     expected = d.xpos[body] + d.xmat[body].reshape(3, 3) @ np.array([0.0, 0.0, 0.09])
     np.testing.assert_allclose(d.site_xpos[site], expected, atol=1e-12)
-    np.testing.assert_allclose(d.site_xmat[site], d.xmat[body], atol=1e-12)
+    R_body, R_site = d.xmat[body].reshape(3, 3), d.site_xmat[site].reshape(3, 3)
+    np.testing.assert_allclose(R_site[:, 0], R_body[:, 1], atol=1e-8)  # x: the closing axis
+    np.testing.assert_allclose(R_site[:, 2], R_body[:, 2], atol=1e-8)  # z: the approach
 
 
 def test_unnamed_actuators_are_found_from_their_joints(scene: Scene) -> None:
@@ -320,3 +322,40 @@ def test_named_hand_actuators_and_finger_geoms_still_work(tmp_path: Path) -> Non
         scene.model.body("arm6_finger_left").id,
         scene.model.body("arm6_finger_right").id,
     }
+
+
+def test_the_bare_mjcf_compiles_from_a_relative_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    """MuJoCo alone cannot: it looks for the robot's mesh under the scene's folder with the
+    robot's meshdir, and for the scene's table under the robot's meshdir."""
+    from baton.scenes.resolve import parse_mjcf
+
+    monkeypatch.chdir(BYO.parent)
+    with pytest.raises(ValueError, match="Error opening file"):
+        mujoco.MjModel.from_xml_path("byo/scene.xml")
+    model = parse_mjcf(Path("byo/scene.xml")).compile()
+    assert model.nmesh == 2
+
+
+def test_a_joint_in_two_hands(tmp_path: Path) -> None:
+    folder = _copy(
+        tmp_path, {"joints: [finger_left, finger_right]": "joints: [finger_left, wrist_twist]"}
+    )
+    assert "end_effectors.arm: wrist_twist both arm and finger joint" in _error(folder)
+
+
+def test_a_joint_shared_by_two_hands(tmp_path: Path) -> None:
+    from baton.scenes.loader import scenes_dir
+
+    folder = tmp_path / "vito"
+    shutil.copytree(scenes_dir() / "vito", folder)
+    binding = folder / "binding.yaml"
+    text = binding.read_text()
+    binding.write_text(
+        text.replace(
+            "right_j6, right_j7]\n    arm_actuators", "right_j6, left_j7]\n    arm_actuators"
+        )
+    )
+    message = _error(folder)
+    assert (
+        "end_effectors.right_hand: joint 'left_j7' is also a joint of hand 'left_hand'" in message
+    )
