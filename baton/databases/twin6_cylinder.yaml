@@ -39,8 +39,8 @@ grasps:
     object: cylinder
     end_effector: left_hand
     name: left_top
-    transitions: [{to: right_side_0, cost: 0.227}, {to: right_side_1, cost: 0.381}, {to: right_side_2, cost: 0.635}, {to: table_upright, cost: 0.17}]
-    quality: 0.436
+    transitions: [{to: right_side_0, cost: 0.149}, {to: right_side_1, cost: 0.302}, {to: right_side_2, cost: 0.561}, {to: table_upright, cost: 0.117}]
+    quality: 0.588
     approach:
       - {position: [0.0, 0.0, 0.192575], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
       - {position: [0.0, 0.0, 0.072575], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
@@ -50,8 +50,8 @@ grasps:
     object: cylinder
     end_effector: left_hand
     name: left_side_0
-    transitions: [{to: table_lying, cost: 0.362}, {to: table_upright, cost: 0.186}]
-    quality: 0.686
+    transitions: [{to: table_lying, cost: 0.318}, {to: table_upright, cost: 0.142}]
+    quality: 0.838
     approach:
       - {position: [-0.12, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
       - {position: [0.0, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -61,8 +61,8 @@ grasps:
     object: cylinder
     end_effector: left_hand
     name: left_side_1
-    transitions: [{to: right_top, cost: 0.381}, {to: table_lying, cost: 0.319}]
-    quality: 0.836
+    transitions: [{to: right_top, cost: 0.302}, {to: table_lying, cost: 0.279}]
+    quality: 0.988
     approach:
       - {position: [-0.12, 0.0, 0.0], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
       - {position: [0.0, 0.0, 0.0], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -72,8 +72,8 @@ grasps:
     object: cylinder
     end_effector: left_hand
     name: left_side_2
-    transitions: [{to: table_lying, cost: 0.362}, {to: table_upright, cost: 0.086}]
-    quality: 0.686
+    transitions: [{to: table_lying, cost: 0.318}, {to: table_upright, cost: 0.042}]
+    quality: 0.838
     approach:
       - {position: [-0.12, 0.0, 0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
       - {position: [0.0, 0.0, 0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -83,8 +83,8 @@ grasps:
     object: cylinder
     end_effector: right_hand
     name: right_top
-    transitions: [{to: left_side_0, cost: 0.227}, {to: left_side_1, cost: 0.381}, {to: left_side_2, cost: 0.624}, {to: table_upright, cost: 0.17}]
-    quality: 0.436
+    transitions: [{to: left_side_0, cost: 0.149}, {to: left_side_1, cost: 0.302}, {to: left_side_2, cost: 0.546}, {to: table_upright, cost: 0.117}]
+    quality: 0.588
     approach:
       - {position: [0.0, 0.0, 0.192575], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
       - {position: [0.0, 0.0, 0.072575], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
@@ -94,8 +94,8 @@ grasps:
     object: cylinder
     end_effector: right_hand
     name: right_side_0
-    transitions: [{to: left_top, cost: 0.227}, {to: table_lying, cost: 0.362}, {to: table_upright, cost: 0.186}]
-    quality: 0.686
+    transitions: [{to: left_top, cost: 0.149}, {to: table_lying, cost: 0.318}, {to: table_upright, cost: 0.142}]
+    quality: 0.838
     approach:
       - {position: [-0.12, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
       - {position: [0.0, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -105,8 +105,8 @@ grasps:
     object: cylinder
     end_effector: right_hand
     name: right_side_1
-    transitions: [{to: left_top, cost: 0.381}, {to: table_lying, cost: 0.319}, {to: table_upright, cost: 0.043}]
-    quality: 0.836
+    transitions: [{to: left_top, cost: 0.302}, {to: table_lying, cost: 0.279}, {to: table_upright, cost: 0.003}]
+    quality: 0.988
     approach:
       - {position: [-0.12, 0.0, 0.0], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
       - {position: [0.0, 0.0, 0.0], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -116,8 +116,8 @@ grasps:
     object: cylinder
     end_effector: right_hand
     name: right_side_2
-    transitions: [{to: left_top, cost: 0.635}, {to: table_lying, cost: 0.379}, {to: table_upright, cost: 0.103}]
-    quality: 0.629
+    transitions: [{to: left_top, cost: 0.561}, {to: table_lying, cost: 0.338}, {to: table_upright, cost: 0.062}]
+    quality: 0.768
     approach:
       - {position: [-0.12, 0.0, 0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
       - {position: [0.0, 0.0, 0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -127,13 +127,13 @@ grasps:
     object: cylinder
     end_effector: table
     name: table_upright
-    transitions: [{to: left_side_0, cost: 0.186}, {to: left_side_2, cost: 0.086}, {to: left_top, cost: 0.17}, {to: right_side_0, cost: 0.186}, {to: right_side_1, cost: 0.043}, {to: right_side_2, cost: 0.103}, {to: right_top, cost: 0.17}]
+    transitions: [{to: left_side_0, cost: 0.142}, {to: left_side_2, cost: 0.042}, {to: left_top, cost: 0.117}, {to: right_side_0, cost: 0.142}, {to: right_side_1, cost: 0.003}, {to: right_side_2, cost: 0.062}, {to: right_top, cost: 0.117}]
     object_in_end_effector: {position: [0.0, 0.0, 0.1], quaternion_wxyz: [1.0, 0.0, 0.0, 0.0]}
   - id: table_lying
     object: cylinder
     end_effector: table
     name: table_lying
-    transitions: [{to: left_side_0, cost: 0.362}, {to: left_side_1, cost: 0.319}, {to: left_side_2, cost: 0.362}, {to: right_side_0, cost: 0.362}, {to: right_side_1, cost: 0.319}, {to: right_side_2, cost: 0.379}]
+    transitions: [{to: left_side_0, cost: 0.318}, {to: left_side_1, cost: 0.279}, {to: left_side_2, cost: 0.318}, {to: right_side_0, cost: 0.318}, {to: right_side_1, cost: 0.279}, {to: right_side_2, cost: 0.338}]
     object_in_end_effector: {position: [0.0, 0.0, 0.035], quaternion_wxyz: [0.7071067811865475, 0.0, 0.7071067811865475, 0.0]}
 derived:
   tool: "baton db derive"

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import fcl
+import mujoco
 import numpy as np
 
 from baton.scenes.loader import Scene
@@ -107,12 +108,7 @@ def gripper_of(scene: Scene, hand: str) -> Gripper:
         )
     inner_neg, inner_pos = max(negative), min(positive)
     open_width = float(inner_pos - inner_neg)
-    travel = 0.0
-    for name in binding.finger_geoms:
-        body = int(model.geom_bodyid[model.geom(name).id])
-        for j in range(model.njnt):
-            if int(model.jnt_bodyid[j]) == body and model.jnt_limited[j]:
-                travel += float(model.jnt_range[j][1] - model.jnt_range[j][0])
+    closed_width = _closed_width(scene, hand, pads, open_width)
     tip = max(hi[2] for _, hi in bounds)
     pad_bottom = min(lo[2] for lo, _ in bounds)
     others = [p for p in parts if not p.finger]
@@ -121,12 +117,52 @@ def gripper_of(scene: Scene, hand: str) -> Gripper:
         hand=hand,
         parts=tuple(parts),
         open_width=open_width,
-        closed_width=max(0.0, open_width - travel),
+        closed_width=closed_width,
         tip_depth=float(tip),
         pad_length=float(tip - pad_bottom),
         pad_half_height=float(max((hi[1] - lo[1]) / 2 for lo, hi in bounds)),
         palm_gap=float(palm_gap),
     )
+
+
+CLOSING_TIME_S = 1.0
+"""Simulated seconds a hand gets to close in the air when its fingers turn on hinges."""
+
+
+def _closed_width(scene: Scene, hand: str, pads: list[GripperPart], open_width: float) -> float:
+    """Inner gap between the pads with the fingers at the end of their travel.
+
+    Slide fingers: the open gap less the joints' travel (exact). Fingers that turn on
+    hinges (or whose pads ride on linkages) travel in radians, not metres: the hand is
+    closed in the air (its actuators at their closed controls, the arms holding home) and
+    the gap between the pads measured."""
+    model = scene.model
+    joints = [
+        j
+        for part in pads
+        for j in range(model.njnt)
+        if int(model.jnt_bodyid[j]) == part.shape.body_id and model.jnt_limited[j]
+    ]
+    if all(int(model.jnt_type[j]) == int(mujoco.mjtJoint.mjJNT_SLIDE) for j in joints):
+        travel = sum(float(model.jnt_range[j][1] - model.jnt_range[j][0]) for j in joints)
+        return max(0.0, open_width - travel)
+    index = scene.index.hand(hand)
+    data = scene.make_data()
+    data.ctrl[index.actuators] = index.ctrl_closed
+    mujoco.mj_step(model, data, nstep=max(1, round(CLOSING_TIME_S / model.opt.timestep)))
+    T_site_world = np.linalg.inv(_pose(data.site_xmat[index.site], data.site_xpos[index.site]))
+    inner = []
+    for part in pads:
+        g = part.shape.geom_id
+        moved = GripperPart(
+            part.shape, T_site_world @ _pose(data.geom_xmat[g], data.geom_xpos[g]), True
+        )
+        inner.append(_extent(moved))
+    negative = [hi[0] for lo, hi in inner if lo[0] + hi[0] < 0]
+    positive = [lo[0] for lo, hi in inner if lo[0] + hi[0] > 0]
+    if not negative or not positive:
+        return 0.0  # the pads met (or crossed) at the site
+    return float(min(open_width, max(0.0, min(positive) - max(negative))))
 
 
 def gripper_distance(

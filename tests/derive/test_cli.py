@@ -45,7 +45,7 @@ CYLINDER_GEOM = '<geom name="cylinder" type="cylinder" size="0.035 0.10"'
 @pytest.mark.parametrize(
     ("args", "message"),
     [
-        (["--scene", "atlantis"], "known scenes: vito"),
+        (["--scene", "atlantis"], "known scenes: twin6, vito"),
         (["--scene", "vito", "--objects", "mug"], "no object 'mug'; objects: cylinder"),
         (["--scene", "vito", "--side-heights", "0"], "--side-heights"),
         (["--scene", "vito", "--threshold", "1.5"], "--threshold must be in (0, 1]"),

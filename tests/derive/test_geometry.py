@@ -50,6 +50,17 @@ def test_gripper_read_from_the_mjcf(grippers: dict[str, Gripper]) -> None:
     assert {p.shape.name for p in g.parts} == {"right_palm", "right_finger_a", "right_finger_b"}
 
 
+def test_hinge_fingers_closed_width_is_measured_in_metres() -> None:
+    """Twin6's fingers turn on hinges (ranges in radians): the closed gap comes from closing
+    the hand, not from subtracting 0.9 rad of travel from 105 mm."""
+    g = gripper_of(load_scene("twin6"), "right_hand")
+    # pads 6 mm thick on 40 mm links at x = +-0.045, leaning 0.35 rad out when open and
+    # 0.55 rad in when closed (twin6.xml): gaps 2 (0.039 + 0.04 sin a), a = 0.35 / -0.55
+    assert g.open_width == pytest.approx(2 * (0.039 + 0.04 * math.sin(0.35)), abs=5e-4)
+    assert g.closed_width == pytest.approx(2 * (0.039 - 0.04 * math.sin(0.55)), abs=2e-3)
+    assert g.spans(0.070) and not g.spans(0.030)
+
+
 def test_object_shape_from_the_mjcf(scene: Scene) -> None:
     (obj,) = object_records(scene, None)
     assert obj.shape is not None and obj.shape.model_dump() == {
