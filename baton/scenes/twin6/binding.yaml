@@ -3,7 +3,7 @@
 # actuators (found from the joints they drive), no keyframe, the table a plain box geom.
 scene: twin6
 mjcf: scene.xml
-# arms raised beside the table, grippers pointing down 50 cm above it, outside the
+# arms raised beside the table, grippers pointing down 40 cm above it, outside the
 # workspaces, fingers open (joints not named keep qpos0: fingers open, cylinder as placed)
 home:
   left_shoulder_pan: 1.164
