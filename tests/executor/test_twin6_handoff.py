@@ -1,8 +1,8 @@
-"""The Twin6 demo experiment (``baton/scenes/twin6/demo.yaml``) end to end on the real parts:
+"""The Twin6 demo experiments (``baton/scenes/twin6/demo.yaml``) end to end on the real parts:
 planned at the cartesian level on the derived ``twin6_cylinder`` database (mink IK, MuJoCo
 collision checks, OMPL), executed physically in MuJoCo by the executor (position actuators,
-friction grasps, no welds), from where only the right hand reaches to where only the left
-hand does: one handoff through the air, final error <= 1 cm / 5 deg."""
+friction grasps, no welds), from where only one hand reaches to where only the other hand
+does: one handoff through the air, final error <= 1 cm / 5 deg."""
 
 from __future__ import annotations
 
@@ -17,25 +17,31 @@ from baton.scenes.loader import scenes_dir
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
 
+GIVER = {"experiment-1": ("right_hand", "left_hand"), "experiment-2": ("left_hand", "right_hand")}
+
+
+def _demo() -> dict:  # type: ignore[type-arg]
+    text = (scenes_dir() / "twin6" / "demo.yaml").read_text(encoding="utf-8")
+    return yaml.safe_load(text)  # type: ignore[no-any-return]
+
 
 @pytest.mark.slow
-def test_twin6_hands_the_cylinder_over_physically(capsys: pytest.CaptureFixture[str]) -> None:
+@pytest.mark.parametrize("name", sorted(GIVER))
+def test_twin6_hands_the_cylinder_over_physically(
+    name: str, capsys: pytest.CaptureFixture[str]
+) -> None:
     from baton.executor.engine import Executor, ExecutorConfig
     from baton.executor.scene import load_simulation
     from baton.scenes.symmetry import pose_error
     from baton.schemas.execution import ExecuteRequest
     from baton.service.factory import build_planner
 
-    demo = yaml.safe_load((scenes_dir() / "twin6" / "demo.yaml").read_text(encoding="utf-8"))
-    (experiment,) = demo["experiments"]
+    demo = _demo()
+    (experiment,) = [e for e in demo["experiments"] if e["name"] == name]
     start, target = Pose(**experiment["start"]), Pose(**experiment["target"])
 
     sim = load_simulation("twin6")
-    # the scene places the cylinder at the experiment's start
-    assert (
-        pose_error(sim.object_pose("cylinder"), start, sim.index.symmetry("cylinder")).position_m
-        < 1e-3
-    )
+    sim.reset(object_poses={"cylinder": start})
     planner = build_planner(shipped_database(demo["database"]), "twin6")
     began = time.perf_counter()
     reply = planner.plan(
@@ -56,7 +62,7 @@ def test_twin6_hands_the_cylinder_over_physically(capsys: pytest.CaptureFixture[
     assert kinds.count("handoff") == 1, kinds
     assert plan.states[0].end_effector == "table" and plan.states[-1].end_effector == "table"
     hands = [s.end_effector for s in plan.states if s.end_effector != "table"]
-    assert hands[0] == "right_hand" and hands[-1] == "left_hand"
+    assert (hands[0], hands[-1]) == GIVER[name]
 
     events: list = []  # type: ignore[type-arg]
     executor = Executor(sim, ExecutorConfig(scene="twin6", max_replans=0), events=events.append)
@@ -71,7 +77,7 @@ def test_twin6_hands_the_cylinder_over_physically(capsys: pytest.CaptureFixture[
     assert sim.touching("cylinder") == {"table"}
     with capsys.disabled():
         print(
-            f"\ntwin6 handoff: {' -> '.join(kinds)}; planning {planning_s:.2f} s, "
+            f"\ntwin6 {name}: {' -> '.join(kinds)}; planning {planning_s:.2f} s, "
             f"plan {cartesian.duration:.2f} s simulated, final error "
             f"{1000 * err.position_m:.1f} mm / {math.degrees(err.orientation_rad):.2f} deg"
         )

@@ -6,7 +6,6 @@ derived database lists, and not the other hand's, with the planner's IK and coll
 
 from __future__ import annotations
 
-import math
 import subprocess
 import sys
 from pathlib import Path
@@ -195,19 +194,21 @@ def test_the_shipped_database_is_what_derive_writes(tmp_path: Path) -> None:
     )
 
 
-def test_the_demo_experiment_hands_off_between_the_exclusive_sides() -> None:
-    """``demo.yaml``: its database is shipped, the start lies where only the right hand
-    reaches and the target where only the left hand does."""
+def test_the_demo_experiments_hand_off_between_the_exclusive_sides() -> None:
+    """``demo.yaml``: its database is shipped, each start lies where only one hand reaches
+    and its target where only the other hand does."""
     demo = yaml.safe_load((scenes_dir() / "twin6" / "demo.yaml").read_text(encoding="utf-8"))
     db = read_yaml(shipped_database(demo["database"]))
-    (experiment,) = demo["experiments"]
-    start, target = Pose(**experiment["start"]), Pose(**experiment["target"])
-    hands_at = {}
-    for name, pose in (("start", start), ("target", target)):
+    scene_objects = set(load_scene("twin6").binding.objects)
+
+    def hands_at(pose: Pose) -> set[str]:
         x, y, _ = pose.position
         inside = {w.id for w in db.workspaces if w.polygon and signed_depth(w.polygon, x, y) > 0}
-        hands_at[name] = {
-            e.id for e in db.end_effectors if e.movable and inside & set(e.workspaces)
-        }
-    assert hands_at == {"start": {"right_hand"}, "target": {"left_hand"}}
-    assert math.isclose(start.position[2], 0.80) and experiment["object"] == "cylinder"
+        return {e.id for e in db.end_effectors if e.movable and inside & set(e.workspaces)}
+
+    ends = []
+    for experiment in demo["experiments"]:
+        assert experiment["object"] in scene_objects
+        start, target = Pose(**experiment["start"]), Pose(**experiment["target"])
+        ends.append((hands_at(start), hands_at(target)))
+    assert ends == [({"right_hand"}, {"left_hand"}), ({"left_hand"}, {"right_hand"})]
