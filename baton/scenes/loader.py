@@ -137,13 +137,18 @@ def available_scenes() -> list[str]:
 
 def _binding_path(name_or_path: str | Path) -> Path:
     path = Path(name_or_path)
-    if path.is_dir():
+    if path.is_dir() and (path / BINDING_FILE).is_file():
         return path / BINDING_FILE
     if path.is_file():
         return path
     candidate = scenes_dir() / str(name_or_path) / BINDING_FILE
     if isinstance(name_or_path, str) and "/" not in name_or_path and candidate.is_file():
-        return candidate
+        return candidate  # a shipped scene (a folder of that name without a binding is not one)
+    if path.is_dir():
+        raise SceneError(
+            f"folder {str(name_or_path)!r} has no {BINDING_FILE}; a scene folder holds its "
+            f"binding next to its MJCF; known scenes: {', '.join(available_scenes()) or 'none'}"
+        )
     raise SceneError(
         f"scene {str(name_or_path)!r} not found (neither a scene name nor a folder or binding "
         f"file); known scenes: {', '.join(available_scenes()) or 'none'}"

@@ -106,3 +106,14 @@ def test_home_keyframe_is_collision_free_and_stable() -> None:
     assert np.linalg.norm(data.xpos[cylinder.id] - q0[robot.stop : robot.stop + 3]) < 1e-3
     z_axis = data.xmat[cylinder.id].reshape(3, 3)[:, 2]
     assert z_axis[2] > np.cos(0.01)
+
+
+def test_a_folder_named_like_a_shipped_scene_does_not_hide_it(tmp_path, monkeypatch) -> None:
+    """A working directory with an unrelated folder ``vito`` (no binding in it) still loads
+    the shipped scene; a folder given as a path without a binding says what is missing."""
+    (tmp_path / "vito").mkdir()
+    (tmp_path / "empty").mkdir()
+    monkeypatch.chdir(tmp_path)
+    assert load_scene("vito").name == "vito"
+    with pytest.raises(SceneError, match=r"folder 'empty' has no binding.yaml"):
+        load_scene("empty")
