@@ -12,15 +12,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-import pydantic
-import yaml
-
 from baton.databases import shipped_database, shipped_databases
 from baton.demo.experiment import Experiment
 from baton.scenes.loader import available_scenes, load_scene
 from baton.schemas.database import Database
 from baton.schemas.demo import DemoFile
 from baton.schemas.errors import DemoError
+from baton.schemas.yaml_file import load_model_file
 
 __all__ = ["DEMO_FILE", "SceneDemo", "load_scene_demo", "scenes_with_demos"]
 
@@ -67,21 +65,7 @@ def _resolve_database(value: str, path: Path) -> Path:
 
 def parse_demo_file(path: Path) -> DemoFile:
     """Read and validate one demo file (DemoError naming the fields at fault)."""
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-        return DemoFile.model_validate(raw)
-    except OSError as exc:
-        raise DemoError(f"cannot read demo file {path}: {exc.strerror}") from exc
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise DemoError(f"demo file {path} is not valid YAML{where}") from exc
-    except pydantic.ValidationError as exc:
-        faults = "; ".join(
-            f"{'.'.join(str(p) for p in e['loc']) or 'file'}: {e['msg']}"
-            for e in exc.errors(include_input=False)[:5]
-        )
-        raise DemoError(f"invalid demo file {path}: {faults}") from exc
+    return load_model_file(path, DemoFile, what="demo file", error=DemoError, root="file")
 
 
 def load_scene_demo(scene: str | Path) -> SceneDemo:

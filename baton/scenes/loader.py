@@ -19,8 +19,6 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
-import pydantic
-import yaml
 
 from baton.scenes.checks import check_binding
 from baton.scenes.index import SceneIndex
@@ -29,6 +27,7 @@ from baton.scenes.symmetry import Symmetry
 from baton.schemas.database import Database
 from baton.schemas.errors import SceneError, SceneMismatch
 from baton.schemas.scene import HandBinding, SceneBinding, SceneBindingFile, SurfaceBinding
+from baton.schemas.yaml_file import load_model_file
 
 logger = logging.getLogger(__name__)
 
@@ -158,22 +157,10 @@ def _binding_path(name_or_path: str | Path) -> Path:
 def load_scene(name_or_path: str | Path) -> Scene:
     """Load and validate a scene; raise SceneError naming every problem and the valid names."""
     binding_path = _binding_path(name_or_path)
-    try:
-        raw = yaml.safe_load(binding_path.read_text(encoding="utf-8"))
-        user = SceneBindingFile.model_validate(raw)
     # The messages name the fields and lines at fault, never the file's contents.
-    except OSError as exc:
-        raise SceneError(f"cannot read scene binding {binding_path}: {exc.strerror}") from exc
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" at line {mark.line + 1}" if mark is not None else ""
-        raise SceneError(f"scene binding {binding_path} is not valid YAML{where}") from exc
-    except pydantic.ValidationError as exc:
-        faults = "; ".join(
-            f"{'.'.join(str(p) for p in e['loc']) or 'binding'}: {e['msg']}"
-            for e in exc.errors(include_input=False)[:5]
-        )
-        raise SceneError(f"invalid scene binding {binding_path}: {faults}") from exc
+    user = load_model_file(
+        binding_path, SceneBindingFile, what="scene binding", error=SceneError, root="binding"
+    )
 
     directory = binding_path.parent
     mjcf_path = (directory / user.mjcf).resolve()
