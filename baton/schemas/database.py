@@ -24,6 +24,7 @@ from baton.schemas.common import (
     Vector2,
     Vector3,
 )
+from baton.schemas.costs import CostModel
 
 FORMAT = "baton-db/1"
 
@@ -258,6 +259,9 @@ class Database(Strict):
     end_effectors: Annotated[list[EndEffectorRecord], Field(min_length=1)]
     workspaces: Annotated[list[WorkspaceRecord], Field(min_length=1)]
     grasps: list[GraspRecord] = Field(default_factory=list)
+    costs: CostModel | None = None
+    """The database's default cost model (fields not given keep the contract's); a
+    service's ``--costs`` and a request's ``costs`` override it field by field."""
     derived: DerivedHeader | None = None
 
     @model_validator(mode="after")

@@ -92,6 +92,11 @@ class InvalidRequest(BatonError, wire_code="invalid_request"):
     """A request that is malformed or inconsistent (the message says which field)."""
 
 
+class CostsError(InvalidRequest):
+    """A cost model (``--costs``, a database's ``costs:``) that is not valid: names the
+    cost and the known ones."""
+
+
 class UnknownChoice(InvalidRequest, ValueError):
     """A name that is not one of a registry's (a motion planner, ...); the message lists the
     known names. A ValueError too, so pydantic validators report it as a validation error."""

@@ -8,7 +8,6 @@ from pydantic import Field, model_validator
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import (
-    Cost,
     FiniteFloat,
     Id,
     NonNegative,
@@ -18,6 +17,7 @@ from baton.schemas.common import (
     State,
     Strict,
 )
+from baton.schemas.costs import CostModel
 from baton.schemas.errors import ErrorCode
 from baton.schemas.limits import MAX_ARCS, MAX_JOINTS, MAX_NAME_LENGTH, MAX_STEPS
 
@@ -38,15 +38,6 @@ class Endpoint(Strict):
         if (self.state is None) == (self.pose is None):
             raise ValueError("give exactly one of 'state' or 'pose'")
         return self
-
-
-class CostModel(Strict):
-    """Arc costs; the defaults are the contract's (and the paper's reference implementation)."""
-
-    move: Cost = 1.0
-    transition: Cost = 2.0
-    quality_weight: Cost = 0.0
-    """Adds ``quality_weight * (1 - quality)`` of the receiving grasp to a transition."""
 
 
 class ArcRef(Strict):

@@ -12,6 +12,7 @@ from collections.abc import Callable
 from functools import partial
 from pathlib import Path
 
+from baton.schemas.costs import CostModel
 from baton.service.database import load_database
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.planner import Planner
@@ -20,10 +21,14 @@ __all__ = ["build_planner", "planner_factory"]
 
 
 def build_planner(
-    db_path: Path | str, scene: str | None, geometric: GeometricSettings | None = None
+    db_path: Path | str,
+    scene: str | None,
+    geometric: GeometricSettings | None = None,
+    costs: CostModel | None = None,
 ) -> Planner:
     """Load the database; with a ``scene``, build the geometric stage for it (``geometric``
-    settings: motion planner, budgets, margins, backtracking rounds)."""
+    settings: motion planner, budgets, margins, backtracking rounds). ``costs``: the
+    service's cost model, over the database's own ``costs`` field by field."""
     geometric = geometric or GeometricSettings()
     loaded = load_database(Path(db_path))
     cartesian = None
@@ -37,11 +42,13 @@ def build_planner(
         path=loaded.path,
         cartesian=cartesian,
         max_rounds=geometric.max_rounds,
+        costs=costs,
     )
 
 
 def planner_factory(
-    geometric: GeometricSettings | None = None,
+    geometric: GeometricSettings | None = None, costs: CostModel | None = None
 ) -> Callable[[Path, str | None], Planner]:
-    """A node's planner factory ``(path, scene) -> Planner`` with these geometric settings."""
-    return partial(build_planner, geometric=geometric)
+    """A node's planner factory ``(path, scene) -> Planner`` with these geometric settings
+    and cost model."""
+    return partial(build_planner, geometric=geometric, costs=costs)

@@ -26,6 +26,7 @@ from typing import Literal
 from baton.schemas import codec
 from baton.schemas.cartesian import FilteredArc
 from baton.schemas.common import Pose, State
+from baton.schemas.costs import CostModel, layered
 from baton.schemas.database import Database
 from baton.schemas.errors import (
     ArcInfeasible,
@@ -105,7 +106,10 @@ class Planner:
         cartesian: CartesianStage | None = None,
         tolerances: Tolerances = Tolerances(),
         max_rounds: int = DEFAULT_MAX_ROUNDS,
+        costs: CostModel | None = None,
     ) -> None:
+        """``costs``: the service's cost model, over the database's ``costs`` (field by
+        field); a request's ``costs`` override both."""
         if max_rounds < 1:
             raise ValueError(f"max_rounds must be >= 1, got {max_rounds}")
         self.database = database
@@ -114,6 +118,8 @@ class Planner:
         self.cartesian = cartesian
         self.tolerances = tolerances
         self.max_rounds = max_rounds
+        self.costs = layered(database.costs, costs)
+        """The default cost model of this planner's plans (None: the contract's)."""
         self._graphs: dict[str, SemanticGraph] = {}
         self._lock = threading.Lock()
 
@@ -124,6 +130,7 @@ class Planner:
         *,
         cartesian: CartesianStage | None = None,
         max_rounds: int = DEFAULT_MAX_ROUNDS,
+        costs: CostModel | None = None,
     ) -> Planner:
         """Load a ``.db`` (or ``.yaml``, compiled in memory); ``cartesian``: the geometric
         stage (``baton.service.factory.build_planner`` builds one for a scene)."""
@@ -136,6 +143,7 @@ class Planner:
             path=loaded.path,
             cartesian=cartesian,
             max_rounds=max_rounds,
+            costs=costs,
         )
 
     # ------------------------------------------------------------------ graphs
@@ -147,7 +155,7 @@ class Planner:
                 graph = self._graphs.get(object_id)
                 if graph is None:
                     graph = SemanticGraph.build(self.database, object_id)
-                    warm_up(graph)
+                    warm_up(graph, self.costs)
                     self._graphs[object_id] = graph
         return graph
 
@@ -288,10 +296,11 @@ class Planner:
         excluded_arcs = set(excluded)
         for arc in request.exclude_arcs:
             excluded_arcs.add((graph.index_of(arc.source), graph.index_of(arc.target)))
+        costs = layered(self.costs, request.costs)
         if source == target and _must_move(start, request.target, self.tolerances):
-            path = shortest_cycle(graph, source, costs=request.costs, excluded=excluded_arcs)
+            path = shortest_cycle(graph, source, costs=costs, excluded=excluded_arcs)
         else:
-            path = shortest_path(graph, source, target, costs=request.costs, excluded=excluded_arcs)
+            path = shortest_path(graph, source, target, costs=costs, excluded=excluded_arcs)
         states = [graph.state(n) for n in path.nodes]
         plan = construct(
             Plan,

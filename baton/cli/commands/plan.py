@@ -54,11 +54,16 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--execute", action="store_true", help="also execute (service only)")
     p.add_argument("--seed", type=int, default=None, help="seed of the cartesian planning")
     p.add_argument("--request-id", default=None)
-    p.add_argument(
+    from baton.cli.costs_arg import add_costs_argument
+
+    costs = p.add_mutually_exclusive_group()
+    add_costs_argument(costs)
+    costs.add_argument(
         "--quality-weight",
         type=float,
         default=None,
-        help="add W * (1 - quality) of the receiving grasp to each transition (costs)",
+        help="add W * (1 - quality) of the receiving grasp to each transition "
+        "(the same as --costs quality_weight=W)",
     )
     p.add_argument("--json", action="store_true", help="print exactly the PlanReply JSON")
     p.add_argument("--db", default=None, help="plan in-process from this .db or .yaml")
@@ -90,7 +95,9 @@ def build_request(args: argparse.Namespace) -> dict[str, object]:
         request["seed"] = args.seed
     if args.request_id is not None:
         request["request_id"] = args.request_id
-    if args.quality_weight is not None:
+    if args.costs is not None:
+        request["costs"] = args.costs.model_dump(exclude_unset=True)
+    elif args.quality_weight is not None:
         request["costs"] = {"quality_weight": args.quality_weight}
     return request
 

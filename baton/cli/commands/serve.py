@@ -18,6 +18,7 @@ NODE_FLAGS = (
     "executors",
     "reload",
     "shutdown_grace_s",
+    "costs",
 )
 
 
@@ -74,6 +75,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         metavar="ID",
         help="use execution/state only from this live executor (repeatable; default: any)",
     )
+    from baton.cli.costs_arg import add_costs_argument
+
+    add_costs_argument(p)
     from baton.cli.zenoh_args import add_zenoh_arguments
 
     add_zenoh_arguments(p)

@@ -38,7 +38,7 @@ def content_version(db: Database) -> str:
     The JSON is pydantic's (fields in schema order, shortest round-trip floats), so the
     version also changes when the schema of the records does.
     """
-    # A database without a derivation header hashes as it did before the header existed.
-    exclude = {"derived"} if db.derived is None else None
+    # A database without a derivation header or costs hashes as it did before they existed.
+    exclude = {name for name in ("costs", "derived") if getattr(db, name) is None} or None
     text = canonical(db).model_dump_json(exclude=exclude)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()

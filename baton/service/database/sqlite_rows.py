@@ -106,6 +106,7 @@ def database_from_rows(conn: sqlite3.Connection, meta: dict[str, str]) -> Databa
         end_effectors=end_effectors,
         workspaces=workspaces,
         grasps=grasps,
+        costs=json.loads(meta["costs"]) if "costs" in meta else None,
         derived=json.loads(meta["derived"]) if "derived" in meta else None,
     )
 

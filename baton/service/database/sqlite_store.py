@@ -87,6 +87,8 @@ def _insert(conn: sqlite3.Connection, db: Database) -> None:
     meta = {"format": db.format, "name": db.name, "sha256": content_version(db)}
     if db.description is not None:
         meta["description"] = db.description
+    if db.costs is not None:  # only the fields the file set: defaults stay the contract's
+        meta["costs"] = db.costs.model_dump_json(exclude_unset=True)
     if db.derived is not None:
         meta["derived"] = db.derived.model_dump_json()
     conn.executemany("INSERT INTO meta VALUES (?, ?)", meta.items())

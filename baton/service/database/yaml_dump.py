@@ -47,6 +47,9 @@ def dump_yaml(db: Database) -> str:
         out.extend(line for g in db.grasps for line in _grasp(g))
     else:
         out.append("grasps: []")
+    if db.costs is not None:
+        out.append("costs:")
+        out.extend(f"  {k}: {_num(v)}" for k, v in db.costs.model_dump(exclude_unset=True).items())
     if db.derived is not None:
         out.extend(_derived(db.derived))
     return "\n".join(out) + "\n"

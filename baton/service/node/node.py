@@ -111,7 +111,7 @@ class PlannerNode:
         if planner_factory is None:
             from baton.service.factory import planner_factory as factory_for
 
-            planner_factory = factory_for(settings.geometric)
+            planner_factory = factory_for(settings.geometric, settings.costs)
         self._factory = planner_factory
         self._timeouts = Timeouts(
             default_s=settings.default_timeout_s, max_s=settings.max_timeout_s

@@ -2,15 +2,30 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field
+from pydantic import AfterValidator, BaseModel, BeforeValidator, ConfigDict, Field
 
 from baton.databases import resolve_database_path, shipped_databases
 from baton.schemas.codec import DEFAULT_MAX_PAYLOAD
+from baton.schemas.costs import CostModel, CostsError, costs_from_mapping, parse_costs
 from baton.schemas.keys import KeyChunk, Prefix
 from baton.service.geometric.settings import GeometricSettings
+
+
+def _cost_model(value: Any) -> Any:
+    """``--costs`` / ``BATON_COSTS`` as text (``quality=0.5,move=1``) or a mapping (settings
+    file), aliases allowed; a CostModel as it is."""
+    try:
+        if isinstance(value, str):
+            return parse_costs(value, where="costs")
+        if isinstance(value, Mapping):
+            return costs_from_mapping(value, where="costs")
+    except CostsError as exc:
+        raise ValueError(exc.message) from None
+    return value
 
 
 def _database_file(value: Path) -> Path:
@@ -72,6 +87,9 @@ class NodeSettings(BaseModel):
     """Observed poses and joints older than this are not used."""
     max_state_bytes: Annotated[int, Field(ge=1024)] = 256 * 1024
     """Largest ``execution/state`` message taken."""
+    costs: Annotated[CostModel | None, BeforeValidator(_cost_model)] = None
+    """The service's cost model (``--costs quality=0.5,move=1``, or a mapping in the settings
+    file): over the database's ``costs``, field by field; a request's ``costs`` win."""
     geometric: GeometricSettings = GeometricSettings()
     """Cartesian planning: motion planner by name, budgets, margins (a mapping in the
     settings file, e.g. ``geometric: {motion_planner: rrt_connect, motion_budget_s: 2}``)."""

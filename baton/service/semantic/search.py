@@ -243,15 +243,16 @@ def _give_back(scratch: _Scratch) -> None:
         pool.append(scratch)
 
 
-def warm_up(graph: SemanticGraph) -> None:
+def warm_up(graph: SemanticGraph, costs: CostModel | None = None) -> None:
     """Make the first search of a large graph as fast as the next ones.
 
     Compiles the A* kernel (or loads numba's on-disk cache of it: seconds the first time on
     a machine) and builds the default cost model's weights, so that a service pays this when
-    it loads a database rather than on its first request. Nothing to do for small graphs.
+    it loads a database rather than on its first request (``costs``: the service's default
+    cost model). Nothing to do for small graphs.
     """
     if graph.num_arcs > SMALL_GRAPH_ARCS and graph.num_states:
-        astar_path(graph, graph.weighted(None), 0, 0)
+        astar_path(graph, graph.weighted(costs), 0, 0)
 
 
 def astar_path(

@@ -1,0 +1,50 @@
+"""The ``--costs`` option of ``baton plan`` and ``baton serve``: ``NAME=VALUE,...`` or a
+YAML file holding a mapping of the same names."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import yaml
+
+from baton.schemas.costs import CostModel, CostsError, costs_from_mapping, parse_costs
+
+COSTS_HELP = (
+    "cost model: NAME=VALUE,... (move, transition, quality_weight or quality; e.g. "
+    "quality=0.5,move=1) or a YAML file of the same names; over the database's costs, "
+    "field by field"
+)
+
+
+def costs_value(text: str) -> CostModel:
+    """An argparse ``type``: the text's cost model (a file when it names one)."""
+    path = Path(text)
+    try:
+        if "=" not in text and path.suffix in {".yaml", ".yml", ".json"}:
+            return _from_file(path)
+        return parse_costs(text)
+    except CostsError as exc:
+        raise argparse.ArgumentTypeError(exc.message) from None
+
+
+def _from_file(path: Path) -> CostModel:
+    where = f"--costs file {path}"
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except OSError as exc:
+        raise CostsError(f"{where}: cannot read it ({exc.strerror})") from None
+    except yaml.YAMLError as exc:
+        raise CostsError(f"{where}: not valid YAML ({exc})") from None
+    if isinstance(data, dict) and set(data) == {"costs"} and isinstance(data["costs"], dict):
+        data = data["costs"]  # a database-style ``costs:`` section
+    if not isinstance(data, dict) or not data:
+        raise CostsError(
+            f"{where}: must hold a mapping of cost names to numbers, e.g. quality: 0.5"
+        )
+    return costs_from_mapping(data, where=where)
+
+
+def add_costs_argument(parser: argparse.ArgumentParser | argparse._ArgumentGroup) -> None:
+    parser.add_argument("--costs", type=costs_value, default=None, metavar="NAME=V,...|FILE",
+                        help=COSTS_HELP)  # fmt: skip
