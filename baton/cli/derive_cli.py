@@ -47,6 +47,11 @@ def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], in
     g.add_argument("--angles", type=int, default=1, help="side approach directions (default 1)")
     g.add_argument("--symmetric", type=int, default=1, help="copies about the z axis (default 1)")
     g.add_argument("--pregrasp", type=float, default=0.12, help="pre-grasp distance, m")
+    g.add_argument(
+        "--mirror",
+        metavar="FROM:TO",
+        help="TO's grasps are FROM's mirrored about the plane bisecting the two hands at home",
+    )
     w = common.add_argument_group("workspaces")
     w.add_argument("--cell", type=float, default=0.08, help="grid cell size, m (default 0.08)")
     w.add_argument("--height", type=float, default=0.6, help="workspace height band, m")
@@ -167,6 +172,7 @@ def _run(args: argparse.Namespace, scene_name: str, body: Callable[[Any], Any]) 
         angles=args.angles,
         symmetric=args.symmetric,
         pregrasp=args.pregrasp,
+        mirror=args.mirror,
     )
     workspace = WorkspaceParams(
         cell=args.cell,

@@ -103,7 +103,8 @@ class Context:
             ("handoffs", self.handoff),
         ):
             for key, value in vars(params).items():
-                out[f"{prefix}.{key}"] = value
+                if value is not None:  # an option not given (e.g. no --mirror)
+                    out[f"{prefix}.{key}"] = value
         out["ik.probe_seeds"] = PROBE_IK.seeds
         out["ik.seeds"] = DERIVE_IK.seeds
         out["ik.max_iterations"] = DERIVE_IK.max_iterations

@@ -49,6 +49,8 @@ class GraspParams:
     symmetric: int = 1
     pregrasp: float = 0.12
     width_margin: float = 0.005
+    mirror: str | None = None
+    """``FROM:TO``: TO's grasps are FROM's mirrored (``baton.derive.mirror``)."""
 
     def __post_init__(self) -> None:
         if self.side_heights < 1 or self.angles < 1 or self.symmetric < 1:

@@ -15,6 +15,7 @@ from collections.abc import Callable
 
 from baton.derive.context import Context
 from baton.derive.grasps import derive_grasps
+from baton.derive.mirror import mirror_hands, parse_mirror
 from baton.derive.placements import derive_placements
 from baton.derive.reachability import derive_reachability
 from baton.derive.shapes import object_records
@@ -77,9 +78,14 @@ def grasps_stage(ctx: Context, db: Database) -> Database:
     multi = len(db.objects) > 1
     grasps: list[GraspRecord] = [g for g in db.grasps if not movable[g.end_effector]]
     grippers = {h: g for h, g in ctx.grippers.items() if movable.get(h)}
+    mirror = None
+    if ctx.grasp.mirror is not None:  # refused before anything is derived
+        mirror = parse_mirror(ctx.grasp.mirror, sorted(grippers))
     for obj in db.objects:
         for g in derive_grasps(obj, grippers, ctx.grasp, ctx.report):
             grasps.append(g.model_copy(update={"id": f"{obj.id}.{g.id}"}) if multi else g)
+    if mirror is not None:
+        grasps = mirror_hands(ctx.scene, db.objects, grasps, *mirror, ctx.report)
     ctx.report.timings["grasps"] = time.perf_counter() - started
     return _replace_grasps(ctx, db, grasps, "grasps")
 
