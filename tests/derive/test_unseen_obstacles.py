@@ -1,15 +1,16 @@
 """Why "the derived low side grasp slips a lying cylinder" on ``vito_objects``: it does not
-slip, and no derived grasp seen failing there did. The grasp (``side_0``, 3 cm below the middle of the axis) holds a lying cylinder; a
-plan that lays the cylinder down on the left carries it, 20 cm long across the hand, through
-the box standing at its home place, because the planner checks collisions with the object
-it moves only. The same plan, executed with the box elsewhere, ends on its target.
+slip, and no derived grasp seen failing there did. The grasp (``side_0``, 3 cm below the
+middle of the axis) holds a lying cylinder; a plan that lays the cylinder down on the left
+carries it, 20 cm long across the hand, through the box standing at its home place, because
+the planner checks collisions with the object it moves only. The same plan, executed with
+the box elsewhere, ends on its target.
 
 Measured when this was found (seed 1): with the box at home the cylinder touches the box
 during the carry, tilts 10 degrees in the hand and is left 5 cm off its target ("still
 holds the object off the table after open"); with the box moved away it ends 0.5 mm from
 the target. The same holds for the box laid down on the right, whose hand "does not hold
-the object after close" when the cylinder stands at home. No derivation rule changes this; other objects as obstacles of the planner
-is future work (docs/design.md)."""
+the object after close" when the cylinder stands at home. No derivation rule changes this;
+other objects as obstacles of the planner is future work (docs/design.md)."""
 
 from __future__ import annotations
 
