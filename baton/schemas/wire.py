@@ -176,6 +176,9 @@ class ServiceInfo(Strict):
     """How far outside every workspace a start or target pose may lie and still be localised
     to the nearest one (reported per plan in ``Plan.localized``)."""
     """The database hot reload (None: not served by a node, e.g. an in-process planner)."""
+    costs: CostModel | None = None
+    """The default cost model of plans (the database's ``costs`` under the service's
+    ``--costs``); a request's ``costs`` override it field by field. None: the contract's."""
 
 
 class PlanPublication(Strict):

@@ -197,6 +197,7 @@ class Planner:
             version=__version__,
             scene=self.cartesian.scene_name if self.cartesian else None,
             localize_tolerance_m=self.tolerances.workspace,
+            costs=self.costs,
         )
 
     # ------------------------------------------------------------------ planning

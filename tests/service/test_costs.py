@@ -85,6 +85,9 @@ def test_the_database_default_and_its_overrides(tmp_path: Path) -> None:
     db = read_yaml(path)
     assert db.costs == CostModel(quality_weight=1.0)
     planner = Planner.from_path(path)
+    assert planner.info().costs == CostModel(quality_weight=1.0)
+    (tmp_path / "plain").mkdir()
+    assert Planner.from_path(_write(tmp_path / "plain")).info().costs is None
     assert _held(planner)[0] == "good"
     assert _held(planner, {"quality_weight": 0.0})[0] == "poor"
     # a request that sets only `move` keeps the database's quality weight
@@ -203,6 +206,14 @@ def test_baton_serve_costs_option(tmp_path: Path) -> None:
         connect = ("--connect", endpoint(port))
         assert _cli_grasp(_plan_cli(*connect)) == "poor"  # the service's costs win
         assert _cli_grasp(_plan_cli(*connect, "--costs", "quality=1")) == "good"
+        info = subprocess.run(
+            baton_argv("info", *connect), cwd=ROOT, capture_output=True, text=True,
+            timeout=60, check=False,
+        )  # fmt: skip
+        assert info.returncode == 0, info.stderr
+        assert (
+            "costs: move 1, transition 2, quality_weight 0 (requests may override)" in info.stdout
+        )
     bad = subprocess.run(
         baton_argv("serve", "--db", str(db), "--costs", "speed=1"),
         cwd=ROOT, capture_output=True, text=True, timeout=60, check=False,

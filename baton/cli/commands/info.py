@@ -38,6 +38,12 @@ def render_info(info: ServiceInfo) -> str:
     ]
     for o in info.objects:
         lines.append(f"  object {o.id}: {o.grasps} grasps, {o.states} states, {o.arcs} arcs")
+    if info.costs is not None:
+        c = info.costs
+        lines.append(
+            f"  costs: move {c.move:g}, transition {c.transition:g}, "
+            f"quality_weight {c.quality_weight:g} (requests may override)"
+        )
     if info.reload is not None:
         lines.append("  " + render_reload(info.reload))
     return "\n".join(lines)
