@@ -23,13 +23,13 @@ def costs_value(text: str) -> CostModel:
     try:
         if "=" not in text and path.suffix in {".yaml", ".yml", ".json"}:
             return _from_file(path)
-        return parse_costs(text)
+        return parse_costs(text, where=repr(text))  # argparse names the option
     except CostsError as exc:
         raise argparse.ArgumentTypeError(exc.message) from None
 
 
 def _from_file(path: Path) -> CostModel:
-    where = f"--costs file {path}"
+    where = f"file {path}"
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
     except OSError as exc:

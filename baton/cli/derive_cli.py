@@ -41,6 +41,15 @@ def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], in
     common.add_argument("--json", action="store_true", help="print the report as JSON")
     common.add_argument("-v", "--verbose", action="store_true", help="list kept items too")
     common.add_argument("-o", "--output", type=Path, help="the YAML file to write (required)")
+    from baton.cli.costs_arg import costs_value
+
+    common.add_argument(
+        "--costs",
+        type=costs_value,
+        metavar="NAME=V,...|FILE",
+        help="write this default cost model into the database's costs: section (e.g. "
+        "quality=1: plans avoid low-quality grasps unless a request says otherwise)",
+    )
     g = common.add_argument_group("grasps")
     g.add_argument("--side-heights", type=int, default=3, help="side grasp heights (default 3)")
     g.add_argument("--side-band", type=float, default=0.3, help="of the half-height (default 0.3)")
@@ -207,6 +216,8 @@ def _run(args: argparse.Namespace, scene_name: str, body: Callable[[Any], Any]) 
         print(f"interrupted: nothing written to {args.output}", file=sys.stderr)
         raise
     report.timings.setdefault("total", time.perf_counter() - started)
+    if args.costs is not None:
+        db = db.model_copy(update={"costs": args.costs})
     text = dump_yaml(db)
     parse_database(text, file=str(args.output))  # what we write reads back
     write_bytes_atomically(args.output, text.encode("utf-8"))

@@ -205,3 +205,20 @@ def test_reachability_and_transitions_check_a_hand_written_database(tmp_path: Pa
     result = _baton("db", "derive", "reachability", "paper_fig4", "--scene", "vito",
                     "-o", str(tmp_path / "x.yaml"))  # fmt: skip
     assert result.returncode == 2 and "is not bound" in result.stderr
+
+
+def test_derive_writes_a_cost_model_and_stages_keep_it(tmp_path: Path) -> None:
+    first, second = tmp_path / "1.yaml", tmp_path / "2.yaml"
+    for args in (
+        ["grasps", "--scene", "vito", "--costs", "quality=1", "-o", str(first)],
+        ["placements", str(first), "-o", str(second)],
+    ):
+        done = _baton("db", "derive", *args)
+        assert done.returncode == 0, done.stderr
+    for path in (first, second):
+        costs = read_yaml(path).costs
+        assert costs is not None and costs.quality_weight == 1.0 and costs.move == 1.0
+    bad = _baton("db", "derive", "grasps", "--scene", "vito", "--costs", "speed=1",
+                 "-o", str(tmp_path / "3.yaml"))  # fmt: skip
+    assert bad.returncode == 2 and "unknown cost 'speed'" in bad.stderr
+    assert not (tmp_path / "3.yaml").exists()

@@ -192,7 +192,7 @@ def test_baton_plan_costs_option(tmp_path: Path) -> None:
 
     bad = _plan_cli("--db", db, "--costs", "quality=-1")
     assert bad.returncode == 2 and not bad.stdout
-    assert "--costs: cost quality_weight=-1.0" in bad.stderr
+    assert "argument --costs: 'quality=-1': cost quality_weight=-1.0" in bad.stderr
     both = _plan_cli("--db", db, "--costs", "move=1", "--quality-weight", "1")
     assert both.returncode == 2 and "not allowed with argument" in both.stderr
 
