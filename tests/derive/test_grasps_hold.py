@@ -209,7 +209,7 @@ KNOWN_HANDOFFS = {
     ("box.left_x_from_pz", "box.right_x_from_my"): (
         "no plan, not a slip: the derivation kept the handoff for a sampled pose above the "
         "middle both arms reach; none of the handoff poses the planner tries has IK for both "
-        "(its mirror, right_x_from_pz -> left_x_from_my, plans and holds)"
+        "(its mirror image, right_x_from_pz -> left_x_from_py, plans and holds)"
     ),
 }
 
