@@ -139,3 +139,56 @@ def test_bad_mirror_arguments_fail_clearly_and_write_nothing(tmp_path: Path) -> 
         assert done.returncode == 2
         assert "'table' is no hand of the scene; known: left_hand, right_hand" in done.stderr
         assert not out.exists()
+
+
+@pytest.mark.slow
+def test_a_mirrored_vito_database_runs_the_paper_experiments(tmp_path: Path) -> None:
+    """The whole derivation with ``--mirror left_hand:right_hand``: the right hand holds only
+    mirrored grasps, and both paper experiments plan and execute in MuJoCo on it."""
+    from baton.demo.experiments import paper_experiments
+    from baton.executor.engine import Executor, ExecutorConfig
+    from baton.executor.scene import load_simulation
+    from baton.scenes.symmetry import pose_error
+    from baton.schemas.execution import ExecuteRequest
+    from baton.schemas.wire import Endpoint, PlanRequest
+    from baton.service.factory import build_planner
+    from baton.service.geometric.settings import GeometricSettings
+
+    out = tmp_path / "vito_mirror.yaml"
+    done = subprocess.run(
+        [sys.executable, "-m", "baton.cli", "db", "derive", "--scene", "vito", "--mirror",
+         "left_hand:right_hand", "-o", str(out)],
+        cwd=ROOT, capture_output=True, text=True, timeout=600, check=False,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr
+    db = read_yaml(out)
+    right = [g.id for g in db.grasps if g.end_effector == "right_hand"]
+    assert right and all(g.endswith("_m") for g in right)
+    sim = load_simulation("vito")
+    events: list[object] = []
+    executor = Executor(sim, ExecutorConfig(scene="vito", max_replans=0), events=events.append)
+    budgets = GeometricSettings(motion_budget_s=60.0, max_checks=20_000)
+    try:
+        for exp in paper_experiments():
+            assert executor.reset({exp.object: exp.start_pose}).ok
+            reply = build_planner(out, "vito", budgets).plan(
+                PlanRequest(
+                    object=exp.object,
+                    start=Endpoint(pose=exp.start_pose),
+                    target=Endpoint(pose=exp.target_pose),
+                    level="cartesian",
+                    seed=1,
+                )
+            )
+            assert reply.ok and reply.plan is not None, (exp.name, reply.error)
+            assert any(s.grasp in right for s in reply.plan.states), exp.name
+            events.clear()
+            assert executor.submit(ExecuteRequest(object=exp.object, plan=reply.plan)).ok
+            assert executor.wait_idle(300)
+            assert getattr(events[-1], "kind", None) == "plan_done", exp.name
+            err = pose_error(
+                sim.object_pose(exp.object), exp.target_pose, sim.index.symmetry("cylinder")
+            )
+            assert err.position_m < 0.01 and err.orientation_rad < math.radians(5), exp.name
+    finally:
+        executor.close()
