@@ -8,7 +8,6 @@ from pydantic import Field, model_validator
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import (
-    Cost,
     FiniteFloat,
     Id,
     NonNegative,
@@ -18,6 +17,7 @@ from baton.schemas.common import (
     State,
     Strict,
 )
+from baton.schemas.costs import CostModel
 from baton.schemas.errors import ErrorCode
 from baton.schemas.limits import MAX_ARCS, MAX_JOINTS, MAX_NAME_LENGTH, MAX_STEPS
 
@@ -38,15 +38,6 @@ class Endpoint(Strict):
         if (self.state is None) == (self.pose is None):
             raise ValueError("give exactly one of 'state' or 'pose'")
         return self
-
-
-class CostModel(Strict):
-    """Arc costs; the defaults are the contract's (and the paper's reference implementation)."""
-
-    move: Cost = 1.0
-    transition: Cost = 2.0
-    quality_weight: Cost = 0.0
-    """Adds ``quality_weight * (1 - quality)`` of the receiving grasp to a transition."""
 
 
 class ArcRef(Strict):
@@ -185,6 +176,9 @@ class ServiceInfo(Strict):
     """How far outside every workspace a start or target pose may lie and still be localised
     to the nearest one (reported per plan in ``Plan.localized``)."""
     """The database hot reload (None: not served by a node, e.g. an in-process planner)."""
+    costs: CostModel | None = None
+    """The default cost model of plans (the database's ``costs`` under the service's
+    ``--costs``); a request's ``costs`` override it field by field. None: the contract's."""
 
 
 class PlanPublication(Strict):
