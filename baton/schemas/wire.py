@@ -19,7 +19,7 @@ from baton.schemas.common import (
 )
 from baton.schemas.costs import CostModel
 from baton.schemas.errors import ErrorCode
-from baton.schemas.limits import MAX_ARCS, MAX_JOINTS, MAX_NAME_LENGTH, MAX_STEPS
+from baton.schemas.limits import MAX_ARCS, MAX_JOINTS, MAX_NAME_LENGTH, MAX_OBJECTS, MAX_STEPS
 
 Level = Literal["semantic", "cartesian"]
 ActionKind = Literal["move", "pick", "place", "handoff"]
@@ -66,6 +66,19 @@ class PlanRequest(Strict):
     ) = None
     """Robot joint positions (MJCF names) a cartesian plan starts from; omitted: the latest
     observed by the executor, else the scene's home configuration."""
+    obstacles: Annotated[dict[Id, Pose], Field(max_length=MAX_OBJECTS)] | None = None
+    """Other objects of the scene at these world poses: fixed obstacles of a cartesian plan
+    (the hands, the arms and the carried object keep clear of them). Omitted: the poses the
+    executor last published for the scene's other objects (none without an executor); ``{}``:
+    no obstacles."""
+
+    @model_validator(mode="after")
+    def _obstacles_are_other_objects(self) -> PlanRequest:
+        if self.obstacles and self.object in self.obstacles:
+            raise ValueError(
+                f"obstacles name the planned object {self.object!r}; list the other objects"
+            )
+        return self
 
 
 class Action(Strict):

@@ -10,8 +10,8 @@ neither side imports the other.
 from __future__ import annotations
 
 import threading
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import Protocol
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
@@ -36,12 +36,16 @@ class Conversion:
     cancel: threading.Event | None
     initial_joints: dict[str, float] | None
     """Arm joints at the start (requested or observed); None: the scene's home."""
+    obstacles: Mapping[str, Pose] = field(default_factory=dict)
+    """Other objects at their world poses (requested or observed): fixed obstacles."""
 
 
 class CartesianStage(Protocol):
     """The geometric layer as the facade sees it."""
 
     scene_name: str
+    bound_objects: frozenset[str] | None
+    """Objects the scene binds (None: not known)."""
 
     def remembered_failures(self) -> Sequence[FilteredArc]:
         """Arcs earlier requests found infeasible wherever the object started."""

@@ -19,6 +19,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -209,6 +210,7 @@ class Planner:
         timeouts: Timeouts = Timeouts(),
         observed_object_pose: Pose | None = None,
         observed_joints: dict[str, float] | None = None,
+        observed_objects: Mapping[str, Pose] | None = None,
         cancel: threading.Event | None = None,
     ) -> PlanReply:
         """Plan for ``request``; never raises for a bad request.
@@ -217,7 +219,9 @@ class Planner:
         deadline is set from it by ``timeouts``, and a request already past it (it waited in
         a queue) is answered ``timeout`` without planning. ``observed_object_pose`` /
         ``observed_joints``: what the executor last published, used when the request omits
-        ``start`` / ``start_joints``.
+        ``start`` / ``start_joints``; ``observed_objects``: every object pose it published,
+        the other objects' poses the obstacles of a cartesian plan when the request omits
+        ``obstacles``.
         """
         t0 = time.perf_counter()
         timing: dict[str, float] = {}
@@ -241,7 +245,13 @@ class Planner:
             if request.level == "cartesian":
                 joints = request.start_joints or observed_joints
                 plan = self._plan_cartesian(
-                    request, result, observed_object_pose, joints, deadline=deadline, cancel=cancel
+                    request,
+                    result,
+                    observed_object_pose,
+                    joints,
+                    self._obstacles(request, observed_objects),
+                    deadline=deadline,
+                    cancel=cancel,
                 )
                 timing["cartesian"] = (time.perf_counter() - t0) * 1e3 - timing["semantic"]
             timing["total"] = (time.perf_counter() - t0) * 1e3
@@ -340,6 +350,19 @@ class Planner:
             )
         return found.state
 
+    def _obstacles(
+        self, request: PlanRequest, observed: Mapping[str, Pose] | None
+    ) -> dict[str, Pose]:
+        """The request's obstacles, else the other observed objects the scene binds."""
+        if request.obstacles is not None:
+            return dict(request.obstacles)
+        bound = self.cartesian.bound_objects if self.cartesian is not None else None
+        return {
+            k: v
+            for k, v in (observed or {}).items()
+            if k != request.object and (bound is None or k in bound)
+        }
+
     # ------------------------------------------------------------------ backtracking
     def _plan_cartesian(
         self,
@@ -347,6 +370,7 @@ class Planner:
         semantic: SemanticResult,
         observed: Pose | None,
         joints: dict[str, float] | None,
+        obstacles: dict[str, Pose],
         *,
         deadline: float | None,
         cancel: threading.Event | None,
@@ -385,6 +409,7 @@ class Planner:
                         deadline=deadline,
                         cancel=cancel,
                         initial_joints=joints,
+                        obstacles=obstacles,
                     )
                 )
             except ArcInfeasible as exc:

@@ -34,6 +34,7 @@ class FailingStage:
     def __init__(self, real: CartesianStage) -> None:
         self._real = real
         self.scene_name = real.scene_name
+        self.bound_objects = real.bound_objects
         self.failed: list[str] = []
 
     def remembered_failures(self) -> Sequence[FilteredArc]:

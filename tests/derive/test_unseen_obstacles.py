@@ -9,8 +9,9 @@ Measured when this was found (seed 1): with the box at home the cylinder touches
 during the carry, tilts 10 degrees in the hand and is left 5 cm off its target ("still
 holds the object off the table after open"); with the box moved away it ends 0.5 mm from
 the target. The same holds for the box laid down on the right, whose hand "does not hold
-the object after close" when the cylinder stands at home. No derivation rule changes this;
-other objects as obstacles of the planner is future work (docs/design.md)."""
+the object after close" when the cylinder stands at home. No derivation rule changes this.
+The planner now takes the other objects as obstacles (the request's ``obstacles``, else the
+poses the executor publishes): told where the obstacle stands, it plans around it."""
 
 from __future__ import annotations
 
@@ -66,8 +67,11 @@ CASES = {
 }
 
 
-def _run(case: Case, obstacle_away: bool) -> tuple[list[str], Any, float]:
-    """(the plan's grasps, the last execution event, how far the obstacle moved)."""
+def _run(
+    case: Case, obstacle_away: bool, tell_planner: bool = False
+) -> tuple[list[str], Any, float]:
+    """(the plan's grasps, the last execution event, how far the obstacle moved);
+    ``tell_planner``: the request lists the other objects where the simulation has them."""
     from baton.executor.engine import Executor, ExecutorConfig
     from baton.executor.scene import load_simulation
     from baton.schemas.execution import ExecuteRequest
@@ -91,6 +95,7 @@ def _run(case: Case, obstacle_away: bool) -> tuple[list[str], Any, float]:
                 target=Endpoint(pose=case.target),
                 level="cartesian",
                 seed=1,
+                obstacles={case.obstacle: sim.object_pose(case.obstacle)} if tell_planner else {},
             )
         )
         assert reply.ok and reply.plan is not None, reply.error
@@ -115,3 +120,14 @@ def test_the_grasp_holds_and_the_other_object_was_in_the_way(name: str) -> None:
     assert same == grasps  # the planner does not see it: the same plan
     assert failed.kind == "plan_failed"
     assert moved > 0.005, "the failure came from somewhere else"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_told_where_the_other_object_stands_the_planner_keeps_clear_of_it(name: str) -> None:
+    """The same request as the failing one above, with the obstacle at its home place,
+    except that the request says where it stands: the plan succeeds and leaves it alone."""
+    case = CASES[name]
+    grasps, last, moved = _run(case, obstacle_away=False, tell_planner=True)
+    assert last.kind == "plan_done", (grasps, last.message)
+    assert moved < 0.002, f"the obstacle moved {moved * 1e3:.1f} mm"

@@ -16,6 +16,7 @@ from tests.executor import gantry
 
 class GantryStage:
     scene_name = "gantry"
+    bound_objects = None
 
     def __init__(self) -> None:
         self.requests: list[PlanRequest] = []

@@ -28,6 +28,7 @@ class RejectingStage:
     """Rejects every plan that uses one of ``rejects`` (with ``reason``); records each plan."""
 
     scene_name = "rejecting"
+    bound_objects = None
 
     def __init__(
         self,

@@ -40,6 +40,8 @@ class ObjectPlacement:
     """Hands whose fingers may touch the object (grasping or releasing it)."""
     on_surface: bool = False
     """The object may touch the support surface (it rests on it or is just leaving it)."""
+    obstacles: tuple[tuple[str, Matrix], ...] = ()
+    """Other objects, fixed at these world poses (``T_world_object``), resting on surfaces."""
 
 
 class RobotModel(Protocol):

@@ -120,7 +120,10 @@ class SceneRobot:
         return query
 
     def _objects(self, placement: ObjectPlacement) -> list[ObjectState]:
-        objects = []
+        objects = [
+            ObjectState.free(other, Transform.from_homogeneous(T), on_surfaces=self._surfaces)
+            for other, T in placement.obstacles
+        ]
         if placement.object_id is not None:
             surfaces = self._surfaces if placement.on_surface else frozenset()
             if placement.held is not None:

@@ -13,11 +13,11 @@ from __future__ import annotations
 
 import logging
 import threading
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
-from baton.schemas.common import State
+from baton.schemas.common import Pose, State
 from baton.schemas.database import Database
 from baton.schemas.errors import (
     ArcInfeasible,
@@ -92,6 +92,7 @@ class GeometricStage:
     def convert(self, job: Conversion) -> CartesianPlan:
         request, states, actions = job.request, job.plan.states, job.plan.actions
         self._check_bound(request.object, states)
+        self._check_obstacles(request.object, job.obstacles)
         joints = self._initial_joints(request, job.initial_joints)
         seed = request.seed if request.seed is not None else DEFAULT_SEED
         T_start = from_pose(job.start_pose) if job.start_pose else self._resting_pose(states[0])
@@ -104,6 +105,7 @@ class GeometricStage:
             deadline=job.deadline,
             cancel=job.cancel,
             object_id=request.object,
+            obstacles=tuple((k, from_pose(p)) for k, p in sorted(job.obstacles.items())),
         )
         converter = Converter(self.db, steps, memory=self.cache.poses, initial_joints=joints)
         try:
@@ -115,6 +117,7 @@ class GeometricStage:
             self.cache.remember_failure(
                 arc,
                 start_independent=exc.exhaustive
+                and not job.obstacles  # an obstacle's place is this request's
                 and exc.arc[0] != states[0]
                 and exc.arc[1] != states[-1],
             )
@@ -130,6 +133,19 @@ class GeometricStage:
             dt=self.settings.dt,
         )
         return scheduled
+
+    def _check_obstacles(self, object_id: str, obstacles: Mapping[str, Pose]) -> None:
+        """A SceneMismatch for an obstacle the scene does not bind (or the object itself)."""
+        if object_id in obstacles:
+            raise SceneMismatch(f"the planned object {object_id!r} cannot be an obstacle")
+        unknown = sorted(
+            o for o in obstacles if self.bound_objects is not None and o not in self.bound_objects
+        )
+        if unknown:
+            raise SceneMismatch(
+                f"obstacle(s) {', '.join(map(repr, unknown))} are not bound in scene "
+                f"{self.scene_name!r}; bound: {', '.join(sorted(self.bound_objects or ())) or 'none'}"
+            )
 
     def _check_bound(self, object_id: str, states: Sequence[State]) -> None:
         """A SceneMismatch if the plan needs a hand or an object the scene does not bind."""

@@ -150,9 +150,12 @@ class StepBuilder:
         deadline: float | None,
         cancel: threading.Event | None,
         object_id: str,
+        obstacles: tuple[tuple[str, Matrix], ...] = (),
     ) -> None:
         self.robot = robot
         self.object_id = object_id
+        self.obstacles = obstacles
+        """Other objects fixed at their world poses, in every check the steps make."""
         self.seed = seed
         self.rng = np.random.default_rng(seed)
         self.s = settings
@@ -212,7 +215,11 @@ class StepBuilder:
         self.straight_step("retreat", k, hand, world, backoff, placement, arc=arc)
 
     def placement(self, **fields: object) -> ObjectPlacement:
-        return ObjectPlacement(object_id=self.object_id, **fields)  # type: ignore[arg-type]
+        return ObjectPlacement(
+            object_id=self.object_id,
+            obstacles=self.obstacles,
+            **fields,  # type: ignore[arg-type]
+        )
 
     def named(self, hand: str, q_arm: Vector) -> dict[str, float]:
         return dict(zip(self.robot.arm_joints(hand), (float(v) for v in q_arm), strict=True))
@@ -222,7 +229,8 @@ class StepBuilder:
     ) -> list[Vector] | None:
         chain: list[Vector] = []
         seed = dict(q_seed)
-        robot_only = ObjectPlacement()  # self-collision and the static scene, no object
+        # self-collision, the static scene and the obstacles; not the object
+        robot_only = ObjectPlacement(obstacles=self.obstacles)
         for T in targets:
             q = self.robot.solve_ik(hand, T, seed, self.rng, placement=robot_only)
             if q is None:

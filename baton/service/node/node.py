@@ -414,7 +414,9 @@ class PlannerNode:
     ) -> None:
         started = time.monotonic()
         loaded = self.loaded
-        if request.start is None or (request.level == "cartesian" and not request.start_joints):
+        if request.start is None or (
+            request.level == "cartesian" and (not request.start_joints or request.obstacles is None)
+        ):
             self._observations.settle(OBSERVATION_SETTLE_S)  # what the executor just published
         observed = self._observations.pose_of(request.object) if request.start is None else None
         reply = loaded.planner.plan(
@@ -423,6 +425,7 @@ class PlannerNode:
             timeouts=self._timeouts,
             observed_object_pose=observed,
             observed_joints=self._observations.joints,
+            observed_objects=self._observations.poses() if request.level == "cartesian" else None,
             cancel=self._cancel,
         )
         reply = self._stamp(

@@ -236,6 +236,19 @@ class Observations:
             return None
         return entry.value
 
+    def poses(self) -> dict[str, Pose]:
+        """Every fresh object pose published by the executor observed last (one cell's
+        view: objects another executor published are not in it)."""
+        joints = self._joints
+        if joints is None:
+            return {}
+        now = time.monotonic()
+        return {
+            k: e.value
+            for k, e in self._poses.items()
+            if e.executor_id == joints.executor_id and now - e.received_at <= self.limits.max_age_s
+        }
+
     @property
     def joints(self) -> dict[str, float] | None:
         """The robot's joint positions last observed (MJCF names), or None (none, or stale)."""

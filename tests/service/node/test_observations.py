@@ -70,6 +70,19 @@ def test_observations_expire() -> None:
     assert obs.pose_of("cylinder") is None and obs.joints is None
 
 
+def test_poses_are_the_newest_executors_own() -> None:
+    """The obstacles a cartesian plan gets: every fresh pose the executor observed last
+    published, none of another executor's."""
+    obs = Observations()
+    assert obs.poses() == {}
+    obs.executor_alive("ex1", True)
+    obs.executor_alive("ex2", True)
+    assert obs.update_from_json(state("ex1", objects={"cylinder": POSE, "box": ELSEWHERE}))
+    assert obs.poses() == {"cylinder": POSE, "box": ELSEWHERE}
+    assert obs.update_from_json(state("ex2", objects={"sphere": POSE}))
+    assert obs.poses() == {"sphere": POSE}
+
+
 def test_the_pose_table_is_bounded_and_keeps_the_newest() -> None:
     obs = Observations(ObservationLimits(max_objects=3))
     obs.executor_alive("ex1", True)

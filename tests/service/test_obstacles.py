@@ -1,0 +1,73 @@
+"""Other objects as obstacles of a cartesian plan (``PlanRequest.obstacles``): checked
+against the scene, and in every collision check of the plan (real MuJoCo scene, real IK
+and OMPL). Executed physically: tests/derive/test_unseen_obstacles.py."""
+
+from __future__ import annotations
+
+import math
+
+import pydantic
+import pytest
+
+from baton.databases import shipped_database
+from baton.schemas.common import Pose
+from baton.schemas.wire import Endpoint, PlanRequest
+from baton.service.factory import build_planner
+from baton.service.geometric.settings import GeometricSettings
+
+START = Pose(position=(0.55, -0.25, 0.80))
+"""The cylinder upright on the right (vito_objects' home of it)."""
+TARGET = Pose(position=(0.55, 0.30, 0.80))
+"""Upright on the left, clear of the box's and the sphere's home places."""
+H = math.sqrt(0.5)
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return build_planner(
+        shipped_database("vito_objects"),
+        "vito_objects",
+        GeometricSettings(motion_checks=20_000, max_rounds=3),
+    )
+
+
+def _request(obstacles: dict[str, Pose] | None) -> PlanRequest:
+    return PlanRequest(
+        object="cylinder",
+        start=Endpoint(pose=START),
+        target=Endpoint(pose=TARGET),
+        level="cartesian",
+        seed=3,
+        obstacles=obstacles,
+    )
+
+
+def test_the_planned_object_is_no_obstacle() -> None:
+    with pytest.raises(pydantic.ValidationError, match="obstacles name the planned object"):
+        _request({"cylinder": TARGET})
+
+
+def test_an_unknown_obstacle_is_refused_listing_the_scenes_objects(planner) -> None:
+    reply = planner.plan(_request({"teapot": TARGET}))
+    assert not reply.ok and reply.error is not None
+    assert "'teapot'" in reply.error.message and "box" in reply.error.message
+
+
+def test_an_obstacle_on_the_target_makes_the_placement_infeasible(planner) -> None:
+    """The target is free: the plan exists. A box standing on the target: the object cannot
+    be put there, and the reply says a collision filtered the placing arc."""
+    assert planner.plan(_request({})).ok
+    box_on_target = Pose(position=(0.55, 0.30, 0.775))
+    reply = planner.plan(_request({"box": box_on_target}))
+    assert not reply.ok and reply.error is not None
+    assert "collision" in reply.error.message, reply.error.message
+
+
+def test_an_obstacle_elsewhere_changes_nothing_it_does_not_touch(planner) -> None:
+    """A sphere far from every motion (the table's far corner): the same plan."""
+    far = Pose(position=(0.90, 0.60, 0.74))
+    free = planner.plan(_request({}))
+    with_far = planner.plan(_request({"sphere": far}))
+    assert free.ok and with_far.ok
+    assert free.plan is not None and with_far.plan is not None
+    assert with_far.plan.states == free.plan.states
