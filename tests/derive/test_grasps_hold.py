@@ -4,8 +4,9 @@ the table is picked with that grasp only, carried 11 cm and put down in the same
 in MuJoCo; the other objects stand on the other side, out of the way (the planner does not
 see them, ``test_unseen_obstacles.py``). Each handoff too: picked by the giver on its side,
 handed over, put down by the receiver on the other side. When this was written 46 of the 47
-picks and 23 of the 24 handoffs did; the others are in ``KNOWN`` / ``KNOWN_HANDOFFS`` with
-why (strict: such a test fails once it passes)."""
+picks and 23 of the 24 handoffs did; since retreats keep to their line, all 47 picks do;
+the handoff that does not is in ``KNOWN_HANDOFFS`` with why (strict: such a test fails once
+it passes)."""
 
 from __future__ import annotations
 
@@ -153,14 +154,11 @@ def cell() -> Iterator[tuple[Any, Any, list[Any]]]:
         executor.close()
 
 
-KNOWN = {
-    ("box.table_face_mz", "box.right_y_from_mx"): (
-        "the grasp holds through pick, carry and place; the planned retreat (a joint-space "
-        "path, not a straight line) sweeps the open hand up to 8 cm along the closing axis "
-        "while backing off, a fingertip grazes the standing 15 cm box and it topples: the "
-        "retreat's path (the planner's), not the derived grasp"
-    ),
-}
+KNOWN: dict[tuple[str, str], str] = {}
+"""Picks known not to hold, with why. Empty since straight steps may not stray from the
+line (``steps.py``, 2 cm): the one listed here before (``box.right_y_from_mx`` from
+``box.table_face_mz``) held its grasp, but its retreat, linking two IK solutions of
+different arm configurations, swept the open hand 8 cm sideways into the standing box."""
 
 
 def _cases() -> list[Any]:
