@@ -5,8 +5,6 @@ cartesian level what the cylinder-only database cannot, such as turning the box 
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -14,11 +12,10 @@ import pytest
 from baton.databases import shipped_database
 from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
-from baton.service.database import read_yaml
 from baton.service.factory import build_planner
 from baton.service.planner import Planner
+from tests.derive.shipped import assert_derive_writes_the_shipped_file
 
-ROOT = Path(__file__).resolve().parents[2]
 H = math.sqrt(0.5)
 
 
@@ -85,33 +82,7 @@ def test_the_sphere_moves_across(planner: Planner) -> None:
 
 @pytest.mark.slow
 def test_the_shipped_file_is_what_derive_writes(tmp_path: Path) -> None:
-    out = tmp_path / "vito_objects.yaml"
-    result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "baton.cli",
-            "db",
-            "derive",
-            "--scene",
-            "vito_objects",
-            "--seed",
-            "0",
-            "-o",
-            str(out),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=900,
-        check=False,
-    )
-    assert result.returncode == 0, result.stderr
-    fresh, shipped = read_yaml(out), read_yaml(shipped_database("vito_objects"))
-    assert fresh.derived is not None and shipped.derived is not None
-    assert fresh.model_dump(exclude={"derived": {"version"}}) == shipped.model_dump(
-        exclude={"derived": {"version"}}
-    )
+    assert_derive_writes_the_shipped_file("vito_objects", "vito_objects", tmp_path)
 
 
 @pytest.mark.parametrize(

@@ -6,8 +6,6 @@ derived database lists, and not the other hand's, with the planner's IK and coll
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import mujoco
@@ -21,9 +19,9 @@ from baton.schemas.common import Pose
 from baton.service.database import read_yaml
 from baton.service.geometric.reachability import Reachability
 from baton.service.semantic.localize import signed_depth
+from tests.derive.shipped import assert_derive_writes_the_shipped_file
 
 ARM = ["shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"]
-ROOT = Path(__file__).resolve().parents[2]
 SIDES = {"left_hand": "left", "right_hand": "right"}
 
 
@@ -165,33 +163,7 @@ def test_no_hand_reaches_the_other_hands_side(
 @pytest.mark.slow
 def test_the_shipped_database_is_what_derive_writes(tmp_path: Path) -> None:
     """``baton db derive --scene twin6 --seed 0`` writes the shipped file, unedited."""
-    out = tmp_path / "twin6_cylinder.yaml"
-    result = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "baton.cli",
-            "db",
-            "derive",
-            "--scene",
-            "twin6",
-            "--seed",
-            "0",
-            "-o",
-            str(out),
-        ],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=900,
-        check=False,
-    )
-    assert result.returncode == 0, result.stderr
-    fresh, shipped = read_yaml(out), read_yaml(shipped_database("twin6_cylinder"))
-    assert fresh.derived is not None and shipped.derived is not None
-    assert fresh.model_dump(exclude={"derived": {"version"}}) == shipped.model_dump(
-        exclude={"derived": {"version"}}
-    )
+    assert_derive_writes_the_shipped_file("twin6", "twin6_cylinder", tmp_path)
 
 
 def test_the_demo_experiments_hand_off_between_the_exclusive_sides() -> None:
