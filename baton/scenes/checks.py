@@ -12,6 +12,7 @@ from baton.schemas.errors import SceneError
 from baton.schemas.scene import HandBinding, ObjectBinding, SceneBinding
 
 __all__ = [
+    "KINDS",
     "arm_actuator_problems",
     "binding_problems",
     "check_binding",
@@ -31,6 +32,8 @@ _KINDS = {
     "body": (mujoco.mjtObj.mjOBJ_BODY, "nbody"),
     "keyframe": (mujoco.mjtObj.mjOBJ_KEY, "nkey"),
 }
+KINDS = tuple(_KINDS)
+"""The kinds of named model elements a binding refers to."""
 
 
 def names(model: mujoco.MjModel, kind: str) -> list[str]:

@@ -118,6 +118,7 @@ class SceneIndex:
             if int(model.jnt_type[j]) in _ONE_DOF
         )
         """The one-degree-of-freedom joints (hinge, slide): the ones plans and states name."""
+        self._moved_by: dict[str, frozenset[int]] = {}
         self._qpos_of_joint = {
             n: int(model.jnt_qposadr[model.joint(n).id]) for n in self.joint_names
         }
@@ -310,9 +311,14 @@ class SceneIndex:
         return frozenset(get_subtree_body_ids(self.model, body))
 
     def bodies_moved_by(self, joint: str) -> frozenset[int]:
-        """The bodies a joint moves (its body's subtree)."""
-        self.qpos_address(joint)
-        return self.subtree_bodies(int(self.model.jnt_bodyid[self.model.joint(joint).id]))
+        """The bodies a joint moves (its body's subtree); walked once per joint, since every
+        collision query asks it for each of its moving joints."""
+        moved = self._moved_by.get(joint)
+        if moved is None:
+            self.qpos_address(joint)
+            body = int(self.model.jnt_bodyid[self.model.joint(joint).id])
+            moved = self._moved_by[joint] = self.subtree_bodies(body)
+        return moved
 
     def free_bodies(self) -> tuple[int, ...]:
         """Bodies moved by a free joint (the objects), in joint order."""

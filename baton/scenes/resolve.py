@@ -30,6 +30,7 @@ import numpy as np
 from mink.utils import get_subtree_body_ids
 
 from baton.scenes.checks import (
+    KINDS,
     arm_actuator_problems,
     ctrl_problems,
     element_id,
@@ -154,7 +155,6 @@ def compile_spec(spec: mujoco.MjSpec, what: str) -> mujoco.MjModel:
 
 
 _OBJ = {"actuator": mujoco.mjtObj.mjOBJ_ACTUATOR, "geom": mujoco.mjtObj.mjOBJ_GEOM}
-_ALL_KINDS = ("site", "joint", "actuator", "geom", "body", "keyframe")
 
 
 def _label(model: mujoco.MjModel, kind: str, index: int) -> str:
@@ -253,7 +253,7 @@ class _Resolver:
 
     # -------------------------------------------------------- the parts
     def reserved_names(self) -> None:
-        for kind in _ALL_KINDS:
+        for kind in KINDS:
             taken = [n for n in names(self.m, kind) if n.startswith(RESERVED_PREFIX)]
             if taken:
                 self.problems.append(

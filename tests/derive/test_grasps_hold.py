@@ -11,7 +11,6 @@ it passes)."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from typing import Any
 
 import pytest
@@ -136,22 +135,6 @@ def _resting(placement: GraspRecord, xy: tuple[float, float]) -> Pose:
         position=(xy[0], xy[1], round(TABLE_Z + float(T[2, 3]), 4)),
         quaternion_wxyz=placement.object_in_end_effector.quaternion_wxyz,
     )
-
-
-@pytest.fixture(scope="module")
-def cell() -> Iterator[tuple[Any, Any, list[Any]]]:
-    from baton.executor.engine import Executor, ExecutorConfig
-    from baton.executor.scene import load_simulation
-
-    sim = load_simulation("vito_objects")
-    events: list[Any] = []
-    executor = Executor(
-        sim, ExecutorConfig(scene="vito_objects", max_replans=0), events=events.append
-    )
-    try:
-        yield sim, executor, events
-    finally:
-        executor.close()
 
 
 KNOWN: dict[tuple[str, str], str] = {}

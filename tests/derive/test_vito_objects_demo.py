@@ -10,7 +10,6 @@ schema and loader belong to the scene loader."""
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -80,22 +79,6 @@ def test_one_box_experiment_turns_it_over_by_a_table_regrasp() -> None:
     assert reply.ok and reply.plan is not None
     faces = [s.grasp for s in reply.plan.states if s.end_effector == "table"]
     assert faces[0] == "box.table_face_mz" and faces[-1] == "box.table_face_pz"
-
-
-@pytest.fixture(scope="module")
-def cell() -> Iterator[tuple[Any, Any, list[Any]]]:
-    from baton.executor.engine import Executor, ExecutorConfig
-    from baton.executor.scene import load_simulation
-
-    sim = load_simulation("vito_objects")
-    events: list[Any] = []
-    executor = Executor(
-        sim, ExecutorConfig(scene="vito_objects", max_replans=0), events=events.append
-    )
-    try:
-        yield sim, executor, events
-    finally:
-        executor.close()
 
 
 @pytest.mark.slow

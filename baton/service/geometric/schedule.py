@@ -38,7 +38,12 @@ from baton.schemas.cartesian import CartesianPlan, CartesianStep, JointTrajector
 from baton.schemas.common import Pose
 from baton.schemas.limits import MAX_WAYPOINTS
 from baton.service.geometric.robot import RobotModel, Vector
-from baton.service.geometric.step_effects import StepEffect, independent, step_effects
+from baton.service.geometric.step_effects import (
+    StepEffect,
+    independent,
+    shares,
+    step_effects,
+)
 from baton.transforms import Matrix, from_pose
 
 log = logging.getLogger(__name__)
@@ -193,7 +198,7 @@ class _Scheduler:
                 break
             chains = group.chains
             touching = [
-                c for c, chain in enumerate(chains) if any(_shares(effects[m], e) for m in chain)
+                c for c, chain in enumerate(chains) if any(shares(effects[m], e) for m in chain)
             ]
             if len(touching) > 1:
                 break
@@ -346,10 +351,6 @@ def schedule_plan(
         stats.time_s * 1e3,
     )
     return out, stats
-
-
-def _shares(a: StepEffect, b: StepEffect) -> bool:
-    return bool(a.hands & b.hands or a.joints & b.joints)
 
 
 def _duration(step: CartesianStep) -> float:

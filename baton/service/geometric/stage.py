@@ -92,7 +92,7 @@ class GeometricStage:
     def convert(self, job: Conversion) -> CartesianPlan:
         request, states, actions = job.request, job.plan.states, job.plan.actions
         self._check_bound(request.object, states)
-        self._check_obstacles(request.object, job.obstacles)
+        self._check_obstacles(job.obstacles)
         joints = self._initial_joints(request, job.initial_joints)
         seed = request.seed if request.seed is not None else DEFAULT_SEED
         T_start = from_pose(job.start_pose) if job.start_pose else self._resting_pose(states[0])
@@ -134,10 +134,9 @@ class GeometricStage:
         )
         return scheduled
 
-    def _check_obstacles(self, object_id: str, obstacles: Mapping[str, Pose]) -> None:
-        """A SceneMismatch for an obstacle the scene does not bind (or the object itself)."""
-        if object_id in obstacles:
-            raise SceneMismatch(f"the planned object {object_id!r} cannot be an obstacle")
+    def _check_obstacles(self, obstacles: Mapping[str, Pose]) -> None:
+        """A SceneMismatch for an obstacle the scene does not bind (the request's own
+        validator already refuses the planned object as one)."""
         unknown = sorted(
             o for o in obstacles if self.bound_objects is not None and o not in self.bound_objects
         )

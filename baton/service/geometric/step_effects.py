@@ -27,7 +27,7 @@ from baton.schemas.cartesian import CartesianStep
 from baton.service.geometric.robot import Held, ObjectPlacement, RobotModel
 from baton.transforms import Matrix, from_pose, inverse
 
-__all__ = ["StepEffect", "independent", "step_effects"]
+__all__ = ["StepEffect", "independent", "shares", "step_effects"]
 
 TOUCHING_KINDS = frozenset({"approach", "lift", "lower", "retreat"})
 """Motions during which the step's hands may touch the object."""
@@ -59,11 +59,14 @@ class StepEffect:
         return bool(self.joints) and not self.holder_changes
 
 
+def shares(a: StepEffect, b: StepEffect) -> bool:
+    """The two steps move a hand or a joint in common (they run one after the other)."""
+    return bool(a.hands & b.hands or a.joints & b.joints)
+
+
 def independent(a: StepEffect, b: StepEffect) -> bool:
     """The two steps may run at the same time (geometry permitting)."""
-    if a.hands & b.hands or a.joints & b.joints:
-        return False
-    return not (a.involves and b.involves)
+    return not shares(a, b) and not (a.involves and b.involves)
 
 
 def step_effects(
