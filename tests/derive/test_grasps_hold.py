@@ -186,13 +186,8 @@ PARKED_FAR = {
 }
 
 
-KNOWN_HANDOFFS = {
-    ("box.left_x_from_pz", "box.right_x_from_my"): (
-        "no plan, not a slip: the derivation kept the handoff for a sampled pose above the "
-        "middle both arms reach; none of the handoff poses the planner tries has IK for both "
-        "(its mirror image, right_x_from_pz -> left_x_from_py, plans and holds)"
-    ),
-}
+KNOWN_HANDOFFS: dict[tuple[str, str], str] = {}
+"""Handoffs that do not plan or hold yet, with why (none: every derived handoff holds)."""
 
 
 @pytest.mark.slow

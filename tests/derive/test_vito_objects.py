@@ -14,6 +14,7 @@ from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.factory import build_planner
 from baton.service.planner import Planner
+from tests.derive.placed import assert_left_in_place, others_at
 from tests.derive.shipped import assert_derive_writes_the_shipped_file
 
 H = math.sqrt(0.5)
@@ -24,7 +25,13 @@ def planner() -> Planner:
     return build_planner(shipped_database("vito_objects"), "vito_objects")
 
 
-def _plan(planner: Planner, obj: str, start: Pose, target: Pose):  # type: ignore[no-untyped-def]
+def _plan(  # type: ignore[no-untyped-def]
+    planner: Planner,
+    obj: str,
+    start: Pose,
+    target: Pose,
+    obstacles: dict[str, Pose] | None = None,
+):
     reply = planner.plan(
         PlanRequest(
             object=obj,
@@ -32,6 +39,7 @@ def _plan(planner: Planner, obj: str, start: Pose, target: Pose):  # type: ignor
             target=Endpoint(pose=target),
             level="cartesian",
             seed=1,
+            obstacles=obstacles,
         )
     )
     assert reply.ok, reply.error
@@ -90,8 +98,8 @@ def test_the_shipped_file_is_what_derive_writes(tmp_path: Path) -> None:
     [
         # turn the box over where it stands (a table regrasp)
         ("box", Pose(position=(0.55, 0.30, 0.775), quaternion_wxyz=(0.0, 1.0, 0.0, 0.0))),
-        # the cylinder across the table, clear of the box standing there (the
-        # planner checks collisions with the object it moves only)
+        # the cylinder across the table, clear of the box standing there (an
+        # obstacle of the plan, left where it stands)
         ("cylinder", Pose(position=(0.62, 0.42, 0.80))),
     ],
 )
@@ -104,7 +112,8 @@ def test_derived_plans_execute_physically(obj: str, target: Pose) -> None:
 
     sim = load_simulation("vito_objects")
     planner = build_planner(shipped_database("vito_objects"), "vito_objects")
-    plan = _plan(planner, obj, sim.object_pose(obj), target)  # from where MuJoCo has it
+    others = others_at(sim, obj)
+    plan = _plan(planner, obj, sim.object_pose(obj), target, others)  # as MuJoCo has them
     events: list = []  # type: ignore[type-arg]
     executor = Executor(
         sim, ExecutorConfig(scene="vito_objects", max_replans=0), events=events.append
@@ -117,3 +126,4 @@ def test_derived_plans_execute_physically(obj: str, target: Pose) -> None:
     assert events[-1].kind == "plan_done", [(e.kind, e.message) for e in events if "fail" in e.kind]
     err = pose_error(sim.object_pose(obj), target, sim.index.symmetry(obj))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
+    assert_left_in_place(sim, others)

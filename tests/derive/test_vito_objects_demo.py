@@ -25,6 +25,7 @@ from baton.service.database import read_yaml
 from baton.service.factory import build_planner
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.planner import Planner
+from tests.derive.placed import assert_left_in_place, others_at
 
 DEMO = scenes_dir() / "vito_objects" / "demo.yaml"
 KEYS = {"name", "description", "object", "start", "target"}
@@ -40,7 +41,9 @@ def _experiments() -> list[dict[str, Any]]:
     return list(doc["experiments"])
 
 
-def _request(exp: dict[str, Any], level: str) -> PlanRequest:
+def _request(
+    exp: dict[str, Any], level: str, obstacles: dict[str, Pose] | None = None
+) -> PlanRequest:
     return PlanRequest(
         request_id=exp["name"],
         object=exp["object"],
@@ -48,6 +51,7 @@ def _request(exp: dict[str, Any], level: str) -> PlanRequest:
         target=Endpoint(pose=Pose.model_validate(exp["target"])),
         level=level,  # type: ignore[arg-type]
         seed=1,
+        obstacles=obstacles,
     )
 
 
@@ -93,7 +97,8 @@ def test_demo_experiment_executes_physically(
     ack = executor.reset({exp["object"]: start})
     assert ack.ok, ack.message
     planner = build_planner(shipped_database("vito_objects"), "vito_objects", BUDGETS)  # fresh
-    reply = planner.plan(_request(exp, "cartesian"))
+    others = others_at(sim, exp["object"])  # obstacles where MuJoCo has them, as the node does
+    reply = planner.plan(_request(exp, "cartesian", others))
     assert reply.ok and reply.plan is not None, reply.error
     events.clear()
     assert executor.submit(ExecuteRequest(object=exp["object"], plan=reply.plan)).ok
@@ -101,6 +106,7 @@ def test_demo_experiment_executes_physically(
     assert events[-1].kind == "plan_done", [(e.kind, e.message) for e in events]
     err = pose_error(sim.object_pose(exp["object"]), target, sim.index.symmetry(exp["object"]))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
+    assert_left_in_place(sim, others)
 
 
 def test_the_demo_file_is_package_data() -> None:

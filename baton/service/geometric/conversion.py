@@ -57,7 +57,7 @@ __all__ = ["ConversionSettings", "Converter", "PoseMemory", "StepInfeasible"]
 
 @dataclass
 class PoseMemory:
-    """Object poses that worked before, per (kind, grasps, workspace): tried first."""
+    """Object poses of plans found before, per (kind, grasps, workspace): tried first."""
 
     poses: dict[tuple[str, ...], Matrix] = field(default_factory=dict)
     lock: threading.Lock = field(default_factory=threading.Lock)
@@ -88,6 +88,9 @@ class Converter:
         self.robot = build.robot
         self.s = build.s
         self.memory = memory
+        self._learned: dict[tuple[str, ...], Matrix] = {}
+        """Poses that worked in this conversion: remembered once the whole plan is found (a
+        handoff pose after which the placement fails is not one to try first again)."""
         self.initial = dict(initial_joints)
         self.grasps = {g.id: g for g in db.grasps}
         self.workspaces = {w.id: w for w in db.workspaces}
@@ -128,6 +131,8 @@ class Converter:
                 poses[i] = world.T_world_object
             state_at = end_index
         filled = [p if p is not None else world.T_world_object for p in poses]
+        for key, pose in self._learned.items():
+            self.memory.put(key, pose)
         return CartesianPlan(
             scene=self.robot.scene_name,
             seed=self.build.seed,
@@ -171,13 +176,29 @@ class Converter:
         motions = 0
         for P in self._symmetric_variants(world.T_world_object):
             self.build.check_time(arc)
-            chain = self.build.ik_chain(hand, [P @ a for a in approach], world.q)
+            chain = self.build.ik_chain(hand, [P @ a for a in approach], world.q, reasons)
             if chain is None:
-                reasons.append("ik")
                 continue
             free = self.build.placement(T_world_object=P, on_surface=True)
             if not self.build.config_valid(world.q, hand, chain[0], free):
                 reasons.append("collision")
+                continue
+            # the approach and the lift's IK, checked before the motion to the approach
+            touch = self.build.placement(
+                T_world_object=P, touching=frozenset({hand}), on_surface=True
+            )
+            q_above = dict(world.q) | self.build.named(hand, chain[0])
+            blocked = self.build.straight_blocked(
+                "approach", hand, q_above, np.array([chain[0], *chain]), touch
+            )
+            if blocked is not None:
+                reasons.append(blocked[1])
+                continue
+            q_at = dict(world.q) | self.build.named(hand, chain[-1])
+            site = self.robot.site_pose(hand, q_at)
+            lifted = translated(site, (0, 0, self.s.lift_height))
+            if self.build.ik_chain(hand, [lifted], q_at, precheck=True) is None:
+                reasons.append("ik")
                 continue
             motions += 1
             with Attempt(self.build, world, reasons) as attempt:
@@ -190,9 +211,6 @@ class Converter:
                     free,
                     arc=arc,
                     checks=self.build.attempt_budget(motions),
-                )
-                touch = self.build.placement(
-                    T_world_object=P, touching=frozenset({hand}), on_surface=True
                 )
                 self.build.straight_step("approach", k, hand, world, chain, touch, arc=arc)
                 self.build.hold_step("close", k, hand, world, self._closure(g))
@@ -248,7 +266,7 @@ class Converter:
         if final is not None:
             poses = self._symmetric_variants(final)
         else:
-            remembered = self.memory.get(key)
+            remembered = self._learned.get(key, self.memory.get(key))
             poses = ([remembered] if remembered is not None else []) + cand.surface_poses(
                 ws, g_table.object_in_end_effector, self.build.rng, self.s.candidates
             )
@@ -260,10 +278,9 @@ class Converter:
             self.build.check_time(arc)
             site = P @ T_os
             chain = self.build.ik_chain(
-                hand, [translated(site, (0, 0, self.s.lift_height)), site], world.q
+                hand, [translated(site, (0, 0, self.s.lift_height)), site], world.q, reasons
             )
             if chain is None:
-                reasons.append("ik")
                 continue
             retreat = self.build.ik_chain(
                 hand,
@@ -272,6 +289,21 @@ class Converter:
             )
             if not self.build.config_valid(world.q, hand, chain[0], held):
                 reasons.append("collision")
+                continue
+            # the lowering and an IK for the retreat, checked before the carry motion
+            lowered = self.build.placement(
+                held=Held(hand, T_so),
+                touching=frozenset({hand}),
+                on_surface=True,
+            )
+            q_above = dict(world.q) | self.build.named(hand, chain[0])
+            blocked = self.build.straight_blocked("lower", hand, q_above, np.array(chain), lowered)
+            if blocked is not None:
+                reasons.append(blocked[1])
+                continue
+            q_down = dict(world.q) | self.build.named(hand, chain[1])
+            if not retreat and self.build.backoff_chain(hand, q_down, precheck=True) is None:
+                reasons.append("ik")
                 continue
             motions += 1
             with Attempt(self.build, world, reasons) as attempt:
@@ -284,11 +316,6 @@ class Converter:
                     held,
                     arc=arc,
                     checks=self.build.attempt_budget(motions),
-                )
-                lowered = self.build.placement(
-                    held=Held(hand, T_so),
-                    touching=frozenset({hand}),
-                    on_surface=True,
                 )
                 self.build.straight_step("lower", k, hand, world, chain[1:], lowered, arc=arc)
                 world.T_world_object = P
@@ -304,7 +331,7 @@ class Converter:
                 continue
             self.build.park(k, hand, world, self.build.placement(T_world_object=P, on_surface=True))
             if final is None:
-                self.memory.put(key, P)
+                self._learned[key] = P
             return
         raise StepInfeasible(
             f"no feasible placement of the object with {hand} ({g_hand.id}) on {end.end_effector} "
@@ -326,7 +353,7 @@ class Converter:
         d[2] = 0.0
         preferred = d / (np.linalg.norm(d) or 1.0)
         key = ("handoff", g_giver.id, g_receiver.id, ws.id)
-        remembered = self.memory.get(key)
+        remembered = self._learned.get(key, self.memory.get(key))
         seeds = cand.handoff_poses(
             ws, inverse(T_so_giver), approach_r[-1], preferred, self.build.rng, self.s.candidates
         )
@@ -356,20 +383,37 @@ class Converter:
             if not check(np.zeros(0)):
                 reasons.append("collision")
                 continue
+            # What follows the motion, checked before it (a handoff motion costs thousands
+            # of checks, these a few hundred): the receiver's approach from where the motion
+            # leaves it, and an IK for the giver's retreat once the receiver holds.
+            touch = self.build.placement(
+                held=Held(giver, T_so_giver), touching=frozenset({receiver})
+            )
+            q_now = [both[j] for j in self.robot.arm_joints(receiver)]
+            blocked = self.build.straight_blocked(
+                "approach", receiver, both, np.array([q_now, *q_r]), touch
+            )
+            if blocked is not None:
+                reasons.append(blocked[1])
+                continue
+            q_held = dict(both) | self.build.named(receiver, q_r[-1])
+            retreat_poses = [P @ a for a in reversed(approach_g[:-1])]
+            if (
+                not self.build.ik_chain(giver, retreat_poses, q_held, precheck=True)
+                and self.build.backoff_chain(giver, q_held, precheck=True) is None
+            ):
+                reasons.append("ik")
+                continue
             motions += 1
             with Attempt(self.build, world, reasons) as attempt:
-                self.build.motion_step(
-                    "move",
+                self.build.handoff_move(
                     move if move is not None else k,
-                    [giver, receiver],
+                    (giver, q_g[0]),
+                    (receiver, q_r[0]),
                     world,
-                    {giver: q_g[0], receiver: q_r[0]},
                     held,
                     arc=arc,
                     checks=self.build.attempt_budget(motions),
-                )
-                touch = self.build.placement(
-                    held=Held(giver, T_so_giver), touching=frozenset({receiver})
                 )
                 self.build.straight_step("approach", k, receiver, world, q_r, touch, arc=arc)
                 world.T_world_object = P
@@ -377,9 +421,7 @@ class Converter:
                 T_so_receiver = inverse(self.robot.site_pose(receiver, world.q)) @ P
                 self.build.hold_step("open", k, giver, world, 0.0, holder=receiver)
                 world.holder, world.T_site_object = receiver, T_so_receiver
-                retreat = self.build.ik_chain(
-                    giver, [P @ a for a in reversed(approach_g[:-1])], world.q
-                )
+                retreat = self.build.ik_chain(giver, retreat_poses, world.q)
                 held_r = self.build.placement(
                     held=Held(receiver, T_so_receiver), touching=frozenset({giver})
                 )
@@ -391,7 +433,7 @@ class Converter:
             self.build.park(
                 k, giver, world, self.build.placement(held=Held(receiver, T_so_receiver))
             )
-            self.memory.put(key, P)
+            self._learned[key] = P
             return
         raise StepInfeasible(
             f"no feasible handoff {giver} ({g_giver.id}) -> {receiver} ({g_receiver.id}) in {ws.id} "

@@ -81,6 +81,35 @@ class PlacedObject:
     site_id: int | None = None
 
 
+@dataclass(frozen=True, eq=False)
+class _HeldFrame:
+    """A held object's pose in its hand's site frame as MuJoCo's small vectors, with the
+    buffers the check writes into."""
+
+    site_id: int
+    qpos_adr: int
+    object_quat: np.ndarray
+    object_position: np.ndarray
+    site_quat: np.ndarray
+    quat: np.ndarray
+    position: np.ndarray
+
+    @classmethod
+    def of(cls, obj: PlacedObject) -> _HeldFrame:
+        assert obj.site_id is not None
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, np.ascontiguousarray(obj.T_object[:3, :3]).ravel())
+        return cls(
+            site_id=obj.site_id,
+            qpos_adr=obj.qpos_adr,
+            object_quat=quat,
+            object_position=np.array(obj.T_object[:3, 3], dtype=np.float64),
+            site_quat=np.zeros(4),
+            quat=np.zeros(4),
+            position=np.zeros(3),
+        )
+
+
 class MujocoValidity:
     """``is_valid(q)``: no checked geom pair closer than ``margin`` at ``q``; ``model`` is
     :func:`margin_model` of the scene's model for that margin."""
@@ -118,6 +147,10 @@ class MujocoValidity:
         self._moving_kept = self._moving[self._write]
         self._quat = np.zeros(4)
         self._held = tuple(obj for obj in self._objects if obj.site_id is not None)
+        self._held_frames = tuple(_HeldFrame.of(obj) for obj in self._held)
+        self._data: mujoco.MjData | None = None
+        self._data_thread = -1
+        self._nq, self._nmoving = model.nq, len(self._moving)
         for obj in self._objects:  # a free object stays where the query puts it
             if obj.site_id is None:
                 self._write_pose(self._base, obj, obj.T_object[:3, :3], obj.T_object[:3, 3])
@@ -142,29 +175,42 @@ class MujocoValidity:
         qpos[adr + 3 : adr + 7] = self._quat
 
     def _place_held(self, data: mujoco.MjData) -> None:
-        """Write the held objects' free-joint poses from their hands' sites."""
-        for obj in self._held:
-            r_site = data.site_xmat[obj.site_id].reshape(3, 3)
-            rotation = r_site @ obj.T_object[:3, :3]
-            position = r_site @ obj.T_object[:3, 3] + data.site_xpos[obj.site_id]
-            self._write_pose(data.qpos, obj, rotation, position)
+        """Write the held objects' free-joint poses from their hands' sites (MuJoCo's own
+        small-vector functions: this runs at every check of a carrying motion)."""
+        qpos = data.qpos
+        for frame in self._held_frames:
+            sid = frame.site_id
+            mujoco.mju_mat2Quat(frame.site_quat, data.site_xmat[sid])
+            mujoco.mju_mulQuat(frame.quat, frame.site_quat, frame.object_quat)
+            mujoco.mju_rotVecQuat(frame.position, frame.object_position, frame.site_quat)
+            adr = frame.qpos_adr
+            qpos[adr : adr + 3] = frame.position + data.site_xpos[sid]
+            qpos[adr + 3 : adr + 7] = frame.quat
+
+    def _scratch(self) -> mujoco.MjData:
+        thread = threading.get_ident()
+        if self._data is None or thread != self._data_thread:
+            self._data, self._data_thread = scratch_data(self._model), thread
+        return self._data
 
     def is_valid(self, q: np.ndarray) -> bool:
         """``q``: a full ``qpos`` or the values of the moving joints, in order."""
-        q = np.asarray(q, dtype=float)
-        data = scratch_data(self._model)
+        if type(q) is not np.ndarray or q.dtype != np.float64:
+            q = np.asarray(q, dtype=np.float64)
+        data = self._scratch()
         data.qpos[:] = self._base
-        if q.shape == (self._model.nq,):
-            data.qpos[self._moving_kept] = q[self._moving_kept]
-        elif q.shape == (len(self._moving),):
+        size = q.shape[0] if q.ndim == 1 else -1
+        if size == self._nmoving:
             data.qpos[self._moving_kept] = q[self._write]
+        elif size == self._nq:
+            data.qpos[self._moving_kept] = q[self._moving_kept]
         else:
             raise ValueError(
-                f"configuration has shape {q.shape}; give a full qpos ({self._model.nq},) or "
-                f"the {len(self._moving)} moving joints"
+                f"configuration has shape {q.shape}; give a full qpos ({self._nq},) or "
+                f"the {self._nmoving} moving joints"
             )
         mujoco.mj_kinematics(self._model, data)
-        if self._held:  # a second pass puts the held objects' geoms (and bounds) there
+        if self._held_frames:  # a second pass puts the held objects' geoms (and bounds) there
             self._place_held(data)
             mujoco.mj_kinematics(self._model, data)
         mujoco.mj_collision(self._model, data)

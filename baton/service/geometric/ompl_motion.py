@@ -19,8 +19,11 @@ infeasible), when ``cancel`` is set (:class:`MotionCancelled`), or, as a last re
 the wall-clock cap ``time_budget_s`` runs out (reason ``timeout``). Budgets are counted in
 validity checks, not seconds, so the outcome of a plan does not depend on machine load: the
 same seed gives the same path on an idle and on a busy machine (unless the cap cuts it).
-The simplifier runs one full round (deterministic), then more rounds while it improves the
-path, within ``simplify_share`` of the check budget.
+The path is then shortened by OMPL's rope shortcut (``ropeShortcutPath``: deterministic, it
+pulls the path taut like a rope, vertex by vertex), within ``simplify_share`` of the check
+budget. Measured on the paper's experiment 1 against OMPL's full ``simplify`` (random
+vertex reduction, shortcuts, B-spline smoothing): a third of its checks for plans that take
+as long to execute (``tests/benchmarks/bench_cartesian.py``).
 Approximate solutions are never returned.
 """
 
@@ -30,6 +33,7 @@ import logging
 import math
 import threading
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -74,8 +78,8 @@ class OmplRRTConnect:
     """RRTConnect's extension length (radians, Euclidean); None: OMPL's default (20% of the
     joint-space diagonal)."""
     simplify_share: float = 0.25
-    """Share of the check budget (and of the time cap) the path simplifier may take, after
-    its first full round, once a solution is found."""
+    """Share of the check budget (and of the time cap) the rope shortcut may take once a
+    solution is found; 0: RRTConnect's path as it is."""
     max_checks: int = 200_000
     """Validity checks after which RRTConnect gives up with reason ``no_path``."""
 
@@ -195,14 +199,14 @@ def _solve(
     space.setBounds(bounds)
     setup = og.SimpleSetup(space)
     failure: list[BaseException] = []
-    searching = False
+    stopping: list[Callable[[], bool]] = []
 
     def valid(state: ob.State) -> bool:
-        if failure or (searching and stop()):
-            # While searching, past the deadline (or cancelled) every state is invalid:
+        if failure or (stopping and stopping[0]()):
+            # Past the budget, the deadline (or cancelled) every state is invalid:
             # RRTConnect's connect loop does not consult the termination condition (it ran
-            # on for a second past it), this traps it at once. Conservative: no invalid state
-            # is ever reported valid. The simplifier has its own stop (simplify_stop).
+            # on for a second past it) and the rope shortcut takes none, this traps both
+            # at once. Conservative: no invalid state is ever reported valid.
             return False
         q = np.empty(dof)
         for j in range(dof):
@@ -231,9 +235,9 @@ def _solve(
             or counter.calls >= checks_limit
         )
 
-    searching = True
+    stopping.append(stop)
     setup.solve(ob.PlannerTerminationCondition(stop))
-    searching = False
+    stopping.clear()
     if failure:
         raise failure[0]
     if not setup.haveExactSolutionPath():
@@ -262,7 +266,6 @@ def _solve(
     )
     simplify_checks = counter.calls + max(1, int(config.simplify_share * budget))
     if config.simplify_share > 0.0:
-        simplifier = og.PathSimplifier(info)
 
         def simplify_stop() -> bool:
             return (
@@ -272,10 +275,32 @@ def _solve(
                 or time.monotonic() >= simplify_deadline
             )
 
-        simplifier.simplify(path, ob.PlannerTerminationCondition(simplify_stop), True)
+        stopping.append(simplify_stop)
+        og.PathSimplifier(info).ropeShortcutPath(path)
+        stopping.clear()
         if failure:
             raise failure[0]
-    return raw, _waypoints(path, dof)
+    return raw, _drop_collinear(_waypoints(path, dof))
+
+
+_COLLINEAR_TOLERANCE = 1e-9
+"""Radians a dropped vertex may lie off the segment between its neighbours."""
+
+
+def _drop_collinear(points: Vector) -> Vector:
+    """The path without the vertices that lie on the segment between their neighbours (the
+    rope shortcut leaves its interpolation points on straight stretches)."""
+    kept = [points[0]]
+    for k in range(1, points.shape[0] - 1):
+        a, b, c = kept[-1], points[k], points[k + 1]
+        ac = c - a
+        length2 = float(ac @ ac)
+        t = 0.0 if length2 == 0.0 else float((b - a) @ ac) / length2
+        if 0.0 <= t <= 1.0 and np.linalg.norm(a + t * ac - b) <= _COLLINEAR_TOLERANCE:
+            continue
+        kept.append(b)
+    kept.append(points[-1])
+    return np.array(kept)
 
 
 def _reseed(seed: int) -> None:

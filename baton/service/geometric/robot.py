@@ -74,10 +74,13 @@ class RobotModel(Protocol):
         *,
         attempts: int = 4,
         placement: ObjectPlacement | None = None,
+        why: list[str] | None = None,
     ) -> Vector | None:
         """Arm joints (in ``arm_joints`` order) putting the site at the pose, or None.
 
-        With ``placement``, only solutions collision-free in that situation are accepted."""
+        With ``placement``, only solutions collision-free in that situation are accepted;
+        ``why`` gets ``"collision"`` (accurate solutions, all in collision) or ``"ik"`` (none
+        accurate) appended when there is none."""
         ...
 
     def validity(

@@ -89,6 +89,7 @@ class SceneRobot:
         *,
         attempts: int = 4,
         placement: ObjectPlacement | None = None,
+        why: list[str] | None = None,
     ) -> Vector | None:
         qpos = self.qpos(q_seed)
         is_valid = None
@@ -108,7 +109,10 @@ class SceneRobot:
                 seeds=attempts,
                 is_valid=is_valid,
             )
-        except IKFailure:
+        except IKFailure as exc:
+            if why is not None:
+                reason = (exc.details or {}).get("reason")
+                why.append("collision" if reason == "collision" else "ik")
             return None
         return np.array(solution.positions)
 

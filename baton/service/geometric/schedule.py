@@ -7,10 +7,12 @@ order and lets a step start alongside the steps before it (a *group*) when
 * it is a motion (picks, closes, opens and handoffs order the holder and stay alone),
 * it is independent of every step of the group it does not follow on the same hands
   (``step_effects.independent``: no shared hand or joint, at most one of them involves the
-  object: a hand that neither holds it nor is about to touch it may move meanwhile), and
+  object: a hand that neither holds it nor is about to touch it may move meanwhile, or only
+  one of them changes it and neither touches it: a receiver may move to the handoff while
+  the giver brings the object there), and
 * a joint collision check of the merged motion allows it: the robot's validity check,
   sampled along the merged trajectories at the planner's resolution, with the object where
-  the step that involves it has it (attached to the hand holding it, or resting).
+  the step that changes it has it (attached to the hand holding it, or resting).
 
 Steps of the same hands in a group run one after another (a *chain*; a lift, after which
 the executor checks the grasp more tightly, ends its chain); a chain that collides when it
@@ -21,7 +23,8 @@ its end once it is done. After a group every arm is where the plan, run sequenti
 leaves it, so the steps that follow were checked in the situation they run in; a park that
 would block another arm's motion fails the joint check and stays sequential. The merged
 step keeps the final holder and object pose of its last step and the kind (and action) of
-the step that involves the object, so the executor and its monitor run it unchanged.
+the step that changes the object (else of the one that involves it), so the executor and
+its monitor run it unchanged.
 """
 
 from __future__ import annotations
@@ -248,7 +251,8 @@ class _Scheduler:
         if motion.times.size > MAX_WAYPOINTS:
             return False
         involved = [c for c in group.chains if any(self.effects[m].involves for m in c)]
-        reference = involved[0] if involved else group.chains[0]
+        changing = [c for c in involved if any(self.effects[m].changes for m in c)]
+        reference = (changing or involved or group.chains)[0]
         checks: dict[int, Callable[[Vector], bool]] = {}
         for t, q in _samples(motion.times, motion.positions, self.resolution):
             m = motion.active(reference, t)
@@ -268,7 +272,8 @@ class _Scheduler:
         motion = merge_chains(self.steps, group.chains, self.q_at[members[0]], group.offsets)
         last = self.steps[members[-1]]
         involving = [m for m in members if self.effects[m].involves]
-        primary = self.steps[involving[-1]] if involving else last
+        changing = [m for m in involving if self.effects[m].changes]
+        primary = self.steps[(changing or involving)[-1]] if involving else last
         hands: list[str] = []
         poses: dict[str, Pose] = {}
         for m in members:

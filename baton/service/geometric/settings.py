@@ -45,6 +45,9 @@ class GeometricSettings(BaseModel):
     """Metres a hand backs away when its approach-reversed retreat is blocked."""
     max_rounds: Annotated[int, Field(ge=1, le=1000)] = 10
     """Semantic plans tried (geometric backtracking) before a request fails."""
+    split_share: Annotated[float, Field(ge=0, le=1)] = _DEFAULTS.split_share
+    """Share of a handoff motion's check budget each arm gets when the giver, then the
+    receiver, move alone; 0: both arms always planned as one problem."""
     simultaneous: bool = _DEFAULTS.simultaneous
     """Run independent steps of different hands at once (one merged step) when a joint
     collision check allows it; ``false``: one step after another, as the conversion builds
@@ -58,5 +61,6 @@ class GeometricSettings(BaseModel):
             motion_budget_s=self.motion_budget_s,
             park_budget_s=self.park_budget_s,
             backoff=self.backoff,
+            split_share=self.split_share,
             simultaneous=self.simultaneous,
         )

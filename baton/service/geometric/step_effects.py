@@ -13,7 +13,9 @@ trajectories), not from how the conversion built it, so any cartesian plan can b
 
 Two steps are independent (:func:`independent`) when they share no hand and no joint and at
 most one of them involves the object: a hand that neither holds the object nor is about to
-touch it may move while another hand works on it.
+touch it may move while another hand works on it. Both may involve it when only one of them
+changes it and neither touches it: a receiver may move to the handoff while the giver
+brings the object there.
 """
 
 from __future__ import annotations
@@ -65,8 +67,16 @@ def shares(a: StepEffect, b: StepEffect) -> bool:
 
 
 def independent(a: StepEffect, b: StepEffect) -> bool:
-    """The two steps may run at the same time (geometry permitting)."""
-    return not shares(a, b) and not (a.involves and b.involves)
+    """The two steps may run at the same time (geometry permitting): they share no hand or
+    joint, and at most one of them involves the object, or both do but only one of them
+    changes it and neither touches it while it runs (a receiver moving to where the giver
+    brings the object: the joint check sees the object moving with the giver)."""
+    if shares(a, b):
+        return False
+    if not (a.involves and b.involves):
+        return True
+    untouched = not a.placement.touching and not b.placement.touching
+    return untouched and not (a.changes and b.changes)
 
 
 def step_effects(

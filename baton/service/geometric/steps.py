@@ -83,6 +83,9 @@ class ConversionSettings:
     table); such a step is infeasible, as a colliding one is."""
     hold_s: float = 0.6
     """Duration of a hand closing or opening (the arm holds still)."""
+    split_share: float = 0.25
+    """Share of a handoff motion's check budget that each arm gets when the two arms move
+    one after the other (``StepBuilder.handoff_move``); 0: always both arms at once."""
     surface_tries: int = 24
     handoff_tries: int = 48
     motion_tries: int = 4
@@ -158,6 +161,9 @@ class StepBuilder:
         """Other objects fixed at their world poses, in every check the steps make."""
         self.seed = seed
         self.rng = np.random.default_rng(seed)
+        self.check_rng = np.random.default_rng([seed, 1])
+        """The IK of the checks made before a motion (``precheck=True``): their random
+        restarts leave the plan's own sequence (``rng``) as it would be without them."""
         self.s = settings
         self.deadline = deadline
         self.cancel = cancel
@@ -207,12 +213,19 @@ class StepBuilder:
                 return
             except StepInfeasible:
                 log.debug("approach-reversed retreat of %s blocked; backing off", hand)
-        site = self.robot.site_pose(hand, world.q)
-        back = translated(site, -self.s.backoff * site[:3, 2])
-        backoff = self.ik_chain(hand, [back], world.q)
+        backoff = self.backoff_chain(hand, world.q)
         if backoff is None:
             raise StepInfeasible(f"no IK for the retreat of {hand}", arc=arc, reason="ik")
         self.straight_step("retreat", k, hand, world, backoff, placement, arc=arc)
+
+    def backoff_chain(
+        self, hand: str, q: dict[str, float], *, precheck: bool = False
+    ) -> list[Vector] | None:
+        """IK of the hand backed away along its own axis by ``backoff`` from where it is at
+        ``q``, or None."""
+        site = self.robot.site_pose(hand, q)
+        back = translated(site, -self.s.backoff * site[:3, 2])
+        return self.ik_chain(hand, [back], q, precheck=precheck)
 
     def placement(self, **fields: object) -> ObjectPlacement:
         return ObjectPlacement(
@@ -225,15 +238,27 @@ class StepBuilder:
         return dict(zip(self.robot.arm_joints(hand), (float(v) for v in q_arm), strict=True))
 
     def ik_chain(
-        self, hand: str, targets: list[Matrix], q_seed: dict[str, float]
+        self,
+        hand: str,
+        targets: list[Matrix],
+        q_seed: dict[str, float],
+        why: list[FailureReason] | None = None,
+        *,
+        precheck: bool = False,
     ) -> list[Vector] | None:
+        """IK of each target in turn, each seeded with the one before; None if one has none
+        (``why`` gets ``"collision"`` when its accurate solutions all collide, else ``"ik"``)."""
         chain: list[Vector] = []
         seed = dict(q_seed)
         # self-collision, the static scene and the obstacles; not the object
         robot_only = ObjectPlacement(obstacles=self.obstacles)
         for T in targets:
-            q = self.robot.solve_ik(hand, T, seed, self.rng, placement=robot_only)
+            failed: list[str] = []
+            rng = self.check_rng if precheck else self.rng
+            q = self.robot.solve_ik(hand, T, seed, rng, placement=robot_only, why=failed)
             if q is None:
+                if why is not None:
+                    why.append("collision" if "collision" in failed else "ik")
                 return None
             chain.append(q)
             seed |= self.named(hand, q)
@@ -308,6 +333,40 @@ class StepBuilder:
             ) from exc
         self._emit(kind, k, hands, joints, path, self.s.vmax, world, placement)
 
+    def handoff_move(
+        self,
+        k: int,
+        giver: tuple[str, Vector],
+        receiver: tuple[str, Vector],
+        world: World,
+        held: ObjectPlacement,
+        *,
+        arc: tuple[State, State],
+        checks: int,
+    ) -> None:
+        """Both hands of a handoff to their meeting configurations: the giver alone, then
+        the receiver alone (two problems of one arm each, far easier than one of both arms;
+        the scheduler merges them back into one motion when that is valid), else, if either
+        is not found within ``split_share`` of ``checks``, both arms as one problem."""
+        (g, q_g), (r, q_r) = giver, receiver
+        if self.s.split_share > 0.0:
+            mark, saved, motions = len(self.steps), world.snapshot(), self._motions
+            part = max(1, int(self.s.split_share * checks))
+            try:
+                self.motion_step("move", k, [g], world, {g: q_g}, held, arc=arc, checks=part)
+                self.motion_step("move", k, [r], world, {r: q_r}, held, arc=arc, checks=part)
+                return
+            except StepInfeasible as exc:
+                del self.steps[mark:]
+                world.restore(saved)
+                log.debug("handoff move of %s then %s not found alone: %s", g, r, exc)
+            finally:
+                # one motion of the plan's count, whichever way: the split leaves the seeds
+                # of the motions after it as they are without it
+                self._motions = motions + 1
+            self._motions = motions
+        self.motion_step("move", k, [g, r], world, {g: q_g, r: q_r}, held, arc=arc, checks=checks)
+
     def straight_step(
         self,
         kind: StepKind,
@@ -321,21 +380,37 @@ class StepBuilder:
     ) -> None:
         joints = self.robot.arm_joints(hand)
         waypoints = np.array([[world.q[j] for j in joints], *chain])
-        is_valid = self.robot.validity(world.q, joints, placement)
-        if first_invalid(waypoints, is_valid, self.s.resolution) is not None:
-            raise StepInfeasible(f"{kind} of {hand} collides", arc=arc, reason="collision")
-        stray = self.straight_stray(hand, world.q, joints, waypoints)
-        if stray > self.s.straight_deviation:
-            raise StepInfeasible(
-                f"{kind} of {hand} strays {100 * stray:.1f} cm from a straight line (its IK "
-                f"solutions lie on different branches; at most "
-                f"{100 * self.s.straight_deviation:.1f} cm)",
-                arc=arc,
-                reason="ik",
-            )
+        blocked = self.straight_blocked(kind, hand, world.q, waypoints, placement)
+        if blocked is not None:
+            raise StepInfeasible(blocked[0], arc=arc, reason=blocked[1])
         self._emit(
             kind, k, [hand], joints, JointPath(waypoints), self.s.vmax_slow, world, placement
         )
+
+    def straight_blocked(
+        self,
+        kind: StepKind,
+        hand: str,
+        q: dict[str, float],
+        waypoints: Vector,
+        placement: ObjectPlacement,
+    ) -> tuple[str, FailureReason] | None:
+        """Why the straight step of ``hand`` through ``waypoints`` (its arm joints, the
+        first where it is in ``q``) is infeasible, or None: it collides, or its IK
+        solutions lie on different branches."""
+        joints = self.robot.arm_joints(hand)
+        is_valid = self.robot.validity(q, joints, placement)
+        if first_invalid(waypoints, is_valid, self.s.resolution) is not None:
+            return f"{kind} of {hand} collides", "collision"
+        stray = self.straight_stray(hand, q, joints, waypoints)
+        if stray > self.s.straight_deviation:
+            return (
+                f"{kind} of {hand} strays {100 * stray:.1f} cm from a straight line (its IK "
+                f"solutions lie on different branches; at most "
+                f"{100 * self.s.straight_deviation:.1f} cm)",
+                "ik",
+            )
+        return None
 
     def straight_stray(
         self, hand: str, q: dict[str, float], joints: list[str], waypoints: Vector

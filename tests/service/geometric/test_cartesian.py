@@ -12,6 +12,7 @@ from baton.demo.experiments import paper_experiments
 from baton.scenes.loader import load_scene
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.factory import build_planner
+from baton.service.geometric.settings import GeometricSettings
 from baton.transforms import from_pose
 from tests.service.geometric.replay import Replayer, continuity, within_limits
 
@@ -62,6 +63,29 @@ def test_paper_experiments_have_sound_cartesian_plans(planner, scene, index):
     if index == 0:
         handoff = [s for s in reply.plan.cartesian.steps if len(s.end_effectors) == 2]
         assert handoff, "the handoff moves both arms at once"
+
+
+@pytest.mark.parametrize("split_share", [0.25, 0.0])
+def test_the_handoff_arms_move_one_after_the_other_else_together(vito_path, scene, split_share):
+    """Giver alone, then receiver alone (two one-arm problems), unless that is switched
+    off: then one problem of both arms. Steps as the conversion builds them (unmerged)."""
+    settings = GeometricSettings(simultaneous=False, split_share=split_share)
+    exp = paper_experiments()[0]
+    reply = build_planner(vito_path, "vito", settings).plan(
+        _request(exp.start_pose, exp.target_pose, seed=1)
+    )
+    _assert_sound(scene, reply, exp.target_pose)
+    steps = reply.plan.cartesian.steps
+    close = next(
+        i
+        for i, s in enumerate(steps)
+        if s.kind == "close" and i > 0 and "left_hand" in s.end_effectors[0]
+    )
+    moves = [s.end_effectors for s in steps[:close] if s.kind == "move"][-2:]
+    if split_share > 0.0:
+        assert moves == [["right_hand"], ["left_hand"]]
+    else:
+        assert moves[-1] == ["right_hand", "left_hand"]
 
 
 def test_same_seed_same_plan(planner):

@@ -560,7 +560,7 @@ def test_three_hands_a_colliding_pair_stays_apart_the_third_joins_the_free_one()
     assert stats.rejected == 1
 
 
-def test_three_hands_one_about_to_touch_the_object_waits_for_the_carry():
+def test_three_hands_one_about_to_touch_the_object_moves_with_the_carry():
     steps = [
         _slide("h2", [2.0, 2.5], kind="carry", holder="h2", object_x=2.5),
         _slide("h1", [1.0, 1.3], object_x=2.5, holder="h2"),  # to its pre-grasp ...
@@ -568,10 +568,22 @@ def test_three_hands_one_about_to_touch_the_object_waits_for_the_carry():
         _slide("h0", [0.0, -0.5], object_x=2.5, holder="h2"),
     ]
     scheduled, _ = _line_schedule(_line_plan(steps), holder="h2")
-    # h1's move waits for the carry; h0, which never touches the object, joins h1's steps
-    assert [s.end_effectors for s in scheduled.steps] == [["h2"], ["h1", "h0"]]
+    # h1's move to where the carry brings the object runs with the carry (it does not touch
+    # the object meanwhile); its approach, which does, waits for the carry to end; h0,
+    # which never touches the object, joins h1's approach
+    assert [s.end_effectors for s in scheduled.steps] == [["h2", "h1"], ["h1", "h0"]]
+    assert scheduled.steps[0].kind == "carry"  # the step that changes the object
     assert scheduled.steps[1].kind == "approach"
-    assert scheduled.steps[1].trajectory.duration == 2.0  # h1's move and approach, in turn
+
+
+def test_an_approach_waits_for_the_carry_that_brings_the_object():
+    steps = [
+        _slide("h2", [2.0, 2.5], kind="carry", holder="h2", object_x=2.5),
+        _slide("h1", [1.0, 1.3], kind="approach", object_x=2.5, holder="h2"),
+    ]
+    scheduled, stats = _line_schedule(_line_plan(steps), holder="h2")
+    assert [s.end_effectors for s in scheduled.steps] == [["h2"], ["h1"]]
+    assert stats.groups == 0
 
 
 @pytest.mark.parametrize(

@@ -83,3 +83,42 @@ def test_a_step_across_ik_branches_is_infeasible(robot: SceneRobot) -> None:
         builder.straight_step("lower", 0, HAND, world, [far], ObjectPlacement(), arc=ARC)
     assert info.value.reason == "ik"
     assert builder.steps == [] and world.q == start  # nothing emitted, the world unchanged
+
+
+def test_the_check_before_a_motion_says_what_the_step_would(robot: SceneRobot) -> None:
+    """``straight_blocked`` (run before a candidate's motion is planned) and the step it
+    stands for agree: None for the step that is kept, the step's own reason otherwise."""
+    start, near, far = _poses_and_branches(robot)
+    builder = _builder(robot)
+    joints = robot.arm_joints(HAND)
+    q0 = [start[j] for j in joints]
+    kept = np.array([q0, near])
+    assert builder.straight_blocked("lower", HAND, start, kept, ObjectPlacement()) is None
+    blocked = builder.straight_blocked("lower", HAND, start, np.array([q0, far]), ObjectPlacement())
+    assert blocked is not None and blocked[1] == "ik" and "strays" in blocked[0]
+    assert builder.steps == []  # a check emits nothing
+
+
+def test_an_ik_chain_says_why_it_has_no_solution(robot: SceneRobot) -> None:
+    """Out of reach: ``ik``; reached only with the hand inside an obstacle: ``collision``."""
+    builder = _builder(robot)
+    far_away = np.eye(4)
+    far_away[:3, 3] = (3.0, 0.0, 1.0)
+    why: list[str] = []
+    assert builder.ik_chain(HAND, [far_away], robot.home(), why) is None
+    assert why == ["ik"]
+    start, _, _ = _poses_and_branches(robot)
+    site = robot.site_pose(HAND, start)
+    boxed = StepBuilder(
+        robot,
+        motion_planner("rrt_connect", max_checks=1000),
+        seed=0,
+        settings=ConversionSettings(),
+        deadline=None,
+        cancel=None,
+        object_id="cylinder",
+        obstacles=(("cylinder", site),),  # an object where the hand must be
+    )
+    why = []
+    assert boxed.ik_chain(HAND, [site], start, why) is None
+    assert why == ["collision"]
