@@ -64,7 +64,11 @@ class ConversionSettings:
     """Validity checks one joint-space motion may spend: the budget that decides whether a
     motion is found, the same on an idle and on a busy machine."""
     early_budget_share: float = 0.25
-    """Share of ``motion_checks`` the first candidates of a transition get."""
+    """Share of ``motion_checks`` the first candidates of a transition get. An infeasible
+    candidate's motion spends its whole budget. Measured (``bench_cartesian``): 0.1 takes
+    the paper's experiment 1 from 6,074 to 4,436 checks p50, but then a derived box handoff
+    of ``vito_objects`` picks a handoff pose after which no placement is feasible (the
+    conversion does not go back to the handoff pose), so 0.25 stays."""
     park_checks: int = 4_000
     """Parking a released hand is optional: a small budget, skipped when it fails."""
     motion_budget_s: float = 10.0

@@ -28,7 +28,7 @@ def robot() -> SceneRobot:
     return SceneRobot(load_scene("twin6"))
 
 
-def _builder(robot: SceneRobot) -> StepBuilder:
+def _builder(robot: SceneRobot, obstacles: tuple[tuple[str, np.ndarray], ...] = ()) -> StepBuilder:
     return StepBuilder(
         robot,
         motion_planner("rrt_connect", max_checks=1000),
@@ -37,6 +37,7 @@ def _builder(robot: SceneRobot) -> StepBuilder:
         deadline=None,
         cancel=None,
         object_id="cylinder",
+        obstacles=obstacles,
     )
 
 
@@ -109,16 +110,7 @@ def test_an_ik_chain_says_why_it_has_no_solution(robot: SceneRobot) -> None:
     assert why == ["ik"]
     start, _, _ = _poses_and_branches(robot)
     site = robot.site_pose(HAND, start)
-    boxed = StepBuilder(
-        robot,
-        motion_planner("rrt_connect", max_checks=1000),
-        seed=0,
-        settings=ConversionSettings(),
-        deadline=None,
-        cancel=None,
-        object_id="cylinder",
-        obstacles=(("cylinder", site),),  # an object where the hand must be
-    )
+    boxed = _builder(robot, obstacles=(("cylinder", site),))  # an object where the hand must be
     why = []
     assert boxed.ik_chain(HAND, [site], start, why) is None
     assert why == ["collision"]
