@@ -20,6 +20,7 @@ made feasible raises :class:`StepInfeasible` naming the semantic arc, for backtr
 from __future__ import annotations
 
 import logging
+import math
 import threading
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -88,6 +89,8 @@ class Converter:
         self.robot = build.robot
         self.s = build.s
         self.memory = memory
+        self._handoff_pose: Matrix | None = None
+        """The object pose of the last handoff made."""
         self._learned: dict[tuple[str, ...], Matrix] = {}
         """Poses that worked in this conversion: remembered once the whole plan is found (a
         handoff pose after which the placement fails is not one to try first again)."""
@@ -110,6 +113,7 @@ class Converter:
         poses: list[Matrix | None] = [world.T_world_object] + [None] * (len(states) - 1)
         state_at = 0
         pending_move: int | None = None
+        handoff: _HandoffDone | None = None
         for k, action in enumerate(actions):
             end_index = state_at + (len(action.via) - 1 if action.kind == "move" else 1)
             last = k == len(actions) - 1
@@ -119,13 +123,17 @@ class Converter:
                     self._carry_to_workspace(k, action.start, action.end, world)
             elif action.kind == "pick":
                 self._pick(k, action.start, action.end, world)
+                handoff = None
             elif action.kind == "place":
-                self._place(
-                    k, pending_move, action.start, action.end, world, T_target if last else None
-                )
-                pending_move = None
+                final = T_target if last else None
+                redone = self._place_after(k, pending_move, action, world, final, handoff)
+                if redone is not None:
+                    poses[redone] = self._handoff_pose
+                pending_move, handoff = None, None
             else:
+                saved, mark = world.snapshot(), len(self.build.steps)
                 self._handoff(k, pending_move, action.start, action.end, world)
+                handoff = _HandoffDone(k, pending_move, action, saved, mark, end_index)
                 pending_move = None
             for i in range(state_at + 1, end_index + 1):
                 poses[i] = world.T_world_object
@@ -340,7 +348,49 @@ class Converter:
             reason=dominant(reasons),
         )
 
-    def _handoff(self, k: int, move: int | None, start: State, end: State, world: World) -> None:
+    def _place_after(
+        self,
+        k: int,
+        move: int | None,
+        action: Action,
+        world: World,
+        final: Matrix | None,
+        handoff: _HandoffDone | None,
+    ) -> int | None:
+        """The placement; if it fails right after a handoff, the handoff again at another
+        pose (``handoff_retries`` times at most), then the placement again: a handoff pose
+        after which no placement is feasible is not the plan's only one. Returns the state
+        index of the handoff redone (its object pose changed), or None."""
+        avoid: list[Matrix] = []
+        redone: int | None = None
+        while True:
+            try:
+                self._place(k, move, action.start, action.end, world, final)
+                return redone
+            except StepInfeasible as failure:
+                if handoff is None or len(avoid) >= self.s.handoff_retries:
+                    raise
+                assert self._handoff_pose is not None
+                avoid.append(self._handoff_pose)
+                del self.build.steps[handoff.mark :]
+                world.restore(handoff.saved)
+                a = handoff.action
+                log.debug("placement failed after a handoff (%s); another handoff pose", failure)
+                try:
+                    self._handoff(handoff.k, handoff.move, a.start, a.end, world, avoid=avoid)
+                except StepInfeasible:
+                    raise failure from None
+                redone = handoff.state_index
+
+    def _handoff(
+        self,
+        k: int,
+        move: int | None,
+        start: State,
+        end: State,
+        world: World,
+        avoid: Sequence[Matrix] = (),
+    ) -> None:
         giver, receiver = start.end_effector, end.end_effector
         g_giver, g_receiver = self.grasps[start.grasp], self.grasps[end.grasp]
         arc = (start, end)
@@ -357,7 +407,11 @@ class Converter:
         seeds = cand.handoff_poses(
             ws, inverse(T_so_giver), approach_r[-1], preferred, self.build.rng, self.s.candidates
         )
-        poses = ([remembered] if remembered is not None else []) + seeds
+        poses = [
+            p
+            for p in ([remembered] if remembered is not None else []) + seeds
+            if not any(_same_place(p, a) for a in avoid)
+        ]
         reasons: list[FailureReason] = []
         motions = 0
         tried = 0
@@ -434,6 +488,7 @@ class Converter:
                 k, giver, world, self.build.placement(held=Held(receiver, T_so_receiver))
             )
             self._learned[key] = P
+            self._handoff_pose = P
             return
         raise StepInfeasible(
             f"no feasible handoff {giver} ({g_giver.id}) -> {receiver} ({g_receiver.id}) in {ws.id} "
@@ -459,6 +514,32 @@ class Converter:
                 self.build.motion_step("carry", k, [hand], world, {hand: chain[0]}, held, arc=arc)
                 return
         raise StepInfeasible(f"{hand} cannot carry the object into {ws.id}", arc=arc, reason="ik")
+
+
+@dataclass(frozen=True)
+class _HandoffDone:
+    """A handoff just made, with what it takes to make it again at another pose."""
+
+    k: int
+    move: int | None
+    action: Action
+    saved: World
+    mark: int
+    """Steps before it."""
+    state_index: int
+    """Index of its end state in the plan."""
+
+
+_SAME_PLACE_M = 0.02
+_SAME_PLACE_COS = math.cos(math.radians(10.0))
+
+
+def _same_place(a: Matrix, b: Matrix) -> bool:
+    """Two object poses within 2 cm and 10 degrees of each other."""
+    if float(np.linalg.norm(a[:3, 3] - b[:3, 3])) > _SAME_PLACE_M:
+        return False
+    cos = (float(np.trace(a[:3, :3].T @ b[:3, :3])) - 1.0) / 2.0
+    return cos >= _SAME_PLACE_COS
 
 
 def _held(world: World, *, arc: tuple[State, State]) -> Matrix:

@@ -65,10 +65,10 @@ class ConversionSettings:
     motion is found, the same on an idle and on a busy machine."""
     early_budget_share: float = 0.25
     """Share of ``motion_checks`` the first candidates of a transition get. An infeasible
-    candidate's motion spends its whole budget. Measured (``bench_cartesian``): 0.1 takes
-    the paper's experiment 1 from 6,074 to 4,436 checks p50, but then a derived box handoff
-    of ``vito_objects`` picks a handoff pose after which no placement is feasible (the
-    conversion does not go back to the handoff pose), so 0.25 stays."""
+    candidate's motion spends its whole budget; feasible motions of the shipped scenes take
+    about 150 to 4,000 checks. Measured (``bench_cartesian``, experiment 1, cold, 8 seeds):
+    0.25 gives 6,074 checks p50, 0.1 4,436, but with 0.1 one more of 50 random
+    ``vito_objects`` pairs (a box pick) found no plan, so 0.25 stays."""
     park_checks: int = 4_000
     """Parking a released hand is optional: a small budget, skipped when it fails."""
     motion_budget_s: float = 10.0
@@ -92,6 +92,8 @@ class ConversionSettings:
     one after the other (``StepBuilder.handoff_move``); 0: always both arms at once."""
     surface_tries: int = 24
     handoff_tries: int = 48
+    handoff_retries: int = 2
+    """Handoffs made again at another pose when the placement right after one fails."""
     motion_tries: int = 4
     """Candidate poses whose approach motion is planned before the transition is given up."""
     symmetry_samples: int = 8
