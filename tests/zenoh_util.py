@@ -5,6 +5,7 @@ Every session in the tests uses explicit tcp/127.0.0.1 endpoints and no multicas
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import signal
@@ -142,6 +143,15 @@ class Proc:
 
 def baton_argv(*args: str) -> list[str]:
     return [sys.executable, "-m", "baton.cli", *args]
+
+
+def baton_json(*args: str, timeout: float = 900.0) -> Any:
+    """``baton ARGS`` run from the repository root, which must exit 0; its JSON output."""
+    done = subprocess.run(
+        baton_argv(*args), cwd=ROOT, capture_output=True, text=True, timeout=timeout, check=False
+    )
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    return json.loads(done.stdout)
 
 
 @contextmanager

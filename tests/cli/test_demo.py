@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import json
 import math
 import subprocess
 
 import pytest
 
-from tests.zenoh_util import ROOT, baton_argv
+from tests.zenoh_util import ROOT, baton_argv, baton_json
 
 pytestmark = pytest.mark.slow
 
@@ -29,16 +28,7 @@ FIELDS = {
 
 def test_demo_runs_both_experiments_and_records(tmp_path):
     record = tmp_path / "demo.rrd"
-    done = subprocess.run(
-        baton_argv("demo", "--json", "--record", str(record)),
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=900,
-        check=False,
-    )
-    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    doc = json.loads(done.stdout)
+    doc = baton_json("demo", "--json", "--record", str(record))
     names = [e["name"] for e in doc["experiments"]]
     assert names == ["experiment-1", "experiment-2"]
     for e in doc["experiments"]:

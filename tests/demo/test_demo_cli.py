@@ -3,10 +3,8 @@ anything starts when a scene has no demo file."""
 
 from __future__ import annotations
 
-import json
 import math
 import shutil
-import subprocess
 from pathlib import Path
 
 import pytest
@@ -15,7 +13,7 @@ from baton.cli.main import main
 from baton.demo.scene_demo import scenes_with_demos
 from baton.scenes.loader import scenes_dir
 from tests.viewer.rrd import read_recording
-from tests.zenoh_util import ROOT, baton_argv
+from tests.zenoh_util import baton_json
 
 
 def _scene_without_demo(tmp_path: Path) -> Path:
@@ -52,16 +50,7 @@ def test_vito_pair_demo_hands_the_cylinder_across_four_arms(tmp_path: Path) -> N
     """``baton demo --scene vito_pair``: one plan with >= 2 handoffs, executed in MuJoCo
     within 1 cm / 5 deg, recorded by the viewer."""
     record = tmp_path / "pair.rrd"
-    done = subprocess.run(
-        baton_argv("demo", "--scene", "vito_pair", "--json", "--record", str(record)),
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=900,
-        check=False,
-    )
-    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    doc = json.loads(done.stdout)
+    doc = baton_json("demo", "--scene", "vito_pair", "--json", "--record", str(record))
     assert doc["database"] == "vito_pair" and doc["scene"] == "vito_pair"
     (e,) = doc["experiments"]
     assert e["success"], e
@@ -85,16 +74,7 @@ def test_vito_pair_demo_hands_the_cylinder_across_four_arms(tmp_path: Path) -> N
 )
 def test_every_other_shipped_scene_runs_its_own_demo(scene: str) -> None:
     """Scenes without a dedicated test (vito: tests/cli/test_demo.py; vito_pair: above)."""
-    done = subprocess.run(
-        baton_argv("demo", "--scene", scene, "--json", "--no-record"),
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=900,
-        check=False,
-    )
-    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    doc = json.loads(done.stdout)
+    doc = baton_json("demo", "--scene", scene, "--json", "--no-record")
     assert doc["scene"] == scene
     for e in doc["experiments"]:
         assert e["success"], e

@@ -146,8 +146,9 @@ class MujocoValidity:
         self._write = np.array([k for k, a in enumerate(self._moving) if a not in owned], int)
         self._moving_kept = self._moving[self._write]
         self._quat = np.zeros(4)
-        self._held = tuple(obj for obj in self._objects if obj.site_id is not None)
-        self._held_frames = tuple(_HeldFrame.of(obj) for obj in self._held)
+        self._held_frames = tuple(
+            _HeldFrame.of(obj) for obj in self._objects if obj.site_id is not None
+        )
         self._data: mujoco.MjData | None = None
         self._data_thread = -1
         self._nq, self._nmoving = model.nq, len(self._moving)

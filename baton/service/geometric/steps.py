@@ -356,20 +356,17 @@ class StepBuilder:
         is not found within ``split_share`` of ``checks``, both arms as one problem."""
         (g, q_g), (r, q_r) = giver, receiver
         if self.s.split_share > 0.0:
-            mark, saved, motions = len(self.steps), world.snapshot(), self._motions
+            motions = self._motions
             part = max(1, int(self.s.split_share * checks))
-            try:
+            with Attempt(self, world, []) as split:
                 self.motion_step("move", k, [g], world, {g: q_g}, held, arc=arc, checks=part)
                 self.motion_step("move", k, [r], world, {r: q_r}, held, arc=arc, checks=part)
-                return
-            except StepInfeasible as exc:
-                del self.steps[mark:]
-                world.restore(saved)
-                log.debug("handoff move of %s then %s not found alone: %s", g, r, exc)
-            finally:
-                # one motion of the plan's count, whichever way: the split leaves the seeds
-                # of the motions after it as they are without it
+            # one motion of the plan's count, whichever way: the split leaves the seeds of
+            # the motions after it as they are without it
+            if not split.failed:
                 self._motions = motions + 1
+                return
+            log.debug("handoff move of %s then %s not found one arm at a time", g, r)
             self._motions = motions
         self.motion_step("move", k, [g, r], world, {g: q_g, r: q_r}, held, arc=arc, checks=checks)
 
