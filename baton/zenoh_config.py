@@ -19,17 +19,49 @@ file (``baton/settings.py``). Config rules, applied in this order:
 Nothing of 4-5 is written when they are unset: loopback peers (tests, ``baton demo``) need
 no certificates.
 
+Zenoh's own threads are set by the ``ZENOH_RUNTIME`` environment variable, read once per
+process when its first session opens. Zenoh's default spreads one message's path over
+several thread pools (``rx``, ``net``, ``acc``, ``tx``, ``app``): a thread hop, a wake-up and a
+context switch per stage, which on a small machine costs more than the work itself. The
+planner service (:func:`use_service_runtime`) and the router (:data:`ROUTER_RUNTIME`, set
+in ``compose.yaml``) run those stages on one thread instead; ``bench_service`` measures it.
+An operator's own ``ZENOH_RUNTIME`` always wins.
 """
 
 from __future__ import annotations
 
 import json
+import os
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
     import zenoh
 
     from baton.settings import ZenohSettings
+
+
+RUNTIME_ENV = "ZENOH_RUNTIME"
+
+SERVICE_RUNTIME = "(rx: (handover: app), acc: (handover: app), net: (handover: app))"
+"""The planner service's Zenoh threads: receiving, accepting and the network tasks run on
+the one ``app`` thread; sending keeps its own (``tx``), so replies still leave while that
+thread waits to hand a query to a full queue (the node's queues block when full)."""
+
+ROUTER_RUNTIME = (
+    "(rx: (handover: app), acc: (handover: app), tx: (handover: app), net: (handover: app))"
+)
+"""The router's: every stage on one thread (``zenohd`` runs no user code that could block it).
+``compose.yaml`` sets it, and the tests' router is started with it."""
+
+
+def use_service_runtime() -> bool:
+    """Give this process :data:`SERVICE_RUNTIME` unless ``ZENOH_RUNTIME`` is set (and not
+    empty: Zenoh cannot parse an empty value). Must run before the process's first Zenoh
+    session opens; later it changes nothing. True when it set the variable."""
+    if os.environ.get(RUNTIME_ENV, "").strip():
+        return False
+    os.environ[RUNTIME_ENV] = SERVICE_RUNTIME
+    return True
 
 
 def build_config(settings: ZenohSettings) -> zenoh.Config:

@@ -61,8 +61,12 @@ def test_compose_file_is_valid_for_docker_compose():
 
 
 def test_compose_topology_and_healthchecks():
+    from baton.zenoh_config import ROUTER_RUNTIME
+
     services = _compose()["services"]
     assert services["router"]["image"] == "eclipse/zenoh:1.10.2"
+    # the router runs with the threads it is measured and tested with (tests/zenoh_util.zenohd)
+    assert services["router"]["environment"]["ZENOH_RUNTIME"] == ROUTER_RUNTIME
     assert (ROOT / "Dockerfile").is_file() and services["planner"]["build"] == "."
     for name in ROLES:
         assert services[name]["image"] == "baton:latest"

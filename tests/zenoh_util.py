@@ -190,14 +190,17 @@ SERVE_READY = r"planner (\S+) serving database"
 
 @contextmanager
 def zenohd(port: int, *, config: Path | None = None) -> Iterator[Proc]:
-    """The real router on 127.0.0.1:``port`` (no multicast)."""
+    """The real router on 127.0.0.1:``port`` (no multicast), with the threads it has in
+    ``compose.yaml`` (``ROUTER_RUNTIME``)."""
+    from baton.zenoh_config import ROUTER_RUNTIME, RUNTIME_ENV
+
     binary = require_zenohd()
     argv = [str(binary)]
     if config is not None:
         argv += ["--config", str(config)]
     else:
         argv += ["--listen", endpoint(port), "--no-multicast-scouting"]
-    proc = Proc(argv, env={"RUST_LOG": "warn"})
+    proc = Proc(argv, env={"RUST_LOG": "warn", RUNTIME_ENV: ROUTER_RUNTIME})
     try:
         wait_for_port(port)
         yield proc
