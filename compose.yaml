@@ -36,9 +36,9 @@ services:
       - "127.0.0.1:7447:7447"
     environment:
       RUST_LOG: info
-      # Every Zenoh stage on one thread: about 1.4x the plans per second of Zenoh's default
-      # threads on a 2-core cell (bench_service). baton.zenoh_config.ROUTER_RUNTIME.
-      ZENOH_RUNTIME: "(rx: (handover: app), acc: (handover: app), tx: (handover: app), net: (handover: app))"
+      # Zenoh's receive, accept and network stages on one thread, sending on its own: fewer
+      # thread hops per message (bench_service). baton.zenoh_config.ROUTER_RUNTIME.
+      ZENOH_RUNTIME: "(rx: (handover: app), acc: (handover: app), net: (handover: app))"
     healthcheck:
       test: ["CMD-SHELL", "nc -z 127.0.0.1 7447"]
       interval: 5s

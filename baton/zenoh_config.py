@@ -23,7 +23,7 @@ Zenoh's own threads are set by the ``ZENOH_RUNTIME`` environment variable, read 
 process when its first session opens. Zenoh's default spreads one message's path over
 several thread pools (``rx``, ``net``, ``acc``, ``tx``, ``app``): a thread hop, a wake-up and a
 context switch per stage, which on a small machine costs more than the work itself. The
-planner service (:func:`use_service_runtime`) and the router (:data:`ROUTER_RUNTIME`, set
+planner service (:func:`open_with_runtime`) and the router (:data:`ROUTER_RUNTIME`, set
 in ``compose.yaml``) run those stages on one thread instead; ``bench_service`` measures it.
 An operator's own ``ZENOH_RUNTIME`` always wins.
 """
@@ -47,21 +47,33 @@ SERVICE_RUNTIME = "(rx: (handover: app), acc: (handover: app), net: (handover: a
 the one ``app`` thread; sending keeps its own (``tx``), so replies still leave while that
 thread waits to hand a query to a full queue (the node's queues block when full)."""
 
-ROUTER_RUNTIME = (
-    "(rx: (handover: app), acc: (handover: app), tx: (handover: app), net: (handover: app))"
-)
-"""The router's: every stage on one thread (``zenohd`` runs no user code that could block it).
-``compose.yaml`` sets it, and the tests' router is started with it."""
+ROUTER_RUNTIME = SERVICE_RUNTIME
+"""The router's, the same. Sending must keep its own thread: a router forwarding a large
+message (fragments of a cartesian plan) to a link whose queue is full waits for the sending
+task to drain it, which on a single thread would never run. ``compose.yaml`` sets it, and
+the tests' router is started with it."""
 
 
-def use_service_runtime() -> bool:
-    """Give this process :data:`SERVICE_RUNTIME` unless ``ZENOH_RUNTIME`` is set (and not
-    empty: Zenoh cannot parse an empty value). Must run before the process's first Zenoh
-    session opens; later it changes nothing. True when it set the variable."""
-    if os.environ.get(RUNTIME_ENV, "").strip():
-        return False
-    os.environ[RUNTIME_ENV] = SERVICE_RUNTIME
-    return True
+def open_with_runtime(config: zenoh.Config, runtime: str = SERVICE_RUNTIME) -> zenoh.Session:
+    """Open a session; when it is the process's first, Zenoh's threads follow ``runtime``
+    unless ``ZENOH_RUNTIME`` is set (and not blank: Zenoh cannot parse an empty value).
+
+    The variable is set only while the session opens (Zenoh reads it then, once per
+    process), so processes started later from this one keep Zenoh's default threads."""
+    import zenoh
+
+    before = os.environ.get(RUNTIME_ENV)
+    own = not (before or "").strip()
+    if own:
+        os.environ[RUNTIME_ENV] = runtime
+    try:
+        return zenoh.open(config)
+    finally:
+        if own:
+            if before is None:
+                del os.environ[RUNTIME_ENV]
+            else:
+                os.environ[RUNTIME_ENV] = before
 
 
 def build_config(settings: ZenohSettings) -> zenoh.Config:

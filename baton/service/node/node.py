@@ -72,7 +72,7 @@ from baton.service.node.reload import (
 )
 from baton.service.node.settings import NodeSettings
 from baton.service.planner import Timeouts
-from baton.zenoh_config import json_publisher, use_service_runtime
+from baton.zenoh_config import json_publisher, open_with_runtime
 
 if TYPE_CHECKING:
     from baton.service.planner import Planner
@@ -576,12 +576,11 @@ def serve(
 
     The process's GIL switch interval drops to 1 ms (from 5): a long cartesian request holds
     the GIL in planning code, and the semantic workers get it back sooner. Zenoh's threads
-    are the service's (:func:`baton.zenoh_config.use_service_runtime`) when this opens the
+    are the service's (:func:`baton.zenoh_config.open_with_runtime`) when this opens the
     process's first session.
     """
     sys.setswitchinterval(min(sys.getswitchinterval(), 0.001))
-    use_service_runtime()
-    with zenoh.open(config) as session:
+    with open_with_runtime(config) as session:
         node = PlannerNode(session, settings, planner_factory=planner_factory)
         node.start()
         try:

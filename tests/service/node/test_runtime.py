@@ -8,24 +8,32 @@ import time
 from pathlib import Path
 
 import pytest
+import zenoh
 
-from baton.zenoh_config import RUNTIME_ENV, SERVICE_RUNTIME, use_service_runtime
+from baton.zenoh_config import RUNTIME_ENV, SERVICE_RUNTIME, open_with_runtime
 from tests.conftest import DATABASES
 from tests.zenoh_util import SERVE_READY, free_port, running, serve_argv
 
 FIG4 = DATABASES / "paper_fig4.yaml"
 
 
-def test_the_service_runtime_is_set_only_when_the_operator_gave_none(monkeypatch):
+def test_the_runtime_variable_is_set_only_while_the_session_opens(monkeypatch):
+    seen: list[str | None] = []
+
+    def fake_open(config):
+        seen.append(os.environ.get(RUNTIME_ENV))
+        return "session"
+
+    monkeypatch.setattr(zenoh, "open", fake_open)
     monkeypatch.delenv(RUNTIME_ENV, raising=False)
-    assert use_service_runtime() is True
-    assert os.environ[RUNTIME_ENV] == SERVICE_RUNTIME
-    monkeypatch.setenv(RUNTIME_ENV, "  ")  # Zenoh cannot parse a blank value: replaced
-    assert use_service_runtime() is True
-    assert os.environ[RUNTIME_ENV] == SERVICE_RUNTIME
-    monkeypatch.setenv(RUNTIME_ENV, "(app: (worker_threads: 2))")
-    assert use_service_runtime() is False
-    assert os.environ[RUNTIME_ENV] == "(app: (worker_threads: 2))"
+    assert open_with_runtime(zenoh.Config()) == "session"
+    assert RUNTIME_ENV not in os.environ  # processes started later keep Zenoh's default
+    monkeypatch.setenv(RUNTIME_ENV, " ")  # Zenoh cannot parse a blank value: replaced
+    open_with_runtime(zenoh.Config())
+    assert os.environ[RUNTIME_ENV] == " "
+    monkeypatch.setenv(RUNTIME_ENV, "(app: (worker_threads: 2))")  # the operator's wins
+    open_with_runtime(zenoh.Config())
+    assert seen == [SERVICE_RUNTIME, SERVICE_RUNTIME, "(app: (worker_threads: 2))"]
 
 
 def _zenoh_threads(pid: int) -> set[str]:
