@@ -42,6 +42,10 @@ if TYPE_CHECKING:
 
 RUNTIME_ENV = "ZENOH_RUNTIME"
 
+DEFAULT_RUNTIME = "(app: (worker_threads: 1))"
+"""Zenoh's own default threads, spelt out (a blank ``ZENOH_RUNTIME`` does not parse): what
+``bench_service`` compares the service's and the router's runtime with."""
+
 SERVICE_RUNTIME = "(rx: (handover: app), acc: (handover: app), net: (handover: app))"
 """The planner service's Zenoh threads: receiving, accepting and the network tasks run on
 the one ``app`` thread; sending keeps its own (``tx``), so replies still leave while that

@@ -189,9 +189,9 @@ SERVE_READY = r"planner (\S+) serving database"
 
 
 @contextmanager
-def zenohd(port: int, *, config: Path | None = None) -> Iterator[Proc]:
+def zenohd(port: int, *, config: Path | None = None, runtime: str | None = None) -> Iterator[Proc]:
     """The real router on 127.0.0.1:``port`` (no multicast), with the threads it has in
-    ``compose.yaml`` (``ROUTER_RUNTIME``)."""
+    ``compose.yaml`` (``ROUTER_RUNTIME``) unless ``runtime`` says otherwise."""
     from baton.zenoh_config import ROUTER_RUNTIME, RUNTIME_ENV
 
     binary = require_zenohd()
@@ -200,7 +200,7 @@ def zenohd(port: int, *, config: Path | None = None) -> Iterator[Proc]:
         argv += ["--config", str(config)]
     else:
         argv += ["--listen", endpoint(port), "--no-multicast-scouting"]
-    proc = Proc(argv, env={"RUST_LOG": "warn", RUNTIME_ENV: ROUTER_RUNTIME})
+    proc = Proc(argv, env={"RUST_LOG": "warn", RUNTIME_ENV: runtime or ROUTER_RUNTIME})
     try:
         wait_for_port(port)
         yield proc

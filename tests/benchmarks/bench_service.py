@@ -1,7 +1,8 @@
 """Planner service benchmark (issue 3): semantic requests over Zenoh on loopback.
 
     python -m tests.benchmarks.bench_service [--dbs fig4,large] [--paths peer,zenohd,tls]
-                                             [--requests 2000] [--seconds 3] [--check]
+                                             [--runtimes baton,zenoh] [--requests 2000]
+                                             [--seconds 3] [--check]
 
 The planner is a `baton serve` subprocess, as deployed; the clients are threads of this
 process, each with its own Zenoh session and PlannerClient. Two topologies: `peer` (the
@@ -18,6 +19,14 @@ and just after the round trips, on the same requests, to see the same machine lo
 a fixed seed from the object's graph; every reply is checked (ok, matching request id).
 Figures are over ALL requests (warm: the planner has loaded the database and built the graph).
 
+Runtimes: ``baton`` runs the planner and the router with the Zenoh threads they ship with
+(``baton.zenoh_config.SERVICE_RUNTIME`` / ``ROUTER_RUNTIME``), ``zenoh`` with Zenoh's
+default threads; with both, each topology runs once per runtime, one right after the other,
+and the ratios are printed. The clients (this process) keep Zenoh's default threads, as a
+user's program does, unless ``--client-runtime baton`` gives them the service's (a program
+whose Zenoh callbacks never block may set ``ZENOH_RUNTIME`` so). Floors are read from the
+``baton`` rows.
+
 Floors set the exit code, for the rows run (issue 3, tightened by issue 12): overhead p50 <=
 1 ms on every row and <= 0.5 ms on the large database; Fig. 4 with 4 clients >= 2,000 plans/s
 over a peer connection and >= 4,000/s through zenohd; no errors. ``--check``: Fig. 4, peer,
@@ -27,6 +36,7 @@ over a peer connection and >= 4,000/s through zenohd; no errors. ``--check``: Fi
 from __future__ import annotations
 
 import argparse
+import os
 import statistics
 import sys
 import tempfile
@@ -87,10 +97,19 @@ def in_process_times(planner, requests) -> list[float]:
     return times
 
 
+RUNTIMES = ("baton", "zenoh")
+
+
 @contextmanager
-def topology(path: str, db: Path) -> Iterator[Callable[[], zenoh.Config]]:
+def topology(path: str, db: Path, runtime: str = "baton") -> Iterator[Callable[[], zenoh.Config]]:
     """Start the planner (and the router); yields a factory of client configs."""
-    from baton.zenoh_config import build_config, loopback_config
+    from baton.zenoh_config import (
+        DEFAULT_RUNTIME,
+        ROUTER_RUNTIME,
+        RUNTIME_ENV,
+        build_config,
+        loopback_config,
+    )
     from tests.secure_util import make_certs, role_flags, role_settings, router_config
     from tests.zenoh_util import (
         SERVE_READY,
@@ -101,25 +120,30 @@ def topology(path: str, db: Path) -> Iterator[Callable[[], zenoh.Config]]:
         zenohd,
     )
 
+    # the service sets its own runtime when the variable is blank; Zenoh's default spelt out
+    env = {RUNTIME_ENV: "" if runtime == "baton" else DEFAULT_RUNTIME}
+    router = ROUTER_RUNTIME if runtime == "baton" else DEFAULT_RUNTIME
     port = free_port()
     if path == "peer":
-        with running([*serve_argv(db, port=port), "--no-reload"], ready=SERVE_READY):
+        argv = [*serve_argv(db, port=port), "--no-reload"]
+        with running(argv, ready=SERVE_READY, env=env):
             yield lambda: loopback_config(connect=[endpoint(port)], mode="peer")
     elif path == "zenohd":
-        with zenohd(port):
+        with zenohd(port, runtime=router):
             argv = [*serve_argv(db, connect=port, mode="client"), "--no-reload"]
-            with running(argv, ready=SERVE_READY):
+            with running(argv, ready=SERVE_READY, env=env):
                 yield lambda: loopback_config(connect=[endpoint(port)], mode="client")
     else:
         with tempfile.TemporaryDirectory() as tmp:
             certs = make_certs(Path(tmp) / "certs", "router", "planner", "client")
             tls = f"tls/127.0.0.1:{port}"
-            with zenohd(port, config=router_config(certs, port, Path(tmp) / "zenohd.json5")):
+            config = router_config(certs, port, Path(tmp) / "zenohd.json5")
+            with zenohd(port, config=config, runtime=router):
                 argv = [
                     *serve_argv(db), "--no-reload", "--mode", "client", "--connect", tls,
                     *role_flags(certs, "planner"),
                 ]  # fmt: skip
-                with running(argv, ready=SERVE_READY):
+                with running(argv, ready=SERVE_READY, env=env):
                     yield lambda: build_config(role_settings(certs, tls, "client"))
 
 
@@ -160,13 +184,15 @@ def throughput(clients, requests, seconds: float) -> tuple[float, int]:
     return sum(counts) / (time.monotonic() - t0), sum(errors)
 
 
-def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> list[dict]:
+def bench(
+    db_name: str, db: Path, paths: list[str], runtimes: list[str], n: int, seconds: float
+) -> list[dict]:
     from baton.client import PlannerClient
 
     planner, requests = _requests(db, n)
     rows = []
-    for path in paths:
-        with topology(path, db) as client_config:
+    for path, runtime in ((p, r) for p in paths for r in runtimes):
+        with topology(path, db, runtime) as client_config:
             clients = [PlannerClient.open(client_config()) for _ in range(max(CLIENTS))]
             try:
                 for c in clients:
@@ -180,6 +206,7 @@ def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> l
                 row = {
                     "db": db_name,
                     "path": path,
+                    "runtime": runtime,
                     "in_process_p50_ms": local,
                     "p50_ms": statistics.median(times) * 1e3,
                     "p99_ms": _percentile(times, 0.99) * 1e3,
@@ -199,6 +226,8 @@ def bench(db_name: str, db: Path, paths: list[str], n: int, seconds: float) -> l
 def floors(rows: list[dict]) -> list[Floor]:  # type: ignore[type-arg]
     out: list[Floor] = []
     for r in rows:
+        if r["runtime"] != "baton":
+            continue  # the comparison rows
         name = f"{r['db']} {r['path']}"
         overhead = r["p50_ms"] - r["in_process_p50_ms"]
         bound, issue = (0.5, 12) if r["db"] == "large" else (1.0, 3)
@@ -220,12 +249,22 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--dbs", default="fig4,large")
     parser.add_argument("--paths", default="peer,zenohd,tls")
+    parser.add_argument(
+        "--runtimes", default="baton,zenoh", help="the Zenoh threads of planner and router"
+    )
+    parser.add_argument(
+        "--client-runtime",
+        choices=RUNTIMES,
+        default="zenoh",
+        help="the Zenoh threads of this process's clients (default: Zenoh's own)",
+    )
     parser.add_argument("--requests", type=int, default=2000)
     parser.add_argument("--seconds", type=float, default=3.0)
     parser.add_argument("--check", action="store_true", help="fig4, peer, 300 requests; floors")
     args = parser.parse_args(argv)
     if args.check:
         args.dbs, args.paths, args.requests, args.seconds = "fig4", "peer", 300, 1.0
+        args.runtimes = "baton"
     sys.path.insert(0, str(ROOT))
     from baton.service.database import write_sqlite
     from baton.service.database.synth import synthesize
@@ -235,6 +274,17 @@ def main(argv: list[str] | None = None) -> int:
     if zenohd_binary() is None:
         print("zenohd is not built (scripts/build-zenohd.sh): skipping the zenohd and tls rows")
         paths = [p for p in paths if p not in ("zenohd", "tls")]
+    runtimes = args.runtimes.split(",")
+    unknown = sorted(set(runtimes) - set(RUNTIMES))
+    if unknown or "baton" not in runtimes:
+        parser.error(
+            f"--runtimes: {unknown or runtimes} (known: {', '.join(RUNTIMES)}; baton needed)"
+        )
+    if args.client_runtime == "baton":  # before this process opens its first session
+        from baton.zenoh_config import RUNTIME_ENV, SERVICE_RUNTIME
+
+        os.environ[RUNTIME_ENV] = SERVICE_RUNTIME
+    print(f"clients: {args.client_runtime}'s Zenoh threads; planner and router: {runtimes}")
     rows = []
     dbs = args.dbs.split(",")
     with tempfile.TemporaryDirectory() as tmp, progress("bench_service databases", len(dbs)) as bar:
@@ -244,16 +294,16 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 db = Path(tmp) / "large.db"
                 write_sqlite(synthesize(seed=1, **LARGE), db)  # type: ignore[arg-type]
-            rows += bench(name, db, paths, args.requests, args.seconds)
+            rows += bench(name, db, paths, runtimes, args.requests, args.seconds)
             bar.advance(1, name)
     header = (
-        f"{'db':<6} {'path':<7} {'in-proc p50':>11} {'rtt p50':>8} {'rtt p99':>8} "
+        f"{'db':<6} {'path':<7} {'runtime':<7} {'in-proc p50':>11} {'rtt p50':>8} {'rtt p99':>8} "
         f"{'overhead':>9} " + " ".join(f"{f'{k} cl/s':>8}" for k in CLIENTS) + f" {'errors':>6}"
     )
     print(header)
     for r in rows:
         print(
-            f"{r['db']:<6} {r['path']:<7} {r['in_process_p50_ms']:>8.3f} ms "
+            f"{r['db']:<6} {r['path']:<7} {r['runtime']:<7} {r['in_process_p50_ms']:>8.3f} ms "
             f"{r['p50_ms']:>5.3f} ms {r['p99_ms']:>5.3f} ms "
             f"{r['p50_ms'] - r['in_process_p50_ms']:>6.3f} ms "
             + " ".join(f"{r[f'rate_{k}']:>8.0f}" for k in CLIENTS)
@@ -264,7 +314,17 @@ def main(argv: list[str] | None = None) -> int:
         f"per second with N clients in parallel for {args.seconds:g} s; overhead = rtt p50 - "
         "in-process p50)"
     )
-    by_path = {(r["db"], r["path"]): r for r in rows}
+    by_runtime = {(r["db"], r["path"], r["runtime"]): r for r in rows}
+    for (db_name, path, runtime), r in by_runtime.items():
+        other = by_runtime.get((db_name, path, "zenoh"))
+        if runtime == "baton" and other is not None:
+            print(
+                f"  {db_name} {path}: baton's Zenoh threads against Zenoh's default, side by "
+                f"side: rtt p50 {other['p50_ms']:.3f} -> {r['p50_ms']:.3f} ms "
+                f"(x{r['p50_ms'] / other['p50_ms']:.2f}), 4 clients {other['rate_4']:.0f} -> "
+                f"{r['rate_4']:.0f} plans/s (x{r['rate_4'] / other['rate_4']:.2f})"
+            )
+    by_path = {(r["db"], r["path"]): r for r in rows if r["runtime"] == "baton"}
     for (db_name, path), r in by_path.items():
         plain = by_path.get((db_name, "zenohd"))
         if path == "tls" and plain is not None:
