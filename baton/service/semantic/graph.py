@@ -72,6 +72,7 @@ class Weighted:
     """The object's grasp transitions (grasp -> grasp, this cost model's weights), transposed."""
     _bounds: dict[int, FloatArray] = field(default_factory=dict, repr=False)
     _grasp_distances: dict[int, FloatArray] = field(default_factory=dict, repr=False)
+    _workspace_bounds: dict[int, FloatArray] = field(default_factory=dict, repr=False)
     trees: dict[int, tuple[list[float], list[int]]] = field(default_factory=dict, repr=False)
     """Shortest-path trees by source (small graphs, no excluded arcs), kept by the search."""
 
@@ -110,6 +111,17 @@ class Weighted:
             if len(self._bounds) >= _MAX_CACHED_BOUNDS:
                 self._bounds.clear()
             self._bounds[target_class] = bound
+        return bound
+
+    def workspace_bound(self, graph: SemanticGraph, target_workspace: int) -> FloatArray:
+        """Least cost of the moves from every workspace to ``target_workspace`` (``graph``:
+        the graph these weights are of): its adjacency hops times the move cost."""
+        bound = self._workspace_bounds.get(target_workspace)
+        if bound is None:
+            hops = graph.workspace_hops(target_workspace)
+            bound = hops * self.move_cost if self.move_cost else np.zeros_like(hops)
+            bound.flags.writeable = False
+            self._workspace_bounds[target_workspace] = bound
         return bound
 
     def grasp_distance(self, target_grasp: int) -> FloatArray:

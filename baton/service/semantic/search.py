@@ -204,6 +204,13 @@ def _heap_dijkstra(
     return None
 
 
+_LAST_GENERATION = int(np.iinfo(np.int32).max) - 1
+"""The stamp after which a scratch set is reset (its stamps are int32)."""
+
+_NO_ARCS: npt.NDArray[np.int64] = np.zeros(0, dtype=np.int64)
+_NO_ARCS.flags.writeable = False
+
+
 class _Scratch:
     """One search's arrays for one graph size (valid where ``stamp == generation``)."""
 
@@ -214,7 +221,7 @@ class _Scratch:
         self.generation = 0
 
     def next_generation(self) -> int:
-        if self.generation >= np.iinfo(np.int32).max - 1:
+        if self.generation >= _LAST_GENERATION:
             self.stamp.fill(0)
             self.generation = 0
         self.generation += 1
@@ -269,12 +276,8 @@ def astar_path(
         return None  # nothing leads to the target
     node_class = graph.node_class
     bound = weighted.class_bound(int(node_class[target]))
-    skipped: npt.NDArray[np.int64] = (
-        graph.arc_positions(excluded) if excluded else np.zeros(0, dtype=np.int64)
-    )
-
-    move = weighted.move_cost
-    hops = graph.workspace_hops(int(graph.state_workspace[target]))
+    skipped = graph.arc_positions(excluded) if excluded else _NO_ARCS
+    workspace_bound = weighted.workspace_bound(graph, int(graph.state_workspace[target]))
     grasp_distance = weighted.grasp_distance(int(graph.state_grasp[target]))
     scratch = _take_scratch(graph.num_states)
     try:
@@ -290,14 +293,14 @@ def astar_path(
             weighted.min_transition,
             skipped,
             graph.state_workspace,
-            hops * move if move else np.zeros_like(hops),
+            workspace_bound,
             grasp_distance,
             scratch.dist,
             scratch.pred,
             scratch.stamp,
             scratch.next_generation(),
         )
-        if not np.isfinite(cost):
+        if cost == np.inf:
             return None
         distances = tuple(scratch.dist[nodes].tolist())
     finally:
