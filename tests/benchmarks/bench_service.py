@@ -101,8 +101,11 @@ RUNTIMES = ("baton", "zenoh")
 
 
 @contextmanager
-def topology(path: str, db: Path, runtime: str = "baton") -> Iterator[Callable[[], zenoh.Config]]:
-    """Start the planner (and the router); yields a factory of client configs."""
+def topology(
+    path: str, db: Path, runtime: str = "baton"
+) -> Iterator[tuple[Callable[[], zenoh.Config], dict[str, int]]]:
+    """Start the planner (and the router); yields a factory of client configs and the
+    process ids of ``planner`` (and ``router``)."""
     from baton.zenoh_config import (
         DEFAULT_RUNTIME,
         ROUTER_RUNTIME,
@@ -126,25 +129,28 @@ def topology(path: str, db: Path, runtime: str = "baton") -> Iterator[Callable[[
     port = free_port()
     if path == "peer":
         argv = [*serve_argv(db, port=port), "--no-reload"]
-        with running(argv, ready=SERVE_READY, env=env):
-            yield lambda: loopback_config(connect=[endpoint(port)], mode="peer")
+        with running(argv, ready=SERVE_READY, env=env) as planner:
+            pids = {"planner": planner.popen.pid}
+            yield lambda: loopback_config(connect=[endpoint(port)], mode="peer"), pids
     elif path == "zenohd":
-        with zenohd(port, runtime=router):
+        with zenohd(port, runtime=router) as routing:
             argv = [*serve_argv(db, connect=port, mode="client"), "--no-reload"]
-            with running(argv, ready=SERVE_READY, env=env):
-                yield lambda: loopback_config(connect=[endpoint(port)], mode="client")
+            with running(argv, ready=SERVE_READY, env=env) as planner:
+                pids = {"planner": planner.popen.pid, "router": routing.popen.pid}
+                yield lambda: loopback_config(connect=[endpoint(port)], mode="client"), pids
     else:
         with tempfile.TemporaryDirectory() as tmp:
             certs = make_certs(Path(tmp) / "certs", "router", "planner", "client")
             tls = f"tls/127.0.0.1:{port}"
             config = router_config(certs, port, Path(tmp) / "zenohd.json5")
-            with zenohd(port, config=config, runtime=router):
+            with zenohd(port, config=config, runtime=router) as routing:
                 argv = [
                     *serve_argv(db), "--no-reload", "--mode", "client", "--connect", tls,
                     *role_flags(certs, "planner"),
                 ]  # fmt: skip
-                with running(argv, ready=SERVE_READY, env=env):
-                    yield lambda: build_config(role_settings(certs, tls, "client"))
+                with running(argv, ready=SERVE_READY, env=env) as planner:
+                    pids = {"planner": planner.popen.pid, "router": routing.popen.pid}
+                    yield lambda: build_config(role_settings(certs, tls, "client")), pids
 
 
 def round_trips(client, requests) -> tuple[list[float], int]:
@@ -158,7 +164,16 @@ def round_trips(client, requests) -> tuple[list[float], int]:
     return times, errors
 
 
-def throughput(clients, requests, seconds: float) -> tuple[float, int]:
+def cpu_seconds(pid: int | None) -> float:
+    """User + system CPU seconds used so far by process ``pid`` (None: this process)."""
+    if pid is None:
+        t = os.times()
+        return t.user + t.system
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def throughput(clients, requests, seconds: float) -> tuple[float, int, int]:
     stop = time.monotonic() + seconds
     counts = [0] * len(clients)
     errors = [0] * len(clients)
@@ -181,7 +196,7 @@ def throughput(clients, requests, seconds: float) -> tuple[float, int]:
         t.start()
     for t in threads:
         t.join()
-    return sum(counts) / (time.monotonic() - t0), sum(errors)
+    return sum(counts) / (time.monotonic() - t0), sum(errors), sum(counts)
 
 
 def bench(
@@ -192,7 +207,7 @@ def bench(
     planner, requests = _requests(db, n)
     rows = []
     for path, runtime in ((p, r) for p in paths for r in runtimes):
-        with topology(path, db, runtime) as client_config:
+        with topology(path, db, runtime) as (client_config, pids):
             clients = [PlannerClient.open(client_config()) for _ in range(max(CLIENTS))]
             try:
                 for c in clients:
@@ -213,9 +228,16 @@ def bench(
                     "errors": rt_errors,
                 }
                 for k in CLIENTS:
-                    rate, errors = throughput(clients[:k], requests, seconds)
+                    watched = {**pids, "clients": None}
+                    before = {name: cpu_seconds(pid) for name, pid in watched.items()}
+                    rate, errors, count = throughput(clients[:k], requests, seconds)
                     row[f"rate_{k}"] = rate
                     row["errors"] += errors
+                    if k == 4:  # CPU per plan of each process: less swayed by load than rates
+                        row["cpu_us"] = {
+                            name: (cpu_seconds(pid) - before[name]) / max(count, 1) * 1e6
+                            for name, pid in watched.items()
+                        }
                 rows.append(row)
             finally:
                 for c in clients:
@@ -309,6 +331,13 @@ def main(argv: list[str] | None = None) -> int:
             + " ".join(f"{r[f'rate_{k}']:>8.0f}" for k in CLIENTS)
             + f" {r['errors']:>6}"
         )
+    for r in rows:
+        cpu = r.get("cpu_us", {})
+        print(
+            f"  {r['db']} {r['path']} {r['runtime']}: CPU per plan with 4 clients: "
+            + ", ".join(f"{name} {us:.0f} us" for name, us in cpu.items())
+            + f", all {sum(cpu.values()):.0f} us"
+        )
     print(
         f"(rtt: one client, {args.requests} requests one after another; N cl/s: semantic plans "
         f"per second with N clients in parallel for {args.seconds:g} s; overhead = rtt p50 - "
@@ -322,7 +351,8 @@ def main(argv: list[str] | None = None) -> int:
                 f"  {db_name} {path}: baton's Zenoh threads against Zenoh's default, side by "
                 f"side: rtt p50 {other['p50_ms']:.3f} -> {r['p50_ms']:.3f} ms "
                 f"(x{r['p50_ms'] / other['p50_ms']:.2f}), 4 clients {other['rate_4']:.0f} -> "
-                f"{r['rate_4']:.0f} plans/s (x{r['rate_4'] / other['rate_4']:.2f})"
+                f"{r['rate_4']:.0f} plans/s (x{r['rate_4'] / other['rate_4']:.2f}), CPU per plan "
+                f"{sum(other['cpu_us'].values()):.0f} -> {sum(r['cpu_us'].values()):.0f} us"
             )
     by_path = {(r["db"], r["path"]): r for r in rows if r["runtime"] == "baton"}
     for (db_name, path), r in by_path.items():
