@@ -24,8 +24,9 @@ process when its first session opens. Zenoh's default spreads one message's path
 several thread pools (``rx``, ``net``, ``acc``, ``tx``, ``app``): a thread hop, a wake-up and a
 context switch per stage, which on a small machine costs more than the work itself. The
 planner service (:func:`open_with_runtime`) and the router (:data:`ROUTER_RUNTIME`, set
-in ``compose.yaml``) run those stages on one thread instead; ``bench_service`` measures it.
-An operator's own ``ZENOH_RUNTIME`` always wins.
+in ``compose.yaml``) receive, accept and run the network tasks on one thread instead, and
+send on another; ``bench_service`` measures it. An operator's own ``ZENOH_RUNTIME`` always
+wins.
 """
 
 from __future__ import annotations
@@ -42,10 +43,6 @@ if TYPE_CHECKING:
 
 RUNTIME_ENV = "ZENOH_RUNTIME"
 
-DEFAULT_RUNTIME = "(app: (worker_threads: 1))"
-"""Zenoh's own default threads, spelt out (a blank ``ZENOH_RUNTIME`` does not parse): what
-``bench_service`` compares the service's and the router's runtime with."""
-
 SERVICE_RUNTIME = "(rx: (handover: app), acc: (handover: app), net: (handover: app))"
 """The planner service's Zenoh threads: receiving, accepting and the network tasks run on
 the one ``app`` thread; sending keeps its own (``tx``), so replies still leave while that
@@ -58,9 +55,9 @@ task to drain it, which on a single thread would never run. ``compose.yaml`` set
 the tests' router is started with it."""
 
 
-def open_with_runtime(config: zenoh.Config, runtime: str = SERVICE_RUNTIME) -> zenoh.Session:
-    """Open a session; when it is the process's first, Zenoh's threads follow ``runtime``
-    unless ``ZENOH_RUNTIME`` is set (and not blank: Zenoh cannot parse an empty value).
+def open_with_runtime(config: zenoh.Config) -> zenoh.Session:
+    """Open a session; when it is the process's first, Zenoh's threads follow
+    :data:`SERVICE_RUNTIME` unless ``ZENOH_RUNTIME`` is set (and not blank: Zenoh cannot parse an empty value).
 
     The variable is set only while the session opens (Zenoh reads it then, once per
     process), so processes started later from this one keep Zenoh's default threads."""
@@ -69,7 +66,7 @@ def open_with_runtime(config: zenoh.Config, runtime: str = SERVICE_RUNTIME) -> z
     before = os.environ.get(RUNTIME_ENV)
     own = not (before or "").strip()
     if own:
-        os.environ[RUNTIME_ENV] = runtime
+        os.environ[RUNTIME_ENV] = SERVICE_RUNTIME
     try:
         return zenoh.open(config)
     finally:

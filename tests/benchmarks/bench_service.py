@@ -98,6 +98,9 @@ def in_process_times(planner, requests) -> list[float]:
 
 
 RUNTIMES = ("baton", "zenoh")
+DEFAULT_RUNTIME = "(app: (worker_threads: 1))"
+"""Zenoh's own default threads, spelt out: the ``zenoh`` rows (a blank ``ZENOH_RUNTIME``
+does not parse, and would let ``baton serve`` choose its own)."""
 
 
 @contextmanager
@@ -106,13 +109,7 @@ def topology(
 ) -> Iterator[tuple[Callable[[], zenoh.Config], dict[str, int]]]:
     """Start the planner (and the router); yields a factory of client configs and the
     process ids of ``planner`` (and ``router``)."""
-    from baton.zenoh_config import (
-        DEFAULT_RUNTIME,
-        ROUTER_RUNTIME,
-        RUNTIME_ENV,
-        build_config,
-        loopback_config,
-    )
+    from baton.zenoh_config import ROUTER_RUNTIME, RUNTIME_ENV, build_config, loopback_config
     from tests.secure_util import make_certs, role_flags, role_settings, router_config
     from tests.zenoh_util import (
         SERVE_READY,
