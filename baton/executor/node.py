@@ -16,6 +16,9 @@ Keys (``baton/schemas/keys.py``, prefix ``P``):
   placed (a simulation set-up for demos and tests; refused while a plan runs);
 - queryable ``P/execution/inject`` (only with ``--test-hooks``): ``FailureInjection`` ->
   ``ExecutorAck``; pushes the object during a chosen step;
+- queryable ``P/execution/state``: -> ``ExecutionState``, the state now (a planner asks it
+  before a cartesian plan that starts from what the executor sees: the publications below
+  may be dropped or overtaken, the answer to a query sent after a reset cannot be);
 - publication ``P/execution/state`` (``ExecutionState``): while a plan runs, every
   ``1/rate_hz`` seconds of SIMULATED time (so a recording replays smoothly whatever the
   speed); while idle, every ``1/rate_hz`` seconds of wall-clock time. It carries the arm
@@ -113,6 +116,7 @@ class ExecutorNode:
             keys.execution_run: self._on_run,
             keys.execution_stop: self._on_stop,
             keys.execution_reset: self._on_reset,
+            keys.execution_state: self._on_state,
         }
         if self.settings.test_hooks:
             routes[keys.execution_inject] = self._on_inject
@@ -160,10 +164,10 @@ class ExecutorNode:
         if self._pub_events is not None:
             self._pub_events.put(event.model_dump_json(exclude_none=True))
 
-    def _publish_state(self, snap: Snapshot, plan_id: str | None, step_index: int | None) -> None:
-        if self._pub_state is None:
-            return
-        message = ExecutionState(
+    def _state_message(
+        self, snap: Snapshot, plan_id: str | None = None, step_index: int | None = None
+    ) -> str:
+        return ExecutionState(
             sim_time=snap.sim_time,
             wall_time=time.time(),
             joint_names=list(snap.joint_names),
@@ -173,9 +177,14 @@ class ExecutorNode:
             plan_id=plan_id,
             step_index=step_index,
             executor_id=self.executor_id,
-        )
+        ).model_dump_json(exclude_none=True)
+
+    def _publish_state(self, snap: Snapshot, plan_id: str | None, step_index: int | None) -> None:
+        if self._pub_state is None:
+            return
+        message = self._state_message(snap, plan_id, step_index)
         with self._publish_lock:
-            self._pub_state.put(message.model_dump_json(exclude_none=True))
+            self._pub_state.put(message)
 
     def _idle_loop(self) -> None:
         period = 1.0 / self.settings.rate_hz
@@ -202,10 +211,11 @@ class ExecutorNode:
             return exc.message
 
     def _reply(self, query: zenoh.Query, ack: ExecutorAck) -> None:
+        self._send(query, ack.model_dump_json(exclude_none=True))
+
+    def _send(self, query: zenoh.Query, body: str) -> None:
         try:
-            query.reply(
-                query.key_expr, ack.model_dump_json(exclude_none=True), encoding=codec.JSON_ENCODING
-            )
+            query.reply(query.key_expr, body, encoding=codec.JSON_ENCODING)
         except zenoh.ZError as exc:
             log.warning("reply on %s failed: %s", query.key_expr, exc)
         finally:
@@ -276,6 +286,14 @@ class ExecutorNode:
         assert self.executor is not None
         executor, objects = self.executor, request.objects
         self._guard(query, lambda: executor.reset(objects))
+
+    def _on_state(self, query: zenoh.Query) -> None:
+        """The state now, for a planner about to plan from it: the published states are sent
+        with congestion control DROP and on their own path, so right after a reset the last
+        one a planner received may still be from before it."""
+        if not is_command(query, self.keys.execution_state):
+            return
+        self._send(query, self._state_message(self.sim.snapshot()))
 
     def _on_inject(self, query: zenoh.Query) -> None:
         if not is_command(query, self.keys.execution_inject):

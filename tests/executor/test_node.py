@@ -184,6 +184,24 @@ def test_state_is_published_and_the_planner_sees_the_object():
         assert np.allclose(reply.plan.cartesian.object_poses[0].position, gantry.START, atol=2e-3)
 
 
+def test_the_executor_answers_its_state_now_after_a_reset():
+    with cell() as c:
+        session, keys, sim = c["session"], c["keys"], c["sim"]
+        assert c["client"].plan(_request("moved"), timeout=10.0).ok
+        assert _until(c["events"], {"plan_done", "plan_failed"})[-1].kind == "plan_done"
+        (ack,) = _query(session, keys.execution_reset, json.dumps({"objects": {}}))
+        assert ack.ok, ack.message
+        answers = [
+            ExecutionState.model_validate_json(r.ok.payload.to_bytes())
+            for r in session.get(keys.execution_state, timeout=5.0)
+            if r.ok is not None
+        ]
+        assert len(answers) == 1 and answers[0].executor_id == "sim1"
+        now = sim.snapshot()
+        assert answers[0].joint_positions == list(now.joint_positions)
+        assert np.allclose(answers[0].objects["cylinder"].position, gantry.START, atol=2e-3)
+
+
 @pytest.mark.parametrize(
     "payload, expected",
     [

@@ -60,6 +60,8 @@ from baton.service.node.lanes import Job, Lane
 from baton.service.node.observations import (
     ObservationLimits,
     Observations,
+    Seen,
+    ask_executor,
     watch_executors,
 )
 from baton.service.node.reload import (
@@ -82,6 +84,12 @@ log = logging.getLogger(__name__)
 OBSERVATION_SETTLE_S = 0.05
 """Longest a plan request that uses the executor's observations waits for the state
 messages already received to be validated (they are, off Zenoh's thread)."""
+
+STATE_QUERY_TIMEOUT_S = 1.0
+"""Longest a cartesian plan request waits for the executor's answer to "your state now"
+(``PREFIX/execution/state``); without one it plans from the states published."""
+
+NOTHING_SEEN = Seen(None, {}, {})
 
 DISPATCH_CHANNEL = 4096
 GRAPH_CACHE = 8
@@ -414,18 +422,16 @@ class PlannerNode:
     ) -> None:
         started = time.monotonic()
         loaded = self.loaded
-        if request.start is None or (
-            request.level == "cartesian" and (not request.start_joints or request.obstacles is None)
-        ):
-            self._observations.settle(OBSERVATION_SETTLE_S)  # what the executor just published
-        observed = self._observations.pose_of(request.object) if request.start is None else None
+        seen = self._seen(request)
         reply = loaded.planner.plan(
             request,
             received=received,
             timeouts=self._timeouts,
-            observed_object_pose=observed,
-            observed_joints=self._observations.joints,
-            observed_objects=self._observations.poses() if request.level == "cartesian" else None,
+            observed_object_pose=(
+                seen.start_poses.get(request.object) if request.start is None else None
+            ),
+            observed_joints=seen.joints,
+            observed_objects=seen.objects if request.level == "cartesian" else None,
             cancel=self._cancel,
         )
         reply = self._stamp(
@@ -451,6 +457,33 @@ class PlannerNode:
             reply.timing_ms["queue"],
             reply.timing_ms["service"],
             loaded.database_version,
+        )
+
+    def _seen(self, request: PlanRequest) -> Seen:
+        """What the executor sees, for what ``request`` leaves out (nothing read if it leaves
+        nothing out). A cartesian request runs on a lane's thread and asks the executor its
+        state now: after a reset the last state published may not have arrived yet (it is
+        sent with congestion control DROP, on another path than the client's request). A
+        semantic one runs on Zenoh's thread, which must not wait for an answer: it waits
+        (briefly) for the states already received to be validated."""
+        cartesian = request.level == "cartesian"
+        if request.start is not None and not (
+            cartesian and (not request.start_joints or request.obstacles is None)
+        ):
+            return NOTHING_SEEN
+        if cartesian:
+            state = ask_executor(
+                self._session, self._keys, self._observations, STATE_QUERY_TIMEOUT_S
+            )
+            if state is not None:
+                return Seen.of(state)
+        observations = self._observations
+        observations.settle(OBSERVATION_SETTLE_S)
+        pose = observations.pose_of(request.object) if request.start is None else None
+        return Seen(
+            observations.joints,
+            observations.poses() if cartesian else {},
+            {} if pose is None else {request.object: pose},
         )
 
     def _publish(self, loaded: LoadedPlanner, request: PlanRequest, reply: PlanReply) -> None:

@@ -181,25 +181,36 @@ class Observations:
     def update_from_json(self, payload: bytes) -> bool:
         """Take one ``ExecutionState`` message; False if it is invalid or from an unknown
         executor (counted in :attr:`stats`)."""
+        state = self.validated(payload)
+        if state is None:
+            return False
+        assert state.executor_id is not None
+        self._take(state, state.executor_id)
+        return True
+
+    def validated(self, payload: bytes | _Sized) -> ExecutionState | None:
+        """One ``ExecutionState`` message (a publication, or an executor's answer to a
+        query), or None if it is too big, invalid or from an unknown executor (counted in
+        :attr:`stats`). The size is checked before a Zenoh payload is copied."""
         if len(payload) > self.limits.max_bytes:
             self.stats.oversize += 1
-            return False
+            self._warn(f"{len(payload)}-byte state message over {self.limits.max_bytes} bytes")
+            return None
+        raw = payload if isinstance(payload, bytes) else payload.to_bytes()
         try:
-            state = ExecutionState.model_validate_json(payload)
+            state = ExecutionState.model_validate_json(raw)
         except ValidationError as exc:
             self.stats.invalid += 1
             errors = exc.errors()
             where = ".".join(str(p) for p in errors[0]["loc"]) if errors else "?"
             self._warn(f"invalid state message at {where or 'payload'}")
-            return False
+            return None
         if not self.known(state.executor_id):
             self.stats.unknown_executor += 1
             self._warn(f"state message from executor {state.executor_id!r}, not a known one")
-            return False
+            return None
         self.stats.accepted += 1
-        assert state.executor_id is not None
-        self._take(state, state.executor_id)
-        return True
+        return state
 
     def _take(self, state: ExecutionState, executor_id: str) -> None:
         now = time.monotonic()
@@ -283,3 +294,48 @@ def watch_executors(
         observations.executor_alive(executor_id, sample.kind == zenoh.SampleKind.PUT)
 
     return session.liveliness().declare_subscriber(keys.alive_executors, on_token, history=True)
+
+
+@dataclass(frozen=True)
+class Seen:
+    """What a plan starts from when its request leaves it out: one view of the cell."""
+
+    joints: dict[str, float] | None
+    """The robot's joints (MJCF names), or None if none is known."""
+    objects: dict[str, Pose]
+    """Object poses of the executor the joints are from (obstacles of a cartesian plan)."""
+    start_poses: dict[str, Pose]
+    """Object poses a request without ``start`` may start from."""
+
+    @classmethod
+    def of(cls, state: ExecutionState) -> Seen:
+        joints = dict(zip(state.joint_names, state.joint_positions, strict=False))
+        return cls(joints, dict(state.objects), dict(state.objects))
+
+
+def ask_executor(
+    session: zenoh.Session, keys: Keys, observations: Observations, timeout_s: float
+) -> ExecutionState | None:
+    """The state now of an executor the planner knows, asked on its queryable
+    ``PREFIX/execution/state``; None if none answers in ``timeout_s`` (an executor without
+    that queryable: the planner then plans from the states published).
+
+    Blocks until the answer: call it from a worker's thread, never from Zenoh's callback (on
+    the service's one Zenoh thread the answer could not arrive). The answer is untrusted as a
+    publication is: its key must be exactly the state key, and it is size-checked, validated
+    and taken only from a known executor (:meth:`Observations.validated`)."""
+    import zenoh
+
+    key = keys.execution_state
+    try:
+        replies = session.get(key, timeout=timeout_s)
+        for reply in replies:
+            sample = reply.ok
+            if sample is None or str(sample.key_expr) != key:
+                continue
+            state = observations.validated(sample.payload)
+            if state is not None:
+                return state
+    except zenoh.ZError as exc:
+        log.warning("asking the executor's state on %s failed: %s", key, exc)
+    return None
