@@ -2,11 +2,12 @@
 
 ``IKSolver.solve({"right_hand": T_world_site}, rng)`` moves only the joints of the hands
 named in the targets (one arm, or two arms at once for a handoff); every other degree of
-freedom (the other arm, fingers, objects) is frozen with an equality constraint. Solutions
+freedom (the other arm, fingers, objects) keeps its value: each step is mink's QP (its frame
+tasks, solved with daqp) posed over those arms' joints alone (``IKSolver._step``). Solutions
 are checked for accuracy and joint limits, and optionally by a validity callback (the
 collision checker); failures raise ``IKFailure`` after a bounded number of iterations.
 
-A solver holds only read-only state (model, limits, constraints), so one solver may serve
+A solver holds only read-only state (model, joint groups, limits), so one solver may serve
 several threads; every call builds its own mink ``Configuration``.
 """
 
@@ -19,6 +20,7 @@ import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
+import daqp
 import mink
 import mujoco
 import numpy as np
@@ -30,6 +32,9 @@ from baton.transforms import Transform
 logger = logging.getLogger(__name__)
 
 QposValidity = Callable[[np.ndarray], bool]
+
+_LIMIT_GAIN = 0.95
+"""How far towards a joint limit one step may go (mink's ``ConfigurationLimit`` default)."""
 
 
 @dataclass(frozen=True)
@@ -78,13 +83,9 @@ class _ArmGroup:
     dof_indices: np.ndarray
     lower: np.ndarray
     upper: np.ndarray
-
-
-@dataclass(frozen=True)
-class _Problem:
-    hands: tuple[str, ...]
-    group: _ArmGroup
-    freeze: mink.DofFreezingTask
+    limit_lower: np.ndarray
+    """Joint range of the step's position limit (-inf where a joint is unlimited)."""
+    limit_upper: np.ndarray
 
 
 class IKSolver:
@@ -98,37 +99,31 @@ class IKSolver:
         self._sites = {hand: b.site for hand, b in scene.binding.hands.items()}
         self._site_ids = {hand: h.site for hand, h in self.index.hands.items()}
         self._arms = {hand: self._arm_group((hand,)) for hand in self._sites}
-        max_velocity = {j: self.settings.max_step for j in self.index.arm_joint_names}
-        # Built once: mink rebuilds the limits on every call when none are passed.
-        self._limits: list[mink.Limit] = [
-            mink.ConfigurationLimit(self.model),
-            mink.VelocityLimit(self.model, max_velocity),
-        ]
         self._local = threading.local()
-        self._problems: dict[tuple[str, ...], _Problem] = {}
+        self._groups: dict[tuple[str, ...], _ArmGroup] = {}
         hands = sorted(self._sites)
         for i, a in enumerate(hands):
-            self._problems[(a,)] = self._problem((a,))
+            self._groups[(a,)] = self._arms[a]
             for b in hands[i + 1 :]:
-                self._problems[(a, b)] = self._problem((a, b))
+                self._groups[(a, b)] = self._arm_group((a, b))
         self._range_lower, self._range_upper = self.index.qpos_ranges()
 
     # ------------------------------------------------------------ set-up
     def _arm_group(self, hands: tuple[str, ...]) -> _ArmGroup:
         arms = [self.index.hand(hand) for hand in hands]
+        names = tuple(j for arm in arms for j in arm.arm_joints)
+        limited = np.array([bool(self.model.jnt_limited[self.model.joint(j).id]) for j in names])
+        lower = np.concatenate([arm.lower for arm in arms])
+        upper = np.concatenate([arm.upper for arm in arms])
         return _ArmGroup(
-            joint_names=tuple(j for arm in arms for j in arm.arm_joints),
+            joint_names=names,
             qpos_indices=np.concatenate([arm.arm_qpos for arm in arms]),
             dof_indices=np.concatenate([arm.arm_dofs for arm in arms]),
-            lower=np.concatenate([arm.lower for arm in arms]),
-            upper=np.concatenate([arm.upper for arm in arms]),
+            lower=lower,
+            upper=upper,
+            limit_lower=np.where(limited, lower, -np.inf),
+            limit_upper=np.where(limited, upper, np.inf),
         )
-
-    def _problem(self, hands: tuple[str, ...]) -> _Problem:
-        group = self._arm_group(hands)
-        free = set(group.dof_indices.tolist())
-        frozen = [i for i in range(self.model.nv) if i not in free]
-        return _Problem(hands, group, mink.DofFreezingTask(self.model, frozen))
 
     def arm_joints(self, hand: str) -> tuple[str, ...]:
         return self._group(hand).joint_names
@@ -173,8 +168,7 @@ class IKSolver:
         for hand in targets:
             self._group(hand)
         key = tuple(sorted(targets))
-        problem = self._problems.get(key) or self._problem(key)
-        group = problem.group
+        group = self._groups.get(key) or self._arm_group(key)
         base = self.index.home_qpos.copy() if qpos is None else np.array(qpos, dtype=float)
         if base.shape != (self.model.nq,):
             raise IKFailure(f"qpos has shape {base.shape}, expected ({self.model.nq},)")
@@ -207,7 +201,7 @@ class IKSolver:
             if seed_index > 0:
                 q[group.qpos_indices] = rng.uniform(group.lower, group.upper)
             configuration.update(q)
-            result = self._descend(configuration, tasks, problem, key, target_list)
+            result = self._descend(configuration, tasks, group, key, target_list)
             iterations += result[2]
             pos_err, rot_err = result[0], result[1]
             if (pos_err, rot_err) < best:
@@ -264,6 +258,47 @@ class IKSolver:
             self._local.configuration = configuration
         return configuration
 
+    def _step(
+        self, configuration: mink.Configuration, tasks: list[mink.FrameTask], group: _ArmGroup
+    ) -> np.ndarray | None:
+        """One step of differential IK over the group's joints only, or None if the QP has
+        no solution.
+
+        The QP is mink's (``mink.solve_ik`` with the hands' frame tasks, damping, a
+        configuration limit and a velocity limit of ``max_step`` on every arm joint, dt 1)
+        with every other degree of freedom frozen, but posed over the free joints alone:
+        the frozen ones are eliminated rather than held by equality constraints, and the
+        limits, which bound one joint each, are the QP's bounds. Same minimiser; a QP of
+        7 or 14 variables instead of the model's ``nv`` with ``nv`` minus that equalities
+        (measured: about half of mink's time per step)."""
+        s = self.settings
+        dofs = group.dof_indices
+        weighted, errors, mu = [], [], 0.0
+        for task in tasks:
+            jacobian, error, task_mu = task.compute_qp_residual(configuration)
+            weighted.append(jacobian[:, dofs])
+            errors.append(error)
+            mu += task_mu
+        w = weighted[0] if len(weighted) == 1 else np.vstack(weighted)
+        e = errors[0] if len(errors) == 1 else np.concatenate(errors)
+        n = len(dofs)
+        hessian = w.T @ w
+        hessian.flat[:: n + 1] += s.damping + mu
+        gradient = -(e @ w)
+        q = configuration.q[group.qpos_indices]
+        gain = _LIMIT_GAIN
+        upper = np.minimum(gain * (group.limit_upper - q), s.max_step)
+        lower = np.maximum(gain * (group.limit_lower - q), -s.max_step)
+        # daqp writes into its arguments (the sense array holds the active set): fresh ones
+        x, _cost, exitflag, _info = daqp.solve(
+            hessian, gradient, np.zeros((0, n)), upper, lower, np.zeros(n, dtype=np.intc)
+        )
+        if exitflag <= 0:
+            return None
+        velocity = np.zeros(self.model.nv)
+        velocity[dofs] = x
+        return velocity
+
     def _errors(
         self, data: mujoco.MjData, hands: tuple[str, ...], targets: list[Transform]
     ) -> tuple[float, float]:
@@ -281,7 +316,7 @@ class IKSolver:
         self,
         configuration: mink.Configuration,
         tasks: list[mink.FrameTask],
-        problem: _Problem,
+        group: _ArmGroup,
         hands: tuple[str, ...],
         targets: list[Transform],
     ) -> tuple[float, float, int]:
@@ -297,18 +332,8 @@ class IKSolver:
             history.append(score)
             if len(history) > s.stall_iterations and score > 0.5 * history[-1 - s.stall_iterations]:
                 return pos_err, rot_err, it
-            try:
-                velocity = mink.solve_ik(
-                    configuration,
-                    tasks,
-                    dt=1.0,
-                    solver="daqp",
-                    damping=s.damping,
-                    limits=self._limits,
-                    constraints=[problem.freeze],
-                    safety_break=False,
-                )
-            except mink.NoSolutionFound:
+            velocity = self._step(configuration, tasks, group)
+            if velocity is None:
                 return pos_err, rot_err, it
             configuration.integrate_inplace(velocity, 1.0)
             pos_err, rot_err = self._errors(configuration.data, hands, targets)
