@@ -193,6 +193,9 @@ class CollisionWorld:
                     continue
                 pairs.append((i, j))
         self._pairs = self._drop_home_contacts(pairs)
+        self._pair_array = np.array(self._pairs, dtype=int).reshape(-1, 2)
+        self._pair_array.setflags(write=False)
+        self._shape_geom_ids = np.array([s.geom_id for s in self.shapes], dtype=int)
         logger.debug(
             "collision world %s: %d shapes, %d robot pairs, margin %.3f m",
             scene.name,
@@ -366,18 +369,21 @@ class CollisionQuery:
                 is_moving[k] = int(model.site_bodyid[item.hand_site]) in moving_bodies
         self._is_moving = is_moving
 
-        pairs = list(world._pairs)
+        blocks = [world._pair_array]
+        scene_geoms = world._shape_geom_ids
         for a in range(n_scene, len(items)):
             allowed = object_allowed[a - n_scene]
-            for b in range(len(items)):
-                if b == a or (b > n_scene - 1 and b < a):
-                    continue  # object-object pairs once
-                if b >= n_scene and items[b].object_id == items[a].object_id:
-                    continue
-                if b < n_scene and items[b].shape.geom_id in allowed:
-                    continue
-                pairs.append((min(a, b), max(a, b)))
-        pair_array = np.array(pairs, dtype=int).reshape(-1, 2)
+            scene = np.flatnonzero(~np.isin(scene_geoms, list(allowed))) if allowed else None
+            if scene is None:
+                scene = np.arange(n_scene)
+            later = [
+                b for b in range(a + 1, len(items)) if items[b].object_id != items[a].object_id
+            ]
+            block = np.empty((len(scene) + len(later), 2), dtype=int)
+            block[: len(scene), 0], block[: len(scene), 1] = scene, a  # (scene item, object)
+            block[len(scene) :, 0], block[len(scene) :, 1] = a, later  # object-object once
+            blocks.append(block)
+        pair_array = np.vstack(blocks) if len(blocks) > 1 else blocks[0]
         involves_moving = is_moving[pair_array[:, 0]] | is_moving[pair_array[:, 1]]
         self._moving_pairs = pair_array[involves_moving]
         self._fixed_pairs = pair_array[~involves_moving]

@@ -28,6 +28,7 @@ Not thread-safe: one instance per query and thread, like the query itself.
 
 from __future__ import annotations
 
+import itertools
 import threading
 import weakref
 from collections.abc import Sequence
@@ -36,7 +37,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-__all__ = ["MujocoValidity", "PlacedObject", "margin_model"]
+__all__ = ["MujocoValidity", "PlacedObject", "contact_masks", "margin_model"]
 
 
 def margin_model(model: mujoco.MjModel, margin: float) -> mujoco.MjModel:
@@ -49,21 +50,141 @@ def margin_model(model: mujoco.MjModel, margin: float) -> mujoco.MjModel:
     return copy
 
 
+MASK_BITS = 31
+"""Bits of MuJoCo's ``contype`` / ``conaffinity`` a query's contact masks use (the sign bit
+of the int32 left alone)."""
+
+
+@dataclass
+class Scratch:
+    """A thread's scratch copy of a margin model and its ``MjData``. The model's contact
+    masks are those of the query that checked on it last (``masked_for``)."""
+
+    model: mujoco.MjModel
+    data: mujoco.MjData
+    masked_for: int = -1
+
+    def __post_init__(self) -> None:
+        self.qpos = self.data.qpos  # a view: no new array per check
+
+
 _SCRATCH = threading.local()
+_TOKENS = itertools.count()
 
 
-def scratch_data(model: mujoco.MjModel) -> mujoco.MjData:
-    """This thread's scratch ``MjData`` of ``model`` (made on first use, dropped with the
-    model)."""
-    cache: weakref.WeakKeyDictionary[mujoco.MjModel, mujoco.MjData] | None = getattr(
-        _SCRATCH, "data", None
+def new_scratch(model: mujoco.MjModel) -> Scratch:
+    """A scratch copy of ``model`` (about a millisecond: MuJoCo reserves the data's arena)."""
+    copy = model.__copy__()
+    return Scratch(copy, mujoco.MjData(copy))
+
+
+def scratch(model: mujoco.MjModel) -> Scratch:
+    """This thread's scratch of ``model`` (made on first use, dropped with the model)."""
+    cache: weakref.WeakKeyDictionary[mujoco.MjModel, Scratch] | None = getattr(
+        _SCRATCH, "cache", None
     )
     if cache is None:
-        cache = _SCRATCH.data = weakref.WeakKeyDictionary()
-    data = cache.get(model)
-    if data is None:
-        data = cache[model] = mujoco.MjData(model)
-    return data
+        cache = _SCRATCH.cache = weakref.WeakKeyDictionary()
+    found = cache.get(model)
+    if found is None:
+        found = cache[model] = new_scratch(model)
+    return found
+
+
+@dataclass(frozen=True)
+class ContactMasks:
+    """MuJoCo's per-geom contact filter for one query (:func:`contact_masks`)."""
+
+    contype: np.ndarray
+    conaffinity: np.ndarray
+    exact: bool
+    """MuJoCo makes contacts for checked pairs only: no contact needs filtering."""
+
+
+def contact_masks(model: mujoco.MjModel, checked: np.ndarray) -> ContactMasks:
+    """Per-geom ``contype`` / ``conaffinity`` under which MuJoCo's contact filter passes
+    every pair of ``checked`` (a symmetric geom-by-geom boolean matrix) that the model's own
+    masks pass, and as few other pairs as the bits allow.
+
+    MuJoCo pairs two geoms when ``contype`` of either shares a bit with ``conaffinity`` of
+    the other. Each geom that is in a checked pair gets one group bit as its ``contype`` and
+    the bits of its partners' groups as its ``conaffinity``. Up to ``MASK_BITS`` such geoms,
+    each is a group of its own and MuJoCo makes contacts for the checked pairs only; beyond,
+    geoms that pair with no member join a group greedily, and a pair across two groups may
+    pass too (the caller's filter still drops it). A geom in no checked pair gets no bits.
+    The model's own masks (not exact) when even the greedy groups need more bits."""
+    own_type = model.geom_contype.astype(np.int64)
+    own_affinity = model.geom_conaffinity.astype(np.int64)
+    passes = ((own_type[:, None] & own_affinity[None, :]) != 0) | (
+        (own_type[None, :] & own_affinity[:, None]) != 0
+    )
+    pairs = checked & passes
+    np.fill_diagonal(pairs, False)
+    nodes = np.flatnonzero(pairs.any(axis=1))
+    group = np.full(model.ngeom, -1)
+    if len(nodes) <= MASK_BITS:
+        group[nodes] = np.arange(len(nodes))
+    else:
+        members: list[list[int]] = []
+        for g in nodes.tolist():
+            for k, gs in enumerate(members):
+                if not pairs[g, gs].any():
+                    gs.append(g)
+                    group[g] = k
+                    break
+            else:
+                group[g] = len(members)
+                members.append([g])
+        if len(members) > MASK_BITS:
+            return ContactMasks(model.geom_contype.copy(), model.geom_conaffinity.copy(), False)
+    contype = np.zeros(model.ngeom, dtype=np.int64)
+    conaffinity = np.zeros(model.ngeom, dtype=np.int64)
+    bit = np.left_shift(np.int64(1), group[nodes])
+    contype[nodes] = bit
+    for k, g in enumerate(nodes.tolist()):  # the OR of the partners' group bits
+        conaffinity[nodes[pairs[nodes, g]]] |= bit[k]
+    return ContactMasks(
+        contype.astype(np.int32), conaffinity.astype(np.int32), exact=len(nodes) <= MASK_BITS
+    )
+
+
+_MARGINS: weakref.WeakKeyDictionary[mujoco.MjModel, float] = weakref.WeakKeyDictionary()
+"""The margin each model was checked to have (the check costs more than the rest of a
+query's set-up)."""
+_FREE_GEOMS: weakref.WeakKeyDictionary[mujoco.MjModel, np.ndarray] = weakref.WeakKeyDictionary()
+
+
+def free_body_geoms(model: mujoco.MjModel) -> np.ndarray:
+    """Per geom of ``model``: whether its body has a free joint (an object), read-only."""
+    found = _FREE_GEOMS.get(model)
+    if found is None:
+        free = model.jnt_bodyid[model.jnt_type == mujoco.mjtJoint.mjJNT_FREE]
+        found = np.isin(model.geom_bodyid, free)
+        found.setflags(write=False)
+        _FREE_GEOMS[model] = found
+    return found
+
+
+_MASKS: weakref.WeakKeyDictionary[mujoco.MjModel, dict[bytes, ContactMasks]] = (
+    weakref.WeakKeyDictionary()
+)
+MASKS_KEPT = 512
+"""Contact masks kept per model (queries repeat a few checked-pair patterns, thousands of
+times per plan)."""
+
+
+def query_masks(model: mujoco.MjModel, checked: np.ndarray) -> ContactMasks:
+    """:func:`contact_masks`, remembered per model and checked-pair pattern."""
+    kept = _MASKS.get(model)
+    if kept is None:
+        kept = _MASKS[model] = {}
+    key = np.packbits(checked).tobytes()
+    masks = kept.get(key)
+    if masks is None:
+        if len(kept) >= MASKS_KEPT:
+            kept.clear()
+        masks = kept[key] = contact_masks(model, checked)
+    return masks
 
 
 @dataclass(frozen=True)
@@ -125,8 +246,10 @@ class MujocoValidity:
     ) -> None:
         if margin < 0.0:
             raise ValueError(f"margin must be >= 0, got {margin}")
-        if not np.allclose(model.geom_margin, margin) or np.any(model.geom_gap != 0.0):
-            raise ValueError("give the model of margin_model(scene_model, margin)")
+        if _MARGINS.get(model) != margin:
+            if not np.allclose(model.geom_margin, margin) or np.any(model.geom_gap != 0.0):
+                raise ValueError("give the model of margin_model(scene_model, margin)")
+            _MARGINS[model] = margin
         self._model = model
         base = np.array(base_qpos, dtype=float)
         if base.shape != (model.nq,):
@@ -149,23 +272,24 @@ class MujocoValidity:
         self._held_frames = tuple(
             _HeldFrame.of(obj) for obj in self._objects if obj.site_id is not None
         )
-        self._data: mujoco.MjData | None = None
-        self._data_thread = -1
+        self._scratch_of: Scratch | None = None
+        self._scratch_thread = -1
+        self._token = next(_TOKENS)
         self._nq, self._nmoving = model.nq, len(self._moving)
         for obj in self._objects:  # a free object stays where the query puts it
             if obj.site_id is None:
                 self._write_pose(self._base, obj, obj.T_object[:3, :3], obj.T_object[:3, 3])
         # geoms of objects the query does not place never count
-        placed = {g for obj in self._objects for g in obj.geom_ids}
-        body_of = model.geom_bodyid
-        free_bodies = {
-            int(model.jnt_bodyid[j])
-            for j in range(model.njnt)
-            if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE
-        }
-        for g in range(n):
-            if int(body_of[g]) in free_bodies and g not in placed:
-                self._checked[g, :] = self._checked[:, g] = False
+        unplaced = free_body_geoms(model).copy()
+        unplaced[[g for obj in self._objects for g in obj.geom_ids]] = False
+        self._checked[unplaced, :] = False
+        self._checked[:, unplaced] = False
+        # MuJoCo then makes contacts for (about) the checked pairs only: no narrow phase for
+        # the others, and most valid configurations have no contact left to filter
+        self._masks = query_masks(model, self._checked)
+        self._flat_checked = self._checked.ravel()
+        self._ngeom = n
+        self._identity_write = bool(np.array_equal(self._write, np.arange(len(self._moving))))
 
     def _write_pose(
         self, qpos: np.ndarray, obj: PlacedObject, rotation: np.ndarray, position: np.ndarray
@@ -188,38 +312,47 @@ class MujocoValidity:
             qpos[adr : adr + 3] = frame.position + data.site_xpos[sid]
             qpos[adr + 3 : adr + 7] = frame.quat
 
-    def _scratch(self) -> mujoco.MjData:
+    def _scratch(self) -> Scratch:
+        """This thread's scratch model and data, with this query's contact masks."""
         thread = threading.get_ident()
-        if self._data is None or thread != self._data_thread:
-            self._data, self._data_thread = scratch_data(self._model), thread
-        return self._data
+        found = self._scratch_of
+        if found is None or thread != self._scratch_thread:
+            found = self._scratch_of = scratch(self._model)
+            self._scratch_thread = thread
+        if found.masked_for != self._token:
+            found.model.geom_contype[:] = self._masks.contype
+            found.model.geom_conaffinity[:] = self._masks.conaffinity
+            found.masked_for = self._token
+        return found
 
     def is_valid(self, q: np.ndarray) -> bool:
         """``q``: a full ``qpos`` or the values of the moving joints, in order."""
         if type(q) is not np.ndarray or q.dtype != np.float64:
             q = np.asarray(q, dtype=np.float64)
-        data = self._scratch()
-        data.qpos[:] = self._base
+        work = self._scratch()
+        model, data, qpos = work.model, work.data, work.qpos
+        qpos[:] = self._base
         size = q.shape[0] if q.ndim == 1 else -1
         if size == self._nmoving:
-            data.qpos[self._moving_kept] = q[self._write]
+            qpos[self._moving_kept] = q if self._identity_write else q[self._write]
         elif size == self._nq:
-            data.qpos[self._moving_kept] = q[self._moving_kept]
+            qpos[self._moving_kept] = q[self._moving_kept]
         else:
             raise ValueError(
                 f"configuration has shape {q.shape}; give a full qpos ({self._nq},) or "
                 f"the {self._nmoving} moving joints"
             )
-        mujoco.mj_kinematics(self._model, data)
+        mujoco.mj_kinematics(model, data)
         if self._held_frames:  # a second pass puts the held objects' geoms (and bounds) there
             self._place_held(data)
-            mujoco.mj_kinematics(self._model, data)
-        mujoco.mj_collision(self._model, data)
-        n = data.ncon
-        if n == 0:
+            mujoco.mj_kinematics(model, data)
+        mujoco.mj_collision(model, data)
+        if data.ncon == 0:
             return True
         contact = data.contact
-        hit = self._checked[contact.geom1[:n], contact.geom2[:n]] & (
-            contact.dist[:n] < self._margin
-        )
+        close = contact.dist < self._margin
+        if self._masks.exact:
+            return not bool(close.any())
+        geom = contact.geom
+        hit = self._flat_checked[geom[:, 0] * self._ngeom + geom[:, 1]] & close
         return not bool(hit.any())

@@ -87,7 +87,7 @@ def test_queries_sharing_the_scratch_data_answer_as_alone(scene, monkeypatch) ->
     ]
     configs = _configurations(scene, 60, seed=6)
     with monkeypatch.context() as m:
-        m.setattr(mj_validity, "scratch_data", mujoco.MjData)  # a fresh MjData per check
+        m.setattr(mj_validity, "scratch", mj_validity.new_scratch)  # a fresh one per check
         alone = [[q.is_valid(c) for c in configs] for q in queries]
     interleaved = [[False] * len(configs) for _ in queries]
     for k, c in enumerate(configs):
@@ -95,3 +95,63 @@ def test_queries_sharing_the_scratch_data_answer_as_alone(scene, monkeypatch) ->
             interleaved[i][k] = q.is_valid(c)
     assert interleaved == alone
     assert any(any(row) for row in alone) and not all(all(row) for row in alone)
+
+
+@pytest.mark.parametrize("situation", list(_situations()))
+def test_the_query_contact_masks_change_no_answer(scene, situation: str) -> None:
+    """Each query gives MuJoCo contact masks that pass only its checked pairs (exactly, up
+    to 31 geoms): the answers are those of the scene's own masks filtered afterwards."""
+    objects = _situations()[situation]
+    arms = [j for hand in scene.binding.hands.values() for j in hand.arm_joints]
+    world = CollisionWorld(scene, margin=MARGIN, backend="mujoco")
+    masked = world.query(None, arms, objects)
+    own = world.query(None, arms, objects)
+    fast = own._fast
+    model = world.margin_model
+    fast._masks = mj_validity.ContactMasks(
+        model.geom_contype.copy(), model.geom_conaffinity.copy(), exact=False
+    )
+    assert masked._fast._masks.exact
+    configs = _configurations(scene, 300, seed=12)
+    answers = [masked.is_valid(q) for q in configs]
+    assert answers == [own.is_valid(q) for q in configs]
+    assert 30 < sum(answers) < 270
+
+
+def _passes(masks: mj_validity.ContactMasks, a: int, b: int) -> bool:
+    t, f = masks.contype, masks.conaffinity
+    return bool(t[a] & f[b]) or bool(t[b] & f[a])
+
+
+def test_contact_masks_pass_the_checked_pairs_exactly_up_to_31_geoms() -> None:
+    model = mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody>"
+        + "".join(f'<geom name="g{k}" size="0.1" pos="{k} 0 0"/>' for k in range(40))
+        + "</worldbody></mujoco>"
+    )
+    rng = np.random.default_rng(3)
+    for n in (5, 31, 40):
+        checked = np.zeros((40, 40), dtype=bool)
+        upper = np.triu(rng.random((n, n)) < 0.3, 1)
+        checked[:n, :n] = upper | upper.T
+        masks = mj_validity.contact_masks(model, checked)
+        assert masks.exact == (len(np.flatnonzero(checked.any(axis=1))) <= 31)
+        for a in range(40):
+            for b in range(a + 1, 40):
+                if checked[a, b]:
+                    assert _passes(masks, a, b), (n, a, b)
+                elif masks.exact or a >= n or b >= n:
+                    assert not _passes(masks, a, b), (n, a, b)
+
+
+def test_contact_masks_keep_what_the_scene_masks_out() -> None:
+    model = mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody>"
+        '<geom name="a" size="0.1"/><geom name="b" size="0.1"/>'
+        '<geom name="ghost" size="0.1" contype="0" conaffinity="0"/>'
+        "</worldbody></mujoco>"
+    )
+    checked = np.ones((3, 3), dtype=bool)
+    masks = mj_validity.contact_masks(model, checked)
+    assert _passes(masks, 0, 1)
+    assert not _passes(masks, 0, 2) and not _passes(masks, 1, 2)
