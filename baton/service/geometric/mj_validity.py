@@ -5,23 +5,28 @@ geoms come closer than the margin at this configuration? MuJoCo answers it in C:
 ``mj_kinematics`` then ``mj_collision`` on a private ``MjData`` of a copy of the scene's
 model whose geom margins are the checker's margin, so a contact exists exactly for the pairs
 closer than the margin; the contacts are then filtered by the query's allowed-collision
-matrix. Objects that a query places are put there through their free joints: a free one
-once, a held one (moving with its hand's site) after a first kinematics pass and before a
-second one (``mj_kinematics`` costs about 1.5 us), so MuJoCo's broad phase sees them where
-they are.
+matrix. Each query also sets MuJoCo's own contact filter (``contype`` / ``conaffinity``,
+:func:`contact_masks`) so that MuJoCo pairs only the geoms the query checks: the narrow
+phase never runs for an allowed pair (fingers on the object they hold, an object on its
+table, an object the query does not place), and a valid configuration usually ends with no
+contact at all. The masks live on a per-thread copy of the margin model and are rewritten
+only when a thread turns to another query. Objects that a query places are put there through
+their free joints: a free one once, a held one (moving with its hand's site) after a first
+kinematics pass and before a second one (``mj_kinematics`` costs about 1.5 us), so MuJoCo's
+broad phase sees them where they are.
 
 Measured side by side with the python-fcl check (``tests/benchmarks/bench_collision.py``):
 about 15 us per configuration against 70-100 us, and closer to the exact distance: FCL's
-fast check inflates each primitive by half the margin, which makes box corners reach
-further than the margin, so it rejects some configurations whose true clearance is just
-above the margin; MuJoCo's margin is a true distance. Distances and reports (``check``)
-stay with FCL, which computes them exactly.
+fast check inflates each primitive by half the margin, which makes box corners reach further
+than the margin, so it rejects some configurations whose true clearance is just above the
+margin; MuJoCo's margin is a true distance. Distances and reports (``check``) stay with FCL,
+which computes them exactly.
 
-Scratch data. An ``MjData`` costs about a millisecond to allocate (MuJoCo reserves its
-arena), more than a hundred checks; a plan makes hundreds of queries. So every check runs on
-one scratch ``MjData`` per model and thread, and writes the whole ``qpos`` it needs (its
-base with the free objects placed, then the moving joints) before ``mj_kinematics``: nothing
-a previous check of another query left there is read.
+Scratch data. A model copy and an ``MjData`` cost about a millisecond to allocate (MuJoCo
+reserves its arena), more than a hundred checks; a plan makes hundreds of queries. So every
+check runs on one scratch model and ``MjData`` per margin model and thread, and writes the
+whole ``qpos`` it needs (its base with the free objects placed, then the moving joints)
+before ``mj_kinematics``: nothing a previous check of another query left there is read.
 
 Not thread-safe: one instance per query and thread, like the query itself.
 """
