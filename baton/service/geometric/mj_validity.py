@@ -355,9 +355,10 @@ class MujocoValidity:
         if data.ncon == 0:
             return True
         contact = data.contact
-        close = contact.dist < self._margin
-        if self._masks.exact:
-            return not bool(close.any())
+        if self._masks.exact:  # every contact is of a checked pair (a few: plain Python)
+            return min(contact.dist.tolist()) >= self._margin
         geom = contact.geom
-        hit = self._flat_checked[geom[:, 0] * self._ngeom + geom[:, 1]] & close
+        hit = self._flat_checked[geom[:, 0] * self._ngeom + geom[:, 1]] & (
+            contact.dist < self._margin
+        )
         return not bool(hit.any())
