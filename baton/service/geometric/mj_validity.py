@@ -55,6 +55,12 @@ def margin_model(model: mujoco.MjModel, margin: float) -> mujoco.MjModel:
     return copy
 
 
+TOUCH_TOLERANCE = 1e-6
+"""Metres: a pair closer than the margin by less than this is not too close. A robot may keep
+a pair at exactly the margin by design (the hand of ``tests/scenes/data/byo`` stays 1 cm from
+its forearm whatever the wrist does, in a family of IK solutions); without a tolerance,
+rounding at the 1e-16 level decided each of them, and a derivation's outcome with it."""
+
 MASK_BITS = 31
 """Bits of MuJoCo's ``contype`` / ``conaffinity`` a query's contact masks use (the sign bit
 of the int32 left alone)."""
@@ -263,6 +269,7 @@ class MujocoValidity:
         """The qpos every check starts from: the fixed joints, the free objects placed."""
         self._moving = np.asarray(moving_qpos, dtype=int)
         self._margin = float(margin)
+        self._too_close = self._margin - TOUCH_TOLERANCE
         n = model.ngeom
         self._checked = np.zeros((n, n), dtype=bool)
         pairs = np.asarray(checked_pairs, dtype=int).reshape(-1, 2)
@@ -356,9 +363,9 @@ class MujocoValidity:
             return True
         contact = data.contact
         if self._masks.exact:  # every contact is of a checked pair (a few: plain Python)
-            return min(contact.dist.tolist()) >= self._margin
+            return min(contact.dist.tolist()) >= self._too_close
         geom = contact.geom
         hit = self._flat_checked[geom[:, 0] * self._ngeom + geom[:, 1]] & (
-            contact.dist < self._margin
+            contact.dist < self._too_close
         )
         return not bool(hit.any())

@@ -155,3 +155,24 @@ def test_contact_masks_keep_what_the_scene_masks_out() -> None:
     masks = mj_validity.contact_masks(model, checked)
     assert _passes(masks, 0, 1)
     assert not _passes(masks, 0, 2) and not _passes(masks, 1, 2)
+
+
+def test_a_pair_exactly_at_the_margin_is_not_too_close() -> None:
+    """Rounding must not decide: within TOUCH_TOLERANCE of the margin is clear, any closer
+    is too close (a robot can keep a pair at exactly the margin by design)."""
+    model = mj_validity.margin_model(
+        mujoco.MjModel.from_xml_string(
+            "<mujoco><worldbody>"
+            '<geom name="fixed" type="sphere" size="0.1"/>'
+            '<body name="slider"><joint name="x" type="slide" axis="1 0 0"/>'
+            '<geom name="moving" type="sphere" size="0.1"/></body>'
+            "</worldbody></mujoco>"
+        ),
+        MARGIN,
+    )
+    validity = mj_validity.MujocoValidity(model, np.zeros(1), np.array([0]), [(0, 1)], MARGIN)
+    at = 0.2 + MARGIN  # the spheres' centres when their gap is the margin
+    for noise in (-1e-12, 0.0, 1e-12, -0.5 * mj_validity.TOUCH_TOLERANCE):
+        assert validity.is_valid(np.array([at + noise])), noise
+    assert not validity.is_valid(np.array([at - 2 * mj_validity.TOUCH_TOLERANCE]))
+    assert not validity.is_valid(np.array([0.15]))
