@@ -65,6 +65,13 @@ class RobotModel(Protocol):
         """World pose of the hand's end-effector site at joint positions ``q``."""
         ...
 
+    def site_positions(
+        self, end_effector: str, q: Joints, joints: Sequence[str], samples: Vector
+    ) -> Vector:
+        """World positions of the hand's site (n, 3) at each row of ``samples`` (values of
+        ``joints``), every other joint at ``q``: ``site_pose`` many times, at once."""
+        ...
+
     def solve_ik(
         self,
         end_effector: str,

@@ -72,13 +72,34 @@ class SceneRobot:
         """A full MuJoCo qpos: home, with the given joints set."""
         return self.index.qpos_with(q)
 
-    def site_pose(self, end_effector: str, q: Joints) -> Matrix:
+    def _data(self) -> mujoco.MjData:
         data = getattr(self._local, "data", None)
         if data is None:
             data = self._local.data = mujoco.MjData(self.model)
+        return data
+
+    def site_pose(self, end_effector: str, q: Joints) -> Matrix:
+        data = self._data()
         data.qpos[:] = self.qpos(q)
         mujoco.mj_kinematics(self.model, data)
         return T_world_site(data, self.index.hand(end_effector).site)
+
+    def site_positions(
+        self, end_effector: str, q: Joints, joints: Sequence[str], samples: Vector
+    ) -> Vector:
+        data, model = self._data(), self.model
+        site = self.index.hand(end_effector).site
+        base = self.qpos(q)
+        qpos = data.qpos
+        addresses = self.index.joint_qpos(joints)
+        rows = np.asarray(samples, dtype=np.float64).reshape(-1, len(addresses))
+        out = np.empty((len(rows), 3))
+        for k, row in enumerate(rows):
+            qpos[:] = base
+            qpos[addresses] = row
+            mujoco.mj_kinematics(model, data)
+            out[k] = data.site_xpos[site]
+        return out
 
     def solve_ik(
         self,

@@ -420,19 +420,14 @@ class StepBuilder:
     ) -> float:
         """Largest distance of the hand's site, along the joint-space line through
         ``waypoints``, from the straight segment between the sites of each pair of them."""
-        base = dict(q)
-
-        def site(q_arm: Vector) -> Vector:
-            named = base | dict(zip(joints, (float(v) for v in q_arm), strict=True))
-            return np.asarray(self.robot.site_pose(hand, named)[:3, 3])
-
         worst = 0.0
         for qa, qb in zip(waypoints[:-1], waypoints[1:], strict=True):
-            pa, pb = site(qa), site(qb)
+            dense = densify(np.array([qa, qb]), self.s.resolution)
+            sites = self.robot.site_positions(hand, q, joints, dense)
+            pa, pb = sites[0], sites[-1]
             seg = pb - pa
             length2 = float(seg @ seg)
-            for qi in densify(np.array([qa, qb]), self.s.resolution)[1:-1]:
-                p = site(qi)
+            for p in sites[1:-1]:
                 t = 0.0 if length2 == 0.0 else min(1.0, max(0.0, float((p - pa) @ seg) / length2))
                 worst = max(worst, float(np.linalg.norm(p - (pa + t * seg))))
         return worst
