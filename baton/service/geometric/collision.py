@@ -373,9 +373,7 @@ class CollisionQuery:
         scene_geoms = world._shape_geom_ids
         for a in range(n_scene, len(items)):
             allowed = object_allowed[a - n_scene]
-            scene = np.flatnonzero(~np.isin(scene_geoms, list(allowed))) if allowed else None
-            if scene is None:
-                scene = np.arange(n_scene)
+            scene = np.flatnonzero(~np.isin(scene_geoms, list(allowed)))
             later = [
                 b for b in range(a + 1, len(items)) if items[b].object_id != items[a].object_id
             ]

@@ -132,3 +132,59 @@ def test_one_solver_serves_several_threads(ik: IKSolver, scene: Scene) -> None:
     with ThreadPoolExecutor(max_workers=4) as pool:
         errors = list(pool.map(solve, range(len(targets))))
     assert max(errors) <= POSITION_TOL
+
+
+@pytest.mark.parametrize("hands", [("left_hand",), ("right_hand",), ("left_hand", "right_hand")])
+def test_a_step_is_minks_qp_with_the_other_joints_frozen(
+    ik: IKSolver, scene: Scene, hands: tuple[str, ...]
+) -> None:
+    """The reduced QP of ``IKSolver._step`` has mink's minimiser: ``mink.solve_ik`` with its
+    configuration and velocity limits and every other degree of freedom frozen by equality."""
+    import mink
+
+    model = scene.model
+    group = ik._arm_group(hands)
+    free = set(group.dof_indices.tolist())
+    freeze = mink.DofFreezingTask(model, [i for i in range(model.nv) if i not in free])
+    limits = [
+        mink.ConfigurationLimit(model),
+        mink.VelocityLimit(model, {j: ik.settings.max_step for j in scene.index.arm_joint_names}),
+    ]
+    rng = np.random.default_rng(21)
+    home = scene.home_qpos()
+    compared = 0
+    for _ in range(15):
+        q, goal = home.copy(), home.copy()
+        q[group.qpos_indices] = rng.uniform(group.lower, group.upper)
+        goal[group.qpos_indices] = rng.uniform(group.lower, group.upper)
+        targets = ik.forward(goal)
+        configuration = mink.Configuration(model)
+        configuration.update(q)
+        tasks = []
+        for hand in hands:
+            task = mink.FrameTask(
+                scene.binding.hands[hand].site,
+                "site",
+                position_cost=1.0,
+                orientation_cost=1.0,
+                lm_damping=ik.settings.lm_damping,
+            )
+            t = targets[hand]
+            task.set_target(
+                mink.SE3.from_rotation_and_translation(mink.SO3(t.quaternion), t.position)
+            )
+            tasks.append(task)
+        expected = mink.solve_ik(
+            configuration,
+            tasks,
+            dt=1.0,
+            solver="daqp",
+            damping=ik.settings.damping,
+            limits=limits,
+            constraints=[freeze],
+        )
+        step = ik._step(configuration, tasks, group)
+        assert step is not None
+        np.testing.assert_allclose(step, expected, atol=1e-9)
+        compared += float(np.abs(expected).max()) > 1e-3
+    assert compared >= 10  # real steps, not zeros
