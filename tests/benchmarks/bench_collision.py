@@ -16,7 +16,9 @@ ranges, cold: no configuration repeats), per configuration:
 
 It also prints how often each agrees with ``baton`` (valid / invalid), since a faster check
 is only a replacement if it gives the same answers. Run:
-``python -m tests.benchmarks.bench_collision [--scene vito] [--n 2000] [--check]``.
+``python -m tests.benchmarks.bench_collision [--scene vito] [--n 2000] [--rounds 20] [--check]``.
+The checkers take the configurations in turn, ``--rounds`` slices each, so that the VM's
+speed drifting during a run does not favour whichever ran first.
 With ``--check`` the exit code is 1 when the planner's checker misses the floor (<= 25 us
 per configuration, issue 12).
 """
@@ -143,12 +145,29 @@ def measure(
     return times, answers
 
 
+def measure_interleaved(
+    checkers: dict[str, Callable[[np.ndarray], bool]], configs: np.ndarray, rounds: int
+) -> dict[str, tuple[np.ndarray, list[bool]]]:
+    """Every checker on every configuration, in ``rounds`` slices taken in turn, so that a
+    change of the machine's speed during the run reaches every checker alike."""
+    out: dict[str, tuple[list[np.ndarray], list[bool]]] = {n: ([], []) for n in checkers}
+    for chunk in np.array_split(configs, max(1, rounds)):
+        for name, check in checkers.items():
+            times, answers = measure(check, chunk)
+            out[name][0].append(times)
+            out[name][1].extend(answers)
+    return {n: (np.concatenate(t), a) for n, (t, a) in out.items()}
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scene", default="vito")
     parser.add_argument("--n", type=int, default=2000, help="configurations (default 2000)")
     parser.add_argument("--seed", type=int, default=7)
     parser.add_argument("--margin", type=float, default=0.01, help="checker margin, m")
+    parser.add_argument(
+        "--rounds", type=int, default=20, help="slices the checkers take in turn (default 20)"
+    )
     parser.add_argument("--check", action="store_true", help="exit 1 when a floor is missed")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.WARNING)
@@ -172,11 +191,12 @@ def main(argv: list[str] | None = None) -> int:
         f"margin {args.margin} m"
     )
     print(f"{'checker':9} {'mean us':>9} {'p50 us':>9} {'p90 us':>9} {'valid':>7} {'agree':>7}")
+    for check in checkers.values():
+        measure(check, configs[: min(50, len(configs))])  # warm the code paths, not the poses
+    measured = measure_interleaved(checkers, configs, args.rounds)
     reference: list[bool] | None = None
     baton_p50 = float("nan")
-    for name, check in checkers.items():
-        measure(check, configs[: min(50, len(configs))])  # warm the code paths, not the poses
-        times, answers = measure(check, configs)
+    for name, (times, answers) in measured.items():
         if reference is None:
             reference, baton_p50 = answers, float(np.median(times) * 1e6)
         agree = np.mean(np.array(answers) == np.array(reference))
