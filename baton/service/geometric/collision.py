@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import fcl
@@ -136,6 +136,122 @@ class _Item:
     T_world_object: Transform | None = None
 
 
+LAYOUTS_KEPT = 512
+"""Query layouts a world keeps (a plan's hundreds of queries share a few dozen situations)."""
+
+
+@dataclass(frozen=True, eq=False)
+class _QueryLayout:
+    """The part of a query its situation fixes, whatever the poses: which joints and items
+    move, and which item pairs are checked. Object items carry no pose here."""
+
+    moving_qpos: np.ndarray
+    moving_names: tuple[str, ...] | None
+    items: tuple[_Item, ...]
+    object_items: tuple[tuple[int, int], ...]
+    """(item index, index of its object in the query's ``objects``)."""
+    is_moving: np.ndarray
+    moving_pairs: np.ndarray
+    fixed_pairs: np.ndarray
+    moving_items: np.ndarray
+    geom_ids: np.ndarray
+
+    @classmethod
+    def of(
+        cls, world: CollisionWorld, moving: Sequence[str] | None, objects: Sequence[ObjectState]
+    ) -> _QueryLayout:
+        model = world.model
+        # which bodies move
+        if moving is None:
+            moving_bodies = {b for b in range(model.nbody) if model.body_weldid[b] != 0}
+            moving_qpos = np.arange(model.nq)
+        else:
+            moving_bodies = set()
+            adrs = []
+            for name in moving:
+                if not world.index.has_joint(name):
+                    raise SceneError(f"joint {name!r} is not in scene {world.scene.name!r}")
+                adrs.append(world.index.qpos_address(name))
+                moving_bodies |= world.index.bodies_moved_by(name)
+            moving_qpos = np.array(adrs, dtype=int)
+
+        # items: scene shapes, then object shapes (their poses are each query's)
+        items = list(world._scene_items)
+        object_items: list[tuple[int, int]] = []
+        object_allowed: list[set[int]] = []
+        for index, state in enumerate(objects):
+            geoms = world._object_geoms.get(state.object_id)
+            if geoms is None:
+                raise SceneError(
+                    f"object {state.object_id!r} is not in scene {world.scene.name!r}; "
+                    f"objects: {', '.join(sorted(world._object_geoms))}"
+                )
+            allowed = set()
+            for hand in state.touching:
+                allowed |= world._finger_geoms.get(hand, set())
+            for surface in state.on_surfaces:
+                if surface not in world._surface_geoms:
+                    raise SceneError(
+                        f"surface {surface!r} is not in scene {world.scene.name!r}; "
+                        f"surfaces: {', '.join(sorted(world._surface_geoms))}"
+                    )
+                allowed.add(world._surface_geoms[surface])
+            for shape in geoms:
+                object_items.append((len(items), index))
+                if state.held_by is not None:
+                    if state.held_by not in world._site_ids:
+                        raise SceneError(
+                            f"hand {state.held_by!r} is not in scene {world.scene.name!r}; "
+                            f"hands: {', '.join(sorted(world._site_ids))}"
+                        )
+                    items.append(
+                        _Item(shape, "held", state.object_id, world._site_ids[state.held_by])
+                    )
+                else:
+                    items.append(_Item(shape, "free", state.object_id))
+                object_allowed.append(allowed)
+
+        n_scene = len(world.shapes)
+        is_moving = np.zeros(len(items), dtype=bool)
+        for k, item in enumerate(items):
+            if item.source == "model":
+                is_moving[k] = item.shape.body_id in moving_bodies
+            elif item.source == "held":
+                is_moving[k] = int(model.site_bodyid[item.hand_site]) in moving_bodies
+
+        blocks = [world._pair_array]
+        scene_geoms = world._shape_geom_ids
+        for a in range(n_scene, len(items)):
+            allowed = object_allowed[a - n_scene]
+            scene = np.flatnonzero(~np.isin(scene_geoms, list(allowed)))
+            later = [
+                b for b in range(a + 1, len(items)) if items[b].object_id != items[a].object_id
+            ]
+            block = np.empty((len(scene) + len(later), 2), dtype=int)
+            block[: len(scene), 0], block[: len(scene), 1] = scene, a  # (scene item, object)
+            block[len(scene) :, 0], block[len(scene) :, 1] = a, later  # object-object once
+            blocks.append(block)
+        pair_array = np.vstack(blocks) if len(blocks) > 1 else blocks[0]
+        involves_moving = is_moving[pair_array[:, 0]] | is_moving[pair_array[:, 1]]
+        out = cls(
+            moving_qpos=moving_qpos,
+            moving_names=None if moving is None else tuple(moving),
+            items=tuple(items),
+            object_items=tuple(object_items),
+            is_moving=is_moving,
+            moving_pairs=pair_array[involves_moving],
+            fixed_pairs=pair_array[~involves_moving],
+            moving_items=np.flatnonzero(is_moving),
+            geom_ids=np.array([item.shape.geom_id for item in items], dtype=int),
+        )
+        for array in (
+            out.moving_qpos, out.is_moving, out.moving_pairs, out.fixed_pairs, out.moving_items,
+            out.geom_ids,
+        ):  # fmt: skip
+            array.setflags(write=False)
+        return out
+
+
 class CollisionWorld:
     """The scene's collision geometry and allowed-collision matrix (immutable)."""
 
@@ -196,6 +312,8 @@ class CollisionWorld:
         self._pair_array = np.array(self._pairs, dtype=int).reshape(-1, 2)
         self._pair_array.setflags(write=False)
         self._shape_geom_ids = np.array([s.geom_id for s in self.shapes], dtype=int)
+        self._scene_items = tuple(_Item(s, "model") for s in self.shapes)
+        self._layouts: dict[tuple[object, ...], _QueryLayout] = {}
         logger.debug(
             "collision world %s: %d shapes, %d robot pairs, margin %.3f m",
             scene.name,
@@ -240,6 +358,22 @@ class CollisionWorld:
                 if (a.name, b.name) not in checked:
                     out.add(tuple(sorted((a.name, b.name))))
         return frozenset(out)  # type: ignore[arg-type]
+
+    def _layout(self, moving: Sequence[str] | None, objects: Sequence[ObjectState]) -> _QueryLayout:
+        """What a query's situation (moving joints, each object's hand, touching and
+        surfaces) fixes whatever the poses; made once per situation (SceneError naming
+        what the scene lacks)."""
+        key = (
+            None if moving is None else tuple(moving),
+            tuple((s.object_id, s.held_by, s.touching, s.on_surfaces) for s in objects),
+        )
+        found = self._layouts.get(key)
+        if found is None:
+            found = _QueryLayout.of(self, moving, objects)
+            if len(self._layouts) >= LAYOUTS_KEPT:
+                self._layouts.clear()
+            self._layouts[key] = found
+        return found
 
     # ------------------------------------------------------------ queries
     def query(
@@ -302,98 +436,25 @@ class CollisionQuery:
             raise ValueError(f"qpos has shape {base.shape}, expected ({model.nq},)")
         self._base = base.copy()
 
-        # which bodies move
-        if moving is None:
-            moving_bodies = {b for b in range(model.nbody) if model.body_weldid[b] != 0}
-            self._moving_qpos = np.arange(model.nq)
-        else:
-            moving_bodies = set()
-            adrs = []
-            for name in moving:
-                if not world.index.has_joint(name):
-                    raise SceneError(f"joint {name!r} is not in scene {world.scene.name!r}")
-                adrs.append(world.index.qpos_address(name))
-                moving_bodies |= world.index.bodies_moved_by(name)
-            self._moving_qpos = np.array(adrs, dtype=int)
-        self._moving_names = None if moving is None else tuple(moving)
-
-        # items: scene shapes, then object shapes
-        items = [_Item(s, "model") for s in world.shapes]
-        object_allowed: list[set[int]] = []
-        for state in objects:
-            geoms = world._object_geoms.get(state.object_id)
-            if geoms is None:
-                raise SceneError(
-                    f"object {state.object_id!r} is not in scene {world.scene.name!r}; "
-                    f"objects: {', '.join(sorted(world._object_geoms))}"
-                )
-            allowed = set()
-            for hand in state.touching:
-                allowed |= world._finger_geoms.get(hand, set())
-            for surface in state.on_surfaces:
-                if surface not in world._surface_geoms:
-                    raise SceneError(
-                        f"surface {surface!r} is not in scene {world.scene.name!r}; "
-                        f"surfaces: {', '.join(sorted(world._surface_geoms))}"
-                    )
-                allowed.add(world._surface_geoms[surface])
-            for shape in geoms:
-                if state.held_by is not None:
-                    if state.held_by not in world._site_ids:
-                        raise SceneError(
-                            f"hand {state.held_by!r} is not in scene {world.scene.name!r}; "
-                            f"hands: {', '.join(sorted(world._site_ids))}"
-                        )
-                    items.append(
-                        _Item(
-                            shape,
-                            "held",
-                            state.object_id,
-                            world._site_ids[state.held_by],
-                            T_site_object=state.T_site_object,
-                        )
-                    )
-                else:
-                    items.append(
-                        _Item(shape, "free", state.object_id, T_world_object=state.T_world_object)
-                    )
-                object_allowed.append(allowed)
-        self._items = items
-
-        n_scene = len(world.shapes)
-        is_moving = np.zeros(len(items), dtype=bool)
-        for k, item in enumerate(items):
-            if item.source == "model":
-                is_moving[k] = item.shape.body_id in moving_bodies
-            elif item.source == "held":
-                is_moving[k] = int(model.site_bodyid[item.hand_site]) in moving_bodies
-        self._is_moving = is_moving
-
-        blocks = [world._pair_array]
-        scene_geoms = world._shape_geom_ids
-        for a in range(n_scene, len(items)):
-            allowed = object_allowed[a - n_scene]
-            scene = np.flatnonzero(~np.isin(scene_geoms, list(allowed)))
-            later = [
-                b for b in range(a + 1, len(items)) if items[b].object_id != items[a].object_id
-            ]
-            block = np.empty((len(scene) + len(later), 2), dtype=int)
-            block[: len(scene), 0], block[: len(scene), 1] = scene, a  # (scene item, object)
-            block[len(scene) :, 0], block[len(scene) :, 1] = a, later  # object-object once
-            blocks.append(block)
-        pair_array = np.vstack(blocks) if len(blocks) > 1 else blocks[0]
-        involves_moving = is_moving[pair_array[:, 0]] | is_moving[pair_array[:, 1]]
-        self._moving_pairs = pair_array[involves_moving]
-        self._fixed_pairs = pair_array[~involves_moving]
-        self._moving_items = np.flatnonzero(is_moving)
-
-        self._geom_ids = np.array([item.shape.geom_id for item in items], dtype=int)
-        self._T_object = [
-            (item.T_site_object or item.T_world_object).homogeneous()  # type: ignore[union-attr]
-            if item.source != "model"
-            else None
-            for item in items
-        ]
+        layout = world._layout(moving, objects)
+        self._moving_qpos = layout.moving_qpos
+        self._moving_names = layout.moving_names
+        self._items = [*layout.items]
+        self._T_object: list[np.ndarray | None] = [None] * len(layout.items)
+        for k, state_index in layout.object_items:  # this query's object poses
+            state = objects[state_index]
+            item = self._items[k]
+            if item.source == "held":
+                self._items[k] = replace(item, T_site_object=state.T_site_object)
+                self._T_object[k] = state.T_site_object.homogeneous()  # type: ignore[union-attr]
+            else:
+                self._items[k] = replace(item, T_world_object=state.T_world_object)
+                self._T_object[k] = state.T_world_object.homogeneous()  # type: ignore[union-attr]
+        self._is_moving = layout.is_moving
+        self._moving_pairs = layout.moving_pairs
+        self._fixed_pairs = layout.fixed_pairs
+        self._moving_items = layout.moving_items
+        self._geom_ids = layout.geom_ids
         self._fast = self._mujoco_validity(base) if world.margin_model is not None else None
         self._fcl_built = False
         self._fixed_collides = False

@@ -176,26 +176,72 @@ def free_body_geoms(model: mujoco.MjModel) -> np.ndarray:
     return found
 
 
-_MASKS: weakref.WeakKeyDictionary[mujoco.MjModel, dict[bytes, ContactMasks]] = (
+@dataclass(frozen=True, eq=False)
+class _Layout:
+    """What a check's situation fixes whatever the poses (which pairs count, MuJoCo's masks
+    for them, which qpos entries the configuration writes): made once per situation."""
+
+    checked: np.ndarray
+    flat_checked: np.ndarray
+    masks: ContactMasks
+    write: np.ndarray
+    moving_kept: np.ndarray
+    identity_write: bool
+    token: int
+    """Which masks a thread's scratch model holds (shared by the queries of one layout)."""
+
+
+_LAYOUTS: weakref.WeakKeyDictionary[mujoco.MjModel, dict[bytes, _Layout]] = (
     weakref.WeakKeyDictionary()
 )
-MASKS_KEPT = 512
-"""Contact masks kept per model (queries repeat a few checked-pair patterns, thousands of
-times per plan)."""
+LAYOUTS_KEPT = 512
+"""Layouts kept per model: a plan's hundreds of queries share a few dozen situations."""
 
 
-def query_masks(model: mujoco.MjModel, checked: np.ndarray) -> ContactMasks:
-    """:func:`contact_masks`, remembered per model and checked-pair pattern."""
-    kept = _MASKS.get(model)
+def _layout(
+    model: mujoco.MjModel,
+    moving: np.ndarray,
+    pairs: np.ndarray,
+    objects: Sequence[PlacedObject],
+) -> _Layout:
+    kept = _LAYOUTS.get(model)
     if kept is None:
-        kept = _MASKS[model] = {}
-    key = np.packbits(checked).tobytes()
-    masks = kept.get(key)
-    if masks is None:
-        if len(kept) >= MASKS_KEPT:
-            kept.clear()
-        masks = kept[key] = contact_masks(model, checked)
-    return masks
+        kept = _LAYOUTS[model] = {}
+    placed = [(obj.qpos_adr, *obj.geom_ids) for obj in objects]
+    key = b"|".join(
+        [moving.tobytes(), pairs.tobytes(), np.array(placed, dtype=np.int64).tobytes()]
+    )
+    found = kept.get(key)
+    if found is not None:
+        return found
+    n = model.ngeom
+    checked = np.zeros((n, n), dtype=bool)
+    checked[pairs[:, 0], pairs[:, 1]] = True
+    checked[pairs[:, 1], pairs[:, 0]] = True
+    # geoms of objects the query does not place never count
+    unplaced = free_body_geoms(model).copy()
+    unplaced[[g for obj in objects for g in obj.geom_ids]] = False
+    checked[unplaced, :] = False
+    checked[:, unplaced] = False
+    checked.setflags(write=False)
+    # the placed objects' free joints are the query's to set, never the configuration's
+    owned = {a for obj in objects for a in range(obj.qpos_adr, obj.qpos_adr + 7)}
+    write = np.array([k for k, a in enumerate(moving) if a not in owned], dtype=int)
+    found = _Layout(
+        checked=checked,
+        flat_checked=checked.ravel(),
+        # MuJoCo then makes contacts for (about) the checked pairs only: no narrow phase for
+        # the others, and most valid configurations have no contact left to filter
+        masks=contact_masks(model, checked),
+        write=write,
+        moving_kept=moving[write],
+        identity_write=bool(np.array_equal(write, np.arange(len(moving)))),
+        token=next(_TOKENS),
+    )
+    if len(kept) >= LAYOUTS_KEPT:
+        kept.clear()
+    kept[key] = found
+    return found
 
 
 @dataclass(frozen=True)
@@ -270,38 +316,27 @@ class MujocoValidity:
         self._moving = np.asarray(moving_qpos, dtype=int)
         self._margin = float(margin)
         self._too_close = self._margin - TOUCH_TOLERANCE
-        n = model.ngeom
-        self._checked = np.zeros((n, n), dtype=bool)
-        pairs = np.asarray(checked_pairs, dtype=int).reshape(-1, 2)
-        self._checked[pairs[:, 0], pairs[:, 1]] = True
-        self._checked[pairs[:, 1], pairs[:, 0]] = True
         self._objects = tuple(objects)
-        # the placed objects' free joints are the query's to set, never the configuration's
-        owned = {a for obj in self._objects for a in range(obj.qpos_adr, obj.qpos_adr + 7)}
-        self._write = np.array([k for k, a in enumerate(self._moving) if a not in owned], int)
-        self._moving_kept = self._moving[self._write]
+        pairs = np.asarray(checked_pairs, dtype=int).reshape(-1, 2)
+        layout = _layout(model, self._moving, pairs, self._objects)
+        self._checked = layout.checked
+        self._flat_checked = layout.flat_checked
+        self._masks = layout.masks
+        self._token = layout.token
+        self._write = layout.write
+        self._moving_kept = layout.moving_kept
+        self._identity_write = layout.identity_write
+        self._ngeom = model.ngeom
         self._quat = np.zeros(4)
         self._held_frames = tuple(
             _HeldFrame.of(obj) for obj in self._objects if obj.site_id is not None
         )
         self._scratch_of: Scratch | None = None
         self._scratch_thread = -1
-        self._token = next(_TOKENS)
         self._nq, self._nmoving = model.nq, len(self._moving)
         for obj in self._objects:  # a free object stays where the query puts it
             if obj.site_id is None:
                 self._write_pose(self._base, obj, obj.T_object[:3, :3], obj.T_object[:3, 3])
-        # geoms of objects the query does not place never count
-        unplaced = free_body_geoms(model).copy()
-        unplaced[[g for obj in self._objects for g in obj.geom_ids]] = False
-        self._checked[unplaced, :] = False
-        self._checked[:, unplaced] = False
-        # MuJoCo then makes contacts for (about) the checked pairs only: no narrow phase for
-        # the others, and most valid configurations have no contact left to filter
-        self._masks = query_masks(model, self._checked)
-        self._flat_checked = self._checked.ravel()
-        self._ngeom = n
-        self._identity_write = bool(np.array_equal(self._write, np.arange(len(self._moving))))
 
     def _write_pose(
         self, qpos: np.ndarray, obj: PlacedObject, rotation: np.ndarray, position: np.ndarray

@@ -111,6 +111,7 @@ def test_the_query_contact_masks_change_no_answer(scene, situation: str) -> None
     fast._masks = mj_validity.ContactMasks(
         model.geom_contype.copy(), model.geom_conaffinity.copy(), exact=False
     )
+    fast._token = next(mj_validity._TOKENS)  # its own masks on the scratch model, not shared
     assert masked._fast._masks.exact
     configs = _configurations(scene, 300, seed=12)
     answers = [masked.is_valid(q) for q in configs]
