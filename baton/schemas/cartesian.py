@@ -10,7 +10,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
-from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, State, Strict
+from baton.schemas.common import FiniteFloat, Id, Pose, State, Strict
 from baton.schemas.limits import (
     MAX_HANDS,
     MAX_JOINTS,
@@ -37,8 +37,11 @@ FailureReason = Literal["ik", "collision", "no_path", "timeout", "pose"]
 
 Name = Annotated[str, Field(min_length=1, max_length=MAX_NAME_LENGTH)]
 """An MJCF name (joint, actuator)."""
-StepTime = Annotated[NonNegative, Field(le=MAX_STEP_DURATION_S)]
+StepTime = Annotated[float, Field(ge=0.0, le=MAX_STEP_DURATION_S, allow_inf_nan=False)]
 """Seconds from the start of a step (``limits.MAX_STEP_DURATION_S`` at most)."""
+JointValue = Annotated[float, Field(allow_inf_nan=False)]
+"""A joint position in a trajectory. Trajectory numbers are checked by pydantic's core, not
+by a Python validator per number: a trajectory holds thousands of them."""
 
 
 class JointTrajectory(Strict):
@@ -47,7 +50,7 @@ class JointTrajectory(Strict):
     joint_names: Annotated[list[Name], Field(max_length=MAX_JOINTS)]
     times: Annotated[list[StepTime], Field(max_length=MAX_WAYPOINTS)]
     positions: Annotated[
-        list[Annotated[list[FiniteFloat], Field(max_length=MAX_JOINTS)]],
+        list[Annotated[list[JointValue], Field(max_length=MAX_JOINTS)]],
         Field(max_length=MAX_WAYPOINTS),
     ]
 
