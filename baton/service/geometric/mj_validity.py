@@ -208,9 +208,7 @@ def _layout(
     if kept is None:
         kept = _LAYOUTS[model] = {}
     placed = [(obj.qpos_adr, *obj.geom_ids) for obj in objects]
-    key = b"|".join(
-        [moving.tobytes(), pairs.tobytes(), np.array(placed, dtype=np.int64).tobytes()]
-    )
+    key = b"|".join([moving.tobytes(), pairs.tobytes(), np.array(placed, dtype=np.int64).tobytes()])
     found = kept.get(key)
     if found is not None:
         return found

@@ -6,6 +6,12 @@ calls on single configurations. A returned :class:`JointPath` is piecewise linea
 space and has been checked densely: every segment, split into ``ceil(length / resolution)``
 equal steps (Euclidean length in joint space, radians), is valid at every step end.
 
+Order of the checks. The points of a segment (or of a path) are checked in bisection
+order (:func:`bisection_order`: both ends, then the middle, then the quarters, breadth
+first; OMPL's ``DiscreteMotionValidator`` checks its own motions so): a valid segment costs
+the same checks in any order, but a blocked one is found after a few checks instead of after
+every point before the obstacle, and the answer (valid or not) is the same.
+
 Failures are typed (``baton.schemas.errors``): :class:`~baton.schemas.errors.InvalidEndpoint` names the
 start or the goal, :class:`~baton.schemas.errors.NoPathFound` carries ``reason`` ``no_path`` or
 ``timeout``, :class:`~baton.schemas.errors.MotionCancelled` reports a cancel.
@@ -13,9 +19,11 @@ start or the goal, :class:`~baton.schemas.errors.NoPathFound` carries ``reason``
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 import threading
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Literal, Protocol
@@ -32,6 +40,7 @@ __all__ = [
     "MotionPlanner",
     "MotionStats",
     "ValidityFn",
+    "bisection_order",
     "check_endpoints",
     "check_problem",
     "densify",
@@ -150,11 +159,32 @@ def densify(waypoints: Vector, resolution: float) -> Vector:
     return dense
 
 
+@functools.lru_cache(maxsize=1024)
+def bisection_order(n: int) -> tuple[int, ...]:
+    """The indices ``0 .. n-1`` (each once): ``0`` and ``n-1``, then the middle of each
+    interval between indices already taken, breadth first (``0, 8, 4, 2, 6, 1, 3, 5, 7``)."""
+    if n < 1:
+        raise ValueError(f"n must be >= 1, got {n}")
+    order = [0] if n == 1 else [0, n - 1]
+    intervals = deque([(0, n - 1)])
+    while intervals:
+        lo, hi = intervals.popleft()
+        if hi - lo < 2:
+            continue
+        mid = (lo + hi) // 2
+        order.append(mid)
+        intervals.append((lo, mid))
+        intervals.append((mid, hi))
+    return tuple(order)
+
+
 def first_invalid(waypoints: Vector, is_valid: ValidityFn, resolution: float) -> Vector | None:
-    """The first invalid configuration of the densely interpolated path, or None."""
-    for q in densify(waypoints, resolution):
-        if not is_valid(q):
-            return q
+    """An invalid configuration of the densely interpolated path, or None if every one is
+    valid; the configurations are checked in :func:`bisection_order`."""
+    dense = densify(waypoints, resolution)
+    for i in bisection_order(len(dense)):
+        if not is_valid(dense[i]):
+            return dense[i]
     return None
 
 
@@ -207,10 +237,12 @@ def straight_line(
 ) -> Vector | None:
     """The two-waypoint path if the direct segment is valid at ``resolution``, else None.
 
-    Assumes both endpoints were checked already; only the interior points are checked.
+    Assumes both endpoints were checked already; only the interior points are checked, in
+    :func:`bisection_order`.
     """
     segment = np.stack([start, goal])
     dense = densify(segment, resolution)
-    if all(is_valid(q) for q in dense[1:-1]):
+    interior = bisection_order(len(dense))[2:]  # the ends come first
+    if all(is_valid(dense[i]) for i in interior):
         return segment
     return None

@@ -21,7 +21,15 @@ from baton.schemas.errors import (
     MotionFailureReason,
     NoPathFound,
 )
-from baton.service.geometric.motion import DEFAULT_RESOLUTION, JointPath, densify, first_invalid
+from baton.service.geometric.motion import (
+    DEFAULT_RESOLUTION,
+    CountingValidity,
+    JointPath,
+    bisection_order,
+    densify,
+    first_invalid,
+    straight_line,
+)
 from baton.service.geometric.ompl_motion import OmplRRTConnect, ompl_seed
 from tests.service.geometric.toy_problems import ToyProblem, enclosed_goal, free, wall, zigzag
 
@@ -62,6 +70,56 @@ def test_straight_line_fast_path() -> None:
     np.testing.assert_array_equal(path.waypoints, np.stack([problem.start, problem.goal]))
     steps = int(np.ceil(np.linalg.norm(problem.goal - problem.start) / DEFAULT_RESOLUTION))
     assert path.stats.validity_checks == steps + 1  # start, goal and the interior points
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 9, 10, 17, 100, 257])
+def test_bisection_order_takes_every_index_once_ends_first_then_middles(n: int) -> None:
+    order = bisection_order(n)
+    assert sorted(order) == list(range(n))
+    assert order[: min(n, 2)] == ((0,) if n == 1 else (0, n - 1))
+    if n >= 3:
+        assert order[2] == (n - 1) // 2
+    assert bisection_order(9) == (0, 8, 4, 2, 6, 1, 3, 5, 7)
+    # breadth first: after the first k points, no gap between taken indices is more than
+    # twice as wide as any other (sequential order leaves one gap of nearly n)
+    if n >= 17:
+        taken = sorted(order[:9])
+        gaps = np.diff(taken)
+        assert gaps.max() <= 2 * gaps.min() + 1
+
+
+def _blocked_at(fraction: float, width: float = 0.05):
+    """A 2-D validity function blocked where x (0 -> 1 along the test segment) is within
+    ``width`` of ``fraction``."""
+    return lambda q: not abs(q[0] - fraction) < width
+
+
+@pytest.mark.parametrize("fraction", [0.1, 0.5, 0.8, 0.97])
+def test_a_blocked_segment_is_found_in_a_few_checks_with_the_same_answer(fraction: float) -> None:
+    start, goal = np.zeros(2), np.array([1.0, 0.0])
+    is_valid = _blocked_at(fraction)
+    dense = densify(np.stack([start, goal]), DEFAULT_RESOLUTION)
+    sequential = next(k for k, q in enumerate(dense) if not is_valid(q))  # checks to find it
+    counted = CountingValidity(is_valid)
+    assert straight_line(start, goal, counted, DEFAULT_RESOLUTION) is None
+    assert counted.calls <= 16
+    if fraction >= 0.2:
+        assert sequential > 16  # a scan from the start would have taken more
+    counted = CountingValidity(is_valid)
+    found = first_invalid(np.stack([start, goal]), counted, DEFAULT_RESOLUTION)
+    assert found is not None and not is_valid(found)
+    assert counted.calls <= 16
+
+
+def test_a_valid_path_costs_every_point_once_in_any_order() -> None:
+    waypoints = np.array([[0.0, 0.0], [0.5, 0.2], [1.0, 0.0]])
+    counted = CountingValidity(lambda q: True)
+    assert first_invalid(waypoints, counted, DEFAULT_RESOLUTION) is None
+    assert counted.calls == len(densify(waypoints, DEFAULT_RESOLUTION))
+    counted = CountingValidity(lambda q: True)
+    straight = straight_line(waypoints[0], waypoints[2], counted, DEFAULT_RESOLUTION)
+    assert straight is not None
+    assert counted.calls == len(densify(waypoints[[0, 2]], DEFAULT_RESOLUTION)) - 2
 
 
 def test_same_start_and_goal_is_a_trivial_path() -> None:
