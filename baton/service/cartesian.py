@@ -18,7 +18,17 @@ from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose
 from baton.schemas.wire import Plan, PlanRequest
 
-__all__ = ["CartesianStage", "Conversion"]
+__all__ = ["CartesianStage", "Conversion", "RoundScratch"]
+
+
+@dataclass
+class RoundScratch:
+    """What a stage keeps between the backtracking rounds of ONE request: the facade makes
+    one per request and hands it to every round; only the stage reads what it holds (the
+    geometric stage: the checkpoints of the plans it converted, to resume the next plan
+    after the actions it shares with them)."""
+
+    kept: dict[str, object] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -38,6 +48,8 @@ class Conversion:
     """Arm joints at the start (requested or observed); None: the scene's home."""
     obstacles: Mapping[str, Pose] = field(default_factory=dict)
     """Other objects at their world poses (requested or observed): fixed obstacles."""
+    rounds: RoundScratch | None = None
+    """The request's scratch across rounds (None: this conversion keeps nothing)."""
 
 
 class CartesianStage(Protocol):

@@ -51,7 +51,7 @@ from baton.schemas.wire import (
     ServiceInfo,
 )
 from baton.service import __version__
-from baton.service.cartesian import CartesianStage, Conversion
+from baton.service.cartesian import CartesianStage, Conversion, RoundScratch
 from baton.service.semantic.actions import simplify
 from baton.service.semantic.construct import construct
 from baton.service.semantic.graph import SemanticGraph
@@ -398,6 +398,7 @@ class Planner:
         result = semantic
         if excluded:
             result = self._replan(request, start_pose, excluded, filtered)
+        rounds = RoundScratch()
         for _ in range(self.max_rounds):
             try:
                 cartesian = stage.convert(
@@ -410,6 +411,7 @@ class Planner:
                         cancel=cancel,
                         initial_joints=joints,
                         obstacles=obstacles,
+                        rounds=rounds,
                     )
                 )
             except ArcInfeasible as exc:

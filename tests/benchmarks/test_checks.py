@@ -29,6 +29,7 @@ PROGRESS = re.compile(r"^[\w ]+: \d+(/\d+)? \(\d+\.\d s\)", re.M)
         "ik_collision",
         "bench_demo",
         "bench_schedule",
+        "bench_backtracking",
     ],
 )
 def test_check_mode_prints_its_floors_and_its_exit_code_follows_them(benchmark):

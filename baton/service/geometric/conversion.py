@@ -34,6 +34,7 @@ from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import GeometricFailure
 from baton.schemas.wire import Action
 from baton.service.geometric import candidates as cand
+from baton.service.geometric.prefixes import Checkpoint, PrefixMemo
 from baton.service.geometric.robot import Held
 from baton.service.geometric.steps import (
     Attempt,
@@ -83,12 +84,15 @@ class Converter:
         *,
         memory: PoseMemory,
         initial_joints: dict[str, float],
+        prefixes: PrefixMemo | None = None,
     ) -> None:
         self.db = db
         self.build = build
         self.robot = build.robot
         self.s = build.s
         self.memory = memory
+        self.prefixes = prefixes
+        """Checkpoints of this request's earlier rounds (``prefixes.py``); None: none kept."""
         self._handoff_pose: Matrix | None = None
         """The object pose of the last handoff made."""
         self._learned: dict[tuple[str, ...], Matrix] = {}
@@ -111,10 +115,16 @@ class Converter:
             world.T_site_object = T_so
             world.T_world_object = self.robot.site_pose(first.end_effector, world.q) @ T_so
         poses: list[Matrix | None] = [world.T_world_object] + [None] * (len(states) - 1)
-        state_at = 0
+        state_at, resume_at = 0, 0
         pending_move: int | None = None
         handoff: _HandoffDone | None = None
-        for k, action in enumerate(actions):
+        resumed = self.prefixes.longest(states, actions) if self.prefixes is not None else None
+        if resumed is not None:
+            resume_at, checkpoint = resumed
+            state_at = self._resume(checkpoint, world, poses)
+            log.debug("conversion resumed after %d converted action(s)", resume_at)
+        for k in range(resume_at, len(actions)):
+            action = actions[k]
             end_index = state_at + (len(action.via) - 1 if action.kind == "move" else 1)
             last = k == len(actions) - 1
             if action.kind == "move":
@@ -138,6 +148,12 @@ class Converter:
             for i in range(state_at + 1, end_index + 1):
                 poses[i] = world.T_world_object
             state_at = end_index
+            if self.prefixes is not None and not last and pending_move is None and handoff is None:
+                self.prefixes.put(
+                    states[: end_index + 1],
+                    actions[: k + 1],
+                    self._checkpoint(world, poses, end_index),
+                )
         filled = [p if p is not None else world.T_world_object for p in poses]
         for key, pose in self._learned.items():
             self.memory.put(key, pose)
@@ -148,6 +164,27 @@ class Converter:
             initial_joints=self.initial,
             steps=self.build.steps,
         )
+
+    # ------------------------------------------------------------------ prefixes
+    def _checkpoint(self, world: World, poses: list[Matrix | None], state_at: int) -> Checkpoint:
+        return Checkpoint(
+            world=world.snapshot(),
+            builder=self.build.mark(),
+            poses=tuple(poses[: state_at + 1]),
+            state_at=state_at,
+            learned=dict(self._learned),
+            handoff_pose=self._handoff_pose,
+        )
+
+    def _resume(self, checkpoint: Checkpoint, world: World, poses: list[Matrix | None]) -> int:
+        """Carry on from ``checkpoint``; returns the index of its last state."""
+        world.restore(checkpoint.world)
+        self.build.resume(checkpoint.builder)
+        poses[: len(checkpoint.poses)] = checkpoint.poses
+        self._learned = dict(checkpoint.learned)
+        self._handoff_pose = checkpoint.handoff_pose
+        self.prefixes.resumed += 1  # type: ignore[union-attr]
+        return checkpoint.state_at
 
     # ------------------------------------------------------------------ grasps
     def _in_hand(self, g: GraspRecord) -> Matrix:

@@ -52,6 +52,10 @@ class GeometricSettings(BaseModel):
     """Run independent steps of different hands at once (one merged step) when a joint
     collision check allows it; ``false``: one step after another, as the conversion builds
     them (to measure the difference)."""
+    resume_rounds: bool = _DEFAULTS.resume_rounds
+    """A backtracking round resumes after the actions its plan shares with an earlier
+    round's, instead of converting them again (the same plan); ``false``: every round from
+    the start (to measure the difference)."""
 
     def conversion(self) -> ConversionSettings:
         return ConversionSettings(
@@ -63,4 +67,5 @@ class GeometricSettings(BaseModel):
             backoff=self.backoff,
             split_share=self.split_share,
             simultaneous=self.simultaneous,
+            resume_rounds=self.resume_rounds,
         )

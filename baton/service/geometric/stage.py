@@ -27,10 +27,11 @@ from baton.schemas.errors import (
     SceneMismatch,
 )
 from baton.schemas.wire import PlanRequest
-from baton.service.cartesian import Conversion
+from baton.service.cartesian import Conversion, RoundScratch
 from baton.service.geometric.candidates import on_surface, polygon_centroid
 from baton.service.geometric.conversion import Converter, PoseMemory
 from baton.service.geometric.motion import MotionPlanner
+from baton.service.geometric.prefixes import PrefixMemo
 from baton.service.geometric.registry import motion_planner
 from baton.service.geometric.robot import RobotModel
 from baton.service.geometric.schedule import schedule_plan
@@ -107,7 +108,13 @@ class GeometricStage:
             object_id=request.object,
             obstacles=tuple((k, from_pose(p)) for k, p in sorted(job.obstacles.items())),
         )
-        converter = Converter(self.db, steps, memory=self.cache.poses, initial_joints=joints)
+        converter = Converter(
+            self.db,
+            steps,
+            memory=self.cache.poses,
+            initial_joints=joints,
+            prefixes=_prefixes(job.rounds) if self.settings.resume_rounds else None,
+        )
         try:
             plan = converter.convert(states, actions, T_start, T_target)
         except StepInfeasible as exc:
@@ -232,3 +239,13 @@ def build_cartesian_stage(
         settings=settings.conversion(),
         bound_objects=loaded.binding.objects,
     )
+
+
+def _prefixes(rounds: RoundScratch | None) -> PrefixMemo | None:
+    """The request's memo of converted prefixes (made at its first round)."""
+    if rounds is None:
+        return None
+    memo = rounds.kept.setdefault("prefixes", PrefixMemo())
+    if not isinstance(memo, PrefixMemo):
+        raise TypeError(f"round scratch 'prefixes' holds a {type(memo).__name__}")
+    return memo

@@ -11,7 +11,9 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -103,6 +105,9 @@ class ConversionSettings:
     simultaneous: bool = True
     """Merge independent steps of different hands into one motion when a joint collision
     check allows it (``schedule.py``); off: every step runs after the one before."""
+    resume_rounds: bool = True
+    """A backtracking round's plan resumes after the actions it shares with an earlier
+    round's (``prefixes.py``: the same plan, sooner); off: every round from the start."""
     candidates: cand.CandidateSettings = field(default_factory=cand.CandidateSettings)
 
 
@@ -145,6 +150,16 @@ class Attempt:
         return True
 
 
+@dataclass(frozen=True)
+class BuilderMark:
+    """A step builder's state between two actions (:meth:`StepBuilder.mark`)."""
+
+    steps: tuple[CartesianStep, ...]
+    rng: Mapping[str, Any]
+    check_rng: Mapping[str, Any]
+    motions: int
+
+
 class StepBuilder:
     """Makes the steps of one conversion (single use: it tracks the robot's state), with
     the motion planner it is given (``geometric.motion_planner`` in the settings)."""
@@ -176,6 +191,22 @@ class StepBuilder:
         self.motion = motion
         self.steps: list[CartesianStep] = []
         self._motions = 0
+
+    def mark(self) -> BuilderMark:
+        """What this builder has made and where its random sequences are, to resume from."""
+        return BuilderMark(
+            tuple(self.steps),
+            self.rng.bit_generator.state,
+            self.check_rng.bit_generator.state,
+            self._motions,
+        )
+
+    def resume(self, mark: BuilderMark) -> None:
+        """Carry on from ``mark`` (of a builder with the same seed and settings)."""
+        self.steps = list(mark.steps)
+        self.rng.bit_generator.state = mark.rng
+        self.check_rng.bit_generator.state = mark.check_rng
+        self._motions = mark.motions
 
     def park(self, k: int, hand: str, world: World, placement: ObjectPlacement) -> None:
         if not self.s.park:
