@@ -13,6 +13,8 @@ planning time (failed runs included); "checks p50": the median number of validit
 plan (independent of machine load, unlike the times). Time shares do not overlap: each is the time spent in
 that kind of work and not in a nested one (collision checks made inside OMPL or inside IK
 count as collision only); "other" is the rest (semantic search, steps, bookkeeping).
+The cold experiments run once more with one check step in radians for every joint
+(``geometric.per_link_resolution: false``), and the checks of both are printed side by side.
 Floors (issue 12, which tightens issue 4's 2 s / 95 %) set the exit code: experiment 1 cold
 p50 <= 0.30 s and p90 <= 0.6 s, experiment 2 cold p50 <= 0.05 s, random pairs (cold)
 success >= 99 % (issue 12 asks for >= 100 pairs). ``--check``: 2 runs, 5 pairs, same floors.
@@ -39,6 +41,7 @@ from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.factory import build_planner
 from baton.service.geometric import ompl_motion, scene_robot
+from baton.service.geometric.settings import GeometricSettings
 from baton.service.planner import Planner
 from tests.benchmarks.floors import Floor, report_floors
 
@@ -138,7 +141,7 @@ def _report(name: str, rows: list[Row]) -> dict[str, float]:
     for r in rows:
         if not r[0]:
             print(f"    failure: {r[3][:160]}")
-    return {"p50": p50, "p90": p90, "success": ok / len(rows)}
+    return {"p50": p50, "p90": p90, "success": ok / len(rows), "checks": checks}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -156,12 +159,14 @@ def main(argv: list[str] | None = None) -> int:
     places = RestingPlaces(planner.database, load_scene("vito"), "cylinder")
     pairs = [random_pair(rng, places, index=i) for i in range(n_pairs)]
     rows: dict[str, dict[str, float]] = {}
-    with progress("bench_cartesian plans", 4 * runs + 2 * n_pairs) as bar:
+    with progress("bench_cartesian plans", 6 * runs + 2 * n_pairs) as bar:
 
-        def run_all(name: str, jobs: list[tuple[Pose, Pose, int]], cold: bool) -> None:
+        def run_all(
+            name: str, jobs: list[tuple[Pose, Pose, int]], cold: bool, on: Planner = planner
+        ) -> None:
             results = []
             for start, target, seed in jobs:
-                results.append(_run(planner, start, target, seed, cold=cold))
+                results.append(_run(on, start, target, seed, cold=cold))
                 bar.advance(1, name)
             rows[name] = _report(name, results)
 
@@ -172,6 +177,20 @@ def main(argv: list[str] | None = None) -> int:
         jobs = [(p.start_pose, p.target_pose, i) for i, p in enumerate(pairs)]
         run_all("random pairs (cold)", jobs, cold=True)
         run_all(f"random pairs (warm, after {4 * runs + n_pairs} runs)", jobs, cold=False)
+        # the same cold experiments with one step in radians for every joint, side by side
+        fixed = build_planner(
+            default_database(), "vito", GeometricSettings(per_link_resolution=False)
+        )
+        for exp in paper_experiments():
+            jobs = [(exp.start_pose, exp.target_pose, seed) for seed in range(runs)]
+            run_all(f"{exp.name} (cold, fixed resolution)", jobs, cold=True, on=fixed)
+    for exp in paper_experiments():
+        per_link = rows[f"{exp.name} (cold)"]["checks"]
+        fixed_checks = rows[f"{exp.name} (cold, fixed resolution)"]["checks"]
+        print(
+            f"{exp.name} cold checks p50, per-link / fixed resolution: {per_link:.0f} / "
+            f"{fixed_checks:.0f} = x{per_link / max(fixed_checks, 1.0):.3f}"
+        )
     e1, e2, rp = (
         rows["experiment-1 (cold)"],
         rows["experiment-2 (cold)"],

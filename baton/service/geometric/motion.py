@@ -4,7 +4,12 @@ A motion planner connects two configurations of the moving joints (one arm, 7-D,
 arms, 14-D) inside joint limits, with a validity function (the collision checker) that it
 calls on single configurations. A returned :class:`JointPath` is piecewise linear in joint
 space and has been checked densely: every segment, split into ``ceil(length / resolution)``
-equal steps (Euclidean length in joint space, radians), is valid at every step end.
+equal steps, is valid at every step end. The length is Euclidean in joint space (radians),
+each joint's difference scaled by its ``weights`` entry when the caller gives them: the
+conversion gives each joint's sweep radius (how far from its axis the geometry it moves can
+reach) over the largest one, so the steps are as fine as today's for the joint that sweeps
+the most and coarser, in radians, for a wrist that moves a hand and little else (a
+resolution chosen per link, not one fixed step).
 
 Order of the checks. The points of a segment (or of a path) are checked in bisection
 order (:func:`bisection_order`: both ends, then the middle, then the quarters, breadth
@@ -43,6 +48,7 @@ __all__ = [
     "bisection_order",
     "check_endpoints",
     "check_problem",
+    "check_weights",
     "densify",
     "first_invalid",
     "straight_line",
@@ -124,11 +130,13 @@ class MotionPlanner(Protocol):
         cancel: threading.Event | None = None,
         resolution: float = DEFAULT_RESOLUTION,
         check_budget: int | None = None,
+        weights: Vector | None = None,
     ) -> JointPath:
         """``check_budget``: validity checks the search may spend before it gives up with
         reason ``no_path`` (None: the planner's own limit). It is the budget that decides
         the outcome; ``time_budget_s`` is a wall-clock cap of last resort, so a plan that
-        succeeds on an idle machine does not fail on a busy one."""
+        succeeds on an idle machine does not fail on a busy one. ``weights``: each joint's
+        scale in the length that ``resolution`` divides (None: all 1)."""
         ...
 
 
@@ -144,14 +152,27 @@ class CountingValidity:
         return bool(self._is_valid(q))
 
 
-def densify(waypoints: Vector, resolution: float) -> Vector:
-    """Split every segment into ``ceil(length / resolution)`` equal steps; keep the waypoints."""
+def check_weights(weights: Vector | None, dof: int) -> Vector | None:
+    """``weights`` as a float vector of ``dof`` entries in (0, 1], or ValueError."""
+    if weights is None:
+        return None
+    w = np.asarray(weights, dtype=np.float64).reshape(-1)
+    if w.size != dof or not np.all(np.isfinite(w)) or np.any(w <= 0.0) or np.any(w > 1.0):
+        raise ValueError(f"weights must be {dof} numbers in (0, 1], got {w.tolist()}")
+    return w
+
+
+def densify(waypoints: Vector, resolution: float, weights: Vector | None = None) -> Vector:
+    """Split every segment into ``ceil(length / resolution)`` equal steps (length: Euclidean,
+    each joint scaled by ``weights`` if given); keep the waypoints."""
     if resolution <= 0.0:
         raise ValueError(f"resolution must be > 0, got {resolution}")
     points = np.asarray(waypoints, dtype=np.float64)
+    w = check_weights(weights, points.shape[1])
     pieces = [points[:1]]
     for a, b in itertools.pairwise(points):
-        steps = max(1, math.ceil(float(np.linalg.norm(b - a)) / resolution))
+        d = b - a if w is None else w * (b - a)
+        steps = max(1, math.ceil(float(np.linalg.norm(d)) / resolution))
         fractions = np.arange(1, steps + 1, dtype=np.float64)[:, None] / steps
         pieces.append(a + fractions * (b - a))
     dense = np.concatenate(pieces)
@@ -178,10 +199,12 @@ def bisection_order(n: int) -> tuple[int, ...]:
     return tuple(order)
 
 
-def first_invalid(waypoints: Vector, is_valid: ValidityFn, resolution: float) -> Vector | None:
+def first_invalid(
+    waypoints: Vector, is_valid: ValidityFn, resolution: float, weights: Vector | None = None
+) -> Vector | None:
     """An invalid configuration of the densely interpolated path, or None if every one is
     valid; the configurations are checked in :func:`bisection_order`."""
-    dense = densify(waypoints, resolution)
+    dense = densify(waypoints, resolution, weights)
     for i in bisection_order(len(dense)):
         if not is_valid(dense[i]):
             return dense[i]
@@ -233,7 +256,11 @@ def check_endpoints(start: Vector, goal: Vector, is_valid: ValidityFn) -> None:
 
 
 def straight_line(
-    start: Vector, goal: Vector, is_valid: ValidityFn, resolution: float
+    start: Vector,
+    goal: Vector,
+    is_valid: ValidityFn,
+    resolution: float,
+    weights: Vector | None = None,
 ) -> Vector | None:
     """The two-waypoint path if the direct segment is valid at ``resolution``, else None.
 
@@ -241,7 +268,7 @@ def straight_line(
     :func:`bisection_order`.
     """
     segment = np.stack([start, goal])
-    dense = densify(segment, resolution)
+    dense = densify(segment, resolution, weights)
     interior = bisection_order(len(dense))[2:]  # the ends come first
     if all(is_valid(dense[i]) for i in interior):
         return segment

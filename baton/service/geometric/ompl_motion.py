@@ -51,6 +51,7 @@ from baton.service.geometric.motion import (
     Vector,
     check_endpoints,
     check_problem,
+    check_weights,
     first_invalid,
     straight_line,
 )
@@ -104,6 +105,7 @@ class OmplRRTConnect:
         cancel: threading.Event | None = None,
         resolution: float = DEFAULT_RESOLUTION,
         check_budget: int | None = None,
+        weights: Vector | None = None,
     ) -> JointPath:
         started = time.monotonic()
         if check_budget is not None and check_budget < 1:
@@ -114,9 +116,10 @@ class OmplRRTConnect:
         if resolution <= 0.0:
             raise ValueError(f"resolution must be > 0, got {resolution}")
         q_start, q_goal, lower, upper = check_problem(start, goal, lower, upper)
+        w = check_weights(weights, q_start.size)
         counter = CountingValidity(is_valid)
         check_endpoints(q_start, q_goal, counter)
-        direct = straight_line(q_start, q_goal, counter, resolution)
+        direct = straight_line(q_start, q_goal, counter, resolution, w)
         if direct is not None:
             stats = MotionStats("straight_line", counter.calls, time.monotonic() - started, 2)
             return JointPath(direct, stats)
@@ -136,14 +139,15 @@ class OmplRRTConnect:
                 cancel,
                 resolution,
                 budget,
+                w,
             )
         finally:
             _OMPL_SEED_LOCK.release()
         waypoints = simplified
-        if first_invalid(waypoints, counter, resolution) is not None:
+        if first_invalid(waypoints, counter, resolution, w) is not None:
             log.warning("simplified path failed the dense check; using the raw RRTConnect path")
             waypoints = raw
-            if first_invalid(waypoints, counter, resolution) is not None:
+            if first_invalid(waypoints, counter, resolution, w) is not None:
                 raise NoPathFound(
                     f"RRTConnect's path failed the dense validity check at resolution {resolution}",
                     reason="no_path",
@@ -187,9 +191,17 @@ def _solve(
     cancel: threading.Event | None,
     resolution: float,
     budget: int,
+    weights: Vector | None = None,
 ) -> tuple[Vector, Vector]:
-    """Run RRTConnect then the simplifier; return (raw, simplified) waypoints."""
+    """Run RRTConnect then the simplifier; return (raw, simplified) waypoints.
+
+    With ``weights`` OMPL works in scaled coordinates ``u = weights * q``, so that its
+    Euclidean distance, hence the check spacing of its motion validator, is the weighted
+    length ``densify`` uses; states are scaled back before each check and on the path."""
     dof = start.size
+    scale = np.ones(dof) if weights is None else weights
+    ends = (start, goal)  # the path's first and last waypoints, exactly
+    start, goal, lower, upper = start * scale, goal * scale, lower * scale, upper * scale
     _reseed(seed)
     space = ob.RealVectorStateSpace(dof)
     bounds = ob.RealVectorBounds(dof)
@@ -212,7 +224,7 @@ def _solve(
         for j in range(dof):
             q[j] = state[j]
         try:
-            return counter(q)
+            return counter(q / scale)
         except Exception as exc:  # re-raised after solve; OMPL must not unwind through it
             failure.append(exc)
             return False
@@ -260,7 +272,7 @@ def _solve(
             details={"validity_checks": counter.calls},
         )
     path = setup.getSolutionPath()
-    raw = _waypoints(path, dof)
+    raw = _unscaled(path, dof, scale, ends)
     simplify_deadline = min(
         deadline, time.monotonic() + config.simplify_share * (deadline - time.monotonic())
     )
@@ -280,7 +292,7 @@ def _solve(
         stopping.clear()
         if failure:
             raise failure[0]
-    return raw, _drop_collinear(_waypoints(path, dof))
+    return raw, _drop_collinear(_unscaled(path, dof, scale, ends))
 
 
 _COLLINEAR_TOLERANCE = 1e-9
@@ -319,6 +331,15 @@ def _state(space: ob.RealVectorStateSpace, q: Vector) -> ob.State:
     for j in range(q.size):
         state[j] = float(q[j])
     return state
+
+
+def _unscaled(
+    path: og.PathGeometric, dof: int, scale: Vector, ends: tuple[Vector, Vector]
+) -> Vector:
+    """The path's waypoints in joint coordinates, its ends exactly the start and the goal."""
+    points = _waypoints(path, dof) / scale
+    points[0], points[-1] = ends
+    return points
 
 
 def _waypoints(path: og.PathGeometric, dof: int) -> Vector:

@@ -95,3 +95,9 @@ class RobotModel(Protocol):
     ) -> Callable[[Vector], bool]:
         """A collision check over the ``moving`` joints, the others held at ``q_fixed``."""
         ...
+
+    def sweep_radii(self, joints: Sequence[str], placement: ObjectPlacement) -> Vector:
+        """For each joint, a bound (any configuration) of how far from its axis the geometry
+        it moves in ``placement`` reaches, held object included: a turn of ``dq`` moves no
+        point more than its radius times ``dq``."""
+        ...

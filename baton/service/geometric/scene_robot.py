@@ -15,6 +15,7 @@ import mujoco
 import numpy as np
 
 from baton.scenes.loader import Scene, load_scene
+from baton.scenes.reach import anchor_to_site, body_reach, geoms_reach, joint_reach
 from baton.schemas.database import Database
 from baton.schemas.errors import IKFailure
 from baton.service.geometric.collision import (
@@ -44,6 +45,8 @@ class SceneRobot:
         self._home_qpos = self.index.home_qpos
         self._surfaces = frozenset(self.index.surfaces)
         self._local = threading.local()
+        self._reach: Vector | None = None
+        """``body_reach`` of the model (read once, on the first ``sweep_radii``)."""
 
     @classmethod
     def load(cls, name: str, db: Database) -> SceneRobot:
@@ -136,6 +139,32 @@ class SceneRobot:
                 why.append("collision" if reason == "collision" else "ik")
             return None
         return np.array(solution.positions)
+
+    def sweep_radii(self, joints: Sequence[str], placement: ObjectPlacement) -> Vector:
+        """For each joint, a bound of how far from it the geometry it moves reaches (metres;
+        1 for a slide joint, whose every point moves as far as it), the held object
+        included: ``baton/scenes/reach.py``."""
+        m = self.model
+        if self._reach is None:
+            self._reach = body_reach(m, skip=self.index.free_bodies())
+        held = placement.held
+        extra = 0.0
+        if held is not None and placement.object_id is not None:
+            obj = self.index.object(placement.object_id)
+            extra = float(np.linalg.norm(held.T_site_object[:3, 3])) + geoms_reach(
+                m, obj.bound_geoms
+            )
+        radii = np.empty(len(joints))
+        for k, name in enumerate(joints):
+            j = int(m.joint(name).id)
+            if int(m.jnt_type[j]) == int(mujoco.mjtJoint.mjJNT_SLIDE):
+                radii[k] = 1.0
+                continue
+            radii[k] = joint_reach(m, j, self._reach)
+            if held is not None and name in self.index.hand(held.end_effector).arm_joints:
+                site = self.index.hand(held.end_effector).site
+                radii[k] = max(radii[k], anchor_to_site(m, j, site) + extra)
+        return radii
 
     # ------------------------------------------------------------------ collision
     def _robot_only_query(self) -> CollisionQuery:

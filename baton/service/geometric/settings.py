@@ -52,6 +52,10 @@ class GeometricSettings(BaseModel):
     """Run independent steps of different hands at once (one merged step) when a joint
     collision check allows it; ``false``: one step after another, as the conversion builds
     them (to measure the difference)."""
+    per_link_resolution: bool = _DEFAULTS.per_link_resolution
+    """Space motion checks by each joint's sweep radius over the largest (the joint that
+    sweeps the most keeps the step ``resolution``); ``false``: the same step in radians for
+    every joint (to measure the difference)."""
     resume_rounds: bool = _DEFAULTS.resume_rounds
     """A backtracking round resumes after the actions its plan shares with an earlier
     round's, instead of converting them again (the same plan); ``false``: every round from
@@ -68,4 +72,5 @@ class GeometricSettings(BaseModel):
             split_share=self.split_share,
             simultaneous=self.simultaneous,
             resume_rounds=self.resume_rounds,
+            per_link_resolution=self.per_link_resolution,
         )

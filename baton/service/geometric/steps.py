@@ -11,7 +11,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -105,6 +105,10 @@ class ConversionSettings:
     simultaneous: bool = True
     """Merge independent steps of different hands into one motion when a joint collision
     check allows it (``schedule.py``); off: every step runs after the one before."""
+    per_link_resolution: bool = True
+    """Space motion checks by each joint's sweep radius (``RobotModel.sweep_radii``) over the
+    largest: ``resolution`` radians for the joint that sweeps the most, coarser for one
+    that moves less; off: ``resolution`` radians for every joint."""
     resume_rounds: bool = True
     """A backtracking round's plan resumes after the actions it shares with an earlier
     round's (``prefixes.py``: the same plan, sooner); off: every round from the start."""
@@ -264,6 +268,15 @@ class StepBuilder:
         back = translated(site, -self.s.backoff * site[:3, 2])
         return self.ik_chain(hand, [back], q, precheck=precheck)
 
+    def check_weights(self, joints: Sequence[str], placement: ObjectPlacement) -> Vector | None:
+        """Each joint's scale in the spacing of motion checks (``motion.densify``): its
+        sweep radius over the largest of ``joints``; None when ``per_link_resolution`` is
+        off."""
+        if not self.s.per_link_resolution:
+            return None
+        radii = self.robot.sweep_radii(joints, placement)
+        return radii / float(radii.max())
+
     def placement(self, **fields: object) -> ObjectPlacement:
         return ObjectPlacement(
             object_id=self.object_id,
@@ -346,6 +359,7 @@ class StepBuilder:
         goal = np.concatenate([goals[h] for h in hands])
         lower, upper = self.robot.limits(joints)
         is_valid = self.robot.validity(world.q, joints, placement)
+        weights = self.check_weights(joints, placement)
         self._motions += 1
         try:
             path = self.motion.plan(
@@ -359,6 +373,7 @@ class StepBuilder:
                 cancel=self.cancel,
                 resolution=self.s.resolution,
                 check_budget=checks or self.s.motion_checks,
+                weights=weights,
             )
         except InvalidEndpoint as exc:
             raise StepInfeasible(
@@ -434,7 +449,8 @@ class StepBuilder:
         solutions lie on different branches."""
         joints = self.robot.arm_joints(hand)
         is_valid = self.robot.validity(q, joints, placement)
-        if first_invalid(waypoints, is_valid, self.s.resolution) is not None:
+        weights = self.check_weights(joints, placement)
+        if first_invalid(waypoints, is_valid, self.s.resolution, weights) is not None:
             return f"{kind} of {hand} collides", "collision"
         stray = self.straight_stray(hand, q, joints, waypoints)
         if stray > self.s.straight_deviation:

@@ -398,3 +398,40 @@ def test_a_slow_machine_plans_the_same_path() -> None:
 def test_check_budget_must_be_positive() -> None:
     with pytest.raises(ValueError, match="check_budget"):
         _plan_with(wall(2), wall(2).is_valid, 0)
+
+
+def test_weighted_densify_spaces_steps_by_the_weighted_length() -> None:
+    weights = np.array([1.0, 0.25])
+    dense = densify(np.array([[0.0, 0.0], [0.1, 1.0]]), 0.1, weights)
+    steps = np.linalg.norm(np.diff(dense, axis=0) * weights, axis=1)
+    assert len(dense) == 1 + int(np.ceil(np.hypot(0.1, 0.25) / 0.1))  # 3 steps, not 11
+    assert np.all(steps <= 0.1 + 1e-12)
+    np.testing.assert_array_equal(dense[-1], [0.1, 1.0])
+
+
+@pytest.mark.parametrize("weights", [[1.0], [1.0, 0.0], [1.0, 1.5], [1.0, float("nan")]])
+def test_weights_out_of_range_are_refused(weights: list[float]) -> None:
+    with pytest.raises(ValueError, match=r"weights must be 2 numbers in \(0, 1\]"):
+        densify(np.zeros((2, 2)), 0.1, np.array(weights))
+
+
+@pytest.mark.parametrize("problem", [wall(2), zigzag(7)], ids=lambda p: p.name)
+def test_a_weighted_plan_is_exact_and_valid_at_its_weighted_resolution(
+    problem: ToyProblem,
+) -> None:
+    weights = np.linspace(1.0, 0.2, problem.start.size)
+    path = OmplRRTConnect().plan(
+        problem.start,
+        problem.goal,
+        lower=problem.lower,
+        upper=problem.upper,
+        is_valid=problem.is_valid,
+        seed=7,
+        time_budget_s=10.0,
+        weights=weights,
+    )
+    assert path.stats is not None and path.stats.method == "rrt_connect"
+    np.testing.assert_array_equal(path.start, problem.start)
+    np.testing.assert_array_equal(path.goal, problem.goal)
+    assert first_invalid(path.waypoints, problem.is_valid, DEFAULT_RESOLUTION, weights) is None
+    assert np.all(path.waypoints >= problem.lower) and np.all(path.waypoints <= problem.upper)
