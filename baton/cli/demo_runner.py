@@ -346,8 +346,8 @@ def run_demo(args: argparse.Namespace, *, planner_factory: PlannerFactory | None
 
 def _serve_until_interrupted(where: str | None) -> None:
     """With ``--serve`` the web viewer lives as long as the process: keep it up."""
-    print(f"serving the {where}; press Ctrl-C to stop", file=sys.stderr, flush=True)
-    try:
+    try:  # entered before the prompt: a Ctrl-C right after it is a clean stop too
+        print(f"serving the {where}; press Ctrl-C to stop", file=sys.stderr, flush=True)
         while True:
             time.sleep(1.0)
     except KeyboardInterrupt:
