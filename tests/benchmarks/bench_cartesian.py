@@ -132,7 +132,7 @@ def _report(name: str, rows: list[Row]) -> dict[str, float]:
     p50, p90 = statistics.median(times), _percentile(times, 0.9)
     checks = statistics.median(r[2].get(CHECKS, 0.0) for r in rows)
     print(
-        f"{name:<36} runs {len(rows):>3}  success {ok:>3}/{len(rows):<3} "
+        f"{name:<38} runs {len(rows):>3}  success {ok:>3}/{len(rows):<3} "
         f"({100 * ok / len(rows):5.1f}%)  p50 {p50:6.3f} s  p90 {p90:6.3f} s  "
         f"checks p50 {checks:7.0f}  "
         f"IK {100 * shares['ik']:4.1f}%  collision {100 * shares['collision']:4.1f}%  "
