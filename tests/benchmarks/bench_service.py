@@ -15,7 +15,12 @@ the same run. For each database and topology it prints the round trip
 p50/p99 of one client sending requests one after another, and the throughput of 1, 4 and 16
 clients in parallel; next to it the in-process `Planner.plan` p50 of the same requests, so
 the service overhead is a measured difference (the in-process figure is taken just before
-and just after the round trips, on the same requests, to see the same machine load). Requests are state-to-state pairs drawn with
+and just after the round trips, on the same requests, to see the same machine load). It
+also prints the in-process p50 with an idle gap as long as a round trip before each plan:
+a process that idles between requests runs each plan with cooled caches (on this 2-core VM
+1.2 to 2 times as slow on the large database, from run to run), a share of the overhead
+that is the plan's own, not the node's or the network's. The floors keep the back-to-back
+figure. Requests are state-to-state pairs drawn with
 a fixed seed from the object's graph; every reply is checked (ok, matching request id).
 Figures are over ALL requests (warm: the planner has loaded the database and built the graph).
 
@@ -87,10 +92,14 @@ def _requests(db_path: Path, n: int, seed: int = 7):
     return planner, requests
 
 
-def in_process_times(planner, requests) -> list[float]:
+def in_process_times(planner, requests, gap_s: float = 0.0) -> list[float]:
+    """``Planner.plan`` of each request in turn; ``gap_s``: idle seconds before each (as a
+    service idles between requests, and caches cool meanwhile)."""
     planner.plan(requests[0])
     times = []
     for r in requests:
+        if gap_s:
+            time.sleep(gap_s)
         t0 = time.perf_counter()
         planner.plan(r)
         times.append(time.perf_counter() - t0)
@@ -215,11 +224,14 @@ def bench(
                 times, rt_errors = round_trips(clients[0], requests)
                 local_times += in_process_times(planner, requests)
                 local = statistics.median(local_times) * 1e3
+                # the same plans, each after an idle gap as long as a round trip
+                gapped = in_process_times(planner, requests[:500], statistics.median(times))
                 row = {
                     "db": db_name,
                     "path": path,
                     "runtime": runtime,
                     "in_process_p50_ms": local,
+                    "in_process_gap_p50_ms": statistics.median(gapped) * 1e3,
                     "p50_ms": statistics.median(times) * 1e3,
                     "p99_ms": _percentile(times, 0.99) * 1e3,
                     "errors": rt_errors,
@@ -334,6 +346,13 @@ def main(argv: list[str] | None = None) -> int:
             f"  {r['db']} {r['path']} {r['runtime']}: CPU per plan with 4 clients: "
             + ", ".join(f"{name} {us:.0f} us" for name, us in cpu.items())
             + f", all {sum(cpu.values()):.0f} us"
+        )
+    for r in rows:
+        print(
+            f"  {r['db']} {r['path']} {r['runtime']}: in-process p50 after idle gaps as long as "
+            f"a round trip {r['in_process_gap_p50_ms']:.3f} ms (back to back "
+            f"{r['in_process_p50_ms']:.3f} ms): the plan's own slowdown after idling is "
+            f"{r['in_process_gap_p50_ms'] - r['in_process_p50_ms']:+.3f} ms of the overhead"
         )
     print(
         f"(rtt: one client, {args.requests} requests one after another; N cl/s: semantic plans "
