@@ -11,8 +11,9 @@ order and lets a step start alongside the steps before it (a *group*) when
   one of them changes it and neither touches it: a receiver may move to the handoff while
   the giver brings the object there), and
 * a joint collision check of the merged motion allows it: the robot's validity check,
-  sampled along the merged trajectories at the planner's resolution, with the object where
-  the step that changes it has it (attached to the hand holding it, or resting).
+  sampled along the merged trajectories at the planner's resolution (spaced per link, as
+  ``motion.densify`` does, and checked in bisection order), with the object where the step
+  that changes it has it (attached to the hand holding it, or resting).
 
 Steps of the same hands in a group run one after another (a *chain*; a lift, after which
 the executor checks the grasp more tightly, ends its chain); a chain that collides when it
@@ -40,6 +41,7 @@ import numpy as np
 from baton.schemas.cartesian import CartesianPlan, CartesianStep, JointTrajectory
 from baton.schemas.common import Pose
 from baton.schemas.limits import MAX_WAYPOINTS
+from baton.service.geometric.motion import bisection_order
 from baton.service.geometric.robot import RobotModel, Vector
 from baton.service.geometric.step_effects import (
     StepEffect,
@@ -164,9 +166,11 @@ class _Scheduler:
         resolution: float,
         dt: float,
         delays: Sequence[float],
+        per_link: bool = True,
     ) -> None:
         self.robot, self.steps, self.effects, self.q_at = robot, steps, effects, q_at
         self.resolution, self.dt, self.delays = resolution, dt, tuple(delays)
+        self.per_link = per_link
         self.rejected = 0
         self.checks = 0
 
@@ -254,7 +258,10 @@ class _Scheduler:
         changing = [c for c in involved if any(self.effects[m].changes for m in c)]
         reference = (changing or involved or group.chains)[0]
         checks: dict[int, Callable[[Vector], bool]] = {}
-        for t, q in _samples(motion.times, motion.positions, self.resolution):
+        weights = self._weights(motion.joint_names, group) if self.per_link else None
+        samples = _samples(motion.times, motion.positions, self.resolution, weights)
+        for i in bisection_order(len(samples)):
+            t, q = samples[i]
             m = motion.active(reference, t)
             check = checks.get(m)
             if check is None:
@@ -266,6 +273,16 @@ class _Scheduler:
                 log.debug("steps %s stay sequential: collision at t=%.2f s", group.chains, t)
                 return False
         return True
+
+    def _weights(self, joints: Sequence[str], group: _Group) -> Vector:
+        """Each joint's sweep radius, the largest over the placements of the group's steps
+        (the object held or not), over the largest of all: the check spacing of
+        ``motion.densify``."""
+        radii = np.max(
+            [self.robot.sweep_radii(joints, self.effects[m].placement) for m in group.members],
+            axis=0,
+        )
+        return radii / float(radii.max())
 
     def _merged_step(self, group: _Group) -> CartesianStep:
         members = group.members
@@ -304,12 +321,15 @@ def schedule_plan(
     resolution: float,
     dt: float = 0.02,
     delays: Sequence[float] = DELAYS,
+    per_link: bool = True,
 ) -> tuple[CartesianPlan, ScheduleStats]:
     """The plan with independent steps merged; ``holder`` holds the object at the start.
 
     ``resolution``: the joint-space step (radians) of the joint collision check; ``dt``: the
     trajectories' sampling period, to which a delayed chain's start is rounded; ``delays``:
-    the shares of a group's duration a new chain may start after (``DELAYS``)."""
+    the shares of a group's duration a new chain may start after (``DELAYS``); ``per_link``:
+    the check's spacing scaled per joint by its sweep radius (``motion.densify``), else
+    ``resolution`` radians for every joint."""
     if not (resolution > 0.0 and dt > 0.0):
         raise ValueError(f"resolution and dt must be > 0, got {resolution} and {dt}")
     if not all(0.0 <= share < 1.0 for share in delays):
@@ -331,7 +351,7 @@ def schedule_plan(
         q_at.append(dict(q))
         if step.trajectory is not None:
             q |= dict(zip(step.trajectory.joint_names, step.trajectory.positions[-1], strict=True))
-    scheduler = _Scheduler(robot, steps, effects, q_at, resolution, dt, delays)
+    scheduler = _Scheduler(robot, steps, effects, q_at, resolution, dt, delays, per_link)
     scheduled, groups = scheduler.run()
     out = plan.model_copy(update={"steps": scheduled})
     stats = ScheduleStats(
@@ -362,13 +382,17 @@ def _duration(step: CartesianStep) -> float:
     return step.trajectory.duration if step.trajectory is not None else 0.0
 
 
-def _samples(times: Vector, positions: Vector, resolution: float) -> list[tuple[float, Vector]]:
-    """Configurations every ``resolution`` (joint-space Euclidean) along the merged motion,
-    with their times; the grid's own points included."""
+def _samples(
+    times: Vector, positions: Vector, resolution: float, weights: Vector | None = None
+) -> list[tuple[float, Vector]]:
+    """Configurations every ``resolution`` (joint-space Euclidean, each joint scaled by its
+    ``weights`` entry if given) along the merged motion, with their times; the grid's own
+    points included."""
     out = [(float(times[0]), positions[0])]
     for k in range(len(times) - 1):
         a, b = positions[k], positions[k + 1]
-        n = max(1, math.ceil(float(np.linalg.norm(b - a)) / resolution))
+        d = b - a if weights is None else weights * (b - a)
+        n = max(1, math.ceil(float(np.linalg.norm(d)) / resolution))
         for s in range(1, n + 1):
             f = s / n
             out.append((float(times[k] + f * (times[k + 1] - times[k])), a + f * (b - a)))

@@ -138,6 +138,7 @@ class GeometricStage:
             object_id=request.object,
             resolution=self.settings.resolution,
             dt=self.settings.dt,
+            per_link=self.settings.per_link_resolution,
         )
         return scheduled
 

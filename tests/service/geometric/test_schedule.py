@@ -482,6 +482,9 @@ class LineRobot:
         T[0, 3] = q[f"{hand}_x"]
         return T
 
+    def sweep_radii(self, joints, placement):
+        return np.ones(len(joints))  # slide joints: every point moves as far as the joint
+
     def validity(self, q_fixed, moving, placement):
         def check(values):
             q = dict(q_fixed) | dict(zip(moving, values, strict=True))
