@@ -14,13 +14,29 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
 
-import mujoco
 import numpy as np
 import numpy.typing as npt
 from numpy.typing import NDArray
 
 from baton.schemas.common import Pose
+
+if TYPE_CHECKING:
+    import mujoco
+else:
+
+    class _MujocoOnFirstUse:
+        """MuJoCo, imported when a quaternion routine first needs it (a semantic plan of
+        states never does; the import takes a tenth of a second), then in its place."""
+
+        def __getattr__(self, name: str) -> Any:
+            import mujoco as module
+
+            globals()["mujoco"] = module
+            return getattr(module, name)
+
+    mujoco = _MujocoOnFirstUse()
 
 __all__ = [
     "Matrix",

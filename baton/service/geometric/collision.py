@@ -24,7 +24,6 @@ from __future__ import annotations
 import logging
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
-from typing import Literal
 
 import fcl
 import mujoco
@@ -32,6 +31,7 @@ import numpy as np
 
 from baton.scenes.loader import Scene
 from baton.schemas.errors import SceneError
+from baton.service.geometric.backends import COLLISION_BACKENDS, CollisionBackend
 from baton.service.geometric.collision_geometry import (
     GeomShape,
     aabb_extents,
@@ -43,12 +43,8 @@ from baton.transforms import Transform
 
 logger = logging.getLogger(__name__)
 
-Pair = tuple[str, str]
 
-CollisionBackend = Literal["mujoco", "fcl"]
-"""How ``is_valid`` decides: MuJoCo's ``mj_collision`` (fast, margins as true distances) or
-python-fcl's inflated primitives (``tests/benchmarks/bench_collision.py`` compares them)."""
-COLLISION_BACKENDS: tuple[CollisionBackend, ...] = ("mujoco", "fcl")
+Pair = tuple[str, str]
 
 
 @dataclass(frozen=True)

@@ -18,8 +18,8 @@ from baton.scenes.loader import Scene, load_scene
 from baton.scenes.reach import anchor_to_site, body_reach, geoms_reach, joint_reach
 from baton.schemas.database import Database
 from baton.schemas.errors import IKFailure
+from baton.service.geometric.backends import CollisionBackend
 from baton.service.geometric.collision import (
-    CollisionBackend,
     CollisionQuery,
     CollisionWorld,
     ObjectState,

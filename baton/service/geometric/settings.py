@@ -8,7 +8,7 @@ from typing import Annotated
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field
 
-from baton.service.geometric.collision import CollisionBackend
+from baton.service.geometric.backends import CollisionBackend
 from baton.service.geometric.registry import known_motion_planner
 from baton.service.geometric.steps import ConversionSettings
 
