@@ -47,16 +47,23 @@ def test_every_point_a_joint_moves_is_within_its_reach(scene):
                     assert to_site <= anchor_to_site(m, j, hand.site) + 1e-9
 
 
-def test_a_joint_step_moves_the_hand_no_further_than_the_radii_allow(scene):
+def _arm(scene):
+    """The scene's robot, its first hand and that hand's arm joints."""
     robot = SceneRobot(scene)
     hand = robot.hands()[0]
-    joints = robot.arm_joints(hand)
-    T_site_object = np.eye(4)
-    T_site_object[2, 3] = 0.07
-    for placement in (
-        ObjectPlacement(),
-        ObjectPlacement(object_id=next(iter(scene.index.objects)), held=Held(hand, T_site_object)),
-    ):
+    return robot, hand, robot.arm_joints(hand)
+
+
+def _holding(scene, hand: str, height: float) -> ObjectPlacement:
+    """The scene's first object held ``height`` metres along the hand's site z axis."""
+    T = np.eye(4)
+    T[2, 3] = height
+    return ObjectPlacement(object_id=next(iter(scene.index.objects)), held=Held(hand, T))
+
+
+def test_a_joint_step_moves_the_hand_no_further_than_the_radii_allow(scene):
+    robot, hand, joints = _arm(scene)
+    for placement in (ObjectPlacement(), _holding(scene, hand, 0.07)):
         radii = robot.sweep_radii(joints, placement)
         assert np.all(radii > 0) and radii[0] == radii.max()  # the shoulder sweeps the most
         rng = np.random.default_rng(5)
@@ -72,13 +79,7 @@ def test_a_joint_step_moves_the_hand_no_further_than_the_radii_allow(scene):
 
 
 def test_a_held_object_widens_the_radii_of_its_holders_joints(scene):
-    robot = SceneRobot(scene)
-    hand = robot.hands()[0]
-    joints = robot.arm_joints(hand)
-    T = np.eye(4)
-    T[2, 3] = 0.5
+    robot, hand, joints = _arm(scene)
     empty = robot.sweep_radii(joints, ObjectPlacement())
-    held = robot.sweep_radii(
-        joints, ObjectPlacement(object_id=next(iter(scene.index.objects)), held=Held(hand, T))
-    )
+    held = robot.sweep_radii(joints, _holding(scene, hand, 0.5))
     assert np.all(held >= empty) and np.all(held[-2:] > empty[-2:])

@@ -36,7 +36,13 @@ from tests.service.geometric.toy_problems import ToyProblem, enclosed_goal, free
 REPO = Path(__file__).resolve().parents[3]
 
 
-def plan(problem: ToyProblem, seed: int = 7, budget: float = 10.0, **kwargs: object) -> JointPath:
+def plan(
+    problem: ToyProblem,
+    seed: int = 7,
+    budget: float = 10.0,
+    weights: np.ndarray | None = None,
+    **kwargs: object,
+) -> JointPath:
     planner = OmplRRTConnect(**kwargs)  # type: ignore[arg-type]
     return planner.plan(
         problem.start,
@@ -46,6 +52,7 @@ def plan(problem: ToyProblem, seed: int = 7, budget: float = 10.0, **kwargs: obj
         is_valid=problem.is_valid,
         seed=seed,
         time_budget_s=budget,
+        weights=weights,
     )
 
 
@@ -420,16 +427,7 @@ def test_a_weighted_plan_is_exact_and_valid_at_its_weighted_resolution(
     problem: ToyProblem,
 ) -> None:
     weights = np.linspace(1.0, 0.2, problem.start.size)
-    path = OmplRRTConnect().plan(
-        problem.start,
-        problem.goal,
-        lower=problem.lower,
-        upper=problem.upper,
-        is_valid=problem.is_valid,
-        seed=7,
-        time_budget_s=10.0,
-        weights=weights,
-    )
+    path = plan(problem, weights=weights)
     assert path.stats is not None and path.stats.method == "rrt_connect"
     np.testing.assert_array_equal(path.start, problem.start)
     np.testing.assert_array_equal(path.goal, problem.goal)
