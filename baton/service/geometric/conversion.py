@@ -183,7 +183,6 @@ class Converter:
         poses[: len(checkpoint.poses)] = checkpoint.poses
         self._learned = dict(checkpoint.learned)
         self._handoff_pose = checkpoint.handoff_pose
-        self.prefixes.resumed += 1  # type: ignore[union-attr]
         return checkpoint.state_at
 
     # ------------------------------------------------------------------ grasps

@@ -56,8 +56,6 @@ class PrefixMemo:
     """The checkpoints of the plans converted so far for one request."""
 
     checkpoints: dict[PrefixKey, Checkpoint] = field(default_factory=dict)
-    resumed: int = 0
-    """Conversions that resumed from a checkpoint (for tests and logs)."""
 
     def put(
         self, states: Sequence[State], actions: Sequence[Action], checkpoint: Checkpoint

@@ -47,6 +47,7 @@ class SceneRobot:
         self._local = threading.local()
         self._reach: Vector | None = None
         """``body_reach`` of the model (read once, on the first ``sweep_radii``)."""
+        self._radii: dict[tuple[str, ...], tuple[Vector, dict[tuple[str, str], float]]] = {}
 
     @classmethod
     def load(cls, name: str, db: Database) -> SceneRobot:
@@ -144,27 +145,43 @@ class SceneRobot:
         """For each joint, a bound of how far from it the geometry it moves reaches (metres;
         1 for a slide joint, whose every point moves as far as it), the held object
         included: ``baton/scenes/reach.py``."""
+        own, to_site = self._radii_of(tuple(joints))
+        held = placement.held
+        if held is None or placement.object_id is None:
+            return own.copy()
+        obj = self.index.object(placement.object_id)
+        extra = float(np.linalg.norm(held.T_site_object[:3, 3])) + geoms_reach(
+            self.model, obj.bound_geoms
+        )
+        radii = own.copy()
+        for k, name in enumerate(joints):
+            reach = to_site.get((name, held.end_effector))
+            if reach is not None:
+                radii[k] = max(radii[k], reach + extra)
+        return radii
+
+    def _radii_of(self, joints: tuple[str, ...]) -> tuple[Vector, dict[tuple[str, str], float]]:
+        """The joints' own radii, and from each to the site of each hand whose arm it is in
+        (worked out once per tuple of joints)."""
+        found = self._radii.get(joints)
+        if found is not None:
+            return found
         m = self.model
         if self._reach is None:
             self._reach = body_reach(m, skip=self.index.free_bodies())
-        held = placement.held
-        extra = 0.0
-        if held is not None and placement.object_id is not None:
-            obj = self.index.object(placement.object_id)
-            extra = float(np.linalg.norm(held.T_site_object[:3, 3])) + geoms_reach(
-                m, obj.bound_geoms
-            )
-        radii = np.empty(len(joints))
+        own = np.empty(len(joints))
+        to_site: dict[tuple[str, str], float] = {}
         for k, name in enumerate(joints):
             j = int(m.joint(name).id)
             if int(m.jnt_type[j]) == int(mujoco.mjtJoint.mjJNT_SLIDE):
-                radii[k] = 1.0
+                own[k] = 1.0  # every point moves as far as the joint
                 continue
-            radii[k] = joint_reach(m, j, self._reach)
-            if held is not None and name in self.index.hand(held.end_effector).arm_joints:
-                site = self.index.hand(held.end_effector).site
-                radii[k] = max(radii[k], anchor_to_site(m, j, site) + extra)
-        return radii
+            own[k] = joint_reach(m, j, self._reach)
+            for hand, h in self.index.hands.items():
+                if name in h.arm_joints:
+                    to_site[(name, hand)] = anchor_to_site(m, j, h.site)
+        found = self._radii[joints] = (own, to_site)
+        return found
 
     # ------------------------------------------------------------------ collision
     def _robot_only_query(self) -> CollisionQuery:
