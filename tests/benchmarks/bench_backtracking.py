@@ -19,7 +19,6 @@ import argparse
 import logging
 import sys
 import time
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -32,30 +31,20 @@ from baton.scenes.loader import load_scene
 from baton.schemas.errors import ArcInfeasible
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.factory import build_planner
-from baton.service.geometric import scene_robot, stage
+from baton.service.geometric import stage
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.planner import Planner
+from tests.benchmarks import bench_cartesian
 from tests.benchmarks.floors import Floor, report_floors
 
 WORLDS = (("vito_objects", "vito_objects", "box"), ("vito_pair", "vito_pair", "cylinder"))
-COUNTS: dict[str, int] = {"checks": 0, "failed rounds": 0, "resumed": 0}
+COUNTS: dict[str, int] = {"failed rounds": 0, "resumed": 0}
 
 
 def _instrument() -> None:
-    """Count validity checks, failed rounds and resumed conversions."""
-    robot = scene_robot.SceneRobot
-    original_validity = robot.validity
-
-    def validity(self: Any, *args: Any, **kwargs: Any) -> Callable[[Any], bool]:
-        check = original_validity(self, *args, **kwargs)
-
-        def counted(q: Any) -> bool:
-            COUNTS["checks"] += 1
-            return bool(check(q))
-
-        return counted
-
-    robot.validity = validity  # type: ignore[method-assign]
+    """Count validity checks (``bench_cartesian``'s counter), failed rounds and resumed
+    conversions."""
+    bench_cartesian._instrument()
     convert = stage.GeometricStage.convert
 
     def counted_convert(self: Any, job: Any) -> Any:
@@ -82,10 +71,12 @@ def _plan(planner: Planner, request: PlanRequest) -> tuple[object, float, dict[s
     planner.cartesian.cache.poses.poses.clear()  # type: ignore[union-attr]
     planner.cartesian.cache.failed_arcs.clear()  # type: ignore[union-attr]
     before = dict(COUNTS)
+    checks = bench_cartesian.TIMERS[bench_cartesian.CHECKS]
     t0 = time.perf_counter()
     reply = planner.plan(request)
     elapsed = time.perf_counter() - t0
     counts = {k: COUNTS[k] - before[k] for k in COUNTS}
+    counts["checks"] = int(bench_cartesian.TIMERS[bench_cartesian.CHECKS] - checks)
     if reply.ok and reply.plan is not None:
         outcome: object = reply.plan.model_dump(exclude={"timing_ms"})
     else:

@@ -43,7 +43,6 @@ from baton.transforms import Transform
 
 logger = logging.getLogger(__name__)
 
-
 Pair = tuple[str, str]
 
 

@@ -51,7 +51,9 @@ __all__ = [
     "check_weights",
     "densify",
     "first_invalid",
+    "segment_steps",
     "straight_line",
+    "sweep_weights",
 ]
 
 Vector = NDArray[np.float64]
@@ -162,6 +164,19 @@ def check_weights(weights: Vector | None, dof: int) -> Vector | None:
     return w
 
 
+def sweep_weights(radii: Vector) -> Vector:
+    """Check-spacing weights from sweep radii: each over the largest (that joint keeps the
+    step ``resolution``; the others get coarser ones in radians)."""
+    return radii / float(radii.max())
+
+
+def segment_steps(a: Vector, b: Vector, resolution: float, weights: Vector | None) -> int:
+    """Steps a dense check splits the segment ``a -> b`` into: ``ceil(length / resolution)``,
+    at least 1 (length: Euclidean, each joint scaled by ``weights`` if given)."""
+    d = b - a if weights is None else weights * (b - a)
+    return max(1, math.ceil(float(np.linalg.norm(d)) / resolution))
+
+
 def densify(waypoints: Vector, resolution: float, weights: Vector | None = None) -> Vector:
     """Split every segment into ``ceil(length / resolution)`` equal steps (length: Euclidean,
     each joint scaled by ``weights`` if given); keep the waypoints."""
@@ -171,8 +186,7 @@ def densify(waypoints: Vector, resolution: float, weights: Vector | None = None)
     w = check_weights(weights, points.shape[1])
     pieces = [points[:1]]
     for a, b in itertools.pairwise(points):
-        d = b - a if w is None else w * (b - a)
-        steps = max(1, math.ceil(float(np.linalg.norm(d)) / resolution))
+        steps = segment_steps(a, b, resolution, w)
         fractions = np.arange(1, steps + 1, dtype=np.float64)[:, None] / steps
         pieces.append(a + fractions * (b - a))
     dense = np.concatenate(pieces)

@@ -31,7 +31,6 @@ its monitor run it unchanged.
 from __future__ import annotations
 
 import logging
-import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -41,7 +40,7 @@ import numpy as np
 from baton.schemas.cartesian import CartesianPlan, CartesianStep, JointTrajectory
 from baton.schemas.common import Pose
 from baton.schemas.limits import MAX_WAYPOINTS
-from baton.service.geometric.motion import bisection_order
+from baton.service.geometric.motion import bisection_order, segment_steps, sweep_weights
 from baton.service.geometric.robot import RobotModel, Vector
 from baton.service.geometric.step_effects import (
     StepEffect,
@@ -278,11 +277,12 @@ class _Scheduler:
         """Each joint's sweep radius, the largest over the placements of the group's steps
         (the object held or not), over the largest of all: the check spacing of
         ``motion.densify``."""
-        radii = np.max(
-            [self.robot.sweep_radii(joints, self.effects[m].placement) for m in group.members],
-            axis=0,
+        return sweep_weights(
+            np.max(
+                [self.robot.sweep_radii(joints, self.effects[m].placement) for m in group.members],
+                axis=0,
+            )
         )
-        return radii / float(radii.max())
 
     def _merged_step(self, group: _Group) -> CartesianStep:
         members = group.members
@@ -391,8 +391,7 @@ def _samples(
     out = [(float(times[0]), positions[0])]
     for k in range(len(times) - 1):
         a, b = positions[k], positions[k + 1]
-        d = b - a if weights is None else weights * (b - a)
-        n = max(1, math.ceil(float(np.linalg.norm(d)) / resolution))
+        n = segment_steps(a, b, resolution, weights)
         for s in range(1, n + 1):
             f = s / n
             out.append((float(times[k] + f * (times[k + 1] - times[k])), a + f * (b - a)))

@@ -27,7 +27,13 @@ from baton.schemas.cartesian import (
 from baton.schemas.common import State
 from baton.schemas.errors import GeometricFailure, InvalidEndpoint, NoPathFound
 from baton.service.geometric import candidates as cand
-from baton.service.geometric.motion import JointPath, MotionPlanner, densify, first_invalid
+from baton.service.geometric.motion import (
+    JointPath,
+    MotionPlanner,
+    densify,
+    first_invalid,
+    sweep_weights,
+)
 from baton.service.geometric.robot import ObjectPlacement, RobotModel, Vector
 from baton.service.geometric.timing import time_parametrize
 from baton.transforms import Matrix, to_pose, translated
@@ -268,14 +274,13 @@ class StepBuilder:
         back = translated(site, -self.s.backoff * site[:3, 2])
         return self.ik_chain(hand, [back], q, precheck=precheck)
 
-    def check_weights(self, joints: Sequence[str], placement: ObjectPlacement) -> Vector | None:
+    def spacing_weights(self, joints: Sequence[str], placement: ObjectPlacement) -> Vector | None:
         """Each joint's scale in the spacing of motion checks (``motion.densify``): its
         sweep radius over the largest of ``joints``; None when ``per_link_resolution`` is
         off."""
         if not self.s.per_link_resolution:
             return None
-        radii = self.robot.sweep_radii(joints, placement)
-        return radii / float(radii.max())
+        return sweep_weights(self.robot.sweep_radii(joints, placement))
 
     def placement(self, **fields: object) -> ObjectPlacement:
         return ObjectPlacement(
@@ -359,7 +364,7 @@ class StepBuilder:
         goal = np.concatenate([goals[h] for h in hands])
         lower, upper = self.robot.limits(joints)
         is_valid = self.robot.validity(world.q, joints, placement)
-        weights = self.check_weights(joints, placement)
+        weights = self.spacing_weights(joints, placement)
         self._motions += 1
         try:
             path = self.motion.plan(
@@ -449,7 +454,7 @@ class StepBuilder:
         solutions lie on different branches."""
         joints = self.robot.arm_joints(hand)
         is_valid = self.robot.validity(q, joints, placement)
-        weights = self.check_weights(joints, placement)
+        weights = self.spacing_weights(joints, placement)
         if first_invalid(waypoints, is_valid, self.s.resolution, weights) is not None:
             return f"{kind} of {hand} collides", "collision"
         stray = self.straight_stray(hand, q, joints, waypoints)
