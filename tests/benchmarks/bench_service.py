@@ -20,7 +20,10 @@ also prints the in-process p50 with an idle gap as long as a round trip before e
 a process that idles between requests runs each plan with cooled caches (on this 2-core VM
 1.2 to 2 times as slow on the large database, from run to run), a share of the overhead
 that is the plan's own, not the node's or the network's. The floors keep the back-to-back
-figure. Requests are state-to-state pairs drawn with
+figure. After each row, a bare Zenoh echo (``zenoh_echo.py``: the planner's flags and
+threads, no validation, no planning) takes the planner's place on the same path and answers
+queries of the requests' size with replies of the replies' size: the transport's own round
+trip, and the overhead minus it is Baton's own share. Requests are state-to-state pairs drawn with
 a fixed seed from the object's graph; every reply is checked (ok, matching request id).
 Figures are over ALL requests (warm: the planner has loaded the database and built the graph).
 
@@ -50,7 +53,7 @@ import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:
     import zenoh
@@ -114,11 +117,14 @@ does not parse, and would let ``baton serve`` choose its own)."""
 
 @contextmanager
 def topology(
-    path: str, db: Path, runtime: str = "baton"
+    path: str, db: Path, runtime: str = "baton", *, echo_bytes: int | None = None
 ) -> Iterator[tuple[Callable[[], zenoh.Config], dict[str, int]]]:
     """Start the planner (and the router); yields a factory of client configs and the
-    process ids of ``planner`` (and ``router``)."""
+    process ids of ``planner`` (and ``router``). With ``echo_bytes``, a bare Zenoh echo
+    (``zenoh_echo.py``, replies of that many bytes) stands in for the planner, with the
+    planner's Zenoh flags and threads."""
     from baton.zenoh_config import ROUTER_RUNTIME, RUNTIME_ENV, build_config, loopback_config
+    from tests.benchmarks.zenoh_echo import ECHO_READY
     from tests.secure_util import make_certs, role_flags, role_settings, router_config
     from tests.zenoh_util import (
         SERVE_READY,
@@ -129,19 +135,25 @@ def topology(
         zenohd,
     )
 
+    def server(flags: list[str]) -> tuple[list[str], str]:
+        if echo_bytes is None:
+            return [*serve_argv(db), "--no-reload", *flags], SERVE_READY
+        echo = [sys.executable, "-m", "tests.benchmarks.zenoh_echo", "--reply-bytes"]
+        return [*echo, str(echo_bytes), *flags], ECHO_READY
+
     # the service sets its own runtime when the variable is blank; Zenoh's default spelt out
     env = {RUNTIME_ENV: "" if runtime == "baton" else DEFAULT_RUNTIME}
     router = ROUTER_RUNTIME if runtime == "baton" else DEFAULT_RUNTIME
     port = free_port()
     if path == "peer":
-        argv = [*serve_argv(db, port=port), "--no-reload"]
-        with running(argv, ready=SERVE_READY, env=env) as planner:
+        argv, ready = server(["--listen", endpoint(port)])
+        with running(argv, ready=ready, env=env) as planner:
             pids = {"planner": planner.popen.pid}
             yield lambda: loopback_config(connect=[endpoint(port)], mode="peer"), pids
     elif path == "zenohd":
         with zenohd(port, runtime=router) as routing:
-            argv = [*serve_argv(db, connect=port, mode="client"), "--no-reload"]
-            with running(argv, ready=SERVE_READY, env=env) as planner:
+            argv, ready = server(["--connect", endpoint(port), "--mode", "client"])
+            with running(argv, ready=ready, env=env) as planner:
                 pids = {"planner": planner.popen.pid, "router": routing.popen.pid}
                 yield lambda: loopback_config(connect=[endpoint(port)], mode="client"), pids
     else:
@@ -150,24 +162,61 @@ def topology(
             tls = f"tls/127.0.0.1:{port}"
             config = router_config(certs, port, Path(tmp) / "zenohd.json5")
             with zenohd(port, config=config, runtime=router) as routing:
-                argv = [
-                    *serve_argv(db), "--no-reload", "--mode", "client", "--connect", tls,
-                    *role_flags(certs, "planner"),
-                ]  # fmt: skip
-                with running(argv, ready=SERVE_READY, env=env) as planner:
+                flags = ["--mode", "client", "--connect", tls, *role_flags(certs, "planner")]
+                argv, ready = server(flags)
+                with running(argv, ready=ready, env=env) as planner:
                     pids = {"planner": planner.popen.pid, "router": routing.popen.pid}
                     yield lambda: build_config(role_settings(certs, tls, "client")), pids
 
 
-def round_trips(client, requests) -> tuple[list[float], int]:
-    times, errors = [], 0
+def round_trips(client, requests) -> tuple[list[float], int, list[int]]:
+    """Each request in turn: the round trip times, the errors, the replies' sizes in JSON."""
+    times, errors, sizes = [], 0, []
     for k, r in enumerate(requests):
         rid = f"rt{k}"
         t0 = time.perf_counter()
         reply = client.plan(r.model_copy(update={"request_id": rid}), timeout=10)
         times.append(time.perf_counter() - t0)
         errors += reply.request_id != rid or (not reply.ok and reply.error.code != "no_plan")
-    return times, errors
+        sizes.append(len(reply.model_dump_json()))
+    return times, errors, sizes
+
+
+def echo_round_trips(config: zenoh.Config, request_bytes: int, n: int) -> list[float]:
+    """``n`` round trips to the bare echo (``zenoh_echo.py``), each a query with a payload
+    of ``request_bytes`` answered by its first reply, as ``PlannerClient`` asks (after
+    the echo answers, and 200 not timed)."""
+    import zenoh
+
+    from baton.settings import ZenohSettings
+    from tests.benchmarks.zenoh_echo import KEY_SUFFIX
+
+    key = f"{ZenohSettings().prefix}/{KEY_SUFFIX}"
+    body = b"{" + b"x" * max(0, request_bytes - 2) + b"}"
+
+    def one() -> bool:
+        replies = zenoh_session.get(
+            key, payload=body, timeout=5, consolidation=zenoh.ConsolidationMode.NONE
+        )
+        for reply in replies:
+            if reply.ok is not None:
+                reply.ok.payload.to_bytes()
+                return True
+        return False
+
+    with zenoh.open(config) as zenoh_session:
+        deadline = time.monotonic() + 10
+        while not one():
+            if time.monotonic() > deadline:
+                raise RuntimeError(f"the echo never answered on {key}")
+            time.sleep(0.05)
+        times = []
+        for k in range(200 + n):
+            t0 = time.perf_counter()
+            if not one():
+                raise RuntimeError(f"the echo did not answer query {k} on {key}")
+            times.append(time.perf_counter() - t0)
+    return times[200:]
 
 
 def cpu_seconds(pid: int | None) -> float:
@@ -211,6 +260,7 @@ def bench(
     from baton.client import PlannerClient
 
     planner, requests = _requests(db, n)
+    request_bytes = round(statistics.median(wire_request_bytes(r) for r in requests))
     rows = []
     for path, runtime in ((p, r) for p in paths for r in runtimes):
         with topology(path, db, runtime) as (client_config, pids):
@@ -221,12 +271,12 @@ def bench(
                 round_trips(clients[0], requests[: min(200, n)])  # warm up
                 # in-process just before and just after, so both see the same machine load
                 local_times = in_process_times(planner, requests)
-                times, rt_errors = round_trips(clients[0], requests)
+                times, rt_errors, sizes = round_trips(clients[0], requests)
                 local_times += in_process_times(planner, requests)
                 local = statistics.median(local_times) * 1e3
                 # the same plans, each after an idle gap as long as a round trip
                 gapped = in_process_times(planner, requests[:500], statistics.median(times))
-                row = {
+                row: dict[str, Any] = {
                     "db": db_name,
                     "path": path,
                     "runtime": runtime,
@@ -251,7 +301,23 @@ def bench(
             finally:
                 for c in clients:
                     c.close()
+        # the transport's own round trip on the same path, with the same sizes
+        reply_bytes = round(statistics.median(sizes))
+        with topology(path, db, runtime, echo_bytes=reply_bytes) as (echo_config, _pids):
+            echo = echo_round_trips(echo_config(), request_bytes, n)
+        row |= {
+            "echo_p50_ms": statistics.median(echo) * 1e3,
+            "request_bytes": request_bytes,
+            "reply_bytes": reply_bytes,
+        }
     return rows
+
+
+def wire_request_bytes(request) -> int:
+    """The size of ``request`` as ``PlannerClient.plan`` sends it in a round trip here (its id
+    set, the time left spliced in)."""
+    body = request.model_copy(update={"request_id": "rt1000"}).model_dump_json(exclude_none=True)
+    return len(body) + len('"timeout_s":9.900000,')
 
 
 def floors(rows: list[dict]) -> list[Floor]:  # type: ignore[type-arg]
@@ -353,6 +419,14 @@ def main(argv: list[str] | None = None) -> int:
             f"a round trip {r['in_process_gap_p50_ms']:.3f} ms (back to back "
             f"{r['in_process_p50_ms']:.3f} ms): the plan's own slowdown after idling is "
             f"{r['in_process_gap_p50_ms'] - r['in_process_p50_ms']:+.3f} ms of the overhead"
+        )
+    for r in rows:
+        own = r["p50_ms"] - r["in_process_p50_ms"] - r["echo_p50_ms"]
+        print(
+            f"  {r['db']} {r['path']} {r['runtime']}: a bare Zenoh echo on the same path, same "
+            f"sizes (request {r['request_bytes']} B, reply {r['reply_bytes']} B): rtt p50 "
+            f"{r['echo_p50_ms']:.3f} ms, so {own:+.3f} ms of the overhead is Baton's own "
+            "(decoding, validating, encoding, the plan's slowdown in the service)"
         )
     print(
         f"(rtt: one client, {args.requests} requests one after another; N cl/s: semantic plans "
