@@ -53,10 +53,14 @@ class Pose(Strict):
         norm = math.hypot(*q)  # scaled: no overflow to inf (1e300) or underflow to 0 on the way
         if not math.isfinite(norm):
             raise ValueError(f"quaternion norm overflows (not a finite number): {q!r}")
-        if norm < 1e-12:
+        if norm == 0.0:
             raise ValueError("quaternion must not be zero")
         if abs(norm - 1.0) <= 1e-15:
             return q  # already unit: keep it bit for bit, so validation is idempotent
+        if norm < 1e-150:  # tiny (even subnormal) components: scale up first, exactly
+            largest = max(abs(c) for c in q)
+            q = (q[0] / largest, q[1] / largest, q[2] / largest, q[3] / largest)
+            norm = math.hypot(*q)
         unit = (q[0] / norm, q[1] / norm, q[2] / norm, q[3] / norm)
         if abs(math.hypot(*unit) - 1.0) > 1e-9:  # an internal invariant of the scaling above
             raise ValueError(f"quaternion {q!r} cannot be normalised")

@@ -36,10 +36,24 @@ def test_a_quaternion_whose_norm_is_not_finite_is_rejected():
         Pose(position=(0, 0, 0), quaternion_wxyz=(1.7e308, 1.7e308, 0, 0))
 
 
-@pytest.mark.parametrize("q", [(0, 0, 0, 0), (1e-300, 0, 0, 0)])
+@pytest.mark.parametrize("q", [(0, 0, 0, 0), (-0.0, 0.0, -0.0, 0.0)])
 def test_a_zero_quaternion_is_rejected(q):
     with pytest.raises(ValidationError, match="must not be zero"):
         Pose(position=(0, 0, 0), quaternion_wxyz=q)
+
+
+@pytest.mark.parametrize(
+    ("q", "unit"),
+    [
+        ((1e-13, 0, 0, 0), (1, 0, 0, 0)),
+        ((1e-300, 0, 0, 0), (1, 0, 0, 0)),
+        ((0, 5e-324, 0, 0), (0, 1, 0, 0)),  # the smallest subnormal
+        ((0, 0, 3e-310, -4e-310), (0, 0, 0.6, -0.8)),
+    ],
+)
+def test_a_quaternion_of_tiny_but_nonzero_components_normalises(q, unit):
+    """The contract: very small finite components normalise exactly; only zero is refused."""
+    assert Pose(position=(0, 0, 0), quaternion_wxyz=q).quaternion_wxyz == pytest.approx(unit)
 
 
 def _request(**extra) -> bytes:
