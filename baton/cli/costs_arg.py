@@ -6,9 +6,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import yaml
-
 from baton.schemas.costs import CostModel, CostsError, costs_from_mapping, parse_costs
+from baton.service.database.yaml_loader import YamlSyntaxError, parse_yaml
 
 COSTS_HELP = (
     "cost model: NAME=VALUE,... (move, transition, quality_weight or quality; e.g. "
@@ -31,11 +30,18 @@ def costs_value(text: str) -> CostModel:
 def _from_file(path: Path) -> CostModel:
     where = f"file {path}"
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        parsed = parse_yaml(path.read_text(encoding="utf-8"))
     except OSError as exc:
         raise CostsError(f"{where}: cannot read it ({exc.strerror})") from None
-    except yaml.YAMLError as exc:
-        raise CostsError(f"{where}: not valid YAML ({exc})") from None
+    except UnicodeDecodeError:
+        raise CostsError(f"{where}: not UTF-8 text") from None
+    except YamlSyntaxError as exc:  # one line, as every CLI error
+        at = f" line {exc.line}" if exc.line else ""
+        raise CostsError(f"{where}{at}: {' '.join(exc.message.split())}") from None
+    if parsed.problems:  # a duplicate key, a tag, a non-finite number: the first one
+        problem = parsed.problems[0]
+        raise CostsError(f"{where} line {problem.line}: {problem.message}")
+    data = parsed.data
     if isinstance(data, dict) and set(data) == {"costs"} and isinstance(data["costs"], dict):
         data = data["costs"]  # a database-style ``costs:`` section
     if not isinstance(data, dict) or not data:

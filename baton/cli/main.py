@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
+import os
 import pkgutil
 import sys
 from collections.abc import Sequence
@@ -22,6 +23,9 @@ from baton.schemas.errors import REQUEST_ERROR_CODES, BatonError, DatabaseError,
 from baton.settings import SettingsError
 
 log = logging.getLogger("baton")
+
+EXIT_BROKEN_PIPE = 141
+"""What a shell reports for a command its pipe's reader closed on (128 + SIGPIPE)."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -55,6 +59,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.func(args))
     except KeyboardInterrupt:
         return 130
+    except BrokenPipeError:
+        # The reader went away (``baton ... | head``): stop quietly, as a piped tool does.
+        # Python would flush stdout again at exit and print a traceback: point it at null.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_BROKEN_PIPE
     except BatonError as exc:
         # A domain error is the user's to read, in one line: never a traceback.
         print(f"baton {args.command}: error: {exc.message}", file=sys.stderr)

@@ -197,6 +197,22 @@ def test_baton_plan_costs_option(tmp_path: Path) -> None:
     assert both.returncode == 2 and "not allowed with argument" in both.stderr
 
 
+def test_a_costs_file_with_a_repeated_key_or_bad_yaml_is_a_usage_error(tmp_path: Path) -> None:
+    """As in a database file, a key given twice is an error, not the last one silently."""
+    db = str(_write(tmp_path))
+    file = tmp_path / "costs.yaml"
+    for text, message in [
+        ("move: 1\nmove: 2\n", "line 2: duplicate key 'move' (first at line 1)"),
+        ("move: [1\n", "line 2: invalid YAML"),
+        ("move: .nan\n", "line 1: number must be finite"),
+    ]:
+        file.write_text(text, encoding="utf-8")
+        bad = _plan_cli("--db", db, "--costs", str(file))
+        assert bad.returncode == 2 and not bad.stdout, bad.stderr
+        assert f"argument --costs: file {file} {message}" in bad.stderr
+        assert "Traceback" not in bad.stderr
+
+
 def test_baton_serve_costs_option(tmp_path: Path) -> None:
     """A real ``baton serve --costs`` over the database's own costs, asked by ``baton plan``."""
     db = _write(tmp_path, "costs:\n  quality_weight: 1.0\n")

@@ -76,6 +76,8 @@ def _guarded(command: Callable[[argparse.Namespace], int]) -> Callable[[argparse
         except BatonError as exc:
             print(f"error: {exc}", file=sys.stderr)
             return EXIT_INVALID if exc.code in REQUEST_ERROR_CODES else EXIT_FAILURE
+        except BrokenPipeError:
+            raise  # the reader went away: main() stops quietly
         except OSError as exc:
             print(f"error: {exc}", file=sys.stderr)
             return EXIT_FAILURE
