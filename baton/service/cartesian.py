@@ -58,6 +58,9 @@ class CartesianStage(Protocol):
     scene_name: str
     bound_objects: frozenset[str] | None
     """Objects the scene binds (None: not known)."""
+    scene_objects: Mapping[str, Pose]
+    """Where the scene file puts its bound objects (its home keyframe): the obstacles of a
+    plan nobody observed the cell for (no executor, no request ``obstacles``)."""
 
     def remembered_failures(self) -> Sequence[FilteredArc]:
         """Arcs earlier requests found infeasible wherever the object started."""

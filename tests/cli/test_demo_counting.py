@@ -35,6 +35,7 @@ class FailingStage:
         self._real = real
         self.scene_name = real.scene_name
         self.bound_objects = real.bound_objects
+        self.scene_objects = real.scene_objects
         self.failed: list[str] = []
 
     def remembered_failures(self) -> Sequence[FilteredArc]:

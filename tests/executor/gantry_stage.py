@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
+from baton.schemas.common import Pose
 from baton.schemas.errors import GeometricFailure
 from baton.schemas.wire import PlanRequest
 from baton.service.cartesian import Conversion
@@ -17,6 +18,7 @@ from tests.executor import gantry
 class GantryStage:
     scene_name = "gantry"
     bound_objects = None
+    scene_objects: dict[str, Pose] = {}
 
     def __init__(self) -> None:
         self.requests: list[PlanRequest] = []

@@ -29,6 +29,7 @@ class RejectingStage:
 
     scene_name = "rejecting"
     bound_objects = None
+    scene_objects: dict[str, Pose] = {}
 
     def __init__(
         self,

@@ -28,6 +28,15 @@ def _pose(text: str) -> dict[str, list[float]]:
     )
 
 
+def _obstacle(text: str) -> tuple[str, dict[str, list[float]]]:
+    name, sep, pose = text.partition("=")
+    if not sep or not name:
+        raise argparse.ArgumentTypeError(
+            f"obstacle {text!r} must be NAME=X,Y,Z or NAME=X,Y,Z,QW,QX,QY,QZ, e.g. box=0.5,0.2,0.775"
+        )
+    return name, _pose(pose)
+
+
 def _state(text: str) -> dict[str, str]:
     parts = text.split(":")
     if len(parts) != 3 or not all(parts):
@@ -65,6 +74,21 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         help="add W * (1 - quality) of the receiving grasp to each transition "
         "(the same as --costs quality_weight=W)",
     )
+    p.add_argument(
+        "--obstacle",
+        type=_obstacle,
+        action="append",
+        default=None,
+        metavar="NAME=X,Y,Z[,QW,QX,QY,QZ]",
+        help="another object of the scene at a world pose, kept clear of by a cartesian plan "
+        "(repeatable; the request's obstacles: with any, only those given)",
+    )
+    p.add_argument(
+        "--scene-obstacles",
+        action="store_true",
+        help="with --db: the scene's other objects where its scene file puts them (its home "
+        "keyframe) are obstacles, besides any --obstacle (which wins for its object)",
+    )
     p.add_argument("--json", action="store_true", help="print exactly the PlanReply JSON")
     p.add_argument("--db", default=None, help="plan in-process from this .db or .yaml")
     p.add_argument(
@@ -95,6 +119,8 @@ def build_request(args: argparse.Namespace) -> dict[str, object]:
         request["seed"] = args.seed
     if args.request_id is not None:
         request["request_id"] = args.request_id
+    if args.obstacle:
+        request["obstacles"] = dict(args.obstacle)
     if args.costs is not None:
         request["costs"] = args.costs.model_dump(exclude_unset=True)
     elif args.quality_weight is not None:
@@ -119,6 +145,13 @@ def run(args: argparse.Namespace) -> int:
             "invalid_request", f"{where}: {first['msg']}", request_id=args.request_id
         )
         return _emit(reply, args.json)
+    if args.scene_obstacles and (args.db is None or args.level != "cartesian"):
+        print(
+            "baton plan: error: --scene-obstacles needs --db and --level cartesian (a service "
+            "plans around what its executor sees; give --obstacle NAME=POSE to name objects)",
+            file=sys.stderr,
+        )
+        return 2
     try:
         if args.db is not None:
             reply = _plan_in_process(args, request)
@@ -136,7 +169,12 @@ def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanRepl
     scene = args.scene
     if scene is None and request.level == "cartesian":
         scene = DEFAULT_SCENE
-    return build_planner(args.db, scene).plan(request)
+    planner = build_planner(args.db, scene)
+    if args.scene_obstacles and planner.cartesian is not None:
+        placed = planner.cartesian.scene_objects
+        others = {k: v for k, v in placed.items() if k != request.object}
+        request = request.model_copy(update={"obstacles": others | dict(request.obstacles or {})})
+    return planner.plan(request)
 
 
 def _plan_remote(args: argparse.Namespace, request: PlanRequest) -> PlanReply:

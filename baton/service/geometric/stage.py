@@ -15,6 +15,7 @@ import logging
 import threading
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose, State
@@ -37,7 +38,10 @@ from baton.service.geometric.robot import RobotModel
 from baton.service.geometric.schedule import schedule_plan
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.geometric.steps import ConversionSettings, StepBuilder, StepInfeasible
-from baton.transforms import Matrix, from_pose
+from baton.transforms import Matrix, from_pose, pose_from_arrays
+
+if TYPE_CHECKING:
+    from baton.scenes.loader import Scene
 
 log = logging.getLogger(__name__)
 
@@ -75,6 +79,7 @@ class GeometricStage:
         *,
         settings: ConversionSettings | None = None,
         bound_objects: Iterable[str] | None = None,
+        scene_objects: Mapping[str, Pose] | None = None,
     ) -> None:
         self.robot = robot
         self.db = db
@@ -82,6 +87,8 @@ class GeometricStage:
         self.settings = settings or ConversionSettings()
         self.bound_objects = None if bound_objects is None else frozenset(bound_objects)
         """Objects the scene binds (None: not known, not checked)."""
+        self.scene_objects: Mapping[str, Pose] = dict(scene_objects or {})
+        """Where the scene file puts its objects (none known: empty)."""
         self.cache = FeasibilityCache()
         self.scene_name = robot.scene_name
         self._movable = {e.id for e in db.end_effectors if e.movable}
@@ -239,7 +246,19 @@ def build_cartesian_stage(
         motion_planner(settings.motion_planner, max_checks=settings.max_checks),
         settings=settings.conversion(),
         bound_objects=loaded.binding.objects,
+        scene_objects=_home_object_poses(loaded),
     )
+
+
+def _home_object_poses(loaded: Scene) -> dict[str, Pose]:
+    """Each bound object's pose in the scene's home keyframe (where an executor of the scene
+    starts it)."""
+    data = loaded.make_data()
+    poses = {}
+    for object_id in loaded.binding.objects:
+        body = loaded.index.object(object_id).body
+        poses[object_id] = pose_from_arrays(data.xpos[body], data.xquat[body])
+    return poses
 
 
 def _prefixes(rounds: RoundScratch | None) -> PrefixMemo | None:

@@ -19,6 +19,7 @@ from baton.service.planner import Planner
 class DelayedPoseStage:
     scene_name = "test-poses"
     bound_objects = None
+    scene_objects: dict[str, Pose] = {}
 
     def __init__(self, delay_s: float = 0.0) -> None:
         self.delay_s = delay_s
