@@ -109,7 +109,8 @@ def _derive_all(args: argparse.Namespace) -> int:
 def _derive_stage(args: argparse.Namespace) -> int:
     single_threaded_blas()
     from baton.derive.pipeline import STAGES, start
-    from baton.schemas.errors import DatabaseError
+    from baton.scenes.loader import available_scenes
+    from baton.schemas.errors import DatabaseError, SceneError
     from baton.service.database import read_database
 
     source = None
@@ -118,6 +119,13 @@ def _derive_stage(args: argparse.Namespace) -> int:
     scene = args.scene or (source.derived.scene if source and source.derived else None)
     if scene is None:
         raise DatabaseError(f"{args.source}: no derived header naming its scene; give --scene")
+    if args.scene is None and scene not in available_scenes() and not Path(scene).exists():
+        # the header records the binding's id, not where the user's scene folder is
+        raise SceneError(
+            f"{args.source} was derived from scene {scene!r}, which is not a shipped scene; "
+            f"give its folder (or binding file) with --scene, as for the first stage; "
+            f"shipped scenes: {', '.join(available_scenes()) or 'none'}"
+        )
 
     def body(ctx: Any) -> Any:
         db = source

@@ -110,6 +110,26 @@ def test_stages_chain_through_yaml(tmp_path: Path) -> None:
     assert result.returncode == 2 and "run the reachability stage first" in result.stderr
 
 
+def test_a_stage_on_a_folder_scenes_output_asks_for_the_folder(tmp_path: Path) -> None:
+    """The header records the binding's id, not the user's folder: a later stage without
+    --scene says to give it (not 'scene not found'); with it, the stage runs."""
+    folder = shutil.copytree(scenes_dir() / "vito", tmp_path / "my_cell")
+    binding = folder / "binding.yaml"
+    text = binding.read_text()
+    assert "\nscene: vito\n" in text, text[:200]
+    binding.write_text(text.replace("\nscene: vito\n", "\nscene: my_cell\n", 1))
+    grasps, placements = tmp_path / "1.yaml", tmp_path / "2.yaml"
+    result = _baton("db", "derive", "grasps", "--scene", str(folder), "-o", str(grasps))
+    assert result.returncode == 0, result.stderr
+    assert read_yaml(grasps).derived.scene == "my_cell"  # type: ignore[union-attr]
+    result = _baton("db", "derive", "placements", str(grasps), "-o", str(placements))
+    assert result.returncode == 2 and not placements.exists(), result.stderr
+    assert "derived from scene 'my_cell', which is not a shipped scene" in result.stderr
+    assert "give its folder (or binding file) with --scene" in result.stderr
+    again = ["db", "derive", "placements", str(grasps), "--scene", str(folder)]
+    assert _baton(*again, "-o", str(placements)).returncode == 0 and placements.exists()
+
+
 def test_ctrl_c_stops_cleanly_and_writes_nothing(tmp_path: Path) -> None:
     out = tmp_path / "db.yaml"
     proc = subprocess.Popen(
