@@ -47,9 +47,36 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+POSE_OPTIONS = ("--start-pose", "--target-pose")
+"""Options whose value is a list of numbers, which may start with a minus sign."""
+
+
+def _attach_negative_values(argv: Sequence[str]) -> list[str]:
+    """``--target-pose -0.3,0,0.8`` as ``--target-pose=-0.3,0,0.8``: argparse takes a value
+    that starts with '-' for an option unless it is one plain negative number."""
+    out: list[str] = []
+    tokens = list(argv)
+    i = 0
+    while i < len(tokens):
+        token = tokens[i]
+        following = tokens[i + 1] if i + 1 < len(tokens) else ""
+        if (
+            token in POSE_OPTIONS
+            and len(following) > 1
+            and following[0] == "-"
+            and following[1] in "0123456789."
+        ):
+            out.append(f"{token}={following}")
+            i += 2
+            continue
+        out.append(token)
+        i += 1
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_attach_negative_values(sys.argv[1:] if argv is None else argv))
     logging.basicConfig(
         level=getattr(logging, args.log_level),
         format="%(asctime)s %(levelname)s %(name)s: %(message)s",
