@@ -8,6 +8,7 @@ one run reports as much as it can.
 
 from __future__ import annotations
 
+import json
 import types
 import typing
 from pathlib import Path
@@ -43,7 +44,7 @@ def validate_data(
         ]
     problems: list[Problem] = []
     try:
-        db: Database | None = Database.model_validate(data, context=_CONTEXT)
+        db: Database | None = _validate_strictly(data)
     except ValidationError as exc:
         db = None
         problems.extend(
@@ -58,6 +59,15 @@ def validate_data(
         problems.extend(_mesh_problems(db, base_dir, file, data, lines))
     problems.sort(key=lambda p: p.line)
     return (db if not problems else None), problems
+
+
+def _validate_strictly(data: dict[str, Any]) -> Database:
+    """Validate with no type coercion: a quoted ``"1"`` or a ``true`` is no number, and
+    ``"yes"`` or ``1`` no boolean (an integer still is a number). Strict JSON validation does
+    that while taking lists for tuples; the data is plain YAML (mappings, lists, strings,
+    numbers, booleans, null), so it goes through JSON as it is."""
+    text = json.dumps(data, allow_nan=True)
+    return Database.model_validate_json(text, strict=True, context=_CONTEXT)
 
 
 # ---------------------------------------------------------------- messages

@@ -9,7 +9,7 @@ from baton.databases import resolve_database_path, shipped_databases
 from baton.schemas.database import Database
 from baton.schemas.errors import DatabaseError
 from baton.service.database.canonical import canonical
-from baton.service.database.problems import DatabaseProblems, Problem
+from baton.service.database.problems import DatabaseProblems, Problem, field_text
 from baton.service.database.validate import validate_data
 from baton.service.database.yaml_loader import YamlSyntaxError, parse_yaml
 
@@ -59,7 +59,11 @@ def parse_database(text: str, *, file: str = "<string>", base_dir: Path | None =
     return canonical(db)
 
 
-def _record(data: object, path: tuple[str | int, ...]) -> tuple[str | None, int | None, str | None]:
+def _record(
+    data: object, path: tuple[str | int, ...]
+) -> tuple[str | None, int | None, str | None, str]:
+    """The record a YAML problem at ``path`` is in (table, index, id) and the field's path
+    inside it (``transitions[1].cost``); outside any record, the path from the document."""
     if (
         len(path) >= 2
         and isinstance(data, dict)
@@ -69,8 +73,8 @@ def _record(data: object, path: tuple[str | int, ...]) -> tuple[str | None, int 
     ):
         record = data[path[0]][path[1]]
         rid = record.get("id") if isinstance(record, dict) else None
-        return path[0], path[1], rid if isinstance(rid, str) else None
-    return None, None, None
+        return path[0], path[1], rid if isinstance(rid, str) else None, field_text(path[2:])
+    return None, None, None, field_text(path)
 
 
 def _masked(problem: Problem, yaml_problems: list[Problem]) -> bool:

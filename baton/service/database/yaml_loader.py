@@ -9,6 +9,7 @@ error can point at the line that holds the offending value.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from typing import Any
 
@@ -19,6 +20,10 @@ Path_ = tuple[str | int, ...]
 _PLAIN_TAGS = frozenset(
     f"tag:yaml.org,2002:{name}" for name in ("map", "seq", "str", "int", "float", "bool", "null")
 )
+
+_YAML12_FLOAT = re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)[eE][-+]?[0-9]+$")
+"""A plain scalar YAML 1.2 reads as a float and PyYAML (YAML 1.1) as a string: an exponent
+without a dot or without a sign (``1e9``, ``1.0e9``, ``2E-3``). Others resolve alike."""
 
 _Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # type: ignore[assignment]
 
@@ -114,12 +119,16 @@ class _Builder:
 
     def _scalar(self, node: yaml.Node) -> Any:
         try:
-            return self._loader.construct_object(node, deep=True)
+            value = self._loader.construct_object(node, deep=True)
         except yaml.constructor.ConstructorError as exc:
             self.problems.append(
                 YamlProblem(node.start_mark.line + 1, (), f"invalid value: {exc.problem}")
             )
             return None
+        plain = isinstance(node, yaml.ScalarNode) and not node.style
+        if isinstance(value, str) and plain and _YAML12_FLOAT.match(value):
+            return float(value)  # YAML 1.2: 1e9 and 1.5e3 are numbers, as users write them
+        return value
 
     def _mapping(self, node: yaml.MappingNode, path: Path_, lines: dict[Path_, int]) -> Any:
         out: dict[Any, Any] = {}
@@ -148,7 +157,7 @@ class _Builder:
                 self.problems.append(
                     YamlProblem(
                         line,
-                        (*path, part),
+                        path,  # the mapping's: the message names the key
                         f"duplicate key {key!r} (first at line {first_line[key]}); "
                         "a key may appear only once in a mapping",
                     )

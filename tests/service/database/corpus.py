@@ -181,13 +181,38 @@ CASES: list[Case] = [
         "non_finite_nan",
         "[0.0, 0.0, 0.1], quaternion_wxyz",
         "[0.0, .nan, 0.1], quaternion_wxyz",
-        "record grasps[0] id=g1: number must be finite, got '.nan'",
+        "record grasps[0] id=g1: object_in_end_effector.position[1]: number must be finite, "
+        "got '.nan'",
+    ),
+    Case(
+        "boolean_as_number",
+        "{to: g3, cost: 0.5}",
+        "{to: g3, cost: true}",
+        "record grasps[1] id=g2: transitions[1].cost: Input should be a valid number (got True)",
+    ),
+    Case(
+        "quoted_number",
+        "radius: 0.035",
+        'radius: "0.035"',
+        "record objects[0] id=cyl: shape.radius: Input should be a valid number (got '0.035')",
+    ),
+    Case(
+        "word_as_boolean",
+        "    movable: false\n    workspaces: [w2]\n",
+        '    movable: "no"\n    workspaces: [w2]\n',
+        "record end_effectors[1] id=shelf: movable: Input should be a valid boolean (got 'no')",
+    ),
+    Case(
+        "number_as_boolean",
+        "    movable: false\n    workspaces: [w2]\n",
+        "    movable: 0\n    workspaces: [w2]\n",
+        "record end_effectors[1] id=shelf: movable: Input should be a valid boolean (got 0)",
     ),
     Case(
         "non_finite_inf",
         "radius: 0.035",
         "radius: .inf",
-        "record objects[0] id=cyl: number must be finite, got '.inf'",
+        "record objects[0] id=cyl: shape.radius: number must be finite, got '.inf'",
     ),
     Case(
         "polygon_too_few_vertices",
@@ -273,7 +298,7 @@ CASES: list[Case] = [
         "yaml_tag_not_allowed",
         "    adjacent: [w2]\n",
         "    adjacent: !!python/object:os.system [w2]\n",
-        "record workspaces[0] id=w1: YAML tag 'tag:yaml.org,2002:python/object:os.system' is "
+        "record workspaces[0] id=w1: adjacent: YAML tag 'tag:yaml.org,2002:python/object:os.system' is "
         "not allowed; use plain mappings, lists, strings, numbers, booleans and null",
     ),
     Case(

@@ -24,6 +24,21 @@ def test_base_is_valid(tmp_path: Path) -> None:
     assert (tmp_path / "ok.db").is_file()
 
 
+def test_exponents_written_as_users_write_them_are_numbers() -> None:
+    """YAML 1.2 floats that PyYAML (YAML 1.1) reads as strings: ``5e-1``, ``1.0e9``, ``35E-3``
+    (now that no string is taken for a number, they must not be strings)."""
+    text = BASE.replace("{to: g3, cost: 0.5}", "{to: g3, cost: 5e-1}")
+    text = text.replace("radius: 0.035", "radius: 35E-3").replace("quality: 0.9", "quality: 9.0e-1")
+    assert text != BASE
+    db = parse_database(text)
+    assert db.grasps[1].transitions[1].cost == 0.5  # type: ignore[union-attr]
+    assert db.grasps[1].quality == 0.9
+    assert db.objects[0].shape.radius == 0.035  # type: ignore[union-attr]
+    assert (
+        parse_database(text.replace("cost: 5e-1", "cost: 1e9")).grasps[1].transitions[1].cost == 1e9
+    )  # type: ignore[union-attr]
+
+
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
 def test_rejected_with_line_and_record(case: Case, tmp_path: Path) -> None:
     text = mutate(case)
