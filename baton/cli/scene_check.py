@@ -38,19 +38,58 @@ def _name(model: mujoco.MjModel, obj: mujoco.mjtObj, i: int) -> str:
 def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
     """The whole report; ``samples`` tool poses per hand and surface for the reach (0: none)."""
     data = scene.make_data()
+    hands = {
+        ee: _hand(scene, data, ee, samples=samples, seed=seed) for ee in sorted(scene.binding.hands)
+    }
     return {
         "scene": scene.name,
         "directory": str(scene.directory),
         "mjcf": scene.mjcf_path.name,
         "added": list(scene.added),
         "home": _home(scene),
-        "hands": {
-            ee: _hand(scene, data, ee, samples=samples, seed=seed)
-            for ee in sorted(scene.binding.hands)
-        },
+        "hands": hands,
         "surfaces": {ee: _surface(scene, data, ee) for ee in sorted(scene.binding.surfaces)},
         "objects": {o: _object(scene, o) for o in sorted(scene.binding.objects)},
+        "warnings": _warnings(hands),
     }
+
+
+def _derivation(scene: Scene, hand: str) -> dict[str, Any]:
+    """Whether ``baton db derive`` can model this hand's gripper (its pads on both sides of
+    the tool's x axis): its opening, or why not. A scene used only with a hand-written
+    database does not need it."""
+    from baton.derive.gripper import gripper_of
+    from baton.schemas.errors import SceneError
+
+    try:
+        gripper = gripper_of(scene, hand)
+    except SceneError as exc:
+        return {"ok": False, "problem": exc.message}
+    return {
+        "ok": True,
+        "open_width": _r(gripper.open_width),
+        "closed_width": _r(gripper.closed_width),
+    }
+
+
+def _warnings(hands: dict[str, dict[str, Any]]) -> list[str]:
+    """What the binding allows but will not work: a hand derivation cannot model, a hand
+    that reaches none of the sampled poses above the surfaces."""
+    out = []
+    for ee, h in hands.items():
+        if not h["derivation"]["ok"]:
+            out.append(
+                f"{ee}: baton db derive cannot model its gripper ({h['derivation']['problem']}); "
+                "list both pads in finger_geoms, and put the tool frame's x axis across the "
+                "fingers (tool.offset's quaternion)"
+            )
+        r = h["reach"]
+        if r["samples"] and r["reached"] == 0:
+            out.append(
+                f"{ee}: reaches none of {r['samples']} sampled tool poses above the surfaces "
+                "(tool z down): is the tool frame's z axis pointing out of the gripper?"
+            )
+    return out
 
 
 def _home(scene: Scene) -> dict[str, Any]:
@@ -125,6 +164,7 @@ def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int
         "tool_at_home": [_r(x) for x in tip],
         "gripper": gripper,
         "fingers": fingers,
+        "derivation": _derivation(scene, ee),
         "reach": {
             "base": [_r(x) for x in anchors[0]],
             "radius": _r(radius, 3),
@@ -264,6 +304,12 @@ def render(report: dict[str, Any]) -> str:
         lines.append(
             "    fingers: " + ", ".join(f"{f['geom']} ({f['body']})" for f in h["fingers"])
         )
+        d = h["derivation"]
+        lines.append(
+            f"    derivation: gripper opens {d['open_width']:g} m, closes to {d['closed_width']:g} m"
+            if d["ok"]
+            else f"    derivation: not possible: {d['problem']}"
+        )
         r = h["reach"]
         if r["samples"]:
             per = ", ".join(
@@ -300,4 +346,6 @@ def render(report: dict[str, Any]) -> str:
         lines.append(
             f"  {o}: body {v['body']} ({v['mass']:g} kg), {shapes}; symmetry {v['symmetry']}"
         )
+    for warning in report["warnings"]:
+        lines.append(f"warning: {warning}")
     return "\n".join(lines)

@@ -104,7 +104,8 @@ def gripper_of(scene: Scene, hand: str) -> Gripper:
     positive = [lo[0] for lo, hi in bounds if lo[0] + hi[0] > 0]
     if not negative or not positive:
         raise SceneError(
-            f"hand {hand!r}: the finger pads are not on both sides of the site's x axis"
+            f"hand {hand!r}: the finger pads are not on both sides of the tool frame's x axis "
+            f"(site {binding.site!r}); the fingers must close along it"
         )
     inner_neg, inner_pos = max(negative), min(positive)
     open_width = float(inner_pos - inner_neg)

@@ -63,6 +63,28 @@ def test_check_prints_text_for_a_shipped_scene(capsys: pytest.CaptureFixture[str
     assert "(not sampled)" in out
 
 
+def test_a_hand_derivation_cannot_model_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A binding with one finger pad is valid (exit 0: a hand-written database needs no
+    model of the gripper), but ``db derive`` would refuse it: the check says so up front."""
+    assert main(["scene", "check", "vito", "--samples", "0", "--json"]) == 0
+    shipped = json.loads(capsys.readouterr().out)
+    assert shipped["warnings"] == []
+    assert shipped["hands"]["left_hand"]["derivation"]["ok"] is True
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    binding = folder / "binding.yaml"
+    one_pad = "finger_geoms: [left_finger_a]"
+    binding.write_text(
+        binding.read_text().replace("finger_geoms: [left_finger_a, left_finger_b]", one_pad)
+    )
+    assert main(["scene", "check", str(folder), "--samples", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "derivation: not possible: hand 'left_hand': derivation needs two colliding" in out
+    assert "warning: left_hand: baton db derive cannot model its gripper" in out
+    assert "warning: right_hand" not in out
+
+
 def test_a_bad_binding_exits_2_with_the_loaders_message(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -6,7 +6,10 @@ validating its binding against its MJCF (``contracts/scene-binding.md``), and pr
 hands (arm joints, tool frame, gripper actuators, fingers and reach: the share of seeded
 tool poses above the surfaces each hand reaches by IK, and its radius), its surfaces (top
 face extent and height), its objects (shape, size, symmetry) and its home. Exit 0 when the
-binding is valid, 2 with the loader's message when it is not.
+binding is valid, 2 with the loader's message when it is not. A valid binding that will not
+work gets a warning: a hand whose gripper ``baton db derive`` cannot model (pads not on both
+sides of the tool frame's x axis, fewer than two finger geoms), a hand that reaches none of
+the sampled poses.
 """
 
 from __future__ import annotations
