@@ -279,6 +279,7 @@ class Executor:
             reason=reason,
             executor_id=self.config.executor_id,
             object_contacts=list(contacts),
+            end_effectors=list(step[1].end_effectors) if step else [],
         )
         log.info(
             "event %s plan_id=%s step=%s %s %s",

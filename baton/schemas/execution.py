@@ -109,6 +109,9 @@ class ExecutionEvent(Strict):
     executor_id: PlanId | None = None
     object_contacts: list[str] = Field(default_factory=list)
     """On ``step_done`` / ``step_failed``: the MJCF geoms touching the object then."""
+    end_effectors: Annotated[list[Id], Field(max_length=MAX_HANDS)] = Field(default_factory=list)
+    """On a step's events: the end-effectors the step moves (of the plan being run, which
+    after a replan is not the plan first accepted); empty on other events."""
 
 
 class ExecutorAck(Strict):

@@ -43,6 +43,9 @@ def test_a_knocked_cylinder_is_replanned_and_still_crosses_four_arms() -> None:
     assert failed and failed[0].reason in ("dropped", "slipped", "misplaced"), failed
     assert any(e.kind == "replan_requested" and e.object_pose for e in result.events)
     assert result.replans >= 1
+    # the replanned plan's steps name the hands they move, as the first plan's do
+    replanned = [s for s in result.to_json()["steps"] if s["attempt"] >= 1]
+    assert replanned and all(s["end_effectors"] for s in replanned), replanned
     assert result.success, (result.outcome, result.message)
     assert result.position_error_m is not None and result.position_error_m <= 0.01
     assert result.orientation_error_rad is not None
