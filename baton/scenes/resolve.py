@@ -265,7 +265,7 @@ class _Resolver:
         where = f"end_effectors.{ee}"
         before = len(self.problems)
         if h.site is not None:
-            self.has("site", h.site, where)
+            self.has("site", h.site, f"{where}.site")
             site = h.site
             tool_body = (
                 int(self.m.site_bodyid[element_id(self.m, "site", h.site)])
@@ -276,10 +276,12 @@ class _Resolver:
             assert h.tool is not None  # the schema wants one of the two
             site = self.frame_site(ee, "tool", h.tool, f"{where}.tool") or ""
             tool_body = element_id(self.m, "body", h.tool.body)
-        joints = [self.one_dof_joint(n, where, "arm joint") for n in h.arm_joints]
+        joints = [self.one_dof_joint(n, f"{where}.arm_joints", "arm joint") for n in h.arm_joints]
         if h.arm_actuators is not None:
             arm_actuators = list(h.arm_actuators)
-            self.problems += arm_actuator_problems(self.m, h.arm_joints, arm_actuators, where)
+            self.problems += arm_actuator_problems(
+                self.m, h.arm_joints, arm_actuators, f"{where}.arm_actuators"
+            )
         else:
             found = [
                 self.actuator_of(n, j, f"{where}.arm_actuators") if j is not None else None
@@ -311,7 +313,7 @@ class _Resolver:
         if h.finger_geoms is not None:
             finger_geoms = list(h.finger_geoms)
             for g in finger_geoms:
-                self.has("geom", g, where)
+                self.has("geom", g, f"{where}.finger_geoms")
         else:
             finger_geoms = self.default_fingers(ee, finger_bodies, tool_body, where)
         if len(self.problems) > before:
@@ -466,7 +468,8 @@ class _Resolver:
             fingers = set(h.hand.joints or []) & set(h.arm_joints)
             if fingers:
                 self.problems.append(
-                    f"end_effectors.{ee}: {', '.join(sorted(fingers))} both arm and finger joint"
+                    f"end_effectors.{ee}.hand.joints: {', '.join(map(repr, sorted(fingers)))} "
+                    "also listed in arm_joints; a joint is an arm joint or a finger joint, not both"
                 )
 
     def resolve(self) -> SceneBinding | None:

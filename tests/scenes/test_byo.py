@@ -174,7 +174,17 @@ def test_a_polygon_of_two_points(tmp_path: Path) -> None:
     message = _error(
         _copy(tmp_path, {"geom: table\n": "polygon: [[0.3, -0.4], [0.9, 0.4]]\n    height: 0.4\n"})
     )
-    assert "end_effectors.table.surface.polygon" in message and "at least 3" in message
+    assert "end_effectors.table.polygon: " in message and "at least 3" in message
+
+
+def test_schema_errors_name_the_files_keys_not_the_unions_tag(tmp_path: Path) -> None:
+    """An unknown key directly under a hand is at ``end_effectors.arm.KEY`` (pydantic's own
+    location has the ``hand`` tag in it, which reads as a nested key); the hand's own
+    ``hand:`` block is still named."""
+    message = _error(_copy(tmp_path, {"    kind: hand\n": "    kind: hand\n    gripper: big\n"}))
+    assert "end_effectors.arm.gripper: Extra inputs are not permitted" in message
+    message = _error(_copy(tmp_path / "b", {"open: [0.0, 0.0]": "open: [0.0]"}))
+    assert "end_effectors.arm.hand: Value error, hand has 2" in message
 
 
 def test_a_polygon_on_one_line(tmp_path: Path) -> None:
@@ -340,7 +350,9 @@ def test_a_joint_in_two_hands(tmp_path: Path) -> None:
     folder = _copy(
         tmp_path, {"joints: [finger_left, finger_right]": "joints: [finger_left, wrist_twist]"}
     )
-    assert "end_effectors.arm: wrist_twist both arm and finger joint" in _error(folder)
+    assert "end_effectors.arm.hand.joints: 'wrist_twist' also listed in arm_joints" in _error(
+        folder
+    )
 
 
 def test_a_joint_shared_by_two_hands(tmp_path: Path) -> None:

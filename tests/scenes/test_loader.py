@@ -61,7 +61,9 @@ def test_unknown_scene_lists_known_scenes() -> None:
 def test_wrong_site_name_lists_valid_sites(tmp_path: Path) -> None:
     folder = _copy_scene(tmp_path, {"site: left_ee": "site: left_eef"})
     with pytest.raises(
-        SceneError, match=r"site 'left_eef' is not in the MJCF; sites: left_ee, right_ee"
+        SceneError,
+        match=r"end_effectors.left_hand.site: site 'left_eef' is not in the MJCF; "
+        r"sites: left_ee, right_ee",
     ):
         load_scene(folder)
 
@@ -79,7 +81,7 @@ def test_every_kind_of_wrong_name_is_reported(tmp_path: Path) -> None:
     with pytest.raises(SceneError) as info:
         load_scene(folder)
     message = str(info.value)
-    assert "joint 'right_j8' is not in the MJCF" in message
+    assert "end_effectors.right_hand.arm_joints: joint 'right_j8' is not in the MJCF" in message
     assert "geom 'tabletop' is not in the MJCF" in message
     assert "body 'cilinder' is not in the MJCF" in message
     assert "outside its ctrlrange" in message
