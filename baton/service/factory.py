@@ -13,6 +13,8 @@ from functools import partial
 from pathlib import Path
 
 from baton.schemas.costs import CostModel
+from baton.schemas.database import Database
+from baton.schemas.errors import SceneMismatch
 from baton.service.database import load_database
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.planner import Planner
@@ -25,12 +27,18 @@ def build_planner(
     scene: str | None,
     geometric: GeometricSettings | None = None,
     costs: CostModel | None = None,
+    *,
+    scene_of_database: bool = False,
 ) -> Planner:
     """Load the database; with a ``scene``, build the geometric stage for it (``geometric``
     settings: motion planner, budgets, margins, backtracking rounds). ``costs``: the
-    service's cost model, over the database's own ``costs`` field by field."""
+    service's cost model, over the database's own ``costs`` field by field.
+    ``scene_of_database``: with no ``scene``, the one the database was derived from (its
+    ``derived.scene``, a shipped scene), else ``DEFAULT_SCENE``."""
     geometric = geometric or GeometricSettings()
     loaded = load_database(Path(db_path))
+    if scene is None and scene_of_database:
+        scene = default_scene(loaded.db, db_path)
     cartesian = None
     if scene is not None:
         from baton.service.geometric.stage import build_cartesian_stage
@@ -44,6 +52,24 @@ def build_planner(
         max_rounds=geometric.max_rounds,
         costs=costs,
     )
+
+
+def default_scene(db: Database, where: Path | str) -> str:
+    """The scene a database was derived from when it is a shipped one; ``DEFAULT_SCENE`` for
+    a database with no derived header; a SceneMismatch for one derived from a user's scene,
+    whose folder the header does not record."""
+    from baton.scenes.loader import available_scenes
+    from baton.settings import DEFAULT_SCENE
+
+    named = db.derived.scene if db.derived is not None else None
+    if named is None:
+        return DEFAULT_SCENE
+    if named not in available_scenes():
+        raise SceneMismatch(
+            f"database {where} was derived from scene {named!r}, which is not a shipped scene; "
+            f"give its folder with --scene (shipped: {', '.join(available_scenes())})"
+        )
+    return named
 
 
 def planner_factory(

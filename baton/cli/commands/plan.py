@@ -94,8 +94,8 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument(
         "--scene",
         default=None,
-        help="scene for cartesian plans with --db (default for --level cartesian: "
-        "baton.settings.DEFAULT_SCENE, vito)",
+        help="scene for cartesian plans with --db (default for --level cartesian: the one "
+        "the database was derived from, else baton.settings.DEFAULT_SCENE, vito)",
     )
     from baton.cli.zenoh_args import add_zenoh_arguments
 
@@ -164,12 +164,8 @@ def run(args: argparse.Namespace) -> int:
 
 def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
     from baton.service.factory import build_planner
-    from baton.settings import DEFAULT_SCENE
 
-    scene = args.scene
-    if scene is None and request.level == "cartesian":
-        scene = DEFAULT_SCENE
-    planner = build_planner(args.db, scene)
+    planner = build_planner(args.db, args.scene, scene_of_database=request.level == "cartesian")
     if args.scene_obstacles and planner.cartesian is not None:
         placed = planner.cartesian.scene_objects
         others = {k: v for k, v in placed.items() if k != request.object}
