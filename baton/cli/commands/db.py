@@ -94,9 +94,16 @@ def _import(args: argparse.Namespace) -> int:
 
 
 def _export(args: argparse.Namespace) -> int:
-    from baton.service.database import dump_yaml, read_database
+    from baton.schemas.errors import DatabaseError
+    from baton.service.database import YAML_SUFFIXES, dump_yaml, read_database
     from baton.service.database.atomic import write_bytes_atomically
 
+    to_file = args.output is not None and str(args.output) != "-"
+    if to_file and Path(args.output).suffix.lower() not in YAML_SUFFIXES:
+        raise DatabaseError(
+            f"{args.output}: the output of db export is YAML ({', '.join(YAML_SUFFIXES)}, or - "
+            "for stdout); db import writes SQLite"
+        )
     text = dump_yaml(read_database(args.source))
     if args.output is None or str(args.output) == "-":
         sys.stdout.write(text)
