@@ -41,6 +41,7 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
     hands = {
         ee: _hand(scene, data, ee, samples=samples, seed=seed) for ee in sorted(scene.binding.hands)
     }
+    contacts = _home_contacts(scene)
     return {
         "scene": scene.name,
         "directory": str(scene.directory),
@@ -50,8 +51,26 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         "hands": hands,
         "surfaces": {ee: _surface(scene, data, ee) for ee in sorted(scene.binding.surfaces)},
         "objects": {o: _object(scene, o) for o in sorted(scene.binding.objects)},
-        "warnings": _warnings(hands),
+        "home_contacts": contacts,
+        "warnings": _warnings(hands, contacts),
     }
+
+
+def _home_contacts(scene: Scene) -> list[dict[str, Any]]:
+    """Geom pairs of the robot and the static scene within the planner's collision margin
+    at home: the planner lets them touch and never checks them."""
+    from baton.service.geometric.collision import CollisionWorld
+    from baton.service.geometric.settings import GeometricSettings
+
+    m = scene.model
+    world = CollisionWorld(scene, margin=GeometricSettings().collision_margin)
+
+    def label(g: int) -> str:
+        body = scene.index.body_names[int(m.geom_bodyid[g])]
+        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g)
+        return f"{name or f'unnamed geom #{g}'} (body {body})"
+
+    return [{"geoms": [label(a), label(b)], "distance_m": _r(d)} for a, b, d in world.home_contacts]
 
 
 def _derivation(scene: Scene, hand: str) -> dict[str, Any]:
@@ -72,10 +91,19 @@ def _derivation(scene: Scene, hand: str) -> dict[str, Any]:
     }
 
 
-def _warnings(hands: dict[str, dict[str, Any]]) -> list[str]:
+def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) -> list[str]:
     """What the binding allows but will not work: a hand derivation cannot model, a hand
-    that reaches none of the sampled poses above the surfaces."""
+    that reaches none of the sampled poses above the surfaces, geoms that touch at home (the
+    planner never checks them against each other)."""
     out = []
+    for c in contacts:
+        a, b = c["geoms"]
+        d = c["distance_m"]
+        how = f"overlap by {-1e3 * d:.1f} mm" if d < 0 else f"are {1e3 * d:.1f} mm apart"
+        out.append(
+            f"at home {a} and {b} {how}: the planner lets them touch and never checks them; "
+            "if they are not meant to touch, move them apart in the MJCF or the home"
+        )
     for ee, h in hands.items():
         if not h["derivation"]["ok"]:
             out.append(

@@ -85,6 +85,28 @@ def test_a_hand_derivation_cannot_model_is_a_warning(
     assert "warning: right_hand" not in out
 
 
+def test_geoms_touching_at_home_are_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The planner lets geoms that touch at home touch for ever (never checked): a post put
+    where the left hand's tool is at home is reported, by name and body."""
+    from baton.scenes.loader import load_scene
+
+    vito = load_scene("vito")
+    tip = vito.make_data().site_xpos[vito.model.site("left_ee").id]
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    xml = folder / "scene.xml"
+    text = xml.read_text()
+    post = f'<geom name="post" type="sphere" size="0.08" pos="{tip[0]} {tip[1]} {tip[2]}"/>'
+    assert text.count("<worldbody>") == 1
+    xml.write_text(text.replace("<worldbody>", f"<worldbody>\n    {post}", 1))
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    touching = [c for c in report["home_contacts"] if "post (body world)" in c["geoms"]]
+    assert touching and all(c["distance_m"] < 0.01 for c in touching), report["home_contacts"]
+    assert any("at home" in w and "post (body world)" in w for w in report["warnings"])
+
+
 def test_a_bad_binding_exits_2_with_the_loaders_message(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

@@ -329,9 +329,11 @@ class CollisionWorld:
                 data.geom_xpos[shape.geom_id],
             )
         kept = []
+        touching: list[tuple[int, int, float]] = []
         for i, j in pairs:
             d = pair_distance(exact[i], exact[j])
             if d < self.margin:
+                touching.append((self.shapes[i].geom_id, self.shapes[j].geom_id, d))
                 logger.warning(
                     "scene %s: %s and %s are %.1f mm apart at home; allowing them to touch",
                     self.scene.name,
@@ -341,6 +343,9 @@ class CollisionWorld:
                 )
                 continue
             kept.append((i, j))
+        self.home_contacts: tuple[tuple[int, int, float], ...] = tuple(touching)
+        """Geom pairs within the margin at home (geom ids, distance in m; negative: they
+        overlap), never checked: they touch by design, or the scene is wrong."""
         return tuple(kept)
 
     @property
