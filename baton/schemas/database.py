@@ -286,7 +286,7 @@ def _duplicates(table: str, ids: list[str]) -> Iterator[tuple[Loc, str]]:
 
 
 def _known(kind: str, ids: dict[str, Any] | set[str]) -> str:
-    names = sorted(ids)
+    names = sorted(i for i in ids if not i.startswith("\0"))  # not the stand-ins of bad records
     shown = ", ".join(names[:12]) + (", ..." if len(names) > 12 else "")
     return f"known {kind}: {shown}" if names else f"no {kind} defined"
 

@@ -103,6 +103,18 @@ def test_all_problems_reported_at_once(tmp_path: Path) -> None:
     assert any("valid boolean" in m for m in messages), messages
 
 
+def test_a_record_without_an_id_is_not_listed_among_the_known_ids(tmp_path: Path) -> None:
+    """A grasp whose id is null stands in for the cross-record checks, but the lists of
+    known ids shown to the user have only real ids."""
+    text = BASE.replace("  - id: g4\n", "  - id: null\n").replace("[g2, g4]", "[g2, g9]")
+    assert text.count("id: null") == 1 and "g9" in text
+    with pytest.raises(DatabaseProblems) as info:
+        read_yaml(_write(tmp_path, text))
+    shown = str(info.value)
+    assert "unknown grasp 'g9'; known grasps: b1, g1, g2, g3\n" in shown + "\n", shown
+    assert "\0" not in shown and "invalid-" not in shown, shown
+
+
 def test_problems_of_invalid_records_do_not_cascade(tmp_path: Path) -> None:
     # g4 is invalid (bad quality); transitions to it must not be reported as dangling.
     text = BASE.replace("    end_effector: shelf\n", "    end_effector: shelf\n    quality: 7\n")
