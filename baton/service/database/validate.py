@@ -80,6 +80,8 @@ def _message(err: ErrorDetails) -> str:
         return f"unknown key {key!r}{tail}"
     if kind == "missing":
         key = err["loc"][-1] if err["loc"] else "?"
+        if isinstance(key, int):  # an item of a fixed-length list (a position, a size, ...)
+            return f"has {key} value(s), value {key + 1} is missing"
         return f"missing required key {key!r}"
     if kind == "value_error":
         msg = msg.removeprefix("Value error, ")

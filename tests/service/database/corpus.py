@@ -185,6 +185,13 @@ CASES: list[Case] = [
         "got '.nan'",
     ),
     Case(
+        "position_of_two_numbers",
+        "[0.0, 0.0, 0.1], quaternion_wxyz",
+        "[0.0, 0.1], quaternion_wxyz",
+        "record grasps[0] id=g1: object_in_end_effector.position: has 2 value(s), value 3 is "
+        "missing",
+    ),
+    Case(
         "boolean_as_number",
         "{to: g3, cost: 0.5}",
         "{to: g3, cost: true}",
