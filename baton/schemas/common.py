@@ -93,7 +93,7 @@ UnitInterval = Annotated[float, Field(ge=0.0, le=1.0), AfterValidator(_finite)]
 MAX_COST = 1e9
 """The largest cost of one arc (or cost weight): a path of even 10^9 arcs sums to at most
 1e18, far from overflow, so Dijkstra's sums stay finite and exact enough to compare."""
-Cost = Annotated[float, Field(ge=0.0, le=MAX_COST), AfterValidator(_finite)]
+Cost = Annotated[float, Field(ge=0.0, le=MAX_COST, allow_inf_nan=False), AfterValidator(_finite)]
 """An arc cost or cost weight: finite, ``0 <= cost <= MAX_COST``."""
 
 Seed = Annotated[int, Field(ge=0, le=2**63 - 1)]

@@ -78,6 +78,13 @@ def test_a_seed_in_range_is_accepted():
     assert decode(_request(seed=2**63 - 1), PlanRequest, max_bytes=1 << 16).seed == 2**63 - 1
 
 
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf])
+def test_a_non_finite_cost_is_called_that(value: float):
+    """Not 'should be less than or equal to 1e9', which a NaN is not either."""
+    with pytest.raises(ValidationError, match="Input should be a finite number"):
+        CostModel(quality_weight=value)
+
+
 @pytest.mark.parametrize("field", ["move", "transition", "quality_weight"])
 def test_a_huge_request_cost_is_rejected(field: str):
     with pytest.raises(ValidationError, match="less than or equal to 1000000000"):
