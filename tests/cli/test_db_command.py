@@ -60,6 +60,7 @@ def test_usage_errors(fig4_path: Path, tmp_path: Path) -> None:
     assert main(["db", "check", str(tmp_path / "nope.db")]) == 2
     assert main(["db", "synth", "--grid", "0", "1", "-o", str(tmp_path / "s.db")]) == 2
     assert main(["db", "export", str(fig4_path), "-o", str(tmp_path / "out.db")]) == 2  # YAML
+    assert main(["db", "check", str(tmp_path)]) == 2  # a folder
     assert list(tmp_path.iterdir()) == []
 
 

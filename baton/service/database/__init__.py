@@ -56,6 +56,11 @@ def read_database(path: Path | str) -> Database:
             f"{path}: no such database file, and no shipped database of that name "
             f"(shipped: {', '.join(shipped_databases())})"
         )
+    if path.is_dir():
+        raise DatabaseError(
+            f"{path} is a folder; give a database file "
+            f"({', '.join(SQLITE_SUFFIXES + YAML_SUFFIXES)}) or a shipped database's name"
+        )
     suffix = path.suffix.lower()
     if suffix in SQLITE_SUFFIXES:
         return read_sqlite(path)
