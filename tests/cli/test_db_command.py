@@ -55,12 +55,14 @@ def test_check_reports_problems_exit_2(tmp_path: Path) -> None:
     assert f"{bad}:4: end_effectors:" in result.stderr
 
 
-def test_usage_errors(fig4_path: Path, tmp_path: Path) -> None:
+def test_usage_errors(fig4_path: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["db", "import", str(fig4_path), "-o", str(tmp_path / "out.yaml")]) == 2
     assert main(["db", "check", str(tmp_path / "nope.db")]) == 2
     assert main(["db", "synth", "--grid", "0", "1", "-o", str(tmp_path / "s.db")]) == 2
     assert main(["db", "export", str(fig4_path), "-o", str(tmp_path / "out.db")]) == 2  # YAML
-    assert main(["db", "check", str(tmp_path)]) == 2  # a folder
+    capsys.readouterr()
+    assert main(["db", "check", str(tmp_path)]) == 2
+    assert f"{tmp_path} is a folder; give a database file" in capsys.readouterr().err
     assert list(tmp_path.iterdir()) == []
 
 
