@@ -58,7 +58,7 @@ def derive_reachability(ctx: Context, db: Database) -> Database:
                     ctx.report.drop(
                         "reachability",
                         f"{g.end_effector}/{g.id} on {p.id}",
-                        f"gripper {1000 * clearance:.0f} mm from {p.end_effector} "
+                        f"gripper {round(1000 * clearance)} mm from {p.end_effector} "
                         f"(margin {1000 * ctx.reach.margin:.0f} mm)",
                     )
                     continue

@@ -310,7 +310,7 @@ def _merge_small(
             target = max(borders, key=lambda s: (borders[s], sorted(s)))
             for c in cells:
                 sig[c] = target
-            ctx.report.keep(
+            ctx.report.drop(  # as a workspace of its own: its cells join a kept one
                 "workspaces", label, f"merged into the region of {', '.join(sorted(target))}"
             )
         else:

@@ -129,6 +129,9 @@ def test_derived_vito_agrees_with_the_hand_written_one(
     )
     assert db.derived is not None and db.derived.seed == 0 and db.derived.capability
     assert all(g.quality is not None for g in db.grasps if g.end_effector != "table")
+    # the report counts as kept exactly the workspaces written (a merged region is not one)
+    kept = [e for e in entries if e["stage"] == "workspaces" and e["verdict"] == "kept"]
+    assert len({e["item"] for e in kept}) == len(db.workspaces), kept
 
 
 @pytest.mark.parametrize("index", [0, 1])
