@@ -137,8 +137,11 @@ def ctrl_problems(
                 )
 
 
-def object_problems(objects: Mapping[str, ObjectBinding], model: mujoco.MjModel) -> Iterator[str]:
-    """Problems of the objects' names: a body with a free joint, its geoms."""
+def object_problems(
+    objects: Mapping[str, ObjectBinding], model: mujoco.MjModel, *, check_geoms: bool = True
+) -> Iterator[str]:
+    """Problems of the objects' names: a body with a free joint, its geoms (unless
+    ``check_geoms`` is false: geoms found on the body, some not named yet)."""
     for obj_id, obj in objects.items():
         where = f"objects.{obj_id}"
         if p := missing(model, "body", obj.body, where):
@@ -154,7 +157,7 @@ def object_problems(objects: Mapping[str, ObjectBinding], model: mujoco.MjModel)
         ]
         if not free:
             yield f"{where}: body {obj.body!r} has no free joint; an object must move freely"
-        for g in obj.geoms:
+        for g in obj.geoms if check_geoms else ():
             if p := missing(model, "geom", g, where):
                 yield p
             elif model.geom_bodyid[element_id(model, "geom", g)] != body_id:

@@ -46,6 +46,8 @@ from baton.schemas.scene import (
     HandActuation,
     HandBinding,
     HandSpec,
+    ObjectBinding,
+    ObjectSpec,
     Offset,
     SceneBinding,
     SceneBindingFile,
@@ -481,7 +483,10 @@ class _Resolver:
             resolved = self.hand(ee, spec) if isinstance(spec, HandSpec) else self.surface(ee, spec)
             if resolved is not None:
                 ees[ee] = resolved
-        self.problems += object_problems(self.user.objects, self.m)
+        objects = {oid: self.object(oid, spec) for oid, spec in self.user.objects.items()}
+        named = {oid: o for oid, o in objects.items() if o is not None}
+        given = {oid: o for oid, o in named.items() if self.user.objects[oid].geoms is not None}
+        self.problems += object_problems(given, self.m)
         if self.problems:
             self.problems = list(dict.fromkeys(self.problems))
             return None
@@ -499,8 +504,38 @@ class _Resolver:
             mjcf=self.user.mjcf,
             home_keyframe=home,
             end_effectors=ees,
-            objects=dict(self.user.objects),
+            objects=named,
         )
+
+    def object(self, oid: str, spec: ObjectSpec) -> ObjectBinding | None:
+        """The object's binding; without ``geoms``, the colliding geoms of its body's subtree
+        (named if unnamed). Its body and free joint are checked with the given geoms
+        (``object_problems``); here only what the default needs."""
+        if spec.geoms is not None:
+            return ObjectBinding(body=spec.body, geoms=spec.geoms, symmetry=spec.symmetry)
+        where = f"objects.{oid}"
+        if not self.has("body", spec.body, where):
+            return None
+        root = element_id(self.m, "body", spec.body)
+        bodies = set(get_subtree_body_ids(self.m, root))
+        m = self.m
+        colliding = [
+            g
+            for g in range(m.ngeom)
+            if int(m.geom_bodyid[g]) in bodies and (m.geom_contype[g] or m.geom_conaffinity[g])
+        ]
+        if not colliding:
+            self.problems.append(
+                f"{where}: body {spec.body!r} has no colliding geom (contype or conaffinity "
+                "non-zero) to take as the object's; name its geoms in geoms"
+            )
+            return None
+        names = [
+            self.geom_name(g, f"{RESERVED_PREFIX}{oid}/geom{k}") for k, g in enumerate(colliding)
+        ]
+        binding = ObjectBinding(body=spec.body, geoms=names, symmetry=spec.symmetry)
+        self.problems += object_problems({oid: binding}, self.m, check_geoms=False)
+        return binding
 
 
 def _is_position_servo(m: mujoco.MjModel, a: int) -> bool:

@@ -106,6 +106,18 @@ class ObjectBinding(Strict):
     sphere, centred on the body), else none."""
 
 
+class ObjectSpec(Strict):
+    """An object as the binding file may give it: ``geoms`` left out, the colliding geoms of
+    its body and the bodies below it (unnamed ones named ``baton/<object>/geom<k>``)."""
+
+    body: str
+    """A body with a free joint."""
+    geoms: NonEmptyNames | None = None
+    symmetry: SymmetryKind | None = None
+    """The object's symmetry; by default that of its one colliding geom (box, cylinder,
+    sphere, centred on the body), else none."""
+
+
 class SceneBinding(Strict):
     """The whole binding of one scene."""
 
@@ -257,7 +269,7 @@ class SceneBindingFile(Strict):
     """as joint values (joints not named keep their qpos0); at most one of the two. Default:
     the keyframe ``home`` if the model has one, else qpos0."""
     end_effectors: dict[Id, EndEffectorSpec]
-    objects: dict[Id, ObjectBinding]
+    objects: dict[Id, ObjectSpec]
 
     @model_validator(mode="after")
     def _one_home(self) -> SceneBindingFile:

@@ -187,6 +187,37 @@ def test_schema_errors_name_the_files_keys_not_the_unions_tag(tmp_path: Path) ->
     assert "end_effectors.arm.hand: Value error, hand has 2" in message
 
 
+def test_an_object_without_geoms_takes_its_bodys_colliding_geoms(tmp_path: Path) -> None:
+    """Published models often leave an object's geoms unnamed: ``geoms`` left out, the
+    body's colliding geoms are the object's (an unnamed one named ``baton/<object>/geom0``),
+    with the symmetry of its one geom."""
+    folder = _copy(tmp_path, {"    geoms: [can]\n": ""})
+    xml = folder / "scene.xml"
+    text = xml.read_text()
+    assert '<geom name="can" type="cylinder"' in text
+    xml.write_text(text.replace('<geom name="can" type="cylinder"', '<geom type="cylinder"'))
+    scene = load_scene(folder)
+    can = scene.binding.objects["can"]
+    assert can.geoms == ["baton/can/geom0"]
+    assert scene.model.geom("baton/can/geom0").bodyid == scene.model.body("can").id
+    assert scene.index.symmetry("can").kind == "cylinder"
+    assert scene.user_binding is not None and scene.user_binding.objects["can"].geoms is None
+
+
+def test_an_object_whose_body_has_no_colliding_geom_says_so(tmp_path: Path) -> None:
+    folder = _copy(tmp_path, {"    geoms: [can]\n": ""})
+    xml = folder / "scene.xml"
+    xml.write_text(
+        xml.read_text().replace(
+            '<geom name="can" type="cylinder"',
+            '<geom name="can" contype="0" conaffinity="0" type="cylinder"',
+        )
+    )
+    message = _error(folder)
+    assert "objects.can: body 'can' has no colliding geom" in message
+    assert "name its geoms in geoms" in message
+
+
 def test_a_polygon_on_one_line(tmp_path: Path) -> None:
     folder = _copy(
         tmp_path, {"geom: table\n": "polygon: [[0, 0], [1, 1], [2, 2]]\n    height: 0.4\n"}
