@@ -22,7 +22,6 @@ def load_model_file(
     """``cls`` validated from the YAML file at ``path``; ``error`` (a BatonError class) for
     an unreadable file, invalid YAML (with its line) or invalid fields (the first few, by
     their dotted location; ``root`` names the whole document)."""
-    raw: object = None
     try:
         raw = yaml.safe_load(path.read_text(encoding="utf-8"))
         return cls.model_validate(raw)
@@ -34,26 +33,7 @@ def load_model_file(
         raise error(f"{what} {path} is not valid YAML{where}") from exc
     except pydantic.ValidationError as exc:
         faults = "; ".join(
-            f"{_dotted(raw, e['loc']) or root}: {e['msg']}"
+            f"{'.'.join(str(p) for p in e['loc']) or root}: {e['msg']}"
             for e in exc.errors(include_input=False)[:_SHOWN_FAULTS]
         )
         raise error(f"invalid {what} {path}: {faults}") from exc
-
-
-def _dotted(raw: object, loc: tuple[int | str, ...]) -> str:
-    """``loc`` as the file's keys: without the tag pydantic inserts for a tagged union (an
-    end-effector's ``hand`` or ``surface``: its ``kind``), which is no key of the file."""
-    node, parts, tag_seen = raw, [], False
-    for part in loc:
-        if isinstance(node, dict) and node.get("kind") == part and not tag_seen:
-            tag_seen = True  # the union's tag (once per record), not a key
-            continue
-        tag_seen = False
-        parts.append(str(part))
-        if isinstance(node, dict):
-            node = node.get(part)
-        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
-            node = node[part]
-        else:
-            node = None
-    return ".".join(parts)

@@ -174,17 +174,7 @@ def test_a_polygon_of_two_points(tmp_path: Path) -> None:
     message = _error(
         _copy(tmp_path, {"geom: table\n": "polygon: [[0.3, -0.4], [0.9, 0.4]]\n    height: 0.4\n"})
     )
-    assert "end_effectors.table.polygon: " in message and "at least 3" in message
-
-
-def test_schema_errors_name_the_files_keys_not_the_unions_tag(tmp_path: Path) -> None:
-    """An unknown key directly under a hand is at ``end_effectors.arm.KEY`` (pydantic's own
-    location has the ``hand`` tag in it, which reads as a nested key); the hand's own
-    ``hand:`` block is still named."""
-    message = _error(_copy(tmp_path, {"    kind: hand\n": "    kind: hand\n    gripper: big\n"}))
-    assert "end_effectors.arm.gripper: Extra inputs are not permitted" in message
-    message = _error(_copy(tmp_path / "b", {"open: [0.0, 0.0]": "open: [0.0]"}))
-    assert "end_effectors.arm.hand: Value error, hand has 2" in message
+    assert "end_effectors.table.surface.polygon" in message and "at least 3" in message
 
 
 def test_an_object_without_geoms_takes_its_bodys_colliding_geoms(tmp_path: Path) -> None:
