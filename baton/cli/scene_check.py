@@ -42,6 +42,7 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         ee: _hand(scene, data, ee, samples=samples, seed=seed) for ee in sorted(scene.binding.hands)
     }
     contacts = _home_contacts(scene)
+    surfaces = {ee: _surface(scene, data, ee) for ee in sorted(scene.binding.surfaces)}
     return {
         "scene": scene.name,
         "directory": str(scene.directory),
@@ -49,11 +50,26 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         "added": list(scene.added),
         "home": _home(scene),
         "hands": hands,
-        "surfaces": {ee: _surface(scene, data, ee) for ee in sorted(scene.binding.surfaces)},
+        "surfaces": surfaces,
         "objects": {o: _object(scene, o) for o in sorted(scene.binding.objects)},
         "home_contacts": contacts,
-        "warnings": _warnings(hands, contacts),
+        "warnings": _warnings(hands, contacts) + _surface_warnings(surfaces),
     }
+
+
+def _surface_warnings(surfaces: dict[str, dict[str, Any]]) -> list[str]:
+    """A surface whose top face is a round or mesh geom's bounding box: placements may be
+    sampled where the table is not."""
+    out = []
+    for ee, s in surfaces.items():
+        if s.get("filled", 1.0) < 0.95:
+            w, h = s["size"]
+            out.append(
+                f"{ee}: its top face is the bounding box of its {s['top_face']} ({w:g} x {h:g} "
+                f"m), of which the geom covers {100 * s['filled']:.0f}%: placements may be "
+                "sampled off its edge; give a polygon (and height) to follow the outline"
+            )
+    return out
 
 
 def _home_contacts(scene: Scene) -> list[dict[str, Any]]:
@@ -279,8 +295,30 @@ def _surface(scene: Scene, data: mujoco.MjData, ee: str) -> dict[str, Any]:
             "extent": {"x": [_r(x0), _r(x1)], "y": [_r(y0), _r(y1)]},
             "size": [_r(x1 - x0), _r(y1 - y0)],
             "outline": [[_r(x), _r(y)] for x, y in top.outline],
+            "filled": _r(_top_fill(m, data, s.geom, (x1 - x0) * (y1 - y0)), 3),
         }
     return out
+
+
+def _top_fill(m: mujoco.MjModel, data: mujoco.MjData, g: int, box_area: float) -> float:
+    """The share of the top face's bounding box the geom's top really covers: pi/4 for a
+    cylinder, the convex hull of a mesh's highest vertices, 1 for a box (or unknown)."""
+    kind = int(m.geom_type[g])
+    if kind == int(mujoco.mjtGeom.mjGEOM_CYLINDER):
+        return math.pi / 4
+    if kind != int(mujoco.mjtGeom.mjGEOM_MESH) or box_area <= 0:
+        return 1.0
+    from scipy.spatial import ConvexHull, QhullError
+
+    mesh = int(m.geom_dataid[g])
+    start, count = int(m.mesh_vertadr[mesh]), int(m.mesh_vertnum[mesh])
+    local = np.asarray(m.mesh_vert[start : start + count], dtype=float)
+    world = local @ data.geom_xmat[g].reshape(3, 3).T + data.geom_xpos[g]
+    top = world[world[:, 2] >= world[:, 2].max() - 1e-3][:, :2]
+    try:
+        return float(min(1.0, ConvexHull(top).volume / box_area))  # a 2-D hull's volume: area
+    except (QhullError, ValueError):
+        return 1.0  # fewer than 3 top vertices, or all in a line: nothing to say
 
 
 def _object(scene: Scene, object_id: str) -> dict[str, Any]:

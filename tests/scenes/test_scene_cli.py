@@ -107,6 +107,22 @@ def test_geoms_touching_at_home_are_a_warning(
     assert any("at home" in w and "post (body world)" in w for w in report["warnings"])
 
 
+def test_a_round_table_top_is_a_warning(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A cylinder's top face is taken as its bounding square (the binding contract's rule):
+    the check says that a fifth of it is off the table, and how to give the outline."""
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    xml = folder / "scene.xml"
+    box = '<geom name="table_top" type="box" pos="0 0 0.68" size="0.35 0.65 0.02"'
+    round_top = '<geom name="table_top" type="cylinder" pos="0 0 0.68" size="0.6 0.02"'
+    assert box in xml.read_text()
+    xml.write_text(xml.read_text().replace(box, round_top))
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["surfaces"]["table"]["filled"] == pytest.approx(0.785, abs=1e-3)
+    warning = next(w for w in report["warnings"] if w.startswith("table: "))
+    assert "of which the geom covers 78%" in warning and "give a polygon" in warning
+
+
 def test_a_bad_binding_exits_2_with_the_loaders_message(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:

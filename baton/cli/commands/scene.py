@@ -9,7 +9,9 @@ face extent and height), its objects (shape, size, symmetry) and its home. Exit 
 binding is valid, 2 with the loader's message when it is not. A valid binding that will not
 work gets a warning: a hand whose gripper ``baton db derive`` cannot model (pads not on both
 sides of the tool frame's x axis, fewer than two finger geoms), a hand that reaches none of
-the sampled poses, geoms of the robot that touch at home (the planner never checks them).
+the sampled poses, geoms of the robot that touch at home (the planner never checks them), a
+surface whose top face (its geom's bounding box) the geom covers less than 95% of (a round or
+irregular table: placements may be sampled off its edge).
 """
 
 from __future__ import annotations
