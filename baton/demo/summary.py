@@ -104,7 +104,8 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
         lines.append(f"  {f['stage']} failure {f['name']}: {f['outcome']}: {f['message'][:300]}")
     if s["position_error_m_median"] is not None:
         lines.append(
-            f"final error: median {s['position_error_m_median'] * 1000:.1f} mm / "
+            f"final error of the {s['succeeded']} that succeeded: median "
+            f"{s['position_error_m_median'] * 1000:.1f} mm / "
             f"{math.degrees(s['orientation_error_rad_median']):.2f} deg, max "
             f"{s['position_error_m_max'] * 1000:.1f} mm / "
             f"{math.degrees(s['orientation_error_rad_max']):.2f} deg"
