@@ -134,6 +134,10 @@ def test_a_bad_binding_exits_2_with_the_loaders_message(
     err = capsys.readouterr().err
     assert "baton scene: error: scene binding" in err
     assert "end_effectors.arm.tool: body 'arm6_palm' is not in the MJCF; bodies: world" in err
+    # with --json, the error is JSON on stdout (a tool reads one document either way)
+    assert main(["scene", "check", str(folder), "--json"]) == 2
+    out = json.loads(capsys.readouterr().out)
+    assert out["ok"] is False and "body 'arm6_palm' is not in the MJCF" in out["error"]
 
 
 def test_check_runs_as_a_program() -> None:

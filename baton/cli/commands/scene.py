@@ -67,9 +67,15 @@ def run_check(args: argparse.Namespace) -> int:
     from baton.scenes.loader import load_scene
     from baton.schemas.errors import SceneError
 
-    if args.samples < 0:
-        raise SceneError(f"--samples must be 0 or more, got {args.samples}")
-    scene = load_scene(args.scene)  # SceneError -> exit 2 with its message (baton.cli.main)
+    try:
+        if args.samples < 0:
+            raise SceneError(f"--samples must be 0 or more, got {args.samples}")
+        scene = load_scene(args.scene)
+    except SceneError as exc:
+        if not args.json:
+            raise  # exit 2 with its message (baton.cli.main)
+        print(json.dumps({"ok": False, "error": exc.message}, indent=2))
+        return 2
     report = scene_report(scene, samples=args.samples, seed=args.seed)
-    print(json.dumps(report, indent=2) if args.json else render(report))
+    print(json.dumps({"ok": True, **report}, indent=2) if args.json else render(report))
     return 0
