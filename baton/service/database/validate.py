@@ -87,6 +87,8 @@ def _message(err: ErrorDetails) -> str:
         msg = msg.removeprefix("Value error, ")
     elif isinstance(value, (str, int, float, bool)) or value is None:
         msg = f"{msg} (got {value!r})"
+        if kind == "string_type" and isinstance(value, bool):
+            msg += "; YAML reads unquoted yes/no/on/off/true/false as a boolean: quote it"
     return msg
 
 

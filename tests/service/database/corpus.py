@@ -192,6 +192,13 @@ CASES: list[Case] = [
         "missing",
     ),
     Case(
+        "unquoted_on_as_a_name",
+        "name: corpus\n",
+        "name: on\n",
+        "name: Input should be a valid string (got True); YAML reads unquoted "
+        "yes/no/on/off/true/false as a boolean: quote it",
+    ),
+    Case(
         "boolean_as_number",
         "{to: g3, cost: 0.5}",
         "{to: g3, cost: true}",
