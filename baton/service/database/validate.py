@@ -18,8 +18,12 @@ from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
 from baton.schemas import database as schema
+from baton.schemas.common import ID_PATTERN
 from baton.schemas.database import Database, reference_problems
 from baton.service.database.problems import Loc, Problem, locate
+
+ID_MAX_LENGTH = 64
+"""The longest id ``ID_PATTERN`` allows (a letter and up to 63 more characters)."""
 
 _RECORD_MODELS: dict[str, type[BaseModel]] = {
     "objects": schema.ObjectRecord,
@@ -83,6 +87,15 @@ def _message(err: ErrorDetails) -> str:
         if isinstance(key, int):  # an item of a fixed-length list (a position, a size, ...)
             return f"has {key} value(s), value {key + 1} is missing"
         return f"missing required key {key!r}"
+    too_long = (
+        kind == "string_pattern_mismatch"
+        and isinstance(value, str)
+        and (err.get("ctx") or {}).get("pattern") == ID_PATTERN
+        and len(value) > ID_MAX_LENGTH
+    )
+    if too_long:
+        assert isinstance(value, str)
+        return f"{msg} (got {value[:20]!r}..., {len(value)} characters: an id has at most {ID_MAX_LENGTH})"
     if kind == "value_error":
         msg = msg.removeprefix("Value error, ")
     elif isinstance(value, (str, int, float, bool)) or value is None:

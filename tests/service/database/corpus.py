@@ -296,6 +296,14 @@ CASES: list[Case] = [
         "(got '1b')",
     ),
     Case(
+        "id_too_long",
+        "  - id: b1\n",
+        "  - id: b" + "x" * 64 + "\n",
+        "record grasps[4] id=b" + "x" * 64 + ": id: String should match pattern "
+        "'^[A-Za-z][A-Za-z0-9_.-]{0,63}$' (got 'bxxxxxxxxxxxxxxxxxxx'..., 65 characters: an id "
+        "has at most 64)",
+    ),
+    Case(
         "quality_out_of_range",
         "    quality: 0.9\n",
         "    quality: 1.5\n",
