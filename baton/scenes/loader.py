@@ -95,26 +95,36 @@ class Scene:
         hands to movable end-effectors and surfaces to non-movable ones."""
         problems: list[str] = []
         bound = self.binding.end_effectors
+        unbound = [ee.id for ee in db.end_effectors if ee.id not in bound]
+        if unbound:  # one problem listing them all, and what the scene binds, once
+            names = ", ".join(map(repr, unbound))
+            problems.append(
+                f"end-effector{'s' if len(unbound) > 1 else ''} {names} of database "
+                f"{db.name!r} {'are' if len(unbound) > 1 else 'is'} not bound; "
+                f"bound: {', '.join(sorted(bound))}"
+            )
         for ee in db.end_effectors:
             b = bound.get(ee.id)
             if b is None:
-                problems.append(
-                    f"end-effector {ee.id!r} of database {db.name!r} is not bound; "
-                    f"bound: {', '.join(sorted(bound))}"
-                )
-            elif ee.movable != isinstance(b, HandBinding):
+                continue
+            if ee.movable != isinstance(b, HandBinding):
                 want = "a hand" if ee.movable else "a surface"
                 problems.append(
                     f"end-effector {ee.id!r} is {'' if ee.movable else 'non-'}movable "
                     f"and must be bound to {want}, not a {b.kind}"
                 )
+        missing_objects = [o.id for o in db.objects if o.id not in self.binding.objects]
+        if missing_objects:
+            names = ", ".join(map(repr, missing_objects))
+            problems.append(
+                f"object{'s' if len(missing_objects) > 1 else ''} {names} of database "
+                f"{db.name!r} {'are' if len(missing_objects) > 1 else 'is'} not bound; "
+                f"bound: {', '.join(sorted(self.binding.objects))}"
+            )
         for obj in db.objects:
             if obj.id not in self.binding.objects:
-                problems.append(
-                    f"object {obj.id!r} of database {db.name!r} is not bound; "
-                    f"bound: {', '.join(sorted(self.binding.objects))}"
-                )
-            elif obj.shape is not None:
+                continue
+            if obj.shape is not None:
                 planner = Symmetry.of_shape(obj.shape.type)
                 scene = self.index.symmetry(obj.id)
                 if planner != scene:

@@ -224,7 +224,9 @@ def test_reachability_and_transitions_check_a_hand_written_database(tmp_path: Pa
     # a database bound to another scene is refused before any IK
     result = _baton("db", "derive", "reachability", "paper_fig4", "--scene", "vito",
                     "-o", str(tmp_path / "x.yaml"))  # fmt: skip
-    assert result.returncode == 2 and "is not bound" in result.stderr
+    assert (
+        result.returncode == 2 and "not bound; bound: left_hand, right_hand, table" in result.stderr
+    )
 
 
 def test_derive_writes_a_cost_model_and_stages_keep_it(tmp_path: Path) -> None:

@@ -119,3 +119,18 @@ def test_a_folder_named_like_a_shipped_scene_does_not_hide_it(tmp_path, monkeypa
     assert load_scene("vito").name == "vito"
     with pytest.raises(SceneError, match=r"folder 'empty' has no binding.yaml"):
         load_scene("empty")
+
+
+def test_a_database_of_another_scene_lists_what_is_not_bound_once() -> None:
+    """Every unbound end-effector and object in one problem each, with what the scene binds
+    said once (it was repeated for every end-effector)."""
+    from baton.databases import shipped_database
+    from baton.schemas.errors import SceneMismatch
+    from baton.service.database import read_database
+
+    fig4 = read_database(shipped_database("paper_fig4"))
+    with pytest.raises(SceneMismatch) as info:
+        load_scene("vito").check_database(fig4)
+    message = str(info.value)
+    assert "end-effectors 'e1', 'e2', 'e3' of database 'paper-fig4' are not bound" in message
+    assert message.count("bound: left_hand, right_hand, table") == 1
