@@ -18,7 +18,7 @@ def render_reply(reply: PlanReply) -> str:
     plan = reply.plan
     timing = ", ".join(f"{k} {v:.2f} ms" for k, v in reply.timing_ms.items())
     lines = [
-        f"plan: cost {plan.cost:g}, {len(plan.states)} states, {len(plan.actions)} actions"
+        f"plan: cost {plan.cost:.12g}, {len(plan.states)} states, {len(plan.actions)} actions"
         + (f" ({timing})" if timing else ""),
     ]
     rows = [("#", "action", "from", "to", "cost")]
@@ -28,7 +28,7 @@ def render_reply(reply: PlanReply) -> str:
             to = " -> ".join(a.via[1:]) or a.end.workspace
         else:
             frm, to = _state(a.start), _state(a.end)
-        rows.append((str(i), a.kind, frm, to, f"{a.cost:g}"))
+        rows.append((str(i), a.kind, frm, to, f"{a.cost:.12g}"))
     widths = [max(len(r[c]) for r in rows) for c in range(5)]
     for r in rows:
         lines.append(
