@@ -8,7 +8,9 @@ one run reports as much as it can.
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import re
 import types
 import typing
 from pathlib import Path
@@ -52,7 +54,9 @@ def validate_data(
     except ValidationError as exc:
         db = None
         problems.extend(
-            locate(file, err["loc"], _message(err), data, lines) for err in exc.errors()
+            _merge_union_branches(
+                [locate(file, err["loc"], _message(err), data, lines) for err in exc.errors()]
+            )
         )
     partial = _Partial(db, set(), set()) if db is not None else _partial(data, problems)
     if partial is not None:
@@ -72,6 +76,29 @@ def _validate_strictly(data: dict[str, Any]) -> Database:
     numbers, booleans, null), so it goes through JSON as it is."""
     text = json.dumps(data, allow_nan=True)
     return Database.model_validate_json(text, strict=True, context=_CONTEXT)
+
+
+def _merge_union_branches(problems: list[Problem]) -> list[Problem]:
+    """One problem per value: a value that fits no member of a union (a derived parameter,
+    say) gets one error per member at the same place; say them as one."""
+    grouped: dict[tuple[int, str | None, int | None, str], list[Problem]] = {}
+    for p in problems:
+        field = _UNION_MEMBER.sub("", p.field)
+        grouped.setdefault((p.line, p.table, p.index, field), []).append(p)
+    out = []
+    prefix = "Input should be "
+    for (_line, _table, _index, field), same in grouped.items():
+        if len(same) > 1 and all(p.message.startswith(prefix) for p in same):
+            kinds = dict.fromkeys(p.message.removeprefix(prefix) for p in same)
+            message = prefix + " or ".join(kinds)
+            out.append(dataclasses.replace(same[0], field=field, message=message))
+        else:
+            out.extend(same)
+    return out
+
+
+_UNION_MEMBER = re.compile(r"\.(float|int|str|bool|list\[[a-z]+\])$")
+"""The member of a plain union pydantic puts last in an error's location."""
 
 
 # ---------------------------------------------------------------- messages

@@ -199,6 +199,15 @@ CASES: list[Case] = [
         "yes/no/on/off/true/false as a boolean: quote it",
     ),
     Case(
+        "derived_parameter_of_no_allowed_kind",
+        "name: corpus\n",
+        'name: corpus\nderived: {tool: t, version: "1", scene: s, seed: 0, '
+        "parameters: {a: {nested: 1}}}\n",
+        "derived.parameters.a: Input should be a valid number or a valid integer or a valid "
+        "string or a valid boolean or a valid array",
+        "derived:",
+    ),
+    Case(
         "boolean_as_number",
         "{to: g3, cost: 0.5}",
         "{to: g3, cost: true}",
