@@ -384,14 +384,15 @@ class PlannerClient:
 
 
 def _is_unavailable(payload: bytes) -> bool:
-    """A PlanReply whose error says the replica could not take the request."""
+    """A PlanReply whose error says the replica could not take the request (not one that
+    planned and found no executor to run it: another replica would find none either)."""
     if b'"unavailable"' not in payload:  # cheap filter: almost every reply stops here
         return False
     try:
         reply = PlanReply.model_validate_json(payload)
     except ValidationError:
         return False
-    return reply.error is not None and reply.error.code == "unavailable"
+    return reply.error is not None and reply.error.code == "unavailable" and reply.plan is None
 
 
 def plan_remote(

@@ -55,7 +55,7 @@ from baton.schemas.errors import BatonError, ErrorCode
 from baton.schemas.execution import ExecuteRequest
 from baton.schemas.graph import GraphQuery
 from baton.schemas.keys import Keys, Service
-from baton.schemas.wire import PlanPublication, PlanReply, PlanRequest
+from baton.schemas.wire import ErrorInfo, PlanPublication, PlanReply, PlanRequest
 from baton.service.node.lanes import Job, Lane
 from baton.service.node.observations import (
     ObservationLimits,
@@ -373,6 +373,12 @@ class PlannerNode:
     # ------------------------------------------------------------ plan
     def _route_plan(self, query: zenoh.Query, key: str) -> None:
         received = time.monotonic()
+        if str(query.key_expr) != key:
+            # A wildcard (PREFIX/**, **, PREFIX/planner/*/plan) reaches every plan queryable
+            # it matches: planning, publishing and executing once per match. Never acted on.
+            log.info("plan query on %s ignored: not exactly %s", query.key_expr, key)
+            query.drop()
+            return
         try:
             request = codec.decode(
                 query.payload, PlanRequest, max_bytes=self._settings.max_payload_bytes
@@ -443,9 +449,21 @@ class PlannerNode:
             # Publish before replying: a client that got its reply and sends the next request
             # never sees the next plan published before this one.
             self._publish(loaded, request, reply)
+        to_run = reply.ok and request.execute and reply.plan is not None and reply.plan.cartesian
+        if to_run and not self._execute(request, reply):  # 'unavailable': no executor answered
+            reply = reply.model_copy(
+                update={
+                    "ok": False,
+                    "error": ErrorInfo(
+                        code="unavailable",
+                        message=(
+                            f"the plan was made (it is in this reply) but no executor "
+                            f"answered on {self._keys.execution_run}: nothing runs"
+                        ),
+                    ),
+                }
+            )
         self._reply_bytes(query, key, codec.encode(reply))
-        if reply.ok and request.execute and reply.plan is not None and reply.plan.cartesian:
-            self._execute(request, reply)
         log.info(
             "plan request_id=%s object=%s level=%s ok=%s code=%s queue_ms=%.2f service_ms=%.2f "
             "database_version=%.12s",
@@ -517,9 +535,12 @@ class PlannerNode:
             log.warning("publishing plan request_id=%s failed: %s", request.request_id, exc)
 
     # ------------------------------------------------------------ execution
-    def _execute(self, request: PlanRequest, reply: PlanReply) -> None:
+    def _execute(self, request: PlanRequest, reply: PlanReply) -> bool:
+        """Send the plan to the executor and wait for its acknowledgement (an executor acks at
+        once, before it runs anything); whether one answered (its answer, acceptance or
+        refusal, is in its execution events)."""
         if reply.plan is None:
-            return
+            return False
         plan_id = request.request_id or uuid.uuid4().hex
         body = ExecuteRequest(
             plan_id=plan_id,
@@ -527,33 +548,22 @@ class PlannerNode:
             plan=reply.plan,
             target_pose=request.target.pose,
         )
-        answered = []
-
-        def on_reply(r: zenoh.Reply) -> None:
-            answered.append(True)
-            if r.ok is not None:
-                log.info(
-                    "executor answered plan_id=%s: %s", plan_id, r.ok.payload.to_string()[:200]
-                )
-            elif r.err is not None:
-                log.warning(
-                    "executor refused plan_id=%s: %s", plan_id, r.err.payload.to_string()[:200]
-                )
-
-        def on_done() -> None:
-            if not answered:
-                log.warning(
-                    "no executor answered on %s for plan_id=%s", self._keys.execution_run, plan_id
-                )
-
-        self._session.get(
+        replies = self._session.get(
             self._keys.execution_run,
-            zenoh.handlers.Callback(on_reply, on_done),
             payload=body.model_dump_json(),
             encoding=codec.JSON_ENCODING,
             timeout=self._settings.execute_timeout_s,
         )
-        log.info("plan_id=%s sent to the executor on %s", plan_id, self._keys.execution_run)
+        for r in replies:
+            if r.ok is not None:
+                log.info(
+                    "executor answered plan_id=%s: %s", plan_id, r.ok.payload.to_string()[:200]
+                )
+                return True
+            if r.err is not None:  # Zenoh's own (a timeout): no executor's answer
+                log.warning("run of plan_id=%s: %s", plan_id, r.err.payload.to_string()[:200])
+        log.warning("no executor answered on %s for plan_id=%s", self._keys.execution_run, plan_id)
+        return False
 
     # ------------------------------------------------------------ info and graph
     def _route_info(self, query: zenoh.Query, key: str) -> None:

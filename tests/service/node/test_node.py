@@ -3,6 +3,7 @@ observed starts, execution forwarding, shutdown."""
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import json
 import queue
@@ -360,6 +361,60 @@ def test_execute_forwards_the_cartesian_plan_to_the_executor(make_client):
     assert run.plan_id == "exec-1" and run.object == "cylinder"
     assert run.plan == reply.plan and run.target_pose == POSE_G1_W1
     assert published.plan == reply.plan and published.execute
+
+
+def test_execute_with_no_executor_is_unavailable_with_the_plan(make_client):
+    """The contract's 'unavailable: no executor answered': the plan was made and is in the
+    reply, but a client asking to execute it learns that nothing runs (the client does not
+    retry such a reply on another replica, which would find no executor either)."""
+    stage = DelayedPoseStage()
+    with node_on_port(FIG4, planner_factory=factory_with_stage(stage)) as (node, connect):
+        client = make_client(connect)
+        client.wait_for_planner(5)
+        request = PlanRequest(
+            request_id="exec-none",
+            object="cylinder",
+            start=Endpoint(pose=POSE_G3_W3),
+            target=Endpoint(pose=POSE_G1_W1),
+            level="cartesian",
+            execute=True,
+        )
+        t0 = time.monotonic()
+        reply = client.plan(request, timeout=8)
+        took = time.monotonic() - t0
+        plain = client.plan(request.model_copy(update={"execute": False}), timeout=8)
+    assert not reply.ok and reply.error is not None and reply.error.code == "unavailable"
+    assert "no executor answered on baton/execution/run" in reply.error.message
+    assert reply.plan is not None and reply.plan.cartesian is not None
+    assert reply.request_id == "exec-none" and took < 4  # answered, not retried to the timeout
+    assert plain.ok and plain.plan == reply.plan
+
+
+@pytest.mark.parametrize("key", ["baton/**", "**", "baton/*", "baton/planner/*/plan"])
+def test_a_wildcard_plan_query_is_never_acted_on(fig4_node, fig4_client, key):
+    """A wildcard reaches every plan queryable it matches (shared and per replica), each of
+    which would plan, publish (and execute): none plans, publishes or answers a plan."""
+    node, connect = fig4_node
+    published: queue.SimpleQueue[PlanPublication] = queue.SimpleQueue()
+    subscriber = fig4_client.subscribe_plans(published.put, level="semantic")
+    time.sleep(0.3)
+    request = state_request(TABLE_STATES[0], TABLE_STATES[1], request_id="wild")
+    with zenoh.open(loopback_config(connect=[connect])) as session:
+        time.sleep(0.3)
+        replies = raw_get(session, key, request.model_dump_json().encode(), timeout=2.0)
+        exact = raw_get(session, "baton/plan", request.model_dump_json().encode())
+    time.sleep(0.3)
+    subscriber.undeclare()
+    plans = []
+    for ok, _err in replies:
+        with contextlib.suppress(ValueError):  # info or graph answered (they only read)
+            plans.append(PlanReply.model_validate_json(ok or b""))
+    assert plans == [], plans
+    assert len(exact) == 1 and PlanReply.model_validate_json(exact[0][0] or b"").ok
+    seen = []
+    while not published.empty():
+        seen.append(published.get())
+    assert [p.request_id for p in seen] == ["wild"]  # the exact request's, once
 
 
 # ---------------------------------------------------------------- concurrency
