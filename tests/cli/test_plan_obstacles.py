@@ -51,6 +51,13 @@ def test_obstacles_from_the_command_line_or_the_scene_file() -> None:
     assert rc == 0 and moved["ok"], moved
 
 
+def test_an_obstacle_the_scene_does_not_bind_is_the_requests_fault() -> None:
+    rc, reply = _plan("--obstacle", "teapot=0.5,0.0,0.8")
+    assert rc == 2 and reply["error"]["code"] == "invalid_request", reply
+    assert "obstacle(s) 'teapot' are not bound in scene 'vito_objects'" in reply["error"]["message"]
+    assert "bound: box, cylinder, sphere" in reply["error"]["message"]
+
+
 def test_scene_obstacles_need_an_in_process_cartesian_plan() -> None:
     done = subprocess.run(
         baton_argv("plan", "--object", "box", "--target", "table:a:w1", "--scene-obstacles"),

@@ -150,13 +150,14 @@ class GeometricStage:
         return scheduled
 
     def _check_obstacles(self, obstacles: Mapping[str, Pose]) -> None:
-        """A SceneMismatch for an obstacle the scene does not bind (the request's own
-        validator already refuses the planned object as one)."""
+        """An InvalidRequest for an obstacle the scene does not bind: the request named it,
+        the deployment is not at fault (the request's own validator already refuses the
+        planned object as one)."""
         unknown = sorted(
             o for o in obstacles if self.bound_objects is not None and o not in self.bound_objects
         )
         if unknown:
-            raise SceneMismatch(
+            raise InvalidRequest(
                 f"obstacle(s) {', '.join(map(repr, unknown))} are not bound in scene "
                 f"{self.scene_name!r}; bound: {', '.join(sorted(self.bound_objects or ())) or 'none'}"
             )
