@@ -93,17 +93,23 @@ def _outside_message(db: Database, pose: Pose, tol: Tolerances) -> str:
     ranked = workspaces_by_distance(db, pose)
     if not ranked:
         return (
-            f"pose at ({x:.3f}, {y:.3f}, {z:.3f}) cannot be localised: no workspace of database "
+            f"pose at ({_m(x)}, {_m(y)}, {_m(z)}) cannot be localised: no workspace of database "
             f"{db.name!r} has geometry (polygon and z); give the state instead"
         )
     closest = ", ".join(
-        f"{ws.id} ({dist:.3f} m away, z in [{ws.z[0]:.3f}, {ws.z[1]:.3f}])"  # type: ignore[index]
+        f"{ws.id} ({_m(dist)} m away, z in [{ws.z[0]:.3f}, {ws.z[1]:.3f}])"  # type: ignore[index]
         for dist, ws in ranked[:3]
     )
     return (
-        f"pose at ({x:.3f}, {y:.3f}, {z:.3f}) lies in no workspace (nor within the localisation "
+        f"pose at ({_m(x)}, {_m(y)}, {_m(z)}) lies in no workspace (nor within the localisation "
         f"tolerance of {tol.workspace:.3f} m of one); closest: {closest}"
     )
+
+
+def _m(value: float) -> str:
+    """A length in metres to the millimetre, or (absurdly far) in 4 significant digits: a
+    request's 1e300 is no reason for a 300-digit message."""
+    return f"{value:.3f}" if abs(value) < 1e6 else f"{value:.4g}"
 
 
 @dataclass(frozen=True)

@@ -126,3 +126,18 @@ def test_localised_outside_but_resting_wrong_says_where(vito_db):
     tilted = Pose(position=DROPPED.position, quaternion_wxyz=(math.cos(0.4), math.sin(0.4), 0, 0))
     with pytest.raises(NoMatchingGrasp, match=r"middle \(0\.004 m outside it, within 0\.020 m\)"):
         localize_pose(vito_db, "cylinder", tilted)
+
+
+def test_an_absurdly_far_pose_gets_a_short_message() -> None:
+    """1e300 m is a request's number, not a reason for a message of 300 digits."""
+    from baton.databases import shipped_database
+    from baton.schemas.common import Pose
+    from baton.schemas.errors import PoseOutsideWorkspaces
+    from baton.service.database import read_database
+    from baton.service.semantic.localize import localize
+
+    db = read_database(shipped_database("paper_fig4"))
+    with pytest.raises(PoseOutsideWorkspaces) as info:
+        localize(db, "cylinder", Pose(position=(1e300, 0.0, 0.1)))
+    assert "pose at (1e+300, 0.000, 0.100) lies in no workspace" in info.value.message
+    assert len(info.value.message) < 400
