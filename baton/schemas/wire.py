@@ -173,6 +173,14 @@ class ReloadStatus(Strict):
     """Why the last attempt failed (the database's own error, file paths left out)."""
 
 
+class TimeoutInfo(Strict):
+    """How a service sets a plan's deadline: a request's ``timeout_s``, else ``default_s``,
+    never more than ``max_s`` (None: no deadline without ``timeout_s`` / no cap)."""
+
+    default_s: NonNegative | None = None
+    max_s: NonNegative | None = None
+
+
 class ServiceInfo(Strict):
     """What a planner serves (reply of ``PREFIX/info``)."""
 
@@ -185,10 +193,12 @@ class ServiceInfo(Strict):
     planner_id: str | None = None
     scene: str | None = None
     reload: ReloadStatus | None = None
+    """The database hot reload (None: not served by a node, e.g. an in-process planner)."""
     localize_tolerance_m: NonNegative | None = None
     """How far outside every workspace a start or target pose may lie and still be localised
     to the nearest one (reported per plan in ``Plan.localized``)."""
-    """The database hot reload (None: not served by a node, e.g. an in-process planner)."""
+    timeouts: TimeoutInfo | None = None
+    """The service's planning deadlines (None: not served by a node)."""
     costs: CostModel | None = None
     """The default cost model of plans (the database's ``costs`` under the service's
     ``--costs``); a request's ``costs`` override it field by field. None: the contract's."""

@@ -44,6 +44,11 @@ def render_info(info: ServiceInfo) -> str:
             f"  costs: move {c.move:g}, transition {c.transition:g}, "
             f"quality_weight {c.quality_weight:g} (requests may override)"
         )
+    if info.timeouts is not None:
+        t = info.timeouts
+        default = f"{t.default_s:g} s" if t.default_s is not None else "none"
+        cap = f"{t.max_s:g} s" if t.max_s is not None else "none"
+        lines.append(f"  deadline without timeout_s: {default}; longest timeout_s honoured: {cap}")
     if info.reload is not None:
         lines.append("  " + render_reload(info.reload))
     return "\n".join(lines)

@@ -55,7 +55,7 @@ from baton.schemas.errors import BatonError, ErrorCode
 from baton.schemas.execution import ExecuteRequest
 from baton.schemas.graph import GraphQuery
 from baton.schemas.keys import Keys, Service
-from baton.schemas.wire import ErrorInfo, PlanPublication, PlanReply, PlanRequest
+from baton.schemas.wire import ErrorInfo, PlanPublication, PlanReply, PlanRequest, TimeoutInfo
 from baton.service.node.lanes import Job, Lane
 from baton.service.node.observations import (
     ObservationLimits,
@@ -567,7 +567,8 @@ class PlannerNode:
 
     # ------------------------------------------------------------ info and graph
     def _route_info(self, query: zenoh.Query, key: str) -> None:
-        self._reply_bytes(query, key, info_reply(self.loaded, self._watcher))
+        timeouts = TimeoutInfo(default_s=self._timeouts.default_s, max_s=self._timeouts.max_s)
+        self._reply_bytes(query, key, info_reply(self.loaded, self._watcher, timeouts))
 
     def _route_graph(self, query: zenoh.Query, key: str) -> None:
         try:

@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from baton.schemas.errors import BatonError
-from baton.schemas.wire import MAX_RELOAD_ERROR, ReloadStatus, ServiceInfo
+from baton.schemas.wire import MAX_RELOAD_ERROR, ReloadStatus, ServiceInfo, TimeoutInfo
 
 if TYPE_CHECKING:
     from baton.service.planner import Planner
@@ -284,11 +284,15 @@ class DatabaseWatcher:
         return True
 
 
-def info_reply(loaded: LoadedPlanner, watcher: DatabaseWatcher | None) -> bytes:
-    """The ``PREFIX/info`` payload: the served database's info and the reload status."""
+def info_reply(
+    loaded: LoadedPlanner, watcher: DatabaseWatcher | None, timeouts: TimeoutInfo | None = None
+) -> bytes:
+    """The ``PREFIX/info`` payload: the served database's info, the reload status and the
+    service's deadlines."""
     status = (
         watcher.status()
         if watcher is not None
         else ReloadStatus(enabled=False, settle_s=0.0, loaded_at=loaded.loaded_at)
     )
-    return loaded.info.model_copy(update={"reload": status}).model_dump_json().encode()
+    update = {"reload": status, "timeouts": timeouts}
+    return loaded.info.model_copy(update=update).model_dump_json().encode()

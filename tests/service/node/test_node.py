@@ -81,9 +81,12 @@ def test_pose_endpoints_round_trip(fig4_client, local_planner):
 def test_info_round_trip(fig4_node, fig4_client, local_planner):
     node, _ = fig4_node
     info = fig4_client.info(timeout=5)
-    served = info.model_copy(update={"reload": None})  # the node's own: the reload status
+    served = info.model_copy(update={"reload": None, "timeouts": None})  # the node's own
     assert served == local_planner.info().model_copy(update={"planner_id": node.planner_id})
     assert info.reload is not None and info.reload.enabled is node._settings.reload
+    assert info.timeouts is not None
+    assert info.timeouts.default_s == node._settings.default_timeout_s == 30.0
+    assert info.timeouts.max_s == node._settings.max_timeout_s == 600.0
     assert info.database == "paper-fig4" and info.objects[0].states == 21
     assert fig4_client.infos(timeout=1) == [info]
 
@@ -524,7 +527,7 @@ def test_a_synthetic_sqlite_database_over_the_wire(tmp_path, make_client):
     with node_on_port(path) as (node, connect):
         client = make_client(connect)
         client.wait_for_planner(5)
-        assert client.info().model_copy(update={"reload": None}) == local.info().model_copy(
+        assert client.info().model_copy(update={"reload": None, "timeouts": None}) == local.info().model_copy(
             update={"planner_id": node.planner_id}
         )
         for obj in (o.id for o in db.objects):
