@@ -527,9 +527,9 @@ def test_a_synthetic_sqlite_database_over_the_wire(tmp_path, make_client):
     with node_on_port(path) as (node, connect):
         client = make_client(connect)
         client.wait_for_planner(5)
-        assert client.info().model_copy(update={"reload": None, "timeouts": None}) == local.info().model_copy(
-            update={"planner_id": node.planner_id}
-        )
+        assert client.info().model_copy(
+            update={"reload": None, "timeouts": None}
+        ) == local.info().model_copy(update={"planner_id": node.planner_id})
         for obj in (o.id for o in db.objects):
             graph = local.graph_of(obj)
             assert client.graph(obj) == local.graph(obj)
