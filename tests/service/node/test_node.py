@@ -330,6 +330,15 @@ def test_a_request_past_its_deadline_in_the_queue_times_out(make_client):
     assert not reply.ok and reply.error.code == "timeout" and reply.request_id == "late"
 
 
+def _to_execute(request_id: str) -> PlanRequest:
+    """A cartesian request from g3 in w3 to g1 in w1, to be executed."""
+    start, target = Endpoint(pose=POSE_G3_W3), Endpoint(pose=POSE_G1_W1)
+    return PlanRequest(
+        request_id=request_id, object="cylinder", start=start, target=target,
+        level="cartesian", execute=True,
+    )  # fmt: skip
+
+
 def test_execute_forwards_the_cartesian_plan_to_the_executor(make_client):
     stage = DelayedPoseStage()
     with node_on_port(FIG4, planner_factory=factory_with_stage(stage)) as (node, connect):
@@ -347,15 +356,7 @@ def test_execute_forwards_the_cartesian_plan_to_the_executor(make_client):
             client.wait_for_planner(5)
             subscriber = client.subscribe_plans(cartesian.put, level="cartesian")
             time.sleep(0.3)
-            request = PlanRequest(
-                request_id="exec-1",
-                object="cylinder",
-                start=Endpoint(pose=POSE_G3_W3),
-                target=Endpoint(pose=POSE_G1_W1),
-                level="cartesian",
-                execute=True,
-            )
-            reply = client.plan(request, timeout=5)
+            reply = client.plan(_to_execute("exec-1"), timeout=5)
             run = runs.get(timeout=5)
             published = cartesian.get(timeout=5)
             subscriber.undeclare()
@@ -374,14 +375,7 @@ def test_execute_with_no_executor_is_unavailable_with_the_plan(make_client):
     with node_on_port(FIG4, planner_factory=factory_with_stage(stage)) as (node, connect):
         client = make_client(connect)
         client.wait_for_planner(5)
-        request = PlanRequest(
-            request_id="exec-none",
-            object="cylinder",
-            start=Endpoint(pose=POSE_G3_W3),
-            target=Endpoint(pose=POSE_G1_W1),
-            level="cartesian",
-            execute=True,
-        )
+        request = _to_execute("exec-none")
         t0 = time.monotonic()
         reply = client.plan(request, timeout=8)
         took = time.monotonic() - t0
