@@ -25,7 +25,9 @@ from baton.schemas.database import (
     WorkspaceRecord,
 )
 
-_PLAIN = re.compile(r"^[A-Za-z][A-Za-z0-9_./-]*$")
+_PLAIN = re.compile(
+    r"[A-Za-z][A-Za-z0-9_./-]*"
+)  # whole string (fullmatch: "$" allows a trailing newline)
 _YAML_WORDS = frozenset(
     ["y", "yes", "n", "no", "true", "false", "on", "off", "null"]
 )  # plain scalars YAML would not read as strings
@@ -190,7 +192,7 @@ def _num(value: float) -> str:
 
 
 def _str(value: str) -> str:
-    if _PLAIN.match(value) and value.lower() not in _YAML_WORDS and not _looks_numeric(value):
+    if _PLAIN.fullmatch(value) and value.lower() not in _YAML_WORDS and not _looks_numeric(value):
         return value
     return _quoted(value)
 

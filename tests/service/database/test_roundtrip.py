@@ -129,3 +129,10 @@ def test_version_depends_on_content(fig4: Database) -> None:
     renamed = fig4.model_copy(update={"name": "other"})
     assert content_version(renamed) != content_version(fig4)
     assert len(content_version(fig4)) == 64
+
+
+def test_a_string_ending_in_a_newline_keeps_it() -> None:
+    """Found by the property test above: "A\\n" was written plain (a regex's "$" matches before
+    a trailing newline) and read back as "A"."""
+    described = read_yaml(SHIPPED[0]).model_copy(update={"description": "A\n"})
+    assert parse_database(dump_yaml(described)).description == "A\n"
