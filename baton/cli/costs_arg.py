@@ -7,7 +7,6 @@ import argparse
 from pathlib import Path
 
 from baton.schemas.costs import CostModel, CostsError, costs_from_mapping, parse_costs
-from baton.service.database.yaml_loader import YamlSyntaxError, parse_yaml
 
 COSTS_HELP = (
     "cost model: NAME=VALUE,... (move, transition, quality_weight or quality; e.g. "
@@ -28,6 +27,10 @@ def costs_value(text: str) -> CostModel:
 
 
 def _from_file(path: Path) -> CostModel:
+    # the database's loader (duplicate keys refused), imported only when a file is given:
+    # every ``baton`` command registers this option at start-up
+    from baton.service.database.yaml_loader import YamlSyntaxError, parse_yaml
+
     where = f"file {path}"
     try:
         parsed = parse_yaml(path.read_text(encoding="utf-8"))

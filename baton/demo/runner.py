@@ -76,9 +76,13 @@ class ExperimentResult:
         for e in self.events:
             if e.kind in ("step_done", "step_failed") and e.step_index is not None:
                 ees = list(e.end_effectors)  # the step of the plan run (a replan's too)
-                first = cart is not None and e.attempt == 0 and e.step_index < len(cart.steps)
-                if not ees and first and cart is not None:  # an executor that does not say
-                    ees = list(cart.steps[e.step_index].end_effectors)
+                if (
+                    not ees
+                    and cart is not None
+                    and e.attempt == 0
+                    and e.step_index < len(cart.steps)
+                ):
+                    ees = list(cart.steps[e.step_index].end_effectors)  # an executor not saying
                 steps.append(
                     {
                         "index": e.step_index,

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import copy
 import logging
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from functools import cached_property
 from importlib.resources import files
@@ -96,13 +97,7 @@ class Scene:
         problems: list[str] = []
         bound = self.binding.end_effectors
         unbound = [ee.id for ee in db.end_effectors if ee.id not in bound]
-        if unbound:  # one problem listing them all, and what the scene binds, once
-            names = ", ".join(map(repr, unbound))
-            problems.append(
-                f"end-effector{'s' if len(unbound) > 1 else ''} {names} of database "
-                f"{db.name!r} {'are' if len(unbound) > 1 else 'is'} not bound; "
-                f"bound: {', '.join(sorted(bound))}"
-            )
+        problems += _not_bound("end-effector", unbound, db.name, bound)
         for ee in db.end_effectors:
             b = bound.get(ee.id)
             if b is None:
@@ -114,13 +109,7 @@ class Scene:
                     f"and must be bound to {want}, not a {b.kind}"
                 )
         missing_objects = [o.id for o in db.objects if o.id not in self.binding.objects]
-        if missing_objects:
-            names = ", ".join(map(repr, missing_objects))
-            problems.append(
-                f"object{'s' if len(missing_objects) > 1 else ''} {names} of database "
-                f"{db.name!r} {'are' if len(missing_objects) > 1 else 'is'} not bound; "
-                f"bound: {', '.join(sorted(self.binding.objects))}"
-            )
+        problems += _not_bound("object", missing_objects, db.name, self.binding.objects)
         for obj in db.objects:
             if obj.id not in self.binding.objects:
                 continue
@@ -137,6 +126,18 @@ class Scene:
             raise SceneMismatch(
                 f"scene {self.name!r} does not fit database {db.name!r}: " + "; ".join(problems)
             )
+
+
+def _not_bound(kind: str, ids: list[str], db_name: str, bound: Iterable[str]) -> list[str]:
+    """One problem naming every ``kind`` of the database the scene does not bind, and what
+    it binds (said once), or none."""
+    if not ids:
+        return []
+    many = len(ids) > 1
+    return [
+        f"{kind}{'s' if many else ''} {', '.join(map(repr, ids))} of database {db_name!r} "
+        f"{'are' if many else 'is'} not bound; bound: {', '.join(sorted(bound))}"
+    ]
 
 
 def available_scenes() -> list[str]:

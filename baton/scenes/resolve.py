@@ -239,6 +239,14 @@ class _Resolver:
         self.edits.actuator_names[a] = f"{RESERVED_PREFIX}{joint}"
         return self.edits.actuator_names[a]
 
+    def subtree_geoms(self, roots: Sequence[int]) -> tuple[list[int], list[int]]:
+        """The geoms of the bodies at and below ``roots``, and those of them that collide
+        (``contype`` or ``conaffinity`` non-zero)."""
+        m = self.m
+        bodies = {b for r in roots for b in get_subtree_body_ids(m, r)}
+        geoms = [g for g in range(m.ngeom) if int(m.geom_bodyid[g]) in bodies]
+        return geoms, [g for g in geoms if m.geom_contype[g] or m.geom_conaffinity[g]]
+
     def geom_name(self, g: int, default: str) -> str:
         name = mujoco.mj_id2name(self.m, mujoco.mjtObj.mjOBJ_GEOM, g)
         if name:
@@ -334,9 +342,7 @@ class _Resolver:
         roots = list(finger_bodies) or ([tool_body] if tool_body >= 0 else [])
         if not roots:
             return []
-        bodies = {b for r in roots for b in get_subtree_body_ids(self.m, r)}
-        geoms = [g for g in range(self.m.ngeom) if int(self.m.geom_bodyid[g]) in bodies]
-        colliding = [g for g in geoms if self.m.geom_contype[g] or self.m.geom_conaffinity[g]]
+        geoms, colliding = self.subtree_geoms(roots)
         chosen = colliding or geoms
         if not chosen:
             self.problems.append(
@@ -516,14 +522,7 @@ class _Resolver:
         where = f"objects.{oid}"
         if not self.has("body", spec.body, where):
             return None
-        root = element_id(self.m, "body", spec.body)
-        bodies = set(get_subtree_body_ids(self.m, root))
-        m = self.m
-        colliding = [
-            g
-            for g in range(m.ngeom)
-            if int(m.geom_bodyid[g]) in bodies and (m.geom_contype[g] or m.geom_conaffinity[g])
-        ]
+        _geoms, colliding = self.subtree_geoms([element_id(self.m, "body", spec.body)])
         if not colliding:
             self.problems.append(
                 f"{where}: body {spec.body!r} has no colliding geom (contype or conaffinity "

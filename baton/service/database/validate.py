@@ -114,14 +114,12 @@ def _message(err: ErrorDetails) -> str:
         if isinstance(key, int):  # an item of a fixed-length list (a position, a size, ...)
             return f"has {key} value(s), value {key + 1} is missing"
         return f"missing required key {key!r}"
-    too_long = (
+    if (
         kind == "string_pattern_mismatch"
         and isinstance(value, str)
         and (err.get("ctx") or {}).get("pattern") == ID_PATTERN
         and len(value) > ID_MAX_LENGTH
-    )
-    if too_long:
-        assert isinstance(value, str)
+    ):
         return f"{msg} (got {value[:20]!r}..., {len(value)} characters: an id has at most {ID_MAX_LENGTH})"
     if kind == "value_error":
         msg = msg.removeprefix("Value error, ")
