@@ -1,6 +1,6 @@
 """Cartesian planning benchmark (issues 4, 12, 15).
 
-    python -m tests.benchmarks.bench_cartesian [--runs 10] [--pairs 20] [--check]
+    python -m tests.benchmarks.bench_cartesian [--runs 10] [--pairs 20] [--busy 1] [--check]
 
 Plans, in one process on the Vito scene:
 - the paper's experiments 1 and 2, ``--runs`` seeds each, COLD (the pose memory and the
@@ -18,6 +18,8 @@ The cold experiments run once more with one check step in radians for every join
 Floors (issue 12, which tightens issue 4's 2 s / 95 %) set the exit code: experiment 1 cold
 p50 <= 0.30 s and p90 <= 0.6 s, experiment 2 cold p50 <= 0.05 s, random pairs (cold)
 success >= 99 % (issue 12 asks for >= 100 pairs). ``--check``: 2 runs, 5 pairs, same floors.
+``--busy N``: N other processes spin at 100 % for the whole run (``busy.py``), the load under
+which issue 12 asks the floors to hold too; their CPU time is printed at the end.
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ from baton.service.factory import build_planner
 from baton.service.geometric import ompl_motion, scene_robot
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.planner import Planner
+from tests.benchmarks.busy import busy_processes
 from tests.benchmarks.floors import Floor, report_floors
 
 SHARES = ("ik", "collision", "motion")
@@ -112,12 +115,8 @@ def _run(
     t0 = time.perf_counter()
     reply = planner.plan(request)
     elapsed = time.perf_counter() - t0
-    return (
-        reply.ok,
-        elapsed,
-        dict(TIMERS),
-        "" if reply.ok else f"{reply.error.code}: {reply.error.message}",
-    )  # type: ignore[union-attr]
+    why = "" if reply.error is None else f"{reply.error.code}: {reply.error.message}"
+    return reply.ok, elapsed, dict(TIMERS), why
 
 
 Row = tuple[bool, float, dict[str, float], str]
@@ -149,8 +148,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--runs", type=int, default=10)
     parser.add_argument("--pairs", type=int, default=20)
     parser.add_argument("--check", action="store_true", help="2 runs, 5 pairs; floors")
+    parser.add_argument(
+        "--busy", type=int, default=0, help="other processes spinning during the run"
+    )
     args = parser.parse_args(argv)
+    if args.busy < 0:
+        parser.error("--busy: a count of processes, 0 or more")
+    with busy_processes(args.busy):
+        return _main(args)
+
+
+def _main(args: argparse.Namespace) -> int:
     runs, n_pairs = (2, 5) if args.check else (args.runs, args.pairs)
+    if args.busy:
+        print(f"with {args.busy} other busy process(es) spinning for the whole run")
     _instrument()
     t0 = time.perf_counter()
     planner = build_planner(default_database(), "vito")
