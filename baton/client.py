@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import itertools
 import logging
+import math
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -51,6 +52,20 @@ log = logging.getLogger(__name__)
 AVOID_S = 2.0
 """How long a replica that failed a request is avoided (unless it is the only one)."""
 BACKOFF_S = (0.02, 0.05, 0.1, 0.2, 0.5)
+MAX_TIMEOUT_S = 1e9
+"""A longer ``timeout`` (``math.inf`` included) waits this long, about 31 years: "no limit"."""
+PLAN_LEVELS = ("semantic", "cartesian", "all")
+
+
+def checked_timeout(timeout: float, name: str = "timeout") -> float:
+    """``timeout`` in seconds as the client uses it: > 0, at most :data:`MAX_TIMEOUT_S`;
+    ValueError naming the argument for anything else (NaN, 0, negative, not a number)."""
+    if isinstance(timeout, bool) or not isinstance(timeout, int | float):
+        raise ValueError(f"{name} must be a number of seconds, got {timeout!r}")
+    if math.isnan(timeout) or timeout <= 0:
+        raise ValueError(f"{name} must be > 0 seconds (math.inf: no limit), got {timeout!r}")
+    return min(float(timeout), MAX_TIMEOUT_S)
+
 
 M = TypeVar("M", bound=BaseModel)
 
@@ -107,6 +122,10 @@ class PlannerClient:
         if self._owns_session:
             self._session.close()
 
+    def _check_open(self) -> None:
+        if self._closed:
+            raise BatonError("this PlannerClient is closed; open another to send requests")
+
     def __enter__(self) -> PlannerClient:
         return self
 
@@ -137,6 +156,8 @@ class PlannerClient:
 
     def wait_for_planner(self, timeout: float = 10.0) -> list[str]:
         """Block until at least one planner holds a token; raises Unavailable after ``timeout``."""
+        self._check_open()
+        timeout = checked_timeout(timeout)
         end = time.monotonic() + timeout
         with self._lock:
             while not self._live:
@@ -229,6 +250,8 @@ class PlannerClient:
         retry_reply: Callable[[bytes], bool] = lambda _data: False,
     ) -> _Outcome:
         """Send to one replica after another until a usable answer or the timeout."""
+        self._check_open()
+        timeout = checked_timeout(timeout)
         end = time.monotonic() + timeout
         tried: set[str] = set()
         backoff = iter(BACKOFF_S)
@@ -274,8 +297,10 @@ class PlannerClient:
         """Plan on one replica; a PlanReply for every answer (``ok`` or not).
 
         Raises Unavailable if no planner answered within ``timeout``, PlanningTimeout if one
-        took the request but did not reply in time.
+        took the request but did not reply in time; ValueError for a ``timeout`` that is not
+        > 0 (``math.inf`` waits as long as it takes), BatonError once the client is closed.
         """
+        timeout = checked_timeout(timeout)
 
         body = request.model_dump_json(exclude_none=True).encode()
 
@@ -300,11 +325,14 @@ class PlannerClient:
             ) from exc
 
     def info(self, *, timeout: float = 5.0) -> ServiceInfo:
-        """What one planner serves."""
+        """What one planner serves. Raises Unavailable if no planner answered within
+        ``timeout``, PlanningTimeout if one took the query but did not answer in time (as
+        :meth:`plan`)."""
         return self._typed("info", None, timeout, ServiceInfo)
 
     def graph(self, object_id: str, *, timeout: float = 30.0) -> GraphInfo:
-        """The semantic graph of an object (raises UnknownObject for an unknown id)."""
+        """The semantic graph of an object (raises UnknownObject for an unknown id;
+        Unavailable and PlanningTimeout as :meth:`info`)."""
         body = GraphQuery(object=object_id).model_dump_json().encode()
         return self._typed("graph", body, timeout, GraphInfo)
 
@@ -322,6 +350,8 @@ class PlannerClient:
 
     def infos(self, *, timeout: float = 2.0) -> list[ServiceInfo]:
         """Every replica's ServiceInfo (waits up to ``timeout`` for all to answer)."""
+        self._check_open()
+        timeout = checked_timeout(timeout)
         found: list[ServiceInfo] = []
         replies = self._session.get(
             f"{self.keys.prefix}/planner/*/info",
@@ -349,6 +379,9 @@ class PlannerClient:
         ``all`` subscribes to both keys (a cartesian plan then arrives twice: without and with
         its cartesian part). Undeclare the returned subscriber to stop.
         """
+        self._check_open()
+        if level not in PLAN_LEVELS:
+            raise ValueError(f"level must be one of {', '.join(PLAN_LEVELS)}; got {level!r}")
         key = {
             "semantic": self.keys.plans_semantic,
             "cartesian": self.keys.plans_cartesian,
@@ -370,6 +403,8 @@ class PlannerClient:
     ) -> Iterator[PlanPublication]:
         """Iterate over published plans until none arrives for ``timeout`` seconds."""
         import queue
+
+        timeout = checked_timeout(timeout)
 
         inbox: queue.SimpleQueue[PlanPublication] = queue.SimpleQueue()
         subscriber = self.subscribe_plans(inbox.put, level=level)

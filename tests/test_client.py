@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import collections
+import math
 import threading
 import time
 
@@ -11,7 +12,7 @@ import zenoh
 
 from baton.client import PlannerClient
 from baton.schemas.common import State
-from baton.schemas.errors import Unavailable
+from baton.schemas.errors import BatonError, Unavailable
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.zenoh_config import loopback_config
 from tests.conftest import DATABASES
@@ -113,3 +114,32 @@ def test_plans_iterates_over_published_plans(make_client):
         reader.join(10)
     assert [p.request_id for p in seen] == ids
     assert all(p.planner_id == node.planner_id and p.plan.cost == 8.0 for p in seen)
+
+
+def test_timeouts_are_checked_and_no_limit_is_math_inf(make_client):
+    """A timeout that is not > 0 is a ValueError naming it (before anything is sent);
+    ``math.inf`` (or anything past MAX_TIMEOUT_S) waits as long as it takes. It was Zenoh's
+    raw 'negative timeout' for inf and 1e300, and 'no planner answered within -1 s' for -1."""
+    router = free_port()
+    with zenoh.open(loopback_config(listen=[endpoint(router)], mode="router")):
+        with node_on_port(FIG4, connect=[endpoint(router)]):
+            client = make_client(endpoint(router))
+            client.wait_for_planner(5)
+            for bad in (0, -1, math.nan, "5", True):
+                for call in (
+                    lambda t: client.plan(REQUEST, timeout=t),
+                    lambda t: client.info(timeout=t),
+                    lambda t: client.infos(timeout=t),
+                    client.wait_for_planner,
+                    lambda t: next(client.plans(timeout=t)),
+                ):
+                    with pytest.raises(ValueError, match=r"^timeout must be "):
+                        call(bad)
+            for endless in (math.inf, 1e300, 1e19):
+                assert client.plan(REQUEST, timeout=endless).ok
+                assert client.info(timeout=endless).planner_id is not None
+            with pytest.raises(ValueError, match="level must be one of semantic, cartesian, all"):
+                client.subscribe_plans(lambda _p: None, level="bogus")  # type: ignore[arg-type]
+            client.close()
+            with pytest.raises(BatonError, match="this PlannerClient is closed"):
+                client.plan(REQUEST, timeout=1)

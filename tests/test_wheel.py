@@ -84,3 +84,9 @@ def test_only_the_baton_package_is_installed(installed: Path) -> None:
     tops = {f.split("/", 1)[0] for f in files if not f.startswith("..")}
     tops = {t for t in tops if not t.endswith(".dist-info")}
     assert tops == {"baton"}, tops
+
+
+def test_the_package_is_typed(installed: Path) -> None:
+    """``py.typed`` ships, so a user's type checker reads Baton's annotations (PEP 561)."""
+    shown = _ok(_run([str(installed / "python"), "-m", "pip", "show", "-f", "baton"], ROOT))
+    assert "baton/py.typed" in shown.split("Files:", 1)[1].split()

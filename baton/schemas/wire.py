@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_serializer, model_validator
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import (
@@ -54,7 +54,13 @@ class PlanRequest(Strict):
     level: Level = "semantic"
     execute: bool = False
     costs: CostModel | None = None
+    """Overrides of the service's cost model, field by field: a field left out keeps the
+    service's value (its ``--costs``, else the database's ``costs:``, else the contract's
+    default). Serialised with only the fields set, so the JSON means what the model does."""
     exclude_arcs: Annotated[list[ArcRef], Field(max_length=MAX_ARCS)] = Field(default_factory=list)
+    """Arcs (source state -> target state) the plan must not use, e.g. a handoff that failed
+    in execution. A state the graph does not have is ``unknown_state``; a pair of known states
+    that is no arc of the graph excludes nothing (it may have been one before a reload)."""
     seed: Seed | None = None
     timeout_s: Positive | None = None
     start_joints: (
@@ -71,6 +77,11 @@ class PlanRequest(Strict):
     (the hands, the arms and the carried object keep clear of them). Omitted: the poses the
     executor last published for the scene's other objects (none without an executor); ``{}``:
     no obstacles."""
+
+    @field_serializer("costs")
+    def _only_the_costs_set(self, costs: CostModel | None) -> dict[str, float] | None:
+        # All fields would turn a partial override into a full one on the other side.
+        return None if costs is None else costs.model_dump(exclude_unset=True)
 
     @model_validator(mode="after")
     def _obstacles_are_other_objects(self) -> PlanRequest:

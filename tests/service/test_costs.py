@@ -213,6 +213,36 @@ def test_a_costs_file_with_a_repeated_key_or_bad_yaml_is_a_usage_error(tmp_path:
         assert "Traceback" not in bad.stderr
 
 
+def test_a_request_s_partial_costs_cross_the_wire_as_partial() -> None:
+    """Only the fields a request sets are sent: the other side layers them over its own."""
+    request = PlanRequest.model_validate(
+        {"object": "box", "target": {"state": TARGET}, "costs": {"move": 3.0}}
+    )
+    sent = json.loads(request.model_dump_json(exclude_none=True))
+    assert sent["costs"] == {"move": 3.0}
+    received = PlanRequest.model_validate_json(request.model_dump_json())
+    assert received.costs is not None and received.costs.model_fields_set == {"move"}
+    assert layered(CostModel(quality_weight=1.0), received.costs) == CostModel(
+        move=3.0, quality_weight=1.0
+    )
+
+
+def test_a_served_request_setting_one_cost_keeps_the_database_s_others(tmp_path: Path) -> None:
+    """Over Zenoh (``baton plan --connect``, the Python client): ``--costs move=3`` keeps the
+    database's quality weight, as in-process; it was reset to the contract's 0 on the way."""
+    db = _write(tmp_path, "costs:\n  quality_weight: 1.0\n")
+    port = free_port()
+    with running(
+        baton_argv("serve", "--db", str(db), "--listen", endpoint(port)), ready=SERVE_READY
+    ):
+        served = _plan_cli("--connect", endpoint(port), "--costs", "move=3")
+    local = _plan_cli("--db", str(db), "--costs", "move=3")
+    assert served.returncode == 0 and local.returncode == 0, served.stderr + local.stderr
+    plans = [json.loads(done.stdout)["plan"] for done in (served, local)]
+    assert plans[0]["cost"] == plans[1]["cost"] == pytest.approx(2.1 + 0.1 + 3.0 + 2.0)
+    assert {s["grasp"] for s in plans[0]["states"]} == {"on_table", "good"}
+
+
 def test_baton_serve_costs_option(tmp_path: Path) -> None:
     """A real ``baton serve --costs`` over the database's own costs, asked by ``baton plan``."""
     db = _write(tmp_path, "costs:\n  quality_weight: 1.0\n")

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 
+from baton.cli.numbers import seconds
 from baton.settings import DEFAULT_SCENE
 
 
@@ -59,7 +60,9 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--seed", type=int, default=0, help="seed of the random pairs (default 0)")
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--max-replans", type=int, default=3, help="replans per plan (default 3)")
-    p.add_argument("--plan-timeout", type=float, default=120.0, help="seconds per planning request")
+    p.add_argument(
+        "--plan-timeout", type=seconds, default=120.0, help="seconds per planning request"
+    )
     out = p.add_mutually_exclusive_group()
     out.add_argument(
         "--save",

@@ -7,6 +7,8 @@ import sys
 import time
 from typing import TYPE_CHECKING
 
+from baton.cli.numbers import seconds
+
 if TYPE_CHECKING:
     from baton.schemas.wire import ReloadStatus, ServiceInfo
 
@@ -22,7 +24,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     )
     p.add_argument("--all", action="store_true", help="ask every replica, not just one")
     p.add_argument("--json", action="store_true", help="print the ServiceInfo JSON")
-    p.add_argument("--timeout", type=float, default=5.0, help="seconds to wait (default 5)")
+    p.add_argument("--timeout", type=seconds, default=5.0, help="seconds to wait (default 5)")
     from baton.cli.zenoh_args import add_zenoh_arguments
 
     add_zenoh_arguments(p)

@@ -6,6 +6,7 @@ import argparse
 import sys
 from typing import TYPE_CHECKING
 
+from baton.cli.numbers import seconds
 from baton.schemas.errors import REQUEST_ERROR_CODES
 
 if TYPE_CHECKING:
@@ -100,7 +101,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     from baton.cli.zenoh_args import add_zenoh_arguments
 
     add_zenoh_arguments(p)
-    p.add_argument("--timeout", type=float, default=10.0, help="seconds to wait for a reply")
+    p.add_argument("--timeout", type=seconds, default=10.0, help="seconds to wait for a reply")
     p.set_defaults(func=run)
 
 

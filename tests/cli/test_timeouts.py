@@ -1,0 +1,42 @@
+"""A waiting time that is not > 0 is a usage error naming the option (exit 2), before any
+session opens; ``inf`` is accepted ("no limit")."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import subprocess
+
+import pytest
+
+from baton.cli.numbers import seconds
+from tests.zenoh_util import ROOT, baton_argv
+
+
+@pytest.mark.parametrize(
+    ("argv", "option"),
+    [
+        (
+            ["plan", "--object", "cylinder", "--start", "e1:g3:w3", "--target", "e1:g1:w1"],
+            "--timeout",
+        ),
+        (["info"], "--timeout"),
+        (["demo"], "--plan-timeout"),
+    ],
+)
+@pytest.mark.parametrize("value", ["0", "-1", "nan", "soon"])
+def test_a_bad_waiting_time_is_a_usage_error(argv: list[str], option: str, value: str) -> None:
+    done = subprocess.run(
+        baton_argv(*argv, f"{option}={value}"),
+        cwd=ROOT, capture_output=True, text=True, timeout=60, check=False,
+    )  # fmt: skip
+    assert done.returncode == 2 and not done.stdout, done.stderr
+    assert f"argument {option}: '{value}'" in done.stderr
+    assert "Traceback" not in done.stderr
+
+
+def test_seconds_accepts_positive_numbers_and_inf() -> None:
+    assert seconds("0.5") == 0.5
+    assert seconds("inf") == math.inf
+    with pytest.raises(argparse.ArgumentTypeError, match="seconds must be > 0"):
+        seconds("-0")
