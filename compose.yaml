@@ -4,7 +4,8 @@
 #
 #   scripts/make-certs.sh certs               # once: the cell's CA and one certificate per role
 #   docker compose up -d                       # router, planner, executor, viewer (http://127.0.0.1:9090)
-#   docker compose run --rm planner plan --object cylinder --start e1:g3:w3 --target e1:g1:w1
+#   docker compose run --rm planner plan --object cylinder --start table:table_upright:right \
+#     --target table:table_upright:left
 #
 # Security (deploy/README.md): the router accepts mutual TLS only and grants each role, by
 # its certificate's common name, only the keys it needs (deploy/zenohd.json5, default deny).
@@ -55,7 +56,10 @@ services:
       <<: *baton-zenoh
       BATON_TLS_CERTIFICATE: /etc/baton/certs/planner.pem
       BATON_TLS_PRIVATE_KEY: /etc/baton/certs/planner.key
-      BATON_DB: /app/databases/paper_fig4.yaml
+      # The Vito cell's database and scene, the ones the executor simulates: plans asked with
+      # execute: true are planned on the executor's world and run there.
+      BATON_DB: /app/databases/vito_cylinder.yaml
+      BATON_SCENE: vito
       BATON_WORKERS: "2"
     volumes:
       # Edit the databases on the host: the planner reloads a changed file by itself.

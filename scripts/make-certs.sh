@@ -7,9 +7,9 @@
 # OUT_DIR (default: ./certs) receives
 #   ca.pem, ca.key                        the cell's CA (keep ca.key OFF the cell's machines)
 #   <role>.pem, <role>.key                one per role, common name = the role
-# Roles default to: router planner executor viewer client. The router's certificate names
-# the hosts processes dial (router, localhost, 127.0.0.1; add more with BATON_CERT_HOSTS,
-# comma-separated DNS names or IP addresses).
+# Roles default to: router planner executor viewer client operator. The router's
+# certificate names the hosts processes dial (router, localhost, 127.0.0.1; add more with
+# BATON_CERT_HOSTS, comma-separated DNS names or IP addresses).
 #
 # An existing CA in OUT_DIR is reused (so a role can be re-issued alone, e.g. a new client:
 # `scripts/make-certs.sh certs client`); an existing role certificate is replaced.
@@ -20,7 +20,7 @@ out=${1:-certs}
 shift || true
 roles=("$@")
 if [ ${#roles[@]} -eq 0 ]; then
-  roles=(router planner executor viewer client)
+  roles=(router planner executor viewer client operator)
 fi
 days=${BATON_CERT_DAYS:-365}
 hosts=${BATON_CERT_HOSTS:-}

@@ -257,7 +257,8 @@ def test_compose_services_run_as_local_processes_and_plan(compose_up):
     assert {"router", "planner"} <= set(started)
     result = subprocess.run(
         [sys.executable, "-m", "baton.cli", "plan", *tr.client_flags(),
-         "--object", "cylinder", "--start", "e1:g3:w3", "--target", "e1:g1:w1", "--json"],
+         "--object", "cylinder", "--start", "table:table_upright:right",
+         "--target", "table:table_upright:left", "--json"],
         cwd=ROOT, env=_base_env(), capture_output=True, text=True, timeout=30,
     )  # fmt: skip
     assert result.returncode == 0, result.stderr
@@ -271,6 +272,7 @@ def test_compose_services_run_as_local_processes_and_plan(compose_up):
         text=True,
         timeout=30,
     )
-    assert json.loads(info.stdout)["database"] == "paper-fig4"
+    assert json.loads(info.stdout)["database"] == "vito_cylinder"
+    assert json.loads(info.stdout)["scene"] == "vito"  # the executor's: execute can run
     for name, proc in started.items():
         assert proc.popen.poll() is None, f"{name} exited:\n{proc.output}"

@@ -27,7 +27,7 @@ from baton.client import PlannerClient
 from baton.demo.experiments import paper_experiments
 from baton.demo.runner import ExperimentClient
 from baton.schemas.errors import Unavailable
-from baton.schemas.execution import ExecutionEvent, ExecutionState
+from baton.schemas.execution import ExecutionEvent, ExecutionState, ResetRequest
 from baton.schemas.keys import Keys
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.settings import ZenohSettings
@@ -206,7 +206,7 @@ def test_a_client_can_neither_publish_state_nor_serve_execution(cell: Cell) -> N
         runs.append(str(query.key_expr))
         query.drop()
 
-    with cell.open("client") as intruder, cell.open("client") as watcher:
+    with cell.open("client") as intruder, cell.open("operator") as watcher:
         sub = watcher.declare_subscriber(
             KEYS.execution_state,
             lambda s: received.put(ExecutionState.model_validate_json(s.payload.to_bytes())),
@@ -235,7 +235,7 @@ def test_a_client_can_neither_publish_state_nor_serve_execution(cell: Cell) -> N
         assert seen, "the real executor's state should arrive"
         assert all(s.sim_time != marker for s in seen), "a client's state publication got through"
         assert {s.executor_id for s in seen} == {EXECUTOR_ID}
-        # The executor's own commands still go to the real executor only.
+        # The executor's own commands (an operator's) still go to the real executor only.
         with ExperimentClient(watcher) as experiments:
             experiments.wait_ready(30.0)
             exp = paper_experiments()[0]
@@ -246,9 +246,35 @@ def test_a_client_can_neither_publish_state_nor_serve_execution(cell: Cell) -> N
     assert runs == [], "the intruder's execution/run queryable received a plan"
 
 
+def test_a_client_certificate_cannot_command_the_executor(cell: Cell) -> None:
+    """Run, stop, reset and inject are the planner's and an operator's: a client's query on
+    exactly those keys is dropped by the router (no executor answers, nothing moves), while
+    the operator's reset is answered. A client moves the robot only through the planner
+    (``execute: true``), which checks the plan against the scene first."""
+    exp = paper_experiments()[0]
+    far = exp.start_pose.model_copy(update={"position": (1e9, 1e9, 1e9)})
+    commands = {
+        KEYS.execution_reset: ResetRequest(objects={exp.object: far}).model_dump_json(),
+        KEYS.execution_stop: "{}",
+        KEYS.execution_run: "{}",
+        KEYS.execution_inject: "{}",
+    }
+    with cell.open("client") as client, cell.open("operator") as operator:
+        for key, body in commands.items():
+            answered = [r for r in client.get(key, payload=body, timeout=2.0) if r.ok is not None]
+            assert answered == [], f"a client's query on {key} reached the executor"
+        state = [r for r in operator.get(KEYS.execution_state, timeout=5.0) if r.ok is not None]
+        assert state, "the executor should answer its state"
+        seen = ExecutionState.model_validate_json(state[0].ok.payload.to_bytes())
+        assert seen.objects[exp.object].position[0] < 10.0, "the client's reset moved the object"
+        with ExperimentClient(operator) as experiments:
+            experiments.wait_ready(30.0)
+            assert experiments.reset({exp.object: exp.start_pose}).ok
+
+
 def test_a_wildcard_query_stops_and_resets_nothing(cell: Cell) -> None:
     events: queue.SimpleQueue[ExecutionEvent] = queue.SimpleQueue()
-    with cell.open("client") as session:
+    with cell.open("operator") as session:
         sub = session.declare_subscriber(
             KEYS.execution_events,
             lambda s: events.put(ExecutionEvent.model_validate_json(s.payload.to_bytes())),
