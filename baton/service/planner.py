@@ -37,6 +37,7 @@ from baton.schemas.errors import (
     InvalidRequest,
     NoPlan,
     PlanningTimeout,
+    Unavailable,
     UnknownObject,
     UnknownState,
 )
@@ -419,6 +420,13 @@ class Planner:
                 log.info(
                     "filtered arc %s -> %s: %s (%s)", arc.source, arc.target, arc.reason, arc.detail
                 )
+                if arc.reason == "timeout" and cancel is not None and cancel.is_set():
+                    # cancel is set only by the node's shutdown, past its grace: not the
+                    # request's deadline, so not 'timeout' (another replica may plan it)
+                    raise Unavailable(
+                        "the planner is shutting down: planning stopped at "
+                        f"{arc.source} -> {arc.target}; retry on another replica"
+                    ) from exc
                 if arc.reason == "timeout":
                     raise PlanningTimeout(
                         f"cartesian planning ran out of time at {arc.source} -> {arc.target}: "
