@@ -19,8 +19,9 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 from typing import Literal
 
@@ -56,8 +57,9 @@ from baton.service.cartesian import CartesianStage, Conversion, RoundScratch
 from baton.service.semantic.actions import simplify
 from baton.service.semantic.construct import construct
 from baton.service.semantic.graph import SemanticGraph
-from baton.service.semantic.localize import Tolerances, localize_pose
+from baton.service.semantic.localize import Tolerances, localize_candidates
 from baton.service.semantic.poses import same_place
+from baton.service.semantic.search import Path as SearchPath
 from baton.service.semantic.search import shortest_cycle, shortest_path, warm_up
 
 __all__ = ["CartesianStage", "Conversion", "Planner", "SemanticResult", "Timeouts"]
@@ -293,7 +295,10 @@ class Planner:
             start = Endpoint(pose=observed_object_pose)
         localized: list[LocalizedPose] = []
         try:
-            source = graph.index_of(self._state_of(request.object, start, "start", localized))
+            sources = [
+                graph.index_of(s)
+                for s in self._states_of(request.object, start, "start", localized)
+            ]
         except (UnknownObject, UnknownState):
             raise
         except BatonError as exc:
@@ -304,15 +309,25 @@ class Planner:
                 f"the pose of {request.object!r} observed on execution/state cannot be a "
                 f"start: {exc.message}; give 'start'"
             ) from exc
-        target = graph.index_of(self._state_of(request.object, request.target, "target", localized))
+        targets = [
+            graph.index_of(s)
+            for s in self._states_of(request.object, request.target, "target", localized)
+        ]
         excluded_arcs = set(excluded)
         for arc in request.exclude_arcs:
             excluded_arcs.add((graph.index_of(arc.source), graph.index_of(arc.target)))
         costs = layered(self.costs, request.costs)
-        if source == target and _must_move(start, request.target, self.tolerances):
-            path = shortest_cycle(graph, source, costs=costs, excluded=excluded_arcs)
-        else:
-            path = shortest_path(graph, source, target, costs=costs, excluded=excluded_arcs)
+        search = partial(
+            _search,
+            graph,
+            must_move=_must_move(start, request.target, self.tolerances),
+            costs=costs,
+            excluded=excluded_arcs,
+        )
+        if len(sources) == 1 and len(targets) == 1:
+            path = search(sources[0], targets[0])
+        else:  # a pose in overlapping workspaces: the cheapest plan from any of its states
+            path = _cheapest(partial(search, s, t) for s in sources for t in targets)
         states = [graph.state(n) for n in path.nodes]
         plan = construct(
             Plan,
@@ -327,29 +342,31 @@ class Planner:
         )
         return SemanticResult(graph=graph, plan=plan, nodes=path.nodes)
 
-    def _state_of(
+    def _states_of(
         self,
         object_id: str,
         endpoint: Endpoint,
         which: Literal["start", "target"],
         localized: list[LocalizedPose],
-    ) -> State:
-        """The endpoint's state; a pose localised just outside a workspace joins ``localized``."""
+    ) -> list[State]:
+        """The endpoint's states: its state, or every state its pose is in (one per
+        workspace containing it, preferred first); a pose localised just outside a workspace
+        (then in that one only) joins ``localized``."""
         if endpoint.state is not None:
-            return endpoint.state
+            return [endpoint.state]
         if endpoint.pose is None:  # the Endpoint model forbids it; a constructed one may not
             raise InvalidRequest("an endpoint needs a 'state' or a 'pose'")
-        found = localize_pose(self.database, object_id, endpoint.pose, self.tolerances)
-        if found.outside_m > 0:
+        found = localize_candidates(self.database, object_id, endpoint.pose, self.tolerances)
+        if found[0].outside_m > 0:
             localized.append(
                 LocalizedPose(
                     endpoint=which,
-                    state=found.state,
-                    outside_m=found.outside_m,
+                    state=found[0].state,
+                    outside_m=found[0].outside_m,
                     tolerance_m=self.tolerances.workspace,
                 )
             )
-        return found.state
+        return [f.state for f in found]
 
     def _obstacles(
         self, request: PlanRequest, observed: Mapping[str, Pose] | None
@@ -468,6 +485,41 @@ def _listing(filtered: list[FilteredArc]) -> str:
     return "; filtered arcs: " + ", ".join(
         f"{a.source} -> {a.target} ({a.reason})" for a in filtered
     )
+
+
+def _search(
+    graph: SemanticGraph,
+    source: int,
+    target: int,
+    *,
+    must_move: bool,
+    costs: CostModel | None,
+    excluded: set[tuple[int, int]],
+) -> SearchPath:
+    """The shortest path, or the shortest cycle when both ends are one state but the object
+    must still move (two places of one state)."""
+    if source == target and must_move:
+        return shortest_cycle(graph, source, costs=costs, excluded=excluded)
+    return shortest_path(graph, source, target, costs=costs, excluded=excluded)
+
+
+def _cheapest(searches: Iterable[Callable[[], SearchPath]]) -> SearchPath:
+    """The cheapest path of ``searches`` (one per start and target state a pose is in), the
+    first on a tie; NoPlan (the first search's) only when none finds a path."""
+    best: SearchPath | None = None
+    first_failure: NoPlan | None = None
+    for search in searches:
+        try:
+            path = search()
+        except NoPlan as exc:
+            first_failure = first_failure or exc
+            continue
+        if best is None or path.cost < best.cost:
+            best = path
+    if best is None:
+        assert first_failure is not None  # at least one search ran
+        raise first_failure
+    return best
 
 
 def _must_move(start: Endpoint, target: Endpoint, tolerances: Tolerances) -> bool:

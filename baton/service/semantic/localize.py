@@ -132,6 +132,16 @@ def localize_pose(
     """The semantic state of a free object at ``pose`` (world frame), and whether the pose was
     outside every workspace but within ``tol.workspace`` of the nearest (then localised
     there: a surface extends a little past a workspace's border)."""
+    return localize_candidates(db, object_id, pose, tol)[0]
+
+
+def localize_candidates(
+    db: Database, object_id: str, pose: Pose, tol: Tolerances = Tolerances()
+) -> list[Localized]:
+    """Every state the object at ``pose`` is in: one per workspace containing the pose
+    (workspaces may overlap, and a pose in two is in both), each with the resting grasp that
+    matches best there; in the order of the ties above, so the first is :func:`localize_pose`'s.
+    A planner searches from each and keeps the cheapest plan."""
     if object_id not in {o.id for o in db.objects}:
         known = ", ".join(o.id for o in db.objects)
         raise UnknownObject(f"object {object_id!r} is not in database {db.name!r}; known: {known}")
@@ -172,7 +182,10 @@ def localize_pose(
                 near_misses.append((angle, dh, f"{g.id} on {ee.id} in {ws.id}"))
     if candidates:
         candidates.sort(key=lambda c: c[:4])
-        return Localized(state=candidates[0][4], outside_m=outside_m)
+        best: dict[str, State] = {}  # per workspace, its best grasp; in candidates' order
+        for *_key, state in candidates:
+            best.setdefault(state.workspace, state)
+        return [Localized(state=state, outside_m=outside_m) for state in best.values()]
 
     in_ws = ", ".join(ws.id for ws, _ in workspaces)
     if outside_m > 0:
