@@ -83,7 +83,8 @@ services:
   # The MuJoCo executor: runs the plans the planner sends with execute: true.
   executor:
     image: baton:latest
-    command: ["execute", "--scene", "vito"]
+    # INFO: every command it takes or refuses, and every plan it runs, in the log
+    command: ["--log-level", "INFO", "execute", "--scene", "vito"]
     environment:
       <<: *baton-zenoh
       BATON_TLS_CERTIFICATE: /etc/baton/certs/executor.pem

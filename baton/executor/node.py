@@ -248,6 +248,8 @@ class ExecutorNode:
                 message=codec.INTERNAL_MESSAGE,
                 executor_id=self.executor_id,
             )
+        # every command taken, in the operator's log (a refusal says why)
+        log.info("%s on %s: %s", "done" if ack.ok else "refused", query.key_expr, ack.message)
         self._reply(query, ack)
 
     def _on_run(self, query: zenoh.Query) -> None:

@@ -86,9 +86,11 @@ class State(Strict):
         return cls(end_effector=parts[0], grasp=parts[1], workspace=parts[2])
 
 
-NonNegative = Annotated[float, Field(ge=0.0), AfterValidator(_finite)]
-Positive = Annotated[float, Field(gt=0.0), AfterValidator(_finite)]
-UnitInterval = Annotated[float, Field(ge=0.0, le=1.0), AfterValidator(_finite)]
+# allow_inf_nan=False first: NaN (and -inf) is "Input should be a finite number", not a
+# misleading "greater than or equal to 0"; _finite still turns -0.0 into 0.0.
+NonNegative = Annotated[float, Field(ge=0.0, allow_inf_nan=False), AfterValidator(_finite)]
+Positive = Annotated[float, Field(gt=0.0, allow_inf_nan=False), AfterValidator(_finite)]
+UnitInterval = Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False), AfterValidator(_finite)]
 
 MAX_COST = 1e9
 """The largest cost of one arc (or cost weight): a path of even 10^9 arcs sums to at most

@@ -4,6 +4,7 @@ cartesian stage), the executor node on the gantry world, and a client."""
 from __future__ import annotations
 
 import json
+import logging
 import math
 import queue
 import time
@@ -184,13 +185,16 @@ def test_state_is_published_and_the_planner_sees_the_object():
         assert np.allclose(reply.plan.cartesian.object_poses[0].position, gantry.START, atol=2e-3)
 
 
-def test_the_executor_answers_its_state_now_after_a_reset():
+def test_the_executor_answers_its_state_now_after_a_reset(caplog):
     with cell() as c:
         session, keys, sim = c["session"], c["keys"], c["sim"]
         assert c["client"].plan(_request("moved"), timeout=10.0).ok
         assert _until(c["events"], {"plan_done", "plan_failed"})[-1].kind == "plan_done"
-        (ack,) = _query(session, keys.execution_reset, json.dumps({"objects": {}}))
+        with caplog.at_level(logging.INFO, logger="baton.executor.node"):
+            (ack,) = _query(session, keys.execution_reset, json.dumps({"objects": {}}))
         assert ack.ok, ack.message
+        # every command an executor takes is in its log, for the operator
+        assert f"done on {keys.execution_reset}: {ack.message}" in caplog.text
         answers = [
             ExecutionState.model_validate_json(r.ok.payload.to_bytes())
             for r in session.get(keys.execution_state, timeout=5.0)

@@ -12,6 +12,7 @@ from pydantic import ValidationError
 
 from baton.schemas.codec import RejectedRequest, decode
 from baton.schemas.common import MAX_COST, Pose, State
+from baton.schemas.execution import ExecuteRequest
 from baton.schemas.database import TransitionRecord
 from baton.schemas.wire import CostModel, PlanRequest
 from baton.service.semantic.graph import SemanticGraph
@@ -83,6 +84,17 @@ def test_a_non_finite_cost_is_called_that(value: float):
     """Not 'should be less than or equal to 1e9', which a NaN is not either."""
     with pytest.raises(ValidationError, match="Input should be a finite number"):
         CostModel(quality_weight=value)
+
+
+@pytest.mark.parametrize("text", ["NaN", "-Infinity", "Infinity"])
+def test_a_non_finite_plan_cost_on_the_wire_is_called_that(text: str):
+    """A plan's cost (NonNegative) as an executor receives it in ``execution/run``: NaN and
+    -inf were "greater than or equal to 0", which says nothing of what is wrong."""
+    body = json.dumps(
+        {"object": "cylinder", "plan": {"cost": 0.0, "states": [], "actions": []}}
+    ).replace('"cost": 0.0', f'"cost": {text}')
+    with pytest.raises(RejectedRequest, match=r"plan\.cost: Input should be a finite number"):
+        decode(body.encode(), ExecuteRequest, max_bytes=1 << 16)
 
 
 @pytest.mark.parametrize("field", ["move", "transition", "quality_weight"])
