@@ -46,6 +46,7 @@ from baton.schemas.errors import BatonError, PlanningTimeout, Unavailable, error
 from baton.schemas.graph import GraphInfo, GraphQuery
 from baton.schemas.keys import Keys, Service
 from baton.schemas.wire import ErrorInfo, PlanPublication, PlanReply, PlanRequest, ServiceInfo
+from baton.zenoh_config import open_session
 
 log = logging.getLogger(__name__)
 
@@ -105,11 +106,7 @@ class PlannerClient:
     def open(cls, config: zenoh.Config, *, prefix: str = "baton") -> PlannerClient:
         """Open a session of its own (closed with the client); Unavailable if Zenoh cannot
         reach the endpoints (e.g. client mode and no router)."""
-        try:
-            session = zenoh.open(config)
-        except zenoh.ZError as exc:
-            raise Unavailable(f"cannot open a Zenoh session: {exc}".split("  at ")[0]) from exc
-        return cls(session, prefix=prefix, owns_session=True)
+        return cls(open_session(config), prefix=prefix, owns_session=True)
 
     def close(self) -> None:
         if self._closed:

@@ -35,6 +35,8 @@ import json
 import os
 from typing import TYPE_CHECKING
 
+from baton.schemas.errors import Unavailable
+
 if TYPE_CHECKING:
     import zenoh
 
@@ -55,20 +57,47 @@ task to drain it, which on a single thread would never run. ``compose.yaml`` set
 the tests' router is started with it."""
 
 
+def open_session(config: zenoh.Config) -> zenoh.Session:
+    """``zenoh.open``; a session that cannot open (no router or peer at the endpoints, a
+    refused certificate) is an :class:`~baton.schemas.errors.Unavailable` in one line, not
+    Zenoh's error with its source location."""
+    import zenoh
+
+    try:
+        return zenoh.open(config)
+    except zenoh.ZError as exc:
+        raise Unavailable(session_failure(exc, config)) from exc
+
+
+def session_failure(exc: Exception, config: zenoh.Config) -> str:
+    """Why a session did not open, for a person: Zenoh's message without its source location,
+    and over TLS the other causes that read the same on this side."""
+    message = f"cannot open a Zenoh session: {exc}".split("  at ")[0]
+    try:
+        endpoints = json.loads(config.get_json("connect/endpoints"))
+    except Exception:  # a config without connect endpoints, or one Zenoh cannot show
+        endpoints = []
+    if any(str(e).startswith("tls/") for e in endpoints or []):
+        message += (
+            "; over TLS this is also how a refused certificate shows here (expired, not yet "
+            "valid, not signed by the cell's CA, or a CA that does not sign the router's): "
+            "the router's log says which"
+        )
+    return message
+
+
 def open_with_runtime(config: zenoh.Config) -> zenoh.Session:
     """Open a session; when it is the process's first, Zenoh's threads follow
     :data:`SERVICE_RUNTIME` unless ``ZENOH_RUNTIME`` is set (and not blank: Zenoh cannot parse an empty value).
 
     The variable is set only while the session opens (Zenoh reads it then, once per
     process), so processes started later from this one keep Zenoh's default threads."""
-    import zenoh
-
     before = os.environ.get(RUNTIME_ENV)
     own = not (before or "").strip()
     if own:
         os.environ[RUNTIME_ENV] = SERVICE_RUNTIME
     try:
-        return zenoh.open(config)
+        return open_session(config)
     finally:
         if own:
             if before is None:

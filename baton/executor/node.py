@@ -57,7 +57,7 @@ from baton.schemas.execution import (
 )
 from baton.schemas.keys import Keys
 from baton.schemas.wire import PlanReply, PlanRequest
-from baton.zenoh_config import json_publisher
+from baton.zenoh_config import json_publisher, open_session
 
 log = logging.getLogger(__name__)
 
@@ -320,7 +320,7 @@ def serve_executor(
     on_ready: Callable[[ExecutorNode], None] | None = None,
 ) -> None:
     """Run an executor node until ``stop`` is set, then shut it down and close the session."""
-    with zenoh.open(config) as session:
+    with open_session(config) as session:
         node = ExecutorNode(session, settings, sim, prefix=prefix, on_frame=on_frame)
         node.start()
         try:

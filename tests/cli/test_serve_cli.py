@@ -171,5 +171,22 @@ def test_an_unreachable_router_is_a_clear_error():
     plan = baton(*PLAN, "--mode", "client", "--connect", dead, "--timeout", "1")
     assert plan.returncode == 1 and "cannot open a Zenoh session" in plan.stderr
     serve = baton("serve", "--db", str(FIG4), "--mode", "client", "--connect", dead)
-    assert serve.returncode == 1 and "cannot open the Zenoh session" in serve.stderr
+    assert serve.returncode == 1 and "cannot open a Zenoh session" in serve.stderr
     assert "Traceback" not in plan.stderr + serve.stderr
+
+
+def test_every_process_that_cannot_reach_its_router_says_so_in_one_line(tmp_path):
+    """The executor and the viewer too (they printed Zenoh's traceback); over TLS the line
+    adds what else looks the same from here (a refused certificate), the router's log says."""
+    dead = f"tls/127.0.0.1:{free_port()}"
+    for args in (
+        ("execute", "--scene", "vito"),
+        ("viewer", "--save", str(tmp_path / "v.rrd")),
+        ("serve", "--db", str(FIG4)),
+        ("info",),
+    ):
+        done = baton(*args, "--mode", "client", "--connect", dead)
+        assert done.returncode == 1, done.stderr
+        (line,) = done.stderr.strip().splitlines()
+        assert f"cannot open a Zenoh session: Unable to connect to any of [Single({dead})]" in line
+        assert "refused certificate" in line and " at /" not in line

@@ -12,8 +12,8 @@ from pydantic import ValidationError
 
 from baton.schemas.codec import RejectedRequest, decode
 from baton.schemas.common import MAX_COST, Pose, State
-from baton.schemas.execution import ExecuteRequest
 from baton.schemas.database import TransitionRecord
+from baton.schemas.execution import ExecuteRequest
 from baton.schemas.wire import CostModel, PlanRequest
 from baton.service.semantic.graph import SemanticGraph
 from baton.service.semantic.search import shortest_path

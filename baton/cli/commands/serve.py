@@ -117,17 +117,15 @@ def run(args: argparse.Namespace) -> int:
             flush=True,
         )
 
-    import zenoh
+    from baton.schemas.errors import Unavailable
 
     try:
         serve(config, node_settings, stop, on_ready=ready)
+    except Unavailable as exc:  # the session did not open
+        print(f"baton serve: {exc.message}", file=sys.stderr)
+        return 1
     except BatonError as exc:
         print(f"baton serve: {exc.message}", file=sys.stderr)
         return 2
-    except zenoh.ZError as exc:
-        print(
-            f"baton serve: cannot open the Zenoh session: {exc}".split("  at ")[0], file=sys.stderr
-        )
-        return 1
     print("planner stopped", flush=True)
     return 0

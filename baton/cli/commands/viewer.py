@@ -70,15 +70,13 @@ def run(args: argparse.Namespace) -> int:
     import threading
     from pathlib import Path
 
-    import zenoh
-
     from baton.cli.zenoh_args import zenoh_settings_from_args
     from baton.schemas.errors import BatonError
     from baton.viewer.node import ViewerNode, ViewerSettings
     from baton.viewer.output import close_recording, open_recording
     from baton.viewer.recorder import Recorder
     from baton.viewer.scenes import load_scene, load_shipped_scene
-    from baton.zenoh_config import build_config
+    from baton.zenoh_config import build_config, open_session
 
     log = logging.getLogger("baton.viewer")
     try:
@@ -105,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
     recorder = Recorder(opened.rec, scene=scene, database=database)
     prefix = zenoh_settings.prefix
     settings = ViewerSettings(prefix=prefix, state_queue_size=args.state_queue)
-    with zenoh.open(config) as session:
+    with open_session(config) as session:
         node = ViewerNode(session, recorder, settings, scene_loader=load_shipped_scene)
         if local_graphs is not None:
             remote = node.queries.graph
