@@ -190,3 +190,4 @@ def test_every_process_that_cannot_reach_its_router_says_so_in_one_line(tmp_path
         (line,) = done.stderr.strip().splitlines()
         assert f"cannot open a Zenoh session: Unable to connect to any of [Single({dead})]" in line
         assert "refused certificate" in line and " at /" not in line
+    assert not (tmp_path / "v.rrd").exists()  # the viewer wrote no recording

@@ -99,11 +99,12 @@ def run(args: argparse.Namespace) -> int:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
 
-    opened = open_recording(_output(args))
-    recorder = Recorder(opened.rec, scene=scene, database=database)
     prefix = zenoh_settings.prefix
     settings = ViewerSettings(prefix=prefix, state_queue_size=args.state_queue)
+    # the session first: a viewer that cannot reach its router writes no recording
     with open_session(config) as session:
+        opened = open_recording(_output(args))
+        recorder = Recorder(opened.rec, scene=scene, database=database)
         node = ViewerNode(session, recorder, settings, scene_loader=load_shipped_scene)
         if local_graphs is not None:
             remote = node.queries.graph
