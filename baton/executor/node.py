@@ -58,6 +58,7 @@ from baton.schemas.execution import (
 from baton.schemas.keys import Keys
 from baton.schemas.wire import PlanReply, PlanRequest
 from baton.zenoh_config import json_publisher, open_session
+from baton.zenoh_watch import watch_routers
 
 log = logging.getLogger(__name__)
 
@@ -321,6 +322,7 @@ def serve_executor(
 ) -> None:
     """Run an executor node until ``stop`` is set, then shut it down and close the session."""
     with open_session(config) as session:
+        _routers = watch_routers(session, "executor")  # held: the log's "lost/connected again"
         node = ExecutorNode(session, settings, sim, prefix=prefix, on_frame=on_frame)
         node.start()
         try:

@@ -77,6 +77,7 @@ def run(args: argparse.Namespace) -> int:
     from baton.viewer.recorder import Recorder
     from baton.viewer.scenes import load_scene, load_shipped_scene
     from baton.zenoh_config import build_config, open_session
+    from baton.zenoh_watch import watch_routers
 
     log = logging.getLogger("baton.viewer")
     try:
@@ -103,6 +104,7 @@ def run(args: argparse.Namespace) -> int:
     settings = ViewerSettings(prefix=prefix, state_queue_size=args.state_queue)
     # the session first: a viewer that cannot reach its router writes no recording
     with open_session(config) as session:
+        _routers = watch_routers(session, "viewer")  # held: the log's "lost/connected again"
         opened = open_recording(_output(args))
         recorder = Recorder(opened.rec, scene=scene, database=database)
         node = ViewerNode(session, recorder, settings, scene_loader=load_shipped_scene)

@@ -75,6 +75,7 @@ from baton.service.node.reload import (
 from baton.service.node.settings import NodeSettings
 from baton.service.planner import Timeouts
 from baton.zenoh_config import json_publisher, open_with_runtime
+from baton.zenoh_watch import watch_routers
 
 if TYPE_CHECKING:
     from baton.service.planner import Planner
@@ -625,6 +626,7 @@ def serve(
     """
     sys.setswitchinterval(min(sys.getswitchinterval(), 0.001))
     with open_with_runtime(config) as session:
+        _routers = watch_routers(session, "planner")  # held: the log's "lost/connected again"
         node = PlannerNode(session, settings, planner_factory=planner_factory)
         node.start()
         try:
