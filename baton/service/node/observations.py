@@ -291,7 +291,13 @@ def watch_executors(
         executor_id = key[len(prefix) :] if key.startswith(prefix) else ""
         if not executor_id or "/" in executor_id:
             return
-        observations.executor_alive(executor_id, sample.kind == zenoh.SampleKind.PUT)
+        alive = sample.kind == zenoh.SampleKind.PUT
+        # in the operator's log: an executor that goes away mid-plan is otherwise silent here
+        if alive:
+            log.info("executor %s is alive (its token %s)", executor_id, key)
+        else:
+            log.warning("executor %s left (its token %s is gone)", executor_id, key)
+        observations.executor_alive(executor_id, alive)
 
     return session.liveliness().declare_subscriber(keys.alive_executors, on_token, history=True)
 

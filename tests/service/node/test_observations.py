@@ -5,6 +5,7 @@ error (``invalid_observation``), never blamed on the request. Findings of issue 
 
 from __future__ import annotations
 
+import logging
 import threading
 import time
 
@@ -265,3 +266,19 @@ def test_an_observed_pose_outside_every_workspace_is_an_observation_error(make_c
             reply = client.plan(given, timeout=5.0)
             assert not reply.ok and reply.error.code == "pose_outside_workspaces"
             token.undeclare()
+
+
+def test_an_executor_arriving_and_leaving_is_in_the_planner_s_log(caplog) -> None:
+    """An executor killed mid-plan was silent in the planner's log; now its token going
+    away is a WARNING naming it (and its arrival is INFO)."""
+    logger = "baton.service.node.observations"
+    with node_on_port(DATABASES / "paper_fig4.yaml") as (node, c):
+        with caplog.at_level(logging.INFO, logger=logger):
+            with zenoh.open(loopback_config(connect=[c])) as executor:
+                token = executor.liveliness().declare_token("baton/alive/executor/ex9")
+                assert _wait(lambda: node.observations.known("ex9"))
+                token.undeclare()
+                assert _wait(lambda: not node.observations.known("ex9"))
+    records = [(r.levelname, r.getMessage()) for r in caplog.records if r.name == logger]
+    assert ("INFO", "executor ex9 is alive (its token baton/alive/executor/ex9)") in records
+    assert ("WARNING", "executor ex9 left (its token baton/alive/executor/ex9 is gone)") in records
