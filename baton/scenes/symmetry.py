@@ -17,11 +17,11 @@ the planner grasped in its 180-degree-rotated frame is never read as "slipped".
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
-from typing import NamedTuple, get_args
+from typing import TYPE_CHECKING, NamedTuple, get_args
 
-import mujoco
 import numpy as np
 
 from baton.schemas.common import Pose
@@ -39,20 +39,46 @@ from baton.transforms import (
     rot_z,
 )
 
+if TYPE_CHECKING:
+    import mujoco
+    from numpy.typing import NDArray
+
 __all__ = ["PoseError", "Symmetry", "SymmetryKind", "pose_error"]
 
 SYMMETRY_KINDS: tuple[str, ...] = get_args(SymmetryKind)
 
-_HALF_TURNS = tuple(
-    axis_angle_quat(axis, math.pi) for axis in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
-)
+
+@functools.cache
+def _half_turns() -> tuple[QuatLike, ...]:
+    """A cuboid's half turns about its x, y and z axes (made on first use: no MuJoCo at
+    import, for the planner's semantic side)."""
+    return tuple(
+        axis_angle_quat(axis, math.pi)
+        for axis in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+    )
+
+
 _IDENTITY = np.array([1.0, 0.0, 0.0, 0.0])
 
-_GEOM_KIND: dict[int, SymmetryKind] = {
-    int(mujoco.mjtGeom.mjGEOM_BOX): "box",
-    int(mujoco.mjtGeom.mjGEOM_CYLINDER): "cylinder",
-    int(mujoco.mjtGeom.mjGEOM_SPHERE): "sphere",
-}
+_BOX_HALF_TURN_SIGNS = np.array(
+    [[1.0, 1.0, 1.0], [1.0, -1.0, -1.0], [-1.0, 1.0, -1.0], [-1.0, -1.0, 1.0]]
+)
+"""A direction in the object frame after each of a cuboid's half turns (none, about x, y, z)."""
+
+
+def _geom_kind(geom_type: int) -> SymmetryKind | None:
+    import mujoco  # only here: the planner's semantic side uses Symmetry without MuJoCo
+
+    kinds: dict[int, SymmetryKind] = {
+        int(mujoco.mjtGeom.mjGEOM_BOX): "box",
+        int(mujoco.mjtGeom.mjGEOM_CYLINDER): "cylinder",
+        int(mujoco.mjtGeom.mjGEOM_SPHERE): "sphere",
+    }
+    return kinds.get(geom_type)
+
+
+def _angle(a: NDArray[np.float64], b: NDArray[np.float64]) -> float:
+    return math.acos(max(-1.0, min(1.0, float(np.dot(a, b)))))
 
 
 class PoseError(NamedTuple):
@@ -92,7 +118,7 @@ class Symmetry:
         if len(colliding) != 1:
             return cls("none")
         g = colliding[0]
-        kind = _GEOM_KIND.get(int(model.geom_type[g]))
+        kind = _geom_kind(int(model.geom_type[g]))
         centred = np.allclose(model.geom_pos[g], 0.0) and np.allclose(model.geom_quat[g], _IDENTITY)
         return cls(kind) if kind is not None and centred else cls("none")
 
@@ -119,6 +145,24 @@ class Symmetry:
         flip = make(rot_x(math.pi))
         return upright + [F @ flip for F in upright]
 
+    # ------------------------------------------------------------ resting on a surface
+    def up_error(self, up: NDArray[np.float64], rest_up: NDArray[np.float64]) -> float:
+        """Smallest angle (rad) between two unit directions in the object frame (the world's
+        up as the object sees it, and as a resting pose has it) over the frames that are the
+        same physical pose: a lying cylinder rolled about its axis, or an upright one on its
+        other end, rests as it did; a box turned half over rests as it did; a sphere always."""
+        u = np.asarray(up, dtype=float)
+        r = np.asarray(rest_up, dtype=float)
+        if self.kind == "sphere":
+            return 0.0
+        if self.kind == "cylinder":  # only the angle to the axis counts, from either end
+            return abs(
+                math.acos(min(1.0, abs(float(u[2])))) - math.acos(min(1.0, abs(float(r[2]))))
+            )
+        if self.kind == "box":
+            return min(_angle(u * signs, r) for signs in _BOX_HALF_TURN_SIGNS)
+        return _angle(u, r)
+
     # ------------------------------------------------------------ the monitor's question
     def orientation_error(self, actual: QuatLike, expected: QuatLike) -> float:
         """Smallest angle (rad) between ``actual`` and any frame symmetric to ``expected``."""
@@ -131,7 +175,7 @@ class Symmetry:
             return min(angle, math.pi - angle)
         best = quat_angle(actual, expected)
         if self.kind == "box":
-            for turn in _HALF_TURNS:
+            for turn in _half_turns():
                 best = min(best, quat_angle(actual, quat_multiply(expected, turn)))
         return best
 

@@ -100,3 +100,24 @@ def test_the_end_over_end_frames_the_planner_tries_are_no_error_for_the_monitor(
 def test_a_mesh_or_a_sphere_gets_no_end_over_end_frames() -> None:
     assert len(Symmetry.of_shape("mesh").symmetric_frames(8)) == 1
     assert len(Symmetry.of_shape("sphere").symmetric_frames(8)) == 8
+
+
+def _unit(v) -> np.ndarray:
+    a = np.asarray(v, dtype=float)
+    return a / np.linalg.norm(a)
+
+
+def test_resting_up_directions_modulo_symmetry() -> None:
+    """``up_error``: the angle between the world's up seen in the object frame and a resting
+    pose's, over the frames that are the same physical pose."""
+    cyl, box, ball, none = (Symmetry(k) for k in ("cylinder", "box", "sphere", "none"))
+    side = _unit((1, 0, 0))  # up across the axis: the cylinder lies
+    rolled = _unit((math.cos(1.0), math.sin(1.0), 0))  # the same, rolled 1 rad about its axis
+    assert cyl.up_error(rolled, side) == pytest.approx(0.0, abs=1e-12)
+    assert none.up_error(rolled, side) == pytest.approx(1.0)
+    assert cyl.up_error(_unit((0, 0, -1)), _unit((0, 0, 1))) == pytest.approx(0.0)  # other end
+    tilt = _unit((math.sin(0.3), 0, math.cos(0.3)))
+    assert cyl.up_error(tilt, _unit((0, 0, 1))) == pytest.approx(0.3)  # a tilt is not forgiven
+    assert box.up_error(_unit((0, 0, -1)), _unit((0, 0, 1))) == pytest.approx(0.0)  # half over
+    assert box.up_error(_unit((1, 0, 0)), _unit((0, 0, 1))) == pytest.approx(math.pi / 2)
+    assert ball.up_error(_unit((1, 2, 3)), _unit((0, 0, 1))) == 0.0

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose, State
 from baton.schemas.database import Database, WorkspaceRecord
 from baton.schemas.errors import NoMatchingGrasp, PoseOutsideWorkspaces, UnknownObject
@@ -157,7 +158,9 @@ def localize_candidates(
 
     surfaces = {e.id: e for e in db.end_effectors if not e.movable}
     up = up_in_frame(pose.quaternion_wxyz)  # world +z in the object frame
-    candidates: list[tuple[float, float, float, int, State]] = []
+    shape = next(o.shape for o in db.objects if o.id == object_id)
+    symmetry = Symmetry.of_shape(shape.type if shape is not None else None)
+    candidates: list[tuple[float, float, float, float, int, State]] = []
     near_misses: list[tuple[float, float, str]] = []
     order = 0
     for ws, depth in workspaces:
@@ -173,15 +176,18 @@ def localize_candidates(
                 continue
             rest = g.object_in_end_effector
             rest_up = up_in_frame(rest.quaternion_wxyz)
-            angle = float(np.arccos(np.clip(up @ rest_up, -1.0, 1.0)))
+            # modulo the object's symmetry (a lying cylinder that rolled rests as it did);
+            # on a tie the grasp matched without it first (a box's face as authored)
+            angle = symmetry.up_error(up, rest_up)
+            plain = float(np.arccos(np.clip(up @ rest_up, -1.0, 1.0)))
             dh = abs(height - rest.position[2])
             state = State(end_effector=ee.id, grasp=g.id, workspace=ws.id)
             if angle <= tol.angle and dh <= tol.height:
-                candidates.append((-depth, angle, dh, order, state))
+                candidates.append((-depth, angle, plain, dh, order, state))
             else:
                 near_misses.append((angle, dh, f"{g.id} on {ee.id} in {ws.id}"))
     if candidates:
-        candidates.sort(key=lambda c: c[:4])
+        candidates.sort(key=lambda c: c[:5])
         best: dict[str, State] = {}  # per workspace, its best grasp; in candidates' order
         for *_key, state in candidates:
             best.setdefault(state.workspace, state)

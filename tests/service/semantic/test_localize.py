@@ -75,9 +75,32 @@ def test_outside_all_workspaces_names_the_closest(vito_db):
         localize(vito_db, "cylinder", Pose(position=(0.52, 0.0, 2.0)))
 
 
+def _about_x(theta):
+    return (math.cos(theta / 2), math.sin(theta / 2), 0.0, 0.0)
+
+
+@settings(max_examples=60, deadline=None)
+@given(theta=st.floats(-math.pi, math.pi), roll=st.floats(-math.pi, math.pi), lying=st.booleans())
+def test_a_cylinder_rests_as_before_rolled_about_its_axis_or_on_its_other_end(
+    vito_db, theta, roll, lying
+):
+    """The cylinder's symmetry (its database shape): a lying one that rolled about its own
+    axis, or an upright one standing on its other end, is in the same resting state. A lying
+    cylinder rolled by more than 0.15 rad matched no grasp, so a replan after it rolled on
+    placing failed with no_matching_grasp."""
+    base = LYING if lying else _quat_mul(_about_x(math.pi), UPRIGHT) if roll > 0 else UPRIGHT
+    z = TABLE + (0.035 if lying else 0.10)
+    q = _quat_mul(_quat_mul(_about_z(theta), base), _about_z(roll))  # the roll: object z
+    state = localize(vito_db, "cylinder", Pose(position=(0.55, -0.25, z), quaternion_wxyz=q))
+    assert state.grasp == ("table_lying" if lying else "table_upright")
+
+
 def test_a_tilted_pose_matches_no_grasp_and_says_how_close(vito_db):
     tilted = _quat_mul((math.cos(0.4), math.sin(0.4), 0.0, 0.0), UPRIGHT)  # 0.8 rad about x
-    with pytest.raises(NoMatchingGrasp, match="closest: table_upright on table in right"):
+    with pytest.raises(
+        NoMatchingGrasp,
+        match="table_upright on table in right: up-direction error 0.800 rad, height error 0.000",
+    ):
         localize(
             vito_db, "cylinder", Pose(position=(0.52, -0.27, TABLE + 0.10), quaternion_wxyz=tilted)
         )
