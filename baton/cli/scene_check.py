@@ -53,8 +53,47 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         "surfaces": surfaces,
         "objects": {o: _object(scene, o) for o in sorted(scene.binding.objects)},
         "home_contacts": contacts,
-        "warnings": _warnings(hands, contacts) + _surface_warnings(surfaces),
+        "warnings": _warnings(hands, contacts)
+        + _surface_warnings(surfaces)
+        + _rolling_warnings(scene),
     }
+
+
+ROLLING_GEOMS = ("cylinder", "capsule", "sphere", "ellipsoid")
+"""Geoms that roll on a flat surface (a cylinder or capsule lying on its side)."""
+
+
+def _contact_condim(m: mujoco.MjModel, a: int, b: int) -> int:
+    """The condim MuJoCo gives a contact of geoms ``a`` and ``b``: the higher priority's,
+    else the larger."""
+    pa, pb = int(m.geom_priority[a]), int(m.geom_priority[b])
+    if pa != pb:
+        return int(m.geom_condim[a if pa > pb else b])
+    return max(int(m.geom_condim[a]), int(m.geom_condim[b]))
+
+
+def _rolling_warnings(scene: Scene) -> list[str]:
+    """An object that can roll (a cylinder lying on its side, a sphere) meeting a surface
+    without rolling friction (contact condim < 6) rolls at the slightest push once placed:
+    placements drift, and it may roll off the table mid-plan."""
+    m, out = scene.model, []
+    for object_id in sorted(scene.binding.objects):
+        for g in scene.index.object(object_id).bound_geoms:
+            if _geom_type(m, g) not in ROLLING_GEOMS:
+                continue
+            name = _name(m, mujoco.mjtObj.mjOBJ_GEOM, g)
+            for ee in sorted(scene.binding.surfaces):
+                top = scene.index.surface(ee).geom
+                condim = _contact_condim(m, g, top)
+                if condim < 6:
+                    out.append(
+                        f"{object_id}: its {_geom_type(m, g)} geom {name} meets surface {ee} "
+                        f"with contact condim {condim}, no rolling friction: lying on its "
+                        "side it rolls at the slightest push (placements drift, it may roll "
+                        f'off); give geom {name} condim="6" (rolling friction: the third '
+                        'value of friction, e.g. friction="1 0.01 0.001")'
+                    )
+    return out
 
 
 def _surface_warnings(surfaces: dict[str, dict[str, Any]]) -> list[str]:

@@ -123,6 +123,24 @@ def test_a_round_table_top_is_a_warning(tmp_path: Path, capsys: pytest.CaptureFi
     assert "of which the geom covers 78%" in warning and "give a polygon" in warning
 
 
+def test_a_rolling_object_without_rolling_friction_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A cylinder whose contact with the table has condim 3 rolls at the slightest push once
+    laid down (an outside user's bottle rolled off the table mid-plan): the check names the
+    geom, the surface and the fix. Vito's cylinder (condim 6) gets none (the test above)."""
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    xml = folder / "scene.xml"
+    rolling = 'friction="1 0.01 0.001" condim="6"'
+    assert xml.read_text().count(rolling) == 1
+    xml.write_text(xml.read_text().replace(rolling, 'friction="1 0.01 0.001" condim="3"'))
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    (warning,) = [w for w in report["warnings"] if w.startswith("cylinder: ")]
+    assert "geom cylinder meets surface table with contact condim 3" in warning
+    assert 'give geom cylinder condim="6"' in warning
+
+
 def test_a_bad_binding_exits_2_with_the_loaders_message(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
