@@ -67,9 +67,11 @@ class RouterWatch:
         )
 
 
-def watch_routers(session: zenoh.Session, who: str) -> tuple[RouterWatch, object]:
+def watch_routers(
+    session: zenoh.Session, who: str
+) -> tuple[RouterWatch, zenoh.TransportEventsListener[None]]:
     """Start logging ``session``'s router transports; returns the watch and the listener
-    (undeclare it, or close the session, to stop)."""
+    (hold it while the session is open; undeclare it, or close the session, to stop)."""
     watch = RouterWatch(who)
     listener = session.info.declare_transport_events_listener(watch.on_event, history=True)
     return watch, listener
