@@ -14,16 +14,15 @@ from __future__ import annotations
 
 import logging
 import math
-import queue
 import time
 from dataclasses import dataclass, field
 from typing import Any
 
 import zenoh
-from pydantic import ValidationError
 
 from baton.client import PlannerClient
 from baton.demo.experiment import Experiment
+from baton.executions import TERMINAL, ExecutionEvents
 from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.common import Pose
 from baton.schemas.errors import BatonError
@@ -35,7 +34,6 @@ log = logging.getLogger(__name__)
 
 SUCCESS_POSITION_M = 0.01
 SUCCESS_ORIENTATION_RAD = math.radians(5.0)
-TERMINAL = frozenset({"plan_done", "plan_failed", "plan_rejected", "stopped"})
 
 
 @dataclass
@@ -153,11 +151,10 @@ class ExperimentClient:
         """The symmetry of an object missing from ``symmetries`` (the final error is taken
         modulo the object's symmetry)."""
         self.symmetries = dict(symmetries or {})
-        self._events: queue.SimpleQueue[ExecutionEvent] = queue.SimpleQueue()
-        self._subscriber = session.declare_subscriber(self.keys.execution_events, self._on_event)
+        self._events = ExecutionEvents(session, self.keys)
 
     def close(self) -> None:
-        self._subscriber.undeclare()
+        self._events.close()
         self.client.close()
 
     def __enter__(self) -> ExperimentClient:
@@ -165,12 +162,6 @@ class ExperimentClient:
 
     def __exit__(self, *_exc: object) -> None:
         self.close()
-
-    def _on_event(self, sample: zenoh.Sample) -> None:
-        try:
-            self._events.put(ExecutionEvent.model_validate_json(sample.payload.to_bytes()))
-        except ValidationError as exc:
-            log.warning("ignoring an invalid execution event: %s", exc)
 
     def wait_ready(self, timeout: float = 30.0) -> None:
         """Until a planner and an executor are alive on the prefix."""
@@ -202,8 +193,7 @@ class ExperimentClient:
         if not ack.ok:
             result.outcome, result.message = "reset_failed", ack.message
             return result
-        while not self._events.empty():  # events of earlier experiments
-            self._events.get_nowait()
+        self._events.clear()  # events of earlier experiments
         request = PlanRequest(
             request_id=spec.name,
             object=spec.object,
@@ -231,27 +221,18 @@ class ExperimentClient:
         return result
 
     def _follow(self, spec: Experiment, result: ExperimentResult) -> None:
-        end = time.monotonic() + self.execution_timeout_s
         accepted: ExecutionEvent | None = None
-        while True:
-            remaining = end - time.monotonic()
-            if remaining <= 0:
-                result.outcome = "timeout"
-                result.message = f"no end of execution within {self.execution_timeout_s:g} s"
-                return
-            try:
-                event = self._events.get(timeout=min(remaining, 1.0))
-            except queue.Empty:
-                continue
-            if event.plan_id != spec.name:
-                continue
+        for event in self._events.follow(spec.name, self.execution_timeout_s):
             result.events.append(event)
             if event.kind == "plan_accepted":
                 accepted = event
             elif event.kind == "replanned":
                 result.replans += 1
-            if event.kind in TERMINAL:
-                break
+        if not result.events or result.events[-1].kind not in TERMINAL:
+            result.outcome = "timeout"
+            result.message = f"no end of execution within {self.execution_timeout_s:g} s"
+            return
+        event = result.events[-1]
         result.outcome, result.message = event.kind, event.message
         if accepted is not None:
             result.execution_sim_s = event.sim_time - accepted.sim_time

@@ -40,3 +40,17 @@ def test_seconds_accepts_positive_numbers_and_inf() -> None:
     assert seconds("inf") == math.inf
     with pytest.raises(argparse.ArgumentTypeError, match="seconds must be > 0"):
         seconds("-0")
+
+
+@pytest.mark.parametrize(
+    "extra",
+    [["--wait"], ["--execute", "--wait", "--db", "baton/databases/paper_fig4.yaml"]],
+)
+def test_wait_needs_execute_on_a_service(extra: list[str]) -> None:
+    done = subprocess.run(
+        baton_argv("plan", "--object", "cylinder", "--start", "e1:g3:w3",
+                   "--target", "e1:g1:w1", *extra),
+        cwd=ROOT, capture_output=True, text=True, timeout=60, check=False,
+    )  # fmt: skip
+    assert done.returncode == 2 and not done.stdout, done.stderr
+    assert "--wait follows an execution: it needs --execute, and a service" in done.stderr

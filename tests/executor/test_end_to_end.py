@@ -18,7 +18,13 @@ import zenoh
 from baton.demo.experiments import paper_experiments
 from baton.demo.runner import ExperimentClient
 from baton.scenes.loader import load_scene
-from baton.schemas.execution import ExecuteRequest, ExecutionState, ExecutorAck, FailureInjection
+from baton.schemas.execution import (
+    ExecuteRequest,
+    ExecutionEvent,
+    ExecutionState,
+    ExecutorAck,
+    FailureInjection,
+)
 from baton.schemas.wire import Endpoint, Plan, PlanRequest
 from baton.zenoh_config import loopback_config
 from tests.conftest import DATABASES
@@ -130,7 +136,9 @@ def test_experiment_1_hands_the_cylinder_over_in_the_air(cell):
     assert done.object_pose.position[2] > 0.75  # in the air
 
 
-def test_experiment_2_uses_the_table_as_support_via_baton_plan_execute(cell):
+def test_experiment_2_uses_the_table_as_support_via_baton_plan_execute_wait(cell):
+    """``baton plan --execute --wait --json``: the PlanReply, then the execution's events
+    as JSON lines, the last one ``plan_done``, and exit 0 (a failed execution exits 1)."""
     exp = paper_experiments()[1]
     client = cell["client"]
     assert client.reset({exp.object: exp.start_pose}).ok
@@ -141,6 +149,8 @@ def test_experiment_2_uses_the_table_as_support_via_baton_plan_execute(cell):
         "--level",
         "cartesian",
         "--execute",
+        "--wait",
+        "600",
         "--json",
         "--request-id",
         "exp2-cli",
@@ -153,27 +163,41 @@ def test_experiment_2_uses_the_table_as_support_via_baton_plan_execute(cell):
         "--target-pose",
         ",".join(map(str, [*exp.target_pose.position, *exp.target_pose.quaternion_wxyz])),
     )
-    done = subprocess.run(argv, capture_output=True, text=True, timeout=180, check=False)
+    done = subprocess.run(argv, capture_output=True, text=True, timeout=700, check=False)
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
-    reply = json.loads(done.stdout)
-    kinds = [a["kind"] for a in reply["plan"]["actions"]]
+    reply, *lines = done.stdout.splitlines()
+    kinds = [a["kind"] for a in json.loads(reply)["plan"]["actions"]]
     assert kinds.count("place") == 2 and kinds.count("pick") == 2, kinds
-    events = []
-    end = time.monotonic() + 600
-    while time.monotonic() < end:
-        try:
-            e = client._events.get(timeout=1.0)
-        except queue.Empty:
-            continue
-        if e.plan_id == "exp2-cli":
-            events.append(e)
-            if e.kind in ("plan_done", "plan_failed", "plan_rejected"):
-                break
-    assert events and events[-1].kind == "plan_done", [(e.kind, e.message) for e in events]
+    events = [ExecutionEvent.model_validate_json(line) for line in lines]
+    assert {e.plan_id for e in events} == {"exp2-cli"}
+    assert events[0].kind == "plan_accepted" and events[-1].kind == "plan_done", [
+        (e.kind, e.message) for e in events
+    ]
     from baton.scenes.symmetry import Symmetry, pose_error
 
     err = pose_error(events[-1].object_pose, exp.target_pose, Symmetry("cylinder"))
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5), err
+
+
+def test_an_execution_the_executor_refuses_makes_baton_plan_wait_exit_1(cell):
+    """The operator's case: a start pose 5 cm from where the object is planned fine, and the
+    executor refused it. Without --wait that was exit 0 and a plan on stdout; with it the
+    refusal is printed and the exit code says it."""
+    exp = paper_experiments()[0]
+    assert cell["client"].reset({exp.object: exp.start_pose}).ok
+    off = [exp.start_pose.position[0] - 0.05, *exp.start_pose.position[1:]]
+    done = subprocess.run(
+        baton_argv(
+            "plan", "--object", "cylinder", "--level", "cartesian", "--execute", "--wait", "60",
+            "--connect", cell["connect"], "--timeout", "120",
+            "--start-pose", ",".join(map(str, off)),
+            "--target-pose", ",".join(map(str, exp.target_pose.position)),
+        ),
+        capture_output=True, text=True, timeout=300, check=False,
+    )  # fmt: skip
+    assert done.returncode == 1, done.stdout[-2000:] + done.stderr[-2000:]
+    last = done.stdout.strip().splitlines()[-1]
+    assert last.startswith("execution plan_rejected [mismatch]: "), done.stdout[-2000:]
 
 
 def test_a_knocked_object_is_detected_replanned_from_where_it_is_and_still_placed(cell):

@@ -10,6 +10,7 @@ from baton.cli.numbers import seconds
 from baton.schemas.errors import REQUEST_ERROR_CODES
 
 if TYPE_CHECKING:
+    from baton.schemas.execution import ExecutionEvent
     from baton.schemas.wire import PlanReply, PlanRequest
 
 
@@ -62,6 +63,16 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     target.add_argument("--target-pose", type=_pose, metavar="X,Y,Z[,QW,QX,QY,QZ]")
     p.add_argument("--level", choices=["semantic", "cartesian"], default="semantic")
     p.add_argument("--execute", action="store_true", help="also execute (service only)")
+    p.add_argument(
+        "--wait",
+        type=seconds,
+        nargs="?",
+        const=600.0,
+        default=None,
+        metavar="SECONDS",
+        help="with --execute: follow the execution to its end (at most SECONDS, default "
+        "600), print its events, exit 0 only when the plan is done",
+    )
     p.add_argument("--seed", type=int, default=None, help="seed of the cartesian planning")
     p.add_argument("--request-id", default=None)
     from baton.cli.costs_arg import add_costs_argument
@@ -146,6 +157,13 @@ def run(args: argparse.Namespace) -> int:
             "invalid_request", f"{where}: {first['msg']}", request_id=args.request_id
         )
         return _emit(reply, args.json)
+    if args.wait is not None and (not args.execute or args.db is not None):
+        print(
+            "baton plan: error: --wait follows an execution: it needs --execute, and a "
+            "service (not --db)",
+            file=sys.stderr,
+        )
+        return 2
     if args.scene_obstacles and (args.db is None or args.level != "cartesian"):
         print(
             "baton plan: error: --scene-obstacles needs --db and --level cartesian (a service "
@@ -153,6 +171,8 @@ def run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return 2
+    if args.wait is not None:
+        return _plan_and_follow(args, request)
     try:
         if args.db is not None:
             reply = _plan_in_process(args, request)
@@ -161,6 +181,60 @@ def run(args: argparse.Namespace) -> int:
     except BatonError as exc:
         reply = reply_for_exception(exc, request_id=request.request_id)
     return _emit(reply, args.json)
+
+
+def _plan_and_follow(args: argparse.Namespace, request: PlanRequest) -> int:
+    """``--execute --wait``: the reply, then the execution's events (text lines, or one JSON
+    document each with --json) until the one that ends it; 0 only for ``plan_done``."""
+    import uuid
+
+    from baton.cli.zenoh_args import zenoh_settings_from_args
+    from baton.client import PlannerClient
+    from baton.executions import TERMINAL, ExecutionEvents
+    from baton.schemas.codec import reply_for_exception
+    from baton.schemas.errors import BatonError
+    from baton.schemas.keys import Keys
+    from baton.zenoh_config import build_config, open_session
+
+    if request.request_id is None:  # the execution's plan id is the request's id
+        request = request.model_copy(update={"request_id": f"cli-{uuid.uuid4().hex[:16]}"})
+    plan_id = request.request_id
+    assert plan_id is not None
+    settings = zenoh_settings_from_args(args)
+    with open_session(build_config(settings)) as session:
+        events = ExecutionEvents(session, Keys(settings.prefix))  # before the plan is sent
+        try:
+            with PlannerClient(session, prefix=settings.prefix) as client:
+                reply = client.plan(request, timeout=args.timeout)
+        except BatonError as exc:
+            reply = reply_for_exception(exc, request_id=plan_id)
+        code = _emit(reply, args.json)
+        if code != 0:
+            return code
+        last = None
+        for event in events.follow(plan_id, args.wait):
+            last = event
+            if args.json:
+                sys.stdout.write(event.model_dump_json(exclude_none=True) + "\n")
+            else:
+                print(_event_line(event))
+            sys.stdout.flush()
+        events.close()
+    if last is None or last.kind not in TERMINAL:
+        print(
+            f"baton plan: error: no end of execution of {plan_id} within {args.wait:g} s "
+            "(is an executor running? see PREFIX/execution/events)",
+            file=sys.stderr,
+        )
+        return 1
+    return 0 if last.kind == "plan_done" else 1
+
+
+def _event_line(event: ExecutionEvent) -> str:
+    step = "" if event.step_index is None else f" step {event.step_index} ({event.step_kind})"
+    why = f" [{event.reason}]" if event.reason else ""
+    text = f": {event.message}" if event.message else ""
+    return f"execution {event.kind}{step}{why}{text}"
 
 
 def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
