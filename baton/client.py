@@ -32,6 +32,7 @@ from __future__ import annotations
 import itertools
 import logging
 import math
+import numbers
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -60,8 +61,9 @@ PLAN_LEVELS = ("semantic", "cartesian", "all")
 
 def checked_timeout(timeout: float, name: str = "timeout") -> float:
     """``timeout`` in seconds as the client uses it: > 0, at most :data:`MAX_TIMEOUT_S`;
-    ValueError naming the argument for anything else (NaN, 0, negative, not a number)."""
-    if isinstance(timeout, bool) or not isinstance(timeout, int | float):
+    ValueError naming the argument for anything else (NaN, 0, negative, not a number).
+    Any real number will do (a numpy float too), not a bool."""
+    if isinstance(timeout, bool) or not isinstance(timeout, numbers.Real):
         raise ValueError(f"{name} must be a number of seconds, got {timeout!r}")
     if math.isnan(timeout) or timeout <= 0:
         raise ValueError(f"{name} must be > 0 seconds (math.inf: no limit), got {timeout!r}")
@@ -109,9 +111,11 @@ class PlannerClient:
         return cls(open_session(config), prefix=prefix, owns_session=True)
 
     def close(self) -> None:
-        if self._closed:
-            return
-        self._closed = True
+        with self._lock:
+            if self._closed:
+                return
+            self._closed = True
+            self._lock.notify_all()  # a wait_for_planner in another thread ends now
         try:
             self._liveliness.undeclare()
         except zenoh.ZError as exc:
@@ -158,6 +162,8 @@ class PlannerClient:
         end = time.monotonic() + timeout
         with self._lock:
             while not self._live:
+                if self._closed:
+                    raise BatonError("this PlannerClient was closed while waiting for a planner")
                 remaining = end - time.monotonic()
                 if remaining <= 0:
                     raise Unavailable(self._nobody(timeout))

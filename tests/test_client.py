@@ -7,6 +7,7 @@ import math
 import threading
 import time
 
+import numpy as np
 import pytest
 import zenoh
 
@@ -135,7 +136,7 @@ def test_timeouts_are_checked_and_no_limit_is_math_inf(make_client):
                 ):
                     with pytest.raises(ValueError, match=r"^timeout must be "):
                         call(bad)
-            for endless in (math.inf, 1e300, 1e19):
+            for endless in (math.inf, 1e300, 1e19, np.float32(5.0), np.int64(5)):
                 assert client.plan(REQUEST, timeout=endless).ok
                 assert client.info(timeout=endless).planner_id is not None
             with pytest.raises(ValueError, match="level must be one of semantic, cartesian, all"):
@@ -143,3 +144,26 @@ def test_timeouts_are_checked_and_no_limit_is_math_inf(make_client):
             client.close()
             with pytest.raises(BatonError, match="this PlannerClient is closed"):
                 client.plan(REQUEST, timeout=1)
+
+
+def test_close_ends_a_wait_for_planner_in_another_thread():
+    """``wait_for_planner(math.inf)`` is legal; ``close()`` from another thread ends it."""
+    port = free_port()
+    with zenoh.open(loopback_config(listen=[endpoint(port)])):
+        client = PlannerClient.open(loopback_config(connect=[endpoint(port)]))
+        raised: list[BaseException] = []
+
+        def wait() -> None:
+            try:
+                client.wait_for_planner(math.inf)
+            except BaseException as exc:
+                raised.append(exc)
+
+        waiter = threading.Thread(target=wait)
+        waiter.start()
+        time.sleep(0.3)
+        client.close()
+        waiter.join(5.0)
+        assert not waiter.is_alive(), "close() did not end the wait"
+        assert raised and isinstance(raised[0], BatonError), raised
+        assert "closed while waiting" in str(raised[0])

@@ -247,7 +247,7 @@ def test_a_client_can_neither_publish_state_nor_serve_execution(cell: Cell) -> N
 
 
 def test_a_client_certificate_cannot_command_the_executor(cell: Cell) -> None:
-    """Run, stop, reset and inject are the planner's and an operator's: a client's query on
+    """Run, stop and reset (and inject) are the planner's and an operator's: a client's query on
     exactly those keys is dropped by the router (no executor answers, nothing moves), while
     the operator's reset is answered. A client moves the robot only through the planner
     (``execute: true``), which checks the plan against the scene first."""
@@ -257,8 +257,7 @@ def test_a_client_certificate_cannot_command_the_executor(cell: Cell) -> None:
         KEYS.execution_reset: ResetRequest(objects={exp.object: far}).model_dump_json(),
         KEYS.execution_stop: "{}",
         KEYS.execution_run: "{}",
-        KEYS.execution_inject: "{}",
-    }
+    }  # (inject: this cell's executor has no --test-hooks, so nothing would answer anyway)
     with cell.open("client") as client, cell.open("operator") as operator:
         for key, body in commands.items():
             answered = [r for r in client.get(key, payload=body, timeout=2.0) if r.ok is not None]

@@ -78,7 +78,13 @@ def _geom_kind(geom_type: int) -> SymmetryKind | None:
 
 
 def _angle(a: NDArray[np.float64], b: NDArray[np.float64]) -> float:
-    return math.acos(max(-1.0, min(1.0, float(np.dot(a, b)))))
+    return math.atan2(float(np.linalg.norm(np.cross(a, b))), float(np.dot(a, b)))
+
+
+def _from_axis(v: NDArray[np.float64]) -> float:
+    """The angle between ``v`` and the z axis, either way (0 .. pi/2); atan2, not acos:
+    exact near the axis, where acos of a rounded 0.9999999999999999 is 1.5e-8."""
+    return math.atan2(math.hypot(float(v[0]), float(v[1])), abs(float(v[2])))
 
 
 class PoseError(NamedTuple):
@@ -156,9 +162,7 @@ class Symmetry:
         if self.kind == "sphere":
             return 0.0
         if self.kind == "cylinder":  # only the angle to the axis counts, from either end
-            return abs(
-                math.acos(min(1.0, abs(float(u[2])))) - math.acos(min(1.0, abs(float(r[2]))))
-            )
+            return abs(_from_axis(u) - _from_axis(r))
         if self.kind == "box":
             return min(_angle(u * signs, r) for signs in _BOX_HALF_TURN_SIGNS)
         return _angle(u, r)

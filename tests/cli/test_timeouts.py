@@ -4,6 +4,7 @@ session opens; ``inf`` is accepted ("no limit")."""
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import subprocess
 
@@ -54,3 +55,20 @@ def test_wait_needs_execute_on_a_service(extra: list[str]) -> None:
     )  # fmt: skip
     assert done.returncode == 2 and not done.stdout, done.stderr
     assert "--wait follows an execution: it needs --execute, and a service" in done.stderr
+
+
+def test_wait_without_a_reachable_router_still_prints_a_plan_reply() -> None:
+    """``--json`` promises a PlanReply on stdout: with --wait too when no session opens."""
+    from tests.zenoh_util import free_port
+
+    dead = f"tcp/127.0.0.1:{free_port()}"
+    done = subprocess.run(
+        baton_argv("plan", "--object", "cylinder", "--start", "e1:g3:w3", "--target",
+                   "e1:g1:w1", "--execute", "--wait", "1", "--json", "--mode", "client",
+                   "--connect", dead),
+        cwd=ROOT, capture_output=True, text=True, timeout=60, check=False,
+    )  # fmt: skip
+    assert done.returncode == 1, done.stderr
+    reply = json.loads(done.stdout)
+    assert reply["ok"] is False and reply["error"]["code"] == "unavailable"
+    assert "cannot open a Zenoh session" in reply["error"]["message"]

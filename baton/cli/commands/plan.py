@@ -201,7 +201,11 @@ def _plan_and_follow(args: argparse.Namespace, request: PlanRequest) -> int:
     plan_id = request.request_id
     assert plan_id is not None
     settings = zenoh_settings_from_args(args)
-    with open_session(build_config(settings)) as session:
+    try:
+        session = open_session(build_config(settings))
+    except BatonError as exc:  # as without --wait: a PlanReply saying so
+        return _emit(reply_for_exception(exc, request_id=plan_id), args.json)
+    with session:
         events = ExecutionEvents(session, Keys(settings.prefix))  # before the plan is sent
         try:
             with PlannerClient(session, prefix=settings.prefix) as client:

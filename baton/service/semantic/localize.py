@@ -8,8 +8,13 @@
 Surface frame convention: the surface of a non-movable end-effector in workspace w is the
 plane ``z = z_min`` of w's height band, normal +z (world up). A resting pose matches when
 the world's up direction seen in the object frame agrees (``angle_tolerance``) and the
-object's height above the surface agrees (``height_tolerance``). Ties go to the workspace
-the point lies deepest in, then the smallest orientation error, then database order.
+object's height above the surface agrees (``height_tolerance``); failing that, modulo the
+object's symmetry (its database shape: a lying cylinder rolled about its axis, an upright one
+on its other end, a box turned half over rest as before). Ties go to the workspace the point
+lies deepest in, then a grasp matched as authored (not through the symmetry), then the
+smallest orientation error, then database order. A pose in two overlapping workspaces is in
+both: :func:`localize_candidates` gives one state per workspace, and the planner keeps the
+cheapest plan from (or to) any of them.
 """
 
 from __future__ import annotations
@@ -176,14 +181,15 @@ def localize_candidates(
                 continue
             rest = g.object_in_end_effector
             rest_up = up_in_frame(rest.quaternion_wxyz)
-            # modulo the object's symmetry (a lying cylinder that rolled rests as it did);
-            # on a tie the grasp matched without it first (a box's face as authored)
-            angle = symmetry.up_error(up, rest_up)
+            # A grasp matched as authored comes first; modulo the object's symmetry (a lying
+            # cylinder that rolled rests as it did) only when it does not match so.
             plain = float(np.arccos(np.clip(up @ rest_up, -1.0, 1.0)))
+            symmetric = plain > tol.angle
+            angle = symmetry.up_error(up, rest_up) if symmetric else plain
             dh = abs(height - rest.position[2])
             state = State(end_effector=ee.id, grasp=g.id, workspace=ws.id)
             if angle <= tol.angle and dh <= tol.height:
-                candidates.append((-depth, angle, plain, dh, order, state))
+                candidates.append((-depth, float(symmetric), angle, dh, order, state))
             else:
                 near_misses.append((angle, dh, f"{g.id} on {ee.id} in {ws.id}"))
     if candidates:

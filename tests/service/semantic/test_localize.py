@@ -164,3 +164,24 @@ def test_an_absurdly_far_pose_gets_a_short_message() -> None:
         localize(db, "cylinder", Pose(position=(1e300, 0.0, 0.1)))
     assert "pose at (1e+300, 0.000, 0.100) lies in no workspace" in info.value.message
     assert len(info.value.message) < 400
+
+
+def test_an_upright_cylinder_stays_upright_beside_an_upside_down_grasp() -> None:
+    """Fig. 4 has g1 (upright on the table) and g3 (upside down, BottomTable). With g3
+    authored at a yaw, an upright pose matched it through the cylinder's symmetry by a
+    rounding error (1.5e-8 rad), ahead of g1 itself, and asking to turn the cylinder over
+    gave an empty plan. A grasp that matches as authored comes first."""
+    from pathlib import Path
+
+    from baton.service.database.yaml_io import parse_database
+
+    text = (Path(__file__).parents[3] / "baton" / "databases" / "paper_fig4.yaml").read_text()
+    upside_down = "quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}\n\n  # Left arm"
+    assert upside_down in text
+    a = math.radians(20) / 2
+    yawed = f"quaternion_wxyz: [0.0, {math.cos(a)!r}, {math.sin(a)!r}, 0.0]}}\n\n  # Left arm"
+    db = parse_database(text.replace(upside_down, yawed))
+    for tilt in (0.0, 1e-3, 0.01, 0.05):
+        q = (math.cos(tilt / 2), math.sin(tilt / 2), 0.0, 0.0)
+        pose = Pose(position=(0.55, 0.0, 0.10), quaternion_wxyz=q)
+        assert localize(db, "cylinder", pose).grasp == "g1", tilt
