@@ -59,14 +59,14 @@ MAX_TIMEOUT_S = 1e9
 PLAN_LEVELS = ("semantic", "cartesian", "all")
 
 
-def checked_timeout(timeout: float, name: str = "timeout") -> float:
+def checked_timeout(timeout: float) -> float:
     """``timeout`` in seconds as the client uses it: > 0, at most :data:`MAX_TIMEOUT_S`;
-    ValueError naming the argument for anything else (NaN, 0, negative, not a number).
+    ValueError for anything else (NaN, 0, negative, not a number).
     Any real number will do (a numpy float too), not a bool."""
     if isinstance(timeout, bool) or not isinstance(timeout, numbers.Real):
-        raise ValueError(f"{name} must be a number of seconds, got {timeout!r}")
+        raise ValueError(f"timeout must be a number of seconds, got {timeout!r}")
     if math.isnan(timeout) or timeout <= 0:
-        raise ValueError(f"{name} must be > 0 seconds (math.inf: no limit), got {timeout!r}")
+        raise ValueError(f"timeout must be > 0 seconds (math.inf: no limit), got {timeout!r}")
     return min(float(timeout), MAX_TIMEOUT_S)
 
 
@@ -303,8 +303,6 @@ class PlannerClient:
         took the request but did not reply in time; ValueError for a ``timeout`` that is not
         > 0 (``math.inf`` waits as long as it takes), BatonError once the client is closed.
         """
-        timeout = checked_timeout(timeout)
-
         body = request.model_dump_json(exclude_none=True).encode()
 
         def payload(remaining: float) -> bytes:

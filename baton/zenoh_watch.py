@@ -29,8 +29,6 @@ class RouterWatch:
         self._lock = threading.Lock()
         self._routers: set[str] = set()
         self._lost_at: float | None = None
-        self.losses = 0
-        """Times this process lost its last router (since start)."""
 
     def on_event(self, event: zenoh.TransportEvent) -> None:
         import zenoh
@@ -58,7 +56,6 @@ class RouterWatch:
                 log.warning("%s: lost Zenoh router %s (others remain)", self.who, zid)
                 return
             self._lost_at = time.monotonic()
-            self.losses += 1
         log.warning(
             "%s: lost Zenoh router %s, its only one: nothing reaches this process until it "
             "is back (Zenoh retries the configured endpoints by itself)",

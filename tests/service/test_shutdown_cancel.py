@@ -6,22 +6,14 @@ from __future__ import annotations
 
 import threading
 
-from baton.demo.experiments import default_database, paper_experiments
-from baton.schemas.wire import Endpoint, PlanRequest
+from baton.demo.experiments import default_database
 from baton.service.factory import build_planner
+from tests.vito_poses import experiment_request
 
 
 def test_a_plan_cancelled_by_shutdown_is_unavailable_not_timeout() -> None:
     planner = build_planner(default_database(), "vito")
-    exp = paper_experiments()[0]
-    request = PlanRequest(
-        object=exp.object,
-        start=Endpoint(pose=exp.start_pose),
-        target=Endpoint(pose=exp.target_pose),
-        level="cartesian",
-        seed=1,
-        timeout_s=60,
-    )
+    request = experiment_request(0, level="cartesian", seed=1, timeout_s=60)
     cancel = threading.Event()
     cancel.set()
     reply = planner.plan(request, cancel=cancel)

@@ -7,10 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from baton.demo.experiments import paper_experiments
 from baton.schemas.cartesian import CartesianPlan, CartesianStep, HandCommand, JointTrajectory
 from baton.schemas.common import Pose
-from baton.schemas.wire import Endpoint, Plan, PlanPublication, PlanRequest
+from baton.schemas.wire import Plan, PlanPublication
 from tests.viewer.geometry import site_positions
 
 TWO_ARMS = Path(__file__).parent / "data" / "two_arms.xml"
@@ -19,16 +18,6 @@ ARM_JOINTS = {
     "left_hand": ["left_j1", "left_j2", "left_j3"],
     "right_hand": ["right_j1", "right_j2", "right_j3"],
 }
-
-
-def experiment_request(index: int, **fields: object) -> PlanRequest:
-    exp = paper_experiments()[index]
-    return PlanRequest(
-        object=exp.object,
-        start=Endpoint(pose=exp.start_pose),
-        target=Endpoint(pose=exp.target_pose),
-        **fields,  # type: ignore[arg-type]
-    )
 
 
 def with_cartesian(plan: Plan, *, samples: int = 7, scene_path: Path = TWO_ARMS) -> Plan:

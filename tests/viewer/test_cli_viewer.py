@@ -26,9 +26,10 @@ from tests.viewer.loopback import (
     wait_for_token,
     wait_until,
 )
-from tests.viewer.plans import experiment_request, publication, with_cartesian
+from tests.viewer.plans import publication, with_cartesian
 from tests.viewer.rrd import read_recording
 from tests.viewer.test_node import _states
+from tests.vito_poses import experiment_request
 from tests.zenoh_util import ROOT  # the repository: its baton package, not an installed one
 
 PREFIX = "viewercli"

@@ -23,8 +23,9 @@ from tests.viewer.loopback import (
     wait_for_token,
     wait_until,
 )
-from tests.viewer.plans import experiment_request, publication, with_cartesian
+from tests.viewer.plans import publication, with_cartesian
 from tests.viewer.rrd import read_recording
+from tests.vito_poses import experiment_request
 
 PREFIX = "viewertest"
 

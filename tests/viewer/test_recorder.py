@@ -17,8 +17,9 @@ from tests.viewer.geometry import (
     assert_bodies_where_the_model_puts_them,
     assert_paths_end_at_end_effector_poses,
 )
-from tests.viewer.plans import experiment_request, publication, with_cartesian
+from tests.viewer.plans import publication, with_cartesian
 from tests.viewer.rrd import read_recording
+from tests.vito_poses import experiment_request
 
 
 def _plan(planner, index=0):

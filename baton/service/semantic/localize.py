@@ -148,7 +148,8 @@ def localize_candidates(
     (workspaces may overlap, and a pose in two is in both), each with the resting grasp that
     matches best there; in the order of the ties above, so the first is :func:`localize_pose`'s.
     A planner searches from each and keeps the cheapest plan."""
-    if object_id not in {o.id for o in db.objects}:
+    obj = next((o for o in db.objects if o.id == object_id), None)
+    if obj is None:
         known = ", ".join(o.id for o in db.objects)
         raise UnknownObject(f"object {object_id!r} is not in database {db.name!r}; known: {known}")
     outside_m = 0.0
@@ -163,8 +164,7 @@ def localize_candidates(
 
     surfaces = {e.id: e for e in db.end_effectors if not e.movable}
     up = up_in_frame(pose.quaternion_wxyz)  # world +z in the object frame
-    shape = next(o.shape for o in db.objects if o.id == object_id)
-    symmetry = Symmetry.of_shape(shape.type if shape is not None else None)
+    symmetry = Symmetry.of_shape(obj.shape.type if obj.shape is not None else None)
     candidates: list[tuple[float, float, float, float, int, State]] = []
     near_misses: list[tuple[float, float, str]] = []
     order = 0
