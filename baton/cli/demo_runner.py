@@ -108,6 +108,7 @@ def demo_cell(
         executor_id="demo-executor",
         realtime=args.realtime,
         max_replans=args.max_replans,
+        servo=getattr(args, "servo", True),
         test_hooks=getattr(args, "test_hooks", False),  # tests inject failures
     )
     with contextlib.ExitStack() as stack:

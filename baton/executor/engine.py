@@ -40,6 +40,7 @@ import numpy as np
 from baton.executor.clock import Meter, Pacer
 from baton.executor.monitor import StepCheck, Tolerances, check_step
 from baton.executor.runner import HAND_TIME_S, run_step
+from baton.executor.servo import Correction, Servo, ServoLimits
 from baton.executor.sim import Simulation, Snapshot
 from baton.executor.trajectory import SampledTrajectory
 from baton.executor.validate import JOINT_TOLERANCE_RAD, problems_of, start_mismatch
@@ -82,6 +83,9 @@ class ExecutorConfig:
     joint_tolerance_rad: float = JOINT_TOLERANCE_RAD
     settle_s: float = 0.25
     max_rest_wait_s: float = 3.0
+    servo: ServoLimits | None = field(default_factory=ServoLimits)
+    """Shift placements and grasps to the object's measured pose (``servo.py``); None: run
+    the plan's trajectories as they are."""
 
 
 @dataclass
@@ -131,6 +135,7 @@ class Executor:
         self._run: _Run | None = None
         self._next_state_at = 0.0
         self._good_state = np.zeros(mujoco.mj_stateSize(sim.model, self._state_spec()))
+        self._servo = Servo(sim, config.servo) if config.servo is not None else None
 
     # ------------------------------------------------------------ public
     @property
@@ -451,10 +456,18 @@ class Executor:
         cart = plan.cartesian
         assert cart is not None
         run.trail = [(self.sim.time, self.sim.arm_targets())]
+        if self._servo is not None:
+            self._servo.clear()  # the plan starts from the joints as they are
         for k, step in enumerate(cart.steps):
             run.step_index = k
             self._save_good_state()
-            self._emit("step_started", step=(k, step), attempt=attempt)
+            correction = self._correction(step, run.object_id)
+            self._emit(
+                "step_started",
+                step=(k, step),
+                attempt=attempt,
+                message=correction.note if correction is not None else "",
+            )
             injection = self._take_injection(k, step)
             try:
                 completed = run_step(
@@ -464,6 +477,7 @@ class Executor:
                     between=self._between,
                     injection=injection,
                     settle_s=self.config.settle_s,
+                    correction=correction,
                 )
             except PhysicsError as exc:
                 self._restore_good_state()
@@ -502,6 +516,11 @@ class Executor:
             )
         run.step_index = None
         return None
+
+    def _correction(self, step: CartesianStep, object_id: str) -> Correction | None:
+        if self._servo is None or step.trajectory is None:
+            return None
+        return self._servo.correct(step, SampledTrajectory.from_wire(step.trajectory), object_id)
 
     def _take_injection(self, k: int, step: CartesianStep) -> FailureInjection | None:
         with self._lock:

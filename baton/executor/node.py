@@ -43,6 +43,7 @@ from pydantic import BaseModel
 from baton.client import PlannerClient
 from baton.executor.commands import is_command
 from baton.executor.engine import Executor, ExecutorConfig, FrameHook
+from baton.executor.servo import ServoLimits
 from baton.executor.settings import ExecutorSettings
 from baton.executor.sim import Simulation, Snapshot
 from baton.schemas import codec
@@ -105,6 +106,7 @@ class ExecutorNode:
                 scene=self.sim.scene_name or self.settings.scene,
                 executor_id=self.executor_id,
                 max_replans=self.settings.max_replans,
+                servo=ServoLimits() if self.settings.servo else None,
                 state_rate_hz=self.settings.rate_hz,
                 speed=self.settings.pace,
             ),

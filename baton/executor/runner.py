@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from baton.executor.servo import Correction
 from baton.executor.sim import Simulation
 from baton.executor.trajectory import SampledTrajectory
 from baton.schemas.cartesian import CartesianStep
@@ -57,8 +58,10 @@ def run_step(
     between: Callable[[], bool],
     injection: FailureInjection | None = None,
     settle_s: float = SETTLE_S,
+    correction: Correction | None = None,
 ) -> bool:
-    """Run the step's motion, hand commands and settling; False if ``between`` stopped it."""
+    """Run the step's motion, hand commands and settling; False if ``between`` stopped it.
+    ``correction``: joint offsets added to the trajectory (``servo.py``), ramped over it."""
     timing = step_timing(step, settle_s)
     dt = sim.timestep
     n = max(1, round(timing.total_s / dt))
@@ -69,6 +72,9 @@ def run_step(
         traj = SampledTrajectory.from_wire(step.trajectory)
         actuators = sim.index.joint_actuators(traj.joint_names)
         arm_rows = traj.sample(ts)
+        if correction is not None:
+            span = traj.duration
+            arm_rows += correction.over(ts / span if span > 0 else np.ones_like(ts))
     hands = [
         (
             sim.index.hand(cmd.end_effector).end_effector,

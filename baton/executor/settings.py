@@ -28,6 +28,9 @@ class ExecutorSettings(BaseModel):
     viewer: bool = False
     """Open MuJoCo's interactive viewer (needs a display); implies real-time pacing."""
     max_replans: Annotated[int, Field(ge=0, le=100)] = 3
+    servo: bool = True
+    """Shift each placement and grasp to the object's measured pose (``servo.py``); off: run
+    the plans' trajectories as they are."""
     rate_hz: Annotated[float, Field(gt=0, le=1000)] = 30.0
     """ExecutionState publications per second (of simulated time while running)."""
     test_hooks: bool = False

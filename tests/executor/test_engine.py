@@ -276,7 +276,10 @@ def test_a_hand_that_does_not_let_go_is_not_released(sim, recorder, make_executo
         k_open,
         hand=[plan.cartesian.steps[k_open].hand[0].model_copy(update={"closure": 1.0})],
     )
-    _run(make_executor(max_replans=0), stuck)
+    # without the servo: the plan's lowering leaves the cylinder 0.4 mm above the table, so a
+    # hand still closed is seen at the open (with it, the cylinder is set on the table, and the
+    # hand that does not let go is seen as it retreats)
+    _run(make_executor(max_replans=0, servo=None), stuck)
     failed = recorder.of("step_failed")
     assert len(failed) == 1 and failed[0].step_kind == "open"
     assert failed[0].reason == "not_released" and "right_hand" in failed[0].message

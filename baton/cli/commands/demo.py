@@ -61,6 +61,12 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--max-replans", type=int, default=3, help="replans per plan (default 3)")
     p.add_argument(
+        "--no-servo",
+        dest="servo",
+        action="store_false",
+        help="the executor runs plans' trajectories as they are (see baton execute --help)",
+    )
+    p.add_argument(
         "--plan-timeout", type=seconds, default=120.0, help="seconds per planning request"
     )
     out = p.add_mutually_exclusive_group()

@@ -13,6 +13,7 @@ EXECUTOR_FLAGS = (
     "speed",
     "viewer",
     "max_replans",
+    "servo",
     "rate_hz",
     "test_hooks",
     "replan_timeout_s",
@@ -51,6 +52,17 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         help="open MuJoCo's viewer (needs a display; implies --realtime)",
     )
     p.add_argument("--max-replans", type=int, default=None, help="replans per plan (default 3)")
+    p.add_argument(
+        "--no-servo",
+        dest="servo",
+        action="store_const",
+        const=False,
+        default=None,
+        help=(
+            "run plans' trajectories as they are (default: each placement and grasp is shifted "
+            "to the object's measured pose, up to 3 cm and 15 deg)"
+        ),
+    )
     p.add_argument(
         "--rate",
         dest="rate_hz",

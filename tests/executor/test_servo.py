@@ -1,0 +1,144 @@
+"""The executor's servo (``baton/executor/servo.py``) on the real Vito scene: an object that
+slipped in the hand is still placed where the plan says, and the other hand of a handoff
+grasps it where it is.
+
+Vito's gripper holds the cylinder too firmly for a push to make it slip without dropping it,
+so a test slides the cylinder along the finger pads between two steps (a few millimetres,
+velocity zero): what a slip leaves behind, the pads still touching the cylinder's side.
+Every test runs the same plan with and without the servo, so each shows what it changes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from collections.abc import Sequence
+
+import mujoco
+import numpy as np
+import pytest
+
+from baton.executor.engine import Executor, ExecutorConfig
+from baton.executor.scene import load_simulation
+from baton.executor.servo import ServoLimits
+from baton.scenes.symmetry import Symmetry, pose_error
+from baton.schemas.execution import ExecuteRequest, ExecutionEvent
+from baton.schemas.wire import Plan
+
+
+@pytest.fixture(scope="module")
+def pick_place() -> Plan:
+    from tests.executor.vito_ik import top_pick_place_plan
+
+    return top_pick_place_plan()
+
+
+@pytest.fixture(scope="module")
+def handoff() -> Plan:
+    """The paper's experiment 1 as the planner makes it: the right hand picks, hands the
+    cylinder to the left hand in the air, the left hand places it."""
+    from baton.service.factory import build_planner
+    from tests.benchmarks.bench_cartesian import default_database
+    from tests.vito_poses import experiment_request
+
+    reply = build_planner(default_database(), "vito").plan(experiment_request(0, level="cartesian"))
+    assert reply.ok and reply.plan is not None, reply.error
+    return reply.plan
+
+
+def _run(
+    plan: Plan, slip: Sequence[float], servo: ServoLimits | None
+) -> tuple[float, list[ExecutionEvent], np.ndarray]:
+    """Run ``plan`` with the cylinder slid by ``slip`` (world frame, metres) right after the
+    first lift; the final position error (m), the events and the arm targets at the end."""
+    sim = load_simulation("vito")
+    cart = plan.cartesian
+    assert cart is not None
+    sim.reset({"cylinder": cart.object_poses[0]})
+    sim.settle_objects_on_surfaces()
+    events: list[ExecutionEvent] = []
+    slipped: list[bool] = []
+
+    def watch(event: ExecutionEvent) -> None:
+        events.append(event)
+        if event.kind == "step_done" and event.step_kind == "lift" and not slipped:
+            slipped.append(True)
+            adr = sim.index.object("cylinder").qpos_address
+            sim.data.qpos[adr : adr + 3] += np.asarray(slip)
+            mujoco.mj_forward(sim.model, sim.data)
+
+    ex = Executor(sim, ExecutorConfig(scene="vito", max_replans=0, servo=servo), events=watch)
+    try:
+        assert ex.submit(ExecuteRequest(object="cylinder", plan=plan)).ok
+        assert ex.wait_idle(120)
+    finally:
+        ex.close()
+    assert slipped
+    assert events[-1].kind == "plan_done", [e.message for e in events if "fail" in e.kind]
+    err = pose_error(sim.object_pose("cylinder"), cart.object_poses[-1], Symmetry("cylinder"))
+    assert err.orientation_rad < math.radians(3)
+    return err.position_m, events, sim.arm_targets()
+
+
+def _notes(events: list[ExecutionEvent]) -> dict[str, str]:
+    return {
+        f"{e.step_kind} {e.step_index}": e.message
+        for e in events
+        if e.kind == "step_started" and e.message.startswith("servo:")
+    }
+
+
+def _shift_mm(note: str) -> float:
+    return float(note.split(" shifted ")[1].split(" mm")[0])
+
+
+def test_an_object_slipped_in_the_hand_is_placed_where_the_plan_says(pick_place):
+    slip = (0.0, 0.008, 0.0)  # along the pads of the top grasp
+    off, _events, _ = _run(pick_place, slip, servo=None)
+    on, events, targets = _run(pick_place, slip, servo=ServoLimits())
+    assert off > 0.006  # the slip goes into the placement
+    assert on < 0.0015
+    notes = _notes(events)
+    (lower,) = [n for k, n in notes.items() if k.startswith("lower")]
+    assert lower.startswith("servo: right_hand shifted")
+    assert 6.0 < _shift_mm(lower) < 10.0
+    # ramped out over the last move: the arms end where the plan ends
+    last = pick_place.cartesian.steps[-1].trajectory
+    assert last is not None
+    sim = load_simulation("vito")
+    actuators = [sim.index.actuator_of_joint[j] for j in last.joint_names]
+    order = {int(a): k for k, a in enumerate(sim.index.arm_actuators)}
+    np.testing.assert_allclose(
+        [targets[order[a]] for a in actuators], last.positions[-1], atol=1e-9
+    )
+
+
+def test_the_receiving_hand_grasps_the_object_where_the_giving_hand_holds_it(handoff):
+    slip = (0.006, 0.0, 0.0)
+    off, _events, _ = _run(handoff, slip, servo=None)
+    on, events, _ = _run(handoff, slip, servo=ServoLimits())
+    assert off > 0.004
+    assert on < 0.0015
+    approach = [n for k, n in _notes(events).items() if k.startswith("approach")]
+    assert any(n.startswith("servo: left_hand shifted") for n in approach), approach
+
+
+def test_a_shift_past_the_limits_is_left_to_the_monitor(pick_place):
+    slip = (0.0, 0.008, 0.0)
+    err, events, _ = _run(pick_place, slip, servo=ServoLimits(max_position_m=0.005))
+    assert not [k for k in _notes(events) if k.startswith("lower")]
+    assert err > 0.006
+
+
+def test_baton_execute_and_demo_take_no_servo():
+    from baton.cli.commands import demo, execute
+    from baton.executor.settings import ExecutorSettings
+
+    for command in (execute, demo):
+        parser = argparse.ArgumentParser()
+        command.register(parser.add_subparsers())
+        name = command.__name__.rsplit(".", 1)[1]
+        assert parser.parse_args([name, "--no-servo"]).servo is False
+        assert parser.parse_args([name]).servo in (None, True)
+    assert ExecutorSettings().servo is True
+    assert ExecutorSettings.model_validate({"servo": False}).servo is False
