@@ -265,3 +265,14 @@ def test_baton_serve_costs_option(tmp_path: Path) -> None:
         cwd=ROOT, capture_output=True, text=True, timeout=60, check=False,
     )  # fmt: skip
     assert bad.returncode == 2 and "unknown cost 'speed'" in bad.stderr
+
+
+def test_an_empty_costs_section_survives_export(tmp_path: Path) -> None:
+    """``costs: {}`` (the contract's defaults, said explicitly) hashes apart from no section;
+    the export wrote a bare ``costs:``, which reads as no section."""
+    db = read_yaml(_write(tmp_path, "costs: {}\n"))
+    assert db.costs is not None
+    exported = dump_yaml(db)
+    assert "costs: {}\n" in exported
+    again = parse_database(exported)
+    assert again == db and content_version(again) == content_version(db)

@@ -126,7 +126,11 @@ def _message(err: ErrorDetails) -> str:
     elif isinstance(value, (str, int, float, bool)) or value is None:
         msg = f"{msg} (got {value!r})"
         if kind == "string_type" and isinstance(value, bool):
-            msg += "; YAML reads unquoted yes/no/on/off/true/false as a boolean: quote it"
+            msg += "; YAML reads unquoted true/false as a boolean: quote it"
+        elif kind == "bool_type":
+            msg += "; a boolean is true or false (YAML 1.2: yes, no, on and off are words)"
+        elif kind in ("float_type", "int_type", "float_parsing") and isinstance(value, str):
+            msg += "; a number is written as in YAML 1.2 (1000, 1e3, 0.5, 0x1F; no _ or :)"
     return msg
 
 

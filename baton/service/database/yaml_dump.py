@@ -50,8 +50,9 @@ def dump_yaml(db: Database) -> str:
     else:
         out.append("grasps: []")
     if db.costs is not None:
-        out.append("costs:")
-        out.extend(f"  {k}: {_num(v)}" for k, v in db.costs.model_dump(exclude_unset=True).items())
+        fields = db.costs.model_dump(exclude_unset=True)
+        out.append("costs:" if fields else "costs: {}")  # a bare "costs:" reads as no section
+        out.extend(f"  {k}: {_num(v)}" for k, v in fields.items())
     if db.derived is not None:
         out.extend(_derived(db.derived))
     return "\n".join(out) + "\n"

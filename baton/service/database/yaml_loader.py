@@ -21,9 +21,47 @@ _PLAIN_TAGS = frozenset(
     f"tag:yaml.org,2002:{name}" for name in ("map", "seq", "str", "int", "float", "bool", "null")
 )
 
-_YAML12_FLOAT = re.compile(r"^[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)[eE][-+]?[0-9]+$")
-"""A plain scalar YAML 1.2 reads as a float and PyYAML (YAML 1.1) as a string: an exponent
-without a dot or without a sign (``1e9``, ``1.0e9``, ``2E-3``). Others resolve alike."""
+_CORE_NULL = frozenset({"", "~", "null", "Null", "NULL"})
+_CORE_BOOL = {
+    "true": True,
+    "True": True,
+    "TRUE": True,
+    "false": False,
+    "False": False,
+    "FALSE": False,
+}
+_CORE_INT = re.compile(r"[-+]?[0-9]+")
+_CORE_OCT = re.compile(r"0o[0-7]+")
+_CORE_HEX = re.compile(r"0x[0-9a-fA-F]+")
+_CORE_FLOAT = re.compile(r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?")
+_CORE_INF = re.compile(r"[-+]?\.(inf|Inf|INF)")
+_CORE_NAN = frozenset({".nan", ".NaN", ".NAN"})
+
+
+def resolve_plain(text: str) -> Any:
+    """A plain (unquoted) scalar as YAML 1.2's core schema reads it, whatever tag PyYAML
+    (YAML 1.1) gave it. YAML 1.1 reads ``yes``/``no``/``on``/``off`` as booleans, ``010`` as
+    octal 8, ``1:30`` as 90 (base 60), ``1_000`` and ``0b1`` as numbers, and ``1e9`` as a
+    string; in YAML 1.2, as here, ``010`` is 10, ``1e9`` a number, and the others strings,
+    which the database's strict validation then names where a number or a boolean belongs."""
+    if text in _CORE_NULL:
+        return None
+    if text in _CORE_BOOL:
+        return _CORE_BOOL[text]
+    if _CORE_INT.fullmatch(text):
+        return int(text, 10)
+    if _CORE_OCT.fullmatch(text):
+        return int(text[2:], 8)
+    if _CORE_HEX.fullmatch(text):
+        return int(text[2:], 16)
+    if _CORE_FLOAT.fullmatch(text):
+        return float(text)
+    if _CORE_INF.fullmatch(text):
+        return -math.inf if text.startswith("-") else math.inf
+    if text in _CORE_NAN:
+        return math.nan
+    return text
+
 
 _Loader: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # type: ignore[assignment]
 
@@ -125,9 +163,8 @@ class _Builder:
                 YamlProblem(node.start_mark.line + 1, (), f"invalid value: {exc.problem}")
             )
             return None
-        plain = isinstance(node, yaml.ScalarNode) and not node.style
-        if isinstance(value, str) and plain and _YAML12_FLOAT.match(value):
-            return float(value)  # YAML 1.2: 1e9 and 1.5e3 are numbers, as users write them
+        if isinstance(node, yaml.ScalarNode) and not node.style:
+            return resolve_plain(node.value)  # YAML 1.2, as the contract reads numbers
         return value
 
     def _mapping(self, node: yaml.MappingNode, path: Path_, lines: dict[Path_, int]) -> Any:

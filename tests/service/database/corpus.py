@@ -192,11 +192,33 @@ CASES: list[Case] = [
         "missing",
     ),
     Case(
-        "unquoted_on_as_a_name",
+        "unquoted_true_as_a_name",
         "name: corpus\n",
-        "name: on\n",
-        "name: Input should be a valid string (got True); YAML reads unquoted "
-        "yes/no/on/off/true/false as a boolean: quote it",
+        "name: true\n",
+        "name: Input should be a valid string (got True); YAML reads unquoted true/false as a "
+        "boolean: quote it",
+    ),
+    Case(
+        "yes_as_a_boolean",  # YAML 1.1 reads it as true; the contract reads YAML 1.2
+        "  - id: left\n    movable: true\n",
+        "  - id: left\n    movable: yes\n",
+        "record end_effectors[2] id=left: movable: Input should be a valid boolean (got 'yes'); "
+        "a boolean is true or false (YAML 1.2: yes, no, on and off are words)",
+        marker="movable: yes",
+    ),
+    Case(
+        "sexagesimal_cost",  # YAML 1.1 reads 1:30 as 90
+        "{to: g3, cost: 0.5}",
+        "{to: g3, cost: 1:30}",
+        "record grasps[1] id=g2: transitions[1].cost: Input should be a valid number (got "
+        "'1:30'); a number is written as in YAML 1.2 (1000, 1e3, 0.5, 0x1F; no _ or :)",
+    ),
+    Case(
+        "underscored_cost",  # YAML 1.1 reads 1_0 as 10
+        "{to: g3, cost: 0.5}",
+        "{to: g3, cost: 1_0}",
+        "record grasps[1] id=g2: transitions[1].cost: Input should be a valid number (got "
+        "'1_0'); a number is written as in YAML 1.2 (1000, 1e3, 0.5, 0x1F; no _ or :)",
     ),
     Case(
         "derived_parameter_of_no_allowed_kind",

@@ -39,6 +39,17 @@ def test_exponents_written_as_users_write_them_are_numbers() -> None:
     )  # type: ignore[union-attr]
 
 
+@pytest.mark.parametrize(
+    ("written", "read"),
+    [("010", 10.0), ("0o17", 15.0), ("0x10", 16.0), ("+.5", 0.5), ("2E-3", 0.002), ("7", 7.0)],
+)
+def test_numbers_read_as_yaml_1_2_writes_them(written: str, read: float) -> None:
+    """YAML 1.1 (PyYAML) reads 010 as octal 8 and 0o17 as a string; the contract's YAML 1.2
+    reads decimal 10 and octal 15."""
+    text = BASE.replace("{to: g3, cost: 0.5}", f"{{to: g3, cost: {written}}}")
+    assert parse_database(text).grasps[1].transitions[1].cost == read  # type: ignore[union-attr]
+
+
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
 def test_rejected_with_line_and_record(case: Case, tmp_path: Path) -> None:
     text = mutate(case)
