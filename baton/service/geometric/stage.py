@@ -46,6 +46,10 @@ if TYPE_CHECKING:
 log = logging.getLogger(__name__)
 
 DEFAULT_SEED = 0
+LIMIT_SLACK = 0.01
+"""How far past its range (rad, or m for a slide) a start joint is taken, clipped onto the
+range: a joint held at its limit reads a little past it, in MuJoCo (its limits are soft
+constraints) as on an encoder. Further is an error naming the joint."""
 
 
 @dataclass
@@ -196,20 +200,24 @@ class GeometricStage:
                     f"start_joints names joints the scene {self.scene_name!r} has no arm joint "
                     f"for: {', '.join(unknown)}; arm joints: {', '.join(sorted(home))}"
                 )
+        joints = dict(home)
         for name, value in (given or {}).items():
-            if name in home:
-                lo, hi = self.robot.limits([name])
-                if not lo[0] - 1e-6 <= value <= hi[0] + 1e-6:
-                    if not request.start_joints:  # observed, not requested
-                        raise InvalidObservation(
-                            f"observed joint {name} = {value:.4f} (execution/state) is outside "
-                            f"its limits [{lo[0]:.4f}, {hi[0]:.4f}]; give start_joints"
-                        )
-                    raise InvalidRequest(
-                        f"start joint {name} = {value:.4f} is outside its limits "
-                        f"[{lo[0]:.4f}, {hi[0]:.4f}]"
+            if name not in home:
+                continue
+            lo, hi = (float(x[0]) for x in self.robot.limits([name]))
+            if not lo - LIMIT_SLACK <= value <= hi + LIMIT_SLACK:
+                if not request.start_joints:  # observed, not requested
+                    raise InvalidObservation(
+                        f"observed joint {name} = {value:.4f} (execution/state) is outside "
+                        f"its limits [{lo:.4f}, {hi:.4f}] by more than {LIMIT_SLACK:g}; give "
+                        "start_joints"
                     )
-        return home | {k: float(v) for k, v in (given or {}).items() if k in home}
+                raise InvalidRequest(
+                    f"start joint {name} = {value:.4f} is outside its limits "
+                    f"[{lo:.4f}, {hi:.4f}] by more than {LIMIT_SLACK:g}"
+                )
+            joints[name] = min(hi, max(lo, float(value)))  # a hair past a limit: onto it
+        return joints
 
     def _resting_pose(self, state: State) -> Matrix:
         """A concrete pose for a state given without one: the workspace centroid."""

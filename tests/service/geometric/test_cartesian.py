@@ -150,3 +150,27 @@ def test_start_joints_are_checked_and_used(planner):
     first = reply.plan.cartesian.steps[0].trajectory
     j = first.joint_names.index("right_j2")
     assert first.positions[0][j] == pytest.approx(moved["right_j2"])
+
+
+@pytest.mark.parametrize("past", [1e-6, 0.004])
+def test_a_start_joint_a_hair_past_its_limit_is_taken_at_the_limit(planner, past):
+    """A joint held at its limit reads a little past it (MuJoCo's limits are soft). A
+    trial's executor reported 2.400000985 for a joint limited to 2.4, and every arc was then
+    filtered as a 'collision', the motion planner's start being outside its bounds."""
+    exp = paper_experiments()[0]
+    home = planner.cartesian.robot.home()
+    _, upper = planner.cartesian.robot.limits(["left_j4"])
+    reply = planner.plan(
+        _request(
+            exp.start_pose,
+            exp.target_pose,
+            start_joints=dict(home, left_j4=float(upper[0]) + past),
+        )
+    )
+    assert reply.ok, reply.error
+    assert reply.plan.cartesian.initial_joints["left_j4"] == pytest.approx(float(upper[0]))
+    far = planner.plan(
+        _request(exp.start_pose, exp.target_pose, start_joints=dict(home, left_j4=3.0))
+    )
+    assert not far.ok and far.error.code == "invalid_request"
+    assert "left_j4 = 3.0000 is outside its limits" in far.error.message
