@@ -5,6 +5,7 @@ objects (shape, size, symmetry) and home configuration, as plain data for text o
 from __future__ import annotations
 
 import math
+import os
 from typing import Any
 
 import mujoco
@@ -15,6 +16,8 @@ from baton.scenes.resolve import SurfaceTop
 from baton.schemas.errors import IKFailure
 from baton.schemas.scene import HandSpec, SurfaceSpec
 
+FINGER_TRAVEL_M = 0.001
+"""Less travel between a hand's open and closed controls than this is no travel."""
 REACH_CLEARANCE = 0.10
 """Height (m) of the sampled tool positions above each surface's top face."""
 
@@ -46,7 +49,7 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
     return {
         "scene": scene.name,
         "directory": str(scene.directory),
-        "mjcf": scene.mjcf_path.name,
+        "mjcf": os.path.relpath(scene.mjcf_path, scene.directory),  # as the binding names it
         "added": list(scene.added),
         "home": _home(scene),
         "hands": hands,
@@ -132,17 +135,20 @@ def _derivation(scene: Scene, hand: str) -> dict[str, Any]:
     """Whether ``baton db derive`` can model this hand's gripper (its pads on both sides of
     the tool's x axis): its opening, or why not. A scene used only with a hand-written
     database does not need it."""
-    from baton.derive.gripper import gripper_of
+    from baton.derive.gripper import gripper_of, pad_gaps
     from baton.schemas.errors import SceneError
 
     try:
         gripper = gripper_of(scene, hand)
+        at_open, at_closed = pad_gaps(scene, hand)
     except SceneError as exc:
         return {"ok": False, "problem": exc.message}
     return {
         "ok": True,
         "open_width": _r(gripper.open_width),
         "closed_width": _r(gripper.closed_width),
+        "gap_at_open_m": _r(at_open),
+        "gap_at_closed_m": _r(at_closed),
     }
 
 
@@ -160,11 +166,24 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
             "if they are not meant to touch, move them apart in the MJCF or the home"
         )
     for ee, h in hands.items():
-        if not h["derivation"]["ok"]:
+        d = h["derivation"]
+        if not d["ok"]:
             out.append(
-                f"{ee}: baton db derive cannot model its gripper ({h['derivation']['problem']}); "
+                f"{ee}: baton db derive cannot model its gripper ({d['problem']}); "
                 "list both pads in finger_geoms, and put the tool frame's x axis across the "
                 "fingers (tool.offset's quaternion)"
+            )
+        elif d["gap_at_open_m"] < d["gap_at_closed_m"] - FINGER_TRAVEL_M:
+            out.append(
+                f"{ee}: its pads are {1e3 * d['gap_at_open_m']:.1f} mm apart after the hand's "
+                f"open controls and {1e3 * d['gap_at_closed_m']:.1f} mm after its closed ones: "
+                "hand.open and hand.closed look swapped"
+            )
+        elif abs(d["gap_at_open_m"] - d["gap_at_closed_m"]) <= FINGER_TRAVEL_M:
+            out.append(
+                f"{ee}: its pads are {1e3 * d['gap_at_open_m']:.1f} mm apart after the hand's "
+                f"open controls and {1e3 * d['gap_at_closed_m']:.1f} mm after its closed ones: "
+                "the fingers do not move; check hand.open, hand.closed and the actuators"
             )
         r = h["reach"]
         if r["samples"] and r["reached"] == 0:
@@ -385,7 +404,8 @@ def _object(scene: Scene, object_id: str) -> dict[str, Any]:
 
 # ---------------------------------------------------------------- text
 def render(report: dict[str, Any]) -> str:
-    lines = [f"scene {report['scene']}: {report['directory']}/{report['mjcf']}"]
+    where = os.path.normpath(os.path.join(report["directory"], report["mjcf"]))
+    lines = [f"scene {report['scene']}: {where}"]
     if report["added"]:
         lines.append(f"  added to the model (not to the file): {', '.join(report['added'])}")
     home = report["home"]

@@ -147,9 +147,31 @@ def _closed_width(scene: Scene, hand: str, pads: list[GripperPart], open_width: 
     if all(int(model.jnt_type[j]) == int(mujoco.mjtJoint.mjJNT_SLIDE) for j in joints):
         travel = sum(float(model.jnt_range[j][1] - model.jnt_range[j][0]) for j in joints)
         return max(0.0, open_width - travel)
+    return _gap_at(scene, hand, pads, open_width, scene.index.hand(hand).ctrl_closed)
+
+
+def pad_gaps(scene: Scene, hand: str) -> tuple[float, float]:
+    """The inner gap between the pads after the hand has held its ``open`` controls, and
+    then its ``closed`` ones, for ``CLOSING_TIME_S`` each, in the air (arms at home)."""
+    gripper = gripper_of(scene, hand)
+    pads = [p for p in gripper.parts if p.finger]
+    index = scene.index.hand(hand)
+    wide = 10.0 * max(gripper.open_width, 0.1)  # no cap: the gap as it is
+    return (
+        _gap_at(scene, hand, pads, wide, index.ctrl_open),
+        _gap_at(scene, hand, pads, wide, index.ctrl_closed),
+    )
+
+
+def _gap_at(
+    scene: Scene, hand: str, pads: list[GripperPart], cap: float, ctrl: np.ndarray
+) -> float:
+    """The inner gap between the pads (at most ``cap``) after the hand's actuators held
+    ``ctrl`` for ``CLOSING_TIME_S`` from home."""
+    model = scene.model
     index = scene.index.hand(hand)
     data = scene.make_data()
-    data.ctrl[index.actuators] = index.ctrl_closed
+    data.ctrl[index.actuators] = ctrl
     mujoco.mj_step(model, data, nstep=max(1, round(CLOSING_TIME_S / model.opt.timestep)))
     T_site_world = np.linalg.inv(_pose(data.site_xmat[index.site], data.site_xpos[index.site]))
     inner = []
@@ -163,7 +185,7 @@ def _closed_width(scene: Scene, hand: str, pads: list[GripperPart], open_width: 
     positive = [lo[0] for lo, hi in inner if lo[0] + hi[0] > 0]
     if not negative or not positive:
         return 0.0  # the pads met (or crossed) at the site
-    return float(min(open_width, max(0.0, min(positive) - max(negative))))
+    return float(min(cap, max(0.0, min(positive) - max(negative))))
 
 
 def gripper_distance(

@@ -177,7 +177,7 @@ def load_scene(name_or_path: str | Path) -> Scene:
     mjcf_path = (directory / user.mjcf).resolve()
     if not mjcf_path.is_file():
         raise SceneError(f"scene binding {binding_path} names MJCF {user.mjcf!r}, not found")
-    what = f"scene binding {binding_path} does not match {mjcf_path.name}"
+    what = f"scene binding {binding_path} does not match its MJCF {user.mjcf}"
     resolved = resolve_binding(user, parse_mjcf(mjcf_path), what)
     check_binding(resolved.binding, resolved.model, what)
     logger.debug("loaded scene %s from %s", user.scene, mjcf_path)

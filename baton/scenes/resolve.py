@@ -287,6 +287,8 @@ class _Resolver:
             site = self.frame_site(ee, "tool", h.tool, f"{where}.tool") or ""
             tool_body = element_id(self.m, "body", h.tool.body)
         joints = [self.one_dof_joint(n, f"{where}.arm_joints", "arm joint") for n in h.arm_joints]
+        if all(j is not None for j in joints):
+            self.chain_order(where, h.arm_joints, [j for j in joints if j is not None], tool_body)
         if h.arm_actuators is not None:
             arm_actuators = list(h.arm_actuators)
             self.problems += arm_actuator_problems(
@@ -306,7 +308,14 @@ class _Resolver:
                     continue
                 aid = element_id(self.m, "actuator", a)
                 if int(self.m.actuator_trntype[aid]) == int(mujoco.mjtTrn.mjTRN_JOINT):
-                    finger_bodies.append(int(self.m.jnt_bodyid[self.m.actuator_trnid[aid, 0]]))
+                    jid = int(self.m.actuator_trnid[aid, 0])
+                    finger_bodies.append(int(self.m.jnt_bodyid[jid]))
+                    joint = mujoco.mj_id2name(self.m, mujoco.mjtObj.mjOBJ_JOINT, jid)
+                    if joint is not None and joint in h.arm_joints:
+                        self.problems.append(
+                            f"{where}.hand.actuators: {a!r} drives joint {joint!r}, also listed "
+                            "in arm_joints; a joint is an arm joint or a finger joint, not both"
+                        )
         else:
             assert h.hand.joints is not None
             hand_actuators = []
@@ -335,6 +344,36 @@ class _Resolver:
             hand=HandActuation(actuators=hand_actuators, open=h.hand.open, closed=h.hand.closed),
             finger_geoms=finger_geoms,
         )
+
+    def chain_order(
+        self, where: str, names: Sequence[str], joints: Sequence[int], tool_body: int
+    ) -> None:
+        """Arm joints are listed base to tip: each one's body carries the next one's, and
+        the last one's carries the tool frame."""
+        bodies = [int(self.m.jnt_bodyid[j]) for j in joints]
+        for k in range(len(bodies) - 1):
+            if not self._carries(bodies[k], bodies[k + 1]):
+                after = (
+                    "is further from the base than"
+                    if self._carries(bodies[k + 1], bodies[k])
+                    else "is not on one chain with"
+                )
+                self.problems.append(
+                    f"{where}.arm_joints: {names[k]!r} {after} {names[k + 1]!r}, which "
+                    "follows it; list an arm's joints base to tip, each moving the next"
+                )
+                return
+        if tool_body >= 0 and not self._carries(bodies[-1], tool_body):
+            self.problems.append(
+                f"{where}.arm_joints: the last one, {names[-1]!r}, does not move the tool "
+                "frame; list an arm's joints base to tip, the tool frame on the last body"
+            )
+
+    def _carries(self, ancestor: int, body: int) -> bool:
+        """``ancestor`` is ``body`` or one of the bodies above it."""
+        while body != ancestor and body > 0:
+            body = int(self.m.body_parentid[body])
+        return body == ancestor
 
     def default_fingers(
         self, ee: str, finger_bodies: Sequence[int], tool_body: int, where: str

@@ -376,6 +376,55 @@ def test_a_joint_in_two_hands(tmp_path: Path) -> None:
     )
 
 
+def test_a_finger_joint_driven_by_a_hand_actuator_and_listed_as_an_arm_joint(
+    tmp_path: Path,
+) -> None:
+    """The same mistake as above, the hand given by its actuators (a trial's binding passed)."""
+    folder = _copy(
+        tmp_path,
+        {
+            'joint="finger_left"/>': 'joint="finger_left" name="grip_l"/>',
+            'joint="finger_right"/>': 'joint="finger_right" name="grip_r"/>',
+        },
+        file="robot/arm6.xml",
+    )
+    text = (folder / "binding.yaml").read_text()
+    text = text.replace("joints: [finger_left, finger_right]", "actuators: [grip_l, grip_r]")
+    text = text.replace("wrist_pitch, wrist_twist]", "wrist_pitch, wrist_twist, finger_left]")
+    (folder / "binding.yaml").write_text(text)
+    assert (
+        "end_effectors.arm.hand.actuators: 'grip_l' drives joint 'finger_left', also listed in "
+        "arm_joints" in _error(folder)
+    )
+
+
+def test_arm_joints_are_listed_base_to_tip(tmp_path: Path) -> None:
+    folder = _copy(
+        tmp_path,
+        {"[shoulder_pan, shoulder_lift, elbow,": "[shoulder_lift, shoulder_pan, elbow,"},
+    )
+    assert (
+        "end_effectors.arm.arm_joints: 'shoulder_lift' is further from the base than "
+        "'shoulder_pan', which follows it; list an arm's joints base to tip" in _error(folder)
+    )
+
+
+def test_swapped_open_and_closed_controls_are_a_warning(tmp_path: Path) -> None:
+    from baton.cli.scene_check import scene_report
+
+    folder = _copy(
+        tmp_path,
+        {
+            "open: [0.0, 0.0]\n      closed: [0.04, 0.04]": "open: [0.04, 0.04]\n      closed: [0.0, 0.0]"
+        },
+    )
+    warnings = scene_report(load_scene(folder), samples=0, seed=0)["warnings"]
+    assert any("hand.open and hand.closed look swapped" in w for w in warnings), warnings
+    assert not any(
+        "swapped" in w for w in scene_report(load_scene(BYO), samples=0, seed=0)["warnings"]
+    )
+
+
 def test_a_joint_shared_by_two_hands(tmp_path: Path) -> None:
     from baton.scenes.loader import scenes_dir
 

@@ -171,3 +171,20 @@ def test_check_runs_as_a_program() -> None:
     )
     assert done.returncode == 0, done.stderr
     assert "arm: 6 arm joints" in done.stdout and "surfaces:" in done.stdout
+
+
+def test_a_binding_beside_its_mjcf_folder_is_checked_and_named_by_its_path(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A binding may name an MJCF in another folder; the check named ``<binding's
+    folder>/scene.xml``, a file that does not exist."""
+    shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    (tmp_path / "mine").mkdir()
+    binding = (tmp_path / "vito" / "binding.yaml").read_text()
+    assert binding.count("mjcf: scene.xml") == 1
+    (tmp_path / "mine" / "binding.yaml").write_text(
+        binding.replace("mjcf: scene.xml", "mjcf: ../vito/scene.xml")
+    )
+    assert main(["scene", "check", str(tmp_path / "mine"), "--samples", "0"]) == 0
+    header = capsys.readouterr().out.splitlines()[0]
+    assert header == f"scene vito: {tmp_path / 'vito' / 'scene.xml'}"
