@@ -279,7 +279,9 @@ def _run_trials(
                     f"only {counted} of {drawn} random pairs have a semantic path on database "
                     f"{db.name!r}; asked for {args.trials}"
                 )
-            exp = random_pair(rng, places, index=drawn)
+            exp = random_pair(
+                rng, places, index=drawn, same_face=getattr(args, "faces", "any") == "same"
+            )
             drawn += 1
             reason = check.no_path(exp)
             if reason is not None:

@@ -42,21 +42,38 @@ def paper_experiments() -> list[Experiment]:
     return list(load_scene_demo(PAPER_SCENE).experiments)
 
 
-def random_pair(rng: np.random.Generator, places: RestingPlaces, *, index: int) -> Experiment:
-    """A random start/target pair: the object resting the same way (one of its placements,
-    on that placement's surface) in two different workspaces of that surface (within one
-    workspace start and target are the same semantic state, and the method, like the
-    paper's, has nothing to plan)."""
-    placement = places.placements[int(rng.integers(len(places.placements)))]
-    workspaces = placement.workspaces
-    a, b = rng.choice(len(workspaces), size=2, replace=False)
-    start = places.sample(rng, placement, workspaces[int(a)])
-    target = places.sample(rng, placement, workspaces[int(b)])
+def random_pair(
+    rng: np.random.Generator, places: RestingPlaces, *, index: int, same_face: bool = True
+) -> Experiment:
+    """A random start/target pair of resting poses (``places``: the database's placements,
+    each on its surface).
+
+    ``same_face``: the object rests the same way at both ends (one placement) in two
+    different workspaces of its surface (within one workspace start and target would be the
+    same semantic state); otherwise each end draws its own placement and workspace, so the
+    object may have to be turned onto another face, or moved to another surface, and when
+    both draws are one state the object still moves within it."""
+    start_placement = places.placements[int(rng.integers(len(places.placements)))]
+    if same_face:
+        target_placement = start_placement
+        a, b = rng.choice(len(start_placement.workspaces), size=2, replace=False)
+    else:
+        target_placement = places.placements[int(rng.integers(len(places.placements)))]
+        a = rng.integers(len(start_placement.workspaces))
+        b = rng.integers(len(target_placement.workspaces))
+    ws_a, ws_b = start_placement.workspaces[int(a)], target_placement.workspaces[int(b)]
+    start = places.sample(rng, start_placement, ws_a)
+    target = places.sample(rng, target_placement, ws_b)
+    if start_placement is target_placement:
+        description = f"random {start_placement.grasp} pair, {ws_a.id} -> {ws_b.id}"
+    else:
+        description = (
+            f"random pair, {start_placement.grasp} in {ws_a.id} -> "
+            f"{target_placement.grasp} in {ws_b.id}"
+        )
     return Experiment(
         name=f"trial-{index}",
-        description=(
-            f"random {placement.grasp} pair, {workspaces[int(a)].id} -> {workspaces[int(b)].id}"
-        ),
+        description=description,
         object=places.object,
         start_pose=start,
         target_pose=target,

@@ -60,7 +60,9 @@ def test_a_planner_failing_40_percent_gives_about_60_percent_and_a_non_zero_exit
         planner.cartesian = stage
         return planner
 
-    args = build_parser().parse_args(["demo", "--trials", "20", "--json", "--no-record"])
+    args = build_parser().parse_args(
+        ["demo", "--trials", "20", "--faces", "same", "--json", "--no-record"]
+    )
     code = run_demo(args, planner_factory=factory)
     out = capsys.readouterr().out
     doc: dict[str, Any] = json.loads(out)  # stdout is exactly one JSON document
@@ -106,7 +108,8 @@ def test_only_pairs_without_a_semantic_path_are_skipped_and_never_run(tmp_path, 
         return planner
 
     args = build_parser().parse_args(
-        ["demo", "--db", str(path), "--trials", "3", "--json", "--no-record", "--seed", "3"]
+        ["demo", "--db", str(path), "--trials", "3", "--faces", "same", "--json", "--no-record"]
+        + ["--seed", "3"]
     )
     code = run_demo(args, planner_factory=factory)
     doc = json.loads(capsys.readouterr().out)

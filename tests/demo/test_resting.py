@@ -40,6 +40,24 @@ def test_random_pairs_rest_on_the_table_in_two_workspaces(scene: str, db: str) -
         assert a.end_effector == b.end_effector == "table"
 
 
+def test_pairs_of_any_face_draw_each_end_on_its_own() -> None:
+    """``--faces any`` (the demo's default): the two ends may rest on different faces, and
+    in one workspace; a trial found the demo never turned an object over."""
+    places = _places("vito", "vito_cylinder")
+    database = load_database(shipped_database("vito_cylinder")).db
+    rng = np.random.default_rng(3)
+    grasps, same_workspace = set(), 0
+    for i in range(40):
+        pair = random_pair(rng, places, index=i, same_face=False)
+        a = localize(database, "cylinder", pair.start_pose)
+        b = localize(database, "cylinder", pair.target_pose)
+        grasps.add((a.grasp, b.grasp))
+        same_workspace += a.workspace == b.workspace
+    assert ("table_upright", "table_lying") in grasps and ("table_lying", "table_upright") in grasps
+    assert ("table_upright", "table_upright") in grasps
+    assert same_workspace > 0
+
+
 def test_pairs_are_seeded() -> None:
     places = _places("vito_pair", "vito_pair")
     one = [random_pair(np.random.default_rng(5), places, index=i) for i in range(3)]

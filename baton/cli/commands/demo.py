@@ -58,6 +58,16 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         ),
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the random pairs (default 0)")
+    p.add_argument(
+        "--faces",
+        choices=("any", "same"),
+        default="any",
+        help=(
+            "random pairs: each end rests on any placement of the database (default: the "
+            "object may have to be turned over or moved to another surface), or both on the "
+            "same one, in two different workspaces"
+        ),
+    )
     p.add_argument("--realtime", action="store_true", help="pace the simulation to the wall clock")
     p.add_argument("--max-replans", type=int, default=3, help="replans per plan (default 3)")
     p.add_argument(
