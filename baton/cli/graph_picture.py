@@ -79,6 +79,9 @@ def build_dot(db: Any, graph: Any, path_nodes: list[int] | None = None) -> Any:
         if (target, source) in path_steps:
             source, target = target, source  # point the plan's way
         if (source, target) in path_steps:
+            if edge.both_ways:  # the arc back is no step of the plan: drawn on its own
+                back = {"style": attrs["style"], "dir": "forward"}
+                dot.edge(f"n{target}", f"n{source}", **back)
             attrs.update(color=PATH_COLOUR, penwidth="3", dir="forward")
         dot.edge(f"n{source}", f"n{target}", **attrs)
     return dot

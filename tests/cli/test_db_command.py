@@ -6,12 +6,14 @@ import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+from itertools import pairwise
 from pathlib import Path
 
 import pytest
 
 from baton.cli.graph_picture import build_dot, merge_arcs
 from baton.cli.main import main
+from baton.schemas.common import State
 from baton.schemas.database import Database
 from baton.service.database import read_database, read_yaml
 from baton.service.semantic.graph import SemanticGraph
@@ -110,6 +112,12 @@ def test_graph_plan_highlight(fig4: Database) -> None:
     assert source.count("fillcolor=royalblue") == 2
     red_edges = [line for line in source.splitlines() if "->" in line and "color=red" in line]
     assert len(red_edges) == len(path) - 1
+    # every arc is still drawn: an arrow each way of a two-way pair the plan uses one way of
+    arrows = 0
+    for line in source.splitlines():
+        if "->" in line:
+            arrows += 2 if "dir=both" in line else 1
+    assert arrows == graph.num_arcs
 
 
 def test_graph_svg_via_cli(fig4_path: Path, tmp_path: Path) -> None:
@@ -124,11 +132,19 @@ def test_graph_svg_via_cli(fig4_path: Path, tmp_path: Path) -> None:
     groups = [g for g in svg.iter(f"{SVG}g")]
     assert sum(g.get("class") == "node" for g in groups) == 21
     edges = [g for g in groups if g.get("class") == "edge"]
-    assert len(edges) == len(
-        merge_arcs(SemanticGraph.build(read_yaml(fig4_path), "cylinder").arcs())
-    )
+    graph = SemanticGraph.build(read_yaml(fig4_path), "cylinder")
+    merged = merge_arcs(graph.arcs())
+    ends = [graph.index_of(State.parse(s)) for s in ("e1:g1:w1", "e1:g3:w3")]
+    steps = list(pairwise(shortest_path(graph, *ends).nodes))
+    two_way = {frozenset((e.source, e.target)) for e in merged if e.both_ways}
+    # a two-way pair the plan takes one way of is drawn as two arrows, the plan's in red
+    split = sum(frozenset(step) in two_way for step in steps)
+    assert split > 0 and len(edges) == len(merged) + split
     dashed = [e for e in edges if any("stroke-dasharray" in p.attrib for p in e.iter(f"{SVG}path"))]
-    assert len(dashed) == 6
+    assert len(dashed) == 6 + sum(
+        frozenset(step) in two_way and graph.state(step[0]).grasp == graph.state(step[1]).grasp
+        for step in steps
+    )
 
 
 def test_graph_errors(fig4_path: Path, tmp_path: Path) -> None:

@@ -108,8 +108,19 @@ def test_only_pairs_without_a_semantic_path_are_skipped_and_never_run(tmp_path, 
         return planner
 
     args = build_parser().parse_args(
-        ["demo", "--db", str(path), "--trials", "3", "--faces", "same", "--json", "--no-record"]
-        + ["--seed", "3"]
+        [
+            "demo",
+            "--db",
+            str(path),
+            "--trials",
+            "3",
+            "--faces",
+            "same",
+            "--json",
+            "--no-record",
+            "--seed",
+            "3",
+        ]
     )
     code = run_demo(args, planner_factory=factory)
     doc = json.loads(capsys.readouterr().out)
