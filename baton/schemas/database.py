@@ -7,6 +7,7 @@ problem with the location of the offending value, so an importer can point at th
 
 from __future__ import annotations
 
+import posixpath
 from collections.abc import Iterator
 from pathlib import PurePosixPath
 from typing import Annotated, Any, Literal
@@ -62,8 +63,11 @@ class MeshShape(Strict):
     @field_validator("path")
     @classmethod
     def _relative_inside(cls, path: str) -> str:
+        if not path.strip():
+            raise ValueError("mesh path is empty; give the mesh file relative to the YAML file")
         p = PurePosixPath(path.replace("\\", "/"))
-        if not path or p.is_absolute() or ".." in p.parts or ":" in path:
+        inside = posixpath.normpath(str(p))
+        if p.is_absolute() or ":" in path or inside == ".." or inside.startswith("../"):
             raise ValueError(
                 f"mesh path {path!r} must be relative to the YAML file's folder and never escape it"
             )

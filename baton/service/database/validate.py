@@ -256,13 +256,19 @@ def _mesh_problems(
             continue
         loc: Loc = ("objects", i, "shape", "path")
         target = (base_dir / obj.shape.path).resolve()
+        # no absolute path in the message: it is also a service's reload error, on the wire
         if not target.is_relative_to(root):
             message = (
-                f"mesh path {obj.shape.path!r} resolves to {target}, outside the YAML file's "
-                f"folder {root} (a symlink may point out of it)"
+                f"mesh path {obj.shape.path!r} resolves outside the YAML file's folder (a "
+                "symlink may point out of it)"
             )
+        elif target.is_dir():
+            message = f"mesh path {obj.shape.path!r} is a folder, not a file"
         elif not target.is_file():
-            message = f"mesh file {obj.shape.path!r} does not exist in {root}"
+            message = (
+                f"mesh file {obj.shape.path!r} does not exist (it is relative to the YAML "
+                "file's folder)"
+            )
         else:
             continue
         problems.append(locate(file, loc, message, data, lines))

@@ -297,7 +297,22 @@ CASES: list[Case] = [
         "mesh_file_missing",
         "    shape: {type: box, size: [0.05, 0.05, 0.1]}\n",
         "    shape: {type: mesh, path: meshes/pot.stl}\n",
-        "record objects[1] id=box: shape.path: mesh file 'meshes/pot.stl' does not exist in",
+        "record objects[1] id=box: shape.path: mesh file 'meshes/pot.stl' does not exist (it "
+        "is relative to the YAML file's folder)",
+    ),
+    Case(
+        "mesh_path_up_and_out",
+        "    shape: {type: box, size: [0.05, 0.05, 0.1]}\n",
+        "    shape: {type: mesh, path: meshes/../../pot.stl}\n",
+        "record objects[1] id=box: shape.path: mesh path 'meshes/../../pot.stl' must be "
+        "relative to the YAML file's folder and never escape it",
+    ),
+    Case(
+        "mesh_path_empty",
+        "    shape: {type: box, size: [0.05, 0.05, 0.1]}\n",
+        '    shape: {type: mesh, path: ""}\n',
+        "record objects[1] id=box: shape.path: mesh path is empty; give the mesh file relative "
+        "to the YAML file",
     ),
     Case(
         "zero_quaternion",

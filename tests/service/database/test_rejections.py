@@ -160,6 +160,24 @@ def test_mesh_inside_folder_accepted(tmp_path: Path) -> None:
     )
     db = read_yaml(_write(tmp_path, text))
     assert db.objects[1].shape is not None and db.objects[1].shape.type == "mesh"
+    # a path that goes up and comes back into the folder stays inside it (a trial's was refused)
+    again = text.replace("path: meshes/pot.stl", "path: meshes/../meshes/pot.stl")
+    assert read_yaml(_write(tmp_path, again)).objects[1].shape.path == "meshes/../meshes/pot.stl"  # type: ignore[union-attr]
+    folder = text.replace("path: meshes/pot.stl", "path: meshes")
+    with pytest.raises(DatabaseProblems, match="mesh path 'meshes' is a folder, not a file"):
+        read_yaml(_write(tmp_path, folder))
+
+
+def test_a_mesh_problem_names_no_host_path(tmp_path: Path) -> None:
+    """A service's reload error is on the wire (ServiceInfo.reload.last_error): a missing
+    mesh named the folder it was looked for in, an absolute path of the host (trial)."""
+    text = BASE.replace(
+        "shape: {type: box, size: [0.05, 0.05, 0.1]}", "shape: {type: mesh, path: meshes/pot.stl}"
+    )
+    with pytest.raises(DatabaseProblems) as info:
+        read_yaml(_write(tmp_path, text))
+    (problem,) = info.value.problems
+    assert str(tmp_path) not in problem.message
 
 
 def test_not_utf8_and_missing_file(tmp_path: Path) -> None:
