@@ -38,6 +38,7 @@ from baton.schemas.errors import (
     InvalidRequest,
     NoPlan,
     PlanningTimeout,
+    SceneMismatch,
     Unavailable,
     UnknownObject,
     UnknownState,
@@ -164,8 +165,10 @@ class Planner:
         return graph
 
     def graph(self, object_id: str) -> GraphInfo:
-        """The graph for viewers, with the geometry of its workspaces and the object's shape."""
-        info = self.graph_of(object_id).to_info(self.database.name)
+        """The graph for viewers, with the geometry of its workspaces and the object's shape;
+        its arcs cost what they cost in this service's plans (the database's costs, then the
+        service's)."""
+        info = self.graph_of(object_id).to_info(self.database.name, self.costs)
         used = {n.state.workspace for n in info.nodes}
         shape = next(o.shape for o in self.database.objects if o.id == object_id)
         return info.model_copy(
@@ -397,7 +400,7 @@ class Planner:
         the graph and the search runs again (paper Sec. IV-E), at most ``max_rounds`` times."""
         stage = self.cartesian
         if stage is None:
-            raise GeometricFailure(
+            raise SceneMismatch(  # the deployment's fault, as the contract says
                 "cartesian planning needs a scene: this planner was started without one "
                 "(give --scene, e.g. --scene vito)"
             )

@@ -44,17 +44,27 @@ def test_seconds_accepts_positive_numbers_and_inf() -> None:
 
 
 @pytest.mark.parametrize(
-    "extra",
-    [["--wait"], ["--execute", "--wait", "--db", "baton/databases/paper_fig4.yaml"]],
+    ("extra", "said"),
+    [
+        (["--wait"], "--wait follows an execution: it needs --execute, and a service"),
+        (
+            ["--execute", "--wait", "--db", "baton/databases/paper_fig4.yaml"],
+            "--execute sends the plan to a service's executor",
+        ),
+        (  # it planned here and exited 0, nothing run (trial)
+            ["--execute", "--db", "baton/databases/paper_fig4.yaml"],
+            "--execute sends the plan to a service's executor",
+        ),
+    ],
 )
-def test_wait_needs_execute_on_a_service(extra: list[str]) -> None:
+def test_wait_and_execute_need_a_service(extra: list[str], said: str) -> None:
     done = subprocess.run(
         baton_argv("plan", "--object", "cylinder", "--start", "e1:g3:w3",
                    "--target", "e1:g1:w1", *extra),
         cwd=ROOT, capture_output=True, text=True, timeout=60, check=False,
     )  # fmt: skip
     assert done.returncode == 2 and not done.stdout, done.stderr
-    assert "--wait follows an execution: it needs --execute, and a service" in done.stderr
+    assert said in done.stderr
 
 
 def test_wait_without_a_reachable_router_still_prints_a_plan_reply() -> None:

@@ -276,3 +276,13 @@ def test_an_empty_costs_section_survives_export(tmp_path: Path) -> None:
     assert "costs: {}\n" in exported
     again = parse_database(exported)
     assert again == db and content_version(again) == content_version(db)
+
+
+def test_the_graph_of_a_service_costs_its_arcs_as_its_plans_do(fig4_path: Path) -> None:
+    """A service run with ``--costs move=3`` drew move arcs at 1 in its graph (trial)."""
+    planner = Planner.from_path(fig4_path, costs=CostModel(move=3.0, transition=5.0))
+    arcs = planner.graph("cylinder").arcs
+    assert {a.cost for a in arcs if a.kind == "move"} == {3.0}
+    assert {a.cost for a in arcs if a.kind != "move"} >= {5.0}
+    plain = Planner.from_path(fig4_path).graph("cylinder").arcs
+    assert {a.cost for a in plain if a.kind == "move"} == {1.0}

@@ -169,7 +169,7 @@ def test_experiment_2_uses_the_table_as_temporary_support(planner):
                     }
                 },
             },
-            "geometric_failure",
+            "scene_mismatch",  # a planner without a scene: the deployment's fault
         ),
     ],
 )

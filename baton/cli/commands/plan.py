@@ -157,6 +157,13 @@ def run(args: argparse.Namespace) -> int:
             "invalid_request", f"{where}: {first['msg']}", request_id=args.request_id
         )
         return _emit(reply, args.json)
+    if args.execute and args.db is not None:
+        print(
+            "baton plan: error: --execute sends the plan to a service's executor; with --db "
+            "the plan is made here and nothing would run (leave out --db, or --execute)",
+            file=sys.stderr,
+        )
+        return 2
     if args.wait is not None and (not args.execute or args.db is not None):
         print(
             "baton plan: error: --wait follows an execution: it needs --execute, and a "

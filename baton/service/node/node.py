@@ -390,6 +390,9 @@ class PlannerNode:
             )
             self._reply_plan(query, key, codec.reply_for_exception(exc))
             return
+        if request.execute and request.request_id is None:
+            # the id that ties the reply and the publications to the execution's events
+            request = request.model_copy(update={"request_id": f"plan-{uuid.uuid4().hex[:12]}"})
         if self._turn_away:
             self._reject_plan(query, key, request, f"planner {self.planner_id} is shutting down")
         elif request.level == "semantic":
@@ -542,7 +545,7 @@ class PlannerNode:
         refusal, is in its execution events)."""
         if reply.plan is None:
             return False
-        plan_id = request.request_id or uuid.uuid4().hex
+        plan_id = request.request_id or f"plan-{uuid.uuid4().hex[:12]}"  # set on arrival
         body = ExecuteRequest(
             plan_id=plan_id,
             object=request.object,

@@ -431,9 +431,10 @@ class SemanticGraph:
         return int(self._state_table[g, w])
 
     # ------------------------------------------------------------------ arcs
-    def arcs(self) -> Iterator[tuple[int, int, ArcKind, float]]:
-        """Every arc as (source, target, kind, default cost), in CSR order."""
-        weights = self.weights(None)
+    def arcs(self, costs: CostModel | None = None) -> Iterator[tuple[int, int, ArcKind, float]]:
+        """Every arc as (source, target, kind, cost under ``costs``: the contract's defaults
+        when None), in CSR order."""
+        weights = self.weights(costs)
         for s, t, k, w in zip(
             self.arc_source.tolist(),
             self.arc_target.tolist(),
@@ -547,10 +548,11 @@ class SemanticGraph:
         return np.array(sorted(found), dtype=np.int64)
 
     # ------------------------------------------------------------------ export
-    def to_info(self, database_name: str) -> GraphInfo:
+    def to_info(self, database_name: str, costs: CostModel | None = None) -> GraphInfo:
+        """The graph as the wire has it, its arcs' costs under ``costs``."""
         nodes = [
             GraphNode(state=self.state(i), movable=self.is_movable(i))
             for i in range(self.num_states)
         ]
-        arcs = [GraphArc(source=s, target=t, kind=k, cost=w) for s, t, k, w in self.arcs()]
+        arcs = [GraphArc(source=s, target=t, kind=k, cost=w) for s, t, k, w in self.arcs(costs)]
         return GraphInfo(database=database_name, object=self.object_id, nodes=nodes, arcs=arcs)

@@ -7,6 +7,7 @@ import contextlib
 import itertools
 import json
 import queue
+import re
 import threading
 import time
 
@@ -204,7 +205,7 @@ BAD_REQUESTS: list[tuple[str, bytes | None, str, str | None]] = [
         "no_matching_grasp",
         None,
     ),
-    ("cartesian without scene", _with(level="cartesian"), "geometric_failure", None),
+    ("cartesian without scene", _with(level="cartesian"), "scene_mismatch", None),
 ]
 
 
@@ -330,7 +331,7 @@ def test_a_request_past_its_deadline_in_the_queue_times_out(make_client):
     assert not reply.ok and reply.error.code == "timeout" and reply.request_id == "late"
 
 
-def _to_execute(request_id: str) -> PlanRequest:
+def _to_execute(request_id: str | None) -> PlanRequest:
     """A cartesian request from g3 in w3 to g1 in w1, to be executed."""
     start, target = Endpoint(pose=POSE_G3_W3), Endpoint(pose=POSE_G1_W1)
     return PlanRequest(
@@ -339,7 +340,10 @@ def _to_execute(request_id: str) -> PlanRequest:
     )  # fmt: skip
 
 
-def test_execute_forwards_the_cartesian_plan_to_the_executor(make_client):
+@pytest.mark.parametrize("request_id", ["exec-1", None])
+def test_execute_forwards_the_cartesian_plan_to_the_executor(make_client, request_id):
+    """Without a request_id the planner gives the request one, so that a client can tell its
+    execution's events (trial: a plain Zenoh client could not)."""
     stage = DelayedPoseStage()
     with node_on_port(FIG4, planner_factory=factory_with_stage(stage)) as (node, connect):
         with zenoh.open(loopback_config(connect=[connect])) as executor_session:
@@ -356,15 +360,20 @@ def test_execute_forwards_the_cartesian_plan_to_the_executor(make_client):
             client.wait_for_planner(5)
             subscriber = client.subscribe_plans(cartesian.put, level="cartesian")
             time.sleep(0.3)
-            reply = client.plan(_to_execute("exec-1"), timeout=5)
+            reply = client.plan(_to_execute(request_id), timeout=5)
             run = runs.get(timeout=5)
             published = cartesian.get(timeout=5)
             subscriber.undeclare()
             queryable.undeclare()
     assert reply.ok and reply.plan.cartesian is not None
-    assert run.plan_id == "exec-1" and run.object == "cylinder"
+    if request_id is None:
+        assert reply.request_id is not None and re.fullmatch(r"plan-[0-9a-f]{12}", reply.request_id)
+    else:
+        assert reply.request_id == request_id
+    assert run.plan_id == reply.request_id and run.object == "cylinder"
     assert run.plan == reply.plan and run.target_pose == POSE_G1_W1
     assert published.plan == reply.plan and published.execute
+    assert published.request_id == reply.request_id
 
 
 def test_execute_with_no_executor_is_unavailable_with_the_plan(make_client):
