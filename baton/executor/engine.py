@@ -56,7 +56,7 @@ from baton.schemas.execution import (
     FailureInjection,
     FailureKind,
 )
-from baton.schemas.wire import Endpoint, Plan, PlanReply, PlanRequest
+from baton.schemas.wire import ArcRef, Endpoint, Plan, PlanReply, PlanRequest
 
 log = logging.getLogger(__name__)
 
@@ -98,6 +98,16 @@ class _Run:
     trail: list[tuple[float, np.ndarray]] = field(default_factory=list)
     step_index: int | None = None
     terminal: tuple[EventKind, dict[str, Any]] | None = None
+    failures: dict[tuple[str, str], int] = field(default_factory=dict)
+    """Failures of each grasp transition (source state, target state) in this run."""
+    excluded: list[ArcRef] = field(default_factory=list)
+    """Transitions failed ``EXCLUDE_AFTER`` times: replans must not use them."""
+
+
+EXCLUDE_AFTER = 2
+"""A grasp transition (a pick, handoff or place) that failed this many times in one run is
+left out of the replans: a grasp that dropped a heavy object twice will drop it again, while
+one failure may be a knock the next attempt does not meet."""
 
 
 class _Stopped(Exception):
@@ -355,6 +365,8 @@ class Executor:
                 )
                 return
             reason, message = failure
+            if reason != "stopped":
+                self._count_failure(run, plan)
             if reason == "stopped":
                 self.sim.hold_current()
                 self._finish("stopped", reason="stopped", message=message, attempt=attempt)
@@ -391,6 +403,21 @@ class Executor:
                 return
             plan = new_plan
 
+    def _count_failure(self, run: _Run, plan: Plan) -> None:
+        """Count the failure against the grasp transition of the step that failed."""
+        cart = plan.cartesian
+        k = run.step_index
+        if cart is None or k is None or not 0 <= k < len(cart.steps):
+            return
+        index = cart.steps[k].action_index
+        if not 0 <= index < len(plan.actions) or plan.actions[index].kind == "move":
+            return  # a failure in a move is the motion's, not a grasp's
+        action = plan.actions[index]
+        arc = (str(action.start), str(action.end))
+        run.failures[arc] = run.failures.get(arc, 0) + 1
+        if run.failures[arc] == EXCLUDE_AFTER:
+            run.excluded.append(ArcRef(source=action.start, target=action.end))
+
     def _replan(self, run: _Run, attempt: int) -> Plan | None:
         assert self._replanner is not None
         observed = self.sim.object_pose(run.object_id)
@@ -405,12 +432,17 @@ class Executor:
             target=Endpoint(pose=run.target),
             level="cartesian",
             seed=attempt,
+            exclude_arcs=list(run.excluded),
+        )
+        avoided = "".join(
+            f"; not using {a.source} -> {a.target}, which failed {EXCLUDE_AFTER} times"
+            for a in run.excluded
         )
         self._emit(
             "replan_requested",
             attempt=attempt,
             object_pose=observed,
-            message=f"replanning from the observed pose of {run.object_id}",
+            message=f"replanning from the observed pose of {run.object_id}{avoided}",
         )
         try:
             reply = self._replanner(request)
