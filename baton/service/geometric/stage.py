@@ -17,6 +17,8 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose, State
 from baton.schemas.database import Database
@@ -38,6 +40,7 @@ from baton.service.geometric.robot import RobotModel
 from baton.service.geometric.schedule import schedule_plan
 from baton.service.geometric.settings import GeometricSettings
 from baton.service.geometric.steps import ConversionSettings, StepBuilder, StepInfeasible
+from baton.service.semantic.localize import signed_depth
 from baton.transforms import Matrix, from_pose, pose_from_arrays
 
 if TYPE_CHECKING:
@@ -46,6 +49,9 @@ if TYPE_CHECKING:
 log = logging.getLogger(__name__)
 
 DEFAULT_SEED = 0
+SUPPORT_MARGIN_M = 0.01
+"""How far inside its surface's top face a target resting pose must put the object's centre
+of mass: one closer to the edge is set down and tips over (a trial's box, 1 mm inside)."""
 LIMIT_SLACK = 0.01
 """How far past its range (rad, or m for a slide) a start joint is taken, clipped onto the
 range: a joint held at its limit reads a little past it, in MuJoCo (its limits are soft
@@ -109,6 +115,8 @@ class GeometricStage:
         seed = request.seed if request.seed is not None else DEFAULT_SEED
         T_start = from_pose(job.start_pose) if job.start_pose else self._resting_pose(states[0])
         T_target = from_pose(job.target_pose) if job.target_pose else self._resting_pose(states[-1])
+        if job.target_pose is not None:
+            self._check_support(request.object, states[-1], T_target)
         steps = StepBuilder(
             self.robot,
             self.motion,
@@ -152,6 +160,27 @@ class GeometricStage:
             per_link=self.settings.per_link_resolution,
         )
         return scheduled
+
+    def _check_support(self, object_id: str, state: State, T_target: Matrix) -> None:
+        """An InvalidRequest for a target resting pose whose centre of mass is not well inside
+        the top face of its surface (as the scene has it): the object would tip off."""
+        scene = getattr(self.robot, "scene", None)  # a SceneRobot's; test robots have none
+        if scene is None or state.end_effector in self._movable:
+            return
+        top = scene.tops.get(state.end_effector)
+        if top is None:
+            return
+        body = scene.index.object(object_id).body
+        com = T_target @ np.append(scene.model.body_ipos[body], 1.0)
+        depth = signed_depth(list(top.outline), float(com[0]), float(com[1]))
+        if depth < SUPPORT_MARGIN_M:
+            where = f"{depth * 1e3:.1f} mm inside" if depth >= 0 else f"{-depth * 1e3:.1f} mm past"
+            raise InvalidRequest(
+                f"the target pose rests object {object_id!r} on {state.end_effector!r} with its "
+                f"centre of mass at ({com[0]:.3f}, {com[1]:.3f}), {where} the edge of the "
+                f"surface's top face; it must be at least {SUPPORT_MARGIN_M * 1e3:.0f} mm "
+                "inside, or the object tips over: move the target inward"
+            )
 
     def _check_obstacles(self, obstacles: Mapping[str, Pose]) -> None:
         """An InvalidRequest for an obstacle the scene does not bind: the request named it,

@@ -10,6 +10,7 @@ import pytest
 
 from baton.demo.experiments import paper_experiments
 from baton.scenes.loader import load_scene
+from baton.schemas.common import Pose
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.factory import build_planner
 from baton.service.geometric.settings import GeometricSettings
@@ -174,3 +175,36 @@ def test_a_start_joint_a_hair_past_its_limit_is_taken_at_the_limit(planner, past
     )
     assert not far.ok and far.error.code == "invalid_request"
     assert "left_j4 = 3.0000 is outside its limits" in far.error.message
+
+
+def test_a_target_with_its_centre_of_mass_at_the_table_edge_is_refused(vito_path, tmp_path):
+    """A trial's box, its centre of mass 1 mm inside the table's edge, was planned, set down
+    and fell to the floor. Here the table ends at x = 0.72 m (a polygon top face), under the
+    left workspace's far corner; within the localisation tolerance of that workspace."""
+    import shutil
+
+    from baton.scenes.loader import scenes_dir
+    from tests.vito_poses import UPRIGHT, UPRIGHT_Z
+
+    folder = shutil.copytree(scenes_dir() / "vito", tmp_path / "vito")
+    binding = folder / "binding.yaml"
+    text = binding.read_text()
+    table = "    geom: table_top\n"
+    assert text.count(table) == 1
+    edge = (
+        "    polygon: [[0.25, -0.65], [0.72, -0.65], [0.72, 0.65], [0.25, 0.65]]\n    height: 0.7\n"
+    )
+    binding.write_text(text.replace(table, table + edge))
+    planner = build_planner(vito_path, folder)
+    exp = paper_experiments()[0]
+
+    def to(x: float):
+        target = Pose(position=(x, 0.30, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
+        return planner.plan(_request(exp.start_pose, target))
+
+    near = to(0.715)
+    assert not near.ok and near.error.code == "invalid_request"
+    assert "5.0 mm inside the edge of the surface's top face" in near.error.message
+    assert "at least 10 mm inside" in near.error.message
+    inside = to(0.69)
+    assert inside.ok or "centre of mass" not in inside.error.message
