@@ -58,7 +58,8 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         "home_contacts": contacts,
         "warnings": _warnings(hands, contacts)
         + _surface_warnings(surfaces)
-        + _rolling_warnings(scene),
+        + _rolling_warnings(scene)
+        + _derivable_warnings(scene),
     }
 
 
@@ -96,6 +97,24 @@ def _rolling_warnings(scene: Scene) -> list[str]:
                         f'off); give geom {name} condim="6" (rolling friction: the third '
                         'value of friction, e.g. friction="1 0.01 0.001")'
                     )
+    return out
+
+
+def _derivable_warnings(scene: Scene) -> list[str]:
+    """An object whose grasps ``baton db derive`` cannot derive (its shape or its geoms):
+    better said by the check than at the end of a derivation."""
+    from baton.derive.shapes import object_shape
+    from baton.schemas.errors import SceneError
+
+    out = []
+    for object_id in sorted(scene.binding.objects):
+        try:
+            object_shape(scene, object_id)
+        except SceneError as exc:
+            out.append(
+                f"{object_id}: baton db derive cannot derive its grasps ({exc.message}); a "
+                "hand-written database may still use it"
+            )
     return out
 
 

@@ -72,6 +72,7 @@ def _geom_kind(geom_type: int) -> SymmetryKind | None:
     kinds: dict[int, SymmetryKind] = {
         int(mujoco.mjtGeom.mjGEOM_BOX): "box",
         int(mujoco.mjtGeom.mjGEOM_CYLINDER): "cylinder",
+        int(mujoco.mjtGeom.mjGEOM_CAPSULE): "cylinder",  # as round about its axis, ends alike
         int(mujoco.mjtGeom.mjGEOM_SPHERE): "sphere",
     }
     return kinds.get(geom_type)

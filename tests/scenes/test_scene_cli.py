@@ -188,3 +188,25 @@ def test_a_binding_beside_its_mjcf_folder_is_checked_and_named_by_its_path(
     assert main(["scene", "check", str(tmp_path / "mine"), "--samples", "0"]) == 0
     header = capsys.readouterr().out.splitlines()[0]
     assert header == f"scene vito: {tmp_path / 'vito' / 'scene.xml'}"
+
+
+def test_a_capsule_is_round_about_its_axis_and_cannot_be_derived(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A trial's capsule read 'symmetry none', and only `db derive` said it could not take it."""
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    xml = folder / "scene.xml"
+    cylinder = '<geom name="cylinder" type="cylinder" size="0.035 0.10"'
+    assert xml.read_text().count(cylinder) == 1
+    xml.write_text(
+        xml.read_text().replace(cylinder, cylinder.replace('"cylinder" size', '"capsule" size'))
+    )
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["objects"]["cylinder"]["symmetry"] == "cylinder"
+    assert any(
+        w.startswith("cylinder: baton db derive cannot derive its grasps") and "capsule" in w
+        for w in report["warnings"]
+    ), report["warnings"]
+    assert main(["scene", "check", "vito", "--samples", "0", "--json"]) == 0
+    assert not any("cannot derive" in w for w in json.loads(capsys.readouterr().out)["warnings"])
