@@ -51,9 +51,22 @@ def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], in
         "quality=1: plans avoid low-quality grasps unless a request says otherwise)",
     )
     g = common.add_argument_group("grasps")
-    g.add_argument("--side-heights", type=int, default=3, help="side grasp heights (default 3)")
-    g.add_argument("--side-band", type=float, default=0.3, help="of the half-height (default 0.3)")
-    g.add_argument("--angles", type=int, default=1, help="side approach directions (default 1)")
+    g.add_argument(
+        "--side-heights",
+        type=int,
+        default=3,
+        help="side grasp heights of a cylinder (default 3; a box is grasped at its faces' centres)",
+    )
+    g.add_argument(
+        "--side-band", type=float, default=0.3, help="of a cylinder's half-height (default 0.3)"
+    )
+    g.add_argument(
+        "--angles",
+        type=int,
+        default=1,
+        help="side approach directions of a cylinder or a sphere (default 1; a box is approached "
+        "from each face)",
+    )
     g.add_argument("--symmetric", type=int, default=1, help="copies about the z axis (default 1)")
     g.add_argument("--pregrasp", type=float, default=0.12, help="pre-grasp distance, m")
     g.add_argument(
