@@ -162,3 +162,33 @@ def test_graph_errors(fig4_path: Path, tmp_path: Path) -> None:
         == 2
     )
     assert not out.exists()
+
+
+def test_an_export_elsewhere_says_where_its_meshes_must_go(tmp_path: Path) -> None:
+    """Mesh paths are relative to the YAML file: a trial's export into another folder could
+    not be imported again, and nothing said why."""
+    from tests.service.database.corpus import BASE
+
+    (tmp_path / "src" / "meshes").mkdir(parents=True)
+    (tmp_path / "src" / "meshes" / "pot.stl").write_text("solid pot\nendsolid pot\n")
+    box = "shape: {type: box, size: [0.05, 0.05, 0.1]}"
+    assert BASE.count(box) == 1
+    (tmp_path / "src" / "db.yaml").write_text(
+        BASE.replace(box, "shape: {type: mesh, path: meshes/pot.stl}")
+    )
+    (tmp_path / "out").mkdir()
+    out = tmp_path / "out" / "db.yaml"
+    result = _baton("db", "export", str(tmp_path / "src" / "db.yaml"), "-o", str(out))
+    assert result.returncode == 0, result.stderr
+    assert (
+        f"note: object 'box' is the mesh 'meshes/pot.stl', relative to the YAML file: copy it "
+        f"to {tmp_path / 'out' / 'meshes' / 'pot.stl'}" in result.stderr
+    )
+    beside = _baton(
+        "db",
+        "export",
+        str(tmp_path / "src" / "db.yaml"),
+        "-o",
+        str(tmp_path / "src" / "again.yaml"),
+    )
+    assert beside.returncode == 0 and "note:" not in beside.stderr

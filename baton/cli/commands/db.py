@@ -104,13 +104,29 @@ def _export(args: argparse.Namespace) -> int:
             f"{args.output}: the output of db export is YAML ({', '.join(YAML_SUFFIXES)}, or - "
             "for stdout); db import writes SQLite"
         )
-    text = dump_yaml(read_database(args.source))
+    db = read_database(args.source)
+    text = dump_yaml(db)
     if args.output is None or str(args.output) == "-":
         sys.stdout.write(text)
     else:
         write_bytes_atomically(args.output, text.encode("utf-8"))
         print(f"wrote {args.output}")
+        _mesh_notes(db, Path(args.source), Path(args.output))
     return EXIT_OK
+
+
+def _mesh_notes(db: Any, source: Path, output: Path) -> None:
+    """Mesh paths are relative to the YAML file: an export elsewhere needs its meshes there."""
+    folder = output.resolve().parent
+    for obj in db.objects:
+        path = getattr(obj.shape, "path", None)
+        if path is None or (folder / path).is_file():
+            continue
+        print(
+            f"note: object {obj.id!r} is the mesh {path!r}, relative to the YAML file: copy it "
+            f"to {folder / path} before importing {output}",
+            file=sys.stderr,
+        )
 
 
 def _check(args: argparse.Namespace) -> int:
