@@ -69,7 +69,9 @@ def build_dot(db: Any, graph: Any, path_nodes: list[int] | None = None) -> Any:
                     attrs["fontcolor"] = "white"
                 if i in on_path:
                     attrs.update(color=PATH_COLOUR, penwidth="3")
-                label = f"{state.grasp}\n{grasp_names[state.grasp]}\n{state.workspace}"
+                name = grasp_names[state.grasp]
+                shown = state.grasp if name == state.grasp else f"{state.grasp}\n{name}"
+                label = f"{shown}\n{state.workspace}"
                 box.node(f"n{i}", label=label, **attrs)
     for edge in merge_arcs(graph.arcs()):
         source, target = edge.source, edge.target
