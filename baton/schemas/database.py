@@ -362,7 +362,8 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                     + _known("grasps", grasps),
                 )
                 continue
-            if target.object != g.object:
+            if target.object != g.object and {g.object, target.object} <= objects:
+                # (an unknown object is reported once, at its grasp, not again per transition)
                 yield (
                     loc,
                     (

@@ -124,6 +124,14 @@ CASES: list[Case] = [
         "object: pot",
     ),
     Case(
+        "dangling_object_of_a_grasp_with_transitions",  # its transitions are not blamed too
+        "  - id: g2\n    object: cyl\n",
+        "  - id: g2\n    object: cil\n",
+        "record grasps[1] id=g2: object: grasp 'g2' is for unknown object 'cil'; "
+        "known objects: box, cyl",
+        "object: cil",
+    ),
+    Case(
         "dangling_end_effector",
         "    object: box\n    end_effector: left\n",
         "    object: box\n    end_effector: elbow\n",
