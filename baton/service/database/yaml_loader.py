@@ -100,7 +100,8 @@ def parse_yaml(text: str) -> ParsedYaml:
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else 0
-        raise YamlSyntaxError(line, f"invalid YAML: {exc.problem or exc}") from None
+        problem = str(exc.problem or exc)
+        raise YamlSyntaxError(line, f"invalid YAML: {problem}{_hint(problem)}") from None
     except yaml.YAMLError as exc:
         raise YamlSyntaxError(0, f"invalid YAML: {exc}") from None
     finally:
@@ -111,6 +112,20 @@ def parse_yaml(text: str) -> ParsedYaml:
     lines: dict[Path_, int] = {(): root.start_mark.line + 1}
     data = builder.build(root, (), lines)
     return ParsedYaml(data, lines, builder.problems)
+
+
+_HINTS = {
+    "mapping values are not allowed": (
+        "; check this line's indentation against the line above, or quote a value that "
+        "contains ': '"
+    ),
+    "did not find expected key": "; check this line's indentation against its siblings",
+    "did not find expected '-' indicator": "; a list's items all start with '- ' at one indentation",
+}
+
+
+def _hint(problem: str) -> str:
+    return next((h for k, h in _HINTS.items() if k in problem), "")
 
 
 class _Builder:

@@ -397,6 +397,14 @@ CASES: list[Case] = [
         "invalid YAML: did not find expected ',' or ']'",
         "- id: g4",  # where the parser notices
     ),
+    Case(
+        "wrong_indentation",  # a key one space too far out
+        "    object: box\n    end_effector: left\n",
+        "    object: box\n   end_effector: left\n",
+        "invalid YAML: did not find expected '-' indicator; a list's items all start with "
+        "'- ' at one indentation",
+        "   end_effector: left",
+    ),
 ]
 
 
