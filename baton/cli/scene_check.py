@@ -176,13 +176,19 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
     that reaches none of the sampled poses above the surfaces, geoms that touch at home (the
     planner never checks them against each other)."""
     out = []
+    if contacts:
+        from baton.service.geometric.settings import GeometricSettings
+
+        margin = GeometricSettings().collision_margin
     for c in contacts:
         a, b = c["geoms"]
         d = c["distance_m"]
         how = f"overlap by {-1e3 * d:.1f} mm" if d < 0 else f"are {1e3 * d:.1f} mm apart"
         out.append(
-            f"at home {a} and {b} {how}: the planner lets them touch and never checks them; "
-            "if they are not meant to touch, move them apart in the MJCF or the home"
+            f"at home {a} and {b} {how}, within the planner's collision margin "
+            f"({1e3 * margin:.0f} mm): it never checks this pair against each other, "
+            "in any configuration; if they are not meant to touch, move them further apart in "
+            "the MJCF or the home"
         )
     for ee, h in hands.items():
         d = h["derivation"]

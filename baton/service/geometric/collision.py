@@ -334,8 +334,9 @@ class CollisionWorld:
             d = pair_distance(exact[i], exact[j])
             if d < self.margin:
                 touching.append((self.shapes[i].geom_id, self.shapes[j].geom_id, d))
-                logger.warning(
-                    "scene %s: %s and %s are %.1f mm apart at home; allowing them to touch",
+                logger.info(  # baton scene check warns about each, with what to do
+                    "scene %s: %s and %s are %.1f mm apart at home, within the margin; "
+                    "never checked against each other",
                     self.scene.name,
                     self.shapes[i].name,
                     self.shapes[j].name,
