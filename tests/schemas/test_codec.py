@@ -59,6 +59,31 @@ def test_invalid_payloads_are_rejected_with_a_reason(payload, problem):
         codec.decode(payload, GraphQuery, max_bytes=1024)
 
 
+@pytest.mark.parametrize(
+    ("body", "problem"),
+    [
+        (  # a nested unknown field lists the fields known there (trial: only top level did)
+            '{"object": "c", "target": {"state": {"end_effector": "e", "grasp": "g", '
+            '"workspace": "w", "x": 1}}}',
+            "unknown field 'target.state.x' (known: end_effector, grasp, workspace)",
+        ),
+        (
+            '{"object": "c", "target": {"pose": {"position": [0, 0, 0]}}, "costs": {"mov": 1}}',
+            "unknown field 'costs.mov' (known: move, transition, quality_weight)",
+        ),
+        (  # a rule of the whole request reads as itself, not as 'payload: Value error, ...'
+            '{"object": "c", "target": {"pose": {"position": [0, 0, 0]}}, '
+            '"obstacles": {"c": {"position": [0, 0, 0]}}}',
+            "invalid PlanRequest: obstacles name the planned object 'c'",
+        ),
+    ],
+)
+def test_nested_problems_are_named_where_they_are(body, problem):
+    with pytest.raises(codec.RejectedRequest) as caught:
+        codec.decode(body.encode(), PlanRequest, max_bytes=4096)
+    assert problem in caught.value.message
+
+
 def test_a_rejected_request_keeps_its_readable_request_id():
     payload = b'{"request_id": "r-7", "object": "cylinder", "level": "fast"}'
     with pytest.raises(codec.RejectedRequest) as caught:
