@@ -1,9 +1,11 @@
 """Benchmark: ``baton demo --trials N`` (random start/target pairs, planned and executed in
 MuJoCo), end to end.
 
-Run: ``python -m tests.benchmarks.bench_demo [--scene vito] [--trials 50] [--seed 0] [--check]``
-(``--scene S``: the scene's own database, from its ``demo.yaml``; random pairs rest on its
-surfaces as the database's placements say). Runs the
+Run: ``python -m tests.benchmarks.bench_demo [--scene vito] [--db DB] [--trials 50] [--seed 0]
+[--faces any|same] [--servo-ab] [--check]`` (``--scene S``: the scene's own database, from its
+``demo.yaml``, unless ``--db``; random pairs rest on its surfaces as the database's placements
+say). ``--servo-ab``: the same pairs again with the executor's servo off (``--no-servo``), the
+final pose errors of both runs side by side; the floors are read from the first run (servo on). Runs the
 demo as a user does (a subprocess, ``--json --no-record``; its progress goes to stderr) and
 prints, over ALL drawn pairs (a pair is skipped only when no semantic path exists between its
 states, decided by the semantic planner alone):
@@ -102,22 +104,58 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scene", default=None, help="scene (default: baton demo's, vito)")
     parser.add_argument("--trials", type=int, default=50)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--db", default=None, help="database (default: the scene's)")
+    parser.add_argument("--faces", choices=("any", "same"), default="any")
+    parser.add_argument(
+        "--servo-ab", action="store_true", help="also run the same pairs with --no-servo"
+    )
     parser.add_argument("--check", action="store_true", help=f"{CHECK_TRIALS} trials, floors")
     args = parser.parse_args(argv)
     trials = CHECK_TRIALS if args.check else args.trials
     cmd = [sys.executable, "-m", "baton.cli", "demo", "--json", "--no-record"]
-    cmd += ["--trials", str(trials), "--seed", str(args.seed)]
+    cmd += ["--trials", str(trials), "--seed", str(args.seed), "--faces", args.faces]
     if args.scene is not None:
         cmd += ["--scene", args.scene]
+    if args.db is not None:
+        cmd += ["--db", args.db]
+    ran = _demo(cmd)
+    if ran is None:
+        return 2
+    doc, wall = ran
+    floors = report(doc, trials, args.seed, wall)
+    if args.servo_ab:
+        off = _demo([*cmd, "--no-servo"])
+        if off is None:
+            return 2
+        print("the same pairs, the servo on and off, side by side:")
+        for name, run in (("servo on ", doc), ("servo off", off[0])):
+            print(f"  {name}: {_errors(run)}")
+    return report_floors(floors)
+
+
+def _demo(cmd: list[str]) -> tuple[dict[str, Any], float] | None:
+    """The demo's JSON document and its wall time; None (said) when it printed none."""
     started = time.perf_counter()
     done = subprocess.run(cmd, stdout=subprocess.PIPE, text=True, check=False)
     wall = time.perf_counter() - started
     try:
-        doc = json.loads(done.stdout)
+        return json.loads(done.stdout), wall
     except json.JSONDecodeError:
         print(f"baton demo exited {done.returncode} without JSON (its stderr is above)")
-        return 2
-    return report_floors(report(doc, trials, args.seed, wall))
+        return None
+
+
+def _errors(doc: dict[str, Any]) -> str:
+    """Success and the final position errors of one run, in a line."""
+    s = doc["summary"]
+    ok = [r for r in doc["experiments"] if not r["skipped"] and r["success"]]
+    if not ok:
+        return f"{s['succeeded']}/{s['counted']} succeeded"
+    pos = np.array([r["position_error_m"] for r in ok]) * 1000
+    return (
+        f"{s['succeeded']}/{s['counted']} succeeded; final position error median "
+        f"{np.median(pos):.2f} mm, p90 {np.percentile(pos, 90):.2f} mm, max {pos.max():.2f} mm"
+    )
 
 
 if __name__ == "__main__":
