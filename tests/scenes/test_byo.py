@@ -333,8 +333,9 @@ def test_a_surface_frame_on_a_body_and_as_a_pose(tmp_path: Path) -> None:
     )
 
 
-def test_named_hand_actuators_and_finger_geoms_still_work(tmp_path: Path) -> None:
-    named = _copy(
+def _hand_by_actuators(tmp_path: Path, *more: tuple[str, str]) -> Path:
+    """The byo scene with its hand given by named actuators (and ``more`` binding edits)."""
+    folder = _copy(
         tmp_path,
         {
             'joint="finger_left"/>': 'joint="finger_left" name="grip_l"/>',
@@ -342,9 +343,17 @@ def test_named_hand_actuators_and_finger_geoms_still_work(tmp_path: Path) -> Non
         },
         file="robot/arm6.xml",
     )
-    text = (named / "binding.yaml").read_text()
+    text = (folder / "binding.yaml").read_text()
     text = text.replace("joints: [finger_left, finger_right]", "actuators: [grip_l, grip_r]")
-    (named / "binding.yaml").write_text(text)
+    for old, new in more:
+        assert old in text
+        text = text.replace(old, new)
+    (folder / "binding.yaml").write_text(text)
+    return folder
+
+
+def test_named_hand_actuators_and_finger_geoms_still_work(tmp_path: Path) -> None:
+    named = _hand_by_actuators(tmp_path)
     scene = load_scene(named)
     assert scene.binding.hands["arm"].hand.actuators == ["grip_l", "grip_r"]
     # fingers found from the joints those actuators drive
@@ -380,18 +389,9 @@ def test_a_finger_joint_driven_by_a_hand_actuator_and_listed_as_an_arm_joint(
     tmp_path: Path,
 ) -> None:
     """The same mistake as above, the hand given by its actuators (a trial's binding passed)."""
-    folder = _copy(
-        tmp_path,
-        {
-            'joint="finger_left"/>': 'joint="finger_left" name="grip_l"/>',
-            'joint="finger_right"/>': 'joint="finger_right" name="grip_r"/>',
-        },
-        file="robot/arm6.xml",
+    folder = _hand_by_actuators(
+        tmp_path, ("wrist_pitch, wrist_twist]", "wrist_pitch, wrist_twist, finger_left]")
     )
-    text = (folder / "binding.yaml").read_text()
-    text = text.replace("joints: [finger_left, finger_right]", "actuators: [grip_l, grip_r]")
-    text = text.replace("wrist_pitch, wrist_twist]", "wrist_pitch, wrist_twist, finger_left]")
-    (folder / "binding.yaml").write_text(text)
     assert (
         "end_effectors.arm.hand.actuators: 'grip_l' drives joint 'finger_left', also listed in "
         "arm_joints" in _error(folder)
