@@ -72,6 +72,12 @@ class RobotModel(Protocol):
         ``joints``), every other joint at ``q``: ``site_pose`` many times, at once."""
         ...
 
+    def site_frames(
+        self, end_effector: str, q: Joints, joints: Sequence[str], samples: Vector
+    ) -> tuple[Vector, Vector]:
+        """As :meth:`site_positions`, with the site's world rotation matrices (n, 3, 3)."""
+        ...
+
     def solve_ik(
         self,
         end_effector: str,

@@ -105,6 +105,24 @@ class SceneRobot:
             out[k] = data.site_xpos[site]
         return out
 
+    def site_frames(
+        self, end_effector: str, q: Joints, joints: Sequence[str], samples: Vector
+    ) -> tuple[Vector, Vector]:
+        data, model = self._data(), self.model
+        site = self.index.hand(end_effector).site
+        base = self.qpos(q)
+        qpos = data.qpos
+        addresses = self.index.joint_qpos(joints)
+        rows = np.asarray(samples, dtype=np.float64).reshape(-1, len(addresses))
+        positions, rotations = np.empty((len(rows), 3)), np.empty((len(rows), 3, 3))
+        for k, row in enumerate(rows):
+            qpos[:] = base
+            qpos[addresses] = row
+            mujoco.mj_kinematics(model, data)
+            positions[k] = data.site_xpos[site]
+            rotations[k] = data.site_xmat[site].reshape(3, 3)
+        return positions, rotations
+
     def solve_ik(
         self,
         end_effector: str,

@@ -93,6 +93,11 @@ class ConversionSettings:
     stay near a seed: two IK solutions of nearby poses may lie on different branches, and
     the joint line between them then swings the hand (dragging a placed object across the
     table); such a step is infeasible, as a colliding one is."""
+    straight_turn: float = 0.1745
+    """Radians (10 degrees) the hand's site may turn away from the steady turn between the
+    waypoints of a straight step. The position bound alone let a lift keep the hand on its
+    line while the wrist swung half a turn and back, the held cylinder upside down and
+    30 mm into the table (an expert review)."""
     hold_s: float = 0.6
     """Duration of a hand closing or opening (the arm holds still)."""
     split_share: float = 0.25
@@ -457,12 +462,19 @@ class StepBuilder:
         weights = self.spacing_weights(joints, placement)
         if first_invalid(waypoints, is_valid, self.s.resolution, weights) is not None:
             return f"{kind} of {hand} collides", "collision"
-        stray = self.straight_stray(hand, q, joints, waypoints)
+        stray, turn = self.straight_strays(hand, q, joints, waypoints)
         if stray > self.s.straight_deviation:
             return (
                 f"{kind} of {hand} strays {100 * stray:.1f} cm from a straight line (its IK "
                 f"solutions lie on different branches; at most "
                 f"{100 * self.s.straight_deviation:.1f} cm)",
+                "ik",
+            )
+        if turn > self.s.straight_turn:
+            return (
+                f"{kind} of {hand} turns its hand {np.degrees(turn):.0f} deg away from the "
+                f"steady turn between its waypoints (its IK solutions lie on different "
+                f"branches; at most {np.degrees(self.s.straight_turn):.0f} deg)",
                 "ik",
             )
         return None
@@ -472,17 +484,26 @@ class StepBuilder:
     ) -> float:
         """Largest distance of the hand's site, along the joint-space line through
         ``waypoints``, from the straight segment between the sites of each pair of them."""
-        worst = 0.0
+        return self.straight_strays(hand, q, joints, waypoints)[0]
+
+    def straight_strays(
+        self, hand: str, q: dict[str, float], joints: list[str], waypoints: Vector
+    ) -> tuple[float, float]:
+        """Along the joint-space line through ``waypoints``: the largest distance of the
+        hand's site from the straight segment between the sites of each pair of them, and
+        the largest angle of its rotation from the steady turn (slerp) between theirs."""
+        worst, worst_turn = 0.0, 0.0
         for qa, qb in zip(waypoints[:-1], waypoints[1:], strict=True):
             dense = densify(np.array([qa, qb]), self.s.resolution)
-            sites = self.robot.site_positions(hand, q, joints, dense)
+            sites, rotations = self.robot.site_frames(hand, q, joints, dense)
             pa, pb = sites[0], sites[-1]
             seg = pb - pa
             length2 = float(seg @ seg)
             for p in sites[1:-1]:
                 t = 0.0 if length2 == 0.0 else min(1.0, max(0.0, float((p - pa) @ seg) / length2))
                 worst = max(worst, float(np.linalg.norm(p - (pa + t * seg))))
-        return worst
+            worst_turn = max(worst_turn, _turn_from_slerp(rotations))
+        return worst, worst_turn
 
     def hold_step(
         self,
@@ -555,3 +576,16 @@ def dominant(reasons: list[FailureReason]) -> FailureReason:
     order: list[FailureReason] = ["timeout", "no_path", "collision", "ik", "pose"]
     counts = {r: reasons.count(r) for r in set(reasons)}
     return max(counts, key=lambda r: (counts[r], -order.index(r)))
+
+
+def _turn_from_slerp(rotations: Vector) -> float:
+    """Largest angle (rad) between each rotation of a sequence and the steady turn (slerp,
+    by the sample's place in the sequence) from the first to the last."""
+    n = len(rotations)
+    if n < 3:
+        return 0.0
+    from scipy.spatial.transform import Rotation, Slerp
+
+    frames = Rotation.from_matrix(rotations)
+    steady = Slerp([0.0, 1.0], frames[[0, n - 1]])(np.linspace(0.0, 1.0, n))
+    return float(np.max((steady.inv() * frames).magnitude()))

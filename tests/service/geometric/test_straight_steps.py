@@ -114,3 +114,36 @@ def test_an_ik_chain_says_why_it_has_no_solution(robot: SceneRobot) -> None:
     why = []
     assert boxed.ik_chain(HAND, [site], start, why) is None
     assert why == ["collision"]
+
+
+def test_a_straight_step_whose_wrist_swings_round_is_infeasible() -> None:
+    """An expert review's lift on Vito (left arm, from a random pair, seed 7): the hand kept to
+    its 8 cm line within 8 mm while the wrist swung half a turn and back, turning the held
+    cylinder upside down and 30 mm into the table. Its joint line now fails the straight
+    step's orientation bound; the hand's position bound alone passed it."""
+    robot = SceneRobot(load_scene("vito"))
+    builder = _builder(robot)
+    joints = robot.arm_joints("left_hand")
+    down = [0.94749, 2.091993, 0.989884, -1.696503, -1.201403, 0.232001, -2.829185]
+    up = [1.022777, 1.881786, 1.325222, -1.850217, 0.375556, 0.265325, 1.688914]
+    start = robot.home() | dict(zip(joints, down, strict=True))
+    line = np.array([down, up])
+    stray, turn = builder.straight_strays("left_hand", start, joints, line)
+    assert stray < builder.s.straight_deviation  # what let it through
+    assert np.degrees(turn) > 90
+    blocked = builder.straight_blocked("lift", "left_hand", start, line, ObjectPlacement())
+    assert blocked is not None and blocked[1] == "ik"
+    assert "turns its hand" in blocked[0] and "at most 10 deg" in blocked[0]
+
+
+def test_a_straight_step_turning_steadily_is_kept(robot: SceneRobot) -> None:
+    """A wrist turning at an even rate between the waypoints (one joint, about a fixed
+    axis) is the steady turn itself: no orientation stray."""
+    start, near, _ = _poses_and_branches(robot)
+    builder = _builder(robot)
+    joints = robot.arm_joints(HAND)
+    q0 = np.array([start[j] for j in joints])
+    turned = q0.copy()
+    turned[-1] += 1.0  # the last joint alone: the site turns about one axis
+    _, turn = builder.straight_strays(HAND, start, joints, np.array([q0, turned]))
+    assert turn < 1e-6
