@@ -121,8 +121,8 @@ class Servo:
         end = start.copy()
         shift = (0.0, 0.0)
         hand: str | None = None
-        if step.kind in CORRECTING and step.end_effectors:
-            hand = step.end_effectors[0]
+        hand = _moving_hand(step, self.sim) if step.kind in CORRECTING else None
+        if hand is not None:
             found = self._shift(step, traj, object_id, hand, start)
             if found is None:
                 hand = None
@@ -239,6 +239,16 @@ class Servo:
             dq = J.T @ np.linalg.solve(J @ J.T + lim.damping * np.eye(6), e)
             q[columns] = np.clip(q[columns] + dq, lower, upper)
         return None
+
+
+def _moving_hand(step: CartesianStep, sim: Simulation) -> str | None:
+    """The hand a correcting step moves to or with the object: for ``lower`` the hand that
+    holds it (the step's holder), for ``approach`` the hand that is not its holder. A step
+    the scheduler merged names several hands, the object's not always first."""
+    hands = sim.index.hands
+    if step.kind == "lower":
+        return step.holder if step.holder in hands else None
+    return next((e for e in step.end_effectors if e in hands and e != step.holder), None)
 
 
 def _site_pose_of(data: mujoco.MjData, site: int) -> Matrix:
