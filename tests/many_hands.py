@@ -17,7 +17,7 @@ DROPPED = "b_left_hand"
 THREE_HANDS = FOUR_HANDS[:3]
 
 START = Pose(position=(0.60, -1.00, 0.80))
-"""Upright at the -y end of the table (w8): only a_right_hand reaches it."""
+"""Upright at the -y end of the table (w7): only a_right_hand reaches it."""
 TARGET_FOUR = Pose(position=(0.60, 1.00, 0.80))
 """Upright at the +y end (w1): only b_left_hand reaches it."""
 TARGET_THREE = Pose(position=(0.50, 0.60, 0.80))

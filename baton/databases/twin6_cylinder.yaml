@@ -50,7 +50,7 @@ grasps:
     object: cylinder
     end_effector: left_hand
     name: left_side_0
-    transitions: [{to: table_lying, cost: 0.318}, {to: table_upright, cost: 0.142}]
+    transitions: [{to: right_top, cost: 0.149}, {to: table_lying, cost: 0.318}]
     quality: 0.838
     approach:
       - {position: [-0.12, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -127,7 +127,7 @@ grasps:
     object: cylinder
     end_effector: table
     name: table_upright
-    transitions: [{to: left_side_0, cost: 0.142}, {to: left_side_2, cost: 0.042}, {to: left_top, cost: 0.117}, {to: right_side_0, cost: 0.142}, {to: right_side_1, cost: 0.003}, {to: right_side_2, cost: 0.062}, {to: right_top, cost: 0.117}]
+    transitions: [{to: left_side_2, cost: 0.042}, {to: left_top, cost: 0.117}, {to: right_side_0, cost: 0.142}, {to: right_side_1, cost: 0.003}, {to: right_side_2, cost: 0.062}, {to: right_top, cost: 0.117}]
     object_in_end_effector: {position: [0.0, 0.0, 0.1], quaternion_wxyz: [1.0, 0.0, 0.0, 0.0]}
   - id: table_lying
     object: cylinder
@@ -164,16 +164,16 @@ derived:
   capability:
     - {end_effector: left_hand, grasp: left_top, workspace: middle, placement: table_upright, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: left_top, workspace: left, placement: table_upright, fraction: 1.0, samples: 6}
-    - {end_effector: left_hand, grasp: left_side_0, workspace: middle, placement: table_upright, fraction: 0.833, samples: 6}
-    - {end_effector: left_hand, grasp: left_side_0, workspace: left, placement: table_upright, fraction: 0.667, samples: 6}
+    - {end_effector: left_hand, grasp: left_side_0, workspace: middle, placement: table_upright, fraction: 0.167, samples: 6}
+    - {end_effector: left_hand, grasp: left_side_0, workspace: left, placement: table_upright, fraction: 0.0, samples: 6}
     - {end_effector: left_hand, grasp: left_side_0, workspace: middle, placement: table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: left_side_0, workspace: left, placement: table_lying, fraction: 1.0, samples: 6}
-    - {end_effector: left_hand, grasp: left_side_1, workspace: middle, placement: table_upright, fraction: 0.333, samples: 6}
-    - {end_effector: left_hand, grasp: left_side_1, workspace: left, placement: table_upright, fraction: 0.333, samples: 6}
+    - {end_effector: left_hand, grasp: left_side_1, workspace: middle, placement: table_upright, fraction: 0.167, samples: 6}
+    - {end_effector: left_hand, grasp: left_side_1, workspace: left, placement: table_upright, fraction: 0.0, samples: 6}
     - {end_effector: left_hand, grasp: left_side_1, workspace: middle, placement: table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: left_side_1, workspace: left, placement: table_lying, fraction: 1.0, samples: 6}
-    - {end_effector: left_hand, grasp: left_side_2, workspace: middle, placement: table_upright, fraction: 0.5, samples: 6}
-    - {end_effector: left_hand, grasp: left_side_2, workspace: left, placement: table_upright, fraction: 0.833, samples: 6}
+    - {end_effector: left_hand, grasp: left_side_2, workspace: middle, placement: table_upright, fraction: 0.167, samples: 6}
+    - {end_effector: left_hand, grasp: left_side_2, workspace: left, placement: table_upright, fraction: 0.5, samples: 6}
     - {end_effector: left_hand, grasp: left_side_2, workspace: middle, placement: table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: left_side_2, workspace: left, placement: table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: right_top, workspace: right, placement: table_upright, fraction: 1.0, samples: 6}
@@ -187,6 +187,6 @@ derived:
     - {end_effector: right_hand, grasp: right_side_1, workspace: right, placement: table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: right_side_1, workspace: middle, placement: table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: right_side_2, workspace: right, placement: table_upright, fraction: 0.833, samples: 6}
-    - {end_effector: right_hand, grasp: right_side_2, workspace: middle, placement: table_upright, fraction: 0.0, samples: 6}
+    - {end_effector: right_hand, grasp: right_side_2, workspace: middle, placement: table_upright, fraction: 0.167, samples: 6}
     - {end_effector: right_hand, grasp: right_side_2, workspace: right, placement: table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: right_side_2, workspace: middle, placement: table_lying, fraction: 0.833, samples: 6}

@@ -28,12 +28,12 @@ workspaces:
   - id: middle
     name: Middle
     adjacent: [right, left]
-    polygon: [[0.28, -0.16], [0.36, -0.16], [0.36, -0.24], [0.52, -0.24], [0.52, -0.16], [0.6, -0.16], [0.6, -0.08], [0.68, -0.08], [0.68, 0.08], [0.6, 0.08], [0.6, 0.16], [0.52, 0.16], [0.52, 0.24], [0.36, 0.24], [0.36, 0.16], [0.28, 0.16]]
+    polygon: [[0.28, -0.16], [0.36, -0.16], [0.36, -0.24], [0.44, -0.24], [0.44, -0.16], [0.6, -0.16], [0.6, -0.08], [0.68, -0.08], [0.68, 0.08], [0.6, 0.08], [0.6, 0.16], [0.52, 0.16], [0.52, 0.24], [0.36, 0.24], [0.36, 0.16], [0.28, 0.16]]
     z: [0.7, 1.3]
   - id: right
     name: Right
     adjacent: [middle, left]
-    polygon: [[0.44, -0.64], [0.84, -0.64], [0.84, -0.16], [0.76, -0.16], [0.76, 0.0], [0.68, 0.0], [0.68, -0.08], [0.6, -0.08], [0.6, -0.16], [0.52, -0.16], [0.52, -0.24], [0.44, -0.24]]
+    polygon: [[0.44, -0.64], [0.84, -0.64], [0.84, -0.16], [0.76, -0.16], [0.76, 0.0], [0.68, 0.0], [0.68, -0.08], [0.6, -0.08], [0.6, -0.16], [0.44, -0.16], [0.44, -0.4], [0.52, -0.4], [0.52, -0.48], [0.44, -0.48]]
     z: [0.7, 1.3]
   - id: left
     name: Left
@@ -111,8 +111,8 @@ grasps:
     object: box
     end_effector: left_hand
     name: left_y_from_pz
-    transitions: [{to: box.right_y_from_mx, cost: 0.555}, {to: box.right_y_from_px, cost: 0.555}, {to: box.table_face_mz, cost: 0.124}]
-    quality: 0.567
+    transitions: [{to: box.right_y_from_mx, cost: 0.568}, {to: box.right_y_from_px, cost: 0.568}, {to: box.table_face_mz, cost: 0.139}]
+    quality: 0.52
     approach:
       - {position: [0.0, 0.0, 0.16], quaternion_wxyz: [0.0, 0.7071067811865475, 0.7071067811865475, 0.0]}
       - {position: [0.0, 0.0, 0.04], quaternion_wxyz: [0.0, 0.7071067811865475, 0.7071067811865475, 0.0]}
@@ -133,7 +133,7 @@ grasps:
     object: box
     end_effector: right_hand
     name: right_x_from_py
-    transitions: [{to: box.left_x_from_pz, cost: 0.555}, {to: box.table_face_my, cost: 0.382}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_pz, cost: 0.082}]
+    transitions: [{to: box.table_face_my, cost: 0.382}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_pz, cost: 0.082}]
     quality: 0.7
     approach:
       - {position: [0.0, 0.13, 0.0], quaternion_wxyz: [0.7071067811865475, 0.7071067811865475, 0.0, 0.0]}
@@ -177,7 +177,7 @@ grasps:
     object: box
     end_effector: right_hand
     name: right_y_from_px
-    transitions: [{to: box.left_y_from_pz, cost: 0.555}, {to: box.table_face_mx, cost: 0.382}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_pz, cost: 0.082}]
+    transitions: [{to: box.left_y_from_pz, cost: 0.568}, {to: box.table_face_mx, cost: 0.382}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_pz, cost: 0.082}]
     quality: 0.7
     approach:
       - {position: [0.13, 0.0, 0.0], quaternion_wxyz: [0.5, -0.5, -0.5, 0.5]}
@@ -188,7 +188,7 @@ grasps:
     object: box
     end_effector: right_hand
     name: right_y_from_mx
-    transitions: [{to: box.left_y_from_pz, cost: 0.555}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_px, cost: 0.382}, {to: box.table_face_pz, cost: 0.082}]
+    transitions: [{to: box.left_y_from_pz, cost: 0.568}, {to: box.table_face_mz, cost: 0.082}, {to: box.table_face_px, cost: 0.382}, {to: box.table_face_pz, cost: 0.082}]
     quality: 0.7
     approach:
       - {position: [-0.13, 0.0, 0.0], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -221,8 +221,8 @@ grasps:
     object: cylinder
     end_effector: left_hand
     name: left_top
-    transitions: [{to: cylinder.right_side_0, cost: 0.213}, {to: cylinder.right_side_1, cost: 0.436}, {to: cylinder.table_upright, cost: 0.169}]
-    quality: 0.438
+    transitions: [{to: cylinder.right_side_0, cost: 0.2}, {to: cylinder.right_side_1, cost: 0.421}, {to: cylinder.table_upright, cost: 0.153}]
+    quality: 0.481
     approach:
       - {position: [0.0, 0.0, 0.185], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
       - {position: [0.0, 0.0, 0.065], quaternion_wxyz: [0.0, 1.0, 0.0, 0.0]}
@@ -276,7 +276,7 @@ grasps:
     object: cylinder
     end_effector: right_hand
     name: right_side_0
-    transitions: [{to: cylinder.left_top, cost: 0.213}, {to: cylinder.table_lying, cost: 0.367}, {to: cylinder.table_upright, cost: 0.117}]
+    transitions: [{to: cylinder.left_top, cost: 0.2}, {to: cylinder.table_lying, cost: 0.367}, {to: cylinder.table_upright, cost: 0.117}]
     quality: 0.75
     approach:
       - {position: [-0.12, 0.0, -0.03], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -287,7 +287,7 @@ grasps:
     object: cylinder
     end_effector: right_hand
     name: right_side_1
-    transitions: [{to: cylinder.left_top, cost: 0.436}, {to: cylinder.table_lying, cost: 0.326}]
+    transitions: [{to: cylinder.left_top, cost: 0.421}, {to: cylinder.table_lying, cost: 0.326}, {to: cylinder.table_upright, cost: 0.026}]
     quality: 0.9
     approach:
       - {position: [-0.12, 0.0, 0.0], quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]}
@@ -331,7 +331,7 @@ grasps:
     object: box
     end_effector: table
     name: box.table_face_mz
-    transitions: [{to: box.left_x_from_my, cost: 0.082}, {to: box.left_x_from_py, cost: 0.082}, {to: box.left_x_from_pz, cost: 0.124}, {to: box.left_y_from_mx, cost: 0.082}, {to: box.left_y_from_px, cost: 0.082}, {to: box.left_y_from_pz, cost: 0.124}, {to: box.right_x_from_my, cost: 0.082}, {to: box.right_x_from_py, cost: 0.082}, {to: box.right_x_from_pz, cost: 0.124}, {to: box.right_y_from_mx, cost: 0.082}, {to: box.right_y_from_px, cost: 0.082}, {to: box.right_y_from_pz, cost: 0.124}]
+    transitions: [{to: box.left_x_from_my, cost: 0.082}, {to: box.left_x_from_py, cost: 0.082}, {to: box.left_x_from_pz, cost: 0.124}, {to: box.left_y_from_mx, cost: 0.082}, {to: box.left_y_from_px, cost: 0.082}, {to: box.left_y_from_pz, cost: 0.139}, {to: box.right_x_from_my, cost: 0.082}, {to: box.right_x_from_py, cost: 0.082}, {to: box.right_x_from_pz, cost: 0.124}, {to: box.right_y_from_mx, cost: 0.082}, {to: box.right_y_from_px, cost: 0.082}, {to: box.right_y_from_pz, cost: 0.124}]
     object_in_end_effector: {position: [0.0, 0.0, 0.075], quaternion_wxyz: [1.0, 0.0, 0.0, 0.0]}
   - id: box.table_face_pz
     object: box
@@ -367,7 +367,7 @@ grasps:
     object: cylinder
     end_effector: table
     name: cylinder.table_upright
-    transitions: [{to: cylinder.left_side_0, cost: 0.117}, {to: cylinder.left_side_1, cost: 0.026}, {to: cylinder.left_side_2, cost: 0.067}, {to: cylinder.left_top, cost: 0.169}, {to: cylinder.right_side_0, cost: 0.117}, {to: cylinder.right_side_2, cost: 0.067}, {to: cylinder.right_top, cost: 0.138}]
+    transitions: [{to: cylinder.left_side_0, cost: 0.117}, {to: cylinder.left_side_1, cost: 0.026}, {to: cylinder.left_side_2, cost: 0.067}, {to: cylinder.left_top, cost: 0.153}, {to: cylinder.right_side_0, cost: 0.117}, {to: cylinder.right_side_1, cost: 0.026}, {to: cylinder.right_side_2, cost: 0.067}, {to: cylinder.right_top, cost: 0.138}]
     object_in_end_effector: {position: [0.0, 0.0, 0.1], quaternion_wxyz: [1.0, 0.0, 0.0, 0.0]}
   - id: cylinder.table_lying
     object: cylinder
@@ -416,7 +416,7 @@ derived:
     - {end_effector: left_hand, grasp: box.left_x_from_py, workspace: left, placement: box.table_face_my, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: middle, placement: box.table_face_mz, fraction: 0.833, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: left, placement: box.table_face_mz, fraction: 0.667, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: middle, placement: box.table_face_pz, fraction: 0.833, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: left, placement: box.table_face_pz, fraction: 0.333, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: middle, placement: box.table_face_py, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_my, workspace: left, placement: box.table_face_py, fraction: 1.0, samples: 6}
@@ -424,20 +424,20 @@ derived:
     - {end_effector: left_hand, grasp: box.left_x_from_pz, workspace: left, placement: box.table_face_mz, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_mz, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_x_from_mz, workspace: left, placement: box.table_face_pz, fraction: 1.0, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: middle, placement: box.table_face_mz, fraction: 0.333, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: middle, placement: box.table_face_mz, fraction: 0.167, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: left, placement: box.table_face_mz, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: middle, placement: box.table_face_pz, fraction: 0.167, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: left, placement: box.table_face_pz, fraction: 0.833, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: middle, placement: box.table_face_mx, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_px, workspace: left, placement: box.table_face_mx, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: middle, placement: box.table_face_mz, fraction: 0.167, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: left, placement: box.table_face_mz, fraction: 0.833, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: left, placement: box.table_face_mz, fraction: 0.667, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: middle, placement: box.table_face_pz, fraction: 0.167, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: left, placement: box.table_face_pz, fraction: 0.833, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: middle, placement: box.table_face_px, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mx, workspace: left, placement: box.table_face_px, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_pz, workspace: middle, placement: box.table_face_mz, fraction: 1.0, samples: 6}
-    - {end_effector: left_hand, grasp: box.left_y_from_pz, workspace: left, placement: box.table_face_mz, fraction: 1.0, samples: 6}
+    - {end_effector: left_hand, grasp: box.left_y_from_pz, workspace: left, placement: box.table_face_mz, fraction: 0.833, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mz, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: box.left_y_from_mz, workspace: left, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_py, workspace: middle, placement: box.table_face_mz, fraction: 1.0, samples: 6}
@@ -446,8 +446,8 @@ derived:
     - {end_effector: right_hand, grasp: box.right_x_from_py, workspace: right, placement: box.table_face_pz, fraction: 0.667, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_py, workspace: middle, placement: box.table_face_my, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_py, workspace: right, placement: box.table_face_my, fraction: 1.0, samples: 6}
-    - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: middle, placement: box.table_face_mz, fraction: 0.833, samples: 6}
-    - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: right, placement: box.table_face_mz, fraction: 0.5, samples: 6}
+    - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: middle, placement: box.table_face_mz, fraction: 1.0, samples: 6}
+    - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: right, placement: box.table_face_mz, fraction: 0.667, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: right, placement: box.table_face_pz, fraction: 0.5, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_my, workspace: middle, placement: box.table_face_py, fraction: 1.0, samples: 6}
@@ -457,14 +457,14 @@ derived:
     - {end_effector: right_hand, grasp: box.right_x_from_mz, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_x_from_mz, workspace: right, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_px, workspace: middle, placement: box.table_face_mz, fraction: 0.167, samples: 6}
-    - {end_effector: right_hand, grasp: box.right_y_from_px, workspace: right, placement: box.table_face_mz, fraction: 0.667, samples: 6}
-    - {end_effector: right_hand, grasp: box.right_y_from_px, workspace: middle, placement: box.table_face_pz, fraction: 0.333, samples: 6}
+    - {end_effector: right_hand, grasp: box.right_y_from_px, workspace: right, placement: box.table_face_mz, fraction: 0.833, samples: 6}
+    - {end_effector: right_hand, grasp: box.right_y_from_px, workspace: middle, placement: box.table_face_pz, fraction: 0.167, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_px, workspace: right, placement: box.table_face_pz, fraction: 0.833, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_px, workspace: middle, placement: box.table_face_mx, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_px, workspace: right, placement: box.table_face_mx, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mx, workspace: middle, placement: box.table_face_mz, fraction: 0.167, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mx, workspace: right, placement: box.table_face_mz, fraction: 0.667, samples: 6}
-    - {end_effector: right_hand, grasp: box.right_y_from_mx, workspace: middle, placement: box.table_face_pz, fraction: 0.167, samples: 6}
+    - {end_effector: right_hand, grasp: box.right_y_from_mx, workspace: middle, placement: box.table_face_pz, fraction: 0.333, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mx, workspace: right, placement: box.table_face_pz, fraction: 0.5, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mx, workspace: middle, placement: box.table_face_px, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mx, workspace: right, placement: box.table_face_px, fraction: 1.0, samples: 6}
@@ -472,14 +472,14 @@ derived:
     - {end_effector: right_hand, grasp: box.right_y_from_pz, workspace: right, placement: box.table_face_mz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mz, workspace: middle, placement: box.table_face_pz, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: box.right_y_from_mz, workspace: right, placement: box.table_face_pz, fraction: 1.0, samples: 6}
-    - {end_effector: left_hand, grasp: cylinder.left_top, workspace: middle, placement: cylinder.table_upright, fraction: 0.833, samples: 6}
+    - {end_effector: left_hand, grasp: cylinder.left_top, workspace: middle, placement: cylinder.table_upright, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_top, workspace: left, placement: cylinder.table_upright, fraction: 0.833, samples: 6}
-    - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: middle, placement: cylinder.table_upright, fraction: 0.167, samples: 6}
+    - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: middle, placement: cylinder.table_upright, fraction: 0.5, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: left, placement: cylinder.table_upright, fraction: 0.5, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: middle, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_0, workspace: left, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_1, workspace: middle, placement: cylinder.table_upright, fraction: 0.5, samples: 6}
-    - {end_effector: left_hand, grasp: cylinder.left_side_1, workspace: left, placement: cylinder.table_upright, fraction: 0.667, samples: 6}
+    - {end_effector: left_hand, grasp: cylinder.left_side_1, workspace: left, placement: cylinder.table_upright, fraction: 0.833, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_1, workspace: middle, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_1, workspace: left, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: cylinder.left_side_2, workspace: middle, placement: cylinder.table_upright, fraction: 0.667, samples: 6}
@@ -488,16 +488,16 @@ derived:
     - {end_effector: left_hand, grasp: cylinder.left_side_2, workspace: left, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_top, workspace: middle, placement: cylinder.table_upright, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_top, workspace: right, placement: cylinder.table_upright, fraction: 1.0, samples: 6}
-    - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: middle, placement: cylinder.table_upright, fraction: 0.167, samples: 6}
-    - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: right, placement: cylinder.table_upright, fraction: 0.833, samples: 6}
+    - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: middle, placement: cylinder.table_upright, fraction: 0.5, samples: 6}
+    - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: right, placement: cylinder.table_upright, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: middle, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_0, workspace: right, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
-    - {end_effector: right_hand, grasp: cylinder.right_side_1, workspace: middle, placement: cylinder.table_upright, fraction: 0.333, samples: 6}
-    - {end_effector: right_hand, grasp: cylinder.right_side_1, workspace: right, placement: cylinder.table_upright, fraction: 0.0, samples: 6}
+    - {end_effector: right_hand, grasp: cylinder.right_side_1, workspace: middle, placement: cylinder.table_upright, fraction: 0.5, samples: 6}
+    - {end_effector: right_hand, grasp: cylinder.right_side_1, workspace: right, placement: cylinder.table_upright, fraction: 0.333, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_1, workspace: middle, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_1, workspace: right, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
-    - {end_effector: right_hand, grasp: cylinder.right_side_2, workspace: middle, placement: cylinder.table_upright, fraction: 0.167, samples: 6}
-    - {end_effector: right_hand, grasp: cylinder.right_side_2, workspace: right, placement: cylinder.table_upright, fraction: 0.667, samples: 6}
+    - {end_effector: right_hand, grasp: cylinder.right_side_2, workspace: middle, placement: cylinder.table_upright, fraction: 0.667, samples: 6}
+    - {end_effector: right_hand, grasp: cylinder.right_side_2, workspace: right, placement: cylinder.table_upright, fraction: 0.5, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_2, workspace: middle, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: right_hand, grasp: cylinder.right_side_2, workspace: right, placement: cylinder.table_lying, fraction: 1.0, samples: 6}
     - {end_effector: left_hand, grasp: sphere.left_top, workspace: middle, placement: sphere.table_resting, fraction: 1.0, samples: 6}

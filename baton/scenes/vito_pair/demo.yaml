@@ -1,5 +1,5 @@
 # The four-arm cell's experiment on databases/vito_pair.yaml: `baton demo --scene vito_pair`.
-# Only robot A's right (outer) hand reaches the start (workspace w8, the -y end of the
+# Only robot A's right (outer) hand reaches the start (workspace w7, the -y end of the
 # table) and only robot B's left (outer) hand the target (w1, the +y end), so the one plan
 # hands the cylinder from hand to hand across both robots.
 database: vito_pair

@@ -74,6 +74,11 @@ class IKSettings:
     lm_damping: float = 0.1
     stall_iterations: int = 8
     """Give a seed up when its error has not halved in this many iterations."""
+    limit_margin: float = 0.02
+    """Radians (metres for a slide) a solution keeps from a joint's limits (at most a tenth
+    of its range): a joint commanded at its limit faults a real controller at its software
+    limit, and tracking error takes it into the stop (an expert review found 12 of 118 plans
+    holding a joint exactly at its limit)."""
 
 
 @dataclass(frozen=True)
@@ -115,14 +120,15 @@ class IKSolver:
         limited = np.array([bool(self.model.jnt_limited[self.model.joint(j).id]) for j in names])
         lower = np.concatenate([arm.lower for arm in arms])
         upper = np.concatenate([arm.upper for arm in arms])
+        margin = np.minimum(self.settings.limit_margin, 0.1 * (upper - lower))
         return _ArmGroup(
             joint_names=names,
             qpos_indices=np.concatenate([arm.arm_qpos for arm in arms]),
             dof_indices=np.concatenate([arm.arm_dofs for arm in arms]),
             lower=lower,
             upper=upper,
-            limit_lower=np.where(limited, lower, -np.inf),
-            limit_upper=np.where(limited, upper, np.inf),
+            limit_lower=np.where(limited, lower + margin, -np.inf),
+            limit_upper=np.where(limited, upper - margin, np.inf),
         )
 
     def arm_joints(self, hand: str) -> tuple[str, ...]:
@@ -196,10 +202,14 @@ class IKSolver:
         best = (np.inf, np.inf)
         iterations = 0
         rejected = 0
+        inner_lower = np.maximum(group.lower, group.limit_lower)
+        inner_upper = np.minimum(group.upper, group.limit_upper)
         for seed_index in range(max(1, n_seeds)):
             q = base.copy()
             if seed_index > 0:
-                q[group.qpos_indices] = rng.uniform(group.lower, group.upper)
+                q[group.qpos_indices] = rng.uniform(inner_lower, inner_upper)
+            else:  # a seed at a limit (a joint the robot holds there) starts the margin inside
+                q[group.qpos_indices] = np.clip(q[group.qpos_indices], inner_lower, inner_upper)
             configuration.update(q)
             result = self._descend(configuration, tasks, group, key, target_list)
             iterations += result[2]
@@ -213,7 +223,7 @@ class IKSolver:
                 continue
             solved = configuration.q.copy()
             values = solved[group.qpos_indices]
-            if np.any(values < group.lower - 1e-9) or np.any(values > group.upper + 1e-9):
+            if np.any(values < inner_lower - 1e-9) or np.any(values > inner_upper + 1e-9):
                 continue
             if is_valid is not None and not is_valid(solved):
                 rejected += 1

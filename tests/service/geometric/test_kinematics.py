@@ -25,9 +25,13 @@ def ik(scene: Scene) -> IKSolver:
 
 
 def _random_arm(ik: IKSolver, scene: Scene, hand: str, rng: np.random.Generator) -> np.ndarray:
+    """A configuration whose joints keep the solver's margin from their limits (its poses
+    are the ones it promises to reach)."""
     q = scene.home_qpos()
     group = ik._group(hand)
-    q[group.qpos_indices] = rng.uniform(group.lower, group.upper)
+    q[group.qpos_indices] = rng.uniform(
+        np.maximum(group.lower, group.limit_lower), np.minimum(group.upper, group.limit_upper)
+    )
     return q
 
 
@@ -142,8 +146,10 @@ def test_a_step_is_minks_qp_with_the_other_joints_frozen(
     configuration and velocity limits and every other degree of freedom frozen by equality."""
     import mink
 
-    model = scene.model
     group = ik._arm_group(hands)
+    model = scene.model.__copy__()  # mink's limits are the model's: the solver's margin in
+    for name, lo, hi in zip(group.joint_names, group.limit_lower, group.limit_upper, strict=True):
+        model.jnt_range[model.joint(name).id] = (lo, hi)
     free = set(group.dof_indices.tolist())
     freeze = mink.DofFreezingTask(model, [i for i in range(model.nv) if i not in free])
     limits = [
@@ -155,8 +161,8 @@ def test_a_step_is_minks_qp_with_the_other_joints_frozen(
     compared = 0
     for _ in range(15):
         q, goal = home.copy(), home.copy()
-        q[group.qpos_indices] = rng.uniform(group.lower, group.upper)
-        goal[group.qpos_indices] = rng.uniform(group.lower, group.upper)
+        q[group.qpos_indices] = rng.uniform(group.limit_lower, group.limit_upper)
+        goal[group.qpos_indices] = rng.uniform(group.limit_lower, group.limit_upper)
         targets = ik.forward(goal)
         configuration = mink.Configuration(model)
         configuration.update(q)
@@ -188,3 +194,35 @@ def test_a_step_is_minks_qp_with_the_other_joints_frozen(
         np.testing.assert_allclose(step, expected, atol=1e-9)
         compared += float(np.abs(expected).max()) > 1e-3
     assert compared >= 10  # real steps, not zeros
+
+
+def test_solutions_keep_their_joints_off_the_limits(ik: IKSolver, scene: Scene) -> None:
+    """Poses of configurations with a joint at its limit: IK reaches them (or a pose of the
+    same site) with every joint at least ``limit_margin`` inside its range (an expert review
+    found 12 of 118 plans holding a joint exactly at its limit); without the margin, IK
+    lands on the limit."""
+    hand = "right_hand"
+    group = ik._group(hand)
+    margin = ik.settings.limit_margin
+    bare = IKSolver(scene, IKSettings(limit_margin=0.0))
+    rng = np.random.default_rng(5)
+    kept = at_limit = 0
+    for k in range(20):
+        q = _random_arm(ik, scene, hand, rng)
+        j = k % len(group.qpos_indices)
+        q[group.qpos_indices[j]] = group.upper[j]
+        target = ik.forward(q)[hand]
+        for solver in (ik, bare):
+            try:
+                values = np.array(
+                    solver.solve({hand: target}, np.random.default_rng(k), qpos=q).positions
+                )
+            except IKFailure:
+                continue
+            inside = float(np.min(np.minimum(values - group.lower, group.upper - values)))
+            if solver is ik:
+                assert inside >= margin - 1e-9, (k, inside)
+                kept += 1
+            else:
+                at_limit += inside < 1e-6
+    assert kept >= 10 and at_limit >= 10, (kept, at_limit)
