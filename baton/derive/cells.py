@@ -94,7 +94,8 @@ def cell_rng(seed: int, key: str) -> np.random.Generator:
     return np.random.default_rng(np.random.SeedSequence([seed, *words]))
 
 
-PROBE_IK = IKSettings(seeds=2, max_iterations=30)
+PROBE_IK = IKSettings(seeds=2, max_iterations=30, near_seeds=0)
+"""A survey explores: uniform seeds (a motion wants one near the arm; a probe does not)."""
 
 
 class CellRunner:

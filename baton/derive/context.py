@@ -14,8 +14,9 @@ from baton.scenes.loader import Scene
 from baton.schemas.errors import SceneError
 from baton.service.geometric.kinematics import IKSettings
 
-DERIVE_IK = IKSettings(seeds=4, max_iterations=40)
-"""Fewer seeds and iterations than planning: a survey wants many cheap answers."""
+DERIVE_IK = IKSettings(seeds=4, max_iterations=40, near_seeds=0)
+"""Fewer seeds and iterations than planning: a survey wants many cheap answers, and explores
+(uniform seeds: a motion wants a solution near the arm, a survey any)."""
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,7 @@ def test_a_knocked_cylinder_is_replanned_and_still_crosses_four_arms() -> None:
     push = FailureInjection(
         step_kind="close",
         at_fraction=0.0,
-        force=(0.0, 4.0, 0.0),
+        force=(0.0, 10.0, 0.0),
         point=(0.0, 0.0, -0.1),
         duration_s=0.1,
     )

@@ -67,7 +67,13 @@ class IKSettings:
     max_iterations: int = 60
     """Per seed."""
     seeds: int = 8
-    """Attempts per solve: the given configuration first, then uniform random ones."""
+    """Attempts per solve: the given configuration first, then ``near_seeds`` random ones
+    around it, then uniform random ones."""
+    near_seeds: int = 3
+    """Seeds drawn around the given configuration (normal, 0.4 rad more spread each) before
+    uniform ones: a solution near the arm's configuration makes a short motion, where a
+    uniform seed lands on any branch (an expert review found a 6.8 cm carry flipping the
+    elbow, the hand travelling 4.2 m)."""
     max_step: float = 0.6
     """Largest joint change per iteration, radians."""
     damping: float = 1e-4
@@ -166,7 +172,8 @@ class IKSolver:
         """Joint values of the targets' hands putting each site at its ``T_world_site``.
 
         ``qpos`` (full MuJoCo qpos, default: home) fixes every other joint and is the first
-        seed; further seeds are drawn uniformly within the joint limits from ``rng``.
+        seed; then ``near_seeds`` around it, then seeds drawn uniformly within the joint
+        limits (all from ``rng``).
         ``is_valid(qpos)`` (e.g. collision-free) must accept a solution. Raises IKFailure.
         """
         if not targets:
@@ -206,7 +213,13 @@ class IKSolver:
         inner_upper = np.minimum(group.upper, group.limit_upper)
         for seed_index in range(max(1, n_seeds)):
             q = base.copy()
-            if seed_index > 0:
+            if 0 < seed_index <= self.settings.near_seeds:
+                around = base[group.qpos_indices]
+                spread = 0.4 * seed_index
+                q[group.qpos_indices] = np.clip(
+                    around + rng.normal(0.0, spread, around.shape), inner_lower, inner_upper
+                )
+            elif seed_index > 0:
                 q[group.qpos_indices] = rng.uniform(inner_lower, inner_upper)
             else:  # a seed at a limit (a joint the robot holds there) starts the margin inside
                 q[group.qpos_indices] = np.clip(q[group.qpos_indices], inner_lower, inner_upper)

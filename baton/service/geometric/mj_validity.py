@@ -19,8 +19,13 @@ Measured side by side with the python-fcl check (``tests/benchmarks/bench_collis
 about 15 us per configuration against 70-100 us, and closer to the exact distance: FCL's
 fast check inflates each primitive by half the margin, which makes box corners reach further
 than the margin, so it rejects some configurations whose true clearance is just above the
-margin; MuJoCo's margin is a true distance. Distances and reports (``check``) stay with FCL,
-which computes them exactly.
+margin. MuJoCo's margin contact distance is exact for most pairs of primitives; for a box
+against a box it can be short of the true distance (an expert review measured 7.33 mm for
+8.46 mm, 9.71 for 12.35): conservative, it refuses some valid configurations and accepts no
+closer one. Distances and reports (``check``) stay with FCL, which computes them exactly. The
+margin holds at the configurations checked: between two of them (the motion's resolution
+per link) a hand may pass a millimetre or two closer (the review found 8.1-9.0 mm in 3 of
+118 plans, against the 10 mm margin; no contact).
 
 Scratch data. A model copy and an ``MjData`` cost about a millisecond to allocate (MuJoCo
 reserves its arena), more than a hundred checks; a plan makes hundreds of queries. So every

@@ -226,3 +226,41 @@ def test_solutions_keep_their_joints_off_the_limits(ik: IKSolver, scene: Scene) 
             else:
                 at_limit += inside < 1e-6
     assert kept >= 10 and at_limit >= 10, (kept, at_limit)
+
+
+def test_solutions_come_near_the_configuration_given(scene: Scene) -> None:
+    """When the given configuration's own solution is refused (by the validity check: a
+    collision, say), seeds drawn around the configuration come before uniform ones, so the
+    pose is reached near the arm (a uniform seed lands on any branch: an expert review found
+    a 6.8 cm carry flipping the elbow). Side by side with uniform seeds alone."""
+    hand = "right_hand"
+    near, uniform = IKSolver(scene), IKSolver(scene, IKSettings(near_seeds=0))
+    group = near._group(hand)
+    idx = group.qpos_indices
+    rng = np.random.default_rng(8)
+    moved: dict[str, list[float]] = {"near": [], "uniform": []}
+    for k in range(30):
+        q0 = _random_arm(near, scene, hand, rng)
+        q1 = q0.copy()
+        q1[idx] = np.clip(
+            q1[idx] + rng.normal(0.0, 0.6, len(idx)), group.limit_lower, group.limit_upper
+        )
+        target = near.forward(q1)[hand]
+        try:
+            first = near.solve({hand: target}, np.random.default_rng(k), qpos=q0, seeds=1).qpos
+        except IKFailure:
+            continue
+
+        def refuse_first(qpos: np.ndarray, first: np.ndarray = first) -> bool:
+            return float(np.abs(qpos[idx] - first[idx]).sum()) > 0.2
+
+        for name, solver in (("near", near), ("uniform", uniform)):
+            try:
+                found = solver.solve(
+                    {hand: target}, np.random.default_rng(k), qpos=q0, is_valid=refuse_first
+                )
+            except IKFailure:
+                continue
+            moved[name].append(float(np.abs(found.qpos[idx] - q0[idx]).sum()))
+    assert len(moved["near"]) >= 15
+    assert np.median(moved["near"]) < 0.7 * np.median(moved["uniform"]), moved
