@@ -107,10 +107,6 @@ class Servo:
         """No offset: the arms' targets are the plan's (a new plan, or after a recovery)."""
         self._offsets.clear()
 
-    @property
-    def offsets(self) -> dict[str, float]:
-        return {j: v for j, v in self._offsets.items() if v != 0.0}
-
     def correct(
         self, step: CartesianStep, traj: SampledTrajectory, object_id: str
     ) -> Correction | None:
@@ -120,7 +116,6 @@ class Servo:
         start = np.array([self._offsets.get(j, 0.0) for j in names])
         end = start.copy()
         shift = (0.0, 0.0)
-        hand: str | None = None
         hand = _moving_hand(step, self.sim) if step.kind in CORRECTING else None
         if hand is not None:
             found = self._shift(step, traj, object_id, hand, start)
