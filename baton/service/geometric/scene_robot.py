@@ -91,19 +91,7 @@ class SceneRobot:
     def site_positions(
         self, end_effector: str, q: Joints, joints: Sequence[str], samples: Vector
     ) -> Vector:
-        data, model = self._data(), self.model
-        site = self.index.hand(end_effector).site
-        base = self.qpos(q)
-        qpos = data.qpos
-        addresses = self.index.joint_qpos(joints)
-        rows = np.asarray(samples, dtype=np.float64).reshape(-1, len(addresses))
-        out = np.empty((len(rows), 3))
-        for k, row in enumerate(rows):
-            qpos[:] = base
-            qpos[addresses] = row
-            mujoco.mj_kinematics(model, data)
-            out[k] = data.site_xpos[site]
-        return out
+        return self.site_frames(end_effector, q, joints, samples)[0]
 
     def site_frames(
         self, end_effector: str, q: Joints, joints: Sequence[str], samples: Vector
