@@ -82,3 +82,18 @@ def test_wait_without_a_reachable_router_still_prints_a_plan_reply() -> None:
     reply = json.loads(done.stdout)
     assert reply["ok"] is False and reply["error"]["code"] == "unavailable"
     assert "cannot open a Zenoh session" in reply["error"]["message"]
+
+
+def test_an_invalid_request_id_is_not_echoed_in_process_either() -> None:
+    """The service echoes only a valid request_id (null for one of 129 characters); the
+    in-process reply echoed all of it (a contract-only client's trial)."""
+    long_id = "a" * 129
+    done = subprocess.run(
+        baton_argv("plan", "--db", "baton/databases/paper_fig4.yaml", "--object", "cylinder",
+                   "--start", "e1:g3:w3", "--target", "e1:g1:w1", "--request-id", long_id,
+                   "--json"),
+        cwd=ROOT, capture_output=True, text=True, timeout=60, check=False,
+    )  # fmt: skip
+    reply = json.loads(done.stdout)
+    assert done.returncode == 2 and reply["error"]["code"] == "invalid_request"
+    assert reply["request_id"] is None and "at most 128 characters" in reply["error"]["message"]

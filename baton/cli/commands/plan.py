@@ -145,7 +145,7 @@ def run(args: argparse.Namespace) -> int:
 
     from baton.schemas.codec import error_reply, reply_for_exception
     from baton.schemas.errors import BatonError
-    from baton.schemas.wire import PlanRequest
+    from baton.schemas.wire import MAX_REQUEST_ID, PlanRequest
 
     raw = build_request(args)
     try:
@@ -153,8 +153,11 @@ def run(args: argparse.Namespace) -> int:
     except ValidationError as exc:
         first = exc.errors()[0]
         where = ".".join(str(p) for p in first["loc"])
-        reply = error_reply(
-            "invalid_request", f"{where}: {first['msg']}", request_id=args.request_id
+        rid = args.request_id
+        reply = error_reply(  # the id echoed as the service echoes it: only a valid one
+            "invalid_request",
+            f"{where}: {first['msg']}",
+            request_id=rid if rid is not None and len(rid) <= MAX_REQUEST_ID else None,
         )
         return _emit(reply, args.json)
     if args.execute and args.db is not None:
