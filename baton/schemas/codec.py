@@ -15,11 +15,12 @@ from __future__ import annotations
 
 import json
 import logging
-from typing import Any, Protocol, TypeVar, get_args
+from typing import Protocol, TypeVar
 
 from pydantic import BaseModel, ValidationError
 
 from baton.schemas.errors import BatonError, ErrorCode, InvalidRequest
+from baton.schemas.fields import fields_at
 from baton.schemas.wire import MAX_REQUEST_ID, ErrorInfo, PlanReply
 
 __all__ = [
@@ -84,10 +85,9 @@ def describe(exc: ValidationError, model: type[BaseModel] | None = None) -> str:
     for err in exc.errors()[:MAX_ERRORS_SHOWN]:
         loc = ".".join(str(p) for p in err["loc"]) or "payload"
         if err["type"] == "extra_forbidden":
-            owner = _model_at(model, err["loc"][:-1]) if model is not None else None
-            if owner is not None:
-                known = ", ".join(owner.model_fields)
-                parts.append(f"unknown field {loc!r} (known: {known})")
+            known = fields_at(model, err["loc"][:-1]) if model is not None else []
+            if known:
+                parts.append(f"unknown field {loc!r} (known: {', '.join(known)})")
             else:
                 parts.append(f"unknown field {loc!r}")
         elif err["type"] == "json_invalid":
@@ -99,32 +99,6 @@ def describe(exc: ValidationError, model: type[BaseModel] | None = None) -> str:
     if more > 0:
         parts.append(f"and {more} more problem(s)")
     return "; ".join(parts)
-
-
-def _model_at(model: type[BaseModel], loc: tuple[int | str, ...]) -> type[BaseModel] | None:
-    """The model whose fields are at ``loc`` inside ``model`` (list items and dict values
-    looked through), or None."""
-    current: Any = model
-    for part in loc:
-        current = _models_in(current)
-        if current is None:
-            return None
-        if isinstance(part, int):
-            continue  # an item of a list: the item's model is the list's
-        field = current.model_fields.get(part)
-        if field is None:
-            return None
-        current = field.annotation
-    return _models_in(current)
-
-
-def _models_in(annotation: Any) -> type[BaseModel] | None:
-    """The one model an annotation holds (through Optional, list, dict values, Annotated)."""
-    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
-        return annotation
-    args = [a for a in get_args(annotation) if a is not type(None)]
-    found = [m for m in (_models_in(a) for a in args) if m is not None]
-    return found[-1] if len(found) >= 1 and all(f is found[0] for f in found) else None
 
 
 def decode(payload: bytes | Payload | None, model: type[M], *, max_bytes: int) -> M:

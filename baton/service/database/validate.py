@@ -11,7 +11,6 @@ from __future__ import annotations
 import dataclasses
 import json
 import re
-import types
 import typing
 from pathlib import Path
 from typing import Any
@@ -22,6 +21,7 @@ from pydantic_core import ErrorDetails
 from baton.schemas import database as schema
 from baton.schemas.common import ID_PATTERN
 from baton.schemas.database import Database, reference_problems
+from baton.schemas.fields import fields_at
 from baton.service.database.problems import Loc, Problem, locate
 
 ID_MAX_LENGTH = 64
@@ -106,7 +106,7 @@ def _message(err: ErrorDetails) -> str:
     kind, msg, value = err["type"], err["msg"], err.get("input")
     if kind == "extra_forbidden":
         key = err["loc"][-1] if err["loc"] else "?"
-        allowed = _allowed_keys(err["loc"][:-1])
+        allowed = fields_at(Database, err["loc"][:-1])
         tail = f"; allowed keys: {', '.join(allowed)}" if allowed else ""
         return f"unknown key {key!r}{tail}"
     if kind == "missing":
@@ -132,52 +132,6 @@ def _message(err: ErrorDetails) -> str:
         elif kind in ("float_type", "int_type", "float_parsing") and isinstance(value, str):
             msg += "; a number is written as in YAML 1.2 (1000, 1e3, 0.5, 0x1F; no _ or :)"
     return msg
-
-
-def _allowed_keys(loc: Loc) -> list[str]:
-    """Keys of the model at ``loc`` (walking the Database model's field types)."""
-    current: Any = Database
-    for part in loc:
-        current = _unwrap(current, part)
-        if current is None:
-            return []
-    current = _unwrap(current, None)
-    if isinstance(current, type) and issubclass(current, BaseModel):
-        return list(current.model_fields)
-    return []
-
-
-def _unwrap(tp: Any, part: str | int | None) -> Any:
-    """Step from type ``tp`` into ``part`` (field name, list index, union tag)."""
-    while True:
-        origin = typing.get_origin(tp)
-        if origin is typing.Annotated:
-            tp = typing.get_args(tp)[0]
-        elif origin in (typing.Union, types.UnionType):
-            args = [a for a in typing.get_args(tp) if a is not type(None)]
-            tagged = [a for a in args if _tag(a) == part]
-            if tagged:
-                return tagged[0]
-            if len(args) != 1:
-                return None
-            tp = args[0]
-        else:
-            break
-    if part is None:
-        return tp
-    if isinstance(tp, type) and issubclass(tp, BaseModel) and isinstance(part, str):
-        field = tp.model_fields.get(part)
-        return field.annotation if field is not None else None
-    if typing.get_origin(tp) in (list, tuple) and isinstance(part, int):
-        return typing.get_args(tp)[0]
-    return None
-
-
-def _tag(tp: Any) -> str | None:
-    if isinstance(tp, type) and issubclass(tp, BaseModel) and "type" in tp.model_fields:
-        args = typing.get_args(tp.model_fields["type"].annotation)
-        return str(args[0]) if args else None
-    return None
 
 
 # ---------------------------------------------------------------- partial checks
