@@ -219,6 +219,17 @@ def rotation_angle(r: npt.ArrayLike) -> float:
     return float(math.acos(max(-1.0, min(1.0, (float(np.trace(m)) - 1.0) / 2.0))))
 
 
+def rotation_vector(r: npt.ArrayLike) -> NDArray[np.float64]:
+    """Axis times angle (rad) of a 3x3 rotation of less than a half turn (zero for none);
+    the angle by atan2, exact for small turns where ``acos`` of the trace is not."""
+    m = np.asarray(r, dtype=np.float64)
+    w = np.array([m[2, 1] - m[1, 2], m[0, 2] - m[2, 0], m[1, 0] - m[0, 1]])
+    norm = float(np.linalg.norm(w))  # 2 sin(angle)
+    if norm < 1e-15:
+        return np.zeros(3)
+    return w / norm * math.atan2(norm / 2.0, (float(np.trace(m)) - 1.0) / 2.0)
+
+
 def up_in_frame(quaternion_wxyz: QuatLike) -> NDArray[np.float64]:
     """World +z expressed in frame b, for the orientation ``q_world_b``: R_world_b's third row."""
     return quat_to_matrix(quaternion_wxyz)[2].copy()

@@ -38,7 +38,15 @@ from baton.executor.trajectory import SampledTrajectory
 from baton.scenes.index import HandIndex
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.cartesian import CartesianStep
-from baton.transforms import Matrix, from_pose, inverse, rotation_angle
+from baton.transforms import (
+    Matrix,
+    T_world_body,
+    T_world_site,
+    from_pose,
+    inverse,
+    rotation_angle,
+    rotation_vector,
+)
 
 log = logging.getLogger(__name__)
 
@@ -153,7 +161,7 @@ class Servo:
         planned = traj.end
         as_held = planned + held  # where the arm goes if nothing is corrected
         S_held = self._site_pose(hand, traj.joint_names, as_held)
-        O_now = _body_pose(sim.data, sim.index.object(object_id).body)
+        O_now = T_world_body(sim.data, sim.index.object(object_id).body)
         symmetry = sim.symmetry(object_id)
         expected = from_pose(step.expected_object_pose)
         if step.kind == "lower":
@@ -199,7 +207,7 @@ class Servo:
 
     def _site_pose(self, hand: HandIndex, names: tuple[str, ...], q: Vector) -> Matrix:
         self._set(names, q)
-        return _site_pose_of(self._scratch, hand.site)
+        return T_world_site(self._scratch, hand.site)
 
     def _solve(
         self,
@@ -219,9 +227,9 @@ class Servo:
         jacp, jacr = np.zeros((3, m.nv)), np.zeros((3, m.nv))
         for _ in range(lim.ik_iterations):
             self._set(names, q)
-            site = _site_pose_of(d, hand.site)
+            site = T_world_site(d, hand.site)
             dp = goal[:3, 3] - site[:3, 3]
-            dr = _rotation_vector(goal[:3, :3] @ site[:3, :3].T)
+            dr = rotation_vector(goal[:3, :3] @ site[:3, :3].T)
             if (
                 np.linalg.norm(dp) <= lim.ik_tolerance_m
                 and np.linalg.norm(dr) <= lim.ik_tolerance_rad
@@ -246,20 +254,6 @@ def _moving_hand(step: CartesianStep, sim: Simulation) -> str | None:
     return next((e for e in step.end_effectors if e in hands and e != step.holder), None)
 
 
-def _site_pose_of(data: mujoco.MjData, site: int) -> Matrix:
-    T = np.eye(4)
-    T[:3, :3] = data.site_xmat[site].reshape(3, 3)
-    T[:3, 3] = data.site_xpos[site]
-    return T
-
-
-def _body_pose(data: mujoco.MjData, body: int) -> Matrix:
-    T = np.eye(4)
-    T[:3, :3] = data.xmat[body].reshape(3, 3)
-    T[:3, 3] = data.xpos[body]
-    return T
-
-
 def _closest_symmetric(pose: Matrix, to: Matrix, symmetry: Symmetry) -> Matrix:
     """The frame of ``pose``'s physical pose (``pose @ F`` for a symmetric frame ``F``) whose
     orientation is closest to ``to``'s (a sphere's: ``to``'s own)."""
@@ -274,13 +268,3 @@ def _closest_symmetric(pose: Matrix, to: Matrix, symmetry: Symmetry) -> Matrix:
         if angle < best_angle:
             best, best_angle = candidate, angle
     return best
-
-
-def _rotation_vector(R: NDArray[np.float64]) -> Vector:
-    """The axis times the angle of a rotation matrix ``R`` of less than a half turn."""
-    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    norm = float(np.linalg.norm(w))  # 2 sin(angle)
-    if norm < 1e-15:
-        return np.zeros(3)
-    angle = math.atan2(norm / 2.0, (float(np.trace(R)) - 1.0) / 2.0)
-    return w / norm * angle

@@ -36,7 +36,7 @@ from baton.service.geometric.motion import (
 )
 from baton.service.geometric.robot import ObjectPlacement, RobotModel, Vector
 from baton.service.geometric.timing import time_parametrize
-from baton.transforms import Matrix, to_pose, translated
+from baton.transforms import Matrix, rotation_vector, to_pose, translated
 
 log = logging.getLogger(__name__)
 
@@ -587,14 +587,12 @@ def _turn_from_slerp(rotations: Vector) -> float:
         return 0.0
     first = rotations[0]
     relative = np.einsum("ji,njk->nik", first, rotations)  # first^T R_i: each from the first
-    total = relative[-1]
-    w = np.array([total[2, 1] - total[1, 2], total[0, 2] - total[2, 0], total[1, 0] - total[0, 1]])
-    norm = float(np.linalg.norm(w))
-    theta = float(np.arctan2(norm / 2.0, (np.trace(total) - 1.0) / 2.0))
-    if norm < 1e-12:
+    turn = rotation_vector(relative[-1])
+    theta = float(np.linalg.norm(turn))
+    if theta < 1e-12:
         steady = np.broadcast_to(np.eye(3), (n, 3, 3))  # no turn (or a half turn: as none)
     else:
-        k = w / norm
+        k = turn / theta
         K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
         angles = np.linspace(0.0, theta, n)
         steady = (
