@@ -159,7 +159,7 @@ def _derivation(scene: Scene, hand: str) -> dict[str, Any]:
 
     try:
         gripper = gripper_of(scene, hand)
-        at_open, at_closed = pad_gaps(scene, hand)
+        at_open, at_closed = pad_gaps(scene, gripper)
     except SceneError as exc:
         return {"ok": False, "problem": exc.message}
     return {

@@ -150,10 +150,11 @@ def _closed_width(scene: Scene, hand: str, pads: list[GripperPart], open_width: 
     return _gap_at(scene, hand, pads, open_width, scene.index.hand(hand).ctrl_closed)
 
 
-def pad_gaps(scene: Scene, hand: str) -> tuple[float, float]:
-    """The inner gap between the pads after the hand has held its ``open`` controls, and
-    then its ``closed`` ones, for ``CLOSING_TIME_S`` each, in the air (arms at home)."""
-    gripper = gripper_of(scene, hand)
+def pad_gaps(scene: Scene, gripper: Gripper) -> tuple[float, float]:
+    """The inner gap between ``gripper``'s pads (``gripper_of``) after its hand has held its
+    ``open`` controls, and then its ``closed`` ones, for ``CLOSING_TIME_S`` each, in the air
+    (arms at home)."""
+    hand = gripper.hand
     pads = [p for p in gripper.parts if p.finger]
     index = scene.index.hand(hand)
     wide = 10.0 * max(gripper.open_width, 0.1)  # no cap: the gap as it is
