@@ -135,7 +135,8 @@ def _surface_warnings(surfaces: dict[str, dict[str, Any]]) -> list[str]:
 
 def _home_contacts(scene: Scene) -> list[dict[str, Any]]:
     """Geom pairs of the robot and the static scene within the planner's collision margin
-    at home: the planner lets them touch and never checks them."""
+    at home: the planner checks those apart for contact only (``checked: contact``) and lets
+    those touching or overlapping touch (``checked: never``)."""
     from baton.service.geometric.collision import CollisionWorld
     from baton.service.geometric.settings import GeometricSettings
 
@@ -147,7 +148,15 @@ def _home_contacts(scene: Scene) -> list[dict[str, Any]]:
         name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g)
         return f"{name or f'unnamed geom #{g}'} (body {body})"
 
-    return [{"geoms": [label(a), label(b)], "distance_m": _r(d)} for a, b, d in world.home_contacts]
+    return [
+        {"geoms": [label(a), label(b)], "distance_m": _r(d), "checked": _checked(d)}
+        for a, b, d in world.home_contacts
+    ]
+
+
+def _checked(distance_at_home: float) -> str:
+    """How the planner checks a pair within the margin at home (``CollisionWorld``)."""
+    return "contact" if distance_at_home > 0.0 else "never"
 
 
 def _derivation(scene: Scene, hand: str) -> dict[str, Any]:
@@ -173,8 +182,8 @@ def _derivation(scene: Scene, hand: str) -> dict[str, Any]:
 
 def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) -> list[str]:
     """What the binding allows but will not work: a hand derivation cannot model, a hand
-    that reaches none of the sampled poses above the surfaces, geoms that touch at home (the
-    planner never checks them against each other)."""
+    that reaches none of the sampled poses above the surfaces, geoms within the margin at
+    home (the planner checks them for contact only, or never if they touch)."""
     out = []
     if contacts:
         from baton.service.geometric.settings import GeometricSettings
@@ -183,7 +192,15 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
     for c in contacts:
         a, b = c["geoms"]
         d = c["distance_m"]
-        how = f"overlap by {-1e3 * d:.1f} mm" if d < 0 else f"are {1e3 * d:.1f} mm apart"
+        if c["checked"] == "contact":
+            out.append(
+                f"at home {a} and {b} are {1e3 * d:.1f} mm apart, within the planner's "
+                f"collision margin ({1e3 * margin:.0f} mm): it checks this pair for contact "
+                "only, without the margin, in every configuration; move them further apart in "
+                "the MJCF or the home to keep the margin between them"
+            )
+            continue
+        how = f"overlap by {-1e3 * d:.1f} mm" if d < 0 else "touch"
         out.append(
             f"at home {a} and {b} {how}, within the planner's collision margin "
             f"({1e3 * margin:.0f} mm): it never checks this pair against each other, "

@@ -104,7 +104,26 @@ def test_geoms_touching_at_home_are_a_warning(
     report = json.loads(capsys.readouterr().out)
     touching = [c for c in report["home_contacts"] if "post (body world)" in c["geoms"]]
     assert touching and all(c["distance_m"] < 0.01 for c in touching), report["home_contacts"]
+    assert all(c["checked"] == "never" for c in touching if c["distance_m"] <= 0.0)
     assert any("at home" in w and "post (body world)" in w for w in report["warnings"])
+
+
+def test_geoms_apart_within_the_margin_at_home_are_checked_for_contact(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A post 5 mm from the hand at home: the report says the planner checks that pair
+    for contact only, and the warning says the margin is not kept there."""
+    from tests.vito_posts import vito_with_post_near_left_hand
+
+    folder = vito_with_post_near_left_hand(tmp_path, gap=0.005)
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    near = [c for c in report["home_contacts"] if "post (body world)" in c["geoms"]]
+    nearest = min(near, key=lambda c: c["distance_m"])
+    assert nearest["distance_m"] == pytest.approx(0.005, abs=5e-4)
+    assert nearest["checked"] == "contact"
+    about_post = [w for w in report["warnings"] if "post (body world)" in w]
+    assert any("5.0 mm apart" in w and "for contact only" in w for w in about_post), about_post
 
 
 def test_a_round_table_top_is_a_warning(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

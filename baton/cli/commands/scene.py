@@ -9,7 +9,8 @@ face extent and height), its objects (shape, size, symmetry) and its home. Exit 
 binding is valid, 2 with the loader's message when it is not. A valid binding that will not
 work gets a warning: a hand whose gripper ``baton db derive`` cannot model (pads not on both
 sides of the tool frame's x axis, fewer than two finger geoms), a hand that reaches none of
-the sampled poses, geoms of the robot that touch at home (the planner never checks them), a
+the sampled poses, geoms of the robot within the collision margin at home (the planner checks
+them for contact only, or never if they touch), a
 surface whose top face (its geom's bounding box) the geom covers less than 95% of (a round or
 irregular table: placements may be sampled off its edge).
 """

@@ -21,6 +21,7 @@ objects, so use one query per thread.
 
 from __future__ import annotations
 
+import itertools
 import logging
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
@@ -148,6 +149,9 @@ class _QueryLayout:
     is_moving: np.ndarray
     moving_pairs: np.ndarray
     fixed_pairs: np.ndarray
+    moving_contact_pairs: np.ndarray
+    fixed_contact_pairs: np.ndarray
+    """Scene item pairs checked for contact only (:meth:`CollisionWorld._split_home_contacts`)."""
     moving_items: np.ndarray
     geom_ids: np.ndarray
 
@@ -228,6 +232,8 @@ class _QueryLayout:
             blocks.append(block)
         pair_array = np.vstack(blocks) if len(blocks) > 1 else blocks[0]
         involves_moving = is_moving[pair_array[:, 0]] | is_moving[pair_array[:, 1]]
+        contact = world._contact_pair_array  # scene shapes: their item indices are theirs
+        contact_moving = is_moving[contact[:, 0]] | is_moving[contact[:, 1]]
         out = cls(
             moving_qpos=moving_qpos,
             moving_names=None if moving is None else tuple(moving),
@@ -236,12 +242,14 @@ class _QueryLayout:
             is_moving=is_moving,
             moving_pairs=pair_array[involves_moving],
             fixed_pairs=pair_array[~involves_moving],
+            moving_contact_pairs=contact[contact_moving],
+            fixed_contact_pairs=contact[~contact_moving],
             moving_items=np.flatnonzero(is_moving),
             geom_ids=np.array([item.shape.geom_id for item in items], dtype=int),
         )
         for array in (
-            out.moving_qpos, out.is_moving, out.moving_pairs, out.fixed_pairs, out.moving_items,
-            out.geom_ids,
+            out.moving_qpos, out.is_moving, out.moving_pairs, out.fixed_pairs,
+            out.moving_contact_pairs, out.fixed_contact_pairs, out.moving_items, out.geom_ids,
         ):  # fmt: skip
             array.setflags(write=False)
         return out
@@ -303,22 +311,31 @@ class CollisionWorld:
                 if mujoco_never_collides(model, a.geom_id, self.shapes[j].geom_id):
                     continue
                 pairs.append((i, j))
-        self._pairs = self._drop_home_contacts(pairs)
+        self._pairs, self._contact_pairs = self._split_home_contacts(pairs)
         self._pair_array = np.array(self._pairs, dtype=int).reshape(-1, 2)
         self._pair_array.setflags(write=False)
+        self._contact_pair_array = np.array(self._contact_pairs, dtype=int).reshape(-1, 2)
+        self._contact_pair_array.setflags(write=False)
         self._shape_geom_ids = np.array([s.geom_id for s in self.shapes], dtype=int)
         self._scene_items = tuple(_Item(s, "model") for s in self.shapes)
         self._layouts: dict[tuple[object, ...], _QueryLayout] = {}
         logger.debug(
-            "collision world %s: %d shapes, %d robot pairs, margin %.3f m",
+            "collision world %s: %d shapes, %d robot pairs (%d checked for contact only), "
+            "margin %.3f m",
             scene.name,
             len(self.shapes),
-            len(self._pairs),
+            len(self._pairs) + len(self._contact_pairs),
+            len(self._contact_pairs),
             margin,
         )
 
-    def _drop_home_contacts(self, pairs: list[tuple[int, int]]) -> tuple[tuple[int, int], ...]:
-        """Allow the pairs already within the margin at home (they touch by design)."""
+    def _split_home_contacts(
+        self, pairs: list[tuple[int, int]]
+    ) -> tuple[tuple[tuple[int, int], ...], tuple[tuple[int, int], ...]]:
+        """The pairs checked at the margin, and those checked for contact only: apart at
+        home but within the margin (a hand folded near its forearm), so that the margin
+        would refuse the home itself. A pair that touches or overlaps at home touches by
+        design (a finger in its palm) and is never checked."""
         data = self.scene.make_data()
         exact = [_fcl_object(s, 0.0) for s in self.shapes]
         for obj, shape in zip(exact, self.shapes, strict=True):
@@ -328,31 +345,38 @@ class CollisionWorld:
                 data.geom_xmat[shape.geom_id].reshape(3, 3),
                 data.geom_xpos[shape.geom_id],
             )
-        kept = []
+        kept, contact_only = [], []
         touching: list[tuple[int, int, float]] = []
         for i, j in pairs:
             d = pair_distance(exact[i], exact[j])
             if d < self.margin:
                 touching.append((self.shapes[i].geom_id, self.shapes[j].geom_id, d))
+                if d > 0.0:
+                    contact_only.append((i, j))
                 logger.info(  # baton scene check warns about each, with what to do
-                    "scene %s: %s and %s are %.1f mm apart at home, within the margin; "
-                    "never checked against each other",
+                    "scene %s: %s and %s are %.1f mm apart at home, within the margin; %s",
                     self.scene.name,
                     self.shapes[i].name,
                     self.shapes[j].name,
                     1e3 * d,
+                    "checked for contact only" if d > 0.0 else "never checked against each other",
                 )
                 continue
             kept.append((i, j))
         self.home_contacts: tuple[tuple[int, int, float], ...] = tuple(touching)
         """Geom pairs within the margin at home (geom ids, distance in m; negative: they
-        overlap), never checked: they touch by design, or the scene is wrong."""
-        return tuple(kept)
+        overlap). Those apart (distance > 0) are checked for contact only, without the
+        margin; those touching or overlapping are never checked: they touch by design, or
+        the scene is wrong."""
+        return tuple(kept), tuple(contact_only)
 
     @property
     def allowed_pairs(self) -> frozenset[Pair]:
         """Robot and static geom-name pairs never checked (the allowed-collision matrix)."""
-        checked = {(self.shapes[i].name, self.shapes[j].name) for i, j in self._pairs}
+        checked = {
+            (self.shapes[i].name, self.shapes[j].name)
+            for i, j in (*self._pairs, *self._contact_pairs)
+        }
         out = set()
         for i, a in enumerate(self.shapes):
             for b in self.shapes[i + 1 :]:
@@ -454,6 +478,8 @@ class CollisionQuery:
         self._is_moving = layout.is_moving
         self._moving_pairs = layout.moving_pairs
         self._fixed_pairs = layout.fixed_pairs
+        self._moving_contact_pairs = layout.moving_contact_pairs
+        self._fixed_contact_pairs = layout.fixed_contact_pairs
         self._moving_items = layout.moving_items
         self._geom_ids = layout.geom_ids
         self._fast = self._mujoco_validity(base) if world.margin_model is not None else None
@@ -462,7 +488,9 @@ class CollisionQuery:
         if self._fast is None:
             self._build_fcl()
             # MuJoCo checks the fixed pairs on every call; FCL's check does them once, here
-            self._fixed_collides = self._any_collision(self._fixed_pairs)
+            self._fixed_collides = self._any_collision(self._fixed_pairs) or self._any_contact(
+                self._fixed_contact_pairs
+            )
 
     def _build_fcl(self) -> None:
         """The FCL side of the query (shapes, bounds, poses), built on first use: the
@@ -477,6 +505,7 @@ class CollisionQuery:
         inflation = self.margin / 2.0
         self._fcl = [_fcl_object(item.shape, inflation) for item in items]
         self._fcl_exact: list[fcl.CollisionObject] | None = None
+        self._exact_placed = np.zeros(len(items), dtype=bool)
         terms = [item.shape.bound_terms(inflation) for item in items]
         self._box = np.array([t[0] for t in terms]).reshape(-1, 3)
         self._axis = np.array([t[1] for t in terms])
@@ -504,6 +533,7 @@ class CollisionQuery:
         model = self.world.model
         gid = self._geom_ids
         pairs = gid[np.vstack([self._moving_pairs, self._fixed_pairs])]  # geom-id pairs
+        contact_pairs = gid[np.vstack([self._moving_contact_pairs, self._fixed_contact_pairs])]
         placed: dict[str, PlacedObject] = {}
         for k, item in enumerate(self._items):
             if item.source == "model" or item.object_id is None:
@@ -532,6 +562,7 @@ class CollisionQuery:
             pairs,
             self.margin,
             list(placed.values()),
+            contact_pairs=contact_pairs,
         )
 
     # ------------------------------------------------------------ poses
@@ -565,6 +596,7 @@ class CollisionQuery:
             self._disc[which],
         )
         self._placed[which] = False
+        self._exact_placed[which] = False
 
     def _set_configuration(self, q: np.ndarray) -> None:
         q = np.asarray(q, dtype=float)
@@ -600,6 +632,28 @@ class CollisionQuery:
                 return True
         return False
 
+    def _exact(self) -> list[fcl.CollisionObject]:
+        """The items' exact shapes (no inflation), made on first use."""
+        if self._fcl_exact is None:
+            self._fcl_exact = [_fcl_object(item.shape, 0.0) for item in self._items]
+        return self._fcl_exact
+
+    def _any_contact(self, pairs: np.ndarray) -> bool:
+        """Whether any pair of ``pairs`` touches (exact shapes, no margin); the bounds are
+        the inflated shapes', a superset of the candidates."""
+        if len(pairs) == 0:
+            return False
+        exact = self._exact()
+        for i, j in self._candidates(pairs):
+            for k in (i, j):
+                if not self._exact_placed[k]:
+                    exact[k].setRotation(self._rot[k])
+                    exact[k].setTranslation(self._pos[k])
+                    self._exact_placed[k] = True
+            if fcl.collide(exact[i], exact[j]):
+                return True
+        return False
+
     # ------------------------------------------------------------ public
     @property
     def moving_joints(self) -> tuple[str, ...] | None:
@@ -612,24 +666,32 @@ class CollisionQuery:
         if self._fixed_collides:
             return False
         self._set_configuration(q)
-        return not self._any_collision(self._moving_pairs)
+        return not (
+            self._any_collision(self._moving_pairs) or self._any_contact(self._moving_contact_pairs)
+        )
 
     def check(self, q: np.ndarray) -> CollisionReport:
-        """Every pair closer than the margin and the smallest signed distance (exact shapes)."""
+        """Every pair closer than the margin (a pair checked for contact only: touching)
+        and the smallest signed distance (exact shapes)."""
         self._build_fcl()
         self._set_configuration(q)
-        if self._fcl_exact is None:
-            self._fcl_exact = [_fcl_object(item.shape, 0.0) for item in self._items]
-        for k, obj in enumerate(self._fcl_exact):
+        exact = self._exact()
+        for k, obj in enumerate(exact):
             obj.setRotation(self._rot[k])
             obj.setTranslation(self._pos[k])
+        self._exact_placed[:] = True
         colliding: list[Pair] = []
         best, closest = np.inf, None
-        for i, j in np.vstack([self._moving_pairs, self._fixed_pairs]):
-            d = pair_distance(self._fcl_exact[i], self._fcl_exact[j])
+        at_margin = np.vstack([self._moving_pairs, self._fixed_pairs])
+        at_contact = np.vstack([self._moving_contact_pairs, self._fixed_contact_pairs])
+        for (i, j), threshold in itertools.chain(
+            zip(at_margin.tolist(), itertools.repeat(self.margin)),
+            zip(at_contact.tolist(), itertools.repeat(0.0)),
+        ):
+            d = pair_distance(exact[i], exact[j])
             pair = tuple(sorted((self._items[i].shape.name, self._items[j].shape.name)))
             if d < best:
                 best, closest = d, pair
-            if d < self.margin:
+            if d < threshold:
                 colliding.append(pair)  # type: ignore[arg-type]
         return CollisionReport(tuple(sorted(colliding)), float(best), closest, self.margin)  # type: ignore[arg-type]

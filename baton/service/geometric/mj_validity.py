@@ -187,7 +187,13 @@ class _Layout:
     for them, which qpos entries the configuration writes): made once per situation."""
 
     checked: np.ndarray
-    flat_checked: np.ndarray
+    """Geom by geom: the pair is checked (at the margin, or for contact only)."""
+    flat_threshold: np.ndarray
+    """Geom by geom, flattened: a contact of the pair closer than this is a collision
+    (``-inf``: never; the margin less :data:`TOUCH_TOLERANCE`; or, for a pair checked for
+    contact only, ``-TOUCH_TOLERANCE``)."""
+    uniform: bool
+    """Every checked pair has the margin's threshold."""
     masks: ContactMasks
     write: np.ndarray
     moving_kept: np.ndarray
@@ -208,31 +214,46 @@ def _layout(
     moving: np.ndarray,
     pairs: np.ndarray,
     objects: Sequence[PlacedObject],
+    contact_pairs: np.ndarray,
+    too_close: float,
 ) -> _Layout:
     kept = _LAYOUTS.get(model)
     if kept is None:
         kept = _LAYOUTS[model] = {}
     placed = [(obj.qpos_adr, *obj.geom_ids) for obj in objects]
-    key = b"|".join([moving.tobytes(), pairs.tobytes(), np.array(placed, dtype=np.int64).tobytes()])
+    key = b"|".join(
+        [
+            moving.tobytes(),
+            pairs.tobytes(),
+            np.array(placed, dtype=np.int64).tobytes(),
+            contact_pairs.tobytes(),
+            np.float64(too_close).tobytes(),
+        ]
+    )
     found = kept.get(key)
     if found is not None:
         return found
     n = model.ngeom
-    checked = np.zeros((n, n), dtype=bool)
-    checked[pairs[:, 0], pairs[:, 1]] = True
-    checked[pairs[:, 1], pairs[:, 0]] = True
+    threshold = np.full((n, n), -np.inf)
+    for block, value in ((pairs, too_close), (contact_pairs, -TOUCH_TOLERANCE)):
+        threshold[block[:, 0], block[:, 1]] = value
+        threshold[block[:, 1], block[:, 0]] = value
     # geoms of objects the query does not place never count
     unplaced = free_body_geoms(model).copy()
     unplaced[[g for obj in objects for g in obj.geom_ids]] = False
-    checked[unplaced, :] = False
-    checked[:, unplaced] = False
+    threshold[unplaced, :] = -np.inf
+    threshold[:, unplaced] = -np.inf
+    checked = threshold > -np.inf
     checked.setflags(write=False)
+    flat_threshold = threshold.ravel()
+    flat_threshold.setflags(write=False)
     # the placed objects' free joints are the query's to set, never the configuration's
     owned = {a for obj in objects for a in range(obj.qpos_adr, obj.qpos_adr + 7)}
     write = np.array([k for k, a in enumerate(moving) if a not in owned], dtype=int)
     found = _Layout(
         checked=checked,
-        flat_checked=checked.ravel(),
+        flat_threshold=flat_threshold,
+        uniform=bool(np.all(flat_threshold[checked.ravel()] == too_close)),
         # MuJoCo then makes contacts for (about) the checked pairs only: no narrow phase for
         # the others, and most valid configurations have no contact left to filter
         masks=contact_masks(model, checked),
@@ -303,7 +324,11 @@ class MujocoValidity:
         checked_pairs: Sequence[tuple[int, int]] | np.ndarray,
         margin: float,
         objects: Sequence[PlacedObject] = (),
+        *,
+        contact_pairs: Sequence[tuple[int, int]] | np.ndarray = (),
     ) -> None:
+        """``checked_pairs``: geom-id pairs too close within ``margin``; ``contact_pairs``:
+        pairs too close only when they touch (apart at home but within the margin)."""
         if margin < 0.0:
             raise ValueError(f"margin must be >= 0, got {margin}")
         if _MARGINS.get(model) != margin:
@@ -321,9 +346,11 @@ class MujocoValidity:
         self._too_close = self._margin - TOUCH_TOLERANCE
         self._objects = tuple(objects)
         pairs = np.asarray(checked_pairs, dtype=int).reshape(-1, 2)
-        layout = _layout(model, self._moving, pairs, self._objects)
+        contact = np.asarray(contact_pairs, dtype=int).reshape(-1, 2)
+        layout = _layout(model, self._moving, pairs, self._objects, contact, self._too_close)
         self._checked = layout.checked
-        self._flat_checked = layout.flat_checked
+        self._flat_threshold = layout.flat_threshold
+        self._uniform = layout.uniform
         self._masks = layout.masks
         self._token = layout.token
         self._write = layout.write
@@ -400,10 +427,8 @@ class MujocoValidity:
         if data.ncon == 0:
             return True
         contact = data.contact
-        if self._masks.exact:  # every contact is of a checked pair (a few: plain Python)
+        if self._masks.exact and self._uniform:  # every contact: a pair checked at the margin
             return min(contact.dist.tolist()) >= self._too_close
         geom = contact.geom
-        hit = self._flat_checked[geom[:, 0] * self._ngeom + geom[:, 1]] & (
-            contact.dist < self._too_close
-        )
+        hit = contact.dist < self._flat_threshold[geom[:, 0] * self._ngeom + geom[:, 1]]
         return not bool(hit.any())

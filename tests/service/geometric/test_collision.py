@@ -13,6 +13,7 @@ from baton.schemas.errors import SceneError
 from baton.service.geometric.collision import CollisionWorld, ObjectState
 from baton.service.geometric.kinematics import IKSolver
 from baton.transforms import Transform
+from tests.vito_posts import left_hand_geoms, vito_with_post_near_left_hand
 
 TABLE_TOP = 0.70
 UPRIGHT_ON_TABLE = Transform((0.55, -0.25, TABLE_TOP + 0.10))
@@ -258,3 +259,50 @@ def test_lying_object_on_the_table_is_valid(
     pose = Transform(lying.translation) @ spin @ Transform(quaternion_wxyz=lying.quaternion_wxyz)
     assert world.is_valid(scene.home_qpos(), [_on_table(pose)])
     assert not world.is_valid(scene.home_qpos(), [ObjectState.free("cylinder", pose)])
+
+
+@pytest.mark.parametrize("backend", ["mujoco", "fcl"])
+def test_a_pair_within_the_margin_at_home_is_checked_for_contact(tmp_path, backend: str) -> None:
+    """A post 5 mm from the hand at home (a user's scene: an arm folded near a fixture) cannot
+    be checked at the 10 mm margin (the home itself would be refused) and was left unchecked:
+    the hand could be planned through it. It is checked for contact only: the home and
+    configurations that keep it clear are valid, those that push the hand into it are not,
+    and the report names the pair (MuJoCo's own distance is the judge here)."""
+    folder = vito_with_post_near_left_hand(tmp_path, gap=0.005)
+    scene = load_scene(folder)
+    hand, post = left_hand_geoms(scene), scene.model.geom("post").id
+    world = CollisionWorld(scene, margin=0.01, backend=backend)  # type: ignore[arg-type]
+    contacts = {frozenset((a, b)): dist for a, b, dist in world.home_contacts}
+    near = [k for k in contacts if post in k]
+    assert near and min(contacts[k] for k in near) == pytest.approx(0.005, abs=5e-4)
+    home = scene.home_qpos()
+    assert world.is_valid(home) and world.check(home).valid
+
+    m = scene.model
+    names = {shape.geom_id: shape.name for shape in world.shapes}
+    contact_only = {g for g in hand if contacts.get(frozenset((g, post)), -1.0) > 0.0}
+    assert contact_only
+    arm = scene.hand("left_hand").arm_joints
+    adr = np.array([m.jnt_qposadr[m.joint(n).id] for n in arm])
+    rng = np.random.default_rng(3)
+    data = mujoco.MjData(m)
+    fromto = np.zeros(6)
+    pushed_in = judged = 0
+    for _ in range(300):
+        q = home.copy()
+        q[adr] += rng.uniform(-0.15, 0.15, size=len(adr))
+        data.qpos[:] = q
+        mujoco.mj_forward(m, data)
+        colliding = set(world.check(q).colliding)
+        for g in hand:
+            gap = mujoco.mj_geomDistance(m, data, g, post, 1.0, fromto)
+            threshold = 0.0 if g in contact_only else world.margin
+            if abs(gap - threshold) < 0.001:
+                continue  # too close to call between two distance computations
+            judged += 1
+            pair = tuple(sorted((names[g], "post")))
+            assert (pair in colliding) == (gap < threshold), (pair, gap, threshold)
+            if g in contact_only and gap < 0.0:
+                pushed_in += 1
+                assert not world.is_valid(q)
+    assert pushed_in >= 5 and judged >= 300, (pushed_in, judged)
