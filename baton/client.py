@@ -53,6 +53,9 @@ log = logging.getLogger(__name__)
 
 AVOID_S = 2.0
 """How long a replica that failed a request is avoided (unless it is the only one)."""
+AVOID_SILENT_S = 30.0
+"""How long a replica that took a request and never answered is avoided: a wedged process
+keeps its liveliness token (Zenoh's own threads still run), so only the client can tell."""
 BACKOFF_S = (0.02, 0.05, 0.1, 0.2, 0.5)
 MAX_TIMEOUT_S = 1e9
 """A longer ``timeout`` (``math.inf`` included) waits this long, about 31 years: "no limit"."""
@@ -177,6 +180,9 @@ class PlannerClient:
             if live
             else f"no token under {self.keys.alive_planners}"
         )
+        info = self._session.info
+        if not list(info.routers_zid()) and not list(info.peers_zid()):
+            seen += "; this process has no Zenoh connection at all (no router, no peer)"
         return (
             f"no planner answered on prefix {self.keys.prefix!r} within {timeout:g} s "
             f"({seen}); is `baton serve --prefix {self.keys.prefix}` running, and reachable "
@@ -201,9 +207,9 @@ class PlannerClient:
             return rotated
         return sorted(rotated, key=lambda r: r in avoid)
 
-    def _avoid(self, replica: str) -> None:
+    def _avoid(self, replica: str, seconds: float = AVOID_S) -> None:
         with self._lock:
-            self._avoid_until[replica] = time.monotonic() + AVOID_S
+            self._avoid_until[replica] = time.monotonic() + seconds
 
     # ------------------------------------------------------------ one query
     def _query(
@@ -258,7 +264,7 @@ class PlannerClient:
         end = time.monotonic() + timeout
         tried: set[str] = set()
         backoff = iter(BACKOFF_S)
-        last: _Outcome | None = None
+        refused: _Outcome | None = None  # the last reply asking to retry ('unavailable')
         while True:
             remaining = end - time.monotonic()
             if remaining <= 0:
@@ -274,12 +280,15 @@ class PlannerClient:
                 outcome.kind == "reply" and retry_reply(outcome.payload)
             ):
                 return outcome
+            if outcome.kind == "reply":
+                refused = outcome
             if outcome.kind == "timeout":
+                if replica is not None:  # the next requests go to the others first
+                    self._avoid(replica, AVOID_SILENT_S)
                 raise PlanningTimeout(
                     f"planner {replica or '(shared key)'} gave no reply on {key} within "
                     f"{timeout:g} s"
                 )
-            last = outcome
             if replica is not None:
                 tried.add(replica)
                 if outcome.kind != "vanished":
@@ -291,8 +300,8 @@ class PlannerClient:
             pause = min(next(backoff, BACKOFF_S[-1]), max(0.0, end - time.monotonic()))
             with self._lock:
                 self._lock.wait(pause)  # woken early when a token appears
-        if last is not None and last.kind == "reply":
-            return last  # the last 'unavailable' reply: let the caller report it
+        if refused is not None:
+            return refused  # the last 'unavailable' reply, the planner's own reason
         raise Unavailable(self._nobody(timeout))
 
     # ------------------------------------------------------------ services

@@ -13,7 +13,7 @@ import zenoh
 
 from baton.client import PlannerClient
 from baton.schemas.common import State
-from baton.schemas.errors import BatonError, Unavailable
+from baton.schemas.errors import BatonError, PlanningTimeout, Unavailable
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.zenoh_config import loopback_config
 from tests.conftest import DATABASES
@@ -167,3 +167,65 @@ def test_close_ends_a_wait_for_planner_in_another_thread():
         assert not waiter.is_alive(), "close() did not end the wait"
         assert raised and isinstance(raised[0], BatonError), raised
         assert "closed while waiting" in str(raised[0])
+
+
+def test_a_replica_that_took_a_request_and_never_answered_is_avoided(make_client):
+    """A wedged replica keeps its liveliness token until its lease runs out (here: a real
+    `baton serve` stopped with SIGSTOP), and one whose Python is stuck keeps it for ever. A
+    request it took and never answered times out; the next requests go to the other
+    replica instead of every other one waiting out its timeout too."""
+    import signal
+
+    from tests.zenoh_util import running, serve_argv
+
+    router = free_port()
+    with zenoh.open(loopback_config(listen=[endpoint(router)], mode="router")):
+        wedged_argv = serve_argv(FIG4, connect=router, mode="client", planner_id="wedged")
+        with (
+            node_on_port(FIG4, connect=[endpoint(router)], planner_id="healthy"),
+            running([*wedged_argv, "--no-reload"], ready=r"serving database") as wedged,
+        ):
+            client = make_client(endpoint(router))
+            end = time.monotonic() + 10
+            while len(client.planners()) < 2 and time.monotonic() < end:
+                time.sleep(0.02)
+            assert sorted(client.planners()) == ["healthy", "wedged"]
+            assert {client.plan(REQUEST, timeout=5).planner_id for _ in range(6)} == {
+                "healthy",
+                "wedged",
+            }
+            wedged.popen.send_signal(signal.SIGSTOP)
+            try:
+                started = time.monotonic()
+                outcomes = []
+                for _ in range(8):  # well within the wedged one's 10 s lease
+                    try:
+                        outcomes.append(client.plan(REQUEST, timeout=1.0).planner_id)
+                    except PlanningTimeout:
+                        outcomes.append("timeout")
+                assert "wedged" in client.planners()  # its token is still up
+                assert outcomes.count("timeout") <= 1, outcomes
+                assert outcomes.count("healthy") >= 7, outcomes
+                assert time.monotonic() - started < 4.0
+            finally:
+                wedged.popen.send_signal(signal.SIGCONT)
+
+
+def test_the_last_planner_s_refusal_is_the_answer_when_it_then_goes_away(make_client):
+    """The only planner answers 'unavailable' (shutting down) and then leaves: the client,
+    which retries for its whole timeout, ends with the planner's own reason, not with 'no
+    planner answered'."""
+    with node_on_port(FIG4, planner_id="leaving") as (node, ep):
+        client = make_client(ep)
+        client.wait_for_planner(5)
+        node._turn_away = True  # as past its shutdown grace: every plan 'unavailable'
+        replies: list = []
+        waiter = threading.Thread(target=lambda: replies.append(client.plan(REQUEST, timeout=2)))
+        waiter.start()
+        time.sleep(0.4)
+        node.stop()
+        waiter.join(5)
+    assert replies, "plan() raised instead of returning the planner's reply"
+    reply = replies[0]
+    assert not reply.ok and reply.error.code == "unavailable"
+    assert "leaving is shutting down" in reply.error.message
