@@ -24,8 +24,17 @@ x-baton-zenoh: &baton-zenoh
   BATON_PREFIX: baton
   BATON_TLS_ROOT_CA: /etc/baton/certs/ca.pem
 
+# Each service's log, rotated: the planner logs a line per request at INFO (about 180 bytes),
+# some 150 MB a day at 10 requests a second, which an unrotated json-file log keeps for ever.
+x-logging: &logging
+  driver: json-file
+  options:
+    max-size: "20m"
+    max-file: "5"
+
 services:
   router:
+    logging: *logging
     image: eclipse/zenoh:1.10.2
     command: ["--config", "/etc/zenoh/zenohd.json5"]
     volumes:
@@ -49,6 +58,7 @@ services:
     restart: unless-stopped
 
   planner:
+    logging: *logging
     build: .
     image: baton:latest
     command: ["--log-level", "INFO", "serve"]
@@ -82,6 +92,7 @@ services:
 
   # The MuJoCo executor: runs the plans the planner sends with execute: true.
   executor:
+    logging: *logging
     image: baton:latest
     # INFO: every command it takes or refuses, and every plan it runs, in the log
     command: ["--log-level", "INFO", "execute", "--scene", "vito"]
@@ -101,6 +112,7 @@ services:
   # The Rerun viewer, served headless: open http://127.0.0.1:9090 in a browser on this host.
   # Without --scene it draws the planner's scene, if that is a scene shipped with Baton.
   viewer:
+    logging: *logging
     image: baton:latest
     command: ["viewer", "--serve", "--web-port", "9090", "--grpc-port", "9876"]
     environment:

@@ -68,6 +68,10 @@ def test_compose_topology_and_healthchecks():
     # the router runs with the threads it is measured and tested with (tests/zenoh_util.zenohd)
     assert services["router"]["environment"]["ZENOH_RUNTIME"] == ROUTER_RUNTIME
     assert (ROOT / "Dockerfile").is_file() and services["planner"]["build"] == "."
+    for name, service in services.items():  # a cell runs for months: logs are rotated
+        options = service["logging"]["options"]
+        assert service["logging"]["driver"] == "json-file", name
+        assert options["max-size"].endswith("m") and int(options["max-file"]) >= 2, name
     for name in ROLES:
         assert services[name]["image"] == "baton:latest"
         env = services[name]["environment"]
