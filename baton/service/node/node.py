@@ -254,9 +254,11 @@ class PlannerNode:
             for thread in self._receivers:
                 thread.join(2.0)
         self._cartesian.close()
-        aborted = 0
+        aborted = cancelled = 0
         if not self._cartesian.drain(max(0.0, end - time.monotonic())):
+            busy = self._cartesian.pending
             aborted = self._cartesian.abort(f"planner {self.planner_id} is shutting down")
+            cancelled = max(0, busy - aborted)  # running: told to stop, answered by their job
             self._cancel.set()
         if not self._cartesian.join(2.0):
             log.warning("cartesian lane still busy after the shutdown grace")
@@ -275,10 +277,12 @@ class PlannerNode:
         self._observations.stop()
         self._state = "stopped"
         log.info(
-            "planner_id=%s stopped in %.1f ms (%d queued cartesian requests answered unavailable)",
+            "planner_id=%s stopped in %.1f ms (%d queued cartesian requests answered "
+            "unavailable, %d running ones cancelled)",
             self.planner_id,
             (time.monotonic() - started) * 1e3,
             aborted,
+            cancelled,
         )
 
     def __enter__(self) -> PlannerNode:

@@ -262,6 +262,14 @@ class DatabaseWatcher:
         if file_signature(self._path) != signature:
             # Changed again while loading: accept what loaded, and look again next poll.
             self._seen_signature = None
+        if loaded.database_version == self._slot.current.database_version:
+            log.info(  # rewritten with the same content (another formatting, a touch)
+                "database %s was rewritten with the content served already "
+                "(database_version=%s): nothing to reload",
+                self._path,
+                loaded.database_version,
+            )
+            return False
         old = self._slot.swap(loaded)
         self._status = self._status.model_copy(
             update={

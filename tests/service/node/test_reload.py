@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import logging
 import os
 import threading
 import time
 from pathlib import Path
+
+import pytest
 
 from baton.schemas.common import State
 from baton.schemas.wire import Endpoint, PlanRequest
@@ -250,3 +253,17 @@ def test_the_node_never_serves_a_half_written_file(fig4_copy: Path, make_client)
     assert after.reload.last_result == "loaded"
     shown = render_info(after)
     assert "reload on (settle 0.6 s)" in shown and "1 reload(s)" in shown
+
+
+def test_a_rewrite_with_the_same_content_reloads_nothing(
+    fig4_copy: Path, caplog: pytest.LogCaptureFixture
+):
+    """Another formatting of the same database (a comment added) has the version served:
+    nothing is swapped (the graphs stay built) and no reload is counted."""
+    slot, watcher = _watcher(fig4_copy, _Clock(), settle_s=0.0)
+    first = slot.current
+    _replace_atomically(fig4_copy, "# reformatted\n" + fig4_copy.read_text(encoding="utf-8"))
+    with caplog.at_level(logging.INFO, logger="baton.service.node.reload"):
+        assert not watcher.poll()
+    assert slot.current is first and watcher.status().reloads == 0
+    assert "with the content served already" in caplog.text
