@@ -4,12 +4,18 @@ the one that ends it. ``baton plan --execute --wait`` and the demo's experiments
 Subscribe (create :class:`ExecutionEvents`) BEFORE the plan is sent with ``execute: true``:
 the first events may arrive before the planner's reply does. The plan id of a request's
 execution is its ``request_id`` (the planner forwards it as ``ExecuteRequest.plan_id``).
+
+The executor running the plan (its events name it) is watched by its liveliness token: once
+it has been gone for :data:`EXECUTOR_GONE_S` while this process is connected (a router
+outage hides every token and is not counted), following stops and :attr:`ExecutionEvents.lost`
+says so, instead of waiting out the whole timeout for an end that will never come.
 """
 
 from __future__ import annotations
 
 import logging
 import queue
+import threading
 import time
 from collections.abc import Iterator
 from typing import TYPE_CHECKING
@@ -27,6 +33,10 @@ log = logging.getLogger(__name__)
 TERMINAL = frozenset({"plan_done", "plan_failed", "plan_rejected", "stopped"})
 """Event kinds after which a plan's execution has ended."""
 
+EXECUTOR_GONE_S = 3.0
+"""Seconds the executor running a plan must be missing (no liveliness token, this process
+connected) before following gives up on it."""
+
 
 class ExecutionEvents:
     """The events on ``PREFIX/execution/events``, queued from creation on (invalid ones are
@@ -34,7 +44,34 @@ class ExecutionEvents:
 
     def __init__(self, session: zenoh.Session, keys: Keys) -> None:
         self._queue: queue.SimpleQueue[ExecutionEvent] = queue.SimpleQueue()
+        self._session = session
+        self._keys = keys
+        self._lock = threading.Lock()
+        self._executors: set[str] = set()
+        self.lost: str | None = None
+        """Why :meth:`follow` stopped before the end: the executor running it left."""
         self._subscriber = session.declare_subscriber(keys.execution_events, self._on_sample)
+        self._tokens = session.liveliness().declare_subscriber(
+            keys.alive_executors, self._on_token, history=True
+        )
+
+    def _on_token(self, sample: zenoh.Sample) -> None:
+        import zenoh
+
+        executor = str(sample.key_expr).rsplit("/", 1)[-1]
+        with self._lock:
+            if sample.kind == zenoh.SampleKind.PUT:
+                self._executors.add(executor)
+            else:
+                self._executors.discard(executor)
+
+    def _connected(self) -> bool:
+        info = self._session.info
+        return bool(list(info.routers_zid()) or list(info.peers_zid()))
+
+    def _executor_here(self, executor: str) -> bool:
+        with self._lock:
+            return executor in self._executors
 
     def _on_sample(self, sample: zenoh.Sample) -> None:
         try:
@@ -47,20 +84,42 @@ class ExecutionEvents:
         while not self._queue.empty():
             self._queue.get_nowait()
 
-    def follow(self, plan_id: str, timeout: float) -> Iterator[ExecutionEvent]:
+    def follow(
+        self, plan_id: str, timeout: float, *, executor_gone_s: float = EXECUTOR_GONE_S
+    ) -> Iterator[ExecutionEvent]:
         """The events of ``plan_id`` in order, the terminal one (:data:`TERMINAL`) last; it
-        simply stops after ``timeout`` seconds without one (the caller sees the last kind)."""
+        simply stops after ``timeout`` seconds without one (the caller sees the last kind),
+        or once the executor running it has been gone for ``executor_gone_s`` (then
+        :attr:`lost` says so)."""
+        self.lost = None
         end = time.monotonic() + timeout
+        executor: str | None = None
+        missing_since: float | None = None
         while (remaining := end - time.monotonic()) > 0:
             try:
-                event = self._queue.get(timeout=min(remaining, 1.0))
+                event = self._queue.get(timeout=min(remaining, 0.25))
             except queue.Empty:
+                event = None
+            if event is not None and event.plan_id == plan_id:
+                executor = event.executor_id or executor
+                yield event
+                if event.kind in TERMINAL:
+                    return
+            if executor is None:
                 continue
-            if event.plan_id != plan_id:
-                continue
-            yield event
-            if event.kind in TERMINAL:
+            now = time.monotonic()
+            if self._executor_here(executor) or not self._connected():
+                missing_since = None
+            elif missing_since is None:
+                missing_since = now
+            elif now - missing_since >= executor_gone_s:
+                self.lost = (
+                    f"executor {executor} left (its token {self._keys.alive_executor(executor)} "
+                    f"has been gone for {now - missing_since:.1f} s) before the execution of "
+                    f"{plan_id} ended: how far it got is unknown"
+                )
                 return
 
     def close(self) -> None:
         self._subscriber.undeclare()
+        self._tokens.undeclare()

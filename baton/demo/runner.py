@@ -230,7 +230,9 @@ class ExperimentClient:
                 result.replans += 1
         if not result.events or result.events[-1].kind not in TERMINAL:
             result.outcome = "timeout"
-            result.message = f"no end of execution within {self.execution_timeout_s:g} s"
+            result.message = self._events.lost or (
+                f"no end of execution within {self.execution_timeout_s:g} s"
+            )
             return
         event = result.events[-1]
         result.outcome, result.message = event.kind, event.message

@@ -226,7 +226,9 @@ def _plan_and_follow(args: argparse.Namespace, request: PlanRequest) -> int:
         if code != 0:
             return code
         last = None
+        followed: list[ExecutionEvent] = []
         for event in events.follow(plan_id, args.wait):
+            followed.append(event)
             last = event
             if args.json:
                 sys.stdout.write(event.model_dump_json(exclude_none=True) + "\n")
@@ -234,6 +236,12 @@ def _plan_and_follow(args: argparse.Namespace, request: PlanRequest) -> int:
                 print(_event_line(event))
             sys.stdout.flush()
         events.close()
+    gap = _missed_steps(followed)
+    if gap:
+        print(f"baton plan: warning: {gap}", file=sys.stderr)
+    if events.lost is not None and (last is None or last.kind not in TERMINAL):
+        print(f"baton plan: error: {events.lost}", file=sys.stderr)
+        return 1
     if last is None or last.kind not in TERMINAL:
         print(
             f"baton plan: error: no end of execution of {plan_id} within {args.wait:g} s "
@@ -242,6 +250,25 @@ def _plan_and_follow(args: argparse.Namespace, request: PlanRequest) -> int:
         )
         return 1
     return 0 if last.kind == "plan_done" else 1
+
+
+def _missed_steps(events: list[ExecutionEvent]) -> str | None:
+    """The steps of the last attempt below the last one reached of which no event was
+    received (a subscriber cut off, e.g. by a router restart, is not sent what it missed;
+    steps of different hands may start out of order, so this is read at the end)."""
+    steps = [e for e in events if e.step_index is not None]
+    if not steps:
+        return None
+    attempt = steps[-1].attempt
+    seen = {e.step_index for e in steps if e.attempt == attempt}
+    missing = sorted(set(range(max(i for i in seen if i is not None))) - seen)
+    if not missing:
+        return None
+    listed = ", ".join(str(i) for i in missing)
+    return (
+        f"no events of step(s) {listed} were received (lost on the way: the execution went "
+        "on without them being seen here)"
+    )
 
 
 def _event_line(event: ExecutionEvent) -> str:
