@@ -90,6 +90,10 @@ class ZenohSettings(SettingsModel):
     """Zenoh user/password authentication (``transport/auth/usrpwd``), with ``password_file``."""
     password_file: Path | None = None
     """A file holding the password of ``username`` (never the password itself in a flag)."""
+    router_wait_s: Annotated[float, Field(ge=0.0, le=1e9)] = 0.0
+    """Long-running commands (``serve``, ``execute``, ``viewer``) in client mode: how long to
+    wait at start for a router that is not up yet, retrying (0: fail at once, exit 1, as a
+    process under compose's ``restart`` may)."""
 
     @model_validator(mode="after")
     def _security_files(self) -> ZenohSettings:

@@ -32,7 +32,11 @@ wins.
 from __future__ import annotations
 
 import json
+import logging
 import os
+import threading
+import time
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 from baton.schemas.errors import Unavailable
@@ -67,6 +71,61 @@ def open_session(config: zenoh.Config) -> zenoh.Session:
         return zenoh.open(config)
     except zenoh.ZError as exc:
         raise Unavailable(session_failure(exc, config)) from exc
+
+
+log = logging.getLogger(__name__)
+
+ROUTER_RETRY_S = 1.0
+"""Seconds between two attempts to reach a router that is not up yet (``open_waiting``)."""
+ROUTER_REMINDER_S = 60.0
+"""Seconds between two log lines saying a service is still waiting for its router."""
+
+
+def open_waiting(
+    config: zenoh.Config,
+    wait_s: float,
+    stop: threading.Event,
+    who: str,
+    opener: Callable[[zenoh.Config], zenoh.Session] = open_session,
+) -> zenoh.Session:
+    """Open a long-running process's session; in client mode, a router that is not up yet
+    is waited for up to ``wait_s`` seconds (retried every :data:`ROUTER_RETRY_S`, logged when
+    the wait starts, every :data:`ROUTER_REMINDER_S` and when it ends), and ``stop`` (a
+    signal) ends the wait. Raises :class:`Unavailable` as :func:`open_session` does once the
+    wait is over, or at once with ``wait_s`` 0 or in another mode (a peer retries by itself)."""
+    started = time.monotonic()
+    told = 0.0
+    while True:
+        try:
+            session = opener(config)
+        except Unavailable as exc:
+            waited = time.monotonic() - started
+            if wait_s <= 0 or _mode(config) != "client" or waited >= wait_s:
+                raise
+            if told == 0.0 or waited - told >= ROUTER_REMINDER_S:
+                log.warning(
+                    "%s: %s; waiting up to %.0f s more for the router (retried every %g s; "
+                    "SIGTERM or Ctrl-C stops)",
+                    who,
+                    exc.message,
+                    wait_s - waited,
+                    ROUTER_RETRY_S,
+                )
+                told = max(waited, 1e-9)
+            if stop.wait(min(ROUTER_RETRY_S, max(0.0, wait_s - waited))):
+                raise Unavailable(f"stopped while waiting for the router: {exc.message}") from exc
+            continue
+        if told:
+            log.warning("%s: reached the router after %.1f s", who, time.monotonic() - started)
+        return session
+
+
+def _mode(config: zenoh.Config) -> str | None:
+    try:
+        mode = json.loads(config.get_json("mode"))
+    except Exception:  # Zenoh's default (peer) when unset
+        return None
+    return mode if isinstance(mode, str) else None
 
 
 def session_failure(exc: Exception, config: zenoh.Config) -> str:

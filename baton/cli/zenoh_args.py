@@ -34,11 +34,13 @@ ZENOH_FLAG_NAMES = (
     "tls_verify_name",
     "username",
     "password_file",
+    "router_wait_s",
 )
 
 
-def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
-    """Add the shared Zenoh flags (and ``--settings``) to ``parser``."""
+def add_zenoh_arguments(parser: argparse.ArgumentParser, *, long_running: bool = False) -> None:
+    """Add the shared Zenoh flags (and ``--settings``) to ``parser``; a ``long_running``
+    command (a service) also gets ``--router-wait``."""
     group = parser.add_argument_group("zenoh")
     group.add_argument(
         "--mode",
@@ -125,6 +127,16 @@ def add_zenoh_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="FILE",
         help="file holding the password of --username (BATON_PASSWORD_FILE)",
     )
+    if long_running:
+        group.add_argument(
+            "--router-wait",
+            dest="router_wait_s",
+            type=float,
+            default=None,
+            metavar="SECONDS",
+            help="client mode: wait up to SECONDS at start for a router that is not up yet, "
+            "retrying (BATON_ROUTER_WAIT_S; default 0: exit 1 at once)",
+        )
     group.add_argument(
         "--settings",
         type=Path,

@@ -58,7 +58,7 @@ from baton.schemas.execution import (
 )
 from baton.schemas.keys import Keys
 from baton.schemas.wire import PlanReply, PlanRequest
-from baton.zenoh_config import json_publisher, open_session
+from baton.zenoh_config import json_publisher, open_waiting
 from baton.zenoh_watch import watch_routers
 
 log = logging.getLogger(__name__)
@@ -321,9 +321,11 @@ def serve_executor(
     prefix: str = "baton",
     on_frame: FrameHook | None = None,
     on_ready: Callable[[ExecutorNode], None] | None = None,
+    router_wait_s: float = 0.0,
 ) -> None:
-    """Run an executor node until ``stop`` is set, then shut it down and close the session."""
-    with open_session(config) as session:
+    """Run an executor node until ``stop`` is set, then shut it down and close the session
+    (``router_wait_s``: :func:`baton.zenoh_config.open_waiting`)."""
+    with open_waiting(config, router_wait_s, stop, "executor") as session:
         _routers = watch_routers(session, "executor")  # held: the log's "lost/connected again"
         node = ExecutorNode(session, settings, sim, prefix=prefix, on_frame=on_frame)
         node.start()

@@ -191,3 +191,45 @@ def test_every_process_that_cannot_reach_its_router_says_so_in_one_line(tmp_path
         assert f"cannot open a Zenoh session: Unable to connect to any of [Single({dead})]" in line
         assert "refused certificate" in line and " at /" not in line
     assert not (tmp_path / "v.rrd").exists()  # the viewer wrote no recording
+
+
+@pytest.mark.zenohd
+def test_services_started_before_their_router_wait_for_it_with_router_wait(tmp_path):
+    """Started before the router (no compose ``depends_on`` to order them), a planner and an
+    executor with ``--router-wait`` say they wait, then serve once it is up; a plan goes
+    through it. Without it they exit 1 at once, as before."""
+    from tests.zenoh_util import zenohd
+
+    port = free_port()
+    router = endpoint(port)
+    client = ["--mode", "client", "--connect", router, "--router-wait", "60"]
+    serve = [*serve_argv(FIG4), "--no-reload", *client]
+    execute = baton_argv("execute", "--scene", "vito", *client)
+    with running(serve) as planner, running(execute) as executor:
+        for proc in (planner, executor):
+            proc.wait_for(r"waiting up to \d+ s more for the router", timeout=30)
+        time.sleep(1.5)
+        assert planner.popen.poll() is None and executor.popen.poll() is None
+        with zenohd(port):
+            planner.wait_for(SERVE_READY, timeout=30)
+            executor.wait_for(r"executor (\S+) simulating scene", timeout=30)
+            assert "planner: reached the router after" in planner.output
+            done = baton(*PLAN, "--mode", "client", "--connect", router, "--json")
+            assert done.returncode == 0, done.stderr
+            assert PlanReply.model_validate_json(done.stdout).ok
+
+
+def test_a_service_waiting_for_its_router_stops_on_sigterm_and_gives_up_in_time():
+    dead = endpoint(free_port())
+    argv = [*serve_argv(FIG4), "--mode", "client", "--connect", dead, "--router-wait", "60"]
+    with running(argv) as proc:
+        proc.wait_for("waiting up to", timeout=30)
+        stopped = time.monotonic()
+        assert proc.stop(signal.SIGTERM) == 1
+        assert time.monotonic() - stopped < 5
+        assert "stopped while waiting for the router" in proc.output
+    started = time.monotonic()
+    done = baton("serve", "--db", str(FIG4), "--mode", "client", "--connect", dead,
+                 "--router-wait", "1.5")  # fmt: skip
+    assert done.returncode == 1 and "cannot open a Zenoh session" in done.stderr
+    assert 1.4 < time.monotonic() - started < 15

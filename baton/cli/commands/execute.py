@@ -86,7 +86,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     )
     from baton.cli.zenoh_args import add_zenoh_arguments
 
-    add_zenoh_arguments(p)
+    add_zenoh_arguments(p, long_running=True)
     p.set_defaults(func=run)
 
 
@@ -144,6 +144,7 @@ def run(args: argparse.Namespace) -> int:
             prefix=zenoh_settings.prefix,
             on_frame=viewer.frame if viewer else None,
             on_ready=ready,
+            router_wait_s=zenoh_settings.router_wait_s,
         )
     finally:
         if viewer is not None:

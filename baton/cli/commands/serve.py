@@ -80,7 +80,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     add_costs_argument(p)
     from baton.cli.zenoh_args import add_zenoh_arguments
 
-    add_zenoh_arguments(p)
+    add_zenoh_arguments(p, long_running=True)
     p.set_defaults(func=run)
 
 
@@ -120,7 +120,9 @@ def run(args: argparse.Namespace) -> int:
     from baton.schemas.errors import Unavailable
 
     try:
-        serve(config, node_settings, stop, on_ready=ready)
+        serve(
+            config, node_settings, stop, on_ready=ready, router_wait_s=zenoh_settings.router_wait_s
+        )
     except Unavailable as exc:  # the session did not open
         print(f"baton serve: {exc.message}", file=sys.stderr)
         return 1

@@ -45,7 +45,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     )
     from baton.cli.zenoh_args import add_zenoh_arguments
 
-    add_zenoh_arguments(p)
+    add_zenoh_arguments(p, long_running=True)
     p.set_defaults(func=run)
 
 
@@ -76,7 +76,7 @@ def run(args: argparse.Namespace) -> int:
     from baton.viewer.output import close_recording, open_recording
     from baton.viewer.recorder import Recorder
     from baton.viewer.scenes import load_scene, load_shipped_scene
-    from baton.zenoh_config import build_config, open_session
+    from baton.zenoh_config import build_config, open_waiting
     from baton.zenoh_watch import watch_routers
 
     log = logging.getLogger("baton.viewer")
@@ -103,7 +103,7 @@ def run(args: argparse.Namespace) -> int:
     prefix = zenoh_settings.prefix
     settings = ViewerSettings(prefix=prefix, state_queue_size=args.state_queue)
     # the session first: a viewer that cannot reach its router writes no recording
-    with open_session(config) as session:
+    with open_waiting(config, zenoh_settings.router_wait_s, stop, "viewer") as session:
         _routers = watch_routers(session, "viewer")  # held: the log's "lost/connected again"
         opened = open_recording(_output(args))
         recorder = Recorder(opened.rec, scene=scene, database=database)

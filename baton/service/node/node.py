@@ -74,7 +74,7 @@ from baton.service.node.reload import (
 )
 from baton.service.node.settings import NodeSettings
 from baton.service.planner import Timeouts
-from baton.zenoh_config import json_publisher, open_with_runtime
+from baton.zenoh_config import json_publisher, open_waiting, open_with_runtime
 from baton.zenoh_watch import watch_routers
 
 if TYPE_CHECKING:
@@ -623,8 +623,10 @@ def serve(
     *,
     planner_factory: PlannerFactory | None = None,
     on_ready: Callable[[PlannerNode], None] | None = None,
+    router_wait_s: float = 0.0,
 ) -> None:
-    """Run a planner node until ``stop`` is set, then shut it down and close the session.
+    """Run a planner node until ``stop`` is set, then shut it down and close the session
+    (``router_wait_s``: :func:`baton.zenoh_config.open_waiting`).
 
     The process's GIL switch interval drops to 1 ms (from 5): a long cartesian request holds
     the GIL in planning code, and the semantic workers get it back sooner. Zenoh's threads
@@ -632,7 +634,7 @@ def serve(
     process's first session.
     """
     sys.setswitchinterval(min(sys.getswitchinterval(), 0.001))
-    with open_with_runtime(config) as session:
+    with open_waiting(config, router_wait_s, stop, "planner", open_with_runtime) as session:
         _routers = watch_routers(session, "planner")  # held: the log's "lost/connected again"
         node = PlannerNode(session, settings, planner_factory=planner_factory)
         node.start()
