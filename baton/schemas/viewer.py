@@ -28,6 +28,9 @@ class ViewerStatus(Strict):
     """Robot-state frames dropped because Rerun could not keep up (events are never dropped)."""
     state_frames: Count
     """Robot-state frames logged."""
+    state_frames_unchanged: Count = 0
+    """Robot-state frames not logged: nothing had moved since the last one logged (an idle
+    cell's recording does not grow with them)."""
     plans: Count
     events: Count
     graphs: dict[str, Count] = Field(default_factory=dict)

@@ -77,6 +77,33 @@ def log_event(
         )
 
 
+STILL = 1e-6
+"""Radians, metres and quaternion components: a frame that moves nothing by more than this
+from the last one logged is not logged again (what is shown stays: Rerun shows the latest)."""
+
+
+def _still(a: ExecutionState, b: ExecutionState) -> bool:
+    """Nothing in ``b`` moved by more than :data:`STILL` from ``a`` (same joints)."""
+    if a.hands.keys() != b.hands.keys() or a.objects.keys() != b.objects.keys():
+        return False
+    if (a.plan_id, a.step_index) != (b.plan_id, b.step_index):
+        return False
+    if any(abs(x - y) > STILL for x, y in zip(a.joint_positions, b.joint_positions, strict=False)):
+        return False
+    if any(abs(a.hands[h] - b.hands[h]) > STILL for h in a.hands):
+        return False
+    for name, pose in a.objects.items():
+        other = b.objects[name]
+        pairs = zip(
+            (*pose.position, *pose.quaternion_wxyz),
+            (*other.position, *other.quaternion_wxyz),
+            strict=True,
+        )
+        if any(abs(x - y) > STILL for x, y in pairs):
+            return False
+    return True
+
+
 @dataclass
 class ExecutionLogger:
     """Logs batches of :class:`ExecutionState` frames with columnar calls (one per entity).
@@ -89,6 +116,10 @@ class ExecutionLogger:
     scene: SceneModel | None
     object_geoms: dict[str, Sequence[GeomSpec]] = field(default_factory=dict)
     frames_logged: int = 0
+    frames_unchanged: int = 0
+    """Frames not logged: the robot, its hands and the objects where the last frame logged
+    put them (an idle cell publishes the same state 30 times a second, for hours)."""
+    _last: dict[tuple[str, ...], ExecutionState] = field(default_factory=dict)
     _series_named: set[str] = field(default_factory=set)
     _objects_drawn: set[str] = field(default_factory=set)
     _unknown_joints_reported: set[str] = field(default_factory=set)
@@ -103,10 +134,16 @@ class ExecutionLogger:
         shown = [s.sim_time for s in states] if sim_times is None else list(sim_times)
         by_joints: dict[tuple[str, ...], list[tuple[ExecutionState, float]]] = {}
         for s, t in zip(states, shown, strict=True):
-            by_joints.setdefault(tuple(s.joint_names), []).append((s, t))
+            names = tuple(s.joint_names)
+            last = self._last.get(names)
+            if last is not None and _still(last, s):
+                self.frames_unchanged += 1
+                continue
+            self._last[names] = s
+            by_joints.setdefault(names, []).append((s, t))
         for names, pairs in by_joints.items():
             self._log_group(list(names), [s for s, _ in pairs], [t for _, t in pairs])
-        self.frames_logged += len(states)
+            self.frames_logged += len(pairs)
 
     def _log_group(
         self, names: list[str], group: list[ExecutionState], sim_times: list[float]

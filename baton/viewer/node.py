@@ -227,6 +227,7 @@ class ViewerNode:
                 states_received=self.stats.states_received,
                 states_dropped=self.stats.states_dropped,
                 state_frames=stats.state_frames,
+                state_frames_unchanged=stats.state_frames_unchanged,
                 plans=stats.plans,
                 events=stats.events,
                 graphs=dict(stats.graphs),

@@ -29,6 +29,8 @@ class Output:
     """``connect``: the viewer's gRPC URL, e.g. rerun+http://127.0.0.1:9876/proxy."""
     web_port: int | None = None
     grpc_port: int | None = None
+    memory_limit: str = "1GiB"
+    """``serve``: how much of the recording the server keeps for viewers (oldest dropped)."""
 
 
 @dataclass(frozen=True)
@@ -54,7 +56,11 @@ def open_recording(output: Output, *, recording_id: str | None = None) -> Opened
     if output.kind == "connect":
         rec.connect_grpc(output.url, default_blueprint=blueprint)
         return OpenedRecording(rec, f"logging to the Rerun viewer at {output.url}")
-    grpc_url = rec.serve_grpc(grpc_port=output.grpc_port, default_blueprint=blueprint)
+    grpc_url = rec.serve_grpc(
+        grpc_port=output.grpc_port,
+        default_blueprint=blueprint,
+        server_memory_limit=output.memory_limit,
+    )
     rr.serve_web_viewer(web_port=output.web_port, open_browser=False, connect_to=grpc_url)
     web = f"http://127.0.0.1:{output.web_port or 9090}/?url={urllib.parse.quote(grpc_url, safe='')}"
     return OpenedRecording(

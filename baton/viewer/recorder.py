@@ -59,6 +59,7 @@ class RecorderStats:
     cartesian_plans: int = 0
     events: int = 0
     state_frames: int = 0
+    state_frames_unchanged: int = 0
     notes: int = 0
     last_cartesian: CartesianSummary | None = None
     graphs: dict[str, int] = field(default_factory=dict)
@@ -246,8 +247,10 @@ class Recorder:
 
     def on_states(self, states: Sequence[ExecutionState]) -> None:
         shown = [self._sim_time(s.sim_time, s.wall_time) for s in states]
+        logged, unchanged = self._execution.frames_logged, self._execution.frames_unchanged
         self._execution.log_states(states, shown)
-        self.stats.state_frames += len(states)
+        self.stats.state_frames += self._execution.frames_logged - logged
+        self.stats.state_frames_unchanged += self._execution.frames_unchanged - unchanged
 
     def on_event(self, event: ExecutionEvent, *, wall_time: float) -> None:
         # An event without a simulation time (0, the default) is shown at the latest one.

@@ -290,3 +290,24 @@ def test_planner_executor_and_viewer_processes_record_the_execution(tmp_path, vi
     events = [t[0] for t in r.rows("/log/events", "TextLog:text")]
     assert events[0].startswith("plan accepted") and len(events) == status.events
     assert any(e.startswith("step done") for e in events)
+
+
+def test_a_served_viewer_takes_a_memory_limit_and_refuses_a_bad_one() -> None:
+    """``--serve`` keeps the recording for viewers that connect up to ``--memory-limit``
+    (Rerun's server limit; a cell's viewer runs for months); a size Rerun would not take is
+    a usage error before anything opens."""
+    import signal
+
+    from tests.zenoh_util import baton_argv, endpoint, free_port, running
+
+    bad = subprocess.run(
+        baton_argv("viewer", "--serve", "--memory-limit", "lots"),
+        capture_output=True, text=True, timeout=60, check=False,
+    )  # fmt: skip
+    assert bad.returncode == 2 and "'lots' is not a size" in bad.stderr
+    argv = baton_argv(
+        "viewer", "--serve", "--memory-limit", "64MiB", "--web-port", str(free_port()),
+        "--grpc-port", str(free_port()), "--listen", endpoint(free_port()),
+    )  # fmt: skip
+    with running(argv, ready=r"serving: web viewer http://", timeout=60) as viewer:
+        assert viewer.stop(signal.SIGTERM) == 0

@@ -172,6 +172,40 @@ def test_state_frames_are_dropped_when_rerun_is_slow_and_events_never_are(
     assert sum(dropped) == node.stats.states_dropped
 
 
+def test_frames_of_an_idle_cell_are_not_logged_again(sessions, recording) -> None:
+    """An idle executor publishes the same state 30 times a second: only frames in which
+    something moved (a joint, a hand, an object, by more than 1e-6) are logged, so an idle
+    cell's recording stops growing; the status counts the others."""
+    viewer_side, other = sessions
+    rec, path = recording
+    node = ViewerNode(
+        viewer_side, Recorder(rec), ViewerSettings(prefix=PREFIX), query_planner=False
+    )
+    moving = _states(10, time.time())
+    idle = [moving[-1].model_copy(update={"sim_time": 1.0 + 0.01 * k}) for k in range(40)]
+    jitter = idle[-1].model_copy(
+        update={"sim_time": 2.0, "joint_positions": [p + 1e-8 for p in idle[-1].joint_positions]}
+    )
+    nudged = idle[-1].model_copy(
+        update={"sim_time": 2.1, "objects": {"cylinder": Pose(position=(0.5, -0.3, 0.81))}}
+    )
+    sent = [*moving, *idle, jitter, nudged]
+    with node:
+        wait_for_token(other, f"{PREFIX}/alive/viewer/*")
+        block = zenoh.CongestionControl.BLOCK
+        for state in sent:
+            other.put(
+                f"{PREFIX}/execution/state", state.model_dump_json(), congestion_control=block
+            )
+        wait_until(lambda: node.stats.received >= len(sent), what="all states received")
+        wait_until(lambda: node.status().pending == 0, what="all states handled")
+        status = node.status()
+    finish(rec)
+    assert (status.state_frames, status.state_frames_unchanged) == (11, 41)
+    r = read_recording(path)
+    assert len(r.rows("/joints/right_j1", "Scalars:scalars")) == 11
+
+
 def test_embedded_viewer_records_what_its_own_process_publishes(tmp_path, vito_planner) -> None:
     from baton.viewer.embedded import embedded_viewer
     from baton.viewer.output import Output

@@ -28,6 +28,14 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--web-port", type=int, default=9090, help="web viewer port with --serve")
     p.add_argument("--grpc-port", type=int, default=9876, help="gRPC port with --serve")
     p.add_argument(
+        "--memory-limit",
+        type=_memory_limit,
+        default="1GiB",
+        metavar="SIZE",
+        help="with --serve: the recording kept in memory for viewers that connect, oldest "
+        "dropped first (Rerun's server memory limit, e.g. 256MiB, 2GiB; default 1GiB)",
+    )
+    p.add_argument(
         "--scene",
         default=None,
         help="scene to draw: a name under scenes/ (vito) or an MJCF path "
@@ -49,6 +57,19 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.set_defaults(func=run)
 
 
+def _memory_limit(text: str) -> str:
+    """A size Rerun's server takes (``256MiB``, ``1.5GB``), checked here: Rerun's own error
+    would come once the viewer is serving."""
+    import re
+
+    if not re.fullmatch(r"\d+(\.\d+)?(B|kB|KB|KiB|MB|MiB|GB|GiB|TB|TiB)", text.strip()):
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a size: a number and a unit (B, kB, KiB, MB, MiB, GB, GiB), "
+            "e.g. 256MiB"
+        )
+    return text.strip()
+
+
 def _output(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from pathlib import Path
 
@@ -60,7 +81,9 @@ def _output(args: argparse.Namespace):  # type: ignore[no-untyped-def]
         return Output("spawn")
     if args.connect_rerun:
         return Output("connect", url=args.connect_rerun)
-    return Output("serve", web_port=args.web_port, grpc_port=args.grpc_port)
+    return Output(
+        "serve", web_port=args.web_port, grpc_port=args.grpc_port, memory_limit=args.memory_limit
+    )
 
 
 def run(args: argparse.Namespace) -> int:
