@@ -19,6 +19,7 @@ from collections.abc import Sequence
 
 from baton import package_version
 from baton.cli import commands
+from baton.cli.log_format import SafeFormatter
 from baton.schemas.errors import REQUEST_ERROR_CODES, BatonError, DatabaseError, SceneError
 from baton.settings import SettingsError
 
@@ -77,11 +78,9 @@ def _attach_negative_values(argv: Sequence[str]) -> list[str]:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(_attach_negative_values(sys.argv[1:] if argv is None else argv))
-    logging.basicConfig(
-        level=getattr(logging, args.log_level),
-        format="%(asctime)s %(levelname)s %(name)s: %(message)s",
-        stream=sys.stderr,
-    )
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(SafeFormatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    logging.basicConfig(level=getattr(logging, args.log_level), handlers=[handler])
     try:
         return int(args.func(args))
     except KeyboardInterrupt:

@@ -74,9 +74,19 @@ def _recover_request_id(payload: bytes) -> str | None:
         return None
     if isinstance(data, dict):
         rid = data.get("request_id")
-        if isinstance(rid, str) and len(rid) <= MAX_REQUEST_ID:
+        if isinstance(rid, str) and len(rid) <= MAX_REQUEST_ID and _utf8(rid):
             return rid
     return None
+
+
+def _utf8(text: str) -> bool:
+    """Whether ``text`` can be sent back: Python's JSON reader takes an escaped lone
+    surrogate (``"\\ud800"``) that no UTF-8 reply can hold (the reply failed as 'internal')."""
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        return False
+    return True
 
 
 def describe(exc: ValidationError, model: type[BaseModel] | None = None) -> str:

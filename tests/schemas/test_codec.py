@@ -93,6 +93,19 @@ def test_a_rejected_request_keeps_its_readable_request_id():
     assert reply.error is not None and reply.error.code == "invalid_request"
 
 
+def test_a_lone_surrogate_request_id_is_invalid_request_and_not_echoed():
+    """``"\\ud800"`` is refused by the JSON parser of the models but read by Python's: it
+    was echoed, and the reply, which UTF-8 cannot hold, failed as 'internal' (trial)."""
+    payload = b'{"request_id": "\\ud800", "object": "cylinder"}'
+    with pytest.raises(codec.RejectedRequest) as caught:
+        codec.decode(payload, PlanRequest, max_bytes=1024)
+    assert caught.value.request_id is None
+    reply = codec.reply_for_exception(caught.value, request_id=caught.value.request_id)
+    assert reply.error is not None and reply.error.code == "invalid_request"
+    assert "malformed JSON" in reply.error.message
+    assert codec.encode(reply)  # it can be sent
+
+
 def test_error_replies_carry_the_code_and_hide_unexpected_text():
     assert codec.reply_for_exception(NoPlan("no path"), request_id="a").error.code == "no_plan"
     internal = codec.reply_for_exception(KeyError("/etc/secret"), request_id="a")
