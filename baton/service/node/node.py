@@ -94,6 +94,13 @@ NOTHING_SEEN = Seen(None, {}, {})
 
 DISPATCH_CHANNEL = 4096
 GRAPH_CACHE = 8
+LARGE_REQUEST_BYTES = 16 * 1024
+"""A plan request larger than this (long ``exclude_arcs``, many obstacles) is decoded and
+planned on the ``large`` lane, not on the thread that took it: a flood of them at the
+payload limit (25 ms each) held every receiving thread, and a small request behind them
+waited 8 s past its deadline (security trial). A request of the paper's kind is 0.3-2 kB."""
+LARGE_LANE_CAPACITY = 16
+"""Large requests queued at most; beyond, one is answered ``unavailable`` (overloaded) at once."""
 
 
 def default_planner_factory(path: Path, scene: str | None) -> Planner:
@@ -137,6 +144,7 @@ class PlannerNode:
         self._cartesian = Lane(
             "cartesian", workers=settings.cartesian_workers, capacity=settings.queue_limit
         )
+        self._large = Lane("large", workers=1, capacity=LARGE_LANE_CAPACITY)
         self._queryables: list[zenoh.Queryable] = []
         self._receivers: list[threading.Thread] = []
         self._in_flight = 0
@@ -168,7 +176,11 @@ class PlannerNode:
         cartesian lane."""
         with self._in_flight_lock:
             semantic = self._in_flight
-        return {"semantic": semantic, "cartesian": self._cartesian.pending}
+        return {
+            "semantic": semantic,
+            "cartesian": self._cartesian.pending,
+            "large": self._large.pending,
+        }
 
     @property
     def observations(self) -> Observations:
@@ -196,6 +208,7 @@ class PlannerNode:
         self._executor_watch = watch_executors(session, keys, self._observations)
         self._subscriber = session.declare_subscriber(keys.execution_state, self._on_state)
         self._cartesian.start()
+        self._large.start()
         routes: dict[Service, tuple[Callable[[zenoh.Query, str], None], int]] = {
             "plan": (self._route_plan, self._settings.workers),
             "info": (self._route_info, 1),
@@ -253,6 +266,10 @@ class PlannerNode:
             self._cancel.set()
             for thread in self._receivers:
                 thread.join(2.0)
+        self._large.close()
+        if not self._large.drain(max(0.0, end - time.monotonic())):
+            self._large.abort(f"planner {self.planner_id} is shutting down")
+        self._large.join(2.0)
         self._cartesian.close()
         aborted = cancelled = 0
         if not self._cartesian.drain(max(0.0, end - time.monotonic())):
@@ -323,18 +340,24 @@ class PlannerNode:
                 query = handler.recv()
             except zenoh.ZError:
                 return  # queryable undeclared and channel drained
+            self._guarded(route, query, key)
+
+    def _guarded(
+        self, route: Callable[[zenoh.Query, str], None], query: zenoh.Query, key: str
+    ) -> None:
+        """``route(query, key)``; a bug in it is logged and answered ``internal``."""
+        try:
+            route(query, key)
+        except Exception:
+            log.exception("serving a query on %s failed", key)
+            message = codec.INTERNAL_MESSAGE
             try:
-                route(query, key)
-            except Exception:
-                log.exception("serving a query on %s failed", key)
-                message = codec.INTERNAL_MESSAGE
-                try:
-                    if key.endswith("/plan"):
-                        self._reply_plan(query, key, codec.error_reply("internal", message))
-                    else:
-                        self._reply_error(query, "internal", message)
-                except Exception:  # the query may already be answered and dropped
-                    log.debug("no fallback reply possible on %s", key)
+                if key.endswith("/plan"):
+                    self._reply_plan(query, key, codec.error_reply("internal", message))
+                else:
+                    self._reply_error(query, "internal", message)
+            except Exception:  # the query may already be answered and dropped
+                log.debug("no fallback reply possible on %s", key)
 
     def _on_state(self, sample: zenoh.Sample) -> None:
         self._observations.offer(sample.payload)  # size check and queue; validated off-thread
@@ -384,6 +407,30 @@ class PlannerNode:
             log.info("plan query on %s ignored: not exactly %s", query.key_expr, key)
             query.drop()
             return
+        payload = query.payload
+        if payload is not None and len(payload) > LARGE_REQUEST_BYTES:
+            handle = partial(self._handle_plan, received=received)
+            job = Job(
+                run=partial(self._guarded, handle, query, key),
+                reject=partial(self._refuse_large, query, key),
+            )
+            if not self._large.submit(job):
+                self._refuse_large(query, key, "")
+            return
+        self._handle_plan(query, key, received)
+
+    def _refuse_large(self, query: zenoh.Query, key: str, reason: str) -> None:
+        """Answer a large request not decoded (so without its id) ``unavailable``."""
+        message = reason or (
+            f"planner {self.planner_id} is overloaded with large requests (over "
+            f"{LARGE_REQUEST_BYTES} bytes: {self._large.pending} queued or running); retry "
+            "later or on another replica"
+        )
+        log.info("large plan request refused: %s", message)
+        self._reply_plan(query, key, codec.error_reply("unavailable", message))
+
+    def _handle_plan(self, query: zenoh.Query, key: str, received: float) -> None:
+        """Decode a plan request and plan it (semantic: here) or queue it (cartesian)."""
         try:
             request = codec.decode(
                 query.payload, PlanRequest, max_bytes=self._settings.max_payload_bytes
