@@ -139,6 +139,9 @@ class PlannerClient:
     # ------------------------------------------------------------ replicas
     def _on_token(self, sample: zenoh.Sample) -> None:
         replica = self.keys.planner_id_of(str(sample.key_expr))
+        if replica is None:
+            log.debug("ignoring planner token %s: not a replica id", sample.key_expr)
+            return
         with self._lock:
             if sample.kind == zenoh.SampleKind.PUT:
                 self._live[replica] = None

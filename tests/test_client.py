@@ -229,3 +229,23 @@ def test_the_last_planner_s_refusal_is_the_answer_when_it_then_goes_away(make_cl
     reply = replies[0]
     assert not reply.ok and reply.error.code == "unavailable"
     assert "leaving is shutting down" in reply.error.message
+
+
+def test_a_planner_token_whose_id_is_not_an_id_is_never_asked():
+    """A token whose last chunk is not a Baton id (peer mode has no access control; with
+    ``$*`` in it, ``PREFIX/planner/<id>/plan`` would be a wildcard key) is ignored: the
+    client keeps to the real replica (security trial)."""
+    from baton.schemas.keys import Keys
+
+    assert Keys("baton").planner_id_of("baton/alive/planner/$*") is None
+    assert Keys("baton").planner_id_of("baton/alive/planner/p-1.a_b") == "p-1.a_b"
+    with node_on_port(FIG4, planner_id="real") as (_node, ep):
+        with zenoh.open(loopback_config(connect=[ep])) as forger:
+            forged = forger.liveliness().declare_token("baton/alive/planner/évil id")
+            client = PlannerClient.open(loopback_config(connect=[ep]))
+            with client:
+                client.wait_for_planner(5)
+                time.sleep(0.3)
+                assert client.planners() == ["real"]
+                assert {client.plan(REQUEST, timeout=5).planner_id for _ in range(4)} == {"real"}
+            forged.undeclare()

@@ -7,13 +7,14 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, Field
 
 from baton.schemas.cartesian import CartesianPlan, Name, StepKind
-from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, Positive, Strict, Vector3
+from baton.schemas.common import FiniteFloat, Id, NonNegative, Pose, Strict
 from baton.schemas.limits import (
     MAX_HANDS,
     MAX_ID_LENGTH,
     MAX_JOINTS,
     MAX_MESSAGE_LENGTH,
     MAX_OBJECTS,
+    MAX_STEP_DURATION_S,
     MAX_STEPS,
 )
 from baton.schemas.wire import Plan
@@ -124,20 +125,26 @@ class ExecutorAck(Strict):
     executor_id: PlanId | None = None
 
 
+_Newtons = Annotated[float, Field(ge=-1e4, le=1e4, allow_inf_nan=False)]
+_Metres = Annotated[float, Field(ge=-10.0, le=10.0, allow_inf_nan=False)]
+
+
 class FailureInjection(Strict):
     """Body of ``PREFIX/execution/inject`` (only with ``baton execute --test-hooks``):
     push the object during a chosen step of the next or current plan, once."""
 
-    step_index: Annotated[int, Field(ge=0)] | None = None
+    step_index: Annotated[int, Field(ge=0, lt=MAX_STEPS)] | None = None
     """Index into the plan's steps; ``None``: the first step of kind ``step_kind``."""
     step_kind: StepKind | None = None
     at_fraction: Annotated[float, Field(ge=0.0, le=1.0)] = 0.5
     """When during the step's motion (0 start, 1 end) the push begins."""
-    force: Vector3
-    """Force on the object (N, world frame)."""
-    point: Vector3 = (0.0, 0.0, 0.0)
-    """Where the force acts, in the object's frame (m from its centre of mass frame)."""
-    duration_s: Positive = 0.05
+    force: tuple[_Newtons, _Newtons, _Newtons]
+    """Force on the object (N, world frame), each component within 10 kN."""
+    point: tuple[_Metres, _Metres, _Metres] = (0.0, 0.0, 0.0)
+    """Where the force acts, in the object's frame (m from its centre of mass frame), each
+    component within 10 m."""
+    duration_s: Annotated[float, Field(gt=0.0, le=MAX_STEP_DURATION_S)] = 0.05
+    """How long the push lasts (s), at most a step's longest duration."""
 
 
 class ExecuteCartesian(Strict):

@@ -141,9 +141,15 @@ class Keys:
     def alive_planner(self, planner_id: str) -> str:
         return f"{self.prefix}/alive/planner/{planner_id}"
 
-    def planner_id_of(self, token_key: str) -> str:
-        """The replica id in a liveliness token key ``PREFIX/alive/planner/<id>``."""
-        return token_key.rsplit("/", 1)[-1]
+    def planner_id_of(self, token_key: str) -> str | None:
+        """The replica id in a liveliness token key ``PREFIX/alive/planner/<id>``; None when
+        it is not an id Baton gives (a forged ``$*`` would make ``PREFIX/planner/$*/plan``
+        a wildcard)."""
+        chunk = token_key.rsplit("/", 1)[-1]
+        try:
+            return key_chunk(chunk)
+        except ValueError:
+            return None
 
     def replica(self, planner_id: str, service: Service) -> str:
         """The key on which only replica ``planner_id`` serves ``service``."""

@@ -281,3 +281,21 @@ def test_a_knocked_object_is_replanned_by_the_planner_node_with_the_gantry_stage
         assert replan.start.pose == observed
         err = pose_error(seen[-1].object_pose, _upright(gantry.TARGET), Symmetry("cylinder"))
         assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
+
+
+def test_an_injection_beyond_a_physical_push_is_refused() -> None:
+    """The test hook took forces of 1e300 N lasting 1e300 s at step 10^30 (security trial):
+    a push is now within 10 kN, a step's longest duration and the steps a plan may have."""
+    import pytest
+    from pydantic import ValidationError
+
+    FailureInjection(step_index=3, force=(-1e4, 0.0, 1e4), duration_s=300.0)
+    for bad in (
+        {"force": (1e300, 0.0, 0.0)},
+        {"force": (1.0, 0.0, 0.0), "duration_s": 1e300},
+        {"force": (1.0, 0.0, 0.0), "step_index": 10**30},
+        {"force": (1.0, 0.0, 0.0), "point": (0.0, 11.0, 0.0)},
+        {"force": (float("nan"), 0.0, 0.0)},
+    ):
+        with pytest.raises(ValidationError):
+            FailureInjection.model_validate(bad)
