@@ -182,6 +182,9 @@ class ReloadStatus(Strict):
     last_result: Literal["loaded", "failed"] | None = None
     last_error: Annotated[str, Field(max_length=MAX_RELOAD_ERROR)] | None = None
     """Why the last attempt failed (the database's own error, file paths left out)."""
+    missing_since: NonNegative | None = None
+    """The database file has been missing since this time (the loaded one is still served);
+    None: it is there."""
 
 
 class TimeoutInfo(Strict):

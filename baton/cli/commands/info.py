@@ -74,6 +74,8 @@ def render_reload(status: ReloadStatus) -> str:
             parts[-1] += ": " + " ".join(status.last_error.split())  # one line
     if status.pending_since is not None:
         parts.append(f"a change seen {_when(status.pending_since)} is settling")
+    if status.missing_since is not None:
+        parts.append(f"the database file is missing since {_when(status.missing_since)}")
     return "; ".join(parts)
 
 

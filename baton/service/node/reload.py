@@ -205,7 +205,12 @@ class DatabaseWatcher:
                 log.warning("database %s is missing; still serving the loaded one", self._path)
             self._seen_signature = None
             self._set_pending(None)
+            if self._status.missing_since is None:
+                self._status = self._status.model_copy(update={"missing_since": time.time()})
             return False
+        if self._status.missing_since is not None:
+            log.warning("database %s is back", self._path)
+            self._status = self._status.model_copy(update={"missing_since": None})
         previous = self._seen_signature
         if signature == previous and signature[1] > ALWAYS_HASH_BELOW and self._pending is None:
             return False

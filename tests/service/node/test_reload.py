@@ -267,3 +267,21 @@ def test_a_rewrite_with_the_same_content_reloads_nothing(
         assert not watcher.poll()
     assert slot.current is first and watcher.status().reloads == 0
     assert "with the content served already" in caplog.text
+
+
+def test_a_deleted_database_file_shows_in_the_status_until_it_is_back(fig4_copy: Path):
+    """The planner keeps serving what it loaded; ``baton info`` says the file is gone (the
+    operations trial found it only in the log)."""
+    from baton.cli.commands.info import render_reload
+
+    slot, watcher = _watcher(fig4_copy, _Clock(), settle_s=0.0)
+    first = slot.current
+    text = fig4_copy.read_text(encoding="utf-8")
+    fig4_copy.unlink()
+    assert not watcher.poll() and slot.current is first
+    status = watcher.status()
+    assert status.missing_since is not None
+    assert "the database file is missing since" in render_reload(status)
+    fig4_copy.write_text(text, encoding="utf-8")
+    watcher.poll()
+    assert watcher.status().missing_since is None and slot.current is first
