@@ -53,6 +53,10 @@ log = logging.getLogger(__name__)
 
 AVOID_S = 2.0
 """How long a replica that failed a request is avoided (unless it is the only one)."""
+SEMANTIC_ATTEMPT_S = 1.0
+"""Seconds a semantic plan request (not executed) waits for one replica while another is
+live, before asking the next: such a plan takes milliseconds, so a replica silent for a
+second is wedged or swamped (the first replica may still answer; its reply is dropped)."""
 AVOID_SILENT_S = 30.0
 """How long a replica that took a request and never answered is avoided: a wedged process
 keeps its liveliness token (Zenoh's own threads still run), so only the client can tell."""
@@ -260,8 +264,10 @@ class PlannerClient:
         timeout: float,
         *,
         retry_reply: Callable[[bytes], bool] = lambda _data: False,
+        attempt_s: float | None = None,
     ) -> _Outcome:
-        """Send to one replica after another until a usable answer or the timeout."""
+        """Send to one replica after another until a usable answer or the timeout;
+        ``attempt_s``: wait at most that long for one replica while another is live."""
         self._check_open()
         timeout = checked_timeout(timeout)
         end = time.monotonic() + timeout
@@ -278,7 +284,10 @@ class PlannerClient:
                 key = self.keys.replica(candidates[0], service)
             else:
                 replica, key = None, self.keys.shared(service)
-            outcome = self._query(key, make_payload(remaining), remaining, replica)
+            wait = remaining
+            if attempt_s is not None and len(candidates) > 1:
+                wait = min(remaining, attempt_s)
+            outcome = self._query(key, make_payload(remaining), wait, replica)
             if outcome.kind in ("reply", "error") and not (
                 outcome.kind == "reply" and retry_reply(outcome.payload)
             ):
@@ -288,6 +297,12 @@ class PlannerClient:
             if outcome.kind == "timeout":
                 if replica is not None:  # the next requests go to the others first
                     self._avoid(replica, AVOID_SILENT_S)
+                if replica is not None and wait < remaining:
+                    tried.add(replica)
+                    log.info(
+                        "planner %s: silent for %.1f s on %s, trying another", replica, wait, key
+                    )
+                    continue
                 raise PlanningTimeout(
                     f"planner {replica or '(shared key)'} gave no reply on {key} within "
                     f"{timeout:g} s"
@@ -325,7 +340,14 @@ class PlannerClient:
             budget = max(remaining - min(0.1, 0.1 * remaining), 1e-3)
             return b'{"timeout_s":%.6f,%s' % (budget, body[1:])
 
-        outcome = self._request("plan", payload, timeout, retry_reply=_is_unavailable)
+        quick = request.level == "semantic" and not request.execute
+        outcome = self._request(
+            "plan",
+            payload,
+            timeout,
+            retry_reply=_is_unavailable,
+            attempt_s=SEMANTIC_ATTEMPT_S if quick else None,
+        )
         try:
             if outcome.kind == "error":  # not our service's way, but never leave it unexplained
                 info = ErrorInfo.model_validate_json(outcome.payload)

@@ -172,8 +172,8 @@ def test_close_ends_a_wait_for_planner_in_another_thread():
 def test_a_replica_that_took_a_request_and_never_answered_is_avoided(make_client):
     """A wedged replica keeps its liveliness token until its lease runs out (here: a real
     `baton serve` stopped with SIGSTOP), and one whose Python is stuck keeps it for ever. A
-    request it took and never answered times out; the next requests go to the other
-    replica instead of every other one waiting out its timeout too."""
+    semantic request it took waits a second for it, then goes to the other replica; the
+    next requests go there first, instead of every other one waiting out its timeout."""
     import signal
 
     from tests.zenoh_util import running, serve_argv
@@ -200,13 +200,12 @@ def test_a_replica_that_took_a_request_and_never_answered_is_avoided(make_client
                 outcomes = []
                 for _ in range(8):  # well within the wedged one's 10 s lease
                     try:
-                        outcomes.append(client.plan(REQUEST, timeout=1.0).planner_id)
+                        outcomes.append(client.plan(REQUEST, timeout=5.0).planner_id)
                     except PlanningTimeout:
                         outcomes.append("timeout")
                 assert "wedged" in client.planners()  # its token is still up
-                assert outcomes.count("timeout") <= 1, outcomes
-                assert outcomes.count("healthy") >= 7, outcomes
-                assert time.monotonic() - started < 4.0
+                assert outcomes == ["healthy"] * 8, outcomes
+                assert time.monotonic() - started < 4.0  # one second lost at most
             finally:
                 wedged.popen.send_signal(signal.SIGCONT)
 
