@@ -488,8 +488,8 @@ class CollisionQuery:
         if self._fast is None:
             self._build_fcl()
             # MuJoCo checks the fixed pairs on every call; FCL's check does them once, here
-            self._fixed_collides = self._any_collision(self._fixed_pairs) or self._any_contact(
-                self._fixed_contact_pairs
+            self._fixed_collides = self._any_collision(self._fixed_pairs) or self._any_collision(
+                self._fixed_contact_pairs, exact=True
             )
 
     def _build_fcl(self) -> None:
@@ -621,14 +621,20 @@ class CollisionQuery:
         gap = np.abs(self._pos[i] - self._pos[j]) - self._ext[i] - self._ext[j]
         return pairs[np.all(gap <= slack, axis=1)]
 
-    def _any_collision(self, pairs: np.ndarray) -> bool:
+    def _any_collision(self, pairs: np.ndarray, *, exact: bool = False) -> bool:
+        """Whether any pair of ``pairs`` comes closer than the margin (the shapes inflated
+        by half of it), or with ``exact`` touches (the exact shapes; the bounds stay the
+        inflated ones, a superset of the candidates)."""
+        if len(pairs) == 0:
+            return False
+        shapes, placed = (self._exact(), self._exact_placed) if exact else (self._fcl, self._placed)
         for i, j in self._candidates(pairs):
             for k in (i, j):
-                if not self._placed[k]:
-                    self._fcl[k].setRotation(self._rot[k])
-                    self._fcl[k].setTranslation(self._pos[k])
-                    self._placed[k] = True
-            if fcl.collide(self._fcl[i], self._fcl[j]):
+                if not placed[k]:
+                    shapes[k].setRotation(self._rot[k])
+                    shapes[k].setTranslation(self._pos[k])
+                    placed[k] = True
+            if fcl.collide(shapes[i], shapes[j]):
                 return True
         return False
 
@@ -637,22 +643,6 @@ class CollisionQuery:
         if self._fcl_exact is None:
             self._fcl_exact = [_fcl_object(item.shape, 0.0) for item in self._items]
         return self._fcl_exact
-
-    def _any_contact(self, pairs: np.ndarray) -> bool:
-        """Whether any pair of ``pairs`` touches (exact shapes, no margin); the bounds are
-        the inflated shapes', a superset of the candidates."""
-        if len(pairs) == 0:
-            return False
-        exact = self._exact()
-        for i, j in self._candidates(pairs):
-            for k in (i, j):
-                if not self._exact_placed[k]:
-                    exact[k].setRotation(self._rot[k])
-                    exact[k].setTranslation(self._pos[k])
-                    self._exact_placed[k] = True
-            if fcl.collide(exact[i], exact[j]):
-                return True
-        return False
 
     # ------------------------------------------------------------ public
     @property
@@ -667,7 +657,8 @@ class CollisionQuery:
             return False
         self._set_configuration(q)
         return not (
-            self._any_collision(self._moving_pairs) or self._any_contact(self._moving_contact_pairs)
+            self._any_collision(self._moving_pairs)
+            or self._any_collision(self._moving_contact_pairs, exact=True)
         )
 
     def check(self, q: np.ndarray) -> CollisionReport:
