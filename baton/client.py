@@ -47,7 +47,7 @@ from baton.schemas.errors import BatonError, PlanningTimeout, Unavailable, error
 from baton.schemas.graph import GraphInfo, GraphQuery
 from baton.schemas.keys import Keys, Service
 from baton.schemas.wire import ErrorInfo, PlanPublication, PlanReply, PlanRequest, ServiceInfo
-from baton.zenoh_config import open_session
+from baton.zenoh_config import has_connection, open_session
 
 log = logging.getLogger(__name__)
 
@@ -187,8 +187,7 @@ class PlannerClient:
             if live
             else f"no token under {self.keys.alive_planners}"
         )
-        info = self._session.info
-        if not list(info.routers_zid()) and not list(info.peers_zid()):
+        if not has_connection(self._session):
             seen += "; this process has no Zenoh connection at all (no router, no peer)"
         return (
             f"no planner answered on prefix {self.keys.prefix!r} within {timeout:g} s "

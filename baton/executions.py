@@ -23,7 +23,8 @@ from typing import TYPE_CHECKING
 from pydantic import ValidationError
 
 from baton.schemas.execution import ExecutionEvent
-from baton.schemas.keys import Keys
+from baton.schemas.keys import Keys, token_id
+from baton.zenoh_config import has_connection
 
 if TYPE_CHECKING:
     import zenoh
@@ -58,16 +59,14 @@ class ExecutionEvents:
     def _on_token(self, sample: zenoh.Sample) -> None:
         import zenoh
 
-        executor = str(sample.key_expr).rsplit("/", 1)[-1]
+        executor = token_id(str(sample.key_expr))
+        if executor is None:
+            return
         with self._lock:
             if sample.kind == zenoh.SampleKind.PUT:
                 self._executors.add(executor)
             else:
                 self._executors.discard(executor)
-
-    def _connected(self) -> bool:
-        info = self._session.info
-        return bool(list(info.routers_zid()) or list(info.peers_zid()))
 
     def _executor_here(self, executor: str) -> bool:
         with self._lock:
@@ -108,7 +107,7 @@ class ExecutionEvents:
             if executor is None:
                 continue
             now = time.monotonic()
-            if self._executor_here(executor) or not self._connected():
+            if self._executor_here(executor) or not has_connection(self._session):
                 missing_since = None
             elif missing_since is None:
                 missing_since = now

@@ -41,6 +41,8 @@ from typing import TYPE_CHECKING
 
 from baton.schemas.errors import Unavailable
 
+log = logging.getLogger(__name__)
+
 if TYPE_CHECKING:
     import zenoh
 
@@ -61,6 +63,13 @@ task to drain it, which on a single thread would never run. ``compose.yaml`` set
 the tests' router is started with it."""
 
 
+def has_connection(session: zenoh.Session) -> bool:
+    """Whether ``session`` has a transport to any router or peer (a router outage leaves a
+    client with none, and every liveliness token then seems gone)."""
+    info = session.info
+    return bool(list(info.routers_zid()) or list(info.peers_zid()))
+
+
 def open_session(config: zenoh.Config) -> zenoh.Session:
     """``zenoh.open``; a session that cannot open (no router or peer at the endpoints, a
     refused certificate) is an :class:`~baton.schemas.errors.Unavailable` in one line, not
@@ -72,8 +81,6 @@ def open_session(config: zenoh.Config) -> zenoh.Session:
     except zenoh.ZError as exc:
         raise Unavailable(session_failure(exc, config)) from exc
 
-
-log = logging.getLogger(__name__)
 
 ROUTER_RETRY_S = 1.0
 """Seconds between two attempts to reach a router that is not up yet (``open_waiting``)."""
@@ -94,7 +101,7 @@ def open_waiting(
     signal) ends the wait. Raises :class:`Unavailable` as :func:`open_session` does once the
     wait is over, or at once with ``wait_s`` 0 or in another mode (a peer retries by itself)."""
     started = time.monotonic()
-    told = 0.0
+    told: float | None = None  # when the wait was last logged
     while True:
         try:
             session = opener(config)
@@ -102,7 +109,7 @@ def open_waiting(
             waited = time.monotonic() - started
             if wait_s <= 0 or _mode(config) != "client" or waited >= wait_s:
                 raise
-            if told == 0.0 or waited - told >= ROUTER_REMINDER_S:
+            if told is None or waited - told >= ROUTER_REMINDER_S:
                 log.warning(
                     "%s: %s; waiting up to %.0f s more for the router (retried every %g s; "
                     "SIGTERM or Ctrl-C stops)",
@@ -111,11 +118,11 @@ def open_waiting(
                     wait_s - waited,
                     ROUTER_RETRY_S,
                 )
-                told = max(waited, 1e-9)
+                told = waited
             if stop.wait(min(ROUTER_RETRY_S, max(0.0, wait_s - waited))):
                 raise Unavailable(f"stopped while waiting for the router: {exc.message}") from exc
             continue
-        if told:
+        if told is not None:
             log.warning("%s: reached the router after %.1f s", who, time.monotonic() - started)
         return session
 

@@ -32,6 +32,15 @@ def key_chunk(value: str) -> str:
     return value
 
 
+def token_id(token_key: str) -> str | None:
+    """The id a liveliness token key ``PREFIX/alive/<role>/<id>`` ends with; None when it is
+    not an id Baton gives (a forged ``$*`` would make ``PREFIX/planner/$*/plan`` a wildcard)."""
+    try:
+        return key_chunk(token_key.rsplit("/", 1)[-1])
+    except ValueError:
+        return None
+
+
 def key_prefix(value: str) -> str:
     """``value`` if it is a key prefix: '/'-separated chunks of letters, digits, '_', '.',
     '-' (no wildcards, no empty chunk); else ValueError."""
@@ -142,14 +151,9 @@ class Keys:
         return f"{self.prefix}/alive/planner/{planner_id}"
 
     def planner_id_of(self, token_key: str) -> str | None:
-        """The replica id in a liveliness token key ``PREFIX/alive/planner/<id>``; None when
-        it is not an id Baton gives (a forged ``$*`` would make ``PREFIX/planner/$*/plan``
-        a wildcard)."""
-        chunk = token_key.rsplit("/", 1)[-1]
-        try:
-            return key_chunk(chunk)
-        except ValueError:
-            return None
+        """The replica id in a liveliness token key ``PREFIX/alive/planner/<id>``
+        (:func:`token_id`)."""
+        return token_id(token_key)
 
     def replica(self, planner_id: str, service: Service) -> str:
         """The key on which only replica ``planner_id`` serves ``service``."""

@@ -32,6 +32,7 @@ from pydantic import ValidationError
 
 from baton.schemas.common import Pose
 from baton.schemas.execution import ExecutionState
+from baton.schemas.keys import token_id
 
 if TYPE_CHECKING:
     import zenoh
@@ -284,12 +285,10 @@ def watch_executors(
     """Follow the executors' liveliness tokens (history included) into ``observations``."""
     import zenoh
 
-    prefix = keys.alive_executor("")
-
     def on_token(sample: zenoh.Sample) -> None:
         key = str(sample.key_expr)
-        executor_id = key[len(prefix) :] if key.startswith(prefix) else ""
-        if not executor_id or "/" in executor_id:
+        executor_id = token_id(key)
+        if executor_id is None:
             return
         alive = sample.kind == zenoh.SampleKind.PUT
         # in the operator's log: an executor that goes away mid-plan is otherwise silent here
