@@ -116,9 +116,6 @@ class ExecutionLogger:
     scene: SceneModel | None
     object_geoms: dict[str, Sequence[GeomSpec]] = field(default_factory=dict)
     frames_logged: int = 0
-    frames_unchanged: int = 0
-    """Frames not logged: the robot, its hands and the objects where the last frame logged
-    put them (an idle cell publishes the same state 30 times a second, for hours)."""
     _last: dict[tuple[str, ...], ExecutionState] = field(default_factory=dict)
     _series_named: set[str] = field(default_factory=set)
     _objects_drawn: set[str] = field(default_factory=set)
@@ -126,24 +123,28 @@ class ExecutionLogger:
 
     def log_states(
         self, states: Sequence[ExecutionState], sim_times: Sequence[float] | None = None
-    ) -> None:
+    ) -> int:
         """Log frames; ``sim_times`` (one per frame) places them on the timeline instead of
-        their own ``sim_time`` (see ``timelines.SimClock``)."""
+        their own ``sim_time`` (see ``timelines.SimClock``). A frame in which nothing moved
+        from the last one logged (:func:`_still`: an idle cell publishes the same state 30
+        times a second, for hours) is not logged again. Returns how many were logged."""
         if not states:
-            return
+            return 0
         shown = [s.sim_time for s in states] if sim_times is None else list(sim_times)
         by_joints: dict[tuple[str, ...], list[tuple[ExecutionState, float]]] = {}
         for s, t in zip(states, shown, strict=True):
             names = tuple(s.joint_names)
             last = self._last.get(names)
             if last is not None and _still(last, s):
-                self.frames_unchanged += 1
                 continue
             self._last[names] = s
             by_joints.setdefault(names, []).append((s, t))
+        logged = 0
         for names, pairs in by_joints.items():
             self._log_group(list(names), [s for s, _ in pairs], [t for _, t in pairs])
-            self.frames_logged += len(pairs)
+            logged += len(pairs)
+        self.frames_logged += logged
+        return logged
 
     def _log_group(
         self, names: list[str], group: list[ExecutionState], sim_times: list[float]

@@ -247,10 +247,9 @@ class Recorder:
 
     def on_states(self, states: Sequence[ExecutionState]) -> None:
         shown = [self._sim_time(s.sim_time, s.wall_time) for s in states]
-        logged, unchanged = self._execution.frames_logged, self._execution.frames_unchanged
-        self._execution.log_states(states, shown)
-        self.stats.state_frames += self._execution.frames_logged - logged
-        self.stats.state_frames_unchanged += self._execution.frames_unchanged - unchanged
+        logged = self._execution.log_states(states, shown)
+        self.stats.state_frames += logged
+        self.stats.state_frames_unchanged += len(states) - logged
 
     def on_event(self, event: ExecutionEvent, *, wall_time: float) -> None:
         # An event without a simulation time (0, the default) is shown at the latest one.

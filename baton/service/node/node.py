@@ -409,18 +409,19 @@ class PlannerNode:
             return
         payload = query.payload
         if payload is not None and len(payload) > LARGE_REQUEST_BYTES:
-            handle = partial(self._handle_plan, received=received)
+            handle = partial(self._handle_plan, received=received, payload=payload)
             job = Job(
                 run=partial(self._guarded, handle, query, key),
                 reject=partial(self._refuse_large, query, key),
             )
             if not self._large.submit(job):
-                self._refuse_large(query, key, "")
+                self._refuse_large(query, key)
             return
-        self._handle_plan(query, key, received)
+        self._handle_plan(query, key, received, payload)
 
-    def _refuse_large(self, query: zenoh.Query, key: str, reason: str) -> None:
-        """Answer a large request not decoded (so without its id) ``unavailable``."""
+    def _refuse_large(self, query: zenoh.Query, key: str, reason: str | None = None) -> None:
+        """Answer a large request not decoded (so without its id) ``unavailable``: the lane
+        is full, or (``reason``) shutting down."""
         message = reason or (
             f"planner {self.planner_id} is overloaded with large requests (over "
             f"{LARGE_REQUEST_BYTES} bytes: {self._large.pending} queued or running); retry "
@@ -429,12 +430,13 @@ class PlannerNode:
         log.info("large plan request refused: %s", message)
         self._reply_plan(query, key, codec.error_reply("unavailable", message))
 
-    def _handle_plan(self, query: zenoh.Query, key: str, received: float) -> None:
-        """Decode a plan request and plan it (semantic: here) or queue it (cartesian)."""
+    def _handle_plan(
+        self, query: zenoh.Query, key: str, received: float, payload: zenoh.ZBytes | None
+    ) -> None:
+        """Decode ``payload`` (the query's) as a plan request and plan it (semantic: here) or
+        queue it (cartesian)."""
         try:
-            request = codec.decode(
-                query.payload, PlanRequest, max_bytes=self._settings.max_payload_bytes
-            )
+            request = codec.decode(payload, PlanRequest, max_bytes=self._settings.max_payload_bytes)
         except codec.RejectedRequest as exc:
             log.info(
                 "plan request_id=%s rejected code=%s: %s", exc.request_id, exc.code, exc.message
