@@ -2,6 +2,7 @@
 
     python -m tests.benchmarks.bench_service [--dbs fig4,large] [--paths peer,zenohd,tls]
                                              [--runtimes baton,zenoh] [--requests 2000]
+                                             [--cpu-latency-us none,0]
                                              [--seconds 3] [--check]
 
 The planner is a `baton serve` subprocess, as deployed; the clients are threads of this
@@ -34,6 +35,13 @@ and the ratios are printed. The clients (this process) keep Zenoh's default thre
 user's program does, unless ``--client-runtime baton`` gives them the service's (a program
 whose Zenoh callbacks never block may set ``ZENOH_RUNTIME`` so). Floors are read from the
 ``baton`` rows.
+
+Idle CPUs: the header prints how this machine's idle CPUs sleep (cpuidle driver and
+governor, a virtual machine's ``guest_halt_poll_ns``, the CPU latency request held now). On
+an idle cell the wake-ups of sleeping CPUs are most of a round trip; ``--cpu-latency-us
+none,0`` runs every row twice, one right after the other, as the machine has them and with
+the planner (and the echo in its place) holding ``baton serve --cpu-latency-us 0`` (root),
+and prints the ratios. Floors are read from every ``baton`` row, each condition named.
 
 Floors set the exit code, for the rows run (issue 3, tightened by issue 12): overhead p50 <=
 1 ms on every row and <= 0.5 ms on the large database; Fig. 4 with 4 clients >= 2,000 plans/s
@@ -117,12 +125,18 @@ does not parse, and would let ``baton serve`` choose its own)."""
 
 @contextmanager
 def topology(
-    path: str, db: Path, runtime: str = "baton", *, echo_bytes: int | None = None
+    path: str,
+    db: Path,
+    runtime: str = "baton",
+    *,
+    echo_bytes: int | None = None,
+    cpu_latency_us: int | None = None,
 ) -> Iterator[tuple[Callable[[], zenoh.Config], dict[str, int]]]:
     """Start the planner (and the router); yields a factory of client configs and the
     process ids of ``planner`` (and ``router``). With ``echo_bytes``, a bare Zenoh echo
     (``zenoh_echo.py``, replies of that many bytes) stands in for the planner, with the
-    planner's Zenoh flags and threads."""
+    planner's Zenoh flags and threads. ``cpu_latency_us``: the planner (or the echo) holds
+    that CPU latency request (``--cpu-latency-us``)."""
     from baton.zenoh_config import ROUTER_RUNTIME, RUNTIME_ENV, build_config, loopback_config
     from tests.benchmarks.zenoh_echo import ECHO_READY
     from tests.secure_util import make_certs, role_flags, role_settings, router_config
@@ -136,6 +150,8 @@ def topology(
     )
 
     def server(flags: list[str]) -> tuple[list[str], str]:
+        if cpu_latency_us is not None:
+            flags = [*flags, "--cpu-latency-us", str(cpu_latency_us)]
         if echo_bytes is None:
             return [*serve_argv(db), "--no-reload", *flags], SERVE_READY
         echo = [sys.executable, "-m", "tests.benchmarks.zenoh_echo", "--reply-bytes"]
@@ -255,15 +271,21 @@ def throughput(clients, requests, seconds: float) -> tuple[float, int, int]:
 
 
 def bench(
-    db_name: str, db: Path, paths: list[str], runtimes: list[str], n: int, seconds: float
+    db_name: str,
+    db: Path,
+    paths: list[str],
+    runtimes: list[str],
+    n: int,
+    seconds: float,
+    latencies: list[int | None],
 ) -> list[dict]:
     from baton.client import PlannerClient
 
     planner, requests = _requests(db, n)
     request_bytes = round(statistics.median(wire_request_bytes(r) for r in requests))
     rows = []
-    for path, runtime in ((p, r) for p in paths for r in runtimes):
-        with topology(path, db, runtime) as (client_config, pids):
+    for path, runtime, latency in ((p, r, q) for p in paths for r in runtimes for q in latencies):
+        with topology(path, db, runtime, cpu_latency_us=latency) as (client_config, pids):
             clients = [PlannerClient.open(client_config()) for _ in range(max(CLIENTS))]
             try:
                 for c in clients:
@@ -280,6 +302,7 @@ def bench(
                     "db": db_name,
                     "path": path,
                     "runtime": runtime,
+                    "cpu_latency_us": latency,
                     "in_process_p50_ms": local,
                     "in_process_gap_p50_ms": statistics.median(gapped) * 1e3,
                     "p50_ms": statistics.median(times) * 1e3,
@@ -303,7 +326,8 @@ def bench(
                     c.close()
         # the transport's own round trip on the same path, with the same sizes
         reply_bytes = round(statistics.median(sizes))
-        with topology(path, db, runtime, echo_bytes=reply_bytes) as (echo_config, _pids):
+        echo_topology = topology(path, db, runtime, echo_bytes=reply_bytes, cpu_latency_us=latency)
+        with echo_topology as (echo_config, _pids):
             echo = echo_round_trips(echo_config(), request_bytes, n)
         row |= {
             "echo_p50_ms": statistics.median(echo) * 1e3,
@@ -320,12 +344,56 @@ def wire_request_bytes(request) -> int:
     return len(body) + len('"timeout_s":9.900000,')
 
 
+def _wake_suffix(row: dict) -> str:  # type: ignore[type-arg]
+    """How the row's idle CPUs woke: '' as the machine has them, else the request held."""
+    q = row["cpu_latency_us"]
+    return "" if q is None else f" cpu_latency_us={q}"
+
+
+def _wake(row: dict) -> str:  # type: ignore[type-arg]
+    q = row["cpu_latency_us"]
+    return "idle" if q is None else f"q={q}"
+
+
+def _label(row: dict) -> str:  # type: ignore[type-arg]
+    return f"{row['db']} {row['path']} {row['runtime']}{_wake_suffix(row)}"
+
+
+def _latencies(text: str) -> list[int | None]:
+    """``--cpu-latency-us`` values: 'none' (the machine's idle states) or microseconds."""
+    return [None if v == "none" else int(v) for v in text.split(",")]
+
+
+def idle_states() -> str:
+    """The machine's CPU idle configuration: how long an idle CPU takes to wake is most of
+    a round trip on an idle cell (``baton.service.node.cpu_latency``)."""
+    from baton.service.node.cpu_latency import current_us
+
+    def read(path: str) -> str:
+        try:
+            return Path(path).read_text().strip()
+        except OSError:
+            return "?"
+
+    cpuidle = "/sys/devices/system/cpu/cpuidle"
+    parts = [
+        f"cpuidle driver {read(f'{cpuidle}/current_driver')}",
+        f"governor {read(f'{cpuidle}/current_governor_ro')}",
+    ]
+    poll = Path("/sys/module/haltpoll/parameters/guest_halt_poll_ns")
+    if poll.exists():
+        parts.append(f"guest_halt_poll_ns {read(str(poll))}")
+    held = current_us()
+    parts.append("cpu_dma_latency " + ("unreadable" if held is None else f"{held} us"))
+    return ", ".join(parts)
+
+
 def floors(rows: list[dict]) -> list[Floor]:  # type: ignore[type-arg]
     out: list[Floor] = []
     for r in rows:
         if r["runtime"] != "baton":
             continue  # the comparison rows
-        name = f"{r['db']} {r['path']}"
+        name = f"{r['db']} {r['path']}{_wake_suffix(r)}"
         overhead = r["p50_ms"] - r["in_process_p50_ms"]
         bound, issue = (0.5, 12) if r["db"] == "large" else (1.0, 3)
         out.append(
@@ -355,6 +423,15 @@ def main(argv: list[str] | None = None) -> int:
         default="zenoh",
         help="the Zenoh threads of this process's clients (default: Zenoh's own)",
     )
+    parser.add_argument(
+        "--cpu-latency-us",
+        default="none",
+        help=(
+            "comma list: 'none' (the machine's idle states) and/or microseconds the planner "
+            "and the echo hold as a CPU latency request (baton serve --cpu-latency-us; root); "
+            "each row runs once per value, side by side (e.g. none,0)"
+        ),
+    )
     parser.add_argument("--requests", type=int, default=2000)
     parser.add_argument("--seconds", type=float, default=3.0)
     parser.add_argument("--check", action="store_true", help="fig4, peer, 300 requests; floors")
@@ -381,7 +458,12 @@ def main(argv: list[str] | None = None) -> int:
         from baton.zenoh_config import RUNTIME_ENV, SERVICE_RUNTIME
 
         os.environ[RUNTIME_ENV] = SERVICE_RUNTIME
+    try:
+        latencies = _latencies(args.cpu_latency_us)
+    except ValueError:
+        parser.error(f"--cpu-latency-us: {args.cpu_latency_us!r} (comma list of none or integers)")
     print(f"clients: {args.client_runtime}'s Zenoh threads; planner and router: {runtimes}")
+    print(f"idle CPUs: {idle_states()}; rows run with cpu_latency_us {args.cpu_latency_us}")
     rows = []
     dbs = args.dbs.split(",")
     with tempfile.TemporaryDirectory() as tmp, progress("bench_service databases", len(dbs)) as bar:
@@ -391,16 +473,17 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 db = Path(tmp) / "large.db"
                 write_sqlite(synthesize(seed=1, **LARGE), db)  # type: ignore[arg-type]
-            rows += bench(name, db, paths, runtimes, args.requests, args.seconds)
+            rows += bench(name, db, paths, runtimes, args.requests, args.seconds, latencies)
             bar.advance(1, name)
     header = (
-        f"{'db':<6} {'path':<7} {'runtime':<7} {'in-proc p50':>11} {'rtt p50':>8} {'rtt p99':>8} "
+        f"{'db':<6} {'path':<7} {'runtime':<7} {'wake':<6} {'in-proc p50':>11} {'rtt p50':>8} {'rtt p99':>8} "
         f"{'overhead':>9} " + " ".join(f"{f'{k} cl/s':>8}" for k in CLIENTS) + f" {'errors':>6}"
     )
     print(header)
     for r in rows:
         print(
-            f"{r['db']:<6} {r['path']:<7} {r['runtime']:<7} {r['in_process_p50_ms']:>8.3f} ms "
+            f"{r['db']:<6} {r['path']:<7} {r['runtime']:<7} {_wake(r):<6} "
+            f"{r['in_process_p50_ms']:>8.3f} ms "
             f"{r['p50_ms']:>5.3f} ms {r['p99_ms']:>5.3f} ms "
             f"{r['p50_ms'] - r['in_process_p50_ms']:>6.3f} ms "
             + " ".join(f"{r[f'rate_{k}']:>8.0f}" for k in CLIENTS)
@@ -409,13 +492,13 @@ def main(argv: list[str] | None = None) -> int:
     for r in rows:
         cpu = r.get("cpu_us", {})
         print(
-            f"  {r['db']} {r['path']} {r['runtime']}: CPU per plan with 4 clients: "
+            f"  {_label(r)}: CPU per plan with 4 clients: "
             + ", ".join(f"{name} {us:.0f} us" for name, us in cpu.items())
             + f", all {sum(cpu.values()):.0f} us"
         )
     for r in rows:
         print(
-            f"  {r['db']} {r['path']} {r['runtime']}: in-process p50 after idle gaps as long as "
+            f"  {_label(r)}: in-process p50 after idle gaps as long as "
             f"a round trip {r['in_process_gap_p50_ms']:.3f} ms (back to back "
             f"{r['in_process_p50_ms']:.3f} ms): the plan's own slowdown after idling is "
             f"{r['in_process_gap_p50_ms'] - r['in_process_p50_ms']:+.3f} ms of the overhead"
@@ -423,7 +506,7 @@ def main(argv: list[str] | None = None) -> int:
     for r in rows:
         own = r["p50_ms"] - r["in_process_p50_ms"] - r["echo_p50_ms"]
         print(
-            f"  {r['db']} {r['path']} {r['runtime']}: a bare Zenoh echo on the same path, same "
+            f"  {_label(r)}: a bare Zenoh echo on the same path, same "
             f"sizes (request {r['request_bytes']} B, reply {r['reply_bytes']} B): rtt p50 "
             f"{r['echo_p50_ms']:.3f} ms, so {own:+.3f} ms of the overhead is Baton's own "
             "(decoding, validating, encoding, the plan's slowdown in the service)"
@@ -431,25 +514,41 @@ def main(argv: list[str] | None = None) -> int:
     print(
         f"(rtt: one client, {args.requests} requests one after another; N cl/s: semantic plans "
         f"per second with N clients in parallel for {args.seconds:g} s; overhead = rtt p50 - "
-        "in-process p50)"
+        "in-process p50; wake: idle CPUs as the machine has them, or q=N: the planner held a "
+        "CPU latency request of N us)"
     )
-    by_runtime = {(r["db"], r["path"], r["runtime"]): r for r in rows}
-    for (db_name, path, runtime), r in by_runtime.items():
-        other = by_runtime.get((db_name, path, "zenoh"))
+    by_runtime = {(r["db"], r["path"], r["runtime"], r["cpu_latency_us"]): r for r in rows}
+    for (db_name, path, runtime, latency), r in by_runtime.items():
+        other = by_runtime.get((db_name, path, "zenoh", latency))
         if runtime == "baton" and other is not None:
             print(
-                f"  {db_name} {path}: baton's Zenoh threads against Zenoh's default, side by "
+                f"  {db_name} {path}{_wake_suffix(r)}: baton's Zenoh threads against Zenoh's default, side by "
                 f"side: rtt p50 {other['p50_ms']:.3f} -> {r['p50_ms']:.3f} ms "
                 f"(x{r['p50_ms'] / other['p50_ms']:.2f}), 4 clients {other['rate_4']:.0f} -> "
                 f"{r['rate_4']:.0f} plans/s (x{r['rate_4'] / other['rate_4']:.2f}), CPU per plan "
                 f"{sum(other['cpu_us'].values()):.0f} -> {sum(r['cpu_us'].values()):.0f} us"
             )
-    by_path = {(r["db"], r["path"]): r for r in rows if r["runtime"] == "baton"}
-    for (db_name, path), r in by_path.items():
-        plain = by_path.get((db_name, "zenohd"))
+    for (db_name, path, runtime, latency), r in by_runtime.items():
+        idle = by_runtime.get((db_name, path, runtime, None))
+        if latency is not None and idle is not None:
+            print(
+                f"  {db_name} {path} {runtime}: CPU latency request of {latency} us against the "
+                f"machine's idle states, side by side: rtt p50 {idle['p50_ms']:.3f} -> "
+                f"{r['p50_ms']:.3f} ms (x{r['p50_ms'] / idle['p50_ms']:.2f}), echo "
+                f"{idle['echo_p50_ms']:.3f} -> {r['echo_p50_ms']:.3f} ms, overhead "
+                f"{idle['p50_ms'] - idle['in_process_p50_ms']:.3f} -> "
+                f"{r['p50_ms'] - r['in_process_p50_ms']:.3f} ms, 4 clients {idle['rate_4']:.0f} "
+                f"-> {r['rate_4']:.0f} plans/s, CPU per plan {sum(idle['cpu_us'].values()):.0f} "
+                f"-> {sum(r['cpu_us'].values()):.0f} us"
+            )
+    by_path = {
+        (r["db"], r["path"], r["cpu_latency_us"]): r for r in rows if r["runtime"] == "baton"
+    }
+    for (db_name, path, latency), r in by_path.items():
+        plain = by_path.get((db_name, "zenohd", latency))
         if path == "tls" and plain is not None:
             print(
-                f"  {db_name}: TLS + ACL cost {r['p50_ms'] - plain['p50_ms']:+.3f} ms per plan "
+                f"  {db_name}{_wake_suffix(r)}: TLS + ACL cost {r['p50_ms'] - plain['p50_ms']:+.3f} ms per plan "
                 f"(rtt p50 {plain['p50_ms']:.3f} -> {r['p50_ms']:.3f} ms), 4 clients "
                 f"{plain['rate_4']:.0f} -> {r['rate_4']:.0f} plans/s"
             )

@@ -17,6 +17,7 @@ import logging
 import signal
 import sys
 import threading
+from contextlib import nullcontext
 
 ECHO_READY = "echo serving"
 KEY_SUFFIX = "planner/echo/plan"
@@ -30,17 +31,22 @@ def main(argv: list[str] | None = None) -> int:
         zenoh_config_from_args,
         zenoh_settings_from_args,
     )
+    from baton.service.node.cpu_latency import hold
     from baton.zenoh_config import open_with_runtime
 
     parser = argparse.ArgumentParser(description=__doc__)
     add_zenoh_arguments(parser)
     parser.add_argument("--reply-bytes", type=int, required=True)
+    parser.add_argument(
+        "--cpu-latency-us", type=int, default=None, help="hold this CPU latency request, as serve"
+    )
     args = parser.parse_args(argv)
     body = b"x" * args.reply_bytes
     key = f"{zenoh_settings_from_args(args).prefix}/{KEY_SUFFIX}"
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
-    with open_with_runtime(zenoh_config_from_args(args)) as session:
+    held = nullcontext() if args.cpu_latency_us is None else hold(args.cpu_latency_us)
+    with held, open_with_runtime(zenoh_config_from_args(args)) as session:
         queryable = session.declare_queryable(key, zenoh.handlers.FifoChannel(256), complete=True)
 
         def serve() -> None:

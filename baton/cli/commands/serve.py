@@ -19,6 +19,7 @@ NODE_FLAGS = (
     "reload",
     "shutdown_grace_s",
     "costs",
+    "cpu_latency_us",
 )
 
 
@@ -74,6 +75,18 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
         default=None,
         metavar="ID",
         help="use execution/state only from this live executor (repeatable; default: any)",
+    )
+    p.add_argument(
+        "--cpu-latency-us",
+        dest="cpu_latency_us",
+        type=int,
+        default=None,
+        metavar="US",
+        help=(
+            "while serving, hold a Linux PM QoS request that idle CPUs wake within US "
+            "microseconds (/dev/cpu_dma_latency, root's): faster round trips on an idle cell, "
+            "system-wide, at a cost in power (default: none)"
+        ),
     )
     from baton.cli.costs_arg import add_costs_argument
 

@@ -44,6 +44,7 @@ import threading
 import time
 import uuid
 from collections.abc import Callable
+from contextlib import nullcontext
 from functools import partial
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -56,6 +57,7 @@ from baton.schemas.execution import ExecuteRequest
 from baton.schemas.graph import GraphQuery
 from baton.schemas.keys import Keys, Service
 from baton.schemas.wire import ErrorInfo, PlanPublication, PlanReply, PlanRequest, TimeoutInfo
+from baton.service.node import cpu_latency
 from baton.service.node.lanes import Job, Lane
 from baton.service.node.observations import (
     ObservationLimits,
@@ -680,10 +682,14 @@ def serve(
     The process's GIL switch interval drops to 1 ms (from 5): a long cartesian request holds
     the GIL in planning code, and the semantic workers get it back sooner. Zenoh's threads
     are the service's (:func:`baton.zenoh_config.open_with_runtime`) when this opens the
-    process's first session.
+    process's first session. With ``settings.cpu_latency_us`` a CPU latency request is held
+    from before the session opens until it is closed (:mod:`.cpu_latency`; raises
+    :class:`~.cpu_latency.CpuLatencyError` when it cannot be).
     """
     sys.setswitchinterval(min(sys.getswitchinterval(), 0.001))
-    with open_waiting(config, router_wait_s, stop, "planner", open_with_runtime) as session:
+    latency = settings.cpu_latency_us
+    held = nullcontext() if latency is None else cpu_latency.hold(latency)
+    with held, open_waiting(config, router_wait_s, stop, "planner", open_with_runtime) as session:
         _routers = watch_routers(session, "planner")  # held: the log's "lost/connected again"
         node = PlannerNode(session, settings, planner_factory=planner_factory)
         node.start()

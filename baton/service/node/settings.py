@@ -90,6 +90,10 @@ class NodeSettings(BaseModel):
     costs: Annotated[CostModel | None, BeforeValidator(_cost_model)] = None
     """The service's cost model (``--costs quality=0.5,move=1``, or a mapping in the settings
     file): over the database's ``costs``, field by field; a request's ``costs`` win."""
+    cpu_latency_us: Annotated[int, Field(ge=0, le=1_000_000)] | None = None
+    """Hold a Linux PM QoS CPU latency request of this many microseconds while serving
+    (``/dev/cpu_dma_latency``, root's): idle CPUs of the host wake within it, which on an idle
+    cell is most of a semantic round trip. System-wide and costs power; unset: none held."""
     geometric: GeometricSettings = GeometricSettings()
     """Cartesian planning: motion planner by name, budgets, margins (a mapping in the
     settings file, e.g. ``geometric: {motion_planner: rrt_connect, motion_budget_s: 2}``)."""
