@@ -8,6 +8,9 @@ of an arm's length are skipped without IK. Connected cells of one non-empty sign
 form a region; a region's outline (or, if it has a hole or a pinch, its convex hull)
 is a workspace polygon, regions sharing a cell edge are adjacent. Regions are named
 by their lateral order as seen by the robot (``left``, ``middle``, ``right`` for three).
+Each surface is probed with the object resting on that surface. Across surfaces, a hand
+that reaches workspaces on two of them carries the object between the two nearest it
+reaches: those are made adjacent, so an object can be moved to another table.
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ from __future__ import annotations
 import time
 from collections import deque
 from dataclasses import dataclass
+from itertools import combinations
 
 import numpy as np
 
@@ -99,14 +103,21 @@ def arm_reach(ctx: Context, hand: str) -> tuple[np.ndarray, float]:
     return anchors[0], reach
 
 
-def probe_grasps(ctx: Context, db: Database) -> dict[str, tuple[GraspRecord, GraspRecord]]:
-    """Per hand: (placement, grasp) used to test cells: the first object's first placement,
-    and the hand's grasp clear of the surface whose approach is most nearly straight down
-    (the one least sensitive to the object's rotation about the normal)."""
+def probe_grasps(
+    ctx: Context, db: Database, surface: str
+) -> dict[str, tuple[GraspRecord, GraspRecord]]:
+    """Per hand: (placement, grasp) used to test the cells of ``surface``: the first object's
+    first placement on that surface (the object resting on it, in its frame), and the hand's
+    grasp clear of the surface whose approach is most nearly straight down (the one least
+    sensitive to the object's rotation about the normal). Empty when the object has no
+    placement on the surface (reported)."""
     obj = db.objects[0].id
-    placements = [g for g in db.grasps if g.object == obj and not _movable(db, g.end_effector)]
-    if not placements:
+    if not any(g.object == obj and not _movable(db, g.end_effector) for g in db.grasps):
         raise SceneError(f"object {obj!r} has no placements; run the placements stage first")
+    placements = [g for g in db.grasps if g.object == obj and g.end_effector == surface]
+    if not placements:
+        ctx.report.drop("workspaces", surface, f"object {obj!r} has no placement on it")
+        return {}
     placement = placements[0]
     assert placement.object_in_end_effector is not None
     T_surface_object = from_pose(placement.object_in_end_effector)
@@ -129,13 +140,13 @@ def probe_grasps(ctx: Context, db: Database) -> dict[str, tuple[GraspRecord, Gra
 
 def derive_workspaces(ctx: Context, db: Database) -> Database:
     start = time.perf_counter()
-    probes = probe_grasps(ctx, db)
     surfaces = sorted(e.id for e in db.end_effectors if not e.movable)
     workspaces: list[WorkspaceRecord] = []
+    found: list[_Found] = []
     reached: dict[str, list[str]] = {e.id: [] for e in db.end_effectors}
     for surface in surfaces:
         grid = surface_grid(ctx, surface)
-        signatures = _smooth(_signatures(ctx, db, grid, probes))
+        signatures = _smooth(_signatures(ctx, db, grid, probe_grasps(ctx, db, surface)))
         kept = _merge_small(_regions(signatures), signatures, ctx)
         names = _names(grid, kept, surface, len(surfaces) > 1)
         for (cells, hands), wid in zip(kept, names, strict=True):
@@ -160,6 +171,7 @@ def derive_workspaces(ctx: Context, db: Database) -> Database:
                     z=(round(z0, 4), round(z0 + ctx.workspace.height, 4)),
                 )
             )
+            found.append(_Found(wid, surface, polygon, hands))
             reached[surface].append(wid)
             for h in sorted(hands):
                 reached[h].append(wid)
@@ -168,9 +180,74 @@ def derive_workspaces(ctx: Context, db: Database) -> Database:
             )
     if not workspaces:
         raise SceneError("no surface cell is reached by any hand; no workspace can be derived")
+    workspaces = _linked_across_surfaces(ctx, workspaces, found)
     end_effectors = [e.model_copy(update={"workspaces": reached[e.id]}) for e in db.end_effectors]
     ctx.report.timings["workspaces"] = time.perf_counter() - start
     return _with(ctx, db, workspaces, end_effectors)
+
+
+@dataclass(frozen=True)
+class _Found:
+    """A workspace as derived: its surface, world polygon and the hands reaching it."""
+
+    id: str
+    surface: str
+    polygon: list[tuple[float, float]]
+    hands: frozenset[str]
+
+
+def _linked_across_surfaces(
+    ctx: Context, workspaces: list[WorkspaceRecord], found: list[_Found]
+) -> list[WorkspaceRecord]:
+    """Workspaces of different surfaces made adjacent where a hand carries the object from
+    one to the other: per hand and pair of surfaces it reaches, the two nearest workspaces
+    it reaches (on one surface, adjacency is the cells' shared edges)."""
+    links: dict[frozenset[str], set[str]] = {}
+    for hand in sorted({h for f in found for h in f.hands}):
+        on: dict[str, list[_Found]] = {}
+        for f in found:
+            if hand in f.hands:
+                on.setdefault(f.surface, []).append(f)
+        for a, b in combinations(sorted(on), 2):
+            near = min(
+                ((x, y) for x in on[a] for y in on[b]),
+                key=lambda p: (_gap(p[0].polygon, p[1].polygon), p[0].id, p[1].id),
+            )
+            links.setdefault(frozenset((near[0].id, near[1].id)), set()).add(hand)
+    extra: dict[str, list[str]] = {}
+    for pair, hands in sorted(links.items(), key=lambda kv: sorted(kv[0])):
+        first, second = sorted(pair)
+        extra.setdefault(first, []).append(second)
+        extra.setdefault(second, []).append(first)
+        ctx.report.keep(
+            "adjacency",
+            f"{first} <-> {second}",
+            f"adjacent across surfaces: {', '.join(sorted(hands))} reach both",
+        )
+    return [
+        w.model_copy(update={"adjacent": [*w.adjacent, *extra.get(w.id, [])]}) for w in workspaces
+    ]
+
+
+def _gap(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> float:
+    """How near two polygons are in the plane: the least distance from a vertex of one to an
+    edge of the other (polygons that overlap in the plane, a shelf over a table, rank by
+    how near their outlines come)."""
+    return min(
+        min(_point_segment(p, q, r) for p in a for q, r in _edges(b)),
+        min(_point_segment(p, q, r) for p in b for q, r in _edges(a)),
+    )
+
+
+def _edges(poly: list[tuple[float, float]]) -> list[tuple[np.ndarray, np.ndarray]]:
+    pts = [np.asarray(p, dtype=float) for p in poly]
+    return list(zip(pts, pts[1:] + pts[:1], strict=True))
+
+
+def _point_segment(p: tuple[float, float], q: np.ndarray, r: np.ndarray) -> float:
+    x, d = np.asarray(p, dtype=float) - q, r - q
+    t = 0.0 if not d.any() else float(np.clip(x @ d / (d @ d), 0.0, 1.0))
+    return float(np.linalg.norm(x - t * d))
 
 
 def _with(
