@@ -526,7 +526,10 @@ class Executor:
                 return "physics", exc.message
             if not completed:
                 return "stopped", f"stopped during step {k} ({step.kind})"
-            check: StepCheck = check_step(self.sim, step, run.object_id, self.config.tolerances)
+            expected = self._servo.expected_object_pose(step) if self._servo else None
+            check: StepCheck = check_step(
+                self.sim, step, run.object_id, self.config.tolerances, expected
+            )
             if not check.ok:
                 assert check.reason is not None
                 self._emit(

@@ -66,14 +66,18 @@ def check_step(
     step: CartesianStep,
     object_id: str,
     tolerances: Tolerances = Tolerances(),
+    expected: Pose | None = None,
 ) -> StepCheck:
+    """``expected``: where the object should be, when not the step's ``expected_object_pose``
+    (the executor's servo moved the hand to where the object was measured)."""
+    expected = step.expected_object_pose if expected is None else expected
     observed = sim.object_pose(object_id)
-    error = pose_error(observed, step.expected_object_pose, sim.symmetry(object_id))
+    error = pose_error(observed, expected, sim.symmetry(object_id))
     touching = frozenset(sim.touching(object_id))
     tol_position, tol_orientation = tolerances.for_step(step.kind)
     in_tolerance = error.within(tol_position, tol_orientation)
     where = (
-        f"object {object_id} at {_fmt(observed)}, expected {_fmt(step.expected_object_pose)} "
+        f"object {object_id} at {_fmt(observed)}, expected {_fmt(expected)} "
         f"(error {error.position_m * 100:.1f} cm, {math.degrees(error.orientation_rad):.1f} deg; "
         f"tolerance {tol_position * 100:.1f} cm, "
         f"{math.degrees(tol_orientation):.0f} deg); touching: "

@@ -21,6 +21,11 @@ ramped out over the arm's next transfer (``move``, ``carry``), which ends where 
 A shift past :class:`ServoLimits` (the monitor's business: ``slipped``, ``misplaced``), or one
 the arm cannot reach within its joint limits, is not made; a shift below the dead band is not
 worth making.
+
+An ``approach`` shifted to the object leaves it where it was measured, not where the plan
+has it, until the hand carries it away: :meth:`Servo.expected_object_pose` is where the
+monitor should then expect it (the plan's pose moved by the measured offset, in the object's
+frame), so a grasp taken as planned on an object that lay 1-3 cm off is not a ``slipped``.
 """
 
 from __future__ import annotations
@@ -38,6 +43,7 @@ from baton.executor.trajectory import SampledTrajectory
 from baton.scenes.index import HandIndex
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.cartesian import CartesianStep
+from baton.schemas.common import Pose
 from baton.transforms import (
     Matrix,
     T_world_body,
@@ -46,6 +52,7 @@ from baton.transforms import (
     inverse,
     rotation_angle,
     rotation_vector,
+    to_pose,
 )
 
 log = logging.getLogger(__name__)
@@ -110,10 +117,22 @@ class Servo:
         self.limits = limits
         self._scratch = mujoco.MjData(sim.model)
         self._offsets: dict[str, float] = {}
+        self._moved: tuple[str, Matrix] | None = None
+        """(hand, offset): an approach of that hand was shifted to the object, which lies at
+        the plan's pose times the offset (its frame) until the hand carries it away."""
 
     def clear(self) -> None:
         """No offset: the arms' targets are the plan's (a new plan, or after a recovery)."""
         self._offsets.clear()
+        self._moved = None
+
+    def expected_object_pose(self, step: CartesianStep) -> Pose:
+        """Where the object should be once ``step`` (the last one :meth:`correct` saw) is
+        done: the plan's pose, moved to where it was measured while a shifted approach
+        holds."""
+        if self._moved is None:
+            return step.expected_object_pose
+        return to_pose(from_pose(step.expected_object_pose) @ self._moved[1])
 
     def correct(
         self, step: CartesianStep, traj: SampledTrajectory, object_id: str
@@ -125,13 +144,17 @@ class Servo:
         end = start.copy()
         shift = (0.0, 0.0)
         hand = _moving_hand(step, self.sim) if step.kind in CORRECTING else None
+        if step.kind in CORRECTING or (step.kind not in HOLDING and self._carries_away(names)):
+            self._moved = None
         if hand is not None:
             found = self._shift(step, traj, object_id, hand, start)
             if found is None:
                 hand = None
             else:
-                columns, offsets, shift = found
+                columns, offsets, shift, moved = found
                 end[columns] = offsets
+                if moved is not None:
+                    self._moved = (hand, moved)
         elif step.kind not in HOLDING:
             end[:] = 0.0
         for j, value in zip(names, end, strict=True):
@@ -139,6 +162,13 @@ class Servo:
         if not (start.any() or end.any()):
             return None
         return Correction(start, end, shift[0], shift[1], hand)
+
+    def _carries_away(self, names: tuple[str, ...]) -> bool:
+        """Whether a step over these joints moves the arm whose shifted approach holds."""
+        if self._moved is None:
+            return False
+        hand = self.sim.index.hands.get(self._moved[0])
+        return hand is None or any(j in hand.arm_joints for j in names)
 
     # ------------------------------------------------------------ the shift
     def _shift(
@@ -148,7 +178,9 @@ class Servo:
         object_id: str,
         hand_id: str,
         held: Vector,
-    ) -> tuple[NDArray[np.int64], Vector, tuple[float, float]] | None:
+    ) -> tuple[NDArray[np.int64], Vector, tuple[float, float], Matrix | None] | None:
+        """(the arm's columns, their offsets, the shift in m and rad, and for an approach the
+        object's measured pose in the frame of its planned one), or None: no shift."""
         sim = self.sim
         hand = sim.index.hands.get(hand_id)
         if hand is None:
@@ -172,10 +204,13 @@ class Servo:
             in_hand = inverse(self._site_pose(hand, traj.joint_names, commanded)) @ O_now
             landing = S_held @ in_hand
             goal = _closest_symmetric(expected, landing, symmetry) @ inverse(in_hand)
+            moved = None
         else:  # approach: keep the plan's hand pose relative to the object
             S_planned = self._site_pose(hand, traj.joint_names, planned)
             hand_in_object = inverse(expected) @ S_planned
-            goal = _closest_symmetric(O_now, expected, symmetry) @ hand_in_object
+            measured = _closest_symmetric(O_now, expected, symmetry)
+            goal = measured @ hand_in_object
+            moved = inverse(expected) @ measured
         shift_m = float(np.linalg.norm(goal[:3, 3] - S_held[:3, 3]))
         shift_rad = rotation_angle(goal[:3, :3] @ S_held[:3, :3].T)
         lim = self.limits
@@ -197,7 +232,7 @@ class Servo:
         if solved is None:
             log.info("servo: no correction of %s before %s: out of reach", hand_id, step.kind)
             return None
-        return columns, solved - planned[columns], (shift_m, shift_rad)
+        return columns, solved - planned[columns], (shift_m, shift_rad), moved
 
     def _set(self, names: tuple[str, ...], q: Vector) -> None:
         d, m = self._scratch, self.sim.model
@@ -246,12 +281,21 @@ class Servo:
 
 def _moving_hand(step: CartesianStep, sim: Simulation) -> str | None:
     """The hand a correcting step moves to or with the object: for ``lower`` the hand that
-    holds it (the step's holder), for ``approach`` the hand that is not its holder. A step
-    the scheduler merged names several hands, the object's not always first."""
+    holds it (the step's holder), for ``approach`` a hand that is not its holder. A step the
+    scheduler merged names several hands, the object's not always first: of those, the one
+    that ends nearest the object approaches it (the others move on their own)."""
     hands = sim.index.hands
     if step.kind == "lower":
         return step.holder if step.holder in hands else None
-    return next((e for e in step.end_effectors if e in hands and e != step.holder), None)
+    candidates = [e for e in step.end_effectors if e in hands and e != step.holder]
+    posed = [e for e in candidates if e in step.end_effector_poses]
+    if len(candidates) <= 1 or not posed:
+        return candidates[0] if candidates else None
+    at = np.asarray(step.expected_object_pose.position)
+    return min(
+        posed,
+        key=lambda e: float(np.linalg.norm(np.asarray(step.end_effector_poses[e].position) - at)),
+    )
 
 
 def _closest_symmetric(pose: Matrix, to: Matrix, symmetry: Symmetry) -> Matrix:

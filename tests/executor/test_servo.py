@@ -47,14 +47,22 @@ def handoff() -> Plan:
 
 
 def _run(
-    plan: Plan, slip: Sequence[float], servo: ServoLimits | None
+    plan: Plan,
+    slip: Sequence[float],
+    servo: ServoLimits | None,
+    *,
+    lying_off: Sequence[float] = (0.0, 0.0, 0.0),
+    done: bool = True,
 ) -> tuple[float, list[ExecutionEvent], np.ndarray]:
     """Run ``plan`` with the cylinder slid by ``slip`` (world frame, metres) right after the
-    first lift; the final position error (m), the events and the arm targets at the end."""
+    first lift, and standing ``lying_off`` from the plan's start; the final position error
+    (m), the events and the arm targets at the end (``done``: the plan must end done)."""
     sim = load_simulation("vito")
     cart = plan.cartesian
     assert cart is not None
-    sim.reset({"cylinder": cart.object_poses[0]})
+    start = cart.object_poses[0]
+    at = tuple(p + d for p, d in zip(start.position, lying_off, strict=True))
+    sim.reset({"cylinder": start.model_copy(update={"position": at})})
     sim.settle_objects_on_surfaces()
     events: list[ExecutionEvent] = []
     slipped: list[bool] = []
@@ -73,8 +81,10 @@ def _run(
         assert ex.wait_idle(120)
     finally:
         ex.close()
-    assert slipped
+    if not done:
+        return math.nan, events, sim.arm_targets()
     assert events[-1].kind == "plan_done", [e.message for e in events if "fail" in e.kind]
+    assert slipped
     err = pose_error(sim.object_pose("cylinder"), cart.object_poses[-1], Symmetry("cylinder"))
     assert err.orientation_rad < math.radians(3)
     return err.position_m, events, sim.arm_targets()
@@ -142,3 +152,46 @@ def test_baton_execute_and_demo_take_no_servo():
         assert parser.parse_args([name]).servo in (None, True)
     assert ExecutorSettings().servo is True
     assert ExecutorSettings.model_validate({"servo": False}).servo is False
+
+
+def test_an_object_lying_off_the_plan_is_grasped_where_it_lies_and_not_taken_for_a_slip(
+    pick_place,
+):
+    """The cylinder stands 15 mm from where the plan picks it: more than the 1 cm the monitor
+    allows a grasp, less than the servo's 3 cm. The approach goes to the cylinder, the hand
+    closes on it as the plan holds it, and the monitor expects it where it was measured (it
+    was expected at the plan's pose and reported ``slipped`` after ``close``: robot trial)."""
+    off = (0.0, 0.015, 0.0)
+    on, events, _ = _run(pick_place, (0.0, 0.0, 0.0), ServoLimits(), lying_off=off)
+    notes = _notes(events)
+    (approach,) = [n for k, n in notes.items() if k.startswith("approach")]
+    assert approach.startswith("servo: right_hand shifted") and 13.0 < _shift_mm(approach) < 17
+    assert on < 0.0015  # placed where the plan says
+    _, without, _ = _run(pick_place, (0.0, 0.0, 0.0), None, lying_off=off, done=False)
+    assert without[-1].kind != "plan_done"  # the grasp without the servo is 15 mm off
+
+
+def test_in_a_merged_step_the_hand_ending_at_the_object_is_the_one_that_approaches(pick_place):
+    """A step the scheduler merged names every hand that moves in it, the object's not always
+    first: the left hand moving off while the right one approaches is the right one's
+    approach (the note named the hand moving off: robot trial)."""
+    from baton.executor.servo import _moving_hand
+    from baton.schemas.common import Pose
+
+    (approach,) = [s for s in pick_place.cartesian.steps if s.kind == "approach"]
+    x, y, z = approach.expected_object_pose.position
+    right = Pose(position=(x, y, z + 0.03))  # the hand's frame between the fingers, at it
+    merged = approach.model_copy(
+        update={
+            "end_effectors": ["left_hand", "right_hand"],
+            "end_effector_poses": {
+                "left_hand": Pose(position=(0.3, 0.6, 1.1)),
+                "right_hand": right,
+            },
+        }
+    )
+    sim = load_simulation("vito")
+    assert approach.holder == "table"
+    assert _moving_hand(merged, sim) == "right_hand"
+    alone = approach.model_copy(update={"end_effector_poses": {}})
+    assert _moving_hand(alone, sim) == "right_hand"
