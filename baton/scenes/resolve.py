@@ -156,7 +156,28 @@ def compile_spec(spec: mujoco.MjSpec, what: str) -> mujoco.MjModel:
         raise SceneError(f"{what} does not compile: {exc}") from exc
 
 
-_OBJ = {"actuator": mujoco.mjtObj.mjOBJ_ACTUATOR, "geom": mujoco.mjtObj.mjOBJ_GEOM}
+_OBJ = {
+    "actuator": mujoco.mjtObj.mjOBJ_ACTUATOR,
+    "geom": mujoco.mjtObj.mjOBJ_GEOM,
+    "tendon": mujoco.mjtObj.mjOBJ_TENDON,
+}
+
+
+def _driven_joints(model: mujoco.MjModel, actuator: int) -> list[int]:
+    """The joints an actuator moves: its joint, or the joints of the fixed tendon it pulls
+    (a gripper whose fingers one actuator drives through a tendon, as published models
+    couple them); none for other transmissions."""
+    kind, target = int(model.actuator_trntype[actuator]), int(model.actuator_trnid[actuator, 0])
+    if kind == int(mujoco.mjtTrn.mjTRN_JOINT):
+        return [target]
+    if kind != int(mujoco.mjtTrn.mjTRN_TENDON):
+        return []
+    first, count = int(model.tendon_adr[target]), int(model.tendon_num[target])
+    return [
+        int(model.wrap_objid[w])
+        for w in range(first, first + count)
+        if int(model.wrap_type[w]) == int(mujoco.mjtWrap.mjWRAP_JOINT)
+    ]
 
 
 def _label(model: mujoco.MjModel, kind: str, index: int) -> str:
@@ -225,6 +246,23 @@ class _Resolver:
         if len(driving) > 1:  # a position servo next to a velocity or motor actuator
             servos = [a for a in driving if _is_position_servo(m, a)]
             driving = servos if len(servos) == 1 else driving
+        if not driving:
+            through = [
+                a
+                for a in range(m.nu)
+                if int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_TENDON)
+                and j in _driven_joints(m, a)
+            ]
+            if through:
+                a = through[0]
+                tendon = _label(m, "tendon", int(m.actuator_trnid[a, 0]))
+                self.problems.append(
+                    f"{where}: joint {joint!r} has no actuator of its own: actuator "
+                    f"{_label(m, 'actuator', a)} drives it through tendon {tendon}; bind the "
+                    "hand by its actuators (hand: {actuators: [...], open: [...], "
+                    "closed: [...]}, one control each)"
+                )
+                return None
         if len(driving) != 1:
             shown = ", ".join(_label(m, "actuator", a) for a in driving) or "none"
             self.problems.append(
@@ -306,9 +344,7 @@ class _Resolver:
             for a in hand_actuators:
                 if not self.has("actuator", a, f"{where}.hand"):
                     continue
-                aid = element_id(self.m, "actuator", a)
-                if int(self.m.actuator_trntype[aid]) == int(mujoco.mjtTrn.mjTRN_JOINT):
-                    jid = int(self.m.actuator_trnid[aid, 0])
+                for jid in _driven_joints(self.m, element_id(self.m, "actuator", a)):
                     finger_bodies.append(int(self.m.jnt_bodyid[jid]))
                     joint = mujoco.mj_id2name(self.m, mujoco.mjtObj.mjOBJ_JOINT, jid)
                     if joint is not None and joint in h.arm_joints:
@@ -332,6 +368,14 @@ class _Resolver:
         if h.finger_geoms is not None:
             finger_geoms = list(h.finger_geoms)
             for g in finger_geoms:
+                if g.startswith(RESERVED_PREFIX) and element_id(self.m, "geom", g) < 0:
+                    self.problems.append(
+                        f"{where}.finger_geoms: {g!r} is a name Baton gives an unnamed geom "
+                        f"(names under {RESERVED_PREFIX!r} are added to the model, not the "
+                        "MJCF's); leave finger_geoms out to take the geoms below the finger "
+                        "joints the hand's actuators drive, or list geoms the MJCF names"
+                    )
+                    continue
                 self.has("geom", g, f"{where}.finger_geoms")
         else:
             finger_geoms = self.default_fingers(ee, finger_bodies, tool_body, where)
@@ -483,8 +527,27 @@ class _Resolver:
                         f"home: joint {name!r} value {value} is outside its range [{lo}, {hi}]"
                     )
             qpos[int(m.jnt_qposadr[j])] = value
+        self.defaults_in_range(qpos, set(u.home or {}))
         self.edits.key = (f"{RESERVED_PREFIX}home", qpos, self.home_ctrl(qpos))
         return self.edits.key[0]
+
+    def defaults_in_range(self, qpos: np.ndarray, given: set[str]) -> None:
+        """Each arm joint the home leaves out keeps the model's default (``qpos0``), which
+        must lie in its range too (a published arm's may not: the Panda's fourth joint)."""
+        m = self.m
+        for ee, h in self.user.hands.items():
+            for name in h.arm_joints:
+                j = element_id(m, "joint", name)
+                if name in given or j < 0 or int(m.jnt_type[j]) not in _ONE_DOF:
+                    continue
+                lo, hi = (float(v) for v in m.jnt_range[j])
+                value = float(qpos[int(m.jnt_qposadr[j])])
+                if m.jnt_limited[j] and not lo - 1e-9 <= value <= hi + 1e-9:
+                    self.problems.append(
+                        f"home: arm joint {name!r} of {ee!r} is not given, and the model's "
+                        f"default (qpos0) {value:g} is outside its range [{lo:g}, {hi:g}]; "
+                        "give it in home, or name a keyframe in home_keyframe"
+                    )
 
     def home_ctrl(self, qpos: np.ndarray) -> np.ndarray:
         """Controls holding ``qpos``: each position servo's target at its joint's value."""

@@ -441,3 +441,92 @@ def test_a_joint_shared_by_two_hands(tmp_path: Path) -> None:
     assert (
         "end_effectors.right_hand: joint 'left_j7' is also a joint of hand 'left_hand'" in message
     )
+
+
+# ---------------------------------------------------------------- a tendon-driven gripper
+TENDON_GRIPPER = {
+    '    <position class="finger" joint="finger_left"/>\n'
+    '    <position class="finger" joint="finger_right"/>\n': (
+        '    <general name="grip" tendon="split" ctrlrange="0 255" forcerange="-60 60" '
+        'gainprm="0.01568627451 0 0" biasprm="0 -100 -10"/>\n'
+    ),
+    "  <actuator>": (
+        "  <tendon>\n"
+        '    <fixed name="split">\n'
+        '      <joint joint="finger_left" coef="0.5"/>\n'
+        '      <joint joint="finger_right" coef="0.5"/>\n'
+        "    </fixed>\n"
+        "  </tendon>\n"
+        "  <equality>\n"
+        '    <joint joint1="finger_left" joint2="finger_right"/>\n'
+        "  </equality>\n"
+        "  <actuator>"
+    ),
+}
+"""The byo arm's fingers driven as published models drive them (e.g. MuJoCo Menagerie's
+Panda): one actuator on a fixed tendon coupling the two finger joints, an equality between
+them, the finger geoms unnamed."""
+BY_ACTUATOR = {
+    "      joints: [finger_left, finger_right]\n"
+    "      open: [0.0, 0.0]\n"
+    "      closed: [0.04, 0.04]": "      actuators: [grip]\n      open: [0]\n      closed: [255]",
+}
+
+
+def _tendon_cell(tmp_path: Path, binding: dict[str, str]) -> Path:
+    folder = _copy(tmp_path, TENDON_GRIPPER, "robot/arm6.xml")
+    path = folder / "binding.yaml"
+    text = path.read_text(encoding="utf-8")
+    for old, new in binding.items():
+        assert old in text, old
+        text = text.replace(old, new)
+    path.write_text(text, encoding="utf-8")
+    return folder
+
+
+def test_a_tendon_driven_gripper_finds_its_fingers_below_the_tendons_joints(tmp_path):
+    """Its fingers are the geoms below the joints the tendon pulls, not every geom of the
+    hand (the palm was taken for a finger: robot trial)."""
+    scene = load_scene(_tendon_cell(tmp_path, BY_ACTUATOR))
+    m, hand = scene.model, scene.binding.hands["arm"]
+    assert hand.hand.actuators == ["grip"]
+    bodies = {m.body(int(m.geom_bodyid[m.geom(g).id])).name for g in hand.finger_geoms}
+    assert bodies == {"arm6_finger_left", "arm6_finger_right"}
+
+
+def test_finger_joints_a_tendon_drives_say_to_bind_the_hand_by_its_actuator(tmp_path):
+    message = _error(_tendon_cell(tmp_path, {}))
+    assert "joint 'finger_left' has no actuator of its own" in message
+    assert "actuator 'grip' drives it through tendon 'split'" in message
+    assert "hand: {actuators: [...]" in message
+
+
+def test_a_name_baton_gives_an_unnamed_geom_is_not_taken_as_a_finger_geom(tmp_path):
+    extra = {"      closed: [255]": "      closed: [255]\n    finger_geoms: [baton/arm/finger0]"}
+    message = _error(_tendon_cell(tmp_path, BY_ACTUATOR | extra))
+    assert "'baton/arm/finger0' is a name Baton gives an unnamed geom" in message
+    assert "leave finger_geoms out" in message
+
+
+def test_a_home_that_leaves_an_arm_joint_at_a_default_outside_its_range_is_refused(tmp_path):
+    """The model's default (qpos0, 0) of a joint whose range excludes 0, left out of home:
+    the arm would start outside its limits (robot trial: a Panda's fourth joint; every arc
+    was then filtered as 'ik')."""
+    folder = _copy(
+        tmp_path,
+        {
+            'name="elbow" axis="0 1 0" range="-2.6 2.6"': (
+                'name="elbow" axis="0 1 0" range="0.1 2.6"'
+            )
+        },
+        "robot/arm6.xml",
+    )
+    binding = folder / "binding.yaml"
+    text = binding.read_text(encoding="utf-8")
+    assert "  elbow: 1.2\n" in text
+    binding.write_text(text.replace("  elbow: 1.2\n", ""), encoding="utf-8")
+    message = _error(folder)
+    assert "home: arm joint 'elbow' of 'arm' is not given" in message
+    assert "default (qpos0) 0 is outside its range [0.1, 2.6]" in message
+    binding.write_text(text, encoding="utf-8")  # given in home: loads
+    load_scene(folder)
