@@ -15,6 +15,45 @@ M = TypeVar("M", bound=pydantic.BaseModel)
 
 _SHOWN_FAULTS = 5
 
+MAX_ALIAS_VALUES = 1_000_000
+"""Values a YAML file's aliases may add to the values it writes out. A few lines of nested
+anchors (an "alias bomb") expand to billions of values, which validation would walk for
+ever; real files that reuse an anchor add a few."""
+
+
+def alias_overflow(root: yaml.Node, limit: int = MAX_ALIAS_VALUES) -> str | None:
+    """Why a composed document's aliases expand too far, or None. Each node counts once for
+    every place it appears once aliases are expanded (computed without expanding them)."""
+    sizes: dict[int, int] = {}
+    cap = 10**15  # past any limit: counts stay small integers however deep the nesting
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, children_done = stack.pop()
+        children = _children(node)
+        if not children_done:
+            if id(node) in sizes:
+                continue  # built already, or an ancestor of itself (counted once)
+            sizes[id(node)] = 1
+            stack.append((node, True))
+            stack.extend((c, False) for c in children if id(c) not in sizes)
+        else:
+            sizes[id(node)] = min(cap, 1 + sum(sizes[id(c)] for c in children))
+    written, expanded = len(sizes), sizes[id(root)]
+    if expanded - written <= limit:
+        return None
+    return (
+        f"its aliases expand to {expanded:,} values ({written:,} written out), more than the "
+        f"{limit:,} aliases may add: write the values out instead of nesting anchors"
+    )
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    if isinstance(node, yaml.MappingNode):
+        return [n for pair in node.value for n in pair]
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    return []
+
 
 def load_model_file(
     path: Path, cls: type[M], *, what: str, error: type[BatonError], root: str
@@ -23,7 +62,15 @@ def load_model_file(
     an unreadable file, invalid YAML (with its line) or invalid fields (the first few, by
     their dotted location; ``root`` names the whole document)."""
     try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+        loader = yaml.SafeLoader(path.read_text(encoding="utf-8"))
+        try:
+            document = loader.get_single_node()
+            overflow = alias_overflow(document) if document is not None else None
+            if overflow is not None:
+                raise error(f"{what} {path}: {overflow}")
+            raw = loader.construct_document(document) if document is not None else None
+        finally:
+            loader.dispose()
         return cls.model_validate(raw)
     except OSError as exc:
         raise error(f"cannot read {what} {path}: {exc.strerror}") from exc
@@ -37,3 +84,5 @@ def load_model_file(
             for e in exc.errors(include_input=False)[:_SHOWN_FAULTS]
         )
         raise error(f"invalid {what} {path}: {faults}") from exc
+    except ValueError as exc:  # a plain integer past Python's 4300 digits
+        raise error(f"{what} {path} holds a number too long to read") from exc

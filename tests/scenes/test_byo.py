@@ -530,3 +530,14 @@ def test_a_home_that_leaves_an_arm_joint_at_a_default_outside_its_range_is_refus
     assert "default (qpos0) 0 is outside its range [0.1, 2.6]" in message
     binding.write_text(text, encoding="utf-8")  # given in home: loads
     load_scene(folder)
+
+
+def test_a_binding_whose_aliases_expand_to_millions_is_refused_at_once(tmp_path):
+    """An alias bomb: 8 lines of nested anchors, 10^8 values once expanded, which validation
+    walked for minutes at 70 MB/s (hidden-database trial, the same loader's kind)."""
+    bomb = "bomb:\n  a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
+        f"  a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 10)}]\n" for i in range(1, 8)
+    )
+    folder = _copy(tmp_path, {"scene: byo\n": "scene: byo\n" + bomb})
+    message = _error(folder)
+    assert "its aliases expand to 123,45" in message and "write the values out" in message

@@ -8,13 +8,21 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
+from baton.schemas.errors import DatabaseError
+
 
 def replace_atomically(path: Path, fill: Callable[[Path], None]) -> None:
     """Create ``path`` by calling ``fill(tmp)`` on a fresh temporary file, then renaming it.
 
     On any failure the temporary file is removed and an existing ``path`` is untouched.
+    Raises DatabaseError, before writing anything, for a ``path`` that is a folder or whose
+    folder does not exist.
     """
     folder = path.parent
+    if path.is_dir():
+        raise DatabaseError(f"{path}: is a folder; give the path of the file to write")
+    if not folder.is_dir():
+        raise DatabaseError(f"{path}: folder {folder} does not exist")
     fd, tmp_name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=folder)
     os.close(fd)
     tmp = Path(tmp_name)

@@ -15,6 +15,8 @@ from typing import Any
 
 import yaml
 
+from baton.schemas.yaml_file import alias_overflow
+
 Path_ = tuple[str | int, ...]
 
 _PLAIN_TAGS = frozenset(
@@ -97,6 +99,8 @@ def parse_yaml(text: str) -> ParsedYaml:
     loader = _Loader(text)
     try:
         root = loader.get_single_node()
+        if root is not None and (overflow := alias_overflow(root)) is not None:
+            raise YamlSyntaxError(root.start_mark.line + 1, f"invalid YAML: {overflow}")
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         line = mark.line + 1 if mark is not None else 0
@@ -159,7 +163,7 @@ class _Builder:
                 lines[(*path, i)] = item.start_mark.line + 1
                 out.append(self.build(item, (*path, i), lines))
             return out
-        value = self._scalar(node)
+        value = self._scalar(node, path)
         if isinstance(value, float) and not math.isfinite(value):
             self.problems.append(
                 YamlProblem(
@@ -170,16 +174,26 @@ class _Builder:
             )
         return value
 
-    def _scalar(self, node: yaml.Node) -> Any:
+    def _scalar(self, node: yaml.Node, path: Path_ = ()) -> Any:
         try:
             value = self._loader.construct_object(node, deep=True)
+            if isinstance(node, yaml.ScalarNode) and not node.style:
+                return resolve_plain(node.value)  # YAML 1.2, as the contract reads numbers
         except yaml.constructor.ConstructorError as exc:
             self.problems.append(
-                YamlProblem(node.start_mark.line + 1, (), f"invalid value: {exc.problem}")
+                YamlProblem(node.start_mark.line + 1, path, f"invalid value: {exc.problem}")
             )
             return None
-        if isinstance(node, yaml.ScalarNode) and not node.style:
-            return resolve_plain(node.value)  # YAML 1.2, as the contract reads numbers
+        except ValueError:  # Python reads integers of at most 4300 digits
+            self.problems.append(
+                YamlProblem(
+                    node.start_mark.line + 1,
+                    path,
+                    f"invalid value: a number of {len(node.value):,} characters, longer "
+                    "than any field takes",
+                )
+            )
+            return None
         return value
 
     def _mapping(self, node: yaml.MappingNode, path: Path_, lines: dict[Path_, int]) -> Any:

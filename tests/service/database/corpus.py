@@ -405,6 +405,23 @@ CASES: list[Case] = [
         "'- ' at one indentation",
         "   end_effector: left",
     ),
+    Case(  # a few lines of nested anchors expanding to 10^8 values: refused before validation
+        "alias_bomb",
+        "format: baton-db/1\n",
+        "format: baton-db/1\nbomb:\n  a0: &a0 [x, x, x, x, x, x, x, x, x, x]\n"
+        + "".join(f"  a{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 10)}]\n" for i in range(1, 8)),
+        "invalid YAML: its aliases expand to 123,457,008 values (238 written out), more than "
+        "the 1,000,000 aliases may add: write the values out instead of nesting anchors",
+        "format: baton-db/1",
+    ),
+    Case(  # past Python's 4300 digits of int(): a traceback before
+        "integer_too_long",
+        "cost: 0.5",
+        "cost: " + "1" * 5000,
+        "record grasps[1] id=g2: transitions[1].cost: invalid value: a number of 5,000 "
+        "characters, longer than any field takes",
+        "cost: 111",
+    ),
 ]
 
 

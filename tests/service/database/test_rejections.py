@@ -77,7 +77,10 @@ def test_failed_import_writes_nothing(case: Case, tmp_path: Path) -> None:
 
 
 CLI_CASES = [
-    c for c in CASES if c.name in {"duplicate_yaml_key", "dangling_grasp", "non_finite_nan"}
+    c
+    for c in CASES
+    if c.name
+    in {"duplicate_yaml_key", "dangling_grasp", "non_finite_nan", "alias_bomb", "integer_too_long"}
 ]
 
 
@@ -204,3 +207,15 @@ def _baton(*args: str) -> subprocess.CompletedProcess[str]:
         timeout=60,
         check=False,
     )
+
+
+def test_an_output_that_is_a_folder_is_refused_and_left_alone(tmp_path: Path) -> None:
+    folder = tmp_path / "out.db"
+    folder.mkdir()
+    (folder / "keep").write_text("mine")
+    source = _write(tmp_path, BASE)
+    result = _baton("db", "import", str(source), "-o", str(folder))
+    assert result.returncode == 2, result.stderr
+    assert f"{folder}: is a folder; give the path of the file to write" in result.stderr
+    assert [p.name for p in folder.iterdir()] == ["keep"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml", "out.db"]
