@@ -102,6 +102,17 @@ _UNION_MEMBER = re.compile(r"\.(float|int|str|bool|list\[[a-z]+\])$")
 
 
 # ---------------------------------------------------------------- messages
+_SHOWN_CHARACTERS = 40
+"""Longest value quoted whole in a message; a longer one is cut, its length given."""
+
+
+def _shown(value: object) -> str:
+    text = repr(value)
+    if len(text) <= _SHOWN_CHARACTERS:
+        return text
+    return f"{text[:_SHOWN_CHARACTERS]}... ({len(text):,} characters)"
+
+
 def _message(err: ErrorDetails) -> str:
     kind, msg, value = err["type"], err["msg"], err.get("input")
     if kind == "extra_forbidden":
@@ -124,7 +135,9 @@ def _message(err: ErrorDetails) -> str:
     if kind == "value_error":
         msg = msg.removeprefix("Value error, ")
     elif isinstance(value, (str, int, float, bool)) or value is None:
-        msg = f"{msg} (got {value!r})"
+        msg = f"{msg} (got {_shown(value)})"
+        if kind == "float_type" and isinstance(value, int) and not isinstance(value, bool):
+            msg += "; it is too large for a number here (a float holds at most about 1.8e308)"
         if kind == "string_type" and isinstance(value, bool):
             msg += "; YAML reads unquoted true/false as a boolean: quote it"
         elif kind == "bool_type":

@@ -106,6 +106,14 @@ def parse_yaml(text: str) -> ParsedYaml:
         line = mark.line + 1 if mark is not None else 0
         problem = str(exc.problem or exc)
         raise YamlSyntaxError(line, f"invalid YAML: {problem}{_hint(problem)}") from None
+    except yaml.reader.ReaderError as exc:  # a character YAML does not allow, e.g. a NUL
+        line = text.count("\n", 0, max(0, exc.position)) + 1
+        code = (
+            exc.character if isinstance(exc.character, int) else ord(str(exc.character)[:1] or " ")
+        )
+        raise YamlSyntaxError(
+            line, f"invalid YAML: character U+{code:04X} is not allowed ({exc.reason})"
+        ) from None
     except yaml.YAMLError as exc:
         raise YamlSyntaxError(0, f"invalid YAML: {exc}") from None
     finally:

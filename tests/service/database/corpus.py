@@ -422,6 +422,22 @@ CASES: list[Case] = [
         "characters, longer than any field takes",
         "cost: 111",
     ),
+    Case(  # a number past a float's range: it says so, and shows 40 characters of it
+        "integer_past_a_float",
+        "cost: 0.5",
+        "cost: 1" + "0" * 400,
+        "record grasps[1] id=g2: transitions[1].cost: Input should be a valid number (got "
+        "1000000000000000000000000000000000000000... (401 characters)); it is too large for "
+        "a number here (a float holds at most about 1.8e308)",
+        "cost: 100",
+    ),
+    Case(  # the reader's own message named a position in "<unicode string>"
+        "nul_character",
+        "name: corpus",
+        "name: cor\x00pus",
+        "invalid YAML: character U+0000 is not allowed (control characters are not allowed)",
+        "name: cor",
+    ),
 ]
 
 
