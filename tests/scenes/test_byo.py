@@ -29,13 +29,16 @@ def scene() -> Scene:
 def _copy(tmp_path: Path, replace: dict[str, str], file: str = "binding.yaml") -> Path:
     folder = tmp_path / "byo"
     shutil.copytree(BYO, folder)
-    path = folder / file
+    _replace_in(folder / file, replace)
+    return folder
+
+
+def _replace_in(path: Path, replace: dict[str, str]) -> None:
     text = path.read_text(encoding="utf-8")
     for old, new in replace.items():
         assert old in text, old
         text = text.replace(old, new)
     path.write_text(text, encoding="utf-8")
-    return folder
 
 
 def _error(folder: Path) -> str:
@@ -475,12 +478,7 @@ BY_ACTUATOR = {
 
 def _tendon_cell(tmp_path: Path, binding: dict[str, str]) -> Path:
     folder = _copy(tmp_path, TENDON_GRIPPER, "robot/arm6.xml")
-    path = folder / "binding.yaml"
-    text = path.read_text(encoding="utf-8")
-    for old, new in binding.items():
-        assert old in text, old
-        text = text.replace(old, new)
-    path.write_text(text, encoding="utf-8")
+    _replace_in(folder / "binding.yaml", binding)
     return folder
 
 
