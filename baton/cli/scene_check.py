@@ -18,6 +18,9 @@ from baton.schemas.scene import HandSpec, SurfaceSpec
 
 FINGER_TRAVEL_M = 0.001
 """Less travel between a hand's open and closed controls than this is no travel."""
+PALM_AHEAD_M = 0.005
+"""A hand's other geoms further ahead of its tool frame than this (on average, along z) mean
+the tool frame's z points into the palm, not out of it."""
 REACH_CLEARANCE = 0.10
 """Height (m) of the sampled tool positions above each surface's top face."""
 
@@ -227,6 +230,14 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
                 f"open controls and {1e3 * d['gap_at_closed_m']:.1f} mm after its closed ones: "
                 "the fingers do not move; check hand.open, hand.closed and the actuators"
             )
+        ahead = h.get("palm_ahead_m")
+        if ahead is not None and ahead > PALM_AHEAD_M:
+            out.append(
+                f"{ee}: the hand's other geoms (its palm) lie {1e3 * ahead:.0f} mm ahead of the "
+                "tool frame along its z axis: z should point out of the palm, towards the "
+                "fingertips (the approach); turn the tool frame (tool.offset's quaternion, or "
+                "the site)"
+            )
         r = h["reach"]
         if r["samples"] and r["reached"] == 0:
             out.append(
@@ -309,12 +320,34 @@ def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int
         "gripper": gripper,
         "fingers": fingers,
         "derivation": _derivation(scene, ee),
+        "palm_ahead_m": _palm_ahead(scene, data, ee),
         "reach": {
             "base": [_r(x) for x in anchors[0]],
             "radius": _r(radius, 3),
             **_reach(scene, ee, samples=samples, seed=seed),
         },
     }
+
+
+def _palm_ahead(scene: Scene, data: mujoco.MjData, ee: str) -> float | None:
+    """How far ahead of the tool frame, along its z, the hand's other geoms (its palm, the
+    fingers' stems) lie on average at home; None when the hand has no other geom. Negative
+    when z points out of the palm, as the binding's tool frame must."""
+    m, h = scene.model, scene.index.hand(ee)
+    bodies = {b for b in range(m.nbody) if _below(m, b, int(m.site_bodyid[h.site]))}
+    others = [
+        g for g in range(m.ngeom) if int(m.geom_bodyid[g]) in bodies and g not in h.finger_geoms
+    ]
+    if not others:
+        return None
+    origin, R = data.site_xpos[h.site], data.site_xmat[h.site].reshape(3, 3)
+    return _r(float(np.mean([(R.T @ (data.geom_xpos[g] - origin))[2] for g in others])))
+
+
+def _below(m: mujoco.MjModel, body: int, top: int) -> bool:
+    while body != top and body > 0:
+        body = int(m.body_parentid[body])
+    return body == top
 
 
 def _reach(scene: Scene, hand: str, *, samples: int, seed: int) -> dict[str, Any]:

@@ -229,3 +229,24 @@ def test_a_capsule_is_round_about_its_axis_and_cannot_be_derived(
     ), report["warnings"]
     assert main(["scene", "check", "vito", "--samples", "0", "--json"]) == 0
     assert not any("cannot derive" in w for w in json.loads(capsys.readouterr().out)["warnings"])
+
+
+def test_a_tool_frame_whose_z_points_into_the_palm_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The byo tool frame turned half a turn about its x: the hand still reaches some poses
+    (it fell from 14/40 to 6/40 in the robot trial, and only 0 was a warning), but its palm
+    lies ahead of the frame along z."""
+    assert main(["scene", "check", str(BYO), "--samples", "0", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["hands"]["arm"]["palm_ahead_m"] < -0.05
+    folder = shutil.copytree(BYO, tmp_path / "byo")
+    binding = folder / "binding.yaml"
+    quarter = "quaternion_wxyz: [0.70710678, 0.0, 0.0, 0.70710678]"
+    text = binding.read_text()
+    assert quarter in text
+    binding.write_text(text.replace(quarter, "quaternion_wxyz: [0.0, 0.70710678, 0.70710678, 0.0]"))
+    assert main(["scene", "check", str(folder), "--samples", "0"]) == 0
+    out = capsys.readouterr().out
+    assert (
+        "warning: arm: the hand's other geoms (its palm) lie 70 mm ahead of the tool frame" in out
+    )
