@@ -288,15 +288,22 @@ def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int
         )
     gripper = []
     for k, a in enumerate(h.actuators):
+        kind, target = int(m.actuator_trntype[a]), int(m.actuator_trnid[a, 0])
         driven = (
-            _name(m, mujoco.mjtObj.mjOBJ_JOINT, int(m.actuator_trnid[a, 0]))
-            if int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_JOINT)
+            _name(m, mujoco.mjtObj.mjOBJ_JOINT, target)
+            if kind == int(mujoco.mjtTrn.mjTRN_JOINT)
+            else None
+        )
+        pulled = (
+            _name(m, mujoco.mjtObj.mjOBJ_TENDON, target)
+            if kind == int(mujoco.mjtTrn.mjTRN_TENDON)
             else None
         )
         gripper.append(
             {
                 "actuator": b.hand.actuators[k],
                 "joint": driven,
+                "tendon": pulled,
                 "open": _r(h.ctrl_open[k]),
                 "closed": _r(h.ctrl_closed[k]),
             }
@@ -497,9 +504,9 @@ def render(report: dict[str, Any]) -> str:
             f"    tool frame: {h['tool_frame']} (site {h['tool_site']}), at home {h['tool_at_home']}"
         )
         for g in h["gripper"]:
+            drives = f"tendon {g['tendon']}" if g.get("tendon") else f"joint {g['joint'] or '-'}"
             lines.append(
-                f"    gripper: {g['actuator']} (joint {g['joint'] or '-'}) open {g['open']:g} "
-                f"closed {g['closed']:g}"
+                f"    gripper: {g['actuator']} ({drives}) open {g['open']:g} closed {g['closed']:g}"
             )
         lines.append(
             "    fingers: " + ", ".join(f"{f['geom']} ({f['body']})" for f in h["fingers"])

@@ -5,6 +5,7 @@ gets its own specific error and changes nothing."""
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
 
@@ -539,3 +540,21 @@ def test_a_binding_whose_aliases_expand_to_millions_is_refused_at_once(tmp_path)
     folder = _copy(tmp_path, {"scene: byo\n": "scene: byo\n" + bomb})
     message = _error(folder)
     assert "its aliases expand to 123,45" in message and "write the values out" in message
+
+
+def test_scene_check_shows_the_tendon_and_models_its_gripper(tmp_path, capsys):
+    """The check names the tendon the actuator pulls, and measures the gripper between the
+    fingers below it: it opens and closes, and derivation can model it (it read 'opens
+    -0.06 m' and 'the fingers do not move' with the palm taken for a finger)."""
+    from baton.cli.main import main
+
+    folder = _tendon_cell(tmp_path, BY_ACTUATOR)
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    arm = report["hands"]["arm"]
+    assert arm["gripper"] == [
+        {"actuator": "grip", "joint": None, "tendon": "split", "open": 0.0, "closed": 255.0}
+    ]
+    assert arm["derivation"]["ok"] is True
+    assert arm["derivation"]["gap_at_open_m"] > arm["derivation"]["gap_at_closed_m"] + 0.02
+    assert not [w for w in report["warnings"] if w.startswith("arm:")], report["warnings"]
