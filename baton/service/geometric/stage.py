@@ -116,6 +116,7 @@ class GeometricStage:
         T_start = from_pose(job.start_pose) if job.start_pose else self._resting_pose(states[0])
         T_target = from_pose(job.target_pose) if job.target_pose else self._resting_pose(states[-1])
         if job.target_pose is not None:
+            T_target = self._at_rest_height(states[-1], T_target)
             self._check_support(request.object, states[-1], T_target)
         steps = StepBuilder(
             self.robot,
@@ -160,6 +161,30 @@ class GeometricStage:
             per_link=self.settings.per_link_resolution,
         )
         return scheduled
+
+    def _at_rest_height(self, state: State, T_target: Matrix) -> Matrix:
+        """A target on a surface at the height the object rests at there. A pose is matched
+        to a placement within a height tolerance (3 cm), so a target may lie a little inside
+        the top or above it; lowered there, the object was pushed into the top (the executor
+        saw it 'rest on the surface' early) or dropped. Position across the surface and
+        orientation stay the request's."""
+        if state.end_effector in self._movable:
+            return T_target
+        ws = next((w for w in self.db.workspaces if w.id == state.workspace), None)
+        grasp = next((g for g in self.db.grasps if g.id == state.grasp), None)
+        if ws is None or ws.z is None or grasp is None or grasp.object_in_end_effector is None:
+            return T_target
+        z = float(ws.z[0] + grasp.object_in_end_effector.position[2])
+        if abs(T_target[2, 3] - z) > 1e-9:
+            log.info(
+                "target on %s taken at its resting height %.4f m (requested %.4f m)",
+                state.end_effector,
+                z,
+                T_target[2, 3],
+            )
+        out = T_target.copy()
+        out[2, 3] = z
+        return out
 
     def _check_support(self, object_id: str, state: State, T_target: Matrix) -> None:
         """An InvalidRequest for a target resting pose whose centre of mass is not well inside

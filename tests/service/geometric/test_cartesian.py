@@ -208,3 +208,26 @@ def test_a_target_with_its_centre_of_mass_at_the_table_edge_is_refused(vito_path
     assert "at least 10 mm inside" in near.error.message
     inside = to(0.69)
     assert inside.ok or "centre of mass" not in inside.error.message
+
+
+@pytest.mark.parametrize("off", [-0.025, 0.025])
+def test_a_target_a_little_inside_or_above_the_table_is_placed_at_its_resting_height(
+    planner, scene, off
+):
+    """A target within the 3 cm height tolerance of the upright placement is that placement:
+    it is planned at the height the cylinder rests at, 2.5 cm from where it was asked. At the
+    asked height the executor saw the object rest on the surface before the lower ended, four
+    times, and gave up (robot trial: a block 3 cm into a tray)."""
+    from tests.vito_poses import UPRIGHT, UPRIGHT_Z
+
+    exp = paper_experiments()[0]
+    x, y, _ = exp.target_pose.position
+    asked = Pose(position=(x, y, UPRIGHT_Z + off), quaternion_wxyz=UPRIGHT)
+    reply = planner.plan(_request(exp.start_pose, asked, seed=1))
+    assert reply.ok, reply.error
+    cart = reply.plan.cartesian
+    assert reply.plan.states[-1].grasp == "table_upright"
+    for final in (cart.object_poses[-1], cart.steps[-1].expected_object_pose):
+        assert final.position[2] == pytest.approx(UPRIGHT_Z, abs=1e-9)
+        assert final.position[:2] == pytest.approx((x, y), abs=1e-9)
+    _assert_sound(scene, reply, Pose(position=(x, y, UPRIGHT_Z), quaternion_wxyz=UPRIGHT))
