@@ -34,8 +34,6 @@ def problems_of(plan: Plan, rig: SceneIndex, scene: str, object_id: str) -> list
         problems.append(
             f"object {object_id!r} is not in scene {scene!r}; objects: {', '.join(sorted(rig.objects))}"
         )
-    if not cart.steps:
-        problems.append("the plan has no steps")
     if not cart.object_poses:
         problems.append("the plan gives no object poses (object_poses is empty)")
     unknown = [j for j in cart.initial_joints if j not in rig.actuator_of_joint]

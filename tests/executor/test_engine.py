@@ -342,3 +342,20 @@ def test_the_replan_event_says_the_observed_pose_was_localised_outside(
     assert "4.0 mm outside every workspace" in replanned.message
     assert "localised to the nearest, w_right (tolerance 20.0 mm)" in replanned.message
     assert recorder.kinds()[-1] == "plan_done"
+
+
+def test_a_plan_with_nothing_to_do_is_done_at_once(sim, recorder, make_executor):
+    """The planner answers a target where the object already is with no actions and no steps:
+    the executor is done with it, saying how far the object is from the target (it refused it
+    as 'the plan has no steps', and a replan that found nothing left to do ended
+    'plan_failed': robot re-trial)."""
+    ex = make_executor()
+    plan = gantry.pick_place_plan()
+    cart = plan.cartesian
+    still = cart.model_copy(update={"steps": [], "object_poses": cart.object_poses[:1]})
+    empty = plan.model_copy(update={"cartesian": still, "actions": [], "states": plan.states[:1]})
+    ack = ex.submit(ExecuteRequest(object="cylinder", plan=empty, target_pose=cart.object_poses[0]))
+    assert ack.ok, ack.message
+    assert ex.wait_idle(RUN_TIMEOUT)
+    assert recorder.kinds() == ["plan_accepted", "plan_done"]
+    assert " mm, " in recorder.of("plan_done")[0].message
