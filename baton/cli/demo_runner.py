@@ -143,7 +143,7 @@ def _scene_demo(args: argparse.Namespace) -> SceneDemo | None:
     (``--db`` with ``--trials`` or with ``--start-pose``/``--target-pose``)."""
     custom = args.trials or args.start_pose is not None or args.target_pose is not None
     try:
-        return load_scene_demo(args.scene)
+        return load_scene_demo(args.scene, database=Path(args.db) if args.db else None)
     except DemoError:
         if args.db and custom:
             return None

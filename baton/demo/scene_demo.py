@@ -68,8 +68,10 @@ def parse_demo_file(path: Path) -> DemoFile:
     return load_model_file(path, DemoFile, what="demo file", error=DemoError, root="file")
 
 
-def load_scene_demo(scene: str | Path) -> SceneDemo:
-    """The demo of a scene (a shipped name or a folder): DemoError if it has none."""
+def load_scene_demo(scene: str | Path, *, database: Path | None = None) -> SceneDemo:
+    """The demo of a scene (a shipped name or a folder): DemoError if it has none.
+    ``database``: the database to run its experiments on instead of the one the file names
+    (which then need not exist)."""
     loaded = load_scene(scene)
     path = loaded.directory / DEMO_FILE
     if not path.is_file():
@@ -82,4 +84,5 @@ def load_scene_demo(scene: str | Path) -> SceneDemo:
     experiments = tuple(
         Experiment(e.name, e.description, e.object, e.start, e.target) for e in demo.experiments
     )
-    return SceneDemo(loaded.name, path, _resolve_database(demo.database, path), experiments)
+    db = database if database is not None else _resolve_database(demo.database, path)
+    return SceneDemo(loaded.name, path, db, experiments)

@@ -80,3 +80,21 @@ def test_every_other_shipped_scene_runs_its_own_demo(scene: str) -> None:
         assert e["success"], e
         assert e["position_error_m"] <= 0.01
         assert e["orientation_error_rad"] <= math.radians(5)
+
+
+def test_db_replaces_the_database_a_scene_demo_file_names(tmp_path: Path) -> None:
+    """``baton demo --scene DIR --db X``: the file's experiments on X, even when the file
+    names a database that is not there (a copied cell's demo.yaml named '../trio_adj.yaml'
+    and exit 2 said it was neither shipped nor a file: robot re-trial)."""
+    from baton.databases import shipped_database
+    from baton.demo.scene_demo import DemoError, load_scene_demo
+
+    folder = shutil.copytree(scenes_dir() / "vito", tmp_path / "copied")
+    demo = folder / "demo.yaml"
+    demo.write_text(demo.read_text().replace("database: vito_cylinder", "database: ../gone.yaml"))
+    with pytest.raises(DemoError, match="neither a shipped database nor a file"):
+        load_scene_demo(folder)
+    ours = shipped_database("vito_cylinder")
+    loaded = load_scene_demo(folder, database=ours)
+    assert loaded.database == ours
+    assert [e.name for e in loaded.experiments] == ["experiment-1", "experiment-2"]
