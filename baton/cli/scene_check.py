@@ -340,21 +340,12 @@ def _palm_ahead(scene: Scene, data: mujoco.MjData, ee: str) -> float | None:
     """How far ahead of the tool frame, along its z, the hand's other geoms (its palm, the
     fingers' stems) lie on average at home; None when the hand has no other geom. Negative
     when z points out of the palm, as the binding's tool frame must."""
-    m, h = scene.model, scene.index.hand(ee)
-    bodies = {b for b in range(m.nbody) if _below(m, b, int(m.site_bodyid[h.site]))}
-    others = [
-        g for g in range(m.ngeom) if int(m.geom_bodyid[g]) in bodies and g not in h.finger_geoms
-    ]
+    h = scene.index.hand(ee)
+    others = sorted(h.geoms - h.finger_geoms)  # the tool body's subtree, fingers aside
     if not others:
         return None
     origin, R = data.site_xpos[h.site], data.site_xmat[h.site].reshape(3, 3)
     return _r(float(np.mean([(R.T @ (data.geom_xpos[g] - origin))[2] for g in others])))
-
-
-def _below(m: mujoco.MjModel, body: int, top: int) -> bool:
-    while body != top and body > 0:
-        body = int(m.body_parentid[body])
-    return body == top
 
 
 def _reach(scene: Scene, hand: str, *, samples: int, seed: int) -> dict[str, Any]:

@@ -30,6 +30,7 @@ from baton.derive.poses import from_pose
 from baton.derive.tables import table_cell_db
 from baton.schemas.database import Database, EndEffectorRecord, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import SceneError
+from baton.service.semantic.localize import signed_depth
 
 Cell = tuple[int, int]
 
@@ -230,24 +231,13 @@ def _linked_across_surfaces(
 
 
 def _gap(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> float:
-    """How near two polygons are in the plane: the least distance from a vertex of one to an
-    edge of the other (polygons that overlap in the plane, a shelf over a table, rank by
+    """How near two polygons are in the plane: the least distance from a vertex of one to the
+    outline of the other (polygons that overlap in the plane, a shelf over a table, rank by
     how near their outlines come)."""
     return min(
-        min(_point_segment(p, q, r) for p in a for q, r in _edges(b)),
-        min(_point_segment(p, q, r) for p in b for q, r in _edges(a)),
+        min(abs(signed_depth(b, x, y)) for x, y in a),
+        min(abs(signed_depth(a, x, y)) for x, y in b),
     )
-
-
-def _edges(poly: list[tuple[float, float]]) -> list[tuple[np.ndarray, np.ndarray]]:
-    pts = [np.asarray(p, dtype=float) for p in poly]
-    return list(zip(pts, pts[1:] + pts[:1], strict=True))
-
-
-def _point_segment(p: tuple[float, float], q: np.ndarray, r: np.ndarray) -> float:
-    x, d = np.asarray(p, dtype=float) - q, r - q
-    t = 0.0 if not d.any() else float(np.clip(x @ d / (d @ d), 0.0, 1.0))
-    return float(np.linalg.norm(x - t * d))
 
 
 def _with(

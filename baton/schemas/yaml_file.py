@@ -29,15 +29,12 @@ def alias_overflow(root: yaml.Node, limit: int = MAX_ALIAS_VALUES) -> str | None
     stack: list[tuple[yaml.Node, bool]] = [(root, False)]
     while stack:
         node, children_done = stack.pop()
-        children = _children(node)
-        if not children_done:
-            if id(node) in sizes:
-                continue  # built already, or an ancestor of itself (counted once)
+        if children_done:
+            sizes[id(node)] = min(cap, 1 + sum(sizes[id(c)] for c in _children(node)))
+        elif id(node) not in sizes:  # else built already, or an ancestor of itself (once)
             sizes[id(node)] = 1
             stack.append((node, True))
-            stack.extend((c, False) for c in children if id(c) not in sizes)
-        else:
-            sizes[id(node)] = min(cap, 1 + sum(sizes[id(c)] for c in children))
+            stack.extend((c, False) for c in _children(node) if id(c) not in sizes)
     written, expanded = len(sizes), sizes[id(root)]
     if expanded - written <= limit:
         return None

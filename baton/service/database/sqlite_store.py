@@ -33,9 +33,6 @@ log = logging.getLogger(__name__)
 def write_sqlite(db: Database, path: Path | str) -> None:
     """Compile ``db`` into the SQLite file ``path``, atomically (all or nothing)."""
     path = Path(path)
-    folder = path.parent
-    if not folder.is_dir():
-        raise DatabaseError(f"{path}: folder {folder} does not exist")
     db = canonical(db)
 
     def fill(tmp: Path) -> None:

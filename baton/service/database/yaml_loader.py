@@ -108,9 +108,7 @@ def parse_yaml(text: str) -> ParsedYaml:
         raise YamlSyntaxError(line, f"invalid YAML: {problem}{_hint(problem)}") from None
     except yaml.reader.ReaderError as exc:  # a character YAML does not allow, e.g. a NUL
         line = text.count("\n", 0, max(0, exc.position)) + 1
-        code = (
-            exc.character if isinstance(exc.character, int) else ord(str(exc.character)[:1] or " ")
-        )
+        code = exc.character if isinstance(exc.character, int) else ord(exc.character)
         raise YamlSyntaxError(
             line, f"invalid YAML: character U+{code:04X} is not allowed ({exc.reason})"
         ) from None

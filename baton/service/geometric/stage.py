@@ -21,7 +21,7 @@ import numpy as np
 
 from baton.schemas.cartesian import CartesianPlan, FilteredArc
 from baton.schemas.common import Pose, State
-from baton.schemas.database import Database
+from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import (
     ArcInfeasible,
     GeometricFailure,
@@ -170,11 +170,11 @@ class GeometricStage:
         orientation stay the request's."""
         if state.end_effector in self._movable:
             return T_target
-        ws = next((w for w in self.db.workspaces if w.id == state.workspace), None)
-        grasp = next((g for g in self.db.grasps if g.id == state.grasp), None)
+        ws, grasp = self._records(state)
         if ws is None or ws.z is None or grasp is None or grasp.object_in_end_effector is None:
             return T_target
-        z = float(ws.z[0] + grasp.object_in_end_effector.position[2])
+        x, y = float(T_target[0, 3]), float(T_target[1, 3])
+        z = float(on_surface(ws, grasp.object_in_end_effector, x, y, 0.0)[2, 3])
         if abs(T_target[2, 3] - z) > 1e-9:
             log.info(
                 "target on %s taken at its resting height %.4f m (requested %.4f m)",
@@ -273,10 +273,15 @@ class GeometricStage:
             joints[name] = min(hi, max(lo, float(value)))  # a hair past a limit: onto it
         return joints
 
-    def _resting_pose(self, state: State) -> Matrix:
-        """A concrete pose for a state given without one: the workspace centroid."""
+    def _records(self, state: State) -> tuple[WorkspaceRecord | None, GraspRecord | None]:
+        """The database's workspace and grasp of ``state`` (None where it has none)."""
         ws = next((w for w in self.db.workspaces if w.id == state.workspace), None)
         grasp = next((g for g in self.db.grasps if g.id == state.grasp), None)
+        return ws, grasp
+
+    def _resting_pose(self, state: State) -> Matrix:
+        """A concrete pose for a state given without one: the workspace centroid."""
+        ws, grasp = self._records(state)
         if ws is None or grasp is None:
             raise SceneMismatch(
                 f"state {state} names a workspace or grasp that database {self.db.name!r} of "
