@@ -21,6 +21,10 @@ FINGER_TRAVEL_M = 0.001
 PALM_AHEAD_M = 0.005
 """A hand's other geoms further ahead of its tool frame than this (on average, along z) mean
 the tool frame's z points into the palm, not out of it."""
+SIDEWAYS_DEG = 45.0
+"""A tool frame's z further than this off the palm-to-fingers direction points sideways."""
+APPROACH_MIN_M = 0.005
+"""Palm and fingers closer than this (their centres) give no palm-to-fingers direction."""
 REACH_CLEARANCE = 0.10
 """Height (m) of the sampled tool positions above each surface's top face."""
 
@@ -238,6 +242,14 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
                 "fingertips (the approach); turn the tool frame (tool.offset's quaternion, or "
                 "the site)"
             )
+        angle = h.get("approach_angle_deg")
+        if (ahead is None or ahead <= PALM_AHEAD_M) and angle is not None and angle > SIDEWAYS_DEG:
+            out.append(
+                f"{ee}: the tool frame's z axis is {angle:.0f} degrees off the direction from "
+                "the hand's palm to its fingers: z should point out of the palm, towards the "
+                "fingertips (the approach); turn the tool frame (tool.offset's quaternion, or "
+                "the site)"
+            )
         r = h["reach"]
         if r["samples"] and r["reached"] == 0:
             out.append(
@@ -328,6 +340,7 @@ def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int
         "fingers": fingers,
         "derivation": _derivation(scene, ee),
         "palm_ahead_m": _palm_ahead(scene, data, ee),
+        "approach_angle_deg": _approach_angle(scene, data, ee),
         "reach": {
             "base": [_r(x) for x in anchors[0]],
             "radius": _r(radius, 3),
@@ -346,6 +359,25 @@ def _palm_ahead(scene: Scene, data: mujoco.MjData, ee: str) -> float | None:
         return None
     origin, R = data.site_xpos[h.site], data.site_xmat[h.site].reshape(3, 3)
     return _r(float(np.mean([(R.T @ (data.geom_xpos[g] - origin))[2] for g in others])))
+
+
+def _approach_angle(scene: Scene, data: mujoco.MjData, ee: str) -> float | None:
+    """The angle in degrees, at home, between the tool frame's z and the direction from the
+    hand's other geoms (its palm) to its fingers, on average; None without both, or when
+    they are less than 5 mm apart. Near 0 for a tool frame whose z is the approach."""
+    h = scene.index.hand(ee)
+    others, fingers = sorted(h.geoms - h.finger_geoms), sorted(h.finger_geoms)
+    if not others or not fingers:
+        return None
+    palm = np.mean([data.geom_xpos[g] for g in others], axis=0)
+    tips = np.mean([data.geom_xpos[g] for g in fingers], axis=0)
+    direction = tips - palm
+    length = float(np.linalg.norm(direction))
+    if length < APPROACH_MIN_M:
+        return None
+    z = data.site_xmat[h.site].reshape(3, 3)[:, 2]
+    cosine = float(np.clip(direction @ z / length, -1.0, 1.0))
+    return _r(math.degrees(math.acos(cosine)), 1)
 
 
 def _reach(scene: Scene, hand: str, *, samples: int, seed: int) -> dict[str, Any]:

@@ -129,6 +129,31 @@ class ExperimentResult:
         }
 
 
+def judge_end(
+    result: ExperimentResult, event: ExecutionEvent, target: Pose, symmetry: Symmetry
+) -> None:
+    """Fill ``result`` from the execution's terminal ``event``: the final pose, its error
+    from ``target``, success (``plan_done`` within the demo's tolerance) and, for a
+    ``plan_done`` outside it, a message saying so beside the executor's own."""
+    result.outcome, result.message = event.kind, event.message
+    if event.object_pose is None:
+        return
+    result.final_pose = event.object_pose
+    err = pose_error(event.object_pose, target, symmetry)
+    result.position_error_m = err.position_m
+    result.orientation_error_rad = err.orientation_rad
+    result.success = event.kind == "plan_done" and err.within(
+        SUCCESS_POSITION_M, SUCCESS_ORIENTATION_RAD
+    )
+    if event.kind == "plan_done" and not result.success:
+        result.message = (
+            f"the executor finished, but the object ended {err.position_m * 1e3:.1f} mm / "
+            f"{math.degrees(err.orientation_rad):.1f} deg from the target, beyond the demo's "
+            f"success tolerance ({SUCCESS_POSITION_M * 1e3:.0f} mm / "
+            f"{math.degrees(SUCCESS_ORIENTATION_RAD):.0f} deg); the executor said: {event.message}"
+        )
+
+
 class ExperimentClient:
     """Runs experiments on one prefix through a Zenoh session (planner and executor remote)."""
 
@@ -239,12 +264,5 @@ class ExperimentClient:
         if accepted is not None:
             result.execution_sim_s = event.sim_time - accepted.sim_time
             result.execution_wall_s = event.wall_time - accepted.wall_time
-        if event.object_pose is not None:
-            result.final_pose = event.object_pose
-            symmetry = self.symmetries.get(spec.object, self.symmetry)
-            err = pose_error(event.object_pose, spec.target_pose, symmetry)
-            result.position_error_m = err.position_m
-            result.orientation_error_rad = err.orientation_rad
-            result.success = event.kind == "plan_done" and err.within(
-                SUCCESS_POSITION_M, SUCCESS_ORIENTATION_RAD
-            )
+        symmetry = self.symmetries.get(spec.object, self.symmetry)
+        judge_end(result, event, spec.target_pose, symmetry)

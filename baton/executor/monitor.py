@@ -6,7 +6,8 @@ compared with the step's ``expected_object_pose`` and its contacts with the step
 
 - held by a hand (``holder`` is a hand): the hand's fingers touch the object, nothing else
   holds it up (no table contact once it has been lifted), and it is within tolerance of the
-  expected pose. No finger contact: ``dropped``; touching but off: ``slipped``. A hand of
+  expected pose. No finger contact: ``dropped``; touching but off: ``slipped`` (set down
+  off its place by a ``lower``, the hand still on it: ``misplaced``). A hand of
   the step other than the holder (the giver of a handoff, once it has retreated) must have
   let go: ``not_released``.
 - on a surface (``holder`` is a surface): the object touches the surface and is within
@@ -100,6 +101,12 @@ def check_step(
                 "dropped", f"{holder} does not hold the object after {step.kind}: {where}"
             )
         supports = touching & set(sim.index.surfaces)
+        if supports and step.kind == "lower" and not in_tolerance:
+            return result(
+                "misplaced",
+                f"the object, held by {holder}, rests on {', '.join(sorted(supports))} but not "
+                f"where {step.kind} should leave it: {where}",
+            )
         if supports and step.kind not in ON_SUPPORT and not in_tolerance:
             return result(
                 "dropped",

@@ -51,7 +51,7 @@ FailureKind = Literal[
     "dropped",  # the object is not in the hand that should hold it
     "slipped",  # the object is in the hand but far from where the plan expects it
     "not_released",  # a hand still touches the object after opening / retreating
-    "misplaced",  # the object is free but not where the plan expects it
+    "misplaced",  # on its support but not where the plan expects it (free, or still held)
     "physics",  # the simulation became unstable (baton.schemas.errors.PhysicsError)
     "stopped",  # a stop query halted the robot
     "mismatch",  # the plan's start is not the robot's / object's current state

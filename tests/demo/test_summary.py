@@ -69,3 +69,35 @@ def test_the_semantic_check_skips_only_pairs_with_no_semantic_path(vito_path):
     # a pose in no workspace is not "no path": the run reports it as a failure
     nowhere = Pose(position=(3.0, 3.0, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
     assert check.no_path(Experiment("z", "outside", "cylinder", START, nowhere)) is None
+
+
+def test_a_plan_done_beyond_the_demos_tolerance_fails_and_says_so():
+    """The executor accepts a placement within its own tolerance (25 mm); the demo counts
+    success within 10 mm, and its failure line said only 'plan_done: object ... from the
+    target' (robot trial)."""
+    from baton.demo.runner import judge_end
+    from baton.scenes.symmetry import Symmetry
+    from baton.schemas.execution import ExecutionEvent
+
+    said = "object cylinder 12.0 mm, 0.00 deg from the target; 20.0 s simulated in 2.0 s"
+    off = Pose(position=(0.52, 0.282, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
+    near = Pose(position=(0.52, 0.275, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
+    results = []
+    for name, pose in (("off", off), ("near", near)):
+        r = ExperimentResult(name, "d", "cylinder", START, TARGET, planned=True)
+        event = ExecutionEvent(kind="plan_done", plan_id=name, message=said, object_pose=pose)
+        judge_end(r, event, TARGET, Symmetry("cylinder"))
+        results.append(r)
+    off_result, near_result = results
+    assert near_result.success and near_result.message == said
+    assert not off_result.success and off_result.outcome == "plan_done"
+    assert off_result.position_error_m == pytest.approx(0.012)
+    assert off_result.message.startswith(
+        "the executor finished, but the object ended 12.0 mm / 0.0 deg from the target, "
+        "beyond the demo's success tolerance (10 mm / 5 deg); the executor said: object"
+    )
+    lines = summary_lines(summarize(results))
+    assert any(
+        line.startswith("  execution failure off: plan_done: the executor finished, but")
+        for line in lines
+    ), lines

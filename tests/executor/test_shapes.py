@@ -108,3 +108,29 @@ def test_a_held_box_read_in_a_half_turned_frame_is_held_and_in_a_quarter_turn_sl
     # read without the box's symmetry, the half turn would have been a slip
     wrong = Symmetry("none").orientation_error(sim.object_pose("box").quaternion_wxyz, HALF_TURN_Z)
     assert wrong == pytest.approx(math.pi, abs=math.radians(5))
+
+
+def test_an_object_held_down_on_the_table_off_its_target_is_misplaced_not_dropped() -> None:
+    """A lower that sets the object down in the wrong place, the hand still closed on it,
+    was reported ``dropped`` ('rests on table instead of being held'; robot trial); the
+    hand holds it, it is misplaced. Off the table and out of tolerance it is a slip."""
+    sim = _simulation("box")
+    plan = gantry.handoff_plan(shape="box")
+    steps = []
+    for step in plan.cartesian.steps:
+        assert run_step(sim, step, "box", between=lambda: True)
+        steps.append(step)
+        if step.kind == "close":
+            break
+    close = steps[-1]
+    assert check_step(sim, close, "box").ok
+    assert "table" in sim.touching("box") and close.holder in sim.touching("box")
+    expected = close.expected_object_pose
+    off = expected.model_copy(
+        update={"position": (expected.position[0] + 0.04, *expected.position[1:])}
+    )
+    lower = close.model_copy(update={"kind": "lower", "expected_object_pose": off})
+    check = check_step(sim, lower, "box")
+    assert not check.ok and check.reason == "misplaced", check.message
+    assert f"held by {close.holder}" in check.message and "table" in check.message
+    assert check_step(sim, close.model_copy(update={"kind": "lower"}), "box").ok

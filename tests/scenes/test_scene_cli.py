@@ -250,3 +250,27 @@ def test_a_tool_frame_whose_z_points_into_the_palm_is_a_warning(
     assert (
         "warning: arm: the hand's other geoms (its palm) lie 70 mm ahead of the tool frame" in out
     )
+
+
+def test_a_tool_frame_whose_z_points_sideways_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The byo tool frame turned a quarter turn about its x: z lies across the hand, the
+    palm neither behind nor ahead of it (robot trial: no warning)."""
+    assert main(["scene", "check", str(BYO), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["hands"]["arm"]["approach_angle_deg"] < 5
+    assert not any("degrees off" in w for w in report["warnings"])
+    folder = shutil.copytree(BYO, tmp_path / "byo")
+    binding = folder / "binding.yaml"
+    quarter = "quaternion_wxyz: [0.70710678, 0.0, 0.0, 0.70710678]"
+    text = binding.read_text()
+    assert quarter in text
+    binding.write_text(text.replace(quarter, "quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]"))
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["hands"]["arm"]["approach_angle_deg"] == pytest.approx(90, abs=5)
+    assert main(["scene", "check", str(folder), "--samples", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "warning: arm: the tool frame's z axis is 90 degrees off the direction from" in out
+    assert "lie 70 mm ahead" not in out

@@ -37,7 +37,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--scene", default=None, help="scene for cartesian plans (e.g. vito)")
     p.add_argument("--planner-id", default=None, help="replica id (default: the Zenoh session id)")
     p.add_argument(
-        "--workers", type=int, default=None, help="threads per plan queryable (default 2)"
+        "--workers", type=int, default=None, help="threads per plan queryable (default 1)"
     )
     p.add_argument(
         "--cartesian-workers", type=int, default=None, help="cartesian workers (default 1)"

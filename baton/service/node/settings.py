@@ -52,10 +52,12 @@ class NodeSettings(BaseModel):
     prefix: Prefix = "baton"
     planner_id: KeyChunk | None = None
     """Replica id in ``PREFIX/alive/planner/<id>``; unset: the Zenoh session id."""
-    workers: Annotated[int, Field(ge=1, le=256)] = 2
+    workers: Annotated[int, Field(ge=1, le=256)] = 1
     """Threads draining each plan queryable and planning semantic requests. Semantic planning
-    holds the GIL, so more threads overlap only Zenoh I/O; beyond 2 they mostly add thread
-    switches (measured: ~30% more CPU per request at 4)."""
+    holds the GIL (all but the search kernel), so more threads overlap only Zenoh I/O and add
+    handovers of the GIL: with 4 clients through zenohd on Fig. 4, 2 threads cost the planner
+    160-270 us of CPU per request against 127-198 us for 1 (paired runs), and served fewer
+    plans per second. More may pay on a machine with cores to spare for the search kernel."""
     cartesian_workers: Annotated[int, Field(ge=1, le=64)] = 1
     """Threads serving cartesian requests; separate, so a slow one never delays semantic ones."""
     queue_limit: Annotated[int, Field(ge=1)] = 1024
