@@ -320,7 +320,13 @@ class SemanticGraph:
     def state(self, node: int) -> State:
         kept = self._kept_states
         if kept is not None:
-            return kept[node]
+            found = kept[node]
+            if found is None:
+                found = kept[node] = self._make_state(node)
+            return found
+        return self._make_state(node)
+
+    def _make_state(self, node: int) -> State:
         g = int(self.state_grasp[node])
         return State.model_construct(
             end_effector=self.end_effector_ids[int(self.grasp_end_effector[g])],
@@ -329,9 +335,11 @@ class SemanticGraph:
         )
 
     @cached_property
-    def _kept_states(self) -> list[State] | None:
-        """:attr:`states` for graphs small enough to keep them, else None."""
-        return self.states if self.num_states <= _CACHED_STATES else None
+    def _kept_states(self) -> list[State | None] | None:
+        """The states :meth:`state` made so far, for graphs small enough to keep them (each
+        made on first use: a process that plans once makes a dozen, not every one), else
+        None."""
+        return [None] * self.num_states if self.num_states <= _CACHED_STATES else None
 
     @cached_property
     def states(self) -> list[State]:
