@@ -28,24 +28,40 @@ from typing import Any
 STAGE_NAMES = ("grasps", "placements", "workspaces", "reachability", "transitions")
 
 
-def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], int]], Any]) -> None:
-    """Add ``derive`` (and its stage subcommands) to the ``baton db`` subparsers."""
+def _common(suppress: bool) -> argparse.ArgumentParser:
+    """The options of ``derive`` and of each stage; ``suppress``: a stage's, which leave out
+    what was not given after the stage's name (argparse would set a stage's defaults over
+    options given before it: ``baton db derive --scene X grasps``)."""
+    from baton.cli.costs_arg import costs_value
+
     common = argparse.ArgumentParser(add_help=False)
-    common.add_argument("--scene", help="scene name or folder (stages: default the input's)")
-    common.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+
+    def d(value: Any) -> Any:
+        return argparse.SUPPRESS if suppress else value
+
+    common.add_argument(
+        "--scene", default=d(None), help="scene name or folder (stages: default the input's)"
+    )
+    common.add_argument("--seed", type=int, default=d(0), help="random seed (default 0)")
     common.add_argument(
         "--jobs",
         type=int,
+        default=d(None),
         help="processes for the IK sampling (default: up to 2, the cores)",
     )
-    common.add_argument("--json", action="store_true", help="print the report as JSON")
-    common.add_argument("-v", "--verbose", action="store_true", help="list kept items too")
-    common.add_argument("-o", "--output", type=Path, help="the YAML file to write (required)")
-    from baton.cli.costs_arg import costs_value
-
+    common.add_argument(
+        "--json", action="store_true", default=d(False), help="print the report as JSON"
+    )
+    common.add_argument(
+        "-v", "--verbose", action="store_true", default=d(False), help="list kept items too"
+    )
+    common.add_argument(
+        "-o", "--output", type=Path, default=d(None), help="the YAML file to write (required)"
+    )
     common.add_argument(
         "--costs",
         type=costs_value,
+        default=d(None),
         metavar="NAME=V,...|FILE",
         help="write this default cost model into the database's costs: section (e.g. "
         "quality=1: plans avoid low-quality grasps unless a request says otherwise)",
@@ -54,39 +70,48 @@ def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], in
     g.add_argument(
         "--side-heights",
         type=int,
-        default=3,
+        default=d(3),
         help="side grasp heights of a cylinder (default 3; a box is grasped at its faces' centres)",
     )
     g.add_argument(
-        "--side-band", type=float, default=0.3, help="of a cylinder's half-height (default 0.3)"
+        "--side-band", type=float, default=d(0.3), help="of a cylinder's half-height (default 0.3)"
     )
     g.add_argument(
         "--angles",
         type=int,
-        default=1,
+        default=d(1),
         help="side approach directions of a cylinder or a sphere (default 1; a box is approached "
         "from each face)",
     )
-    g.add_argument("--symmetric", type=int, default=1, help="copies about the z axis (default 1)")
-    g.add_argument("--pregrasp", type=float, default=0.12, help="pre-grasp distance, m")
+    g.add_argument(
+        "--symmetric", type=int, default=d(1), help="copies about the z axis (default 1)"
+    )
+    g.add_argument("--pregrasp", type=float, default=d(0.12), help="pre-grasp distance, m")
     g.add_argument(
         "--mirror",
+        default=d(None),
         metavar="FROM:TO",
         help="TO's grasps are FROM's mirrored about the plane bisecting the two hands at home",
     )
     w = common.add_argument_group("workspaces")
-    w.add_argument("--cell", type=float, default=0.08, help="grid cell size, m (default 0.08)")
-    w.add_argument("--height", type=float, default=0.6, help="workspace height band, m")
-    w.add_argument("--cell-rotations", type=int, default=4, help="rotations per cell probe")
-    w.add_argument("--min-cells", type=int, default=3, help="smallest region kept (cells)")
+    w.add_argument("--cell", type=float, default=d(0.08), help="grid cell size, m (default 0.08)")
+    w.add_argument("--height", type=float, default=d(0.6), help="workspace height band, m")
+    w.add_argument("--cell-rotations", type=int, default=d(4), help="rotations per cell probe")
+    w.add_argument("--min-cells", type=int, default=d(3), help="smallest region kept (cells)")
     r = common.add_argument_group("reachability and transitions")
-    r.add_argument("--positions", type=int, default=6, help="object positions per cell")
-    r.add_argument("--rotations", type=int, default=2, help="rotations per position")
-    r.add_argument("--threshold", type=float, default=0.5, help="share of positions to keep")
-    r.add_argument("--margin", type=float, default=0.01, help="gripper clearance kept, m")
-    r.add_argument("--handoff-samples", type=int, default=3, help="poses per handoff cell")
-    r.add_argument("--handoff-rotations", type=int, default=6, help="rotations per handoff pose")
+    r.add_argument("--positions", type=int, default=d(6), help="object positions per cell")
+    r.add_argument("--rotations", type=int, default=d(2), help="rotations per position")
+    r.add_argument("--threshold", type=float, default=d(0.5), help="share of positions to keep")
+    r.add_argument("--margin", type=float, default=d(0.01), help="gripper clearance kept, m")
+    r.add_argument("--handoff-samples", type=int, default=d(3), help="poses per handoff cell")
+    r.add_argument("--handoff-rotations", type=int, default=d(6), help="rotations per handoff pose")
 
+    return common
+
+
+def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], int]], Any]) -> None:
+    """Add ``derive`` (and its stage subcommands) to the ``baton db`` subparsers."""
+    common = _common(suppress=False)
     p = sub.add_parser(
         "derive",
         parents=[common],
@@ -98,14 +123,24 @@ def register_derive(sub: Any, guard: Callable[[Callable[[argparse.Namespace], in
     p.add_argument("--name", help="database name (default: the output file's stem)")
     p.set_defaults(func=guard(_derive_all), stage=None)
     stages = p.add_subparsers(dest="stage", metavar="STAGE")
+    staged = _common(suppress=True)
     for name in STAGE_NAMES:
-        s = stages.add_parser(name, parents=[common], help=f"run the {name} stage only")
+        s = stages.add_parser(name, parents=[staged], help=f"run the {name} stage only")
         if name == "grasps":
             s.add_argument("source", type=Path, nargs="?", help="input YAML (default: the scene)")
-            s.add_argument("--objects", nargs="+", metavar="ID")
-            s.add_argument("--name", help="database name (default: the output file's stem)")
+            s.add_argument("--objects", nargs="+", metavar="ID", default=argparse.SUPPRESS)
+            s.add_argument(
+                "--name",
+                default=argparse.SUPPRESS,
+                help="database name (default: the output file's stem)",
+            )
         else:
             s.add_argument("source", type=Path, help="the input YAML (the previous stage's)")
+            s.add_argument(
+                "--name",
+                default=argparse.SUPPRESS,
+                help="rename the database (default: the input's name)",
+            )
         s.set_defaults(func=guard(_derive_stage), stage=name)
 
 
@@ -146,7 +181,10 @@ def _derive_stage(args: argparse.Namespace) -> int:
             ctx.scene.check_database(db)  # every end-effector and object bound, before any IK
         else:
             db = start(ctx, getattr(args, "objects", None), args.name or _name(args.output))
-        return STAGES[args.stage](ctx, db)
+        out = STAGES[args.stage](ctx, db)
+        if source is not None and args.name:
+            out = out.model_copy(update={"name": args.name})
+        return out
 
     return _run(args, scene, body)
 

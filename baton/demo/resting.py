@@ -11,6 +11,7 @@ surface frame.
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import dataclass
 
@@ -22,7 +23,15 @@ from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import DemoError
 from baton.transforms import Matrix, T_world_site, from_pose, inverse, make, rot_z, to_pose
 
-__all__ = ["Placement", "RestingPlaces"]
+__all__ = ["SAMPLE_MARGIN", "Placement", "RestingPlaces"]
+
+log = logging.getLogger(__name__)
+
+SAMPLE_MARGIN = 0.04
+"""Drawn positions keep this far (m) inside their workspace's edges."""
+ROOM_GRID = 41
+"""Points per side of the grid over a workspace's bounds where room for the margin is
+looked for (a derived workspace may be one grid cell wide: no point keeps the margin)."""
 
 
 @dataclass(frozen=True)
@@ -57,6 +66,27 @@ def _distance_to_edges(x: float, y: float, polygon: list[tuple[float, float]]) -
     return best
 
 
+def room(
+    workspace: WorkspaceRecord, margin: float, *, first: bool = False
+) -> list[tuple[float, float]]:
+    """Points of a grid over ``workspace``'s bounds inside it and ``margin`` from its edges
+    (empty: no position keeps the margin there); ``first``: stop at the first one."""
+    polygon = [(float(x), float(y)) for x, y in workspace.polygon or []]
+    if len(polygon) < 3:
+        return []
+    xs, ys = [p[0] for p in polygon], [p[1] for p in polygon]
+    if min(max(xs) - min(xs), max(ys) - min(ys)) < 2 * margin:
+        return []
+    found = []
+    for x in np.linspace(min(xs), max(xs), ROOM_GRID):
+        for y in np.linspace(min(ys), max(ys), ROOM_GRID):
+            if _inside(x, y, polygon) and _distance_to_edges(x, y, polygon) >= margin:
+                found.append((float(x), float(y)))
+                if first:
+                    return found
+    return found
+
+
 class RestingPlaces:
     """The placements of one object in one database on one scene."""
 
@@ -69,7 +99,16 @@ class RestingPlaces:
             )
         self.object = object_id
         surfaces = {e.id: e for e in db.end_effectors if not e.movable}
-        workspaces = {w.id: w for w in db.workspaces}
+        roomy = {w.id for w in db.workspaces if room(w, SAMPLE_MARGIN, first=True)}
+        narrow = sorted(w.id for w in db.workspaces if w.polygon and w.id not in roomy)
+        if narrow:
+            log.warning(
+                "workspace(s) %s: no position %g m inside the edges; random pairs are not "
+                "drawn there",
+                ", ".join(narrow),
+                SAMPLE_MARGIN,
+            )
+        workspaces = {w.id: w for w in db.workspaces if w.id in roomy}
         data = scene.make_data()
         placements: list[Placement] = []
         for g in db.grasps:
@@ -91,8 +130,9 @@ class RestingPlaces:
         if not placements:
             raise DemoError(
                 f"object {object_id!r} has no placement on a surface of database {db.name!r} "
-                "with two workspaces with polygons (a table grasp with object_in_end_effector); "
-                "random pairs need one"
+                "with two workspaces with polygons (a table grasp with object_in_end_effector) "
+                f"each with room for a position {SAMPLE_MARGIN} m inside its edges; random "
+                "pairs need one"
             )
         self.placements = tuple(placements)
 
@@ -114,21 +154,24 @@ class RestingPlaces:
         rng: np.random.Generator,
         placement: Placement,
         workspace: WorkspaceRecord,
-        *,
-        margin: float = 0.04,
     ) -> Pose:
-        """A resting pose in ``workspace`` (``margin`` from its edges), turned about the
-        surface normal by a random angle."""
+        """A resting pose in ``workspace`` (:data:`SAMPLE_MARGIN` from its edges), turned
+        about the surface normal by a random angle."""
         polygon = [(float(x), float(y)) for x, y in workspace.polygon or []]
         if len(polygon) < 3:
             raise DemoError(f"workspace {workspace.id!r} has no polygon")
         xs, ys = [p[0] for p in polygon], [p[1] for p in polygon]
         for _ in range(1000):
             x, y = rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys))
-            if _inside(x, y, polygon) and _distance_to_edges(x, y, polygon) >= margin:
+            if _inside(x, y, polygon) and _distance_to_edges(x, y, polygon) >= SAMPLE_MARGIN:
                 break
-        else:
-            raise DemoError(f"workspace {workspace.id!r} is too small for a margin of {margin} m")
+        else:  # a sliver of room: one of the grid points that keep the margin
+            inner = room(workspace, SAMPLE_MARGIN)
+            if not inner:
+                raise DemoError(
+                    f"workspace {workspace.id!r} has no position {SAMPLE_MARGIN} m inside its edges"
+                )
+            x, y = inner[int(rng.integers(len(inner)))]
         yaw = float(rng.uniform(-math.pi, math.pi))
         T_ws = placement.T_world_surface
         local = inverse(T_ws) @ np.array([x, y, T_ws[2, 3], 1.0])

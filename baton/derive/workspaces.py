@@ -37,6 +37,9 @@ Cell = tuple[int, int]
 PROBE_BORDER = 0.02
 """The inset of Reachability's polygon sampler."""
 
+SIDE_PROBE_Z = 0.7072
+"""A probe grasp whose approach has a vertical component below this (within 45 degrees of
+horizontal) picks from the side."""
 LATERAL_NAMES = {1: ["middle"], 2: ["left", "right"], 3: ["left", "middle", "right"]}
 
 
@@ -106,12 +109,14 @@ def arm_reach(ctx: Context, hand: str) -> tuple[np.ndarray, float]:
 
 def probe_grasps(
     ctx: Context, db: Database, surface: str
-) -> dict[str, tuple[GraspRecord, GraspRecord]]:
-    """Per hand: (placement, grasp) used to test the cells of ``surface``: the first object's
-    first placement on that surface (the object resting on it, in its frame), and the hand's
-    grasp clear of the surface whose approach is most nearly straight down (the one least
-    sensitive to the object's rotation about the normal). Empty when the object has no
-    placement on the surface (reported)."""
+) -> dict[str, list[tuple[GraspRecord, GraspRecord]]]:
+    """Per hand: the (placement, grasp) pairs used to test the cells of ``surface``, in the
+    order tried: the first object's first placement on that surface (the object resting on
+    it, in its frame) with the hand's grasp clear of the surface whose approach is most
+    nearly straight down (the one least sensitive to the object's rotation about the
+    normal), then with its most nearly horizontal one, if that approach is within 45
+    degrees of horizontal, for a hand that reached no cell from above (a surface high at the
+    edge of an arm's reach, picked from the side). Empty when the object has no placement on the surface (reported)."""
     obj = db.objects[0].id
     if not any(g.object == obj and not _movable(db, g.end_effector) for g in db.grasps):
         raise SceneError(f"object {obj!r} has no placements; run the placements stage first")
@@ -132,10 +137,14 @@ def probe_grasps(
                 continue
             T_surface_site = T_surface_object @ from_pose(g.approach[-1])
             candidates.append((float(T_surface_site[2, 2]), g.id, g))  # approach z, down = -1
-        if candidates:
-            out[hand] = (placement, min(candidates, key=lambda c: (c[0], c[1]))[2])
-        else:
+        if not candidates:
             ctx.report.drop("workspaces", hand, f"no grasp clear of the surface in {placement.id}")
+            continue
+        down = min(candidates, key=lambda c: (c[0], c[1]))
+        side = min(candidates, key=lambda c: (abs(c[0]), c[1]))
+        out[hand] = [(placement, down[2])]
+        if side is not down and abs(side[0]) < SIDE_PROBE_Z:
+            out[hand].append((placement, side[2]))
     return out
 
 
@@ -147,8 +156,21 @@ def derive_workspaces(ctx: Context, db: Database) -> Database:
     reached: dict[str, list[str]] = {e.id: [] for e in db.end_effectors}
     for surface in surfaces:
         grid = surface_grid(ctx, surface)
-        signatures = _smooth(_signatures(ctx, db, grid, probe_grasps(ctx, db, surface)))
+        probes = probe_grasps(ctx, db, surface)
+        signatures = _smooth(_signatures(ctx, db, grid, probes))
         kept = _merge_small(_regions(signatures), signatures, ctx)
+        if probes and not kept:
+            tried = "; ".join(
+                f"{h} with {', '.join(g.id for _, g in p)}" for h, p in sorted(probes.items())
+            )
+            ctx.report.drop(
+                "workspaces",
+                surface,
+                f"none of its {grid.shape[0] * grid.shape[1]} cells of {grid.size:g} m is "
+                f"reached (in regions of --min-cells {ctx.workspace.min_cells} or more) by "
+                f"any hand, the object resting as in {probes[next(iter(probes))][0][0].id}: "
+                f"{tried}",
+            )
         names = _names(grid, kept, surface, len(surfaces) > 1)
         for (cells, hands), wid in zip(kept, names, strict=True):
             outline = cell_outline(cells)
@@ -268,46 +290,74 @@ def _signatures(
     ctx: Context,
     db: Database,
     grid: SurfaceGrid,
-    probes: dict[str, tuple[GraspRecord, GraspRecord]],
+    probes: dict[str, list[tuple[GraspRecord, GraspRecord]]],
 ) -> dict[Cell, frozenset[str]]:
+    """The hands reaching each cell: each hand's first probe on every cell within its
+    arm's length, then, for a hand that reached none of them, its next probe."""
     reach = {h: arm_reach(ctx, h) for h in probes}
-    tasks: list[TableCell] = []
+    pending: list[tuple[Cell, str]] = []
     for i in range(grid.shape[0]):
         for j in range(grid.shape[1]):
             cx, cy = grid.corner_world(i + 0.5, j + 0.5)
             top = np.array([cx, cy, grid.T_world_surface[2, 3]])
-            for hand, (placement, grasp) in probes.items():
+            for hand in probes:
                 base, length = reach[hand]
                 if np.linalg.norm(top - base) > length:
                     ctx.report.count("workspace cells out of arm's length")
                     continue
-                # a square 5 mm beyond the sampler's border: the probe lands near the centre
-                shrink = max(0.0, 0.5 - (PROBE_BORDER + 0.005) / grid.size)
-                ws = WorkspaceRecord(
-                    id="cell",
-                    polygon=grid.cell_polygon((i, j), shrink),
-                    z=(float(top[2]), float(top[2]) + ctx.workspace.height),
-                )
-                tasks.append(
-                    TableCell(
-                        key=f"workspaces/{grid.surface}/{i}/{j}/{hand}",
-                        db_json=table_cell_db(db, hand, grasp, placement, ws),
-                        hand=hand,
-                        grasp=grasp.id,
-                        workspace="cell",
-                        positions=1,
-                        rotations=ctx.workspace.rotations,
-                        probe=True,
-                    )
-                )
-    results = ctx.pool.run("workspaces", tasks, ctx.progress)
+                pending.append(((i, j), hand))
     hands: dict[Cell, set[str]] = {}
-    for task, result in zip(tasks, results, strict=True):
-        ctx.report.count("IK solves", result.ik_solves)
-        if result.successes:
-            _, _, si, sj, hand = task.key.split("/")
-            hands.setdefault((int(si), int(sj)), set()).add(hand)
+    for k in range(max((len(p) for p in probes.values()), default=0)):
+        tried = [(cell, hand) for cell, hand in pending if k < len(probes[hand])]
+        if k > 0 and tried:
+            ctx.report.count(
+                "workspace cells probed again from the side (a hand that reached none)",
+                len(tried),
+            )
+        tasks = [
+            _probe_task(ctx, db, grid, cell, hand, *probes[hand][k], k) for cell, hand in tried
+        ]
+        results = ctx.pool.run("workspaces", tasks, ctx.progress)
+        reached: set[str] = set()
+        for (cell, hand), result in zip(tried, results, strict=True):
+            ctx.report.count("IK solves", result.ik_solves)
+            if result.successes:
+                hands.setdefault(cell, set()).add(hand)
+                reached.add(hand)
+        pending = [(cell, hand) for cell, hand in tried if hand not in reached]
     return {cell: frozenset(h) for cell, h in hands.items()}
+
+
+def _probe_task(
+    ctx: Context,
+    db: Database,
+    grid: SurfaceGrid,
+    cell: Cell,
+    hand: str,
+    placement: GraspRecord,
+    grasp: GraspRecord,
+    round_: int,
+) -> TableCell:
+    i, j = cell
+    # a square 5 mm beyond the sampler's border: the probe lands near the centre
+    shrink = max(0.0, 0.5 - (PROBE_BORDER + 0.005) / grid.size)
+    z = float(grid.T_world_surface[2, 3])
+    ws = WorkspaceRecord(
+        id="cell",
+        polygon=grid.cell_polygon(cell, shrink),
+        z=(z, z + ctx.workspace.height),
+    )
+    suffix = f"/{round_}" if round_ else ""  # round 0 keeps its key (and its random draws)
+    return TableCell(
+        key=f"workspaces/{grid.surface}/{i}/{j}/{hand}{suffix}",
+        db_json=table_cell_db(db, hand, grasp, placement, ws),
+        hand=hand,
+        grasp=grasp.id,
+        workspace="cell",
+        positions=1,
+        rotations=ctx.workspace.rotations,
+        probe=True,
+    )
 
 
 def _regions(signatures: dict[Cell, frozenset[str]]) -> list[tuple[set[Cell], frozenset[str]]]:

@@ -39,8 +39,8 @@ import numpy as np
 
 from baton.executor.clock import Meter, Pacer
 from baton.executor.monitor import StepCheck, Tolerances, check_step
-from baton.executor.runner import HAND_TIME_S, run_step
-from baton.executor.servo import Correction, Servo, ServoLimits
+from baton.executor.runner import HAND_TIME_S, Later, run_step
+from baton.executor.servo import CORRECTING, Correction, Servo, ServoLimits
 from baton.executor.sim import Simulation, Snapshot
 from baton.executor.trajectory import SampledTrajectory
 from baton.executor.validate import JOINT_TOLERANCE_RAD, problems_of, start_mismatch
@@ -493,7 +493,7 @@ class Executor:
         for k, step in enumerate(cart.steps):
             run.step_index = k
             self._save_good_state()
-            correction = self._correction(step, run.object_id)
+            correction, later = self._correction(step, run.object_id)
             self._emit(
                 "step_started",
                 step=(k, step),
@@ -510,6 +510,7 @@ class Executor:
                     injection=injection,
                     settle_s=self.config.settle_s,
                     correction=correction,
+                    later=later,
                 )
             except PhysicsError as exc:
                 self._restore_good_state()
@@ -546,16 +547,30 @@ class Executor:
                 "step_done",
                 step=(k, step),
                 attempt=attempt,
+                message=later.made.note if later is not None and later.made is not None else "",
                 object_pose=check.observed,
                 contacts=check.contacts,
             )
         run.step_index = None
         return None
 
-    def _correction(self, step: CartesianStep, object_id: str) -> Correction | None:
-        if self._servo is None or step.trajectory is None:
-            return None
-        return self._servo.correct(step, SampledTrajectory.from_wire(step.trajectory), object_id)
+    def _correction(
+        self, step: CartesianStep, object_id: str
+    ) -> tuple[Correction | None, Later | None]:
+        """The servo's offsets of ``step``; of a merged step whose lower or approach starts
+        after other motions of its hands (its carry), those of the motions before it, and
+        the correction measured when it starts (``Later``): measured at the step's start,
+        the object's place in the hand would be the one before the carry."""
+        servo = self._servo
+        if servo is None or step.trajectory is None:
+            return None, None
+        traj = SampledTrajectory.from_wire(step.trajectory)
+        at = step.kind_start_s
+        if step.kind not in CORRECTING or not 0.0 < at < traj.duration:
+            return servo.correct(step, traj, object_id), None
+        before = "carry" if step.kind == "lower" else "move"  # the transfer before it
+        lead = servo.correct(step.model_copy(update={"kind": before}), traj, object_id)
+        return lead, Later(at, lambda: servo.correct(step, traj, object_id))
 
     def _take_injection(self, k: int, step: CartesianStep) -> FailureInjection | None:
         with self._lock:

@@ -6,7 +6,9 @@ other arm joints keep their targets. Each hand command ramps that hand's actuato
 current closure to the commanded one (a smooth step) over the step's motion, or over
 ``HAND_TIME_S`` when the step has no motion or a shorter one. Then the targets are held for
 ``SETTLE_S`` so that contacts settle before the monitor looks. A push (failure injection)
-can be applied to the object during the step.
+can be applied to the object during the step. The servo's offsets (``servo.py``) are added
+to the trajectory; those of a correction measured while the step runs (:class:`Later`: a
+merged step's lower after its carry) from the moment it is measured.
 """
 
 from __future__ import annotations
@@ -39,6 +41,18 @@ class StepTiming:
         return max(self.motion_s, self.hand_s) + self.settle_s
 
 
+@dataclass
+class Later:
+    """A correction measured ``at_s`` seconds into the step's motion, when the motion its kind
+    names starts (``CartesianStep.kind_start_s``), and ramped in over the rest of the motion;
+    the correction given to :func:`run_step` then covers the motions before it. ``made``: what
+    ``measure`` gave, once the step got there."""
+
+    at_s: float
+    measure: Callable[[], Correction | None]
+    made: Correction | None = None
+
+
 def step_timing(step: CartesianStep, settle_s: float = SETTLE_S) -> StepTiming:
     motion = step.trajectory.duration if step.trajectory is not None else 0.0
     hand = max(motion, HAND_TIME_S) if step.hand else 0.0
@@ -59,22 +73,31 @@ def run_step(
     injection: FailureInjection | None = None,
     settle_s: float = SETTLE_S,
     correction: Correction | None = None,
+    later: Later | None = None,
 ) -> bool:
     """Run the step's motion, hand commands and settling; False if ``between`` stopped it.
-    ``correction``: joint offsets added to the trajectory (``servo.py``), ramped over it."""
+    ``correction``: joint offsets added to the trajectory (``servo.py``), ramped over it, or
+    with ``later`` over its first ``later.at_s`` seconds, ``later``'s over the rest."""
     timing = step_timing(step, settle_s)
     dt = sim.timestep
     n = max(1, round(timing.total_s / dt))
     ts = (np.arange(n, dtype=np.float64) + 1.0) * dt
     arm_rows: np.ndarray | None = None
+    planned: np.ndarray | None = None
     actuators = np.zeros(0, dtype=np.int64)
+    span = 0.0
     if step.trajectory is not None:
         traj = SampledTrajectory.from_wire(step.trajectory)
         actuators = sim.index.joint_actuators(traj.joint_names)
         arm_rows = traj.sample(ts)
+        span = traj.duration
+        if later is not None:
+            later.at_s = min(max(later.at_s, 0.0), span)
+            planned = arm_rows.copy()
         if correction is not None:
-            span = traj.duration
-            arm_rows += correction.over(ts / span if span > 0 else np.ones_like(ts))
+            lead = later.at_s if later is not None else span
+            arm_rows += correction.over(ts / lead if lead > 0 else np.ones_like(ts))
+    pending = later if arm_rows is not None else None
     hands = [
         (
             sim.index.hand(cmd.end_effector).end_effector,
@@ -92,8 +115,16 @@ def run_step(
     pushing = False
 
     def control(t: float) -> None:
-        nonlocal pushing
+        nonlocal pushing, pending
         k = min(n - 1, max(0, round(t / dt) - 1))
+        if pending is not None and ts[k] > pending.at_s:
+            assert arm_rows is not None and planned is not None
+            made = pending.made = pending.measure()
+            if made is not None:
+                rest = span - pending.at_s
+                s = (ts[k:] - pending.at_s) / rest if rest > 0 else np.ones(n - k)
+                arm_rows[k:] = planned[k:] + made.over(s)
+            pending = None
         if arm_rows is not None:
             sim.set_arm_targets(actuators, arm_rows[k])
         for ee, c0, c1 in hands:

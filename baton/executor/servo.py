@@ -22,6 +22,13 @@ A shift past :class:`ServoLimits` (the monitor's business: ``slipped``, ``mispla
 the arm cannot reach within its joint limits, is not made; a shift below the dead band is not
 worth making.
 
+A step the scheduler merged may run other motions of its hands before its own: a ``lower``
+after the hand's carry. The object is measured when the lower starts
+(``CartesianStep.kind_start_s``; the executor's ``runner.Later``), not at the step's start,
+where it sits in the hand as it did before the carry (a slip during the carry went into the
+placement, and one undone during the carry was corrected for all the same); the motions
+before it ramp the offsets out, as a carry of its own would.
+
 An ``approach`` shifted to the object leaves it where it was measured, not where the plan
 has it, until the hand carries it away: :meth:`Servo.expected_object_pose` is where the
 monitor should then expect it (the plan's pose moved by the measured offset, in the object's

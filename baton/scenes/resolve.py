@@ -160,6 +160,8 @@ _OBJ = {
     "actuator": mujoco.mjtObj.mjOBJ_ACTUATOR,
     "geom": mujoco.mjtObj.mjOBJ_GEOM,
     "tendon": mujoco.mjtObj.mjOBJ_TENDON,
+    "joint": mujoco.mjtObj.mjOBJ_JOINT,
+    "equality": mujoco.mjtObj.mjOBJ_EQUALITY,
 }
 
 
@@ -178,6 +180,24 @@ def _driven_joints(model: mujoco.MjModel, actuator: int) -> list[int]:
         for w in range(first, first + count)
         if int(model.wrap_type[w]) == int(mujoco.mjtWrap.mjWRAP_JOINT)
     ]
+
+
+def _coupled(model: mujoco.MjModel, joint: int) -> list[tuple[int, int]]:
+    """(joint, equality) of every joint an active joint equality constraint couples to
+    ``joint``, directly or through others (a finger that mirrors the driven one)."""
+    found: dict[int, int] = {}
+    frontier = [joint]
+    while frontier:
+        j = frontier.pop()
+        for e in range(model.neq):
+            if int(model.eq_type[e]) != int(mujoco.mjtEq.mjEQ_JOINT) or not model.eq_active0[e]:
+                continue
+            a, b = int(model.eq_obj1id[e]), int(model.eq_obj2id[e])
+            other = b if a == j else a if b == j else -1
+            if other >= 0 and other != joint and other not in found:
+                found[other] = e
+                frontier.append(other)
+    return list(found.items())
 
 
 def _label(model: mujoco.MjModel, kind: str, index: int) -> str:
@@ -253,6 +273,24 @@ class _Resolver:
                 if int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_TENDON)
                 and j in _driven_joints(m, a)
             ]
+            followed = [
+                (c, e)
+                for c, e in _coupled(m, j)
+                if any(
+                    int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_JOINT)
+                    and int(m.actuator_trnid[a, 0]) == c
+                    for a in range(m.nu)
+                )
+            ]
+            if followed and not through:
+                c, e = followed[0]
+                leader = _label(m, "joint", c)
+                self.problems.append(
+                    f"{where}: joint {joint!r} has no actuator of its own: it follows joint "
+                    f"{leader} through equality constraint {_label(m, 'equality', e)}; list "
+                    f"only the driven joint {leader} (its coupled fingers are found with it)"
+                )
+                return None
             if through:
                 a = through[0]
                 tendon = _label(m, "tendon", int(m.actuator_trnid[a, 0]))
@@ -344,7 +382,8 @@ class _Resolver:
             for a in hand_actuators:
                 if not self.has("actuator", a, f"{where}.hand"):
                     continue
-                for jid in _driven_joints(self.m, element_id(self.m, "actuator", a)):
+                driven = _driven_joints(self.m, element_id(self.m, "actuator", a))
+                for jid in driven + [c for j in driven for c, _ in _coupled(self.m, j)]:
                     finger_bodies.append(int(self.m.jnt_bodyid[jid]))
                     joint = mujoco.mj_id2name(self.m, mujoco.mjtObj.mjOBJ_JOINT, jid)
                     if joint is not None and joint in h.arm_joints:
@@ -360,6 +399,7 @@ class _Resolver:
                 if j is None:
                     continue
                 finger_bodies.append(int(self.m.jnt_bodyid[j]))
+                finger_bodies += [int(self.m.jnt_bodyid[c]) for c, _ in _coupled(self.m, j)]
                 hand_actuators.append(self.actuator_of(n, j, f"{where}.hand") or "")
         if len(hand_actuators) == len(h.hand.open) and all(hand_actuators):
             self.problems += ctrl_problems(
@@ -511,9 +551,11 @@ class _Resolver:
     def home(self) -> str:
         u, m = self.user, self.m
         if u.home_keyframe is not None:
-            self.has("keyframe", u.home_keyframe, "home_keyframe")
+            if self.has("keyframe", u.home_keyframe, "home_keyframe"):
+                self.keyframe_in_range(u.home_keyframe, "home_keyframe")
             return u.home_keyframe
         if u.home is None and element_id(m, "keyframe", "home") >= 0:
+            self.keyframe_in_range("home", "home (the model's keyframe 'home')")
             return "home"
         qpos = np.array(m.qpos0, dtype=np.float64)
         for name, value in (u.home or {}).items():
@@ -530,6 +572,25 @@ class _Resolver:
         self.defaults_in_range(qpos, set(u.home or {}))
         self.edits.key = (f"{RESERVED_PREFIX}home", qpos, self.home_ctrl(qpos))
         return self.edits.key[0]
+
+    def keyframe_in_range(self, key: str, where: str) -> None:
+        """The home keyframe puts every arm joint inside its range: the planner takes the
+        home as a valid configuration, and the executor's observed joints must be in range."""
+        m = self.m
+        qpos = m.key_qpos[element_id(m, "keyframe", key)]
+        for ee, h in self.user.hands.items():
+            for name in h.arm_joints:
+                j = element_id(m, "joint", name)
+                if j < 0 or int(m.jnt_type[j]) not in _ONE_DOF or not m.jnt_limited[j]:
+                    continue
+                lo, hi = (float(v) for v in m.jnt_range[j])
+                value = float(qpos[int(m.jnt_qposadr[j])])
+                if not lo - 1e-9 <= value <= hi + 1e-9:
+                    self.problems.append(
+                        f"{where}: keyframe {key!r} puts arm joint {name!r} of {ee!r} at "
+                        f"{value:g}, outside its range [{lo:g}, {hi:g}]; move it inside the "
+                        "range in the MJCF's keyframe, or give the home as joint values (home:)"
+                    )
 
     def defaults_in_range(self, qpos: np.ndarray, given: set[str]) -> None:
         """Each arm joint the home leaves out keeps the model's default (``qpos0``), which

@@ -98,6 +98,23 @@ class CartesianStep(Strict):
         default_factory=dict
     )
     """Frames of the end-effectors involved, in the world frame, at the end of the step."""
+    kind_start_s: StepTime = 0.0
+    """Seconds from the step's start at which the motion its ``kind`` names starts: 0 but in a
+    step the scheduler merged, whose hands may first make other motions (a carry before its
+    lower). An executor that measures the object before a ``lower`` or ``approach`` measures
+    it then."""
+
+    @model_validator(mode="after")
+    def _kind_starts_in_the_motion(self) -> CartesianStep:
+        if self.kind_start_s > 0.0 and (
+            self.trajectory is None or self.kind_start_s > self.trajectory.duration
+        ):
+            duration = 0.0 if self.trajectory is None else self.trajectory.duration
+            raise ValueError(
+                f"kind_start_s {self.kind_start_s:g} s is past the end of the step's motion "
+                f"({duration:g} s)"
+            )
+        return self
 
 
 class FilteredArc(Strict):

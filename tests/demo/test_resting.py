@@ -68,3 +68,40 @@ def test_pairs_are_seeded() -> None:
 def test_an_unknown_object_lists_the_databases_objects() -> None:
     with pytest.raises(DemoError, match="no object 'teapot'; its objects: cylinder"):
         _places("vito", "vito_cylinder", "teapot")
+
+
+def test_a_workspace_too_narrow_for_the_margin_is_left_out_and_said(
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    """A derived workspace one 8 cm grid cell wide has no position 4 cm inside its edges:
+    ``baton demo --trials`` stopped at the first pair drawn there ('too small for a margin',
+    exit 2; outside tester). It is not drawn from, and a warning says so."""
+    database = load_database(shipped_database("vito_cylinder")).db
+    strip = {
+        "id": "strip",
+        "name": "Strip",
+        "polygon": [(0.72, -0.04), (0.79, -0.04), (0.79, 0.04), (0.72, 0.04)],
+        "z": (0.70, 1.30),
+        "adjacent": ["middle"],
+    }
+    records = [w.model_dump() for w in database.workspaces] + [strip]
+    for w in records:
+        if w["id"] == "middle":
+            w["adjacent"] = [*w["adjacent"], "strip"]
+    ees = [
+        {**e.model_dump(), "workspaces": [*e.workspaces, "strip"]}
+        if e.id == "table"
+        else e.model_dump()
+        for e in database.end_effectors
+    ]
+    narrow = database.model_validate(
+        {**database.model_dump(), "workspaces": records, "end_effectors": ees}
+    )
+    with caplog.at_level("WARNING", logger="baton.demo.resting"):
+        places = RestingPlaces(narrow, load_scene("vito"), "cylinder")
+    assert "workspace(s) strip: no position 0.04 m inside the edges" in caplog.text
+    assert all("strip" not in {w.id for w in p.workspaces} for p in places.placements)
+    rng = np.random.default_rng(0)
+    for i in range(20):  # drew 'strip' before: the demo stopped
+        pair = random_pair(rng, places, index=i, same_face=False)
+        assert "strip" not in pair.description

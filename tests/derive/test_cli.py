@@ -110,6 +110,40 @@ def test_stages_chain_through_yaml(tmp_path: Path) -> None:
     assert result.returncode == 2 and "run the reachability stage first" in result.stderr
 
 
+def test_options_before_a_stages_name_are_kept_and_every_stage_takes_a_name(
+    tmp_path: Path,
+) -> None:
+    """``baton db derive --scene X --name N grasps``: the stage's own defaults replaced the
+    options given before its name (the scene read 'no derived header naming its scene',
+    --name was ignored), and only the grasps stage took --name (outside tester)."""
+    grasps, placements = tmp_path / "1.yaml", tmp_path / "2.yaml"
+    result = _baton(
+        "db", "derive", "--scene", "vito", "--name", "first", "--side-heights", "1",
+        "-o", str(grasps), "grasps",
+    )  # fmt: skip
+    assert result.returncode == 0, result.stderr
+    db = read_yaml(grasps)
+    assert db.name == "first"
+    assert "grasps: kept 6, dropped 0" in result.stdout  # 3 side heights: 10
+    result = _baton(
+        "db", "derive", "placements", str(grasps), "--name", "second", "-o", str(placements)
+    )
+    assert result.returncode == 0, result.stderr
+    assert read_yaml(placements).name == "second"
+    result = _baton(
+        "db",
+        "derive",
+        "--name",
+        "bad name",
+        "placements",
+        str(grasps),
+        "-o",
+        str(tmp_path / "3.yaml"),
+    )
+    assert result.returncode == 2 and "name: String should match pattern" in result.stderr
+    assert not (tmp_path / "3.yaml").exists()
+
+
 def test_a_stage_on_a_folder_scenes_output_asks_for_the_folder(tmp_path: Path) -> None:
     """The header records the binding's id, not the user's folder: a later stage without
     --scene says to give it (not 'scene not found'); with it, the stage runs."""

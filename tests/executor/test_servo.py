@@ -195,3 +195,84 @@ def test_in_a_merged_step_the_hand_ending_at_the_object_is_the_one_that_approach
     assert _moving_hand(merged, sim) == "right_hand"
     alone = approach.model_copy(update={"end_effector_poses": {}})
     assert _moving_hand(alone, sim) == "right_hand"
+
+
+@pytest.fixture(scope="module")
+def twin6_handoff() -> Plan:
+    """Twin6's experiment 1 as the planner makes it: after the handoff the scheduler runs the
+    giver's move away beside the receiver's carry and lower, one merged ``lower`` step."""
+    from baton.demo.scene_demo import load_scene_demo
+    from baton.schemas.wire import Endpoint, PlanRequest
+    from baton.service.factory import build_planner
+
+    demo = load_scene_demo("twin6")
+    exp = demo.experiments[0]
+    request = PlanRequest(
+        object=exp.object,
+        start=Endpoint(pose=exp.start_pose),
+        target=Endpoint(pose=exp.target_pose),
+        level="cartesian",
+        seed=1,
+    )
+    reply = build_planner(demo.database, "twin6").plan(request)
+    assert reply.ok and reply.plan is not None, reply.error
+    return reply.plan
+
+
+def test_a_lower_merged_after_its_carry_corrects_the_slip_of_the_carry(twin6_handoff):
+    """The servo measures the object in the hand when a merged step's lower starts, after its
+    carry, not when the step starts: the cylinder slips 8 mm along the pads halfway through
+    the carry and is still placed where the plan says (measured at the step's start, before
+    the carry, the slip went into the placement: 8.6 mm, as without the servo; a slip
+    before the step undone by one during the carry was corrected for, 16 mm off where the
+    uncorrected arm placed it 7.6 mm off: outside tester)."""
+    cart = twin6_handoff.cartesian
+    assert cart is not None
+    (k,) = [i for i, s in enumerate(cart.steps) if s.kind == "lower"]
+    merged = cart.steps[k]
+    assert merged.end_effectors == ["right_hand", "left_hand"] and merged.holder == "left_hand"
+    assert cart.steps[k - 1].kind == "retreat"  # the giver's, right after the handoff
+    assert merged.trajectory is not None
+    assert 0.5 < merged.kind_start_s < merged.trajectory.duration  # its carry comes first
+
+    def run(servo: ServoLimits | None) -> tuple[float, list[ExecutionEvent]]:
+        sim = load_simulation("twin6")
+        sim.reset({"cylinder": cart.object_poses[0]})
+        sim.settle_objects_on_surfaces()
+        hand = sim.index.hands["left_hand"]
+        adr = sim.index.object("cylinder").qpos_address
+        started: list[float] = []
+        slipped: list[bool] = []
+        events: list[ExecutionEvent] = []
+
+        def watch(event: ExecutionEvent) -> None:
+            events.append(event)
+            if event.kind == "step_started" and event.step_index == k:
+                started.append(sim.time)
+
+        def slip(_sim: object) -> None:
+            if started and not slipped and sim.time >= started[0] + merged.kind_start_s / 2:
+                slipped.append(True)  # along the pads: the tool frame's y
+                along = sim.data.site_xmat[hand.site].reshape(3, 3)[:, 1]
+                sim.data.qpos[adr : adr + 3] += 0.008 * along
+                mujoco.mj_forward(sim.model, sim.data)
+
+        config = ExecutorConfig(scene="twin6", max_replans=0, servo=servo)
+        ex = Executor(sim, config, events=watch, on_frame=slip)
+        try:
+            assert ex.submit(ExecuteRequest(object="cylinder", plan=twin6_handoff)).ok
+            assert ex.wait_idle(120)
+        finally:
+            ex.close()
+        assert events[-1].kind == "plan_done", [e.message for e in events if "fail" in e.kind]
+        assert slipped
+        err = pose_error(sim.object_pose("cylinder"), cart.object_poses[-1], Symmetry("cylinder"))
+        return err.position_m, events
+
+    off, _ = run(None)
+    on, events = run(ServoLimits())
+    assert off > 0.006  # the slip goes into the placement
+    assert on < 0.0015
+    (done,) = [e for e in events if e.kind == "step_done" and e.step_index == k]
+    assert done.message.startswith("servo: left_hand shifted"), done.message
+    assert 6.0 < _shift_mm(done.message) < 10.0

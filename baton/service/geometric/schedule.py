@@ -25,7 +25,8 @@ leaves it, so the steps that follow were checked in the situation they run in; a
 would block another arm's motion fails the joint check and stays sequential. The merged
 step keeps the final holder and object pose of its last step and the kind (and action) of
 the step that changes the object (else of the one that involves it), so the executor and
-its monitor run it unchanged.
+its monitor run it unchanged, and says when that step's motion starts in it
+(``kind_start_s``: a lower after its carry), where the executor measures the object.
 """
 
 from __future__ import annotations
@@ -290,7 +291,8 @@ class _Scheduler:
         last = self.steps[members[-1]]
         involving = [m for m in members if self.effects[m].involves]
         changing = [m for m in involving if self.effects[m].changes]
-        primary = self.steps[(changing or involving)[-1]] if involving else last
+        p = (changing or involving)[-1] if involving else members[-1]
+        primary = self.steps[p]
         hands: list[str] = []
         poses: dict[str, Pose] = {}
         for m in members:
@@ -309,6 +311,7 @@ class _Scheduler:
             holder=last.holder,
             expected_object_pose=last.expected_object_pose,
             end_effector_poses=poses,
+            kind_start_s=round(motion.intervals[p][0], 9),
         )
 
 

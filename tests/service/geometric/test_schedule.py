@@ -611,3 +611,20 @@ def test_a_lift_ends_its_chain_so_the_grasp_is_still_checked_after_it():
         ("lift", ["h2"]),
         ("carry", ["h2", "h0"]),
     ]
+
+
+def test_a_lower_merged_after_its_carry_says_when_it_starts():
+    """The giver's long move away beside the receiver's carry and lower: one ``lower`` step
+    whose own motion starts once the carry is done (``kind_start_s``), where the executor
+    measures the object in the hand; a step that was not merged starts at once."""
+    steps = [
+        _slide("h0", [0.0, -0.5, -1.0, -0.5, 0.0], object_x=2.0, holder="h2"),  # 4 s
+        _slide("h2", [2.0, 2.5, 2.8], kind="carry", holder="h2", object_x=2.8),  # 2 s
+        _slide("h2", [2.8, 2.9], kind="lower", holder="h2", object_x=2.9),  # 1 s
+    ]
+    scheduled, stats = _line_schedule(_line_plan(steps), holder="h2")
+    assert stats.groups == 1
+    (step,) = scheduled.steps
+    assert step.kind == "lower" and sorted(step.end_effectors) == ["h0", "h2"]
+    assert step.kind_start_s == 2.0
+    assert all(s.kind_start_s == 0.0 for s in steps)
