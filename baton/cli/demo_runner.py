@@ -122,6 +122,9 @@ def demo_cell(
         executor = ExecutorNode(es, executor_settings, load_simulation(args.scene), prefix=PREFIX)
         executor.start()
         stack.callback(executor.stop)
+        # the planner stops first (its first callback is then a no-op): stopped after the
+        # executor, it warned at the end of every demo that the executor had left
+        stack.callback(planner.stop)
         cs = stack.enter_context(
             zenoh.open(loopback_config(connect=[_endpoint(p_port), _endpoint(e_port)]))
         )

@@ -63,6 +63,8 @@ def test_demo_runs_a_chosen_pair_and_fails_loudly_on_an_impossible_one():
     # upright -> lying is not connected in the database: no plan, a non-zero exit, said so
     assert done.returncode == 1, done.stdout + done.stderr
     assert "FAILED (no_plan" in done.stdout
+    # the cell shuts down without a warning (the planner said the executor had left)
+    assert "WARNING" not in done.stderr, done.stderr
 
 
 def test_demo_serve_keeps_the_web_viewer_up_until_interrupted():
