@@ -74,6 +74,13 @@ def _common(suppress: bool) -> argparse.ArgumentParser:
         help="side grasp heights of a cylinder (default 3; a box is grasped at its faces' centres)",
     )
     g.add_argument(
+        "--box-positions",
+        type=int,
+        default=d(None),
+        help="grasps along each face of a box (default 1: its centre; 3 leaves room beside a "
+        "grasp for another hand's, for handoffs)",
+    )
+    g.add_argument(
         "--side-band", type=float, default=d(0.3), help="of a cylinder's half-height (default 0.3)"
     )
     g.add_argument(
@@ -189,6 +196,29 @@ def _derive_stage(args: argparse.Namespace) -> int:
     return _run(args, scene, body)
 
 
+def _contents(db: Any) -> str:
+    """What a derived database holds, its transitions told apart: a pick and its place are
+    one entry of the report, written both ways."""
+    movable = {e.id: e.movable for e in db.end_effectors}
+    of = {g.id: g.end_effector for g in db.grasps}
+    handoffs = places = 0
+    for g in db.grasps:
+        for t in g.transitions:
+            if movable.get(of[g.id]) and movable.get(of.get(t.to, "")):
+                handoffs += 1
+            else:
+                places += 1
+    total = handoffs + places
+    split = (
+        f" ({places // 2} picks and their places, each written both ways, {handoffs} handoffs)"
+        if total
+        else ""
+    )
+    return (
+        f"{len(db.grasps)} grasps, {total} transitions{split}, {len(db.workspaces)} workspaces"
+    )
+
+
 def _name(path: Path) -> str:
     stem = "".join(c if c.isalnum() or c in "_.-" else "_" for c in path.stem)
     return stem if stem[:1].isalpha() else f"db_{stem}"
@@ -237,6 +267,7 @@ def _run(args: argparse.Namespace, scene_name: str, body: Callable[[Any], Any]) 
     grasp = GraspParams(
         side_heights=args.side_heights,
         side_band=args.side_band,
+        box_positions=args.box_positions,
         angles=args.angles,
         symmetric=args.symmetric,
         pregrasp=args.pregrasp,
@@ -284,11 +315,7 @@ def _run(args: argparse.Namespace, scene_name: str, body: Callable[[Any], Any]) 
         print(report.to_json())
     else:
         print(report.to_text(verbose=args.verbose))
-        print(
-            f"wrote {args.output}: {len(db.grasps)} grasps, "
-            f"{sum(len(g.transitions) for g in db.grasps)} transitions, "
-            f"{len(db.workspaces)} workspaces"
-        )
+        print(f"wrote {args.output}: {_contents(db)}")
     return 0
 
 

@@ -8,7 +8,10 @@ pre-grasp ``pregrasp`` metres back along the approach:
   ``side_k`` at ``side_heights`` heights over the middle ``side_band`` of the height,
   from ``angles`` directions about the axis (``side_k_aM``);
 - box: every pair of opposite faces the opening spans, from each of the four directions
-  across the closing axis (``x_from_py`` closes along x approaching from +y);
+  across the closing axis (``x_from_py`` closes along x approaching from +y), at the faces'
+  centres, or with ``box_positions`` N > 1 at N positions along the third axis, the pads
+  kept on the faces (``x_from_py_z0`` .. ``_z{N-1}``: room beside one hand for another's,
+  so a box can be handed over);
 - sphere: ``top``, ``base`` and ``side`` at ``angles`` directions.
 
 ``symmetric N`` adds copies rotated by 360/N degrees about the object's z axis. A grasp
@@ -45,6 +48,9 @@ DEPTH_SLACK = 0.01
 class GraspParams:
     side_heights: int = 3
     side_band: float = 0.3
+    box_positions: int | None = None
+    """Grasps of a box face at this many positions along it (None or 1: its centre; None
+    leaves it out of the database's header, as before the option was made)."""
     angles: int = 1
     symmetric: int = 1
     pregrasp: float = 0.12
@@ -53,8 +59,10 @@ class GraspParams:
     """``FROM:TO``: TO's grasps are FROM's mirrored (``baton.derive.mirror``)."""
 
     def __post_init__(self) -> None:
-        if self.side_heights < 1 or self.angles < 1 or self.symmetric < 1:
-            raise SceneError("--side-heights, --angles and --symmetric must be at least 1")
+        if min(self.side_heights, self.angles, self.symmetric, self.box_positions or 1) < 1:
+            raise SceneError(
+                "--side-heights, --box-positions, --angles and --symmetric must be at least 1"
+            )
         if not 0.0 <= self.side_band < 1.0:
             raise SceneError(f"--side-band must be in [0, 1), got {self.side_band}")
         if self.pregrasp <= 0.0:
@@ -130,7 +138,7 @@ def _candidates(shape: Shape, gripper: Gripper, params: GraspParams) -> list[_Ca
     if isinstance(shape, CylinderShape):
         base = _cylinder(shape, gripper, params)
     elif isinstance(shape, BoxShape):
-        base = _box(shape, gripper)
+        base = _box(shape, gripper, params.box_positions or 1)
     elif isinstance(shape, SphereShape):
         base = _sphere(shape, gripper, params)
     else:  # pragma: no cover - shapes.py refuses other shapes
@@ -187,7 +195,7 @@ def _cylinder(shape: CylinderShape, gripper: Gripper, params: GraspParams) -> li
 _AXES = "xyz"
 
 
-def _box(shape: BoxShape, gripper: Gripper) -> list[_Candidate]:
+def _box(shape: BoxShape, gripper: Gripper, positions: int = 1) -> list[_Candidate]:
     half = np.array(shape.size) / 2
     out = []
     for a in range(3):
@@ -195,16 +203,28 @@ def _box(shape: BoxShape, gripper: Gripper) -> list[_Candidate]:
         for b in range(3):
             if b == a:
                 continue
+            c = 3 - a - b  # along the faces, across the pads
             for sign in (1.0, -1.0):
                 approach = -sign * np.eye(3)[b]  # from the +b (or -b) face inwards
                 d = _end_depth(gripper, 2 * half[b])
                 site = sign * (half[b] - d + gripper.tip_depth) * np.eye(3)[b]
                 kind = f"{_AXES[a]}_from_{'p' if sign > 0 else 'm'}{_AXES[b]}"
-                com = (half[b] - d / 2) / half[b]
-                out.append(
-                    _Candidate(kind, transform(frame(approach, closing), site), 2 * half[a], com)
-                )
+                depth = (half[b] - d / 2) / half[b]
+                for k, s in enumerate(_along(half[c], gripper, positions)):
+                    name = kind if positions == 1 else f"{kind}_{_AXES[c]}{k}"
+                    T = transform(frame(approach, closing), site + s * np.eye(3)[c])
+                    com = min(1.0, math.hypot(depth, s / half[c]))
+                    out.append(_Candidate(name, T, 2 * half[a], com))
     return out
+
+
+def _along(half: float, gripper: Gripper, positions: int) -> list[float]:
+    """Offsets of ``positions`` grasps along a face of half-length ``half``, the pads kept
+    ``DEPTH_SLACK`` inside its ends (all at the centre when the face has no room)."""
+    if positions == 1:
+        return [0.0]
+    reach = max(0.0, half - gripper.pad_half_height - DEPTH_SLACK)
+    return [float(v) for v in np.linspace(-reach, reach, positions)]
 
 
 def _sphere(shape: SphereShape, gripper: Gripper, params: GraspParams) -> list[_Candidate]:

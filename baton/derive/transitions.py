@@ -115,6 +115,7 @@ def derive_transitions(ctx: Context, db: Database) -> Database:
             f"cost +{cost}",
         )
 
+    _hint_boxes(ctx, db, arcs, movable)
     out: list[GraspRecord] = []
     for g in db.grasps:
         ts = [TransitionRecord(to=to, cost=cost) for to, cost in sorted(arcs[g.id].items())]
@@ -128,3 +129,29 @@ def derive_transitions(ctx: Context, db: Database) -> Database:
             "derived": ctx.header("transitions", previous),
         }
     )
+
+
+def _hint_boxes(
+    ctx: Context, db: Database, arcs: dict[str, dict[str, float]], movable: dict[str, bool]
+) -> None:
+    """A box that got no handoff although several hands grasp it: its grasps may all sit at
+    its faces' centres (the grasps stage's default), where two grippers always meet."""
+    hands_of: dict[str, set[str]] = defaultdict(set)
+    handed: set[str] = set()
+    by_id = {g.id: g for g in db.grasps}
+    for g in db.grasps:
+        if movable[g.end_effector]:
+            hands_of[g.object].add(g.end_effector)
+            if any(movable[by_id[t].end_effector] for t in arcs[g.id]):
+                handed.add(g.object)
+    for obj in db.objects:
+        if obj.shape is None or obj.shape.type != "box":
+            continue
+        if len(hands_of[obj.id]) > 1 and obj.id not in handed:
+            ctx.report.drop(
+                "transitions",
+                obj.id,
+                "no handoff of this box: grasps at its faces' centres (the grasps stage's "
+                "default) leave no room for a second gripper; derive its grasps with "
+                "--box-positions 3 for grasps along each face too",
+            )

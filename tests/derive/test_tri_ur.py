@@ -188,3 +188,69 @@ def test_a_home_keyframe_outside_an_arm_joints_range_is_an_error(tmp_path: Path)
         "home_keyframe: keyframe 'home' puts arm joint 'a_j2' of 'arm_a' at 2.5, outside its "
         "range [-2, 2]"
     ) in done.stderr, done.stderr
+
+
+def test_without_handoffs_a_box_says_how_to_get_them(derived: tuple[Path, Database, Any]) -> None:
+    """Grasps at a box's face centres leave no room for a second gripper: no handoff was
+    derived, and nothing said why (outside tester)."""
+    _, db, report = derived
+    movable = {e.id for e in db.end_effectors if e.movable}
+    of = {g.id: g.end_effector for g in db.grasps}
+    assert not any(
+        of[g.id] in movable and of[t.to] in movable for g in db.grasps for t in g.transitions
+    )
+    (hint,) = [e for e in report["entries"] if e["stage"] == "transitions" and e["item"] == "box"]
+    assert "--box-positions 3" in hint["reason"]
+
+
+@pytest.mark.slow
+def test_box_grasps_along_the_faces_hand_the_box_over_in_mujoco(tmp_path: Path) -> None:
+    """``--box-positions 3``: grasps at three places along each face, so one hand holds the
+    box beside the other's grasp; arm a's corner of the table to arm b's, handed over."""
+    from baton.executor.engine import Executor, ExecutorConfig
+    from baton.executor.scene import load_simulation
+    from baton.schemas.execution import ExecuteRequest
+
+    out = tmp_path / "tri_ur.yaml"
+    done = _derive(SCENE, out, "--box-positions", "3")
+    assert done.returncode == 0, done.stderr
+    db = read_yaml(out)
+    assert {"arm_a_x_from_py_z0", "arm_a_x_from_py_z1", "arm_a_x_from_py_z2"} <= {
+        g.id for g in db.grasps
+    }
+    ws = {w.id: w for w in db.workspaces}
+    reached = {e.id: set(e.workspaces) for e in db.end_effectors}
+    only_a = sorted(reached["arm_a"] - reached["arm_b"] - reached["arm_c"])
+    only_b = sorted(reached["arm_b"] - reached["arm_a"] - reached["arm_c"])
+    assert only_a and only_b
+
+    def centre(w: str) -> Pose:
+        xs, ys = zip(*(ws[w].polygon or []), strict=True)
+        return Pose(position=(sum(xs) / len(xs), sum(ys) / len(ys), 0.81))
+
+    start, target = centre(only_a[0]), centre(only_b[0])
+    planner = build_planner(out, f"{SCENE}/", BUDGETS)
+    request = PlanRequest(
+        object="box",
+        start=Endpoint(pose=start),
+        target=Endpoint(pose=target),
+        level="cartesian",
+        seed=1,
+    )
+    reply = planner.plan(request)
+    assert reply.ok and reply.plan is not None, reply.error
+    assert "handoff" in [a.kind for a in reply.plan.actions]
+    sim = load_simulation(f"{SCENE}/")
+    events: list[Any] = []
+    executor = Executor(
+        sim, ExecutorConfig(scene=sim.scene_name, max_replans=0), events=events.append
+    )
+    try:
+        assert executor.reset({"box": start}).ok
+        assert executor.submit(ExecuteRequest(object="box", plan=reply.plan)).ok
+        assert executor.wait_idle(300)
+        assert events[-1].kind == "plan_done", [(e.kind, e.message) for e in events]
+        err = pose_error(sim.object_pose("box"), target, sim.index.symmetry("box"))
+        assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
+    finally:
+        executor.close()
