@@ -214,9 +214,7 @@ def _contents(db: Any) -> str:
         if total
         else ""
     )
-    return (
-        f"{len(db.grasps)} grasps, {total} transitions{split}, {len(db.workspaces)} workspaces"
-    )
+    return f"{len(db.grasps)} grasps, {total} transitions{split}, {len(db.workspaces)} workspaces"
 
 
 def _name(path: Path) -> str:
