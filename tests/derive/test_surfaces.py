@@ -6,28 +6,24 @@ side table in MuJoCo."""
 
 from __future__ import annotations
 
-import math
 import subprocess
 import sys
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
 
 import pytest
 
-from baton.scenes.symmetry import pose_error
 from baton.schemas.common import Pose
 from baton.schemas.database import Database
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.database import read_yaml
 from baton.service.factory import build_planner
-from baton.service.geometric.settings import GeometricSettings
+from tests.derive.carry import carry_in_mujoco
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENE = ROOT / "tests" / "scenes" / "data" / "vito_side"
 ON_TABLE = Pose(position=(0.55, -0.25, 0.80))
 ON_SIDE = Pose(position=(0.42, -0.86, 0.70))  # upright: 10 cm half-length on a top at 0.60
-BUDGETS = GeometricSettings(motion_budget_s=60.0, max_checks=20_000)
 
 
 @pytest.fixture(scope="module")
@@ -90,31 +86,5 @@ def test_the_cylinder_is_planned_to_the_side_table(derived: tuple[Path, Database
 def test_the_cylinder_is_carried_to_the_side_table_in_mujoco(
     derived: tuple[Path, Database],
 ) -> None:
-    from baton.executor.engine import Executor, ExecutorConfig
-    from baton.executor.scene import load_simulation
-    from baton.schemas.execution import ExecuteRequest
-
     path, _ = derived
-    sim = load_simulation(f"{SCENE}/")
-    events: list[Any] = []
-    config = ExecutorConfig(scene=sim.scene_name, max_replans=0)
-    executor = Executor(sim, config, events=events.append)
-    try:
-        assert executor.reset({"cylinder": ON_TABLE}).ok
-        planner = build_planner(path, f"{SCENE}/", BUDGETS)
-        request = PlanRequest(
-            object="cylinder",
-            start=Endpoint(pose=ON_TABLE),
-            target=Endpoint(pose=ON_SIDE),
-            level="cartesian",
-            seed=1,
-        )
-        reply = planner.plan(request)
-        assert reply.ok and reply.plan is not None, reply.error
-        assert executor.submit(ExecuteRequest(object="cylinder", plan=reply.plan)).ok
-        assert executor.wait_idle(300)
-        assert events[-1].kind == "plan_done", [(e.kind, e.message) for e in events]
-        err = pose_error(sim.object_pose("cylinder"), ON_SIDE, sim.index.symmetry("cylinder"))
-        assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
-    finally:
-        executor.close()
+    carry_in_mujoco(path, SCENE, "cylinder", ON_TABLE, ON_SIDE)

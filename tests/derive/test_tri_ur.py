@@ -11,7 +11,6 @@ is reported."""
 from __future__ import annotations
 
 import json
-import math
 import shutil
 import subprocess
 import sys
@@ -21,19 +20,15 @@ from typing import Any
 
 import pytest
 
-from baton.scenes.symmetry import pose_error
 from baton.schemas.common import Pose
 from baton.schemas.database import Database
-from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.database import read_yaml
-from baton.service.factory import build_planner
-from baton.service.geometric.settings import GeometricSettings
+from tests.derive.carry import carry_in_mujoco
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENE = ROOT / "tests" / "scenes" / "data" / "tri_ur"
 ON_TABLE = Pose(position=(-0.15, -0.2, 0.81))  # standing: 6 cm half-height on a top at 0.75
 ON_SHELF = Pose(position=(-0.45, -0.1, 0.92))  # on the shelf's top at 0.86
-BUDGETS = GeometricSettings(motion_budget_s=60.0, max_checks=20_000)
 
 
 def _derive(scene: Path, out: Path, *stage: str) -> subprocess.CompletedProcess[str]:
@@ -77,37 +72,10 @@ def test_the_shelf_the_arms_reach_only_from_the_side_gets_a_workspace(
 def test_the_box_is_carried_from_the_table_to_the_shelf_in_mujoco(
     derived: tuple[Path, Database, Any],
 ) -> None:
-    from baton.executor.engine import Executor, ExecutorConfig
-    from baton.executor.scene import load_simulation
-    from baton.schemas.execution import ExecuteRequest
-
     path, _, _ = derived
-    sim = load_simulation(f"{SCENE}/")
-    events: list[Any] = []
-    executor = Executor(
-        sim, ExecutorConfig(scene=sim.scene_name, max_replans=0), events=events.append
-    )
-    try:
-        assert executor.reset({"box": ON_TABLE}).ok
-        planner = build_planner(path, f"{SCENE}/", BUDGETS)
-        request = PlanRequest(
-            object="box",
-            start=Endpoint(pose=ON_TABLE),
-            target=Endpoint(pose=ON_SHELF),
-            level="cartesian",
-            seed=1,
-        )
-        reply = planner.plan(request)
-        assert reply.ok and reply.plan is not None, reply.error
-        assert reply.plan.states[-1].workspace == "shelf_middle"
-        assert executor.submit(ExecuteRequest(object="box", plan=reply.plan)).ok
-        assert executor.wait_idle(300)
-        assert events[-1].kind == "plan_done", [(e.kind, e.message) for e in events]
-        err = pose_error(sim.object_pose("box"), ON_SHELF, sim.index.symmetry("box"))
-        assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
-        assert sim.touching("box") == {"shelf"}
-    finally:
-        executor.close()
+    plan, sim = carry_in_mujoco(path, SCENE, "box", ON_TABLE, ON_SHELF)
+    assert plan.states[-1].workspace == "shelf_middle"
+    assert sim.touching("box") == {"shelf"}
 
 
 def test_a_surface_no_hand_reaches_is_reported(tmp_path: Path) -> None:
@@ -207,10 +175,6 @@ def test_without_handoffs_a_box_says_how_to_get_them(derived: tuple[Path, Databa
 def test_box_grasps_along_the_faces_hand_the_box_over_in_mujoco(tmp_path: Path) -> None:
     """``--box-positions 3``: grasps at three places along each face, so one hand holds the
     box beside the other's grasp; arm a's corner of the table to arm b's, handed over."""
-    from baton.executor.engine import Executor, ExecutorConfig
-    from baton.executor.scene import load_simulation
-    from baton.schemas.execution import ExecuteRequest
-
     out = tmp_path / "tri_ur.yaml"
     done = _derive(SCENE, out, "--box-positions", "3")
     assert done.returncode == 0, done.stderr
@@ -228,29 +192,5 @@ def test_box_grasps_along_the_faces_hand_the_box_over_in_mujoco(tmp_path: Path) 
         xs, ys = zip(*(ws[w].polygon or []), strict=True)
         return Pose(position=(sum(xs) / len(xs), sum(ys) / len(ys), 0.81))
 
-    start, target = centre(only_a[0]), centre(only_b[0])
-    planner = build_planner(out, f"{SCENE}/", BUDGETS)
-    request = PlanRequest(
-        object="box",
-        start=Endpoint(pose=start),
-        target=Endpoint(pose=target),
-        level="cartesian",
-        seed=1,
-    )
-    reply = planner.plan(request)
-    assert reply.ok and reply.plan is not None, reply.error
-    assert "handoff" in [a.kind for a in reply.plan.actions]
-    sim = load_simulation(f"{SCENE}/")
-    events: list[Any] = []
-    executor = Executor(
-        sim, ExecutorConfig(scene=sim.scene_name, max_replans=0), events=events.append
-    )
-    try:
-        assert executor.reset({"box": start}).ok
-        assert executor.submit(ExecuteRequest(object="box", plan=reply.plan)).ok
-        assert executor.wait_idle(300)
-        assert events[-1].kind == "plan_done", [(e.kind, e.message) for e in events]
-        err = pose_error(sim.object_pose("box"), target, sim.index.symmetry("box"))
-        assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
-    finally:
-        executor.close()
+    plan, _ = carry_in_mujoco(out, SCENE, "box", centre(only_a[0]), centre(only_b[0]))
+    assert "handoff" in [a.kind for a in plan.actions]

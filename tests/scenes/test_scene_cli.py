@@ -231,6 +231,17 @@ def test_a_capsule_is_round_about_its_axis_and_cannot_be_derived(
     assert not any("cannot derive" in w for w in json.loads(capsys.readouterr().out)["warnings"])
 
 
+def _byo_tool_turned(tmp_path: Path, quaternion_wxyz: str) -> Path:
+    """A copy of the byo scene whose tool frame has the offset quaternion given."""
+    folder = shutil.copytree(BYO, tmp_path / "byo")
+    binding = folder / "binding.yaml"
+    quarter = "quaternion_wxyz: [0.70710678, 0.0, 0.0, 0.70710678]"
+    text = binding.read_text()
+    assert quarter in text
+    binding.write_text(text.replace(quarter, f"quaternion_wxyz: {quaternion_wxyz}"))
+    return folder
+
+
 def test_a_tool_frame_whose_z_points_into_the_palm_is_a_warning(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -239,12 +250,7 @@ def test_a_tool_frame_whose_z_points_into_the_palm_is_a_warning(
     lies ahead of the frame along z."""
     assert main(["scene", "check", str(BYO), "--samples", "0", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["hands"]["arm"]["palm_ahead_m"] < -0.05
-    folder = shutil.copytree(BYO, tmp_path / "byo")
-    binding = folder / "binding.yaml"
-    quarter = "quaternion_wxyz: [0.70710678, 0.0, 0.0, 0.70710678]"
-    text = binding.read_text()
-    assert quarter in text
-    binding.write_text(text.replace(quarter, "quaternion_wxyz: [0.0, 0.70710678, 0.70710678, 0.0]"))
+    folder = _byo_tool_turned(tmp_path, "[0.0, 0.70710678, 0.70710678, 0.0]")
     assert main(["scene", "check", str(folder), "--samples", "0"]) == 0
     out = capsys.readouterr().out
     assert (
@@ -261,12 +267,7 @@ def test_a_tool_frame_whose_z_points_sideways_is_a_warning(
     report = json.loads(capsys.readouterr().out)
     assert report["hands"]["arm"]["approach_angle_deg"] < 5
     assert not any("degrees off" in w for w in report["warnings"])
-    folder = shutil.copytree(BYO, tmp_path / "byo")
-    binding = folder / "binding.yaml"
-    quarter = "quaternion_wxyz: [0.70710678, 0.0, 0.0, 0.70710678]"
-    text = binding.read_text()
-    assert quarter in text
-    binding.write_text(text.replace(quarter, "quaternion_wxyz: [0.5, 0.5, 0.5, 0.5]"))
+    folder = _byo_tool_turned(tmp_path, "[0.5, 0.5, 0.5, 0.5]")
     assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert report["hands"]["arm"]["approach_angle_deg"] == pytest.approx(90, abs=5)
