@@ -66,8 +66,42 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         "warnings": _warnings(hands, contacts)
         + _surface_warnings(surfaces)
         + _rolling_warnings(scene)
-        + _derivable_warnings(scene),
+        + _derivable_warnings(scene)
+        + _object_overlap_warnings(scene),
     }
+
+
+OVERLAP_M = 0.002
+"""An object's geom sunk this far (m) into another geom at home is an overlap, not a rest."""
+
+
+def _object_overlap_warnings(scene: Scene) -> list[str]:
+    """Objects that interpenetrate another geom at home (another object, a surface, the
+    robot): the simulation pushes them apart when it starts, throwing the object."""
+    m, d = scene.model, scene.make_data()
+    mujoco.mj_forward(m, d)
+    owner = {g: o for o, obj in scene.index.objects.items() for g in obj.geoms}
+
+    def label(g: int) -> str:
+        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g)
+        body = scene.index.body_names[int(m.geom_bodyid[g])]
+        return f"geom {name or f'#{g}'} (body {body})"
+
+    worst: dict[tuple[int, int], float] = {}
+    for c in d.contact[: d.ncon]:
+        a, b = int(c.geom1), int(c.geom2)
+        if (a in owner or b in owner) and c.dist < -OVERLAP_M:
+            key = (min(a, b), max(a, b))
+            worst[key] = min(worst.get(key, 0.0), float(c.dist))
+    out = []
+    for (a, b), dist in sorted(worst.items()):
+        obj, other = (a, b) if a in owner else (b, a)
+        out.append(
+            f"{owner[obj]}: at home its {label(obj)} and {label(other)} overlap by "
+            f"{-1e3 * dist:.1f} mm: the simulation pushes them apart as it starts, throwing "
+            "the object; move it in the MJCF (or the keyframe) to rest on its surface"
+        )
+    return out
 
 
 ROLLING_GEOMS = ("cylinder", "capsule", "sphere", "ellipsoid")

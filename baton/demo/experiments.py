@@ -17,6 +17,7 @@ from baton.databases import shipped_database
 from baton.demo.experiment import Experiment
 from baton.demo.resting import RestingPlaces
 from baton.demo.scene_demo import load_scene_demo
+from baton.schemas.errors import DemoError
 
 __all__ = [
     "DEFAULT_DATABASE_NAME",
@@ -53,11 +54,18 @@ def random_pair(
     same semantic state); otherwise each end draws its own placement and workspace, so the
     object may have to be turned onto another face, or moved to another surface, and when
     both draws are one state the object still moves within it."""
-    start_placement = places.placements[int(rng.integers(len(places.placements)))]
     if same_face:
+        pool = [p for p in places.placements if len(p.workspaces) >= 2]
+        if not pool:
+            raise DemoError(
+                f"object {places.object!r} rests on no surface with two workspaces: pairs of "
+                "one face (--faces same) need two; --faces any draws each end on its own"
+            )
+        start_placement = pool[int(rng.integers(len(pool)))]
         target_placement = start_placement
         a, b = rng.choice(len(start_placement.workspaces), size=2, replace=False)
     else:
+        start_placement = places.placements[int(rng.integers(len(places.placements)))]
         target_placement = places.placements[int(rng.integers(len(places.placements)))]
         a = rng.integers(len(start_placement.workspaces))
         b = rng.integers(len(target_placement.workspaces))

@@ -29,6 +29,8 @@ log = logging.getLogger(__name__)
 
 SAMPLE_MARGIN = 0.04
 """Drawn positions keep this far (m) inside their workspace's edges."""
+CLEARANCE = 0.01
+"""Drawn positions keep this far (m) from the other objects' footprints."""
 ROOM_GRID = 41
 """Points per side of the grid over a workspace's bounds where room for the margin is
 looked for (a derived workspace may be one grid cell wide: no point keeps the margin)."""
@@ -66,6 +68,28 @@ def _distance_to_edges(x: float, y: float, polygon: list[tuple[float, float]]) -
     return best
 
 
+def _footprints(
+    scene: Scene, *, exclude: str | None = None, only: str | None = None
+) -> list[tuple[float, float, float]]:
+    """(x, y, radius) of the scene's objects at home: their bodies' positions and the
+    radius of a sphere about each body that holds its geoms."""
+    m, d = scene.model, scene.make_data()
+    out = []
+    for oid, obj in sorted(scene.index.objects.items()):
+        if oid == exclude or (only is not None and oid != only):
+            continue
+        centre = d.xpos[obj.body]
+        radius = max(
+            (
+                float(np.linalg.norm(d.geom_xpos[g] - centre)) + float(m.geom_rbound[g])
+                for g in obj.geoms
+            ),
+            default=0.0,
+        )
+        out.append((float(centre[0]), float(centre[1]), radius))
+    return out
+
+
 def room(
     workspace: WorkspaceRecord, margin: float, *, first: bool = False
 ) -> list[tuple[float, float]]:
@@ -98,6 +122,9 @@ class RestingPlaces:
                 f"{', '.join(objects)}"
             )
         self.object = object_id
+        self._others = _footprints(scene, exclude=object_id)
+        own = _footprints(scene, only=object_id)
+        self._radius = own[0][2] if own else 0.0
         surfaces = {e.id: e for e in db.end_effectors if not e.movable}
         roomy = {w.id for w in db.workspaces if room(w, SAMPLE_MARGIN, first=True)}
         narrow = sorted(w.id for w in db.workspaces if w.polygon and w.id not in roomy)
@@ -130,11 +157,18 @@ class RestingPlaces:
         if not placements:
             raise DemoError(
                 f"object {object_id!r} has no placement on a surface of database {db.name!r} "
-                "with two workspaces with polygons (a table grasp with object_in_end_effector) "
-                f"each with room for a position {SAMPLE_MARGIN} m inside its edges; random "
-                "pairs need one"
+                "with a workspace with a polygon (a table grasp with object_in_end_effector) "
+                f"with room for a position {SAMPLE_MARGIN} m inside its edges; random pairs "
+                "need one"
             )
         self.placements = tuple(placements)
+
+    def _clear(self, x: float, y: float) -> bool:
+        """The object at (x, y) keeps ``CLEARANCE`` from the other objects' footprints where
+        the scene has them at home (a pair drawn on top of one failed as the planner's)."""
+        return all(
+            math.hypot(x - ox, y - oy) >= self._radius + r + CLEARANCE for ox, oy, r in self._others
+        )
 
     @staticmethod
     def _placement(
@@ -145,7 +179,7 @@ class RestingPlaces:
         chosen = tuple(
             w for w in workspaces.values() if w.id in listed and w.polygon and len(w.polygon) >= 3
         )
-        if len(chosen) < 2:
+        if not chosen:
             return None
         return from_pose(g.object_in_end_effector), chosen
 
@@ -163,13 +197,18 @@ class RestingPlaces:
         xs, ys = [p[0] for p in polygon], [p[1] for p in polygon]
         for _ in range(1000):
             x, y = rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys))
-            if _inside(x, y, polygon) and _distance_to_edges(x, y, polygon) >= SAMPLE_MARGIN:
+            if (
+                _inside(x, y, polygon)
+                and _distance_to_edges(x, y, polygon) >= SAMPLE_MARGIN
+                and self._clear(x, y)
+            ):
                 break
         else:  # a sliver of room: one of the grid points that keep the margin
-            inner = room(workspace, SAMPLE_MARGIN)
+            inner = [p for p in room(workspace, SAMPLE_MARGIN) if self._clear(*p)]
             if not inner:
                 raise DemoError(
-                    f"workspace {workspace.id!r} has no position {SAMPLE_MARGIN} m inside its edges"
+                    f"workspace {workspace.id!r} has no position {SAMPLE_MARGIN} m inside its "
+                    "edges and clear of the other objects where the scene has them"
                 )
             x, y = inner[int(rng.integers(len(inner)))]
         yaw = float(rng.uniform(-math.pi, math.pi))

@@ -61,6 +61,9 @@ def object_records(scene: Scene, object_ids: list[str] | None) -> list[ObjectRec
     ids = object_ids or sorted(scene.binding.objects)
     if not ids:
         raise SceneError(f"scene {scene.name!r} binds no objects")
+    twice = sorted({o for o in ids if ids.count(o) > 1})
+    if twice:
+        raise SceneError(f"--objects: {', '.join(twice)} given more than once")
     return [
         ObjectRecord(id=oid, name=oid.replace("_", " ").title(), shape=object_shape(scene, oid))
         for oid in ids

@@ -134,8 +134,9 @@ def derive_transitions(ctx: Context, db: Database) -> Database:
 def _hint_boxes(
     ctx: Context, db: Database, arcs: dict[str, dict[str, float]], movable: dict[str, bool]
 ) -> None:
-    """A box that got no handoff although several hands grasp it: its grasps may all sit at
-    its faces' centres (the grasps stage's default), where two grippers always meet."""
+    """An object that got no handoff although several hands grasp it, and the grasps
+    stage's option that may give it some (its defaults put a box's grasps at its faces'
+    centres, and a cylinder's or a sphere's side grasps in one direction)."""
     hands_of: dict[str, set[str]] = defaultdict(set)
     handed: set[str] = set()
     by_id = {g.id: g for g in db.grasps}
@@ -144,14 +145,30 @@ def _hint_boxes(
             hands_of[g.object].add(g.end_effector)
             if any(movable[by_id[t].end_effector] for t in arcs[g.id]):
                 handed.add(g.object)
+    hints = {
+        "box": "grasps at its faces' centres only (the grasps stage's default) leave no "
+        "room for a second gripper; derive its grasps with --box-positions 3 for grasps "
+        "along each face too",
+        "cylinder": "side grasps from one direction only (the grasps stage's --angles 1) "
+        "meet; derive its grasps with --angles 2 or more",
+        "sphere": "side grasps from one direction only (the grasps stage's --angles 1) "
+        "meet; derive its grasps with --angles 2 or more",
+    }
     for obj in db.objects:
-        if obj.shape is None or obj.shape.type != "box":
-            continue
-        if len(hands_of[obj.id]) > 1 and obj.id not in handed:
+        if not hands_of[obj.id]:
             ctx.report.drop(
                 "transitions",
                 obj.id,
-                "no handoff of this box: grasps at its faces' centres (the grasps stage's "
-                "default) leave no room for a second gripper; derive its grasps with "
-                "--box-positions 3 for grasps along each face too",
+                "no hand grasp of this object is left (the grasps and reachability stages "
+                "dropped every one, as they say): no hand can pick it up",
+            )
+            continue
+        if obj.shape is None or obj.shape.type not in hints:
+            continue
+        if len(hands_of[obj.id]) > 1 and obj.id not in handed:
+            kind = obj.shape.type
+            ctx.report.drop(
+                "transitions",
+                obj.id,
+                f"no handoff of this {kind} (the handoffs dropped say why): {hints[kind]}",
             )

@@ -202,6 +202,18 @@ def derive_workspaces(ctx: Context, db: Database) -> Database:
                 "workspaces", wid, f"{len(cells)} cells reached by {', '.join(sorted(hands))}"
             )
     if not workspaces:
+        clear = [
+            e
+            for e in ctx.report.entries
+            if e.stage == "workspaces" and "no grasp clear" in e.reason
+        ]
+        if clear and len(clear) >= len(ctx.grippers) * len(surfaces):
+            raise SceneError(
+                f"no hand has a grasp of {db.objects[0].id!r} whose gripper clears a surface "
+                f"by --margin {ctx.reach.margin:g} m with the object resting on it (e.g. "
+                f"{clear[0].item}: {clear[0].reason}); no workspace can be derived: check the "
+                "tool frame's depth and the fingers' length"
+            )
         raise SceneError("no surface cell is reached by any hand; no workspace can be derived")
     workspaces = _linked_across_surfaces(ctx, workspaces, found)
     end_effectors = [e.model_copy(update={"workspaces": reached[e.id]}) for e in db.end_effectors]
@@ -410,13 +422,28 @@ def _merge_small(
     ctx: Context,
 ) -> list[tuple[set[Cell], frozenset[str]]]:
     """Regions under ``min_cells`` join the neighbouring region they share most edges with
-    (with that region's signature); isolated ones are dropped."""
+    (with that region's signature); isolated ones are dropped. A small region is kept when
+    it holds the only cells of the surface two of its hands both reach (merged, the two
+    would share no workspace there: no handoff, no regrasp between them)."""
     sig = dict(signatures)
+    kept_small: set[Cell] = set()
     for _ in range(len(regions)):
-        small = [r for r in regions if len(r[0]) < ctx.workspace.min_cells]
+        small = [
+            r for r in regions if len(r[0]) < ctx.workspace.min_cells and not (r[0] & kept_small)
+        ]
         if not small:
             break
         cells, hands = min(small, key=lambda r: (len(r[0]), sorted(r[0])))
+        only = _only_shared(cells, hands, regions)
+        if only is not None:
+            kept_small |= cells
+            ctx.report.keep(
+                "workspaces",
+                f"{len(cells)} cells reached by {', '.join(sorted(hands))}",
+                f"under --min-cells {ctx.workspace.min_cells}, kept: the only cells "
+                f"{only[0]} and {only[1]} both reach",
+            )
+            continue
         borders: dict[frozenset[str], int] = {}
         for i, j in cells:
             for n in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
@@ -438,6 +465,16 @@ def _merge_small(
             )
         regions = _regions(sig)
     return regions
+
+
+def _only_shared(
+    cells: set[Cell], hands: frozenset[str], regions: list[tuple[set[Cell], frozenset[str]]]
+) -> tuple[str, str] | None:
+    """A pair of ``hands`` that no other region's hands include, if any."""
+    for pair in combinations(sorted(hands), 2):
+        if not any(c is not cells and set(pair) <= h for c, h in regions):
+            return pair
+    return None
 
 
 def _touch(a: set[Cell], b: set[Cell]) -> bool:

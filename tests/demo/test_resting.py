@@ -105,3 +105,22 @@ def test_a_workspace_too_narrow_for_the_margin_is_left_out_and_said(
     for i in range(20):  # drew 'strip' before: the demo stopped
         pair = random_pair(rng, places, index=i, same_face=False)
         assert "strip" not in pair.description
+
+
+def test_pairs_keep_clear_of_the_other_objects_where_the_scene_has_them() -> None:
+    """vito_objects: the cylinder's random ends keep clear of the box and the sphere at
+    home (a tester's pairs drawn on top of another object failed as the planner's)."""
+    import math
+
+    scene = load_scene("vito_objects")
+    places = _places("vito_objects", "vito_objects")
+    data = scene.make_data()
+    others = {o: data.xpos[scene.index.object(o).body][:2] for o in ("box", "sphere")}
+    rng = np.random.default_rng(5)
+    nearest = math.inf
+    for i in range(60):
+        pair = random_pair(rng, places, index=i, same_face=False)
+        for pose in (pair.start_pose, pair.target_pose):
+            for xy in others.values():
+                nearest = min(nearest, math.dist(pose.position[:2], xy))
+    assert nearest > 0.10, nearest  # the cylinder's footprint (7.6 cm) + the other's + 1 cm

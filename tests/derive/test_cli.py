@@ -278,3 +278,12 @@ def test_derive_writes_a_cost_model_and_stages_keep_it(tmp_path: Path) -> None:
                  "-o", str(tmp_path / "3.yaml"))  # fmt: skip
     assert bad.returncode == 2 and "unknown cost 'speed'" in bad.stderr
     assert not (tmp_path / "3.yaml").exists()
+
+
+def test_an_object_given_twice_is_a_usage_error(tmp_path: Path) -> None:
+    """It was a traceback (a duplicate object id in the database built; outside tester)."""
+    out = tmp_path / "dup.yaml"
+    result = _baton("db", "derive", "--scene", "vito_objects", "--objects", "cylinder",
+                    "sphere", "cylinder", "-o", str(out))  # fmt: skip
+    assert result.returncode == 2 and not out.exists()
+    assert result.stderr == "baton db derive: error: --objects: cylinder given more than once\n"

@@ -194,3 +194,28 @@ def test_box_grasps_along_the_faces_hand_the_box_over_in_mujoco(tmp_path: Path) 
 
     plan, _ = carry_in_mujoco(out, SCENE, "box", centre(only_a[0]), centre(only_b[0]))
     assert "handoff" in [a.kind for a in plan.actions]
+
+
+def test_random_demo_pairs_reach_the_shelf_and_its_one_workspace(
+    derived: tuple[Path, Database, Any],
+) -> None:
+    """A surface with one workspace had no placement for random pairs: the demo never drew
+    an end there (outside tester: a tray). Pairs of one face still need two workspaces."""
+    import numpy as np
+
+    from baton.demo.experiments import random_pair
+    from baton.demo.resting import RestingPlaces
+    from baton.scenes.loader import load_scene
+    from baton.service.semantic.localize import localize
+
+    _, db, _ = derived
+    places = RestingPlaces(db, load_scene(SCENE), "box")
+    assert {p.surface for p in places.placements} == {"table", "shelf"}
+    rng = np.random.default_rng(0)
+    surfaces = {"any": set(), "same": set()}
+    for i in range(40):
+        for faces in surfaces:
+            pair = random_pair(rng, places, index=i, same_face=faces == "same")
+            for pose in (pair.start_pose, pair.target_pose):
+                surfaces[faces].add(localize(db, "box", pose).end_effector)
+    assert surfaces == {"any": {"table", "shelf"}, "same": {"table"}}

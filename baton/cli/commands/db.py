@@ -68,18 +68,19 @@ def _guarded(command: Callable[[argparse.Namespace], int]) -> Callable[[argparse
     def run(args: argparse.Namespace) -> int:
         from baton.schemas.errors import REQUEST_ERROR_CODES, BatonError, DatabaseError, SceneError
 
+        said = f"baton db {getattr(args, 'db_command', None) or ''}".rstrip() + ": error:"
         try:
             return command(args)
         except (DatabaseError, SceneError) as exc:
-            print(f"error: {exc}", file=sys.stderr)
+            print(f"{said} {exc}", file=sys.stderr)
             return EXIT_INVALID
         except BatonError as exc:
-            print(f"error: {exc}", file=sys.stderr)
+            print(f"{said} {exc}", file=sys.stderr)
             return EXIT_INVALID if exc.code in REQUEST_ERROR_CODES else EXIT_FAILURE
         except BrokenPipeError:
             raise  # the reader went away: main() stops quietly
         except OSError as exc:
-            print(f"error: {exc}", file=sys.stderr)
+            print(f"{said} {exc}", file=sys.stderr)
             return EXIT_FAILURE
 
     return run

@@ -1,0 +1,37 @@
+"""The transitions stage says how to get handoffs for an object several hands grasp but
+none hands over (outside testers: a box grasped at its faces' centres, a cylinder grasped
+from one side only; nothing said why there was no handoff)."""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from types import SimpleNamespace
+
+from baton.databases import shipped_database
+from baton.derive.report import Report
+from baton.derive.transitions import _hint_boxes
+from baton.service.database import load_database
+
+
+def _hints(keep_handoffs: bool) -> list[str]:
+    db = load_database(shipped_database("vito_cylinder")).db
+    movable = {e.id: e.movable for e in db.end_effectors}
+    of = {g.id: g.end_effector for g in db.grasps}
+    arcs: dict[str, dict[str, float]] = defaultdict(dict)
+    for g in db.grasps:
+        for t in g.transitions:
+            if keep_handoffs or not (movable[of[g.id]] and movable[of[t.to]]):
+                arcs[g.id][t.to] = t.cost
+    report = Report()
+    _hint_boxes(SimpleNamespace(report=report), db, arcs, movable)  # type: ignore[arg-type]
+    return [e.reason for e in report.entries if e.item == "cylinder"]
+
+
+def test_a_cylinder_without_a_handoff_points_to_angles() -> None:
+    (hint,) = _hints(keep_handoffs=False)
+    assert hint.startswith("no handoff of this cylinder (the handoffs dropped say why)")
+    assert "--angles 2 or more" in hint
+
+
+def test_a_cylinder_handed_over_gets_no_hint() -> None:
+    assert _hints(keep_handoffs=True) == []

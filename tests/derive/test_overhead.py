@@ -1,0 +1,73 @@
+"""An outside tester's cell (``tests/scenes/data/overhead``: two 7-joint arms hanging from a
+beam, a mesh table top, a tray, a cylinder and a sphere) and what the tester's mistakes in
+it got from ``scene check`` and ``db derive``: silence, or a message pointing elsewhere."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENE = ROOT / "tests" / "scenes" / "data" / "overhead"
+
+
+def _baton(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "baton.cli", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        check=False,
+    )
+
+
+def _copy(tmp_path: Path, file: str, old: str, new: str) -> Path:
+    folder = shutil.copytree(SCENE, tmp_path / "overhead")
+    path = folder / file
+    text = path.read_text()
+    assert old in text
+    path.write_text(text.replace(old, new))
+    return folder
+
+
+def test_objects_overlapping_at_home_are_a_warning(tmp_path: Path) -> None:
+    """The sphere inside the cylinder, and the cylinder sunk 6 cm into the table: MuJoCo
+    throws them apart when the simulation starts; ``scene check`` said nothing."""
+    done = _baton("scene", "check", f"{SCENE}/", "--samples", "0")
+    assert done.returncode == 0 and "throwing the object" not in done.stdout
+    inside = _copy(tmp_path / "a", "scene.xml", '<body name="ball" pos="0.60 0.15 0.785">',
+                   '<body name="ball" pos="0.62 -0.15 0.80">')  # fmt: skip
+    done = _baton("scene", "check", f"{inside}/", "--samples", "0")
+    assert done.returncode == 0
+    assert (
+        "warning: cylinder: at home its geom cyl_geom (body cyl) and geom ball_geom (body ball) "
+        "overlap by"
+    ) in done.stdout, done.stdout
+    sunk = _copy(tmp_path / "b", "scene.xml", '<body name="cyl" pos="0.60 -0.15 0.82">',
+                 '<body name="cyl" pos="0.60 -0.15 0.76">')  # fmt: skip
+    done = _baton("scene", "check", f"{sunk}/", "--samples", "0")
+    assert "and geom table_top (body table) overlap by 60.0 mm" in done.stdout, done.stdout
+
+
+def test_a_gripper_that_meets_the_table_says_so(tmp_path: Path) -> None:
+    """The tool frame 1.5 cm less deep: every sphere grasp's pads meet the table. Derived
+    alone, the sphere's error said no cell was reached (scene check said 15/20 were);
+    derived with the cylinder, it was written with no hand grasp and nothing said."""
+    offset = "offset: {position: [0, 0, 0.09]"
+    folder = _copy(tmp_path, "binding.yaml", offset, "offset: {position: [0, 0, 0.075]")
+    assert offset not in (folder / "binding.yaml").read_text()
+    done = _baton("db", "derive", "--scene", f"{folder}/", "--objects", "sphere", "-o",
+                  str(tmp_path / "sphere.yaml"))  # fmt: skip
+    assert done.returncode == 2
+    assert (
+        "no hand has a grasp of 'sphere' whose gripper clears a surface by --margin 0.01 m"
+    ) in done.stderr, done.stderr
+    done = _baton("db", "derive", "--scene", f"{folder}/", "-o", str(tmp_path / "both.yaml"))
+    assert done.returncode == 0, done.stderr
+    assert (
+        "dropped sphere: no hand grasp of this object is left (the grasps and reachability "
+        "stages dropped every one, as they say): no hand can pick it up"
+    ) in done.stdout, done.stdout
