@@ -8,7 +8,8 @@ positions that succeed is recorded per (hand, grasp, placement, workspace) in th
 ``derived.capability`` header (the transitions stage turns it into picks and places).
 
 A hand keeps a workspace when at least half of its grasps reach it (share >=
-``threshold``); a grasp that misses one of its hand's kept workspaces is dropped, so every
+``threshold``), or when no hand would otherwise reach that workspace's surface (then the
+hand whose grasps reaching it are the most); a grasp that misses one of its hand's kept workspaces is dropped, so every
 node of the semantic graph can be made cartesian. A grasp's quality becomes its shape
 quality times its mean share over the hand's workspaces (so run this stage on grasps with
 shape qualities: the grasps or workspaces stage's output, or a hand-written file; on its
@@ -121,6 +122,45 @@ def derive_reachability(ctx: Context, db: Database) -> Database:
     )
 
 
+def _reach_lost_surfaces(
+    ctx: Context,
+    db: Database,
+    best: dict[tuple[str, str], dict[str, float]],
+    grasps_of: dict[str, list[str]],
+    kept_ws: dict[str, list[str]],
+) -> None:
+    """A surface none of whose workspaces any hand keeps, though some grasps reach one
+    (the only hand reaching a tray, with most of its grasps made for the table): the hand
+    whose grasps reaching it also reach its other workspaces are the most keeps it, and
+    its other grasps are dropped; else the surface could not be used at all."""
+    thr = ctx.reach.threshold
+    hands = [e.id for e in db.end_effectors if e.movable]
+    for surface in (e for e in db.end_effectors if not e.movable):
+        if any(w in kept_ws[h] for h in hands for w in surface.workspaces):
+            continue
+        options = []
+        for h in hands:
+            for w in surface.workspaces:
+                wanted = [*kept_ws[h], w]
+                fit = [
+                    g
+                    for g in grasps_of.get(h, [])
+                    if all(best[(h, g)].get(x, 0.0) >= thr for x in wanted)
+                ]
+                if fit:
+                    options.append((len(fit), h, w))
+        if not options:
+            continue
+        n, h, w = max(options, key=lambda o: (o[0], o[1], o[2]))
+        kept_ws[h].append(w)
+        ctx.report.keep(
+            "reachability",
+            f"{h} in {w}",
+            f"only {n}/{len(grasps_of[h])} of its grasps reach it, kept: no hand would reach "
+            f"surface {surface.id} otherwise (its grasps that miss it are dropped)",
+        )
+
+
 def _select(
     ctx: Context, db: Database, best: dict[tuple[str, str], dict[str, float]]
 ) -> tuple[list[GraspRecord], list[EndEffectorRecord]]:
@@ -145,6 +185,7 @@ def _select(
                 ctx.report.keep("reachability", item, f"{n}/{len(gids)} grasps reach it")
             elif n:
                 ctx.report.drop("reachability", item, f"only {n}/{len(gids)} grasps reach it")
+    _reach_lost_surfaces(ctx, db, best, grasps_of, kept_ws)
     grasps = []
     movable = {e.id: e.movable for e in db.end_effectors}
     for g in db.grasps:

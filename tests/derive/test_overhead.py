@@ -71,3 +71,24 @@ def test_a_gripper_that_meets_the_table_says_so(tmp_path: Path) -> None:
         "dropped sphere: no hand grasp of this object is left (the grasps and reachability "
         "stages dropped every one, as they say): no hand can pick it up"
     ) in done.stdout, done.stdout
+
+
+def test_the_only_hand_reaching_the_tray_keeps_it_whatever_its_other_grasps(
+    tmp_path: Path,
+) -> None:
+    """``--angles 4`` gives the right hand more grasps for the table than reach the tray:
+    the tray, which no other hand reaches, was dropped ('only 5/14 grasps reach it') and no
+    plan reached it. The hand keeps it, with the grasps that reach all its workspaces."""
+    from baton.service.database import read_yaml
+
+    out = tmp_path / "angles4.yaml"
+    done = _baton("db", "derive", "--scene", f"{SCENE}/", "--angles", "4", "-v", "-o", str(out))
+    assert done.returncode == 0, done.stderr
+    assert "kept: no hand would reach surface tray otherwise" in done.stdout, done.stdout
+    db = read_yaml(out)
+    reached = {e.id: set(e.workspaces) for e in db.end_effectors}
+    assert "tray_middle" in reached["right"] and "tray_middle" not in reached["left"]
+    done = _baton("plan", "--db", str(out), "--object", "cylinder", "--start-pose",
+                  "0.6,-0.4,0.82", "--target-pose", "0.5,-0.7,0.67")  # fmt: skip
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "tray:cylinder.tray_upright:tray_middle" in done.stdout
