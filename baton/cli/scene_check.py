@@ -23,6 +23,8 @@ PALM_AHEAD_M = 0.005
 the tool frame's z points into the palm, not out of it."""
 SIDEWAYS_DEG = 45.0
 """A tool frame's z further than this off the palm-to-fingers direction points sideways."""
+CLOSING_DEG = 10.0
+"""A tool frame's x further than this from the line joining the fingers is turned off it."""
 APPROACH_MIN_M = 0.005
 """Palm and fingers closer than this (their centres) give no palm-to-fingers direction."""
 REACH_CLEARANCE = 0.10
@@ -284,6 +286,21 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
                 "fingertips (the approach); turn the tool frame (tool.offset's quaternion, or "
                 "the site)"
             )
+        unlisted = h.get("unlisted_chain_joints") or []
+        if unlisted:
+            out.append(
+                f"{ee}: joint(s) {', '.join(unlisted)} lie between its first arm joint and its "
+                "tool frame but are not in arm_joints: the planner never moves them (they keep "
+                "their home values); list every joint of the arm, base to tip"
+            )
+        closing = h.get("closing_angle_deg")
+        if closing is not None and closing > CLOSING_DEG:
+            out.append(
+                f"{ee}: the fingers close along a line {closing:.0f} degrees from the tool "
+                "frame's x axis (seen along z): x should be the closing axis, as grasps are "
+                "expressed; turn the tool frame about its z (tool.offset's quaternion, or the "
+                "site)"
+            )
         r = h["reach"]
         if r["samples"] and r["reached"] == 0:
             out.append(
@@ -375,6 +392,8 @@ def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int
         "derivation": _derivation(scene, ee),
         "palm_ahead_m": _palm_ahead(scene, data, ee),
         "approach_angle_deg": _approach_angle(scene, data, ee),
+        "closing_angle_deg": _closing_angle(scene, data, ee),
+        "unlisted_chain_joints": _unlisted_chain_joints(scene, ee),
         "reach": {
             "base": [_r(x) for x in anchors[0]],
             "radius": _r(radius, 3),
@@ -412,6 +431,55 @@ def _approach_angle(scene: Scene, data: mujoco.MjData, ee: str) -> float | None:
     z = data.site_xmat[h.site].reshape(3, 3)[:, 2]
     cosine = float(np.clip(direction @ z / length, -1.0, 1.0))
     return _r(math.degrees(math.acos(cosine)), 1)
+
+
+def _unlisted_chain_joints(scene: Scene, ee: str) -> list[str]:
+    """Hinge and slide joints between the hand's first arm joint and its tool frame that
+    the binding's ``arm_joints`` leave out (the planner would never move them)."""
+    m, h = scene.model, scene.index.hand(ee)
+    listed = set(h.arm_joints)
+    first = int(m.jnt_bodyid[m.joint(h.arm_joints[0]).id])
+    body = int(m.site_bodyid[h.site])
+    chain = []
+    while body > 0 and body != first:
+        chain.append(body)
+        body = int(m.body_parentid[body])
+    if body != first:
+        return []
+    chain.append(first)
+    out = []
+    for b in reversed(chain):
+        for j in range(int(m.body_jntadr[b]), int(m.body_jntadr[b]) + int(m.body_jntnum[b])):
+            name = _name(m, mujoco.mjtObj.mjOBJ_JOINT, j)
+            kind = int(m.jnt_type[j])
+            one_dof = kind in (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+            if one_dof and name not in listed:
+                out.append(name)
+    return out
+
+
+def _closing_angle(scene: Scene, data: mujoco.MjData, ee: str) -> float | None:
+    """The angle in degrees, at home, between the tool frame's x axis and the line joining
+    the two fingers' pads (their bodies' geoms, on average), seen along the tool's z; None
+    for a hand whose pads are on fewer than two bodies. Near 0 for a tool frame whose x is
+    the closing axis, as grasps are expressed."""
+    m, h = scene.model, scene.index.hand(ee)
+    by_body: dict[int, list[int]] = {}
+    for g in sorted(h.finger_geoms):
+        by_body.setdefault(int(m.geom_bodyid[g]), []).append(g)
+    if len(by_body) < 2:
+        return None
+    centres = [np.mean([data.geom_xpos[g] for g in gs], axis=0) for gs in by_body.values()]
+    a, b = max(
+        ((p, q) for i, p in enumerate(centres) for q in centres[i + 1 :]),
+        key=lambda pq: float(np.linalg.norm(pq[0] - pq[1])),
+    )
+    R = data.site_xmat[h.site].reshape(3, 3)
+    across = R.T @ (a - b)
+    planar = float(np.hypot(across[0], across[1]))
+    if planar < APPROACH_MIN_M:
+        return None
+    return _r(math.degrees(math.acos(min(1.0, abs(float(across[0])) / planar))), 1)
 
 
 def _reach(scene: Scene, hand: str, *, samples: int, seed: int) -> dict[str, Any]:

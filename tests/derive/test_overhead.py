@@ -92,3 +92,20 @@ def test_the_only_hand_reaching_the_tray_keeps_it_whatever_its_other_grasps(
                   "0.6,-0.4,0.82", "--target-pose", "0.5,-0.7,0.67")  # fmt: skip
     assert done.returncode == 0, done.stdout + done.stderr
     assert "tray:cylinder.tray_upright:tray_middle" in done.stdout
+
+
+def test_an_arm_joint_left_out_of_the_binding_is_a_warning(tmp_path: Path) -> None:
+    """Six of the seven arm joints listed passed without a word: the planner never moves
+    the seventh."""
+    arm = "arm_joints: [l_j1, l_j2, l_j3, l_j4, l_j5, l_j6, l_j7]"
+    folder = _copy(
+        tmp_path, "binding.yaml", arm, "arm_joints: [l_j1, l_j2, l_j3, l_j4, l_j5, l_j6]"
+    )
+    done = _baton("scene", "check", f"{folder}/", "--samples", "0")
+    assert done.returncode == 0, done.stderr
+    assert (
+        "warning: left: joint(s) l_j7 lie between its first arm joint and its tool frame but "
+        "are not in arm_joints"
+    ) in done.stdout, done.stdout
+    done = _baton("scene", "check", f"{SCENE}/", "--samples", "0")
+    assert "not in arm_joints" not in done.stdout

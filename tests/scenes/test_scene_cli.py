@@ -275,3 +275,20 @@ def test_a_tool_frame_whose_z_points_sideways_is_a_warning(
     out = capsys.readouterr().out
     assert "warning: arm: the tool frame's z axis is 90 degrees off the direction from" in out
     assert "lie 70 mm ahead" not in out
+
+
+def test_a_tool_frame_turned_off_the_closing_axis_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """The byo tool frame turned 30 degrees more about its z: x no longer runs across the
+    fingers; the derivation read a narrower opening and plans slipped (robot trial: no
+    warning; at 90 degrees the derivation's check says so)."""
+    assert main(["scene", "check", str(BYO), "--samples", "0", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["hands"]["arm"]["closing_angle_deg"] < 1
+    folder = _byo_tool_turned(tmp_path, "[0.5, 0.0, 0.0, 0.8660254]")
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert report["hands"]["arm"]["closing_angle_deg"] == pytest.approx(30, abs=1)
+    assert main(["scene", "check", str(folder), "--samples", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "warning: arm: the fingers close along a line 30 degrees from the tool frame's x" in out
