@@ -145,6 +145,13 @@ def baton_argv(*args: str) -> list[str]:
     return [sys.executable, "-m", "baton.cli", *args]
 
 
+def run_baton(*args: str, timeout: float = 600.0) -> subprocess.CompletedProcess[str]:
+    """``baton ARGS`` run from the repository root, as a user runs it; whatever it exits."""
+    return subprocess.run(
+        baton_argv(*args), cwd=ROOT, capture_output=True, text=True, timeout=timeout, check=False
+    )
+
+
 def baton_json(*args: str, timeout: float = 900.0) -> Any:
     """``baton ARGS`` run from the repository root, which must exit 0; its JSON output."""
     done = subprocess.run(

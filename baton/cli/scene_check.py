@@ -21,6 +21,10 @@ FINGER_TRAVEL_M = 0.001
 PALM_AHEAD_M = 0.005
 """A hand's other geoms further ahead of its tool frame than this (on average, along z) mean
 the tool frame's z points into the palm, not out of it."""
+Z_OUT_OF_THE_PALM = (
+    "z should point out of the palm, towards the fingertips (the approach); turn the tool "
+    "frame (tool.offset's quaternion, or the site)"
+)
 SIDEWAYS_DEG = 45.0
 """A tool frame's z further than this off the palm-to-fingers direction points sideways."""
 CLOSING_DEG = 10.0
@@ -274,17 +278,13 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
         if ahead is not None and ahead > PALM_AHEAD_M:
             out.append(
                 f"{ee}: the hand's other geoms (its palm) lie {1e3 * ahead:.0f} mm ahead of the "
-                "tool frame along its z axis: z should point out of the palm, towards the "
-                "fingertips (the approach); turn the tool frame (tool.offset's quaternion, or "
-                "the site)"
+                f"tool frame along its z axis: {Z_OUT_OF_THE_PALM}"
             )
         angle = h.get("approach_angle_deg")
         if (ahead is None or ahead <= PALM_AHEAD_M) and angle is not None and angle > SIDEWAYS_DEG:
             out.append(
                 f"{ee}: the tool frame's z axis is {angle:.0f} degrees off the direction from "
-                "the hand's palm to its fingers: z should point out of the palm, towards the "
-                "fingertips (the approach); turn the tool frame (tool.offset's quaternion, or "
-                "the site)"
+                f"the hand's palm to its fingers: {Z_OUT_OF_THE_PALM}"
             )
         unlisted = h.get("unlisted_chain_joints") or []
         if unlisted:

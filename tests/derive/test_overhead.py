@@ -5,23 +5,15 @@ it got from ``scene check`` and ``db derive``: silence, or a message pointing el
 from __future__ import annotations
 
 import shutil
-import subprocess
-import sys
 from pathlib import Path
+
+from tests.zenoh_util import run_baton
 
 ROOT = Path(__file__).resolve().parents[2]
 SCENE = ROOT / "tests" / "scenes" / "data" / "overhead"
 
 
-def _baton(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "baton.cli", *args],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=600,
-        check=False,
-    )
+_baton = run_baton
 
 
 def _copy(tmp_path: Path, file: str, old: str, new: str) -> Path:

@@ -99,6 +99,16 @@ def test_a_surface_no_hand_reaches_is_reported(tmp_path: Path) -> None:
     assert "arm_c with arm_c_" in shelf["reason"]
 
 
+def _copy(tmp_path: Path, file: str, old: str, new: str) -> Path:
+    """A copy of the scene with ``old`` replaced by ``new`` (once) in ``file``."""
+    folder = shutil.copytree(SCENE, tmp_path / "tri_ur")
+    path = folder / file
+    text = path.read_text()
+    assert old in text
+    path.write_text(text.replace(old, new, 1))
+    return folder
+
+
 def _check(folder: Path) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
         [sys.executable, "-m", "baton.cli", "scene", "check", f"{folder}/", "--samples", "0"],
@@ -144,12 +154,8 @@ def test_a_hand_bound_by_its_actuator_finds_the_finger_an_equality_couples(
 def test_a_home_keyframe_outside_an_arm_joints_range_is_an_error(tmp_path: Path) -> None:
     """It passed ``scene check``; every demo trial then failed on the observed joints, and
     the arm buried in its pedestal turned off that pair's collision checks."""
-    folder = shutil.copytree(SCENE, tmp_path / "tri_ur")
-    mjcf = folder / "scene.xml"
-    text = mjcf.read_text()
     home = '<key name="home" qpos="0 0.3 1.6'
-    assert home in text
-    mjcf.write_text(text.replace(home, '<key name="home" qpos="0 2.5 1.6', 1))
+    folder = _copy(tmp_path, "scene.xml", home, '<key name="home" qpos="0 2.5 1.6')
     done = _check(folder)
     assert done.returncode == 2
     assert (

@@ -9,6 +9,7 @@ import shutil
 import subprocess
 import sys
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -242,6 +243,17 @@ def _byo_tool_turned(tmp_path: Path, quaternion_wxyz: str) -> Path:
     return folder
 
 
+def _checked_turned(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], quaternion_wxyz: str
+) -> tuple[Any, str]:
+    """``scene check`` of the byo scene with its tool frame turned: the JSON and the text."""
+    folder = _byo_tool_turned(tmp_path, quaternion_wxyz)
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    assert main(["scene", "check", str(folder), "--samples", "0"]) == 0
+    return report, capsys.readouterr().out
+
+
 def test_a_tool_frame_whose_z_points_into_the_palm_is_a_warning(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
@@ -267,12 +279,8 @@ def test_a_tool_frame_whose_z_points_sideways_is_a_warning(
     report = json.loads(capsys.readouterr().out)
     assert report["hands"]["arm"]["approach_angle_deg"] < 5
     assert not any("degrees off" in w for w in report["warnings"])
-    folder = _byo_tool_turned(tmp_path, "[0.5, 0.5, 0.5, 0.5]")
-    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
-    report = json.loads(capsys.readouterr().out)
+    report, out = _checked_turned(tmp_path, capsys, "[0.5, 0.5, 0.5, 0.5]")
     assert report["hands"]["arm"]["approach_angle_deg"] == pytest.approx(90, abs=5)
-    assert main(["scene", "check", str(folder), "--samples", "0"]) == 0
-    out = capsys.readouterr().out
     assert "warning: arm: the tool frame's z axis is 90 degrees off the direction from" in out
     assert "lie 70 mm ahead" not in out
 
@@ -285,10 +293,6 @@ def test_a_tool_frame_turned_off_the_closing_axis_is_a_warning(
     warning; at 90 degrees the derivation's check says so)."""
     assert main(["scene", "check", str(BYO), "--samples", "0", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["hands"]["arm"]["closing_angle_deg"] < 1
-    folder = _byo_tool_turned(tmp_path, "[0.5, 0.0, 0.0, 0.8660254]")
-    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
-    report = json.loads(capsys.readouterr().out)
+    report, out = _checked_turned(tmp_path, capsys, "[0.5, 0.0, 0.0, 0.8660254]")
     assert report["hands"]["arm"]["closing_angle_deg"] == pytest.approx(30, abs=1)
-    assert main(["scene", "check", str(folder), "--samples", "0"]) == 0
-    out = capsys.readouterr().out
     assert "warning: arm: the fingers close along a line 30 degrees from the tool frame's x" in out
