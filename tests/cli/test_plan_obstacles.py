@@ -1,6 +1,7 @@
 """``baton plan --obstacle NAME=POSE`` and ``--scene-obstacles``: the request's obstacles from
 the command line, or (in-process) the scene's other objects where its scene file puts them.
-A box set down where ``vito_objects``' cylinder stands has no plan with either; without them
+A box set down where ``vito_objects``' cylinder stands is refused with either, naming the
+cylinder (``invalid_request``: it was no plan, after every round); without them
 (the contract's default with no executor: no obstacles) or with the cylinder moved away, it
 has one."""
 
@@ -44,8 +45,11 @@ def test_obstacles_from_the_command_line_or_the_scene_file() -> None:
     assert rc == 0 and clear["ok"], clear
     for extra in (["--scene-obstacles"], ["--obstacle", "cylinder=0.55,-0.25,0.80"]):
         rc, blocked = _plan(*extra)
-        assert rc == 1 and not blocked["ok"], (extra, blocked)
-        assert blocked["error"]["code"] == "no_plan" and "collision" in blocked["error"]["message"]
+        assert rc == 2 and not blocked["ok"], (extra, blocked)
+        assert blocked["error"]["code"] == "invalid_request", blocked
+        assert (
+            "overlaps obstacle 'cylinder' at (0.550, -0.250, 0.800)" in blocked["error"]["message"]
+        )
     # an --obstacle wins for its object: the cylinder moved away, the sphere still there
     rc, moved = _plan("--scene-obstacles", "--obstacle", "cylinder=0.30,0.0,0.80")
     assert rc == 0 and moved["ok"], moved

@@ -53,14 +53,31 @@ def test_an_unknown_obstacle_is_refused_listing_the_scenes_objects(planner) -> N
     assert "'teapot'" in reply.error.message and "box" in reply.error.message
 
 
-def test_an_obstacle_on_the_target_makes_the_placement_infeasible(planner) -> None:
+def test_an_obstacle_on_the_target_is_an_invalid_request_naming_it(planner) -> None:
     """The target is free: the plan exists. A box standing on the target: the object cannot
-    be put there, and the reply says a collision filtered the placing arc."""
+    be put there. It was a collision of the placing arc after every round of the search;
+    it is refused at once, naming the box and where it is (robot trial)."""
     assert planner.plan(_request({})).ok
     box_on_target = Pose(position=(0.55, 0.30, 0.775))
     reply = planner.plan(_request({"box": box_on_target}))
     assert not reply.ok and reply.error is not None
-    assert "collision" in reply.error.message, reply.error.message
+    assert reply.error.code == "invalid_request"
+    assert reply.error.message.startswith(
+        "the target pose of 'cylinder' at (0.550, 0.300, 0.800) overlaps obstacle 'box' at "
+        "(0.550, 0.300, 0.775) by"
+    ), reply.error.message
+    # the start inside an obstacle too
+    on_start = _request({"box": Pose(position=(0.55, -0.25, 0.775))})
+    reply = planner.plan(on_start)
+    assert not reply.ok and reply.error is not None and reply.error.code == "invalid_request"
+    assert "the start pose of 'cylinder'" in reply.error.message
+
+
+def test_an_obstacle_beside_the_target_is_no_overlap(planner) -> None:
+    """The box standing 8 cm beside the target: the shapes do not meet, nothing refused."""
+    beside = Pose(position=(0.55, 0.38, 0.775))
+    reply = planner.plan(_request({"box": beside}))
+    assert reply.error is None or reply.error.code != "invalid_request", reply.error
 
 
 def test_an_obstacle_elsewhere_changes_nothing_it_does_not_touch(planner) -> None:

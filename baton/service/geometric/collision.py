@@ -370,6 +370,16 @@ class CollisionWorld:
         the scene is wrong."""
         return tuple(kept), tuple(contact_only)
 
+    def object_shapes(self, object_id: str) -> list[GeomShape]:
+        """The collision shapes of a bound object (its binding's geoms)."""
+        shapes = self._object_geoms.get(object_id)
+        if shapes is None:
+            raise SceneError(
+                f"object {object_id!r} is not in scene {self.scene.name!r}; "
+                f"objects: {', '.join(sorted(self._object_geoms))}"
+            )
+        return list(shapes)
+
     @property
     def allowed_pairs(self) -> frozenset[Pair]:
         """Robot and static geom-name pairs never checked (the allowed-collision matrix)."""

@@ -118,6 +118,10 @@ class GeometricStage:
         if job.target_pose is not None:
             T_target = self._at_rest_height(states[-1], T_target)
             self._check_support(request.object, states[-1], T_target)
+        if job.obstacles:
+            self._check_clear(request.object, "target", T_target, job.obstacles)
+            if request.start is not None and request.start.pose is not None:
+                self._check_clear(request.object, "start", T_start, job.obstacles)
         steps = StepBuilder(
             self.robot,
             self.motion,
@@ -205,6 +209,34 @@ class GeometricStage:
                 f"centre of mass at ({com[0]:.3f}, {com[1]:.3f}), {where} the edge of the "
                 f"surface's top face; it must be at least {SUPPORT_MARGIN_M * 1e3:.0f} mm "
                 "inside, or the object tips over: move the target inward"
+            )
+
+    def _check_clear(
+        self, object_id: str, which: str, T_world_object: Matrix, obstacles: Mapping[str, Pose]
+    ) -> None:
+        """An InvalidRequest for a start or target pose inside an obstacle: every round of
+        the search would fail as a collision of something (robot trial)."""
+        world = getattr(self.robot, "collision", None)
+        if world is None:  # a robot model without a scene's collision world
+            return
+        from baton.service.geometric.overlap import overlaps
+        from baton.transforms import Transform
+
+        found = overlaps(
+            world,
+            object_id,
+            Transform.from_homogeneous(T_world_object),
+            {k: Transform.from_pose(p) for k, p in obstacles.items()},
+        )
+        if found:
+            other, depth = found[0]
+            x, y, z = (float(v) for v in T_world_object[:3, 3])
+            at = obstacles[other].position
+            raise InvalidRequest(
+                f"the {which} pose of {object_id!r} at ({x:.3f}, {y:.3f}, {z:.3f}) overlaps "
+                f"obstacle {other!r} at ({at[0]:.3f}, {at[1]:.3f}, {at[2]:.3f}) by "
+                f"{depth * 1e3:.0f} mm; choose a {which} clear of it (or give obstacles "
+                "without it, if it is not there)"
             )
 
     def _check_obstacles(self, obstacles: Mapping[str, Pose]) -> None:

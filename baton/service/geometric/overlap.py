@@ -1,0 +1,51 @@
+"""Whether an object at a pose overlaps the other objects (the obstacles) at theirs: exact
+shapes, FCL signed distance, no robot. A cartesian target inside another object can only
+fail, after every round of the search, as a collision of something (robot trial)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import fcl
+
+from baton.service.geometric.collision import CollisionWorld, pair_distance
+from baton.transforms import Transform
+
+OVERLAP_M = 0.002
+"""Shapes sunk into each other deeper than this (m) overlap; less is resting contact."""
+
+
+def _placed(
+    world: CollisionWorld, object_id: str, T_world_object: Transform
+) -> list[fcl.CollisionObject]:
+    model = world.model
+    out = []
+    for shape in world.object_shapes(object_id):
+        T_body_geom = Transform(
+            tuple(model.geom_pos[shape.geom_id]),  # type: ignore[arg-type]
+            tuple(model.geom_quat[shape.geom_id]),  # type: ignore[arg-type]
+        )
+        T = (T_world_object @ T_body_geom).homogeneous()
+        obj = fcl.CollisionObject(shape.fcl_geometry(0.0), fcl.Transform())
+        obj.setRotation(T[:3, :3])
+        obj.setTranslation(T[:3, 3] + T[:3, :3] @ shape.local_offset())
+        out.append(obj)
+    return out
+
+
+def overlaps(
+    world: CollisionWorld,
+    object_id: str,
+    T_world_object: Transform,
+    obstacles: Mapping[str, Transform],
+) -> list[tuple[str, float]]:
+    """(obstacle id, penetration depth in m) of each obstacle ``object_id`` at
+    ``T_world_object`` sinks into deeper than :data:`OVERLAP_M`, deepest first."""
+    mine = _placed(world, object_id, T_world_object)
+    found = []
+    for other, T in sorted(obstacles.items()):
+        theirs = _placed(world, other, T)
+        depth = max((-pair_distance(a, b) for a in mine for b in theirs), default=0.0)
+        if depth > OVERLAP_M:
+            found.append((other, depth))
+    return sorted(found, key=lambda f: -f[1])
