@@ -118,13 +118,18 @@ def run(args: argparse.Namespace) -> int:
         }
         print(json.dumps(out, indent=2))
     else:
+        # columns as wide as their longest entry (long grasp ids pushed the others right)
+        wh = max([4, *(len(c.end_effector) for c in cells)])
+        wg = max([5, *(len(c.grasp) for c in cells)])
+        ww = max([9, *(len(c.workspace) for c in cells)])
         print(
-            f"{'hand':12} {'grasp':14} {'workspace':10} {'listed':6} {'positions':>10} {'rotations':>10}"
+            f"{'hand':{wh}} {'grasp':{wg}} {'workspace':{ww}} {'listed':6} {'positions':>10} "
+            f"{'rotations':>10}"
         )
         for c in cells:
             mark = "yes" if c.workspace in listed[c.end_effector] else "no"
             print(
-                f"{c.end_effector:12} {c.grasp:14} {c.workspace:10} {mark:6} "
+                f"{c.end_effector:{wh}} {c.grasp:{wg}} {c.workspace:{ww}} {mark:6} "
                 f"{c.reachable:>4}/{c.positions:<5} {100 * c.rotation_fraction:>9.0f}%"
             )
         for h in handoffs:

@@ -134,3 +134,20 @@ def test_reach_command_prints_json() -> None:
         "right_bottom",
     }
     assert len(doc["handoffs"]) == 3
+
+
+def test_reach_text_columns_fit_long_grasp_ids() -> None:
+    """vito_objects' grasp ids ('cylinder.left_side_0') are wider than the grasp column was:
+    the columns after it were pushed right row by row (outside tester)."""
+    from tests.zenoh_util import run_baton
+
+    out = run_baton(
+        "reach", "--db", "vito_objects", "--scene", "vito_objects", "--object", "cylinder",
+        "--positions", "1", "--rotations", "1", "--handoff-samples", "1", "--listed-only",
+    )  # fmt: skip
+    assert out.returncode in (0, 1), out.stderr
+    header, *rows = [line for line in out.stdout.splitlines() if not line.startswith("handoff")]
+    assert any(len(r.split()[1]) > 14 for r in rows)  # wider than the old column
+    column = header.index("listed")
+    assert rows and all(r[column:].split()[0] in ("yes", "no") for r in rows), out.stdout
+    assert all(r[column - 1] == " " for r in rows)
