@@ -84,8 +84,7 @@ OVERLAP_M = 0.002
 def _object_overlap_warnings(scene: Scene) -> list[str]:
     """Objects that interpenetrate another geom at home (another object, a surface, the
     robot): the simulation pushes them apart when it starts, throwing the object."""
-    m, d = scene.model, scene.make_data()
-    mujoco.mj_forward(m, d)
+    m, d = scene.model, scene.make_data()  # at home, forwarded: its contacts are there
     owner = {g: o for o, obj in scene.index.objects.items() for g in obj.geoms}
 
     def label(g: int) -> str:

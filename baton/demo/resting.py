@@ -15,6 +15,7 @@ import logging
 import math
 from dataclasses import dataclass
 
+import mujoco
 import numpy as np
 
 from baton.scenes.loader import Scene
@@ -68,25 +69,21 @@ def _distance_to_edges(x: float, y: float, polygon: list[tuple[float, float]]) -
     return best
 
 
-def _footprints(
-    scene: Scene, *, exclude: str | None = None, only: str | None = None
-) -> list[tuple[float, float, float]]:
-    """(x, y, radius) of the scene's objects at home: their bodies' positions and the
-    radius of a sphere about each body that holds its geoms."""
-    m, d = scene.model, scene.make_data()
-    out = []
+def _footprints(scene: Scene, data: mujoco.MjData) -> dict[str, tuple[float, float, float]]:
+    """(x, y, radius) of each of the scene's objects at home (``data``): its body's
+    position and the radius of a sphere about the body that holds its geoms."""
+    m = scene.model
+    out = {}
     for oid, obj in sorted(scene.index.objects.items()):
-        if oid == exclude or (only is not None and oid != only):
-            continue
-        centre = d.xpos[obj.body]
+        centre = data.xpos[obj.body]
         radius = max(
             (
-                float(np.linalg.norm(d.geom_xpos[g] - centre)) + float(m.geom_rbound[g])
+                float(np.linalg.norm(data.geom_xpos[g] - centre)) + float(m.geom_rbound[g])
                 for g in obj.geoms
             ),
             default=0.0,
         )
-        out.append((float(centre[0]), float(centre[1]), radius))
+        out[oid] = (float(centre[0]), float(centre[1]), radius)
     return out
 
 
@@ -122,9 +119,11 @@ class RestingPlaces:
                 f"{', '.join(objects)}"
             )
         self.object = object_id
-        self._others = _footprints(scene, exclude=object_id)
-        own = _footprints(scene, only=object_id)
-        self._radius = own[0][2] if own else 0.0
+        data = scene.make_data()
+        footprints = _footprints(scene, data)
+        own = footprints.pop(object_id, None)
+        self._radius = own[2] if own else 0.0
+        self._others = list(footprints.values())
         surfaces = {e.id: e for e in db.end_effectors if not e.movable}
         roomy = {w.id for w in db.workspaces if room(w, SAMPLE_MARGIN, first=True)}
         narrow = sorted(w.id for w in db.workspaces if w.polygon and w.id not in roomy)
@@ -136,7 +135,6 @@ class RestingPlaces:
                 SAMPLE_MARGIN,
             )
         workspaces = {w.id: w for w in db.workspaces if w.id in roomy}
-        data = scene.make_data()
         placements: list[Placement] = []
         for g in db.grasps:
             if g.object != object_id or g.end_effector not in surfaces:

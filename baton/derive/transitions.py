@@ -115,7 +115,7 @@ def derive_transitions(ctx: Context, db: Database) -> Database:
             f"cost +{cost}",
         )
 
-    _hint_boxes(ctx, db, arcs, movable)
+    _report_unhanded(ctx, db, arcs, movable)
     out: list[GraspRecord] = []
     for g in db.grasps:
         ts = [TransitionRecord(to=to, cost=cost) for to, cost in sorted(arcs[g.id].items())]
@@ -131,19 +131,19 @@ def derive_transitions(ctx: Context, db: Database) -> Database:
     )
 
 
-def _hint_boxes(
+def _report_unhanded(
     ctx: Context, db: Database, arcs: dict[str, dict[str, float]], movable: dict[str, bool]
 ) -> None:
-    """An object that got no handoff although several hands grasp it, and the grasps
-    stage's option that may give it some (its defaults put a box's grasps at its faces'
+    """Report an object no hand grasp is left of, and one that got no handoff although
+    several hands grasp it, with the grasps stage's option that may give it some (its defaults put a box's grasps at its faces'
     centres, and a cylinder's or a sphere's side grasps in one direction)."""
     hands_of: dict[str, set[str]] = defaultdict(set)
     handed: set[str] = set()
-    by_id = {g.id: g for g in db.grasps}
+    hand_of = {g.id: g.end_effector for g in db.grasps}
     for g in db.grasps:
         if movable[g.end_effector]:
             hands_of[g.object].add(g.end_effector)
-            if any(movable[by_id[t].end_effector] for t in arcs[g.id]):
+            if any(movable[hand_of[t]] for t in arcs[g.id]):
                 handed.add(g.object)
     hints = {
         "box": "grasps at its faces' centres only (the grasps stage's default) leave no "

@@ -154,9 +154,12 @@ def derive_workspaces(ctx: Context, db: Database) -> Database:
     workspaces: list[WorkspaceRecord] = []
     found: list[_Found] = []
     reached: dict[str, list[str]] = {e.id: [] for e in db.end_effectors}
+    unclear: list[tuple[str, str]] = []  # (hand, surface): no probe grasp clears the surface
     for surface in surfaces:
         grid = surface_grid(ctx, surface)
         probes = probe_grasps(ctx, db, surface)
+        if any(g.end_effector == surface and g.object == db.objects[0].id for g in db.grasps):
+            unclear += [(h, surface) for h in sorted(ctx.grippers) if h not in probes]
         signatures = _smooth(_signatures(ctx, db, grid, probes))
         kept = _merge_small(_regions(signatures), signatures, ctx)
         if probes and not kept:
@@ -202,17 +205,13 @@ def derive_workspaces(ctx: Context, db: Database) -> Database:
                 "workspaces", wid, f"{len(cells)} cells reached by {', '.join(sorted(hands))}"
             )
     if not workspaces:
-        clear = [
-            e
-            for e in ctx.report.entries
-            if e.stage == "workspaces" and "no grasp clear" in e.reason
-        ]
-        if clear and len(clear) >= len(ctx.grippers) * len(surfaces):
+        if unclear and len(unclear) == len(ctx.grippers) * len(surfaces):
+            hand, surface = unclear[0]
             raise SceneError(
                 f"no hand has a grasp of {db.objects[0].id!r} whose gripper clears a surface "
                 f"by --margin {ctx.reach.margin:g} m with the object resting on it (e.g. "
-                f"{clear[0].item}: {clear[0].reason}); no workspace can be derived: check the "
-                "tool frame's depth and the fingers' length"
+                f"{hand} on {surface}); no workspace can be derived: check the tool frame's "
+                "depth and the fingers' length"
             )
         raise SceneError("no surface cell is reached by any hand; no workspace can be derived")
     workspaces = _linked_across_surfaces(ctx, workspaces, found)

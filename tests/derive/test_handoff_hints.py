@@ -9,7 +9,7 @@ from types import SimpleNamespace
 
 from baton.databases import shipped_database
 from baton.derive.report import Report
-from baton.derive.transitions import _hint_boxes
+from baton.derive.transitions import _report_unhanded
 from baton.service.database import load_database
 
 
@@ -23,7 +23,7 @@ def _hints(keep_handoffs: bool) -> list[str]:
             if keep_handoffs or not (movable[of[g.id]] and movable[of[t.to]]):
                 arcs[g.id][t.to] = t.cost
     report = Report()
-    _hint_boxes(SimpleNamespace(report=report), db, arcs, movable)  # type: ignore[arg-type]
+    _report_unhanded(SimpleNamespace(report=report), db, arcs, movable)  # type: ignore[arg-type]
     return [e.reason for e in report.entries if e.item == "cylinder"]
 
 

@@ -8,7 +8,7 @@ from collections.abc import Mapping
 
 import fcl
 
-from baton.service.geometric.collision import CollisionWorld, pair_distance
+from baton.service.geometric.collision import CollisionWorld, _fcl_object, _place, pair_distance
 from baton.transforms import Transform
 
 OVERLAP_M = 0.002
@@ -18,17 +18,19 @@ OVERLAP_M = 0.002
 def _placed(
     world: CollisionWorld, object_id: str, T_world_object: Transform
 ) -> list[fcl.CollisionObject]:
-    model = world.model
+    """The object's exact collision shapes at ``T_world_object``, as the world's queries
+    place them."""
+    model, T = world.model, T_world_object.homogeneous()
     out = []
     for shape in world.object_shapes(object_id):
         T_body_geom = Transform(
             tuple(model.geom_pos[shape.geom_id]),  # type: ignore[arg-type]
             tuple(model.geom_quat[shape.geom_id]),  # type: ignore[arg-type]
+        ).homogeneous()
+        obj = _fcl_object(shape, 0.0)
+        _place(
+            obj, shape, T[:3, :3] @ T_body_geom[:3, :3], T[:3, :3] @ T_body_geom[:3, 3] + T[:3, 3]
         )
-        T = (T_world_object @ T_body_geom).homogeneous()
-        obj = fcl.CollisionObject(shape.fcl_geometry(0.0), fcl.Transform())
-        obj.setRotation(T[:3, :3])
-        obj.setTranslation(T[:3, 3] + T[:3, :3] @ shape.local_offset())
         out.append(obj)
     return out
 
