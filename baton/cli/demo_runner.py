@@ -242,7 +242,7 @@ class SemanticCheck:
     planner under measurement cannot decide which pairs are counted."""
 
     def __init__(self, db: Database) -> None:
-        self._planner = Planner(db, version="semantic-check")
+        self._planner = Planner(db, version="semantic-check", warm=False)
 
     def no_path(self, exp: Experiment) -> str | None:
         """The reason there is no semantic path, or None when there is one (or when the pair

@@ -29,12 +29,14 @@ def build_planner(
     costs: CostModel | None = None,
     *,
     scene_of_database: bool = False,
+    warm: bool = True,
 ) -> Planner:
     """Load the database; with a ``scene``, build the geometric stage for it (``geometric``
     settings: motion planner, budgets, margins, backtracking rounds). ``costs``: the
     service's cost model, over the database's own ``costs`` field by field.
     ``scene_of_database``: with no ``scene``, the one the database was derived from (its
-    ``derived.scene``, a shipped scene), else ``DEFAULT_SCENE``."""
+    ``derived.scene``, a shipped scene), else ``DEFAULT_SCENE``. ``warm``: as
+    :class:`Planner`'s (False for a process that plans once)."""
     geometric = geometric or GeometricSettings()
     loaded = load_database(Path(db_path))
     if scene is None and scene_of_database:
@@ -51,6 +53,7 @@ def build_planner(
         cartesian=cartesian,
         max_rounds=geometric.max_rounds,
         costs=costs,
+        warm=warm,
     )
 
 

@@ -112,9 +112,12 @@ class Planner:
         tolerances: Tolerances = Tolerances(),
         max_rounds: int = DEFAULT_MAX_ROUNDS,
         costs: CostModel | None = None,
+        warm: bool = True,
     ) -> None:
         """``costs``: the service's cost model, over the database's ``costs`` (field by
-        field); a request's ``costs`` override both."""
+        field); a request's ``costs`` override both. ``warm``: make a large graph's first
+        search as fast as the next ones when the graph is built (loads the compiled search,
+        about 0.6 s once per process: what a service wants, not a process that plans once)."""
         if max_rounds < 1:
             raise ValueError(f"max_rounds must be >= 1, got {max_rounds}")
         self.database = database
@@ -123,6 +126,7 @@ class Planner:
         self.cartesian = cartesian
         self.tolerances = tolerances
         self.max_rounds = max_rounds
+        self.warm = warm
         self.costs = layered(database.costs, costs)
         """The default cost model of this planner's plans (None: the contract's)."""
         self._graphs: dict[str, SemanticGraph] = {}
@@ -160,7 +164,8 @@ class Planner:
                 graph = self._graphs.get(object_id)
                 if graph is None:
                     graph = SemanticGraph.build(self.database, object_id)
-                    warm_up(graph, self.costs)
+                    if self.warm:
+                        warm_up(graph, self.costs)
                     self._graphs[object_id] = graph
         return graph
 

@@ -281,7 +281,9 @@ def _event_line(event: ExecutionEvent) -> str:
 def _plan_in_process(args: argparse.Namespace, request: PlanRequest) -> PlanReply:
     from baton.service.factory import build_planner
 
-    planner = build_planner(args.db, args.scene, scene_of_database=request.level == "cartesian")
+    planner = build_planner(
+        args.db, args.scene, scene_of_database=request.level == "cartesian", warm=False
+    )
     if args.scene_obstacles and planner.cartesian is not None:
         placed = planner.cartesian.scene_objects
         others = {k: v for k, v in placed.items() if k != request.object}

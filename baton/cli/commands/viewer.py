@@ -114,7 +114,7 @@ def run(args: argparse.Namespace) -> int:
 
             loaded = load_database(Path(args.db))
             database = loaded.db
-            local_graphs = Planner(loaded.db, version=loaded.version, path=loaded.path)
+            local_graphs = Planner(loaded.db, version=loaded.version, path=loaded.path, warm=False)
     except BatonError as exc:
         print(f"baton viewer: {exc.message}", file=sys.stderr)
         return 2

@@ -1,8 +1,11 @@
 """Minimum-cost paths on the semantic graph (paper Sec. IV-C), with arc filters.
 
 Two exact searches that stop at the target: a heap-based Dijkstra in Python (lowest
-latency on small graphs such as the paper's, no compiled call to make), and a compiled A*
-(:mod:`.kernels`) for large graphs. The A* heuristic of a state is the largest of three
+latency on small graphs such as the paper's, no compiled call to make), and an A*
+(:mod:`.astar`) for large graphs, compiled by numba (:mod:`.kernels`) once
+:func:`load_compiled` has run (a service's :func:`warm_up` runs it), interpreted until then
+up to :data:`INTERPRETED_POPS` heap entries per search (a one-shot process makes its plan
+without paying about 0.6 s for numba). The A* heuristic of a state is the largest of three
 lower bounds of its remaining cost, each consistent (it drops by at most an arc's weight
 along an arc), so the first time the target is taken from the heap its cost is minimal:
 
@@ -20,6 +23,9 @@ Ties go to the lowest node index in both searches.
 from __future__ import annotations
 
 import heapq
+import math
+import threading
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,6 +33,7 @@ import numpy.typing as npt
 
 from baton.schemas.errors import NoPlan
 from baton.schemas.wire import CostModel
+from baton.service.semantic.astar import astar as interpreted_astar
 from baton.service.semantic.graph import SemanticGraph, Weighted
 
 SMALL_GRAPH_ARCS = 4096
@@ -250,16 +257,37 @@ def _give_back(scratch: _Scratch) -> None:
         pool.append(scratch)
 
 
+INTERPRETED_POPS = 20_000
+"""Heap entries an interpreted A* search may take (a few tens of milliseconds) before the
+search is made again, compiled, and every later one is compiled too."""
+
+_compiled: Callable[..., tuple[float, npt.NDArray[np.int32]]] | None = None
+_compile_lock = threading.Lock()
+
+
+def load_compiled(graph: SemanticGraph, weighted: Weighted) -> None:
+    """Make every later large-graph search the compiled A* (imports numba, then loads the
+    kernel from numba's on-disk cache, or compiles it: seconds the first time on a machine).
+    ``graph``/``weighted``: a graph whose arrays' types the first call compiles for (every
+    graph's are the same)."""
+    global _compiled
+    with _compile_lock:
+        if _compiled is None:
+            from baton.service.semantic.kernels import astar
+
+            _run(astar, graph, weighted, 0, 0, _NO_ARCS, -1)  # the first call loads it
+            _compiled = astar
+
+
 def warm_up(graph: SemanticGraph, costs: CostModel | None = None) -> None:
     """Make the first search of a large graph as fast as the next ones.
 
-    Compiles the A* kernel (or loads numba's on-disk cache of it: seconds the first time on
-    a machine) and builds the default cost model's weights, so that a service pays this when
-    it loads a database rather than on its first request (``costs``: the service's default
-    cost model). Nothing to do for small graphs.
+    Loads the compiled A* (:func:`load_compiled`) and builds the default cost model's
+    weights, so that a service pays this when it loads a database rather than on its first
+    request (``costs``: the service's default cost model). Nothing to do for small graphs.
     """
     if graph.num_arcs > SMALL_GRAPH_ARCS and graph.num_states:
-        astar_path(graph, graph.weighted(costs), 0, 0)
+        load_compiled(graph, graph.weighted(costs))
 
 
 def astar_path(
@@ -269,19 +297,43 @@ def astar_path(
     target: int,
     excluded: set[tuple[int, int]] | frozenset[tuple[int, int]] = frozenset(),
 ) -> Path | None:
-    """The compiled A* search (any graph size); None when the target is unreachable."""
-    from baton.service.semantic.kernels import astar
+    """The A* search (any graph size); None when the target is unreachable.
 
+    Compiled once :func:`load_compiled` has run; before that interpreted, and compiled from
+    the first search that takes more than :data:`INTERPRETED_POPS` heap entries.
+    """
     if source != target and not graph.in_degree[target]:
         return None  # nothing leads to the target
+    skipped = graph.arc_positions(excluded) if excluded else _NO_ARCS
+    if _compiled is None:
+        found = _run(interpreted_astar, graph, weighted, source, target, skipped, INTERPRETED_POPS)
+        if found is not _OUT_OF_POPS:
+            return found
+        load_compiled(graph, weighted)
+    assert _compiled is not None
+    return _run(_compiled, graph, weighted, source, target, skipped, -1)
+
+
+_OUT_OF_POPS = Path(math.nan, (), ())
+"""What :func:`_run` returns when the search took its budget of heap entries."""
+
+
+def _run(
+    kernel: Callable[..., tuple[float, npt.NDArray[np.int32]]],
+    graph: SemanticGraph,
+    weighted: Weighted,
+    source: int,
+    target: int,
+    skipped: npt.NDArray[np.int64],
+    pop_budget: int,
+) -> Path | None:
     node_class = graph.node_class
     bound = weighted.class_bound(int(node_class[target]))
-    skipped = graph.arc_positions(excluded) if excluded else _NO_ARCS
     workspace_bound = weighted.workspace_bound(graph, int(graph.state_workspace[target]))
     grasp_distance = weighted.grasp_distance(int(graph.state_grasp[target]))
     scratch = _take_scratch(graph.num_states)
     try:
-        cost, nodes = astar(
+        cost, nodes = kernel(
             weighted.indptr,
             weighted.indices,
             weighted.weights,
@@ -299,9 +351,12 @@ def astar_path(
             scratch.pred,
             scratch.stamp,
             scratch.next_generation(),
+            pop_budget,
         )
         if cost == np.inf:
             return None
+        if math.isnan(cost):
+            return _OUT_OF_POPS
         distances = tuple(scratch.dist[nodes].tolist())
     finally:
         _give_back(scratch)

@@ -106,8 +106,9 @@ def test_dijkstra_matches_brute_force(db, data, move):
 
 @settings(max_examples=150, deadline=None)
 @given(db=databases(), data=st.data(), move=st.sampled_from([0.0, 1.0, 2.5]), q=st.booleans())
-def test_compiled_astar_matches_brute_force_and_the_heap_search(db, data, move, q):
-    """The large-graph A* on small random graphs: the oracle's cost, the heap search's path."""
+def test_astar_matches_brute_force_and_the_heap_search(db, data, move, q):
+    """The large-graph A*, interpreted and compiled, on small random graphs: the oracle's
+    cost, the heap search's path."""
     graph = SemanticGraph.build(db, "obj")
     if not graph.num_states:
         return
@@ -126,8 +127,10 @@ def test_compiled_astar_matches_brute_force_and_the_heap_search(db, data, move, 
     weighted = graph.weighted(costs)
     heap = search._heap_dijkstra(weighted.adjacency, s, t, excluded)
     expected = bellman_ford(nodes, arcs, source, frozenset(excluded_keys))[target]
-    for _ in range(2):  # the second time with every bound cached
-        fast = search.astar_path(graph, weighted, s, t, excluded)
+    skipped = graph.arc_positions(excluded) if excluded else search._NO_ARCS
+    compiled = _compiled_kernel()
+    for kernel in (search.interpreted_astar, compiled):  # the second with every bound cached
+        fast = search._run(kernel, graph, weighted, s, t, skipped, -1)
         assert (fast is None) == (heap is None)
         if not q:
             assert math.isinf(expected) == (fast is None)
@@ -143,6 +146,12 @@ def test_compiled_astar_matches_brute_force_and_the_heap_search(db, data, move, 
             lo, hi = int(graph.arc_indptr[u]), int(graph.arc_indptr[u + 1])
             k = lo + [int(x) for x in graph.arc_target[lo:hi]].index(v)
             assert math.isclose(dv - du, float(weighted.weights[k]), abs_tol=1e-9)
+
+
+def _compiled_kernel():  # type: ignore[no-untyped-def]
+    from baton.service.semantic.kernels import astar
+
+    return astar
 
 
 def _large_graph() -> SemanticGraph:
@@ -248,3 +257,76 @@ def test_bound_rows_on_demand_give_the_same_costs(monkeypatch):
             assert math.isclose(a.cost, b.cost, abs_tol=1e-9) and a.nodes == b.nodes
     assert rows._class_table is None and rows._grasp_table is None
     assert rows._bounds and rows._grasp_distances
+
+
+def test_interpreted_and_compiled_searches_give_the_same_paths():
+    """One source, two ways of running it: the same cost and nodes, exclusions included."""
+    graph = _large_graph()
+    weighted = graph.weighted(CostModel(move=0.5, quality_weight=0.3))
+    compiled = _compiled_kernel()
+    rng = np.random.default_rng(5)
+    found = 0
+    for _ in range(30):
+        s, t = (int(x) for x in rng.integers(graph.num_states, size=2))
+        first = search._run(compiled, graph, weighted, s, t, search._NO_ARCS, -1)
+        excluded = set()
+        if first is not None and len(first.nodes) > 1:
+            excluded = {(first.nodes[0], first.nodes[1])}
+            found += 1
+        skipped = graph.arc_positions(excluded) if excluded else search._NO_ARCS
+        for arcs in (search._NO_ARCS, skipped):
+            a = search._run(search.interpreted_astar, graph, weighted, s, t, arcs, -1)
+            b = search._run(compiled, graph, weighted, s, t, arcs, -1)
+            assert a == b
+    assert found > 10
+
+
+def test_a_search_past_the_interpreted_budget_is_made_again_compiled(monkeypatch):
+    """Before the compiled search is loaded, a search that takes more heap entries than the
+    budget gives the compiled search's answer, and every later search is compiled."""
+    graph = _large_graph()
+    weighted = graph.weighted(None)
+    rng = np.random.default_rng(6)
+    pairs = [tuple(int(x) for x in rng.integers(graph.num_states, size=2)) for _ in range(10)]
+    compiled = _compiled_kernel()
+    expected = [search._run(compiled, graph, weighted, s, t, search._NO_ARCS, -1) for s, t in pairs]
+    monkeypatch.setattr(search, "_compiled", None)
+    monkeypatch.setattr(search, "INTERPRETED_POPS", 10**9)
+    assert [search.astar_path(graph, weighted, s, t) for s, t in pairs] == expected
+    assert search._compiled is None, "searches within the budget stay interpreted"
+    s0, t0 = pairs[0]
+    out = search._run(search.interpreted_astar, graph, weighted, s0, t0, search._NO_ARCS, 3)
+    assert out is search._OUT_OF_POPS
+    monkeypatch.setattr(search, "INTERPRETED_POPS", 3)
+    assert [search.astar_path(graph, weighted, s, t) for s, t in pairs] == expected
+    assert search._compiled is compiled
+
+
+def test_a_one_shot_plan_on_a_large_database_does_not_load_numba(tmp_path):
+    """`baton plan --db` in process plans a large graph without importing numba (about 0.6 s
+    of a one-shot process; a service loads it when it loads the database)."""
+    import subprocess
+    import sys
+
+    from baton.service.database import write_sqlite
+    from baton.service.database.synth import synthesize
+
+    db = synthesize(
+        arms=2, surfaces=1, grid=(4, 4), grasps_per_end_effector=30, transition_density=0.1, seed=3
+    )
+    write_sqlite(db, tmp_path / "large.db")
+    graph = SemanticGraph.build(db, db.objects[0].id)
+    assert graph.num_arcs > SMALL_GRAPH_ARCS
+    start, target = graph.state(0), graph.state(graph.num_states - 1)
+    code = (
+        "import sys\n"
+        "from baton.cli.main import main\n"
+        f"rc = main(['plan', '--db', {str(tmp_path / 'large.db')!r}, '--object', "
+        f"{db.objects[0].id!r}, '--start', {str(start)!r}, '--target', {str(target)!r}, '--json'])\n"
+        "print('numba loaded' if 'numba' in sys.modules else 'numba not loaded', rc)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.strip().splitlines()
+    assert '"ok":true' in lines[0].replace(" ", "")
+    assert lines[-1] == "numba not loaded 0"
