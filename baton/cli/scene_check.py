@@ -72,6 +72,7 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         "warnings": _warnings(hands, contacts)
         + _surface_warnings(surfaces)
         + _rolling_warnings(scene)
+        + _friction_warnings(scene)
         + _derivable_warnings(scene)
         + _object_overlap_warnings(scene),
     }
@@ -144,6 +145,26 @@ def _rolling_warnings(scene: Scene) -> list[str]:
                         'value of friction, e.g. friction="1 0.01 0.001")'
                     )
     return out
+
+
+IMPRATIO_MIN = 5.0
+"""Below this ``impratio`` MuJoCo's friction is too soft to hold an object in a gripper."""
+
+
+def _friction_warnings(scene: Scene) -> list[str]:
+    """Soft friction (MuJoCo's default ``impratio`` of 1): an object held between two fingers
+    slides out of them under its own weight in the executor, though every plan is sound.
+    Measured on a Panda-like cell's 5 cm cylinder (outside trial): it slipped 3.3 cm in the
+    lift at impratio 1 and 1.1 cm at 2, and held (0.3-0.6 mm) at 5 and 10."""
+    impratio = float(scene.model.opt.impratio)
+    if impratio >= IMPRATIO_MIN or not scene.binding.hands:
+        return []
+    return [
+        f"option impratio is {impratio:g} (MuJoCo's default is 1): friction this soft lets "
+        "objects slip out of the grippers in the executor (lifts and carries fail as "
+        f"'slipped'); set impratio to at least {IMPRATIO_MIN:g} in the MJCF's <option> (the "
+        'shipped scenes: <option cone="elliptic" impratio="10" noslip_iterations="10"/>)'
+    ]
 
 
 def _derivable_warnings(scene: Scene) -> list[str]:

@@ -161,6 +161,21 @@ def test_a_rolling_object_without_rolling_friction_is_a_warning(
     assert 'give geom cylinder condim="6"' in warning
 
 
+def test_soft_friction_is_a_warning(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """MuJoCo's default impratio (1) lets a held object slip out of the fingers (an outside
+    user's Panda-like cell failed every lift as 'slipped'): the check says so and names the
+    fix. Vito's impratio 10 gets none (the shipped scenes' warnings are empty, above)."""
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    xml = folder / "scene.xml"
+    assert xml.read_text().count(' impratio="10"') == 1
+    xml.write_text(xml.read_text().replace(' impratio="10"', ' impratio="2"'))
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    (warning,) = [w for w in report["warnings"] if "impratio" in w]
+    assert warning.startswith("option impratio is 2 (MuJoCo's default is 1)")
+    assert "set impratio to at least 5" in warning
+
+
 def test_a_bad_binding_exits_2_with_the_loaders_message(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
