@@ -34,6 +34,12 @@ def render_reply(reply: PlanReply) -> str:
         lines.append(
             "  " + "  ".join(cell.ljust(w) for cell, w in zip(r, widths, strict=True)).rstrip()
         )
+    for where in plan.localized:
+        lines.append(
+            f"  {where.endpoint} pose localised to {_state(where.state)}: it lies "
+            f"{where.outside_m * 1e3:.0f} mm outside workspace {where.state.workspace!r} "
+            f"(tolerance {where.tolerance_m * 1e3:.0f} mm)"
+        )
     for arc in plan.filtered_arcs:
         lines.append(
             f"  filtered arc {_state(arc.source)} -> {_state(arc.target)}: {arc.reason}"

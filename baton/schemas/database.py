@@ -26,6 +26,7 @@ from baton.schemas.common import (
     Vector3,
 )
 from baton.schemas.costs import CostModel
+from baton.schemas.known import did_you_mean, listed
 
 FORMAT = "baton-db/1"
 
@@ -289,10 +290,11 @@ def _duplicates(table: str, ids: list[str]) -> Iterator[tuple[Loc, str]]:
             seen[rid] = i
 
 
-def _known(kind: str, ids: dict[str, Any] | set[str]) -> str:
+def _known(kind: str, ids: dict[str, Any] | set[str], given: str) -> str:
     names = sorted(i for i in ids if not i.startswith("\0"))  # not the stand-ins of bad records
-    shown = ", ".join(names[:12]) + (", ..." if len(names) > 12 else "")
-    return f"known {kind}: {shown}" if names else f"no {kind} defined"
+    if not names:
+        return f"no {kind} defined"
+    return did_you_mean(given, names) + f"known {kind}: {listed(names)}"
 
 
 def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
@@ -314,7 +316,7 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                 yield (
                     ("end_effectors", i, "workspaces", j),
                     f"end-effector {ee.id!r} reaches unknown workspace {wid!r}; "
-                    + _known("workspaces", workspaces),
+                    + _known("workspaces", workspaces, wid),
                 )
         if len(set(ee.workspaces)) != len(ee.workspaces):
             yield (
@@ -328,7 +330,7 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                 yield (
                     ("workspaces", i, "adjacent", j),
                     f"workspace {ws.id!r} is adjacent to unknown workspace {wid!r}; "
-                    + _known("workspaces", workspaces),
+                    + _known("workspaces", workspaces, wid),
                 )
             elif wid == ws.id:
                 yield (
@@ -340,13 +342,14 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
         if g.object not in objects:
             yield (
                 ("grasps", i, "object"),
-                f"grasp {g.id!r} is for unknown object {g.object!r}; " + _known("objects", objects),
+                f"grasp {g.id!r} is for unknown object {g.object!r}; "
+                + _known("objects", objects, g.object),
             )
         if g.end_effector not in end_effectors:
             yield (
                 ("grasps", i, "end_effector"),
                 f"grasp {g.id!r} is for unknown end-effector {g.end_effector!r}; "
-                + _known("end-effectors", end_effectors),
+                + _known("end-effectors", end_effectors, g.end_effector),
             )
         seen_targets: set[str] = set()
         for j, t in enumerate(g.transitions):
@@ -359,7 +362,7 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                 yield (
                     loc,
                     f"grasp {g.id!r} has a transition to unknown grasp {t.to!r}; "
-                    + _known("grasps", grasps),
+                    + _known("grasps", grasps, t.to),
                 )
                 continue
             if target.object != g.object and {g.object, target.object} <= objects:

@@ -20,3 +20,23 @@ def test_large_costs_print_every_digit() -> None:
     assert "plan: cost 2000000006," in text
     assert "2000000006" in text.splitlines()[-1]
     assert "e+09" not in text
+
+
+def test_a_localised_pose_is_said() -> None:
+    """A pose just outside every workspace, planned from the nearest, was said only in the
+    JSON (outside trial): the text says which endpoint, where and by how much."""
+    from baton.schemas.wire import LocalizedPose
+
+    a = State(end_effector="h1", grasp="g1", workspace="w1")
+    b = State(end_effector="h1", grasp="g1", workspace="w2")
+    plan = Plan(
+        cost=1.0,
+        states=[a, b],
+        actions=[Action(kind="move", start=a, end=b, cost=1.0, via=["w1", "w2"])],
+        localized=[LocalizedPose(endpoint="target", state=b, outside_m=0.012, tolerance_m=0.02)],
+    )
+    text = render_reply(PlanReply(ok=True, plan=plan))
+    assert (
+        "target pose localised to h1:g1:w2: it lies 12 mm outside workspace 'w2' "
+        "(tolerance 20 mm)" in text
+    )

@@ -29,6 +29,7 @@ from baton.schemas.common import State
 from baton.schemas.database import Database
 from baton.schemas.errors import UnknownObject, UnknownState
 from baton.schemas.graph import GraphArc, GraphInfo, GraphNode
+from baton.schemas.known import did_you_mean, listed
 from baton.schemas.wire import CostModel
 
 MOVE: int = 0
@@ -44,9 +45,10 @@ _CACHED_STATES = 65_536
 """Graphs with at most this many nodes keep a State object per node for :meth:`state`."""
 
 
-def _known(ids: list[str]) -> str:
-    shown = ", ".join(ids[:12]) + (", ..." if len(ids) > 12 else "")
-    return shown or "(none)"
+def _known(ids: list[str], given: str | None = None) -> str:
+    """``known: ...`` for an error, the names closest to ``given`` first."""
+    hint = did_you_mean(given, ids) if given is not None else ""
+    return hint + "known: " + (listed(ids) or "(none)")
 
 
 @dataclass(frozen=True, eq=False)
@@ -206,7 +208,8 @@ class SemanticGraph:
         object_ids = [o.id for o in db.objects]
         if object_id not in object_ids:
             raise UnknownObject(
-                f"object {object_id!r} is not in database {db.name!r}; known: {_known(object_ids)}"
+                f"object {object_id!r} is not in database {db.name!r}; "
+                + _known(object_ids, object_id)
             )
         ee_ids = [e.id for e in db.end_effectors]
         ee_index = {eid: i for i, eid in enumerate(ee_ids)}
@@ -406,17 +409,25 @@ class SemanticGraph:
         if state.end_effector not in self.end_effector_ids:
             raise UnknownState(
                 f"state {state}: end-effector {state.end_effector!r} is not in the database; "
-                f"known: {_known(self.end_effector_ids)}"
+                + _known(self.end_effector_ids, state.end_effector)
             )
         if g is None:
+            e = self.end_effector_ids.index(state.end_effector)
+            owners = self.grasp_end_effector.tolist()
+            own = [gid for gid, o in zip(self.grasp_ids, owners, strict=True) if o == e]
+            theirs = (
+                f"grasps of {state.end_effector!r}: {listed(own)}"
+                if own
+                else f"{state.end_effector!r} has none; known: {listed(self.grasp_ids)}"
+            )
             raise UnknownState(
                 f"state {state}: grasp {state.grasp!r} is not a grasp of object "
-                f"{self.object_id!r}; known: {_known(self.grasp_ids)}"
+                f"{self.object_id!r}; " + did_you_mean(state.grasp, self.grasp_ids) + theirs
             )
         if w is None:
             raise UnknownState(
                 f"state {state}: workspace {state.workspace!r} is not in the database; "
-                f"known: {_known(self.workspace_ids)}"
+                + _known(self.workspace_ids, state.workspace)
             )
         owner = self.end_effector_ids[int(self.grasp_end_effector[g])]
         if owner != state.end_effector:
@@ -427,7 +438,7 @@ class SemanticGraph:
         reached = [self.workspace_ids[w] for w in np.nonzero(self._state_table[g] >= 0)[0].tolist()]
         raise UnknownState(
             f"state {state}: end-effector {owner!r} does not reach workspace "
-            f"{state.workspace!r}; it reaches: {_known(reached)}"
+            f"{state.workspace!r}; it reaches: {listed(reached) or '(none)'}"
         )
 
     def node_for(self, grasp: str, workspace: str) -> int:

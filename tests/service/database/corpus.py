@@ -159,7 +159,7 @@ CASES: list[Case] = [
         "    transitions: [g2, g4]\n",
         "    transitions: [g2, g42]\n",
         "record grasps[2] id=g3: transitions[1]: grasp 'g3' has a transition to unknown "
-        "grasp 'g42'; known grasps: b1, g1, g2, g3, g4",
+        "grasp 'g42'; did you mean 'g4' or 'g2'? known grasps: b1, g1, g2, g3, g4",
     ),
     Case(
         "transition_between_objects",

@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import pytest
 
+from baton.databases import shipped_database
 from baton.schemas.common import State
 from baton.schemas.errors import UnknownObject, UnknownState
 from baton.service.semantic.graph import SemanticGraph
@@ -64,3 +65,25 @@ def test_graph_info_round_trips(fig4):
     info = g.to_info(fig4.name)
     assert len(info.nodes) == 21 and len(info.arcs) == 64
     assert info.model_validate_json(info.model_dump_json()) == info
+
+
+def test_a_misspelt_grasp_gets_the_close_ones_and_its_end_effectors_grasps():
+    """A derived database has dozens of grasps per object, the end-effector's own past the
+    first dozen listed (outside trial): the error names the close ones and the end-effector's."""
+    from baton.service.database import load_database
+
+    db = load_database(shipped_database("vito_objects")).db
+    g = SemanticGraph.build(db, "box")
+    assert len(g.grasp_ids) > 12 and g.grasp_ids.index("box.table_face_mz") >= 12
+    with pytest.raises(UnknownState) as caught:
+        g.index_of(State(end_effector="table", grasp="box.table_fase_mz", workspace="left"))
+    message = caught.value.message
+    assert "did you mean 'box.table_face_mz'" in message
+    assert message.endswith(
+        "grasps of 'table': box.table_face_mz, box.table_face_pz, box.table_face_mx, "
+        "box.table_face_px, box.table_face_my, box.table_face_py"
+    )
+    with pytest.raises(UnknownState, match=r"did you mean 'table'\? known: left_hand, right_hand"):
+        g.index_of(State(end_effector="tabel", grasp="box.table_face_mz", workspace="left"))
+    with pytest.raises(UnknownObject, match=r"did you mean 'box'\? known: box, cylinder"):
+        SemanticGraph.build(db, "bx")
