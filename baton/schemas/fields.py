@@ -56,9 +56,37 @@ def _step(tp: Any, part: str | int | None) -> Any:
     return None
 
 
+def without_tags(model: type[BaseModel], loc: Sequence[str | int]) -> list[str | int]:
+    """``loc`` as the file spells it: without the union tags pydantic adds to it (the
+    ``surface`` of ``end_effectors.table.surface.height``, which the file does not have)."""
+    out: list[str | int] = []
+    current: Any = model
+    for i, part in enumerate(loc):
+        if current is None:
+            return out + list(loc[i:])
+        if not _is_tag(current, part):
+            out.append(part)
+        current = _step(current, part)
+    return out
+
+
+def _is_tag(tp: Any, part: str | int) -> bool:
+    while typing.get_origin(tp) is typing.Annotated:
+        tp = typing.get_args(tp)[0]
+    if typing.get_origin(tp) not in (typing.Union, types.UnionType):
+        return False
+    return any(_tag(a) == part for a in typing.get_args(tp))
+
+
+_TAGS = ("type", "kind")
+"""The fields Baton's discriminated unions are tagged by."""
+
+
 def _tag(tp: Any) -> str | None:
-    """The tag of a discriminated union's member (its ``type`` literal), or None."""
-    if isinstance(tp, type) and issubclass(tp, BaseModel) and "type" in tp.model_fields:
-        args = typing.get_args(tp.model_fields["type"].annotation)
-        return str(args[0]) if args else None
+    """The tag of a discriminated union's member (its ``type`` or ``kind`` literal), or None."""
+    if isinstance(tp, type) and issubclass(tp, BaseModel):
+        for name in _TAGS:
+            field = tp.model_fields.get(name)
+            if field is not None and typing.get_origin(field.annotation) is typing.Literal:
+                return str(typing.get_args(field.annotation)[0])
     return None

@@ -8,8 +8,10 @@ from typing import TypeVar
 
 import pydantic
 import yaml
+from pydantic_core import ErrorDetails
 
 from baton.schemas.errors import BatonError
+from baton.schemas.fields import fields_at, without_tags
 
 M = TypeVar("M", bound=pydantic.BaseModel)
 
@@ -77,9 +79,20 @@ def load_model_file(
         raise error(f"{what} {path} is not valid YAML{where}") from exc
     except pydantic.ValidationError as exc:
         faults = "; ".join(
-            f"{'.'.join(str(p) for p in e['loc']) or root}: {e['msg']}"
-            for e in exc.errors(include_input=False)[:_SHOWN_FAULTS]
+            _fault(cls, e, root) for e in exc.errors(include_input=False)[:_SHOWN_FAULTS]
         )
         raise error(f"invalid {what} {path}: {faults}") from exc
     except ValueError as exc:  # a plain integer past Python's 4300 digits
         raise error(f"{what} {path} holds a number too long to read") from exc
+
+
+def _fault(cls: type[pydantic.BaseModel], err: ErrorDetails, root: str) -> str:
+    """One validation error: where (as the file spells it) and what; an unknown key with the
+    keys allowed there."""
+    where = ".".join(str(p) for p in without_tags(cls, err["loc"])) or root
+    if err["type"] == "extra_forbidden":
+        allowed = fields_at(cls, err["loc"][:-1])
+        return f"{where}: unknown key" + (
+            f"; allowed keys: {', '.join(allowed)}" if allowed else ""
+        )
+    return f"{where}: {err['msg']}"

@@ -87,6 +87,18 @@ def test_every_kind_of_wrong_name_is_reported(tmp_path: Path) -> None:
     assert "outside its ctrlrange" in message
 
 
+def test_an_unknown_key_is_named_where_the_file_has_it_with_the_allowed_keys(tmp_path) -> None:
+    """pydantic's location has the union's tag in it (``end_effectors.table.surface.hieght``),
+    which the file does not (outside trial); the error lists the keys allowed there."""
+    folder = _copy_scene(tmp_path, {"geom: table_top": "geom: table_top\n    hieght: 0.4"})
+    with pytest.raises(SceneError) as info:
+        load_scene(folder)
+    assert str(info.value).endswith(
+        "end_effectors.table.hieght: unknown key; allowed keys: kind, geom, polygon, height, "
+        "frame_site, frame, pose"
+    )
+
+
 def test_home_keyframe_is_collision_free_and_stable() -> None:
     """5 s of simulation with the controls at home: nothing moves or drifts."""
     scene = load_scene("vito")

@@ -33,7 +33,9 @@ def register(subparsers: Any) -> None:
         "--db", type=Path, default=DEFAULT_DB, help=f"DB.yaml or DB.db (default {DEFAULT_DB})"
     )
     p.add_argument(
-        "--scene", default=DEFAULT_SCENE, help=f"scene name or folder (default {DEFAULT_SCENE})"
+        "--scene",
+        help="scene name or folder (default: the shipped scene the database was derived from, "
+        f"else {DEFAULT_SCENE})",
     )
     p.add_argument("--object", help="object id (default: the database's first object)")
     p.add_argument(
@@ -63,11 +65,12 @@ def run(args: argparse.Namespace) -> int:
     from baton.scenes.loader import load_scene
     from baton.schemas.errors import BatonError
     from baton.service.database import load_database
+    from baton.service.factory import default_scene
     from baton.service.geometric.reachability import Reachability
 
     try:
         db = load_database(args.db).db
-        scene = load_scene(args.scene)
+        scene = load_scene(args.scene or default_scene(db, args.db))
         reach = Reachability(scene, db, object_id=args.object)
     except BatonError as exc:
         print(f"baton reach: {exc.message}", file=sys.stderr)
