@@ -151,3 +151,24 @@ def test_reach_text_columns_fit_long_grasp_ids() -> None:
     column = header.index("listed")
     assert rows and all(r[column:].split()[0] in ("yes", "no") for r in rows), out.stdout
     assert all(r[column - 1] == " " for r in rows)
+
+
+def test_reach_takes_the_databases_own_scene_when_none_is_given(tmp_path) -> None:
+    """Without --scene, reach used Vito's whatever the database: a user's database got
+    "scene 'vito' does not fit" (outside trial). A shipped database's own scene is taken; one
+    derived from a user's scene is told to give its folder."""
+    from tests.zenoh_util import run_baton
+
+    out = run_baton(
+        "reach", "--db", "vito_objects", "--object", "cylinder",
+        "--positions", "1", "--rotations", "1", "--handoff-samples", "1", "--listed-only",
+    )  # fmt: skip
+    assert out.returncode in (0, 1), out.stderr  # vito's binding has no box or sphere
+    text = (ROOT / "baton" / "databases" / "vito_objects.yaml").read_text()
+    assert "scene: vito_objects" in text
+    (tmp_path / "mine.yaml").write_text(text.replace("scene: vito_objects", "scene: my_cell"))
+    out = run_baton("reach", "--db", str(tmp_path / "mine.yaml"))
+    assert out.returncode == 2
+    assert "was derived from scene 'my_cell', which is not a shipped scene; give its folder" in (
+        out.stderr
+    )
