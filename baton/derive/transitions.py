@@ -116,6 +116,7 @@ def derive_transitions(ctx: Context, db: Database) -> Database:
         )
 
     _report_unhanded(ctx, db, arcs, movable)
+    _report_unjoined_rests(ctx, db, arcs, movable)
     out: list[GraspRecord] = []
     for g in db.grasps:
         ts = [TransitionRecord(to=to, cost=cost) for to, cost in sorted(arcs[g.id].items())]
@@ -172,3 +173,40 @@ def _report_unhanded(
                 obj.id,
                 f"no handoff of this {kind} (the handoffs dropped say why): {hints[kind]}",
             )
+
+
+def _report_unjoined_rests(
+    ctx: Context, db: Database, arcs: dict[str, dict[str, float]], movable: dict[str, bool]
+) -> None:
+    """Report an object whose resting grasps (the ways it rests on a surface) fall into
+    groups no chain of transitions joins: no plan takes it from resting one way to resting
+    another (a small box whose side grasps all touch the table is only ever picked from
+    above, so it never changes the face it rests on; outside trial)."""
+    group = {g.id: g.id for g in db.grasps}
+
+    def root(g: str) -> str:
+        while group[g] != g:
+            group[g] = group[group[g]]
+            g = group[g]
+        return g
+
+    for a, targets in arcs.items():
+        for b in targets:
+            group[root(a)] = root(b)
+    for obj in db.objects:
+        rests = [g.id for g in db.grasps if g.object == obj.id and not movable[g.end_effector]]
+        groups: dict[str, list[str]] = defaultdict(list)
+        for g in rests:
+            groups[root(g)].append(g)
+        if len(groups) < 2:
+            continue
+        shown = "; ".join(", ".join(members) for members in list(groups.values())[:6])
+        more = f"; and {len(groups) - 6} more" if len(groups) > 6 else ""
+        ctx.report.drop(
+            "transitions",
+            obj.id,
+            f"its {len(rests)} resting grasps fall into {len(groups)} groups that no chain of "
+            f"grasps joins ({shown}{more}): no plan takes it from resting as one group says "
+            "to resting as another (no hand grasp picks it one way and places it the other; "
+            "the grasps and reachability stages say which were dropped)",
+        )
