@@ -29,7 +29,7 @@ import numpy as np
 
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.cartesian import CartesianPlan, FailureReason
-from baton.schemas.common import State
+from baton.schemas.common import Pose, State
 from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import GeometricFailure
 from baton.schemas.wire import Action
@@ -48,8 +48,11 @@ from baton.transforms import (
     Matrix,
     from_pose,
     inverse,
+    make,
+    rot_z,
     to_pose,
     translated,
+    up_in_frame,
 )
 
 log = logging.getLogger(__name__)
@@ -218,7 +221,8 @@ class Converter:
         approach = self._approach(g)
         reasons: list[FailureReason] = []
         motions = 0
-        for P in self._symmetric_variants(world.T_world_object):
+        rest = self.grasps[start.grasp].object_in_end_effector
+        for P in self._symmetric_variants(world.T_world_object, rest):
             self.build.check_time(arc)
             chain = self.build.ik_chain(hand, [P @ a for a in approach], world.q, reasons)
             if chain is None:
@@ -281,10 +285,14 @@ class Converter:
             reason=dominant(reasons),
         )
 
-    def _symmetric_variants(self, T: Matrix) -> list[Matrix]:
-        """The same physical object pose in every frame its shape's symmetry allows."""
+    def _symmetric_variants(self, T: Matrix, rest: Pose | None = None) -> list[Matrix]:
+        """The same physical object pose in every frame its shape's symmetry allows; for a
+        cylinder resting on a surface (``rest``: its surface grasp's resting pose), the
+        turns about its axis start from the one in which it rests as ``rest`` has it."""
         shape = self.shape
         symmetry = Symmetry.of_shape(None if shape is None else shape.type)
+        if rest is not None and symmetry.kind == "cylinder":
+            T = T @ _roll_to_rest(T, rest)
         return [T @ F for F in symmetry.symmetric_frames(self.s.symmetry_samples)]
 
     def _place(
@@ -308,7 +316,7 @@ class Converter:
         T_os = inverse(T_so)
         key = ("place", g_hand.id, g_table.id, ws.id)
         if final is not None:
-            poses = self._symmetric_variants(final)
+            poses = self._symmetric_variants(final, g_table.object_in_end_effector)
         else:
             remembered = self._learned.get(key, self.memory.get(key))
             poses = ([remembered] if remembered is not None else []) + cand.surface_poses(
@@ -586,3 +594,18 @@ def _held(world: World, *, arc: tuple[State, State]) -> Matrix:
             f"the plan carries the object at {arc[0]} -> {arc[1]} but no hand holds it"
         )
     return world.T_site_object
+
+
+def _roll_to_rest(T: Matrix, rest: Pose) -> Matrix:
+    """The turn about a cylinder's axis (its z) after which the world's up, seen in its
+    frame, points where it does in the resting pose ``rest``: a lying cylinder that rolled
+    (dropped, set down by a client) is grasped in the frame its surface grasp and the grasps
+    taken from it were made for, not in one up to half a symmetry step (22.5 degrees of 8)
+    away, in which a side grasp's fingers reach into the table. The identity when the axis
+    is (about) vertical, where the roll does not move the up direction."""
+    up = T[2, :3]  # world +z in the object frame
+    rest_up = up_in_frame(rest.quaternion_wxyz)
+    if math.hypot(up[0], up[1]) < 1e-6 or math.hypot(rest_up[0], rest_up[1]) < 1e-6:
+        return np.eye(4)
+    theta = math.atan2(up[1], up[0]) - math.atan2(rest_up[1], rest_up[0])
+    return make(rot_z(theta))

@@ -57,6 +57,11 @@ def margin_model(model: mujoco.MjModel, margin: float) -> mujoco.MjModel:
     copy = model.__copy__()
     copy.geom_margin[:] = margin
     copy.geom_gap[:] = 0.0
+    # MuJoCo's midphase (the BVH of a body with several geoms) prunes geom pairs by the
+    # compile-time body_margin, not by geom_margin: left at the MJCF's (0 by default), it
+    # culled every pair of two such bodies that did not touch, so a finger 3 mm above a
+    # table top of several geoms passed a 10 mm margin
+    copy.body_margin[:] = margin
     return copy
 
 

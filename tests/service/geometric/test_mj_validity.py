@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import mujoco
 import numpy as np
 import pytest
@@ -66,6 +68,49 @@ def test_mujoco_answers_as_the_exact_distances_say(scene, situation: str, all_jo
     # FCL's fast check inflates primitives, so it rejects a few configurations whose true
     # clearance is just above the margin; otherwise the two agree
     assert agree >= 0.95 * len(configs)
+
+
+PANDA_PAIR = Path(__file__).resolve().parents[2] / "scenes" / "data" / "panda_pair"
+
+
+def test_bodies_of_several_geoms_are_checked_at_the_margin_too() -> None:
+    """MuJoCo's midphase prunes the geom pairs of two bodies of several geoms by the
+    compile-time body_margin: with only geom_margin set, every pair of such bodies closer
+    than the margin but not touching was culled, and the planner's check accepted a finger
+    3 mm above a table of a top and four legs (an outside trial's picks closed on the table)."""
+    legs = "".join(
+        f'<geom type="box" size="0.02 0.02 0.19" pos="{x} {y} 0.19"/>'
+        for x, y in ((0.3, 0.4), (-0.3, 0.4), (0.3, -0.4), (-0.3, -0.4))
+    )
+    model = mujoco.MjModel.from_xml_string(
+        f"""<mujoco><worldbody>
+        <body name="table"><geom type="box" pos="0 0 0.4" size="0.35 0.45 0.02"/>{legs}</body>
+        <body name="finger" pos="0.1 0.05 0.443"><joint type="slide" axis="0 0 1"/>
+          <geom type="box" size="0.01 0.01 0.02"/>
+          <geom type="box" size="0.005 0.005 0.01" pos="0 0 0.03"/></body>
+        </worldbody></mujoco>"""
+    )
+    checked = mj_validity.margin_model(model, MARGIN)
+    data = mujoco.MjData(checked)
+    mujoco.mj_kinematics(checked, data)
+    mujoco.mj_collision(checked, data)
+    assert data.ncon > 0 and min(c.dist for c in data.contact[: data.ncon]) == pytest.approx(0.003)
+
+
+def test_on_bodies_of_several_geoms_mujoco_answers_as_the_exact_distances_say() -> None:
+    """The cross-check above on an outside tester's cell (a table of five boxes, fingers of
+    a box and a pad): the fast check accepted 58 of 3000 random configurations that FCL's
+    exact distances put inside the margin, one 0.57 mm from contact."""
+    cell = load_scene(PANDA_PAIR)
+    fast = CollisionWorld(cell, margin=MARGIN, backend="mujoco").query(None, None, [])
+    fcl = CollisionWorld(cell, margin=MARGIN, backend="fcl").query(None, None, [])
+    accepted = 0
+    for q in _configurations(cell, 600, seed=0):
+        if fast.is_valid(q):
+            accepted += 1
+            closest = fcl.check(q).min_distance
+            assert closest >= MARGIN - TOLERANCE, closest
+    assert accepted > 100
 
 
 def test_an_unknown_backend_lists_the_known_ones(scene) -> None:
