@@ -209,12 +209,19 @@ def _print_result(r: ExperimentResult) -> None:
     if doc["steps"]:
         print("steps executed:")
         for s in doc["steps"]:
+            if s["kind"] == "replanned":
+                print(
+                    f"  attempt {s['attempt']} replanned at t={s['sim_time']:.2f} s: {s['message']}"
+                )
+                continue
             ees = "+".join(s["end_effectors"])
             why = f" ({s['reason']})" if s["reason"] else ""
             print(
                 f"  attempt {s['attempt']} step {s['index']:>2} {s['kind']:<8} {ees:<22} "
                 f"{s['status']}{why} at t={s['sim_time']:.2f} s"
             )
+            if s["message"]:
+                print(f"    {s['message'][:400]}")
     rtf = r.real_time_factor
     if r.planned:
         print(

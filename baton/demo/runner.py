@@ -89,6 +89,20 @@ class ExperimentResult:
                         "status": "done" if e.kind == "step_done" else "failed",
                         "end_effectors": ees,
                         "reason": e.reason,
+                        "message": e.message if e.kind == "step_failed" else "",
+                        "sim_time": e.sim_time,
+                    }
+                )
+            elif e.kind == "replanned":
+                steps.append(
+                    {
+                        "index": None,
+                        "kind": "replanned",
+                        "attempt": e.attempt,
+                        "status": "replanned",
+                        "end_effectors": [],
+                        "reason": None,
+                        "message": e.message,
                         "sim_time": e.sim_time,
                     }
                 )

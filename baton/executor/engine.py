@@ -480,7 +480,8 @@ class Executor:
         self._emit(
             "replanned",
             attempt=attempt,
-            message=f"{len(cart.steps)} steps" + _localized_note(reply.plan),
+            message=f"{len(cart.steps)} steps ({_actions(reply.plan)})"
+            + _localized_note(reply.plan),
         )
         return reply.plan
 
@@ -689,6 +690,14 @@ def _compress(rows: np.ndarray, eps: float = 1e-4) -> np.ndarray:
     if keep[-1] != len(rows) - 1:
         keep.append(len(rows) - 1)
     return rows[keep]
+
+
+def _actions(plan: Plan) -> str:
+    """The new plan's actions, each by the state it ends in (what a replan chose: the
+    grasps, hands and workspaces), e.g. ``pick left_hand:cylinder.left_side_1:left, ...``."""
+    return ", ".join(
+        f"{a.kind} {'-> ' + a.end.workspace if a.kind == 'move' else a.end}" for a in plan.actions
+    )
 
 
 def _localized_note(plan: Plan) -> str:

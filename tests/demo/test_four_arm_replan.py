@@ -44,8 +44,14 @@ def test_a_knocked_cylinder_is_replanned_and_still_crosses_four_arms() -> None:
     assert any(e.kind == "replan_requested" and e.object_pose for e in result.events)
     assert result.replans >= 1
     # the replanned plan's steps name the hands they move, as the first plan's do
-    replanned = [s for s in result.to_json()["steps"] if s["attempt"] >= 1]
+    entries = result.to_json()["steps"]
+    replanned = [s for s in entries if s["attempt"] >= 1 and s["kind"] != "replanned"]
     assert replanned and all(s["end_effectors"] for s in replanned), replanned
+    # what each replan chose is said (an outside tester could not tell which grasps it used)
+    said = [s["message"] for s in entries if s["kind"] == "replanned"]
+    assert len(said) == result.replans and all(" steps (pick " in m for m in said), said
+    failed = [s for s in entries if s["status"] == "failed"]
+    assert failed and all(s["message"] for s in failed), failed
     assert result.success, (result.outcome, result.message)
     assert result.position_error_m is not None and result.position_error_m <= 0.01
     assert result.orientation_error_rad is not None

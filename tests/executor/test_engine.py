@@ -339,6 +339,7 @@ def test_the_replan_event_says_the_observed_pose_was_localised_outside(
     )
     _run(ex, gantry.pick_place_plan())
     (replanned,) = recorder.of("replanned")
+    assert " steps (pick " in replanned.message and ", place " in replanned.message
     assert "4.0 mm outside every workspace" in replanned.message
     assert "localised to the nearest, w_right (tolerance 20.0 mm)" in replanned.message
     assert recorder.kinds()[-1] == "plan_done"
