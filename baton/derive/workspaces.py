@@ -7,7 +7,8 @@ normal, the hand's best surface-clear grasp, the planner's IK with collisions). 
 of an arm's length are skipped without IK. Connected cells of one non-empty signature
 form a region; a region's outline (or, if it has a hole or a pinch, its convex hull)
 is a workspace polygon, regions sharing a cell edge are adjacent. Regions are named
-by their lateral order as seen by the robot (``left``, ``middle``, ``right`` for three).
+by their lateral order as seen by the robot (``left``, ``middle``, ``right`` for three);
+regions laid out along x instead (arms facing each other) by the hands that reach them.
 Each surface is probed with the object resting on that surface. Across surfaces, a hand
 that reaches workspaces on two of them carries the object between the two nearest it
 reaches: those are made adjacent, so an object can be moved to another table.
@@ -480,16 +481,52 @@ def _touch(a: set[Cell], b: set[Cell]) -> bool:
     return any((i + di, j + dj) in b for i, j in a for di, dj in ((1, 0), (-1, 0), (0, 1), (0, -1)))
 
 
+LATERAL_SPREAD = 0.5
+"""Regions whose centres spread along the world's y less than this fraction of their spread
+along x are not told apart by the robot's left and right (+y): they are named by the hands
+that reach them."""
+
+
 def _names(
     grid: SurfaceGrid, regions: list[tuple[set[Cell], frozenset[str]]], surface: str, many: bool
 ) -> list[str]:
-    """Names by lateral order: +y of the world is the robot's left."""
-    centroids = [
-        np.mean([grid.corner_world(i + 0.5, j + 0.5)[1] for i, j in cells]) for cells, _ in regions
+    """Names by lateral order, +y of the world being the robot's left; regions laid out
+    along x instead (arms facing each other across the table: every centre at y = 0, and the
+    region one arm alone reaches was called ``middle``; outside trial) by the hands that reach
+    them (``left_hand_only``, ``shared``, ``right_hand_only``), in order along x."""
+    centres = [
+        np.mean([grid.corner_world(i + 0.5, j + 0.5) for i, j in cells], axis=0)
+        for cells, _ in regions
     ]
-    order = sorted(range(len(regions)), key=lambda k: -centroids[k])
-    labels = LATERAL_NAMES.get(len(regions), [f"w{k + 1}" for k in range(len(regions))])
+    xs, ys = [float(c[0]) for c in centres], [float(c[1]) for c in centres]
+    if len(regions) > 1 and np.ptp(ys) < LATERAL_SPREAD * np.ptp(xs):
+        order = sorted(range(len(regions)), key=lambda k: xs[k])
+        labels = _by_hands([regions[k][1] for k in order])
+    else:
+        order = sorted(range(len(regions)), key=lambda k: -ys[k])
+        labels = LATERAL_NAMES.get(len(regions), [f"w{k + 1}" for k in range(len(regions))])
     names = [""] * len(regions)
     for rank, k in enumerate(order):
         names[k] = f"{surface}_{labels[rank]}" if many else labels[rank]
     return names
+
+
+def _by_hands(signatures: list[frozenset[str]]) -> list[str]:
+    """``HAND_only`` for a region one hand reaches, ``shared`` for one every hand of the
+    surface reaches, the hands joined by ``_and_`` otherwise; a repeated name is numbered
+    (``shared_2``), and one past an id's 64 characters is ``w`` and its rank."""
+    every = frozenset().union(*signatures)
+    out: list[str] = []
+    for rank, hands in enumerate(signatures):
+        if len(hands) == 1:
+            name = f"{next(iter(hands))}_only"
+        elif hands == every:
+            name = "shared"
+        else:
+            name = "_and_".join(sorted(hands))
+        if len(name) > 48:
+            name = f"w{rank + 1}"
+        if name in out:
+            name = f"{name}_{sum(1 for n in out if n == name or n.startswith(name + '_')) + 1}"
+        out.append(name)
+    return out

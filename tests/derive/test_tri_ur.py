@@ -173,7 +173,11 @@ def test_without_handoffs_a_box_says_how_to_get_them(derived: tuple[Path, Databa
     assert not any(
         of[g.id] in movable and of[t.to] in movable for g in db.grasps for t in g.transitions
     )
-    (hint,) = [e for e in report["entries"] if e["stage"] == "transitions" and e["item"] == "box"]
+    (hint,) = [
+        e
+        for e in report["entries"]
+        if e["stage"] == "transitions" and e["item"] == "box" and "no handoff" in e["reason"]
+    ]
     assert "--box-positions 3" in hint["reason"]
 
 

@@ -178,7 +178,7 @@ def test_a_polygon_of_two_points(tmp_path: Path) -> None:
     message = _error(
         _copy(tmp_path, {"geom: table\n": "polygon: [[0.3, -0.4], [0.9, 0.4]]\n    height: 0.4\n"})
     )
-    assert "end_effectors.table.surface.polygon" in message and "at least 3" in message
+    assert "end_effectors.table.polygon: " in message and "at least 3" in message
 
 
 def test_an_object_without_geoms_takes_its_bodys_colliding_geoms(tmp_path: Path) -> None:
