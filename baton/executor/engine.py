@@ -231,14 +231,12 @@ class Executor:
             self._next_state_at = self.sim.time  # publish the new state now, before the ack
             self._frame()
             placed = {o: self.sim.object_pose(o) for o in objects}
+        where = ", ".join(
+            f"{o} ({p.position[0]:.3f}, {p.position[1]:.3f}, {p.position[2]:.3f})"
+            for o, p in placed.items()
+        )
         return self._ack(
-            True,
-            None,
-            "reset; objects at "
-            + ", ".join(
-                f"{o} ({p.position[0]:.3f}, {p.position[1]:.3f}, {p.position[2]:.3f})"
-                for o, p in placed.items()
-            ),
+            True, None, f"reset; objects at {where}" if where else "reset to the scene's home"
         )
 
     def close(self, timeout: float = 10.0) -> None:

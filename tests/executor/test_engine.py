@@ -360,3 +360,14 @@ def test_a_plan_with_nothing_to_do_is_done_at_once(sim, recorder, make_executor)
     assert ex.wait_idle(RUN_TIMEOUT)
     assert recorder.kinds() == ["plan_accepted", "plan_done"]
     assert " mm, " in recorder.of("plan_done")[0].message
+
+
+def test_a_reset_says_where_it_put_the_objects(make_executor):
+    """A reset naming no object ended its acknowledgement 'reset; objects at ' (outside
+    tester); one naming objects says where each settled."""
+    ex = make_executor()
+    bare = ex.reset({})
+    assert bare.ok and bare.message == "reset to the scene's home"
+    pose = gantry.pick_place_plan().cartesian.object_poses[0]
+    placed = ex.reset({"cylinder": pose})
+    assert placed.ok and placed.message.startswith("reset; objects at cylinder (")

@@ -23,6 +23,20 @@ _PLAIN_TAGS = frozenset(
     f"tag:yaml.org,2002:{name}" for name in ("map", "seq", "str", "int", "float", "bool", "null")
 )
 
+_STR, _BOOL, _FLOAT = ("tag:yaml.org,2002:str", "tag:yaml.org,2002:bool", "tag:yaml.org,2002:float")
+_TAG_TYPES: dict[str, type | tuple[type, ...]] = {
+    "tag:yaml.org,2002:int": int,
+    _FLOAT: (int, float),
+    _BOOL: bool,
+    "tag:yaml.org,2002:null": type(None),
+    "tag:yaml.org,2002:map": (),
+    "tag:yaml.org,2002:seq": (),
+}
+"""What an explicitly tagged plain scalar must read as (a map or seq tag on one: nothing)."""
+
+MAX_NUMBER_DIGITS = 4300
+"""Longest number (characters) read: Python's own limit for integers, decimals alike."""
+
 _CORE_NULL = frozenset({"", "~", "null", "Null", "NULL"})
 _CORE_BOOL = {
     "true": True,
@@ -150,6 +164,8 @@ class _Builder:
         memo = self._memo.get(id(node))
         if memo is not None:
             return memo  # an alias: the anchored value again, built once
+        if isinstance(node, yaml.ScalarNode) and not node.style:
+            return self._plain(node, path)
         if node.tag not in _PLAIN_TAGS:
             self.problems.append(
                 YamlProblem(
@@ -177,6 +193,55 @@ class _Builder:
                     path,
                     f"number must be finite, got {node.value!r}",
                 )
+            )
+        return value
+
+    def _plain(self, node: yaml.ScalarNode, path: Path_) -> Any:
+        """A plain scalar by YAML 1.2's core schema: untagged, whatever YAML 1.1 would make
+        of it (``2024-05-01``, ``=``, ``<<`` are strings); with an explicit core tag, as the
+        tag says (``!!str 0.5`` is the string, an error where a number belongs)."""
+        line = node.start_mark.line + 1
+        if len(node.value) > MAX_NUMBER_DIGITS and any(
+            p.fullmatch(node.value) for p in (_CORE_INT, _CORE_OCT, _CORE_HEX, _CORE_FLOAT)
+        ):
+            self.problems.append(
+                YamlProblem(
+                    line,
+                    path,
+                    f"invalid value: a number of {len(node.value):,} characters, longer "
+                    "than any field takes",
+                )
+            )
+            return None
+        implicit = self._loader.resolve(yaml.ScalarNode, node.value, (True, False))
+        if node.tag == implicit:  # no tag written: YAML 1.1's guess, read again as 1.2
+            value = resolve_plain(node.value)
+        elif node.tag == _STR:
+            return node.value
+        elif node.tag in _PLAIN_TAGS:
+            value = resolve_plain(node.value)
+            if not isinstance(value, _TAG_TYPES[node.tag]) or isinstance(value, bool) != (
+                node.tag == _BOOL
+            ):
+                self.problems.append(
+                    YamlProblem(line, path, f"invalid value: {node.value!r} is not a {node.tag}")
+                )
+                return None
+            if node.tag == _FLOAT:
+                value = float(value)
+        else:
+            self.problems.append(
+                YamlProblem(
+                    line,
+                    path,
+                    f"YAML tag {node.tag!r} is not allowed; use plain mappings, lists, "
+                    "strings, numbers, booleans and null",
+                )
+            )
+            return None
+        if isinstance(value, float) and not math.isfinite(value):
+            self.problems.append(
+                YamlProblem(line, path, f"number must be finite, got {node.value!r}")
             )
         return value
 

@@ -229,6 +229,19 @@ CASES: list[Case] = [
         "'1_0'); a number is written as in YAML 1.2 (1000, 1e3, 0.5, 0x1F; no _ or :)",
     ),
     Case(
+        "tagged_string_cost",  # a tag is read as it says: !!str 0.5 is a quoted number
+        "{to: g3, cost: 0.5}",
+        "{to: g3, cost: !!str 0.5}",
+        "record grasps[1] id=g2: transitions[1].cost: Input should be a valid number (got '0.5')",
+    ),
+    Case(
+        "decimal_too_long",  # Python reads such a float, the contract refuses it alike
+        "{to: g3, cost: 0.5}",
+        "{to: g3, cost: 0." + "5" * 4400 + "}",
+        "record grasps[1] id=g2: transitions[1].cost: invalid value: a number of 4,402 "
+        "characters, longer than any field takes",
+    ),
+    Case(
         "derived_parameter_of_no_allowed_kind",
         "name: corpus\n",
         'name: corpus\nderived: {tool: t, version: "1", scene: s, seed: 0, '

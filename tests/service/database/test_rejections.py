@@ -50,6 +50,17 @@ def test_numbers_read_as_yaml_1_2_writes_them(written: str, read: float) -> None
     assert parse_database(text).grasps[1].transitions[1].cost == read  # type: ignore[union-attr]
 
 
+@pytest.mark.parametrize(
+    ("written", "read"),
+    [("2024-05-01", "2024-05-01"), ("=", "="), ("<<", "<<"), ("!!str 5", "5"), ("!!str x", "x")],
+)
+def test_words_yaml_1_1_tags_are_strings(written: str, read: str) -> None:
+    """YAML 1.1 (PyYAML) tags 2024-05-01 a timestamp, = a value and << a merge, which the
+    import refused as tags; in YAML 1.2 they are strings. An explicit !!str is a string."""
+    text = BASE.replace("name: corpus\n", f"name: corpus\ndescription: {written}\n")
+    assert parse_database(text).description == read
+
+
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
 def test_rejected_with_line_and_record(case: Case, tmp_path: Path) -> None:
     text = mutate(case)
