@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 import re
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import yaml
 
@@ -213,6 +213,7 @@ class _Builder:
                 )
             )
             return None
+        value: Any
         implicit = self._loader.resolve(yaml.ScalarNode, node.value, (True, False))
         if node.tag == implicit:  # no tag written: YAML 1.1's guess, read again as 1.2
             value = resolve_plain(node.value)
@@ -228,7 +229,7 @@ class _Builder:
                 )
                 return None
             if node.tag == _FLOAT:
-                value = float(value)
+                value = float(cast(float, value))
         else:
             self.problems.append(
                 YamlProblem(
