@@ -111,10 +111,14 @@ services:
 
   # The Rerun viewer, served headless: open http://127.0.0.1:9090 in a browser on this host.
   # Without --scene it draws the planner's scene, if that is a scene shipped with Baton.
+  # Its two ports have no TLS and no access control: whoever reaches them reads the
+  # recording and can log into it. The container listens on its own interfaces (--bind
+  # 0.0.0.0, so that the ports below can be published) and the host publishes them on its
+  # loopback only; never publish them on an interface of the cell's network.
   viewer:
     logging: *logging
     image: baton:latest
-    command: ["viewer", "--serve", "--web-port", "9090", "--grpc-port", "9876"]
+    command: ["viewer", "--serve", "--web-port", "9090", "--grpc-port", "9876", "--bind", "0.0.0.0"]
     environment:
       <<: *baton-zenoh
       BATON_TLS_CERTIFICATE: /etc/baton/certs/viewer.pem

@@ -43,4 +43,4 @@ def embedded_viewer(
         ) as node:
             yield node
     finally:
-        close_recording(opened.rec)
+        close_recording(opened)

@@ -1,9 +1,19 @@
 """Where the recording goes: a spawned viewer, an .rrd file, a served web viewer, or an
-existing viewer."""
+existing viewer.
+
+A served viewer is Rerun's own server (``rerun --serve-web``, a child process) on the bind
+address given, 127.0.0.1 by default: the Python SDK's ``serve_grpc`` listens on every
+interface with no way to choose, and whoever reaches its ports reads the cell's recording
+and logs into it, around the router's TLS and access control (operator trial)."""
 
 from __future__ import annotations
 
 import logging
+import os
+import socket
+import subprocess
+import tempfile
+import time
 import urllib.parse
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,6 +21,7 @@ from typing import Literal
 
 import rerun as rr
 
+from baton.schemas.errors import BatonError
 from baton.viewer.blueprint import default_blueprint
 
 log = logging.getLogger(__name__)
@@ -31,6 +42,12 @@ class Output:
     grpc_port: int | None = None
     memory_limit: str = "1GiB"
     """``serve``: how much of the recording the server keeps for viewers (oldest dropped)."""
+    bind: str = "127.0.0.1"
+    """``serve``: the address the ports listen on (``0.0.0.0``: every interface)."""
+
+
+SERVER_START_S = 20.0
+"""How long a served viewer's Rerun server may take to listen."""
 
 
 @dataclass(frozen=True)
@@ -38,6 +55,8 @@ class OpenedRecording:
     rec: rr.RecordingStream
     description: str
     """What a user needs to know to look at it (a path or URLs)."""
+    server: subprocess.Popen[bytes] | None = None
+    """``serve``: Rerun's server process, stopped by :func:`close_recording`."""
 
 
 def open_recording(output: Output, *, recording_id: str | None = None) -> OpenedRecording:
@@ -56,19 +75,84 @@ def open_recording(output: Output, *, recording_id: str | None = None) -> Opened
     if output.kind == "connect":
         rec.connect_grpc(output.url, default_blueprint=blueprint)
         return OpenedRecording(rec, f"logging to the Rerun viewer at {output.url}")
-    grpc_url = rec.serve_grpc(
-        grpc_port=output.grpc_port,
-        default_blueprint=blueprint,
-        server_memory_limit=output.memory_limit,
-    )
-    rr.serve_web_viewer(web_port=output.web_port, open_browser=False, connect_to=grpc_url)
-    web = f"http://127.0.0.1:{output.web_port or 9090}/?url={urllib.parse.quote(grpc_url, safe='')}"
+    grpc_port, web_port = output.grpc_port or 9876, output.web_port or 9090
+    server = _start_server(output.bind, grpc_port, web_port, output.memory_limit)
+    grpc_url = f"rerun+http://127.0.0.1:{grpc_port}/proxy"
+    rec.connect_grpc(grpc_url, default_blueprint=blueprint)
+    host = "127.0.0.1" if output.bind in ("0.0.0.0", "127.0.0.1") else output.bind
+    web = f"http://{host}:{web_port}/?url={urllib.parse.quote(grpc_url, safe='')}"
     return OpenedRecording(
-        rec, f"serving: web viewer {web} ; native viewer: rerun --connect {grpc_url}"
+        rec,
+        f"serving: web viewer {web} ; native viewer: rerun --connect {grpc_url}"
+        + (f" (listening on {output.bind})" if output.bind != "127.0.0.1" else ""),
+        server,
     )
 
 
-def close_recording(rec: rr.RecordingStream) -> None:
-    """Flush everything and close the sink (an .rrd file gets its footer)."""
-    rec.flush()
-    rec.disconnect()
+def _rerun_binary() -> str:
+    """The ``rerun`` executable the SDK ships (``RERUN_CLI_PATH`` overrides it, as for
+    ``python -m rerun``, which would run it as its own child: stopping the wrapper would leave
+    the server running)."""
+    import rerun_cli
+
+    return os.environ.get("RERUN_CLI_PATH") or str(Path(rerun_cli.__file__).parent / "rerun")
+
+
+def _check_free(bind: str, port: int) -> None:
+    with socket.socket() as probe:
+        try:
+            probe.bind((bind, port))
+        except OSError as exc:
+            raise BatonError(
+                f"Rerun's server did not start on {bind} port {port}: {exc.strerror}"
+            ) from None
+
+
+def _start_server(
+    bind: str, grpc_port: int, web_port: int, memory_limit: str
+) -> subprocess.Popen[bytes]:
+    """Rerun's gRPC and web viewer server on ``bind``, once it listens; a BatonError when it
+    does not (a port taken, an address not of this machine), with its last words."""
+    argv = [
+        _rerun_binary(), "--serve-web", "--bind", bind, "--port", str(grpc_port),
+        "--web-viewer-port", str(web_port), "--server-memory-limit", memory_limit,
+    ]  # fmt: skip
+    for port in (grpc_port, web_port):  # a port taken would look like the server listening
+        _check_free(bind, port)
+    with tempfile.TemporaryFile() as said:  # its log, read if it stops (a pipe could fill)
+        env = {**os.environ, "RUST_LOG": os.environ.get("RUST_LOG", "warn")}
+        server = subprocess.Popen(
+            argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=said, env=env
+        )
+        probe = "127.0.0.1" if bind == "0.0.0.0" else bind
+        end = time.monotonic() + SERVER_START_S
+        while time.monotonic() < end:
+            if server.poll() is not None:
+                said.seek(0)
+                lines = [x for x in said.read().decode(errors="replace").splitlines() if x.strip()]
+                raise BatonError(
+                    f"Rerun's server did not start on {bind} ports {grpc_port} and {web_port} "
+                    f"(exit {server.returncode}): {(lines or ['(nothing)'])[-1][-300:]}"
+                )
+            try:
+                with socket.create_connection((probe, grpc_port), 0.2):
+                    return server
+            except OSError:
+                time.sleep(0.05)
+    server.kill()
+    server.wait()
+    raise BatonError(f"Rerun's server did not listen on port {grpc_port} in {SERVER_START_S:g} s")
+
+
+def close_recording(opened: OpenedRecording) -> None:
+    """Flush everything and close the sink (an .rrd file gets its footer); stop a served
+    viewer's server."""
+    opened.rec.flush()
+    opened.rec.disconnect()
+    if opened.server is not None:
+        opened.server.terminate()
+        try:
+            opened.server.wait(5.0)
+        except subprocess.TimeoutExpired:
+            opened.server.kill()
+            opened.server.wait()

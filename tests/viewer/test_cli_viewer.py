@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import zenoh
 
@@ -305,9 +306,54 @@ def test_a_served_viewer_takes_a_memory_limit_and_refuses_a_bad_one() -> None:
         capture_output=True, text=True, timeout=60, check=False,
     )  # fmt: skip
     assert bad.returncode == 2 and "'lots' is not a size" in bad.stderr
+    web, grpc = free_port(), free_port()
     argv = baton_argv(
-        "viewer", "--serve", "--memory-limit", "64MiB", "--web-port", str(free_port()),
-        "--grpc-port", str(free_port()), "--listen", endpoint(free_port()),
+        "viewer", "--serve", "--memory-limit", "64MiB", "--web-port", str(web),
+        "--grpc-port", str(grpc), "--listen", endpoint(free_port()),
     )  # fmt: skip
     with running(argv, ready=r"serving: web viewer http://", timeout=60) as viewer:
+        assert _listening(web) == _listening(grpc) == {"127.0.0.1"}
         assert viewer.stop(signal.SIGTERM) == 0
+    assert not _listening(web) and not _listening(grpc), "Rerun's server outlived the viewer"
+
+
+def _listening(port: int) -> set[str]:
+    """The IPv4 addresses something listens on at ``port`` (from /proc/net/tcp)."""
+    import ipaddress
+
+    found = set()
+    for line in Path("/proc/net/tcp").read_text().splitlines()[1:]:
+        local, state = line.split()[1], line.split()[3]
+        address, hex_port = local.split(":")
+        if state == "0A" and int(hex_port, 16) == port:  # 0A: LISTEN
+            found.add(str(ipaddress.IPv4Address(bytes.fromhex(address)[::-1])))
+    return found
+
+
+def test_a_served_viewer_listens_on_every_interface_only_when_told() -> None:
+    """Rerun's Python server listened on every interface, unauthenticated, around the
+    router's TLS (operator trial): the viewer binds 127.0.0.1 unless given --bind."""
+    import signal
+
+    from tests.zenoh_util import baton_argv, endpoint, free_port, running
+
+    web, grpc = free_port(), free_port()
+    argv = baton_argv(
+        "viewer", "--serve", "--bind", "0.0.0.0", "--web-port", str(web),
+        "--grpc-port", str(grpc), "--listen", endpoint(free_port()),
+    )  # fmt: skip
+    with running(argv, ready=r"listening on 0.0.0.0", timeout=60) as viewer:
+        assert _listening(web) == _listening(grpc) == {"0.0.0.0"}
+        assert viewer.stop(signal.SIGTERM) == 0
+    import socket
+
+    with socket.socket() as holder:  # a port something else listens on
+        holder.bind(("127.0.0.1", 0))
+        holder.listen()
+        taken = baton_argv(
+            "viewer", "--serve", "--web-port", str(free_port()),
+            "--grpc-port", str(holder.getsockname()[1]), "--listen", endpoint(free_port()),
+        )  # fmt: skip
+        done = subprocess.run(taken, capture_output=True, text=True, timeout=60, check=False)
+    assert done.returncode != 0, done.stderr
+    assert "Rerun's server did not start on 127.0.0.1" in done.stderr, done.stderr

@@ -28,6 +28,14 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument("--web-port", type=int, default=9090, help="web viewer port with --serve")
     p.add_argument("--grpc-port", type=int, default=9876, help="gRPC port with --serve")
     p.add_argument(
+        "--bind",
+        default="127.0.0.1",
+        metavar="ADDRESS",
+        help="with --serve: the address both ports listen on (default 127.0.0.1, this machine "
+        "only; 0.0.0.0: every interface, so anyone who reaches them reads the recording and "
+        "can log into it: the router's TLS and access control do not cover them)",
+    )
+    p.add_argument(
         "--memory-limit",
         type=_memory_limit,
         default="1GiB",
@@ -82,7 +90,11 @@ def _output(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     if args.connect_rerun:
         return Output("connect", url=args.connect_rerun)
     return Output(
-        "serve", web_port=args.web_port, grpc_port=args.grpc_port, memory_limit=args.memory_limit
+        "serve",
+        web_port=args.web_port,
+        grpc_port=args.grpc_port,
+        memory_limit=args.memory_limit,
+        bind=args.bind,
     )
 
 
@@ -152,7 +164,7 @@ def run(args: argparse.Namespace) -> int:
                 stats.malformed,
                 stats.states_dropped,
             )
-    close_recording(opened.rec)
+    close_recording(opened)
     print(
         f"baton viewer: stopped after {node.stats.received} messages "
         f"({node.stats.states_dropped} state frames dropped, {node.stats.malformed} malformed)",
