@@ -4,8 +4,11 @@
 #
 #   scripts/make-certs.sh certs               # once: the cell's CA and one certificate per role
 #   docker compose up -d                       # router, planner, executor, viewer (http://127.0.0.1:9090)
-#   docker compose run --rm planner plan --object cylinder --start table:table_upright:right \
-#     --target table:table_upright:left
+#   baton plan --mode client --connect tls/127.0.0.1:7447 --tls-root-ca certs/ca.pem \
+#     --tls-certificate certs/client.pem --tls-private-key certs/client.key \
+#     --object cylinder --start table:table_upright:right --target table:table_upright:left
+#   (from this host, with the client certificate; `docker compose run planner ...` would
+#   run the command with the planner's certificate, and the planner's rights)
 #
 # Security (deploy/README.md): the router accepts mutual TLS only and grants each role, by
 # its certificate's common name, only the keys it needs (deploy/zenohd.json5, default deny).

@@ -105,8 +105,15 @@ class ZenohSettings(SettingsModel):
             raise ValueError("username and password_file must be given together")
         for name in ("tls_root_ca", "tls_certificate", "tls_private_key", "password_file"):
             path = getattr(self, name)
-            if path is not None and not Path(path).is_file():
-                raise ValueError(f"{name} {str(path)!r} is not a readable file")
+            if path is None:
+                continue
+            if not Path(path).is_file():
+                raise ValueError(f"{name} {str(path)!r} is not a file")
+            if not os.access(path, os.R_OK):  # a key owned by another user, mode 0600
+                raise ValueError(
+                    f"{name} {str(path)!r} is not readable by this process's user (uid "
+                    f"{os.getuid()}): give that user read access (e.g. chown the key to it)"
+                )
         return self
 
 

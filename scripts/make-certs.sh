@@ -12,7 +12,9 @@
 # BATON_CERT_HOSTS, comma-separated DNS names or IP addresses).
 #
 # An existing CA in OUT_DIR is reused (so a role can be re-issued alone, e.g. a new client:
-# `scripts/make-certs.sh certs client`); an existing role certificate is replaced.
+# `scripts/make-certs.sh certs client`; it needs ca.key, and stops if ca.pem is there without
+# it rather than make a new CA); an existing role certificate is replaced. Only the
+# router's certificate is a server's (extendedKeyUsage serverAuth); the roles' are clients'.
 # Certificates last BATON_CERT_DAYS days (default 365). Rotation: deploy/README.md.
 set -euo pipefail
 
@@ -29,7 +31,19 @@ command -v openssl >/dev/null || { echo "make-certs.sh: openssl is not installed
 mkdir -p "$out"
 umask 077
 
-if [ ! -f "$out/ca.pem" ] || [ ! -f "$out/ca.key" ]; then
+if [ -f "$out/ca.pem" ] && [ ! -f "$out/ca.key" ]; then
+  # Making a new CA here would replace the one every certificate of the cell trusts.
+  echo "make-certs.sh: $out/ca.pem exists but $out/ca.key does not: re-issuing a certificate" \
+    "needs the CA's key (kept off the cell's machines); run this where ca.key is, or move" \
+    "ca.pem away to make a new CA (then re-issue every role's certificate)" >&2
+  exit 2
+fi
+if [ ! -f "$out/ca.pem" ] && [ -f "$out/ca.key" ]; then
+  echo "make-certs.sh: $out/ca.key exists but $out/ca.pem does not: put the CA's certificate" \
+    "back, or move ca.key away to make a new CA" >&2
+  exit 2
+fi
+if [ ! -f "$out/ca.pem" ]; then
   openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:P-256 -nodes \
     -keyout "$out/ca.key" -out "$out/ca.pem" -days "$((days * 3))" \
     -subj "/CN=baton-cell-ca" \
@@ -51,12 +65,14 @@ for role in "${roles[@]}"; do
       if [[ "$h" =~ ^[0-9.]+$ || "$h" == *:* ]]; then san="$san,IP:$h"; else san="$san,DNS:$h"; fi
     done
   fi
+  usage=clientAuth  # only the router accepts TLS connections: no role can pose as it
+  [ "$role" = router ] && usage=serverAuth,clientAuth
   ext=$(mktemp)
   trap 'rm -f "$ext"' EXIT
   cat >"$ext" <<CONF
 basicConstraints=critical,CA:FALSE
 keyUsage=critical,digitalSignature,keyEncipherment
-extendedKeyUsage=serverAuth,clientAuth
+extendedKeyUsage=$usage
 subjectAltName=$san
 CONF
   openssl req -newkey ec -pkeyopt ec_paramgen_curve:P-256 -nodes \

@@ -67,7 +67,7 @@ def test_user_password_comes_from_a_file(tmp_path: Path) -> None:
     [
         ({"tls_certificate": "cert"}, "must be given together"),
         ({"tls_certificate": "cert", "tls_private_key": "key"}, "needs tls_root_ca"),
-        ({"tls_root_ca": "missing"}, "is not a readable file"),
+        ({"tls_root_ca": "missing"}, "is not a file"),
         ({"username": "u"}, "must be given together"),
     ],
 )
@@ -97,3 +97,35 @@ def test_every_source_sets_tls(pems: dict[str, Path], tmp_path: Path) -> None:
     file = tmp_path / "settings.yaml"
     file.write_text(f"tls_root_ca: {pems['ca']}\n", encoding="utf-8")
     assert load_one(ZenohSettings, environ={}, settings_file=file).tls_root_ca == pems["ca"]
+
+
+def test_a_key_another_user_owns_is_said_to_be_unreadable(pems: dict[str, Path]) -> None:
+    """A root-owned 0600 key read by the image's own user (the compose situation) passed the
+    check and failed as 'cannot open a Zenoh session ... a refused certificate' (operator
+    trial): the settings say whose read access is missing. Run as another user for real."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+
+    if os.getuid() != 0 or shutil.which("setpriv") is None:
+        pytest.skip("needs root and setpriv to read the key as another user")
+    pems["key"].chmod(0o600)
+    for path in (pems["ca"], pems["cert"]):
+        path.chmod(0o644)
+    for folder in (pems["key"].parent, *pems["key"].parents):
+        if folder == Path("/"):
+            break
+        folder.chmod(folder.stat().st_mode | 0o005)  # the other user may walk to the files
+    code = (
+        "from baton.settings import ZenohSettings, load_one\n"
+        f"load_one(ZenohSettings, environ={{}}, flags={{'tls_root_ca': {str(pems['ca'])!r}, "
+        f"'tls_certificate': {str(pems['cert'])!r}, 'tls_private_key': {str(pems['key'])!r}}})\n"
+    )
+    done = subprocess.run(
+        ["setpriv", "--reuid=nobody", "--regid=nogroup", "--clear-groups", sys.executable, "-c", code],
+        capture_output=True, text=True, timeout=60, check=False, cwd=Path(__file__).parents[1],
+        env={**os.environ, "PYTHONPATH": str(Path(__file__).parents[1])},
+    )  # fmt: skip
+    assert done.returncode != 0
+    assert "is not readable by this process's user (uid" in done.stderr, done.stderr
