@@ -26,9 +26,10 @@ import numpy as np
 from baton.derive.cells import TableCell
 from baton.derive.clearance import surface_clearance
 from baton.derive.context import Context
-from baton.derive.outline import cell_outline, convex_hull
+from baton.derive.outline import cell_outline
 from baton.derive.poses import from_pose
 from baton.derive.tables import table_cell_db
+from baton.polygons import convex_hull
 from baton.schemas.database import Database, EndEffectorRecord, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import SceneError
 from baton.service.semantic.localize import signed_depth
@@ -76,7 +77,8 @@ def surface_grid(ctx: Context, surface: str) -> SurfaceGrid:
     if abs(T[2, 2] - 1.0) > 1e-6:
         raise SceneError(f"surface {surface!r}: workspaces need a horizontal surface (z up)")
     gid = model.geom(binding.geom).id
-    if int(model.geom_type[gid]) == 6:  # mjGEOM_BOX
+    user = scene.user_binding.surfaces.get(surface) if scene.user_binding else None
+    if int(model.geom_type[gid]) == 6 and (user is None or user.polygon is None):  # mjGEOM_BOX
         centre = np.linalg.inv(T) @ np.append(data.geom_xpos[gid], 1.0)
         half = model.geom_size[gid][:2]
     elif surface in scene.tops:  # a mesh or polygon: the top face the loader read
@@ -298,6 +300,17 @@ def _movable(db: Database, ee: str) -> bool:
     return next(e.movable for e in db.end_effectors if e.id == ee)
 
 
+ON_TOP_TOLERANCE = 1e-4
+"""Metres: a cell corner this close outside the top face is on it (corners are rounded)."""
+
+
+def _on_top(cell: Cell, grid: SurfaceGrid, outline: tuple[tuple[float, float], ...]) -> bool:
+    """Whether the cell lies wholly on the surface's top face: a grid over a polygon, or over
+    the bounding box of a turned table, has cells past its edges, where an object falls."""
+    polygon = list(outline)
+    return all(signed_depth(polygon, x, y) >= -ON_TOP_TOLERANCE for x, y in grid.cell_polygon(cell))
+
+
 def _signatures(
     ctx: Context,
     db: Database,
@@ -308,8 +321,12 @@ def _signatures(
     arm's length, then, for a hand that reached none of them, its next probe."""
     reach = {h: arm_reach(ctx, h) for h in probes}
     pending: list[tuple[Cell, str]] = []
+    face = ctx.scene.tops.get(grid.surface)
     for i in range(grid.shape[0]):
         for j in range(grid.shape[1]):
+            if face is not None and not _on_top((i, j), grid, face.outline):
+                ctx.report.count("workspace cells not wholly on the surface's top face")
+                continue
             cx, cy = grid.corner_world(i + 0.5, j + 0.5)
             top = np.array([cx, cy, grid.T_world_surface[2, 3]])
             for hand in probes:

@@ -29,6 +29,7 @@ import mujoco
 import numpy as np
 from mink.utils import get_subtree_body_ids
 
+from baton.polygons import convex_hull
 from baton.scenes.checks import (
     KINDS,
     arm_actuator_problems,
@@ -67,6 +68,8 @@ _TOP_FACE_GEOMS = {
 }
 TOP_FACE_GEOM_NAMES = tuple(sorted(_TOP_FACE_GEOMS.values()))
 """The geom types a surface's top face can be read from (``contracts/scene-binding.md``)."""
+TOP_FACE_TOLERANCE = 0.001
+"""Metres: a surface geom's vertices this close below its highest make its top face."""
 MARKER_HALF_THICKNESS = 0.0005
 """Half the thickness (m) of the invisible marker box of a polygon surface."""
 
@@ -515,7 +518,13 @@ class _Resolver:
             offset = s.pose
             if offset is None and top is not None:
                 (x0, y0), (x1, y1) = top.bounds
-                offset = Offset(position=((x0 + x1) / 2, (y0 + y1) / 2, top.height))
+                centre = ((x0 + x1) / 2, (y0 + y1) / 2, top.height)
+                yaw = self.box_yaw(element_id(self.m, "geom", s.geom)) if s.geom else None
+                if yaw and s.polygon is None:  # along the box's edges: its grid fits it
+                    turn = (float(np.cos(yaw / 2)), 0.0, 0.0, float(np.sin(yaw / 2)))
+                    offset = Offset(position=centre, quaternion_wxyz=turn)
+                else:
+                    offset = Offset(position=centre)
             frame = None
             if offset is not None:
                 frame = f"{RESERVED_PREFIX}{ee}/frame"
@@ -526,8 +535,11 @@ class _Resolver:
         return SurfaceBinding(geom=geom, frame_site=frame)
 
     def geom_top(self, g: int) -> SurfaceTop:
-        """The top face of a fixed geom from its extent: the world bounding box of its mesh
-        vertices, or of the corners of its bounding box in the geom frame."""
+        """The top face of a fixed geom from its extent: the convex hull, in the world's
+        (x, y), of its vertices (a mesh's, or the corners of its bounding box in the geom
+        frame) within ``TOP_FACE_TOLERANCE`` of the highest; for a box turned about the
+        vertical, its turned top (the world bounding box of a table yawed 30 degrees took
+        the floor beside it for table top: outside trial)."""
         m, d = self.m, self.data
         if int(m.geom_type[g]) == int(mujoco.mjtGeom.mjGEOM_MESH) and m.geom_dataid[g] >= 0:
             mesh = int(m.geom_dataid[g])
@@ -539,14 +551,28 @@ class _Resolver:
             local = centre + signs * half
         world = local @ d.geom_xmat[g].reshape(3, 3).T + d.geom_xpos[g]
         # mesh vertices are float32: keep the micrometre, not the float noise below it
-        lo, hi = np.round(world.min(axis=0), 6), np.round(world.max(axis=0), 6)
-        outline = (
-            (float(lo[0]), float(lo[1])),
-            (float(hi[0]), float(lo[1])),
-            (float(hi[0]), float(hi[1])),
-            (float(lo[0]), float(hi[1])),
-        )
-        return SurfaceTop(outline, float(hi[2]))
+        world = np.round(world, 6)
+        height = float(world[:, 2].max())
+        top = world[world[:, 2] >= height - TOP_FACE_TOLERANCE]
+        outline = convex_hull([(float(x), float(y)) for x, y in top[:, :2]])
+        if len(outline) < 3:  # no face up there (an edge or a point): its bounding box
+            lo, hi = world.min(axis=0), world.max(axis=0)
+            outline = [
+                (float(lo[0]), float(lo[1])),
+                (float(hi[0]), float(lo[1])),
+                (float(hi[0]), float(hi[1])),
+                (float(lo[0]), float(hi[1])),
+            ]
+        return SurfaceTop(tuple(outline), height)
+
+    def box_yaw(self, g: int) -> float | None:
+        """The turn about the vertical of a box geom whose faces are level, or None."""
+        if int(self.m.geom_type[g]) != int(mujoco.mjtGeom.mjGEOM_BOX):
+            return None
+        R = self.data.geom_xmat[g].reshape(3, 3)
+        if abs(abs(float(R[2, 2])) - 1.0) > 1e-9:
+            return None
+        return float(np.arctan2(R[1, 0], R[0, 0]))
 
     def home(self) -> str:
         u, m = self.user, self.m

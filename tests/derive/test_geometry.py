@@ -12,11 +12,12 @@ from baton.databases import shipped_database
 from baton.derive.clearance import pair_clearance, surface_clearance
 from baton.derive.grasps import GraspParams, derive_grasps
 from baton.derive.gripper import Gripper, gripper_of
-from baton.derive.outline import cell_outline, convex_hull
+from baton.derive.outline import cell_outline
 from baton.derive.placements import derive_placements, resting_poses
 from baton.derive.poses import from_pose
 from baton.derive.report import Report
 from baton.derive.shapes import object_records, object_shape
+from baton.polygons import convex_hull
 from baton.scenes.loader import Scene, load_scene
 from baton.schemas.database import BoxShape, GraspRecord, ObjectRecord
 from baton.schemas.errors import SceneError

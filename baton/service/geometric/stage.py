@@ -117,7 +117,9 @@ class GeometricStage:
         T_target = from_pose(job.target_pose) if job.target_pose else self._resting_pose(states[-1])
         if job.target_pose is not None:
             T_target = self._at_rest_height(states[-1], T_target)
-            self._check_support(request.object, states[-1], T_target)
+            self._check_support(request.object, "target", states[-1], T_target)
+        if request.start is not None and request.start.pose is not None:  # not an observed one
+            self._check_support(request.object, "start", states[0], T_start)
         if job.obstacles:
             self._check_clear(request.object, "target", T_target, job.obstacles)
             if request.start is not None and request.start.pose is not None:
@@ -190,9 +192,11 @@ class GeometricStage:
         out[2, 3] = z
         return out
 
-    def _check_support(self, object_id: str, state: State, T_target: Matrix) -> None:
-        """An InvalidRequest for a target resting pose whose centre of mass is not well inside
-        the top face of its surface (as the scene has it): the object would tip off."""
+    def _check_support(self, object_id: str, which: str, state: State, T: Matrix) -> None:
+        """An InvalidRequest for a ``which`` (start or target) resting pose whose centre of
+        mass is not well inside the top face of its surface (as the scene has it): a target
+        there tips the object off, and a start there is not where an object can be (a start
+        past a turned table's edge was planned from: outside trial)."""
         scene = getattr(self.robot, "scene", None)  # a SceneRobot's; test robots have none
         if scene is None or state.end_effector in self._movable:
             return
@@ -200,15 +204,20 @@ class GeometricStage:
         if top is None:
             return
         body = scene.index.object(object_id).body
-        com = T_target @ np.append(scene.model.body_ipos[body], 1.0)
+        com = T @ np.append(scene.model.body_ipos[body], 1.0)
         depth = signed_depth(list(top.outline), float(com[0]), float(com[1]))
         if depth < SUPPORT_MARGIN_M:
             where = f"{depth * 1e3:.1f} mm inside" if depth >= 0 else f"{-depth * 1e3:.1f} mm past"
+            advice = (
+                "or the object tips over: move the target inward"
+                if which == "target"
+                else "where it would tip over, so it cannot rest there: give where it is"
+            )
             raise InvalidRequest(
-                f"the target pose rests object {object_id!r} on {state.end_effector!r} with its "
-                f"centre of mass at ({com[0]:.3f}, {com[1]:.3f}), {where} the edge of the "
+                f"the {which} pose rests object {object_id!r} on {state.end_effector!r} with "
+                f"its centre of mass at ({com[0]:.3f}, {com[1]:.3f}), {where} the edge of the "
                 f"surface's top face; it must be at least {SUPPORT_MARGIN_M * 1e3:.0f} mm "
-                "inside, or the object tips over: move the target inward"
+                f"inside, {advice}"
             )
 
     def _check_clear(

@@ -208,6 +208,13 @@ def test_a_target_with_its_centre_of_mass_at_the_table_edge_is_refused(vito_path
     assert "at least 10 mm inside" in near.error.message
     inside = to(0.69)
     assert inside.ok or "centre of mass" not in inside.error.message
+    # a start the request gives is checked alike (a start past a turned table's edge was
+    # planned from: outside trial); an observed one is where the object is, and is not
+    start = Pose(position=(0.715, -0.30, UPRIGHT_Z), quaternion_wxyz=UPRIGHT)
+    off = planner.plan(_request(start, exp.target_pose))
+    assert not off.ok and off.error.code == "invalid_request"
+    assert off.error.message.startswith("the start pose rests object 'cylinder' on 'table'")
+    assert "5.0 mm inside the edge" in off.error.message and "give where it is" in off.error.message
 
 
 @pytest.mark.parametrize("off", [-0.025, 0.025])
