@@ -73,6 +73,7 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         + _surface_warnings(surfaces)
         + _rolling_warnings(scene)
         + _friction_warnings(scene)
+        + _servo_warnings(scene)
         + _derivable_warnings(scene)
         + _object_overlap_warnings(scene),
     }
@@ -144,6 +145,30 @@ def _rolling_warnings(scene: Scene) -> list[str]:
                         f'off); give geom {name} condim="6" (rolling friction: the third '
                         'value of friction, e.g. friction="1 0.01 0.001")'
                     )
+    return out
+
+
+def _servo_warnings(scene: Scene) -> list[str]:
+    """An arm actuator that is not a position servo (a ``general`` actuator without
+    ``biastype="affine"`` and a negative bias slope is a motor: its force follows the
+    control, nothing pulls the joint to it): the executor's joint targets do not hold, the
+    arm sags, and plans fail as joints outside their limits (outside trial)."""
+    from baton.scenes.checks import is_position_servo
+
+    m, out = scene.model, []
+    for ee, hand in sorted(scene.index.hands.items()):
+        motors = [
+            f"{_name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, a)} ({joint})"
+            for joint, a in zip(hand.arm_joints, hand.arm_actuators.tolist(), strict=True)
+            if not is_position_servo(m, a)
+        ]
+        if motors:
+            out.append(
+                f"{ee}: arm actuator(s) {', '.join(motors)} are not position servos (a bias "
+                "not affine with a negative slope: motors): the executor commands joint "
+                "positions, which they will not hold; make them <position> actuators, or "
+                '<general> ones with biastype="affine" biasprm="0 -kp -kv"'
+            )
     return out
 
 

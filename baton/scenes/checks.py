@@ -99,6 +99,13 @@ def _hand_problems(model: mujoco.MjModel, hand: HandBinding, where: str) -> Iter
             yield p
 
 
+def is_position_servo(m: mujoco.MjModel, a: int) -> bool:
+    """An actuator whose force is kp * (ctrl - length): affine bias with a negative slope."""
+    return int(m.actuator_biastype[a]) == int(mujoco.mjtBias.mjBIAS_AFFINE) and bool(
+        m.actuator_biasprm[a, 1] < 0
+    )
+
+
 def arm_actuator_problems(
     model: mujoco.MjModel, joints: Sequence[str], actuators: Sequence[str], where: str
 ) -> Iterator[str]:

@@ -35,6 +35,7 @@ from baton.scenes.checks import (
     arm_actuator_problems,
     ctrl_problems,
     element_id,
+    is_position_servo,
     missing,
     names,
     object_problems,
@@ -267,7 +268,7 @@ class _Resolver:
             and int(m.actuator_trnid[a, 0]) == j
         ]
         if len(driving) > 1:  # a position servo next to a velocity or motor actuator
-            servos = [a for a in driving if _is_position_servo(m, a)]
+            servos = [a for a in driving if is_position_servo(m, a)]
             driving = servos if len(servos) == 1 else driving
         if not driving:
             through = [
@@ -641,7 +642,7 @@ class _Resolver:
         m = self.m
         ctrl = np.zeros(m.nu)
         for a in range(m.nu):
-            if int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_JOINT) and _is_position_servo(
+            if int(m.actuator_trntype[a]) == int(mujoco.mjtTrn.mjTRN_JOINT) and is_position_servo(
                 m, a
             ):
                 j = int(m.actuator_trnid[a, 0])
@@ -724,13 +725,6 @@ class _Resolver:
         binding = ObjectBinding(body=spec.body, geoms=names, symmetry=spec.symmetry)
         self.problems += object_problems({oid: binding}, self.m, check_geoms=False)
         return binding
-
-
-def _is_position_servo(m: mujoco.MjModel, a: int) -> bool:
-    """An actuator whose force is kp * (ctrl - length): affine bias with a negative slope."""
-    return int(m.actuator_biastype[a]) == int(mujoco.mjtBias.mjBIAS_AFFINE) and bool(
-        m.actuator_biasprm[a, 1] < 0
-    )
 
 
 def _apply(spec: mujoco.MjSpec, edits: _Edits) -> None:

@@ -311,3 +311,24 @@ def test_a_tool_frame_turned_off_the_closing_axis_is_a_warning(
     report, out = _checked_turned(tmp_path, capsys, "[0.5, 0.0, 0.0, 0.8660254]")
     assert report["hands"]["arm"]["closing_angle_deg"] == pytest.approx(30, abs=1)
     assert "warning: arm: the fingers close along a line 30 degrees from the tool frame's x" in out
+
+
+def test_an_arm_motor_is_a_warning(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """A <general> arm actuator without biastype="affine" is a motor: nothing holds the joint
+    at the executor's targets, and an outside user's plans failed as joints out of their
+    limits, scene check silent. Vito's position servos get none (the shipped scenes' empty
+    warnings, above)."""
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    xml = folder / "scene.xml"
+    text = xml.read_text()
+    servo = (
+        '<position name="left_j1" joint="left_j1" kp="15000" dampratio="0.7" '
+        'forcerange="-176 176" ctrlrange="-2.9671 2.9671"/>'
+    )
+    assert text.count(servo) == 1, "vito's first left arm actuator"
+    motor = '<motor name="left_j1" joint="left_j1" ctrlrange="-2.9671 2.9671"/>'
+    xml.write_text(text.replace(servo, motor))
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    (warning,) = [w for w in report["warnings"] if "position servo" in w]
+    assert warning.startswith("left_hand: arm actuator(s) left_j1 (left_j1) are not position")
