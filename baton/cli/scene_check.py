@@ -600,10 +600,14 @@ def _surface(scene: Scene, data: mujoco.MjData, ee: str) -> dict[str, Any]:
     }
     if top is not None:
         (x0, y0), (x1, y1) = top.bounds
+        # along the surface frame's x and y (a turned table's own edges, not the world's)
+        R = data.site_xmat[s.frame_site].reshape(3, 3)
+        local = (np.array(top.outline) - data.site_xpos[s.frame_site][:2]) @ R[:2, :2]
+        size = local.max(axis=0) - local.min(axis=0)
         out |= {
             "height": _r(top.height),
             "extent": {"x": [_r(x0), _r(x1)], "y": [_r(y0), _r(y1)]},
-            "size": [_r(x1 - x0), _r(y1 - y0)],
+            "size": [_r(size[0]), _r(size[1])],
             "outline": [[_r(x), _r(y)] for x, y in top.outline],
             "filled": _r(_top_fill(m, data, s.geom, (x1 - x0) * (y1 - y0)), 3),
         }

@@ -204,6 +204,35 @@ def _coupled(model: mujoco.MjModel, joint: int) -> list[tuple[int, int]]:
     return list(found.items())
 
 
+def _linked(model: mujoco.MjModel, driven: Sequence[int]) -> list[int]:
+    """The bodies an active ``connect`` or ``weld`` equality ties to the driven fingers'
+    subtrees, not in them: a linkage gripper's followers, which carry its pads (a Robotiq
+    2F-85 the MuJoCo Menagerie way: the actuator turns the driver links, and the pads ride
+    on followers closed to them by a connect; the drivers alone were taken for the fingers,
+    and the gripper read as never moving: outside trial). Empty for a gripper without."""
+    subtree: set[int] = set()
+    for root in driven:
+        subtree.update(get_subtree_body_ids(model, root))
+    found: list[int] = []
+    frontier = set(subtree)
+    while frontier:
+        reached: set[int] = set()
+        for e in range(model.neq):
+            kind = int(model.eq_type[e])
+            if kind not in (int(mujoco.mjtEq.mjEQ_CONNECT), int(mujoco.mjtEq.mjEQ_WELD)):
+                continue
+            if not model.eq_active0[e] or int(model.eq_objtype[e]) != int(mujoco.mjtObj.mjOBJ_BODY):
+                continue
+            a, b = int(model.eq_obj1id[e]), int(model.eq_obj2id[e])
+            for here, there in ((a, b), (b, a)):
+                if here in frontier and there not in subtree and there not in found and there > 0:
+                    found.append(there)
+                    reached.update(get_subtree_body_ids(model, there))
+        subtree |= reached
+        frontier = reached
+    return found
+
+
 def _label(model: mujoco.MjModel, kind: str, index: int) -> str:
     name = mujoco.mj_id2name(model, _OBJ[kind], index)
     return repr(name) if name else f"#{index} (unnamed)"
@@ -422,7 +451,8 @@ class _Resolver:
                     continue
                 self.has("geom", g, f"{where}.finger_geoms")
         else:
-            finger_geoms = self.default_fingers(ee, finger_bodies, tool_body, where)
+            linked = _linked(self.m, finger_bodies)
+            finger_geoms = self.default_fingers(ee, linked or finger_bodies, tool_body, where)
         if len(self.problems) > before:
             return None
         return HandBinding(
