@@ -70,6 +70,9 @@ CORRECTING = frozenset({"lower", "approach"})
 """Steps whose end is shifted to the object's measured pose."""
 HOLDING = frozenset({"close", "lift", "open", "retreat"})
 """Steps that stay at the object: an offset made before them is kept."""
+STILL_RAD_S = 0.02
+"""An arm whose joints all turn slower than this is still: its lag behind its targets is
+sag, which stays, not motion, which goes."""
 SYMMETRY_SAMPLES = 72
 """Frames tried per continuous symmetry (a cylinder's turn about its axis: 5 degrees apart)."""
 
@@ -204,11 +207,20 @@ class Servo:
         symmetry = sim.symmetry(object_id)
         expected = from_pose(step.expected_object_pose)
         if step.kind == "lower":
-            # The object in the frame of the hand as commanded (its joints' targets): an arm
-            # under load sags below its targets, and it will sag the same way at the end.
-            targets = dict(zip(sim.index.arm_joint_names, sim.arm_targets(), strict=True))
-            commanded = np.array([targets.get(j, 0.0) for j in traj.joint_names])
-            in_hand = inverse(self._site_pose(hand, traj.joint_names, commanded)) @ O_now
+            # The object in the frame of the hand as commanded (its joints' targets) once the
+            # arm is still: an arm under load sags below its targets, and it will sag the
+            # same way at the end. While it moves, its position servos also lag their
+            # targets (a UR-like arm with kv/kp 0.2 s ended a carry 14 mm behind them, 1 mm
+            # once at rest; a merged step's lower is measured mid-motion): that lag is gone
+            # at the lower's end, and taken for the grasp it moved the placement by as much
+            # (outside trial). Then the hand where it is, measured with the object.
+            if float(np.max(np.abs(sim.data.qvel[hand.arm_dofs]))) < STILL_RAD_S:
+                targets = dict(zip(sim.index.arm_joint_names, sim.arm_targets(), strict=True))
+                commanded = np.array([targets.get(j, 0.0) for j in traj.joint_names])
+                frame = self._site_pose(hand, traj.joint_names, commanded)
+            else:
+                frame = T_world_site(sim.data, hand.site)
+            in_hand = inverse(frame) @ O_now
             landing = S_held @ in_hand
             goal = _closest_symmetric(expected, landing, symmetry) @ inverse(in_hand)
             moved = None

@@ -63,3 +63,17 @@ def test_a_users_robot_folder_is_derived_planned_and_executed(tmp_path: Path) ->
     assert demo.returncode == 0, demo.stderr[-2000:]
     summary = json.loads(demo.stdout)["summary"]
     assert summary["counted"] >= 2 and summary["succeeded"] == summary["counted"], summary
+
+
+def test_slow_arms_are_servoed_where_they_are_not_where_they_are_commanded() -> None:
+    """tests/scenes/data/mixed's arms have soft position servos (kv/kp 0.1-0.2 s): they end
+    a carry up to 14 mm behind their targets, and a merged lower is measured mid-motion. The
+    servo measured the object in the commanded hand, took that lag for a slip and moved the
+    placements by as much: 7.6 and 22.7 mm from the target, the second a failure (outside
+    trial). Measured in the hand where it is while the arm moves, each ends within 5 mm."""
+    done = _baton("demo", "--scene", "tests/scenes/data/mixed", "--no-record", "--json", cwd=ROOT)
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = json.loads(done.stdout)
+    errors = {e["name"]: e["position_error_m"] for e in report["experiments"]}
+    assert len(errors) == 3 and all(e["success"] for e in report["experiments"]), errors
+    assert max(errors.values()) < 0.005, errors
