@@ -211,7 +211,7 @@ def _derivable_warnings(scene: Scene) -> list[str]:
 
 
 def _surface_warnings(surfaces: dict[str, dict[str, Any]]) -> list[str]:
-    """A surface whose top face is a round or mesh geom's bounding box: placements may be
+    """A surface whose top face is a round geom's bounding square: placements may be
     sampled where the table is not."""
     out = []
     for ee, s in surfaces.items():
@@ -609,30 +609,16 @@ def _surface(scene: Scene, data: mujoco.MjData, ee: str) -> dict[str, Any]:
             "extent": {"x": [_r(x0), _r(x1)], "y": [_r(y0), _r(y1)]},
             "size": [_r(size[0]), _r(size[1])],
             "outline": [[_r(x), _r(y)] for x, y in top.outline],
-            "filled": _r(_top_fill(m, data, s.geom, (x1 - x0) * (y1 - y0)), 3),
+            "filled": _r(_top_fill(m, s.geom), 3),
         }
     return out
 
 
-def _top_fill(m: mujoco.MjModel, data: mujoco.MjData, g: int, box_area: float) -> float:
-    """The share of the top face's bounding box the geom's top really covers: pi/4 for a
-    cylinder, the convex hull of a mesh's highest vertices, 1 for a box (or unknown)."""
-    kind = int(m.geom_type[g])
-    if kind == int(mujoco.mjtGeom.mjGEOM_CYLINDER):
-        return math.pi / 4
-    if kind != int(mujoco.mjtGeom.mjGEOM_MESH) or box_area <= 0:
-        return 1.0
-    from scipy.spatial import ConvexHull, QhullError
-
-    mesh = int(m.geom_dataid[g])
-    start, count = int(m.mesh_vertadr[mesh]), int(m.mesh_vertnum[mesh])
-    local = np.asarray(m.mesh_vert[start : start + count], dtype=float)
-    world = local @ data.geom_xmat[g].reshape(3, 3).T + data.geom_xpos[g]
-    top = world[world[:, 2] >= world[:, 2].max() - 1e-3][:, :2]
-    try:
-        return float(min(1.0, ConvexHull(top).volume / box_area))  # a 2-D hull's volume: area
-    except (QhullError, ValueError):
-        return 1.0  # fewer than 3 top vertices, or all in a line: nothing to say
+def _top_fill(m: mujoco.MjModel, g: int) -> float:
+    """The share of the top face's outline the geom's top really covers: pi/4 for a
+    cylinder (its outline is its bounding square), 1 otherwise (a box's or a mesh's outline
+    is the hull of its highest corners or vertices)."""
+    return math.pi / 4 if int(m.geom_type[g]) == int(mujoco.mjtGeom.mjGEOM_CYLINDER) else 1.0
 
 
 def _object(scene: Scene, object_id: str) -> dict[str, Any]:

@@ -17,7 +17,7 @@ reaches: those are made adjacent, so an object can be moved to another table.
 from __future__ import annotations
 
 import time
-from collections import deque
+from collections import Counter, deque
 from dataclasses import dataclass
 from itertools import combinations
 
@@ -531,8 +531,10 @@ def _names(
 def _by_hands(signatures: list[frozenset[str]]) -> list[str]:
     """``HAND_only`` for a region one hand reaches, ``shared`` for one every hand of the
     surface reaches, the hands joined by ``_and_`` otherwise; a repeated name is numbered
-    (``shared_2``), and one past an id's 64 characters is ``w`` and its rank."""
+    (``shared_2``), and one over 48 characters (an id has 64, with the surface's prefix) is
+    ``w`` and its rank."""
     every = frozenset().union(*signatures)
+    seen: Counter[str] = Counter()
     out: list[str] = []
     for rank, hands in enumerate(signatures):
         if len(hands) == 1:
@@ -543,7 +545,6 @@ def _by_hands(signatures: list[frozenset[str]]) -> list[str]:
             name = "_and_".join(sorted(hands))
         if len(name) > 48:
             name = f"w{rank + 1}"
-        if name in out:
-            name = f"{name}_{sum(1 for n in out if n == name or n.startswith(name + '_')) + 1}"
-        out.append(name)
+        seen[name] += 1
+        out.append(name if seen[name] == 1 else f"{name}_{seen[name]}")
     return out

@@ -76,10 +76,10 @@ def open_recording(output: Output, *, recording_id: str | None = None) -> Opened
         rec.connect_grpc(output.url, default_blueprint=blueprint)
         return OpenedRecording(rec, f"logging to the Rerun viewer at {output.url}")
     grpc_port, web_port = output.grpc_port or 9876, output.web_port or 9090
+    host = _reachable(output.bind)
     server = _start_server(output.bind, grpc_port, web_port, output.memory_limit)
-    grpc_url = f"rerun+http://127.0.0.1:{grpc_port}/proxy"
+    grpc_url = f"rerun+http://{host}:{grpc_port}/proxy"
     rec.connect_grpc(grpc_url, default_blueprint=blueprint)
-    host = "127.0.0.1" if output.bind in ("0.0.0.0", "127.0.0.1") else output.bind
     web = f"http://{host}:{web_port}/?url={urllib.parse.quote(grpc_url, safe='')}"
     return OpenedRecording(
         rec,
@@ -87,6 +87,11 @@ def open_recording(output: Output, *, recording_id: str | None = None) -> Opened
         + (f" (listening on {output.bind})" if output.bind != "127.0.0.1" else ""),
         server,
     )
+
+
+def _reachable(bind: str) -> str:
+    """The address this machine reaches a server bound to ``bind`` at."""
+    return "127.0.0.1" if bind == "0.0.0.0" else bind
 
 
 def _rerun_binary() -> str:
@@ -124,7 +129,7 @@ def _start_server(
         server = subprocess.Popen(
             argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=said, env=env
         )
-        probe = "127.0.0.1" if bind == "0.0.0.0" else bind
+        probe = _reachable(bind)
         end = time.monotonic() + SERVER_START_S
         while time.monotonic() < end:
             if server.poll() is not None:

@@ -297,24 +297,34 @@ def test_a_served_viewer_takes_a_memory_limit_and_refuses_a_bad_one() -> None:
     """``--serve`` keeps the recording for viewers that connect up to ``--memory-limit``
     (Rerun's server limit; a cell's viewer runs for months); a size Rerun would not take is
     a usage error before anything opens."""
-    import signal
 
-    from tests.zenoh_util import baton_argv, endpoint, free_port, running
+    from tests.zenoh_util import baton_argv
 
     bad = subprocess.run(
         baton_argv("viewer", "--serve", "--memory-limit", "lots"),
         capture_output=True, text=True, timeout=60, check=False,
     )  # fmt: skip
     assert bad.returncode == 2 and "'lots' is not a size" in bad.stderr
+    web, grpc = _serve(["--memory-limit", "64MiB"], r"serving: web viewer http://", "127.0.0.1")
+    assert not _listening(web) and not _listening(grpc), "Rerun's server outlived the viewer"
+
+
+def _serve(flags: list[str], ready: str, address: str) -> tuple[int, int]:
+    """Run ``baton viewer --serve`` with ``flags`` on free ports until ``ready``: both ports
+    listen on ``address`` only; stopped by SIGTERM, it exits 0. The (web, gRPC) ports."""
+    import signal
+
+    from tests.zenoh_util import baton_argv, endpoint, free_port, running
+
     web, grpc = free_port(), free_port()
     argv = baton_argv(
-        "viewer", "--serve", "--memory-limit", "64MiB", "--web-port", str(web),
-        "--grpc-port", str(grpc), "--listen", endpoint(free_port()),
+        "viewer", "--serve", *flags, "--web-port", str(web), "--grpc-port", str(grpc),
+        "--listen", endpoint(free_port()),
     )  # fmt: skip
-    with running(argv, ready=r"serving: web viewer http://", timeout=60) as viewer:
-        assert _listening(web) == _listening(grpc) == {"127.0.0.1"}
+    with running(argv, ready=ready, timeout=60) as viewer:
+        assert _listening(web) == _listening(grpc) == {address}
         assert viewer.stop(signal.SIGTERM) == 0
-    assert not _listening(web) and not _listening(grpc), "Rerun's server outlived the viewer"
+    return web, grpc
 
 
 def _listening(port: int) -> set[str]:
@@ -333,19 +343,11 @@ def _listening(port: int) -> set[str]:
 def test_a_served_viewer_listens_on_every_interface_only_when_told() -> None:
     """Rerun's Python server listened on every interface, unauthenticated, around the
     router's TLS (operator trial): the viewer binds 127.0.0.1 unless given --bind."""
-    import signal
-
-    from tests.zenoh_util import baton_argv, endpoint, free_port, running
-
-    web, grpc = free_port(), free_port()
-    argv = baton_argv(
-        "viewer", "--serve", "--bind", "0.0.0.0", "--web-port", str(web),
-        "--grpc-port", str(grpc), "--listen", endpoint(free_port()),
-    )  # fmt: skip
-    with running(argv, ready=r"listening on 0.0.0.0", timeout=60) as viewer:
-        assert _listening(web) == _listening(grpc) == {"0.0.0.0"}
-        assert viewer.stop(signal.SIGTERM) == 0
     import socket
+
+    from tests.zenoh_util import baton_argv, endpoint, free_port
+
+    _serve(["--bind", "0.0.0.0"], r"listening on 0.0.0.0", "0.0.0.0")
 
     with socket.socket() as holder:  # a port something else listens on
         holder.bind(("127.0.0.1", 0))

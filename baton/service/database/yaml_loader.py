@@ -165,27 +165,20 @@ class _Builder:
         if memo is not None:
             return memo  # an alias: the anchored value again, built once
         if isinstance(node, yaml.ScalarNode) and not node.style:
-            return self._plain(node, path)
-        if node.tag not in _PLAIN_TAGS:
-            self.problems.append(
-                YamlProblem(
-                    node.start_mark.line + 1,
-                    path,
-                    f"YAML tag {node.tag!r} is not allowed; use plain mappings, lists, "
-                    "strings, numbers, booleans and null",
-                )
-            )
-            return None
-        if isinstance(node, yaml.MappingNode):
+            value = self._plain(node, path)
+        elif node.tag not in _PLAIN_TAGS:
+            return self._not_allowed(node, path)
+        elif isinstance(node, yaml.MappingNode):
             return self._mapping(node, path, lines)
-        if isinstance(node, yaml.SequenceNode):
+        elif isinstance(node, yaml.SequenceNode):
             out: list[Any] = []
             self._memo[id(node)] = out
             for i, item in enumerate(node.value):
                 lines[(*path, i)] = item.start_mark.line + 1
                 out.append(self.build(item, (*path, i), lines))
             return out
-        value = self._scalar(node, path)
+        else:
+            value = self._scalar(node, path)
         if isinstance(value, float) and not math.isfinite(value):
             self.problems.append(
                 YamlProblem(
@@ -200,19 +193,10 @@ class _Builder:
         """A plain scalar by YAML 1.2's core schema: untagged, whatever YAML 1.1 would make
         of it (``2024-05-01``, ``=``, ``<<`` are strings); with an explicit core tag, as the
         tag says (``!!str 0.5`` is the string, an error where a number belongs)."""
-        line = node.start_mark.line + 1
         if len(node.value) > MAX_NUMBER_DIGITS and any(
             p.fullmatch(node.value) for p in (_CORE_INT, _CORE_OCT, _CORE_HEX, _CORE_FLOAT)
         ):
-            self.problems.append(
-                YamlProblem(
-                    line,
-                    path,
-                    f"invalid value: a number of {len(node.value):,} characters, longer "
-                    "than any field takes",
-                )
-            )
-            return None
+            return self._too_long(node, path)
         value: Any
         implicit = self._loader.resolve(yaml.ScalarNode, node.value, (True, False))
         if node.tag == implicit:  # no tag written: YAML 1.1's guess, read again as 1.2
@@ -224,6 +208,7 @@ class _Builder:
             if not isinstance(value, _TAG_TYPES[node.tag]) or isinstance(value, bool) != (
                 node.tag == _BOOL
             ):
+                line = node.start_mark.line + 1
                 self.problems.append(
                     YamlProblem(line, path, f"invalid value: {node.value!r} is not a {node.tag}")
                 )
@@ -231,20 +216,28 @@ class _Builder:
             if node.tag == _FLOAT:
                 value = float(cast(float, value))
         else:
-            self.problems.append(
-                YamlProblem(
-                    line,
-                    path,
-                    f"YAML tag {node.tag!r} is not allowed; use plain mappings, lists, "
-                    "strings, numbers, booleans and null",
-                )
-            )
-            return None
-        if isinstance(value, float) and not math.isfinite(value):
-            self.problems.append(
-                YamlProblem(line, path, f"number must be finite, got {node.value!r}")
-            )
+            return self._not_allowed(node, path)
         return value
+
+    def _not_allowed(self, node: yaml.Node, path: Path_) -> None:
+        self.problems.append(
+            YamlProblem(
+                node.start_mark.line + 1,
+                path,
+                f"YAML tag {node.tag!r} is not allowed; use plain mappings, lists, "
+                "strings, numbers, booleans and null",
+            )
+        )
+
+    def _too_long(self, node: yaml.Node, path: Path_) -> None:
+        self.problems.append(
+            YamlProblem(
+                node.start_mark.line + 1,
+                path,
+                f"invalid value: a number of {len(node.value):,} characters, longer than any "
+                "field takes",
+            )
+        )
 
     def _scalar(self, node: yaml.Node, path: Path_ = ()) -> Any:
         try:
@@ -257,15 +250,7 @@ class _Builder:
             )
             return None
         except ValueError:  # Python reads integers of at most 4300 digits
-            self.problems.append(
-                YamlProblem(
-                    node.start_mark.line + 1,
-                    path,
-                    f"invalid value: a number of {len(node.value):,} characters, longer "
-                    "than any field takes",
-                )
-            )
-            return None
+            return self._too_long(node, path)
         return value
 
     def _mapping(self, node: yaml.MappingNode, path: Path_, lines: dict[Path_, int]) -> Any:

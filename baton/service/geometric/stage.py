@@ -118,11 +118,12 @@ class GeometricStage:
         if job.target_pose is not None:
             T_target = self._at_rest_height(states[-1], T_target)
             self._check_support(request.object, "target", states[-1], T_target)
-        if request.start is not None and request.start.pose is not None:  # not an observed one
+        asked_start = request.start is not None and request.start.pose is not None
+        if asked_start:  # not an observed one: that is where the object is
             self._check_support(request.object, "start", states[0], T_start)
         if job.obstacles:
             self._check_clear(request.object, "target", T_target, job.obstacles)
-            if request.start is not None and request.start.pose is not None:
+            if asked_start:
                 self._check_clear(request.object, "start", T_start, job.obstacles)
         steps = StepBuilder(
             self.robot,
