@@ -152,6 +152,17 @@ def _hint(problem: str) -> str:
     return next((h for k, h in _HINTS.items() if k in problem), "")
 
 
+def _not_allowed(node: yaml.Node) -> str:
+    return (
+        f"YAML tag {node.tag!r} is not allowed; use plain mappings, lists, strings, numbers, "
+        "booleans and null"
+    )
+
+
+def _too_long(node: yaml.Node) -> str:
+    return f"invalid value: a number of {len(node.value):,} characters, longer than any field takes"
+
+
 class _Builder:
     """Turns a composed node tree into Python data, recording lines and problems."""
 
@@ -167,7 +178,7 @@ class _Builder:
         if isinstance(node, yaml.ScalarNode) and not node.style:
             value = self._plain(node, path)
         elif node.tag not in _PLAIN_TAGS:
-            return self._not_allowed(node, path)
+            return self._problem(node, path, _not_allowed(node))
         elif isinstance(node, yaml.MappingNode):
             return self._mapping(node, path, lines)
         elif isinstance(node, yaml.SequenceNode):
@@ -180,13 +191,7 @@ class _Builder:
         else:
             value = self._scalar(node, path)
         if isinstance(value, float) and not math.isfinite(value):
-            self.problems.append(
-                YamlProblem(
-                    node.start_mark.line + 1,
-                    path,
-                    f"number must be finite, got {node.value!r}",
-                )
-            )
+            self._problem(node, path, f"number must be finite, got {node.value!r}")
         return value
 
     def _plain(self, node: yaml.ScalarNode, path: Path_) -> Any:
@@ -196,7 +201,7 @@ class _Builder:
         if len(node.value) > MAX_NUMBER_DIGITS and any(
             p.fullmatch(node.value) for p in (_CORE_INT, _CORE_OCT, _CORE_HEX, _CORE_FLOAT)
         ):
-            return self._too_long(node, path)
+            return self._problem(node, path, _too_long(node))
         value: Any
         implicit = self._loader.resolve(yaml.ScalarNode, node.value, (True, False))
         if node.tag == implicit:  # no tag written: YAML 1.1's guess, read again as 1.2
@@ -208,36 +213,17 @@ class _Builder:
             if not isinstance(value, _TAG_TYPES[node.tag]) or isinstance(value, bool) != (
                 node.tag == _BOOL
             ):
-                line = node.start_mark.line + 1
-                self.problems.append(
-                    YamlProblem(line, path, f"invalid value: {node.value!r} is not a {node.tag}")
+                return self._problem(
+                    node, path, f"invalid value: {node.value!r} is not a {node.tag}"
                 )
-                return None
             if node.tag == _FLOAT:
                 value = float(cast(float, value))
         else:
-            return self._not_allowed(node, path)
+            return self._problem(node, path, _not_allowed(node))
         return value
 
-    def _not_allowed(self, node: yaml.Node, path: Path_) -> None:
-        self.problems.append(
-            YamlProblem(
-                node.start_mark.line + 1,
-                path,
-                f"YAML tag {node.tag!r} is not allowed; use plain mappings, lists, "
-                "strings, numbers, booleans and null",
-            )
-        )
-
-    def _too_long(self, node: yaml.Node, path: Path_) -> None:
-        self.problems.append(
-            YamlProblem(
-                node.start_mark.line + 1,
-                path,
-                f"invalid value: a number of {len(node.value):,} characters, longer than any "
-                "field takes",
-            )
-        )
+    def _problem(self, node: yaml.Node, path: Path_, message: str) -> None:
+        self.problems.append(YamlProblem(node.start_mark.line + 1, path, message))
 
     def _scalar(self, node: yaml.Node, path: Path_ = ()) -> Any:
         try:
@@ -245,12 +231,9 @@ class _Builder:
             if isinstance(node, yaml.ScalarNode) and not node.style:
                 return resolve_plain(node.value)  # YAML 1.2, as the contract reads numbers
         except yaml.constructor.ConstructorError as exc:
-            self.problems.append(
-                YamlProblem(node.start_mark.line + 1, path, f"invalid value: {exc.problem}")
-            )
-            return None
+            return self._problem(node, path, f"invalid value: {exc.problem}")
         except ValueError:  # Python reads integers of at most 4300 digits
-            return self._too_long(node, path)
+            return self._problem(node, path, _too_long(node))
         return value
 
     def _mapping(self, node: yaml.MappingNode, path: Path_, lines: dict[Path_, int]) -> Any:
