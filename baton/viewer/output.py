@@ -4,17 +4,23 @@ existing viewer.
 A served viewer is Rerun's own server (``rerun --serve-web``, a child process) on the bind
 address given, 127.0.0.1 by default: the Python SDK's ``serve_grpc`` listens on every
 interface with no way to choose, and whoever reaches its ports reads the cell's recording
-and logs into it, around the router's TLS and access control (operator trial)."""
+and logs into it, around the router's TLS and access control (operator trial). On Linux the
+server is told to stop when the viewer dies, however it dies (a SIGKILLed viewer left it
+holding the ports)."""
 
 from __future__ import annotations
 
+import ctypes
 import logging
 import os
+import signal
 import socket
 import subprocess
+import sys
 import tempfile
 import time
 import urllib.parse
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -127,7 +133,12 @@ def _start_server(
     with tempfile.TemporaryFile() as said:  # its log, read if it stops (a pipe could fill)
         env = {**os.environ, "RUST_LOG": os.environ.get("RUST_LOG", "warn")}
         server = subprocess.Popen(
-            argv, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=said, env=env
+            argv,
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.DEVNULL,
+            stderr=said,
+            env=env,
+            preexec_fn=_stop_with_parent(),  # prctl alone: safe after fork with threads
         )
         probe = _reachable(bind)
         end = time.monotonic() + SERVER_START_S
@@ -147,6 +158,27 @@ def _start_server(
     server.kill()
     server.wait()
     raise BatonError(f"Rerun's server did not listen on port {grpc_port} in {SERVER_START_S:g} s")
+
+
+PR_SET_PDEATHSIG = 1
+"""prctl(2): the signal a process gets when its parent dies."""
+
+
+def _stop_with_parent() -> Callable[[], None] | None:
+    """What a Linux child runs before it starts: SIGTERM when this process dies, even by
+    SIGKILL (strictly, when the thread that starts it ends: the recording is opened and
+    closed on one thread). None elsewhere (the server then outlives a killed viewer)."""
+    if not sys.platform.startswith("linux"):
+        return None
+    prctl = ctypes.CDLL(None, use_errno=True).prctl  # looked up here, not in the child
+    parent = os.getpid()
+
+    def set_death_signal() -> None:
+        prctl(PR_SET_PDEATHSIG, int(signal.SIGTERM))
+        if os.getppid() != parent:  # the viewer died before the signal was asked for
+            os._exit(1)
+
+    return set_death_signal
 
 
 def close_recording(opened: OpenedRecording) -> None:

@@ -359,3 +359,51 @@ def test_a_served_viewer_listens_on_every_interface_only_when_told() -> None:
         done = subprocess.run(taken, capture_output=True, text=True, timeout=60, check=False)
     assert done.returncode != 0, done.stderr
     assert "Rerun's server did not start on 127.0.0.1" in done.stderr, done.stderr
+
+
+def _children(pid: int) -> list[int]:
+    """Process ids whose parent is ``pid`` (from /proc)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue  # it ended meanwhile
+        if int(fields[1]) == pid:
+            found.append(int(stat.parent.name))
+    return found
+
+
+def _alive(pid: int) -> bool:
+    """``pid`` runs (a zombie waiting for its new parent to reap it has stopped)."""
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != "Z"
+
+
+def test_a_killed_served_viewer_takes_its_rerun_server_with_it() -> None:
+    """A served viewer SIGKILLed (no handler runs) left Rerun's server running, holding the
+    cell's viewer ports (operator trial): the server is told to stop when its parent dies."""
+    from tests.zenoh_util import baton_argv, endpoint, free_port, running
+
+    web, grpc = free_port(), free_port()
+    argv = baton_argv(
+        "viewer", "--serve", "--web-port", str(web), "--grpc-port", str(grpc),
+        "--listen", endpoint(free_port()),
+    )  # fmt: skip
+    with running(argv, ready=r"serving: web viewer", timeout=60) as viewer:
+        servers = _children(viewer.popen.pid)
+        assert servers, "the served viewer has no Rerun server child"
+        assert _listening(grpc) == {"127.0.0.1"}
+        viewer.popen.send_signal(signal.SIGKILL)
+        viewer.popen.wait(10)
+    end = time.monotonic() + 10
+    while time.monotonic() < end and any(_alive(p) for p in servers):
+        time.sleep(0.1)
+    left = [p for p in servers if _alive(p)]
+    for p in left:
+        os.kill(p, signal.SIGKILL)  # leave nothing behind, then fail
+    assert not left, f"Rerun's server {left} outlived its SIGKILLed viewer"
+    assert _listening(grpc) == set()
