@@ -225,7 +225,7 @@ class GraspRecord(Strict):
 
 
 # ---------------------------------------------------------------- derivation header
-Parameter = float | int | str | bool | list[float] | list[str]
+Parameter = float | int | str | bool | list[int] | list[float] | list[str]
 
 
 class CapabilityRecord(Strict):

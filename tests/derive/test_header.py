@@ -35,6 +35,7 @@ def _with_header(db: Database) -> Database:
                     "name": "yes",
                     "tiny": 1e-05,
                     "list": [0.1, 0.2],
+                    "counts": [8, 8],
                 },
                 "capability": [
                     {
@@ -65,10 +66,14 @@ def test_header_survives_yaml_and_sqlite(tmp_path: Path) -> None:
     assert again == db
     assert again.derived is not None and again.derived.parameters["flag"] is True
     assert again.derived.parameters["tiny"] == 1e-05  # a float, not the string "1e-05"
+    assert "counts: [8, 8]" in text  # integers stay integers (they were written 8.0)
     source = tmp_path / "d.yaml"
     source.write_text(text)
     compile_database(source, tmp_path / "d.db")
     assert read_sqlite(tmp_path / "d.db") == db
+    stored = read_sqlite(tmp_path / "d.db").derived
+    assert stored is not None and stored.parameters["counts"] == [8, 8]
+    assert all(type(v) is int for v in stored.parameters["counts"])  # type: ignore[union-attr]
     assert load_database(tmp_path / "d.db").version == content_version(db)
 
 
