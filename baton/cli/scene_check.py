@@ -319,6 +319,7 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
                 f"open controls and {1e3 * d['gap_at_closed_m']:.1f} mm after its closed ones: "
                 "the fingers do not move; check hand.open, hand.closed and the actuators"
             )
+        out += _still_finger_warnings(ee, h["fingers"])
         ahead = h.get("palm_ahead_m")
         if ahead is not None and ahead > PALM_AHEAD_M:
             out.append(
@@ -370,6 +371,24 @@ def _home(scene: Scene) -> dict[str, Any]:
     }
 
 
+def _still_finger_warnings(ee: str, fingers: list[dict[str, Any]]) -> list[str]:
+    """Finger geoms that stay put while the hand's other finger geoms close: a palm or a
+    finger's base listed in ``finger_geoms`` (the executor takes its contacts with the
+    object for the grasp's, and derive measures the opening between it and a pad)."""
+    moving = [f["travel_m"] for f in fingers if f["travel_m"] >= FINGER_TRAVEL_M]
+    still = [f for f in fingers if f["travel_m"] < FINGER_TRAVEL_M]
+    if not moving or not still:
+        return []  # every one moves, or none (said apart: the fingers do not move)
+    names = ", ".join(f"{f['geom']} (body {f['body']})" for f in still)
+    return [
+        f"{ee}: finger geom(s) {names} move less than {1e3 * FINGER_TRAVEL_M:.0f} mm between "
+        f"the hand's open and closed controls, the others up to {1e3 * max(moving):.0f} mm: "
+        "a palm or a finger's base taken for a pad (the executor counts its contacts with the "
+        "object as the grasp's, and db derive measures the opening against it); list only "
+        "the geoms that close on the object in finger_geoms"
+    ]
+
+
 def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int) -> dict[str, Any]:
     m, h, b = scene.model, scene.index.hand(ee), scene.binding.hands[ee]
     user = scene.user_binding.end_effectors.get(ee) if scene.user_binding else None
@@ -416,10 +435,14 @@ def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int
                 "closed": _r(h.ctrl_closed[k]),
             }
         )
+    from baton.derive.gripper import finger_travel
+
+    travel = finger_travel(scene, ee)
     fingers = [
         {
             "geom": _name(m, mujoco.mjtObj.mjOBJ_GEOM, g),
             "body": scene.index.body_names[int(m.geom_bodyid[g])],
+            "travel_m": _r(travel[g]),
         }
         for g in sorted(h.finger_geoms)
     ]
@@ -669,7 +692,11 @@ def render(report: dict[str, Any]) -> str:
                 f"    gripper: {g['actuator']} ({drives}) open {g['open']:g} closed {g['closed']:g}"
             )
         lines.append(
-            "    fingers: " + ", ".join(f"{f['geom']} ({f['body']})" for f in h["fingers"])
+            "    fingers: "
+            + ", ".join(
+                f"{f['geom']} ({f['body']}, travels {1e3 * f['travel_m']:.0f} mm)"
+                for f in h["fingers"]
+            )
         )
         d = h["derivation"]
         lines.append(

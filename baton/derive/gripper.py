@@ -164,17 +164,38 @@ def pad_gaps(scene: Scene, gripper: Gripper) -> tuple[float, float]:
     )
 
 
-def _gap_at(
-    scene: Scene, hand: str, pads: list[GripperPart], cap: float, ctrl: np.ndarray
-) -> float:
-    """The inner gap between the pads (at most ``cap``) after the hand's actuators held
-    ``ctrl`` for ``CLOSING_TIME_S`` from home."""
+def finger_travel(scene: Scene, hand: str) -> dict[int, float]:
+    """How far each of ``hand``'s finger geoms moves in its tool frame (metres) from the
+    hand's ``open`` controls to its ``closed`` ones, each held ``CLOSING_TIME_S`` from home:
+    a pad closes on the object; a palm or a finger's base listed as one does not move."""
+    index = scene.index.hand(hand)
+    at_open, T_open = _held(scene, hand, index.ctrl_open)
+    at_closed, T_closed = _held(scene, hand, index.ctrl_closed)
+    travel = {}
+    for g in sorted(index.finger_geoms):
+        a = T_open[:3, :3] @ at_open.geom_xpos[g] + T_open[:3, 3]
+        b = T_closed[:3, :3] @ at_closed.geom_xpos[g] + T_closed[:3, 3]
+        travel[g] = float(np.linalg.norm(b - a))
+    return travel
+
+
+def _held(scene: Scene, hand: str, ctrl: np.ndarray) -> tuple[mujoco.MjData, np.ndarray]:
+    """The scene after the hand's actuators held ``ctrl`` for ``CLOSING_TIME_S`` from home,
+    and the world's pose in its tool frame then."""
     model = scene.model
     index = scene.index.hand(hand)
     data = scene.make_data()
     data.ctrl[index.actuators] = ctrl
     mujoco.mj_step(model, data, nstep=max(1, round(CLOSING_TIME_S / model.opt.timestep)))
-    T_site_world = np.linalg.inv(_pose(data.site_xmat[index.site], data.site_xpos[index.site]))
+    return data, np.linalg.inv(_pose(data.site_xmat[index.site], data.site_xpos[index.site]))
+
+
+def _gap_at(
+    scene: Scene, hand: str, pads: list[GripperPart], cap: float, ctrl: np.ndarray
+) -> float:
+    """The inner gap between the pads (at most ``cap``) after the hand's actuators held
+    ``ctrl`` for ``CLOSING_TIME_S`` from home."""
+    data, T_site_world = _held(scene, hand, ctrl)
     inner = []
     for part in pads:
         g = part.shape.geom_id

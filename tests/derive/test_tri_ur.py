@@ -136,7 +136,8 @@ def test_a_hand_bound_by_its_actuator_finds_the_finger_an_equality_couples(
     binding.write_text(text)
     done = _check(folder)
     assert done.returncode == 0, done.stderr
-    assert "fingers: a_pad_l (a_finger_l), a_pad_r (a_finger_r)" in done.stdout, done.stdout
+    fingers = "fingers: a_pad_l (a_finger_l, travels 45 mm), a_pad_r (a_finger_r, travels 45 mm)"
+    assert fingers in done.stdout, done.stdout
     assert "derivation: gripper opens 0.1 m, closes to 0.01 m" in done.stdout
     assert "degrees off" not in done.stdout
     both = "hand: {joints: [a_finger_l, a_finger_r], open: [0.0, 0.0], closed: [0.045, 0.045]}"

@@ -332,3 +332,30 @@ def test_an_arm_motor_is_a_warning(tmp_path: Path, capsys: pytest.CaptureFixture
     report = json.loads(capsys.readouterr().out)
     (warning,) = [w for w in report["warnings"] if "position servo" in w]
     assert warning.startswith("left_hand: arm actuator(s) left_j1 (left_j1) are not position")
+
+
+def test_a_palm_listed_among_the_finger_geoms_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A palm geom in finger_geoms was accepted silently (Panda-like trial): the executor
+    counts its contacts as the grasp's and db derive measures the opening against it. Each
+    finger geom's travel from open to closed is reported; one that stays put while the
+    others close is a warning. Vito's pads travel (the shipped scenes' empty warnings)."""
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    binding = folder / "binding.yaml"
+    text = binding.read_text()
+    pads = "finger_geoms: [left_finger_a, left_finger_b]"
+    assert text.count(pads) == 1
+    binding.write_text(
+        text.replace(pads, "finger_geoms: [left_finger_a, left_finger_b, left_palm]")
+    )
+    assert main(["scene", "check", str(folder), "--samples", "0", "--json"]) == 0
+    report = json.loads(capsys.readouterr().out)
+    travel = {f["geom"]: f["travel_m"] for f in report["hands"]["left_hand"]["fingers"]}
+    assert (
+        travel["left_palm"] < 1e-4 and min(travel["left_finger_a"], travel["left_finger_b"]) > 0.01
+    )
+    (warning,) = [w for w in report["warnings"] if "finger geom(s)" in w]
+    assert warning.startswith("left_hand: finger geom(s) left_palm (body ")
+    assert "list only the geoms that close on the object" in warning
+    assert not [w for w in report["warnings"] if w.startswith("right_hand")]
