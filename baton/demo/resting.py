@@ -46,6 +46,8 @@ class Placement:
     T_world_surface: Matrix
     T_surface_object: Matrix
     workspaces: tuple[WorkspaceRecord, ...]
+    radius: float = 0.0
+    """How far, across, the object reaches from its origin resting this way (m)."""
 
 
 def _inside(x: float, y: float, polygon: list[tuple[float, float]]) -> bool:
@@ -69,22 +71,56 @@ def _distance_to_edges(x: float, y: float, polygon: list[tuple[float, float]]) -
     return best
 
 
+_ROUND_ENDS = (int(mujoco.mjtGeom.mjGEOM_CYLINDER), int(mujoco.mjtGeom.mjGEOM_CAPSULE))
+
+
+def _reach(m: mujoco.MjModel, g: int, offset: np.ndarray, R: np.ndarray) -> float:
+    """How far from the vertical line through a body's origin geom ``g`` reaches, the geom
+    at ``offset`` from that origin and turned ``R`` (both in the world's axes)."""
+    kind, size = int(m.geom_type[g]), m.geom_size[g]
+    if kind == int(mujoco.mjtGeom.mjGEOM_SPHERE):
+        return float(np.hypot(*offset[:2])) + float(size[0])
+    if kind in _ROUND_ENDS:  # each end's circle reaches at most its radius sideways
+        ends = (offset + R[:, 2] * size[1], offset - R[:, 2] * size[1])
+        return max(float(np.hypot(*e[:2])) for e in ends) + float(size[0])
+    centre, half = m.geom_aabb[g, :3], m.geom_aabb[g, 3:]  # a box about the geom, its frame
+    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    points = offset + (centre + corners * half) @ R.T
+    return float(np.max(np.hypot(points[:, 0], points[:, 1])))
+
+
 def _footprints(scene: Scene, data: mujoco.MjData) -> dict[str, tuple[float, float, float]]:
     """(x, y, radius) of each of the scene's objects at home (``data``): its body's
-    position and the radius of a sphere about the body that holds its geoms."""
+    position and how far from it its geoms reach, across (seen from above)."""
     m = scene.model
     out = {}
     for oid, obj in sorted(scene.index.objects.items()):
         centre = data.xpos[obj.body]
         radius = max(
             (
-                float(np.linalg.norm(data.geom_xpos[g] - centre)) + float(m.geom_rbound[g])
+                _reach(m, g, data.geom_xpos[g] - centre, data.geom_xmat[g].reshape(3, 3))
                 for g in obj.geoms
             ),
             default=0.0,
         )
         out[oid] = (float(centre[0]), float(centre[1]), radius)
     return out
+
+
+def _resting_radius(scene: Scene, object_id: str, R_world_object: np.ndarray) -> float:
+    """How far, across, the object's geoms reach from its origin when it rests turned
+    ``R_world_object`` (any turn about the vertical keeps it)."""
+    m = scene.model
+    obj = scene.index.objects.get(object_id)
+    if obj is None:
+        return 0.0
+    reach = 0.0
+    for g in obj.geoms:
+        R_body_geom = np.empty(9)
+        mujoco.mju_quat2Mat(R_body_geom, m.geom_quat[g])
+        R = R_world_object @ R_body_geom.reshape(3, 3)
+        reach = max(reach, _reach(m, g, R_world_object @ m.geom_pos[g], R))
+    return reach
 
 
 def room(
@@ -121,12 +157,11 @@ class RestingPlaces:
         self.object = object_id
         data = scene.make_data()
         footprints = _footprints(scene, data)
-        own = footprints.pop(object_id, None)
-        self._radius = own[2] if own else 0.0
+        footprints.pop(object_id, None)
         self._others = list(footprints.values())
         surfaces = {e.id: e for e in db.end_effectors if not e.movable}
-        roomy = {w.id for w in db.workspaces if room(w, SAMPLE_MARGIN, first=True)}
-        narrow = sorted(w.id for w in db.workspaces if w.polygon and w.id not in roomy)
+        rooms = {w.id: room(w, SAMPLE_MARGIN) for w in db.workspaces}
+        narrow = sorted(w.id for w in db.workspaces if w.polygon and not rooms[w.id])
         if narrow:
             log.warning(
                 "workspace(s) %s: no position %g m inside the edges; random pairs are not "
@@ -134,7 +169,7 @@ class RestingPlaces:
                 ", ".join(narrow),
                 SAMPLE_MARGIN,
             )
-        workspaces = {w.id: w for w in db.workspaces if w.id in roomy}
+        workspaces = {w.id: w for w in db.workspaces if rooms[w.id]}
         placements: list[Placement] = []
         for g in db.grasps:
             if g.object != object_id or g.end_effector not in surfaces:
@@ -142,30 +177,46 @@ class RestingPlaces:
             placement = self._placement(g, surfaces[g.end_effector].workspaces, workspaces)
             if placement is None:
                 continue
-            site = scene.index.surface(g.end_effector).frame_site
-            placements.append(
-                Placement(
+            T_world_surface = T_world_site(data, scene.index.surface(g.end_effector).frame_site)
+            T_surface_object, listed = placement
+            R = T_world_surface[:3, :3] @ T_surface_object[:3, :3]
+            radius = _resting_radius(scene, object_id, R)
+            roomy = tuple(w for w in listed if any(self._clear(*p, radius) for p in rooms[w.id]))
+            crowded = [w.id for w in listed if w not in roomy]
+            if crowded:
+                log.warning(
+                    "workspace(s) %s: no position %g m inside the edges and %g m clear of "
+                    "the other objects where the scene has them, for %s resting as %s "
+                    "(%.3f m across from its origin); random pairs are not drawn there",
+                    ", ".join(crowded),
+                    SAMPLE_MARGIN,
+                    CLEARANCE,
+                    object_id,
                     g.id,
-                    g.end_effector,
-                    T_world_site(data, site),
-                    placement[0],
-                    placement[1],
+                    radius,
                 )
-            )
+            if roomy:
+                placements.append(
+                    Placement(
+                        g.id, g.end_effector, T_world_surface, T_surface_object, roomy, radius
+                    )
+                )
         if not placements:
             raise DemoError(
                 f"object {object_id!r} has no placement on a surface of database {db.name!r} "
                 "with a workspace with a polygon (a table grasp with object_in_end_effector) "
-                f"with room for a position {SAMPLE_MARGIN} m inside its edges; random pairs "
-                "need one"
+                f"with room for a position {SAMPLE_MARGIN} m inside its edges and clear of the "
+                "other objects where the scene has them; random pairs need one"
             )
         self.placements = tuple(placements)
+        self._rooms = rooms
 
-    def _clear(self, x: float, y: float) -> bool:
-        """The object at (x, y) keeps ``CLEARANCE`` from the other objects' footprints where
-        the scene has them at home (a pair drawn on top of one failed as the planner's)."""
+    def _clear(self, x: float, y: float, radius: float) -> bool:
+        """The object at (x, y), ``radius`` across, keeps ``CLEARANCE`` from the other
+        objects where the scene has them at home (a pair drawn on top of one failed as the
+        planner's)."""
         return all(
-            math.hypot(x - ox, y - oy) >= self._radius + r + CLEARANCE for ox, oy, r in self._others
+            math.hypot(x - ox, y - oy) >= radius + r + CLEARANCE for ox, oy, r in self._others
         )
 
     @staticmethod
@@ -198,15 +249,17 @@ class RestingPlaces:
             if (
                 _inside(x, y, polygon)
                 and _distance_to_edges(x, y, polygon) >= SAMPLE_MARGIN
-                and self._clear(x, y)
+                and self._clear(x, y, placement.radius)
             ):
                 break
         else:  # a sliver of room: one of the grid points that keep the margin
-            inner = [p for p in room(workspace, SAMPLE_MARGIN) if self._clear(*p)]
-            if not inner:
+            points = self._rooms.get(workspace.id) or room(workspace, SAMPLE_MARGIN)
+            inner = [p for p in points if self._clear(*p, placement.radius)]
+            if not inner:  # the placement's workspaces all have some (see __init__)
                 raise DemoError(
                     f"workspace {workspace.id!r} has no position {SAMPLE_MARGIN} m inside its "
-                    "edges and clear of the other objects where the scene has them"
+                    f"edges and clear of the other objects where the scene has them, for "
+                    f"{self.object} resting as {placement.grasp}"
                 )
             x, y = inner[int(rng.integers(len(inner)))]
         yaw = float(rng.uniform(-math.pi, math.pi))

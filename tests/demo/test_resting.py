@@ -10,6 +10,7 @@ from baton.databases import shipped_database
 from baton.demo.experiments import random_pair
 from baton.demo.resting import RestingPlaces
 from baton.scenes.loader import load_scene
+from baton.schemas.database import Database
 from baton.schemas.errors import DemoError
 from baton.service.database import load_database
 from baton.service.semantic.localize import localize
@@ -70,17 +71,13 @@ def test_an_unknown_object_lists_the_databases_objects() -> None:
         _places("vito", "vito_cylinder", "teapot")
 
 
-def test_a_workspace_too_narrow_for_the_margin_is_left_out_and_said(
-    caplog: pytest.LogCaptureFixture,
-) -> None:
-    """A derived workspace one 8 cm grid cell wide has no position 4 cm inside its edges:
-    ``baton demo --trials`` stopped at the first pair drawn there ('too small for a margin',
-    exit 2; outside tester). It is not drawn from, and a warning says so."""
-    database = load_database(shipped_database("vito_cylinder")).db
+def _with_strip(db: str, polygon: list[tuple[float, float]]) -> Database:
+    """The shipped database ``db`` with a workspace 'strip' of ``polygon`` on its table."""
+    database = load_database(shipped_database(db)).db
     strip = {
         "id": "strip",
         "name": "Strip",
-        "polygon": [(0.72, -0.04), (0.79, -0.04), (0.79, 0.04), (0.72, 0.04)],
+        "polygon": polygon,
         "z": (0.70, 1.30),
         "adjacent": ["middle"],
     }
@@ -94,8 +91,19 @@ def test_a_workspace_too_narrow_for_the_margin_is_left_out_and_said(
         else e.model_dump()
         for e in database.end_effectors
     ]
-    narrow = database.model_validate(
+    return database.model_validate(
         {**database.model_dump(), "workspaces": records, "end_effectors": ees}
+    )
+
+
+def test_a_workspace_too_narrow_for_the_margin_is_left_out_and_said(
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    """A derived workspace one 8 cm grid cell wide has no position 4 cm inside its edges:
+    ``baton demo --trials`` stopped at the first pair drawn there ('too small for a margin',
+    exit 2; outside tester). It is not drawn from, and a warning says so."""
+    narrow = _with_strip(
+        "vito_cylinder", [(0.72, -0.04), (0.79, -0.04), (0.79, 0.04), (0.72, 0.04)]
     )
     with caplog.at_level("WARNING", logger="baton.demo.resting"):
         places = RestingPlaces(narrow, load_scene("vito"), "cylinder")
@@ -107,6 +115,30 @@ def test_a_workspace_too_narrow_for_the_margin_is_left_out_and_said(
         assert "strip" not in pair.description
 
 
+def test_a_workspace_crowded_by_another_object_is_left_out_for_the_placements_it_crowds(
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    """A 9 cm strip beside vito_objects' box at (0.55, 0.25) has room for the cylinder
+    upright (3.5 cm across) but not lying (13.5 cm from its origin to an end): ``baton demo
+    --trials`` stopped at the first lying pair drawn there, though the docs say such a
+    workspace is left out with a warning (ceiling-cell trial, where an object's 3-D bounding
+    sphere was taken for its footprint as well)."""
+    crowded = _with_strip("vito_objects", [(0.51, 0.37), (0.60, 0.37), (0.60, 0.46), (0.51, 0.46)])
+    with caplog.at_level("WARNING", logger="baton.demo.resting"):
+        places = RestingPlaces(crowded, load_scene("vito_objects"), "cylinder")
+    assert "workspace(s) strip: no position 0.04 m inside the edges and 0.01 m clear" in caplog.text
+    assert "for cylinder resting as cylinder.table_lying (0.135 m across" in caplog.text
+    kept = {p.grasp: {w.id for w in p.workspaces} for p in places.placements}
+    assert "strip" in kept["cylinder.table_upright"]
+    assert "strip" not in kept["cylinder.table_lying"]
+    rng = np.random.default_rng(0)
+    drawn = 0
+    for i in range(60):
+        pair = random_pair(rng, places, index=i, same_face=False)
+        drawn += "in strip" in pair.description
+    assert drawn > 0  # the upright cylinder is still drawn there
+
+
 def test_pairs_keep_clear_of_the_other_objects_where_the_scene_has_them() -> None:
     """vito_objects: the cylinder's random ends keep clear of the box and the sphere at
     home (a tester's pairs drawn on top of another object failed as the planner's)."""
@@ -116,11 +148,19 @@ def test_pairs_keep_clear_of_the_other_objects_where_the_scene_has_them() -> Non
     places = _places("vito_objects", "vito_objects")
     data = scene.make_data()
     others = {o: data.xpos[scene.index.object(o).body][:2] for o in ("box", "sphere")}
+    # across, seen from above: the box upright 5 x 5 cm, the sphere; the cylinder (radius
+    # 3.5 cm, 20 cm long) upright or lying
+    reach = {"box": math.hypot(0.025, 0.025), "sphere": 0.04}
+    own = {"cylinder.table_upright": 0.035, "cylinder.table_lying": 0.135}
+    assert {p.grasp: p.radius for p in places.placements} == pytest.approx(own)
     rng = np.random.default_rng(5)
     nearest = math.inf
     for i in range(60):
         pair = random_pair(rng, places, index=i, same_face=False)
         for pose in (pair.start_pose, pair.target_pose):
-            for xy in others.values():
-                nearest = min(nearest, math.dist(pose.position[:2], xy))
-    assert nearest > 0.10, nearest  # the cylinder's footprint (7.6 cm) + the other's + 1 cm
+            lying = abs(from_pose(pose)[2, 2]) < 0.5
+            radius = own["cylinder.table_lying" if lying else "cylinder.table_upright"]
+            for o, xy in others.items():
+                gap = math.dist(pose.position[:2], xy) - radius - reach[o]
+                nearest = min(nearest, gap)
+    assert nearest >= 0.01 - 1e-9, nearest  # CLEARANCE
