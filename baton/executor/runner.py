@@ -126,7 +126,9 @@ def run_step(
                 arm_rows[k:] = planned[k:] + made.over(s)
             pending = None
         if arm_rows is not None:
-            sim.set_arm_targets(actuators, arm_rows[k])
+            before, after = max(0, k - 1), min(n - 1, k + 1)
+            speeds = (arm_rows[after] - arm_rows[before]) / (max(1, after - before) * dt)
+            sim.set_arm_targets(actuators, arm_rows[k], speeds)
         for ee, c0, c1 in hands:
             a = _smoothstep(t / timing.hand_s) if timing.hand_s > 0 else 1.0
             sim.set_hand(ee, c0 + (c1 - c0) * a)

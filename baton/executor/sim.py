@@ -40,6 +40,28 @@ MAX_SPEED = 50.0
 """Joint speed (rad/s or m/s) beyond which the state is called unstable."""
 
 
+def _servo_lag(model: mujoco.MjModel) -> Vector:
+    """Seconds each actuator's position servo trails a target moving at a steady speed:
+    ``(kv + the joint's damping) / kp`` for a force ``kp (ctrl - q) - kv qdot`` on a joint
+    (at a steady speed v the joint lags the target by lag * v); 0 for any other actuator."""
+    lag = np.zeros(model.nu)
+    joint = int(mujoco.mjtTrn.mjTRN_JOINT)
+    affine = int(mujoco.mjtBias.mjBIAS_AFFINE)
+    for a in range(model.nu):
+        kp, kv = -float(model.actuator_biasprm[a, 1]), -float(model.actuator_biasprm[a, 2])
+        if (
+            int(model.actuator_trntype[a]) != joint
+            or int(model.actuator_biastype[a]) != affine
+            or kp <= 0.0
+            or float(model.actuator_gainprm[a, 0]) != kp
+            or float(model.actuator_gear[a, 0]) != 1.0
+        ):
+            continue
+        dof = int(model.jnt_dofadr[int(model.actuator_trnid[a, 0])])
+        lag[a] = max(0.0, kv + float(model.dof_damping[dof])) / kp
+    return lag
+
+
 @dataclass(frozen=True)
 class Snapshot:
     """What vision and proprioception see at one instant (copied out of ``MjData``)."""
@@ -80,6 +102,9 @@ class Simulation:
             {},
         )
         self._closures: dict[str, float] = {}
+        self._targets = np.zeros(model.nu)
+        """Each arm actuator's position target (``ctrl`` adds the servo's lead to it)."""
+        self._lag = _servo_lag(model)
         self.reset()
 
     # ------------------------------------------------------------ set-up
@@ -127,7 +152,9 @@ class Simulation:
         return self.data.qpos[self.index.arm_qpos].copy()
 
     def arm_targets(self) -> Vector:
-        return self.data.ctrl[self.index.arm_actuators].copy()
+        """The arm joints' position targets, in ``index.arm_joint_names`` order (the
+        servos' controls add a lead to them while the targets move)."""
+        return self._targets[self.index.arm_actuators].copy()
 
     def object_pose(self, object_id: str) -> Pose:
         body = self.index.object(object_id).body
@@ -205,10 +232,22 @@ class Simulation:
     # ------------------------------------------------------------ commanding
     def hold_current(self) -> None:
         """Arm targets := measured positions (stop where the arms are)."""
-        self.data.ctrl[self.index.arm_actuators] = self.data.qpos[self.index.arm_qpos]
+        arm = self.index.arm_actuators
+        self._targets[arm] = self.data.qpos[self.index.arm_qpos]
+        self.data.ctrl[arm] = self._targets[arm]
 
-    def set_arm_targets(self, actuators: NDArray[np.int64], values: Vector) -> None:
-        self.data.ctrl[actuators] = values
+    def set_arm_targets(
+        self, actuators: NDArray[np.int64], values: Vector, speeds: Vector | None = None
+    ) -> None:
+        """Position targets for ``actuators``; ``speeds``: how fast the targets move (per
+        second), which a position servo trails by its lag (:func:`_servo_lag`): its control
+        leads the target by as much, so the joint follows a moving target where it is
+        rather than behind it (velocity feed-forward)."""
+        self._targets[actuators] = values
+        if speeds is None:
+            self.data.ctrl[actuators] = values
+        else:
+            self.data.ctrl[actuators] = values + self._lag[actuators] * speeds
 
     def set_hand(self, end_effector: str, closure: float) -> None:
         hand = self.index.hand(end_effector)
