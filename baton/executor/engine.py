@@ -616,8 +616,16 @@ class Executor:
         mujoco.mj_getState(self.sim.model, self.sim.data, self._good_state, self._state_spec())
 
     def _restore_good_state(self) -> None:
-        mujoco.mj_setState(self.sim.model, self.sim.data, self._good_state, self._state_spec())
-        mujoco.mj_forward(self.sim.model, self.sim.data)
+        """The positions after the last chunk that passed ``Simulation.check``, at rest,
+        arms held there, without a push. Its speeds were on their way to the blow-up (an
+        object spun up by a push ran away again from them), and MuJoCo's integration state
+        holds the applied forces: a push that ran the physics away would come back."""
+        d = self.sim.data
+        mujoco.mj_setState(self.sim.model, d, self._good_state, self._state_spec())
+        self.sim.clear_pushes()
+        d.qvel[:] = 0.0
+        d.qacc_warmstart[:] = 0.0
+        mujoco.mj_forward(self.sim.model, d)
         self.sim.hold_current()
 
     # ------------------------------------------------------------ recovery

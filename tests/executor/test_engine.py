@@ -371,3 +371,26 @@ def test_a_reset_says_where_it_put_the_objects(make_executor):
     pose = gantry.pick_place_plan().cartesian.object_poses[0]
     placed = ex.reset({"cylinder": pose})
     assert placed.ok and placed.message.startswith("reset; objects at cylinder (")
+
+
+def test_a_push_that_blows_the_physics_up_is_not_restored_with_the_last_good_state(
+    sim, recorder, make_executor
+):
+    """A 400 N push during the lift ran the physics away (``physics``); the last good state
+    was restored with the push in it (MuJoCo's integration state holds the applied forces),
+    so the recovery blew up again and every later plan failed at its first step, the object
+    held in the air, until an operator reset (operations trial). The push ends with the
+    failure: the recovery lets go, and the world steps on."""
+    ex = make_executor(max_replans=0)
+    ex.inject(
+        FailureInjection(
+            step_kind="lift", at_fraction=0.0, force=(400.0, 0.0, 200.0), duration_s=0.3
+        )
+    )
+    _run(ex, gantry.pick_place_plan())
+    errors = recorder.of("error")
+    assert errors and errors[0].reason == "physics", recorder.kinds()
+    assert recorder.events[-1].kind == "plan_failed"
+    assert not sim.data.xfrc_applied.any()
+    sim.run(1.0)  # raised PhysicsError: the push acted on
+    assert sim.hand_closure("right_hand") == 0.0  # the recovery opened the hand
