@@ -68,9 +68,11 @@ class RejectedRequest(InvalidRequest):
 
 
 def _recover_request_id(payload: bytes) -> str | None:
+    """The id of a payload the model refused, read as the model reads it: strict UTF-8
+    JSON (Python's reader of bytes would skip a byte order mark, or read UTF-16)."""
     try:
-        data = json.loads(payload)
-    except (ValueError, RecursionError):
+        data = json.loads(payload.decode("utf-8"))
+    except (ValueError, RecursionError):  # UnicodeDecodeError is a ValueError
         return None
     if isinstance(data, dict):
         rid = data.get("request_id")

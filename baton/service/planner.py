@@ -297,7 +297,8 @@ class Planner:
             if observed_object_pose is None:
                 raise InvalidRequest(
                     f"the request gives no 'start' and no pose of object {request.object!r} "
-                    "has been observed (no executor has published one); give start.state or "
+                    "has been observed (no executor has published one, or the one that did has "
+                    "left); give start.state or "
                     "start.pose, or run an executor that publishes the object's pose"
                 )
             start = Endpoint(pose=observed_object_pose)

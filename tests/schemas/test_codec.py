@@ -106,6 +106,23 @@ def test_a_lone_surrogate_request_id_is_invalid_request_and_not_echoed():
     assert codec.encode(reply)  # it can be sent
 
 
+@pytest.mark.parametrize(
+    "payload",
+    [
+        b'\xef\xbb\xbf{"request_id": "bom", "object": "cylinder"}',  # UTF-8 byte order mark
+        '{"request_id": "utf16", "object": "cylinder"}'.encode("utf-16"),
+    ],
+)
+def test_a_payload_that_is_not_utf8_json_does_not_echo_its_id(payload: bytes) -> None:
+    """Python's JSON reader of bytes skips a byte order mark and reads UTF-16: a payload
+    the models refuse as malformed had its id echoed, where the contract says null
+    (operations trial)."""
+    with pytest.raises(codec.RejectedRequest) as caught:
+        codec.decode(payload, PlanRequest, max_bytes=1024)
+    assert caught.value.request_id is None
+    assert "malformed JSON" in caught.value.message
+
+
 def test_error_replies_carry_the_code_and_hide_unexpected_text():
     assert codec.reply_for_exception(NoPlan("no path"), request_id="a").error.code == "no_plan"
     internal = codec.reply_for_exception(KeyError("/etc/secret"), request_id="a")
