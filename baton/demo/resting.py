@@ -47,7 +47,7 @@ class Placement:
     T_surface_object: Matrix
     workspaces: tuple[WorkspaceRecord, ...]
     radius: float = 0.0
-    """How far, across, the object reaches from its origin resting this way (m)."""
+    """How far, across, the object reaches from the drawn point resting this way (m)."""
 
 
 def _inside(x: float, y: float, polygon: list[tuple[float, float]]) -> bool:
@@ -123,11 +123,9 @@ def _resting_radius(scene: Scene, object_id: str, R_world_object: np.ndarray) ->
     return reach
 
 
-def room(
-    workspace: WorkspaceRecord, margin: float, *, first: bool = False
-) -> list[tuple[float, float]]:
+def room(workspace: WorkspaceRecord, margin: float) -> list[tuple[float, float]]:
     """Points of a grid over ``workspace``'s bounds inside it and ``margin`` from its edges
-    (empty: no position keeps the margin there); ``first``: stop at the first one."""
+    (empty: no position keeps the margin there)."""
     polygon = [(float(x), float(y)) for x, y in workspace.polygon or []]
     if len(polygon) < 3:
         return []
@@ -139,8 +137,6 @@ def room(
         for y in np.linspace(min(ys), max(ys), ROOM_GRID):
             if _inside(x, y, polygon) and _distance_to_edges(x, y, polygon) >= margin:
                 found.append((float(x), float(y)))
-                if first:
-                    return found
     return found
 
 
@@ -180,7 +176,9 @@ class RestingPlaces:
             T_world_surface = T_world_site(data, scene.index.surface(g.end_effector).frame_site)
             T_surface_object, listed = placement
             R = T_world_surface[:3, :3] @ T_surface_object[:3, :3]
-            radius = _resting_radius(scene, object_id, R)
+            # the drawn point is the surface frame's; the object's origin may sit off it
+            off = float(np.hypot(T_surface_object[0, 3], T_surface_object[1, 3]))
+            radius = off + _resting_radius(scene, object_id, R)
             roomy = tuple(w for w in listed if any(self._clear(*p, radius) for p in rooms[w.id]))
             crowded = [w.id for w in listed if w not in roomy]
             if crowded:
