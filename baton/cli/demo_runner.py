@@ -198,6 +198,10 @@ def _print_result(r: ExperimentResult) -> None:
     print(f"== {r.name}: {r.description}")
     print(f"start  {_fmt_pose(r.start_pose)}")
     print(f"target {_fmt_pose(r.target_pose)}")
+    planned = r.planned_target_pose
+    if planned is not None and math.dist(planned.position, r.target_pose.position) > 1e-3:
+        off = 1e3 * math.dist(planned.position, r.target_pose.position)
+        print(f"       {_fmt_pose(planned)} as planned, where the object rests ({off:.1f} mm off)")
     if r.reply is not None:
         semantic = r.reply
         if semantic.plan is not None:

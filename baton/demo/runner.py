@@ -62,6 +62,16 @@ class ExperimentResult:
     events: list[ExecutionEvent] = field(default_factory=list)
 
     @property
+    def planned_target_pose(self) -> Pose | None:
+        """Where the plan puts the object at the end: the target pose at the height the
+        object rests at (a pose a little inside a surface's top is planned there), which the
+        run is judged against; None without a cartesian plan."""
+        plan = self.reply.plan if self.reply is not None else None
+        if plan is None or plan.cartesian is None or not plan.cartesian.object_poses:
+            return None
+        return plan.cartesian.object_poses[-1]
+
+    @property
     def real_time_factor(self) -> float | None:
         if self.execution_wall_s <= 0:
             return None
@@ -112,6 +122,11 @@ class ExperimentResult:
             "object": self.object,
             "start_pose": self.start_pose.model_dump(mode="json"),
             "target_pose": self.target_pose.model_dump(mode="json"),
+            "planned_target_pose": (
+                self.planned_target_pose.model_dump(mode="json")
+                if self.planned_target_pose is not None
+                else None
+            ),
             "success": self.success,
             "planned": self.planned,
             "skipped": self.skipped,
@@ -147,8 +162,9 @@ def judge_end(
     result: ExperimentResult, event: ExecutionEvent, target: Pose, symmetry: Symmetry
 ) -> None:
     """Fill ``result`` from the execution's terminal ``event``: the final pose, its error
-    from ``target``, success (``plan_done`` within the demo's tolerance) and, for a
-    ``plan_done`` outside it, a message saying so beside the executor's own."""
+    from ``target`` (the target as planned: :attr:`ExperimentResult.planned_target_pose`),
+    success (``plan_done`` within the demo's tolerance) and, for a ``plan_done`` outside it,
+    a message saying so beside the executor's own."""
     result.outcome, result.message = event.kind, event.message
     if event.object_pose is None:
         return
@@ -279,4 +295,4 @@ class ExperimentClient:
             result.execution_sim_s = event.sim_time - accepted.sim_time
             result.execution_wall_s = event.wall_time - accepted.wall_time
         symmetry = self.symmetries.get(spec.object, self.symmetry)
-        judge_end(result, event, spec.target_pose, symmetry)
+        judge_end(result, event, result.planned_target_pose or spec.target_pose, symmetry)

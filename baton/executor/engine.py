@@ -27,6 +27,7 @@ The flow of a plan (every transition is an :class:`~baton.schemas.execution.Exec
 from __future__ import annotations
 
 import logging
+import math
 import threading
 import time
 import uuid
@@ -44,7 +45,7 @@ from baton.executor.servo import CORRECTING, Correction, Servo, ServoLimits
 from baton.executor.sim import Simulation, Snapshot
 from baton.executor.trajectory import SampledTrajectory
 from baton.executor.validate import JOINT_TOLERANCE_RAD, problems_of, start_mismatch
-from baton.scenes.symmetry import pose_error
+from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.cartesian import CartesianStep, JointTrajectory
 from baton.schemas.common import Pose
 from baton.schemas.errors import BatonError, PhysicsError
@@ -349,14 +350,18 @@ class Executor:
             failure = self._run_plan(run, plan, attempt)
             if failure is None:
                 final = self.sim.object_pose(run.object_id)
-                err = pose_error(final, run.target, self.sim.symmetry(run.object_id))
+                symmetry = self.sim.symmetry(run.object_id)
+                assert plan.cartesian is not None
+                planned = plan.cartesian.object_poses[-1]
+                err = pose_error(final, planned, symmetry)
                 self._finish(
                     "plan_done",
                     attempt=attempt,
                     object_pose=final,
                     message=(
                         f"object {run.object_id} {err.position_m * 1000:.1f} mm, "
-                        f"{np.degrees(err.orientation_rad):.2f} deg from the target; "
+                        f"{np.degrees(err.orientation_rad):.2f} deg from the target"
+                        f"{_as_planned(planned, run.target, symmetry)}; "
                         f"{self.sim.time - run.started_sim:.2f} s simulated in "
                         f"{time.monotonic() - run.started_wall:.2f} s"
                     ),
@@ -703,6 +708,23 @@ def _actions(plan: Plan) -> str:
     grasps, hands and workspaces), e.g. ``pick left_hand:cylinder.left_side_1:left, ...``."""
     return ", ".join(
         f"{a.kind} {'-> ' + a.end.workspace if a.kind == 'move' else a.end}" for a in plan.actions
+    )
+
+
+AS_ASKED_M = 0.001
+"""A target planned this close to the pose asked for is the pose asked for."""
+
+
+def _as_planned(planned: Pose, asked: Pose, symmetry: Symmetry) -> str:
+    """What a plan_done says of a target the planner placed off the pose asked for (a pose a
+    little inside a surface's top is planned at the object's resting height there), or
+    nothing."""
+    off = pose_error(planned, asked, symmetry)
+    if off.position_m <= AS_ASKED_M and off.orientation_rad <= math.radians(0.5):
+        return ""
+    return (
+        f" as planned ({off.position_m * 1000:.1f} mm, {np.degrees(off.orientation_rad):.2f} deg "
+        "from the pose asked for, where the object rests)"
     )
 
 

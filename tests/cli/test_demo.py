@@ -110,3 +110,21 @@ def test_demo_serve_keeps_the_web_viewer_up_until_interrupted():
             proc.kill()
     assert proc.returncode == 0, out
     assert f"web viewer on http://127.0.0.1:{web}" in out
+
+
+def test_a_target_a_little_inside_the_table_is_judged_where_the_plan_rests_the_object():
+    """A target 1.3 cm inside the table top is planned at the object's resting height (the
+    contract); the executor and the demo judged the run against the pose asked for, and a
+    placement the plan made exactly was a 12.9 mm failure (URDF trial)."""
+    doc = baton_json(
+        "demo", "--json", "--no-record",
+        "--start-pose", "0.52,-0.27,0.80", "--target-pose", "0.52,0.27,0.787",
+    )  # fmt: skip
+    (e,) = doc["experiments"]
+    assert e["target_pose"]["position"][2] == pytest.approx(0.787)
+    planned = e["planned_target_pose"]["position"]
+    assert planned[2] == pytest.approx(0.80, abs=1e-3)  # the upright cylinder's resting height
+    assert planned[:2] == pytest.approx([0.52, 0.27], abs=1e-6)
+    assert e["success"], e["message"]
+    assert e["position_error_m"] < 0.005  # from the target as planned (12.9 mm from the asked)
+    assert "from the target as planned (13.0 mm, 0.00 deg from the pose asked for" in e["message"]
