@@ -334,8 +334,16 @@ class _Resolver:
                     "closed: [...]}, one control each)"
                 )
                 return None
+        if not driving:
+            self.problems.append(
+                f"{where}: no actuator drives joint {joint!r}; Baton moves joints through "
+                f'position actuators: add one to the scene\'s MJCF (<position joint="{joint}" '
+                'kp="..."/> in an <actuator> section of the scene file that includes the '
+                "robot; a model MuJoCo compiled from a URDF has none)"
+            )
+            return None
         if len(driving) != 1:
-            shown = ", ".join(_label(m, "actuator", a) for a in driving) or "none"
+            shown = ", ".join(_label(m, "actuator", a) for a in driving)
             self.problems.append(
                 f"{where}: joint {joint!r} must be driven by exactly one position actuator to be "
                 f"found, but {len(driving)} drive it ({shown}); name the actuator in the binding"

@@ -163,10 +163,10 @@ def test_a_joint_without_actuator_is_named(tmp_path: Path) -> None:
         {'    <position class="arm6" joint="wrist_roll" ctrlrange="-3.1 3.1"/>\n': ""},
         file="robot/arm6.xml",
     )
-    assert (
-        "joint 'wrist_roll' must be driven by exactly one position actuator to be found, but 0"
-        in _error(folder)
-    )
+    message = _error(folder)
+    # 'name the actuator in the binding' had nothing to name (URDF trial)
+    assert "no actuator drives joint 'wrist_roll'; Baton moves joints through position" in message
+    assert '<position joint="wrist_roll" kp="..."/> in an <actuator> section' in message
 
 
 def test_both_site_and_tool(tmp_path: Path) -> None:
