@@ -18,12 +18,15 @@ from __future__ import annotations
 import time
 from collections import defaultdict
 
+import numpy as np
+
 from baton.derive.cells import HandoffCell
 from baton.derive.clearance import pair_clearance, surface_clearance
 from baton.derive.context import Context
 from baton.derive.poses import from_pose
 from baton.derive.quality import transition_cost
 from baton.derive.tables import handoff_cell_db
+from baton.schemas.common import State
 from baton.schemas.database import Database, GraspRecord, TransitionRecord
 from baton.schemas.errors import SceneError
 
@@ -123,13 +126,51 @@ def derive_transitions(ctx: Context, db: Database) -> Database:
         out.append(g.model_copy(update={"transitions": ts}))
     ctx.report.timings["transitions"] = time.perf_counter() - start
     previous = db.derived.model_dump()
-    return Database.model_validate(
+    derived = Database.model_validate(
         {
             **db.model_dump(exclude={"grasps", "derived"}),
             "grasps": [g.model_dump() for g in out],
             "derived": ctx.header("transitions", previous),
         }
     )
+    _report_stranded_rests(ctx, derived)
+    return derived
+
+
+def stranded_rests(db: Database) -> dict[str, list[State]]:
+    """Per object, its resting states (a way it rests, in a workspace of its surface) no
+    arc leaves or enters: no hand that grasps it from that rest reaches that workspace."""
+    from baton.service.semantic.graph import SemanticGraph
+
+    found: dict[str, list[State]] = {}
+    for obj in db.objects:
+        graph = SemanticGraph.build(db, obj.id)
+        out_degree = np.diff(graph.arc_indptr)
+        stranded = [
+            graph.state(n)
+            for n in range(graph.num_states)
+            if not graph.is_movable(n) and not out_degree[n] and not graph.in_degree[n]
+        ]
+        if stranded:
+            found[obj.id] = stranded
+    return found
+
+
+def _report_stranded_rests(ctx: Context, db: Database) -> None:
+    """Report :func:`stranded_rests`: every plan from or to the object resting so there is
+    ``no_plan`` (a hand's side grasps dropped for missing one workspace left a lying
+    cylinder on one side of a table with no hand to pick it; URDF trial)."""
+    for obj, stranded in stranded_rests(db).items():
+        shown = ", ".join(f"{s.grasp} in {s.workspace}" for s in stranded[:8])
+        more = f", and {len(stranded) - 8} more" if len(stranded) > 8 else ""
+        ctx.report.drop(
+            "transitions",
+            obj,
+            f"{len(stranded)} of its resting states no hand picks it from or places it in "
+            f"({shown}{more}): no hand whose grasp joins that rest reaches that workspace, so "
+            "plans from or to the object resting so there are no_plan (the reachability "
+            "stage says which hand grasps it dropped)",
+        )
 
 
 def _report_unhanded(
