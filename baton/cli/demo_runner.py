@@ -31,7 +31,7 @@ from baton.demo.experiments import Experiment, random_pair
 from baton.demo.resting import RestingPlaces
 from baton.demo.runner import ExperimentClient, ExperimentResult
 from baton.demo.scene_demo import SceneDemo, load_scene_demo
-from baton.demo.summary import summarize, summary_lines
+from baton.demo.summary import cut, summarize, summary_lines
 from baton.executor.node import ExecutorNode
 from baton.executor.scene import load_simulation
 from baton.executor.settings import ExecutorSettings
@@ -225,7 +225,7 @@ def _print_result(r: ExperimentResult) -> None:
                 f"{s['status']}{why} at t={s['sim_time']:.2f} s"
             )
             if s["message"]:
-                print(f"    {s['message'][:400]}")
+                print(f"    {cut(s['message'], 400)}")
     rtf = r.real_time_factor
     if r.planned:
         print(
@@ -242,7 +242,7 @@ def _print_result(r: ExperimentResult) -> None:
             f"final object pose {_fmt_pose(r.final_pose)}: error "
             f"{r.position_error_m * 1000:.1f} mm, {math.degrees(r.orientation_error_rad):.2f} deg"
         )
-    verdict = "SUCCESS" if r.success else f"FAILED ({r.outcome}: {r.message[:400]})"
+    verdict = "SUCCESS" if r.success else f"FAILED ({r.outcome}: {cut(r.message, 400)})"
     print(verdict)
     print()
 
@@ -373,9 +373,9 @@ def _serve_until_interrupted(where: str | None) -> None:
 
 def _trial_line(r: ExperimentResult) -> str:
     if r.skipped:
-        return f"{r.name}: skipped, no semantic path ({r.description}): {r.message[:200]}"
+        return f"{r.name}: skipped, no semantic path ({r.description}): {cut(r.message, 200)}"
     if not r.planned:
-        return f"{r.name}: FAIL (not planned) {r.description}; {r.outcome}: {r.message[:200]}"
+        return f"{r.name}: FAIL (not planned) {r.description}; {r.outcome}: {cut(r.message, 200)}"
     err = (
         f"{r.position_error_m * 1000:.1f} mm, {math.degrees(r.orientation_error_rad or 0):.2f} deg"
         if r.position_error_m is not None
@@ -384,7 +384,8 @@ def _trial_line(r: ExperimentResult) -> str:
     return (
         f"{r.name}: {'ok  ' if r.success else 'FAIL'} {r.description}; {err}; planning "
         f"{r.planning_s:.2f} s; execution {r.execution_sim_s:.1f} s sim / {r.execution_wall_s:.2f} s "
-        f"wall; {r.replans} replan(s)" + ("" if r.success else f"; {r.outcome}: {r.message[:200]}")
+        f"wall; {r.replans} replan(s)"
+        + ("" if r.success else f"; {r.outcome}: {cut(r.message, 200)}")
     )
 
 

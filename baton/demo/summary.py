@@ -47,6 +47,18 @@ def failures(results: Sequence[ExperimentResult]) -> list[dict[str, str]]:
     ]
 
 
+def cut(text: str, limit: int) -> str:
+    """``text`` whole if it has at most ``limit`` characters, else up to the last space
+    before the limit, saying how much is left out (a message cut mid-word read as a wrong
+    name; the JSON output has every message whole)."""
+    if len(text) <= limit:
+        return text
+    head = text[:limit]
+    if " " in head:
+        head = head.rsplit(" ", 1)[0]
+    return f"{head} ... ({len(text) - len(head)} more characters in --json)"
+
+
 def summarize(results: Sequence[ExperimentResult]) -> dict[str, Any]:
     """The summary of ``baton demo`` (text and ``--json``) and of ``bench_demo``."""
     counted = [r for r in results if not r.skipped]
@@ -101,7 +113,9 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
             "no semantic path between their states"
         )
     for f in s["failures"]:
-        lines.append(f"  {f['stage']} failure {f['name']}: {f['outcome']}: {f['message'][:300]}")
+        lines.append(
+            f"  {f['stage']} failure {f['name']}: {f['outcome']}: {cut(f['message'], 300)}"
+        )
     if s["position_error_m_median"] is not None:
         lines.append(
             f"final error of the {s['succeeded']} that succeeded: median "

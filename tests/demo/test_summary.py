@@ -101,3 +101,16 @@ def test_a_plan_done_beyond_the_demos_tolerance_fails_and_says_so():
         line.startswith("  execution failure off: plan_done: the executor finished, but")
         for line in lines
     ), lines
+
+
+def test_a_long_message_is_cut_at_a_word_saying_how_much_is_left() -> None:
+    """The text output cut failure messages mid-word ('...table_right_ri', URDF trial)."""
+    from baton.demo.summary import cut
+
+    message = "no plan: filtered arcs: " + ", ".join(f"table_right_right_{k}" for k in range(20))
+    shown = cut(message, 70)
+    assert shown.startswith("no plan: filtered arcs: table_right_right_0, table_right_right_1,")
+    head = shown.split(" ... ")[0]
+    assert message.startswith(head) and len(head) <= 70
+    assert shown.endswith(f"({len(message) - len(head)} more characters in --json)")
+    assert cut("short", 60) == "short"
