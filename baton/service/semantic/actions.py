@@ -7,6 +7,8 @@ transition becomes a ``pick`` (surface -> hand), ``place`` (hand -> surface) or
 
 from __future__ import annotations
 
+import math
+
 from baton.schemas.common import State
 from baton.schemas.database import primitive_of
 from baton.schemas.wire import Action
@@ -16,11 +18,12 @@ from baton.service.semantic.search import Path
 
 
 def simplify(graph: SemanticGraph, path: Path, states: list[State] | None = None) -> list[Action]:
-    """The actions of a path; each action's cost is the sum of its arcs' costs.
+    """The actions of a path; each action's cost is the sum of its arcs' costs (the arcs'
+    own, not differences of the path's running costs).
 
     ``states``: the path's states, when the caller has them already.
     """
-    nodes, dist = path.nodes, path.distances
+    nodes, arc = path.nodes, path.arcs
     if states is None:
         states = [graph.state(n) for n in nodes]
     grasps = [s.grasp for s in states]
@@ -40,7 +43,7 @@ def simplify(graph: SemanticGraph, path: Path, states: list[State] | None = None
                         "kind": "move",
                         "start": here,
                         "end": states[j],
-                        "cost": dist[j] - dist[i],
+                        "cost": math.fsum(arc[i:j]),
                         "via": [s.workspace for s in states[i : j + 1]],
                     },
                 )
@@ -55,7 +58,7 @@ def simplify(graph: SemanticGraph, path: Path, states: list[State] | None = None
                         "kind": kind,
                         "start": here,
                         "end": states[i + 1],
-                        "cost": dist[i + 1] - dist[i],
+                        "cost": arc[i],
                         "via": [here.workspace],
                     },
                 )

@@ -35,6 +35,7 @@ def astar(
     grasp_distance: FloatArray,
     dist: FloatArray,
     pred: Int32Array,
+    via: Int64Array,
     stamp: Int32Array,
     generation: int,
     pop_budget: int,
@@ -47,7 +48,8 @@ def astar(
     lower bound of the cost from v to the target that changes by at most an arc's weight
     along it (consistent), which keeps A* exact: the first time the target is taken from the
     heap its cost is the least. ``excluded`` is a sorted array of arc positions not to use.
-    ``dist``/``pred`` entries are valid only where ``stamp == generation``.
+    ``dist``/``pred``/``via`` entries are valid only where ``stamp == generation``; ``via`` is
+    the arc position each node was reached by (its weight is that arc's, exact).
 
     ``pop_budget``: the most heap entries to take (negative: no limit); when they run out
     before the search ends, ``(nan, empty)``.
@@ -139,6 +141,7 @@ def astar(
             stamp[v] = generation
             dist[v] = nd
             pred[v] = u
+            via[v] = k
             fv = nd + hv
             if size == cap:
                 cap *= 2

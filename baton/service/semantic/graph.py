@@ -75,7 +75,9 @@ class Weighted:
     _bounds: dict[int, FloatArray] = field(default_factory=dict, repr=False)
     _grasp_distances: dict[int, FloatArray] = field(default_factory=dict, repr=False)
     _workspace_bounds: dict[int, FloatArray] = field(default_factory=dict, repr=False)
-    trees: dict[int, tuple[list[float], list[int]]] = field(default_factory=dict, repr=False)
+    trees: dict[int, tuple[list[float], list[int], list[float]]] = field(
+        default_factory=dict, repr=False
+    )
     """Shortest-path trees by source (small graphs, no excluded arcs), kept by the search."""
 
     @cached_property

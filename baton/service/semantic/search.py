@@ -47,6 +47,10 @@ class Path:
     """Node indices from source to target inclusive."""
     distances: tuple[float, ...]
     """Cost from the source to each node of ``nodes``."""
+    arcs: tuple[float, ...] = ()
+    """The cost of each arc of the path, in order: the arc's own weight, where differences
+    of ``distances`` lose the low digits beside large costs (1000000000.1 - 1e9 is
+    0.10000002384185791)."""
 
 
 def shortest_path(
@@ -63,7 +67,7 @@ def shortest_path(
     paths are broken deterministically (fixed arc order, node index on equal distance).
     """
     if source == target:
-        return Path(0.0, (source,), (0.0,))
+        return Path(0.0, (source,), (0.0,), ())
     found = _search(graph, graph.weighted(costs), source, target, excluded)
     if found is None:
         raise NoPlan(
@@ -96,11 +100,15 @@ def shortest_cycle(
         w = float(weighted.weights[k])
         if (node, v) in excluded or (best is not None and w >= best.cost):
             continue
-        back = Path(0.0, (v,), (0.0,)) if v == node else _search(graph, weighted, v, node, excluded)
+        back = (
+            Path(0.0, (v,), (0.0,), ())
+            if v == node
+            else _search(graph, weighted, v, node, excluded)
+        )
         if back is None or (best is not None and w + back.cost >= best.cost):
             continue
         nodes = (node, *back.nodes) if v != node else (node, node)
-        best = Path(w + back.cost, nodes, (0.0, *(w + d for d in back.distances)))
+        best = Path(w + back.cost, nodes, (0.0, *(w + d for d in back.distances)), (w, *back.arcs))
     if best is None:
         raise NoPlan(
             f"object {graph.object_id!r} must move within state {graph.state(node)}, but no "
@@ -141,30 +149,37 @@ def _tree_path(weighted: Weighted, source: int, target: int) -> Path | None:
         if len(weighted.trees) >= _MAX_TREES:
             weighted.trees.clear()
         weighted.trees[source] = tree
-    dist, pred = tree
+    dist, pred, via = tree
     cost = dist[target]
     if cost == float("inf"):
         return None
-    return _walk_back(dist, pred, source, target, cost)
+    return _walk_back(dist, pred, via, source, target, cost)
 
 
-def _walk_back(dist: list[float], pred: list[int], source: int, target: int, cost: float) -> Path:
-    """The path to ``target`` read back along the predecessors."""
+def _walk_back(
+    dist: list[float], pred: list[int], via: list[float], source: int, target: int, cost: float
+) -> Path:
+    """The path to ``target`` read back along the predecessors (``via``: the weight of the
+    arc each node was reached by)."""
     nodes = [target]
     while nodes[-1] != source:
         nodes.append(pred[nodes[-1]])
     nodes.reverse()
-    return Path(cost, tuple(nodes), tuple([dist[n] for n in nodes]))
+    return Path(
+        cost, tuple(nodes), tuple([dist[n] for n in nodes]), tuple([via[n] for n in nodes[1:]])
+    )
 
 
 def _heap_tree(
     adjacency: tuple[list[int], list[int], list[float]], source: int
-) -> tuple[list[float], list[int]]:
-    """Distances and predecessors from ``source`` to every node (heap Dijkstra to the end)."""
+) -> tuple[list[float], list[int], list[float]]:
+    """Distances, predecessors and the weights of the arcs they were reached by, from
+    ``source`` to every node (heap Dijkstra to the end)."""
     indptr, targets, weights = adjacency
     inf = float("inf")
     dist = [inf] * (len(indptr) - 1)
     pred = [-1] * len(dist)
+    via = [0.0] * len(dist)
     dist[source] = 0.0
     heap = [(0.0, source)]
     pop, push = heapq.heappop, heapq.heappush
@@ -174,12 +189,14 @@ def _heap_tree(
             continue  # a stale entry
         for k in range(indptr[u], indptr[u + 1]):
             v = targets[k]
-            nd = d + weights[k]
+            w = weights[k]
+            nd = d + w
             if nd < dist[v]:
                 dist[v] = nd
                 pred[v] = u
+                via[v] = w
                 push(heap, (nd, v))
-    return dist, pred
+    return dist, pred, via
 
 
 def _heap_dijkstra(
@@ -192,6 +209,7 @@ def _heap_dijkstra(
     inf = float("inf")
     dist = [inf] * (len(indptr) - 1)
     pred = [-1] * len(dist)
+    via = [0.0] * len(dist)
     dist[source] = 0.0
     heap = [(0.0, source)]
     pop, push = heapq.heappop, heapq.heappush
@@ -200,13 +218,15 @@ def _heap_dijkstra(
         if d > dist[u]:
             continue  # a stale entry
         if u == target:
-            return _walk_back(dist, pred, source, target, d)
+            return _walk_back(dist, pred, via, source, target, d)
         for k in range(indptr[u], indptr[u + 1]):
             v = targets[k]
-            nd = d + weights[k]
+            w = weights[k]
+            nd = d + w
             if nd < dist[v] and not (excluded and (u, v) in excluded):
                 dist[v] = nd
                 pred[v] = u
+                via[v] = w
                 push(heap, (nd, v))
     return None
 
@@ -224,6 +244,7 @@ class _Scratch:
     def __init__(self, n: int) -> None:
         self.dist = np.empty(n, dtype=np.float64)
         self.pred = np.empty(n, dtype=np.int32)
+        self.via = np.empty(n, dtype=np.int64)
         self.stamp = np.zeros(n, dtype=np.int32)
         self.generation = 0
 
@@ -349,6 +370,7 @@ def _run(
             grasp_distance,
             scratch.dist,
             scratch.pred,
+            scratch.via,
             scratch.stamp,
             scratch.next_generation(),
             pop_budget,
@@ -358,6 +380,7 @@ def _run(
         if math.isnan(cost):
             return _OUT_OF_POPS
         distances = tuple(scratch.dist[nodes].tolist())
+        arcs = tuple(weighted.weights[scratch.via[nodes[1:]]].tolist())
     finally:
         _give_back(scratch)
-    return Path(float(cost), tuple(nodes.tolist()), distances)
+    return Path(float(cost), tuple(nodes.tolist()), distances, arcs)

@@ -141,11 +141,23 @@ def test_astar_matches_brute_force_and_the_heap_search(db, data, move, q):
             assert math.isclose(fast.cost, expected, abs_tol=1e-9)
         assert fast.nodes[0] == s and fast.nodes[-1] == t
         steps = zip(fast.nodes, fast.nodes[1:], strict=False)
-        for (u, v), du, dv in zip(steps, fast.distances, fast.distances[1:], strict=False):
+        assert len(fast.arcs) == len(fast.nodes) - 1
+        for (u, v), du, dv, w in zip(
+            steps, fast.distances, fast.distances[1:], fast.arcs, strict=False
+        ):
             assert (u, v) not in excluded
             lo, hi = int(graph.arc_indptr[u]), int(graph.arc_indptr[u + 1])
             k = lo + [int(x) for x in graph.arc_target[lo:hi]].index(v)
             assert math.isclose(dv - du, float(weighted.weights[k]), abs_tol=1e-9)
+            assert w == float(weighted.weights[k])  # the arc's own weight, exactly
+        assert heap.arcs == tuple(
+            min(
+                float(weighted.weights[k])
+                for k in range(int(graph.arc_indptr[u]), int(graph.arc_indptr[u + 1]))
+                if int(graph.arc_target[k]) == v
+            )
+            for u, v in zip(heap.nodes, heap.nodes[1:], strict=False)
+        )
 
 
 def _compiled_kernel():  # type: ignore[no-untyped-def]

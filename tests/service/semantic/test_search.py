@@ -81,3 +81,15 @@ def test_cost_override_changes_the_choice(fig4):
     )
     assert path.cost == 20.0
     assert sum(1 for a in actions if a.kind == "move") == 2
+
+
+def test_an_actions_cost_is_its_arcs_exactly_beside_very_large_costs(fig4):
+    """An action's cost was the difference of the running costs at its ends: beside a move
+    of 1e9 a handoff of 0.1 read 0.10000002384185791 (oracle trial); it is its arcs' sum."""
+    costs = CostModel(move=1e9, transition=0.1)
+    g, path, _ = _plan(fig4, "e1:g3:w3", "e1:g1:w1", costs=costs)
+    actions = simplify(g, path)
+    moves = [a.cost for a in actions if a.kind == "move"]
+    others = [a.cost for a in actions if a.kind != "move"]
+    assert others and all(c == 0.1 for c in others), others  # fig4's transitions cost nothing more
+    assert moves and all(c % 1e9 == 0.0 for c in moves), moves
