@@ -27,6 +27,7 @@ def simplify(graph: SemanticGraph, path: Path, states: list[State] | None = None
     if states is None:
         states = [graph.state(n) for n in nodes]
     grasps = [s.grasp for s in states]
+    movable = graph.movable  # a list, cached: read per transition
     last = len(nodes) - 1
     actions: list[Action] = []
     i = 0
@@ -43,14 +44,14 @@ def simplify(graph: SemanticGraph, path: Path, states: list[State] | None = None
                         "kind": "move",
                         "start": here,
                         "end": states[j],
-                        "cost": math.fsum(arc[i:j]),
+                        "cost": arc[i] if j == i + 1 else math.fsum(arc[i:j]),
                         "via": [s.workspace for s in states[i : j + 1]],
                     },
                 )
             )
             i = j
         else:
-            kind = primitive_of(graph.is_movable(nodes[i]), graph.is_movable(nodes[i + 1]))
+            kind = primitive_of(movable[nodes[i]], movable[nodes[i + 1]])
             actions.append(
                 construct(
                     Action,
