@@ -39,7 +39,7 @@ from baton.scenes.loader import load_scene
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose
 from baton.schemas.database import Database
-from baton.schemas.errors import BatonError, DemoError
+from baton.schemas.errors import DemoError
 from baton.schemas.wire import Endpoint, PlanRequest
 from baton.service.database import load_database
 from baton.service.node import NodeSettings, PlannerNode
@@ -280,8 +280,9 @@ def _skipped(exp: Experiment, reason: str) -> ExperimentResult:
 
 def _run_trials(
     args: argparse.Namespace, places: RestingPlaces, db: Database, client: ExperimentClient
-) -> list[ExperimentResult]:
-    """``--trials N``: draw random pairs until N have a semantic path, run those N."""
+) -> tuple[list[ExperimentResult], str | None]:
+    """``--trials N``: draw random pairs until N have a semantic path, run those N; after
+    ``MAX_DRAWS_PER_TRIAL * N`` draws, the ones run so far and why there are no more."""
     rng = np.random.default_rng(args.seed)
     check = SemanticCheck(db)
     results: list[ExperimentResult] = []
@@ -289,9 +290,10 @@ def _run_trials(
     with progress("baton demo trials", args.trials) as bar:
         while counted < args.trials:
             if drawn >= MAX_DRAWS_PER_TRIAL * args.trials:
-                raise BatonError(
+                return results, (
                     f"only {counted} of {drawn} random pairs have a semantic path on database "
-                    f"{db.name!r}; asked for {args.trials}"
+                    f"{db.name!r}; asked for {args.trials} (the draws stop at "
+                    f"{MAX_DRAWS_PER_TRIAL} per trial asked for)"
                 )
             exp = random_pair(
                 rng, places, index=drawn, same_face=getattr(args, "faces", "any") == "same"
@@ -309,7 +311,7 @@ def _run_trials(
             if not result.skipped:
                 ok = sum(r.success for r in results)
                 bar.advance(1, f"{ok}/{counted} succeeded")
-    return results
+    return results, None
 
 
 def run_demo(args: argparse.Namespace, *, planner_factory: PlannerFactory | None = None) -> int:
@@ -332,10 +334,11 @@ def run_demo(args: argparse.Namespace, *, planner_factory: PlannerFactory | None
     else:
         experiments = _experiments(args, demo, db)
     results: list[ExperimentResult] = []
+    shortfall: str | None = None
     started = time.perf_counter()
     with demo_cell(args, db_path, db, planner_factory=planner_factory) as (client, recording):
         if places is not None:
-            results = _run_trials(args, places, db, client)
+            results, shortfall = _run_trials(args, places, db, client)
         else:
             for exp in experiments:
                 result = client.run(exp)
@@ -346,6 +349,8 @@ def run_demo(args: argparse.Namespace, *, planner_factory: PlannerFactory | None
             _serve_until_interrupted(recording)
     summary = summarize(results)
     summary["wall_s"] = time.perf_counter() - started
+    if shortfall is not None:
+        summary["shortfall"] = shortfall  # the trials run are reported all the same
     if args.json:
         doc = {
             "database": db.name,
@@ -357,6 +362,9 @@ def run_demo(args: argparse.Namespace, *, planner_factory: PlannerFactory | None
         sys.stdout.write(json.dumps(doc) + "\n")
     else:
         _print_summary(summary, recording)
+    if shortfall is not None:
+        print(f"baton demo: error: {shortfall}", file=sys.stderr)
+        return 1
     counted = [r for r in results if not r.skipped]
     return 0 if counted and all(r.success for r in counted) else 1
 

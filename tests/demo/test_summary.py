@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from baton.cli.demo_runner import SemanticCheck
+from baton.databases import shipped_database
 from baton.demo.experiments import Experiment
 from baton.demo.runner import ExperimentResult
 from baton.demo.summary import summarize, summary_lines
@@ -114,3 +115,42 @@ def test_a_long_message_is_cut_at_a_word_saying_how_much_is_left() -> None:
     assert message.startswith(head) and len(head) <= 70
     assert shown.endswith(f"({len(message) - len(head)} more characters in --json)")
     assert cut("short", 60) == "short"
+
+
+def test_trials_short_of_pairs_with_a_path_keep_the_ones_run() -> None:
+    """``--trials N`` stopped after 5 N draws by raising: the trials run were lost, the JSON
+    never printed, one error line left (cluttered-cell trial). The trials run are returned
+    with the reason there are no more, for the summary to report."""
+    import argparse
+
+    from baton.cli.demo_runner import MAX_DRAWS_PER_TRIAL, _run_trials
+    from baton.demo.resting import RestingPlaces
+    from baton.scenes.loader import load_scene
+
+    db = load_database(shipped_database("vito_cylinder")).db
+    # one transition kept, table_upright -> a hand grasp: picks, no place, so no pair joins
+    cut_off = db.model_validate(
+        {
+            **db.model_dump(),
+            "grasps": [
+                {**g.model_dump(), "transitions": g.model_dump()["transitions"][:1]}
+                if g.id == "table_upright"
+                else {**g.model_dump(), "transitions": []}
+                for g in db.grasps
+            ],
+        }
+    )
+    places = RestingPlaces(cut_off, load_scene("vito"), "cylinder")
+
+    class NeverRun:
+        def run(self, exp, *, seed=None):  # type: ignore[no-untyped-def]
+            raise AssertionError(f"{exp.name} has no semantic path: it is not run")
+
+    args = argparse.Namespace(trials=2, seed=0, json=True, faces="any")
+    results, shortfall = _run_trials(args, places, cut_off, NeverRun())  # type: ignore[arg-type]
+    assert len(results) == MAX_DRAWS_PER_TRIAL * 2 and all(r.skipped for r in results)
+    assert shortfall is not None
+    assert shortfall.startswith("only 0 of 10 random pairs have a semantic path on database")
+    assert "asked for 2 (the draws stop at 5 per trial asked for)" in shortfall
+    summary = summarize(results)
+    assert summary["pairs_drawn"] == 10 and summary["counted"] == 0
