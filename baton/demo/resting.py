@@ -30,8 +30,11 @@ log = logging.getLogger(__name__)
 
 SAMPLE_MARGIN = 0.04
 """Drawn positions keep this far (m) inside their workspace's edges."""
-CLEARANCE = 0.01
-"""Drawn positions keep this far (m) from the other objects' footprints."""
+CLEARANCE = 0.03
+"""Drawn positions keep this far (m) from the other objects' footprints: room for a finger
+and the planner's 1 cm collision margin (in a cluttered cell a sphere 1 and 1.5 cm from a
+post had no plan, 2 cm and more had; at 1 cm such pairs were drawn and counted as planning
+failures)."""
 ROOM_GRID = 41
 """Points per side of the grid over a workspace's bounds where room for the margin is
 looked for (a derived workspace may be one grid cell wide: no point keeps the margin)."""

@@ -8,7 +8,7 @@ import pytest
 
 from baton.databases import shipped_database
 from baton.demo.experiments import random_pair
-from baton.demo.resting import RestingPlaces
+from baton.demo.resting import CLEARANCE, RestingPlaces
 from baton.scenes.loader import load_scene
 from baton.schemas.database import Database
 from baton.schemas.errors import DemoError
@@ -126,7 +126,7 @@ def test_a_workspace_crowded_by_another_object_is_left_out_for_the_placements_it
     crowded = _with_strip("vito_objects", [(0.51, 0.37), (0.60, 0.37), (0.60, 0.46), (0.51, 0.46)])
     with caplog.at_level("WARNING", logger="baton.demo.resting"):
         places = RestingPlaces(crowded, load_scene("vito_objects"), "cylinder")
-    assert "workspace(s) strip: no position 0.04 m inside the edges and 0.01 m clear" in caplog.text
+    assert "workspace(s) strip: no position 0.04 m inside the edges and 0.03 m clear" in caplog.text
     assert "for cylinder resting as cylinder.table_lying (0.135 m across" in caplog.text
     kept = {p.grasp: {w.id for w in p.workspaces} for p in places.placements}
     assert "strip" in kept["cylinder.table_upright"]
@@ -163,4 +163,4 @@ def test_pairs_keep_clear_of_the_other_objects_where_the_scene_has_them() -> Non
             for o, xy in others.items():
                 gap = math.dist(pose.position[:2], xy) - radius - reach[o]
                 nearest = min(nearest, gap)
-    assert nearest >= 0.01 - 1e-9, nearest  # CLEARANCE
+    assert nearest >= CLEARANCE - 1e-9, nearest
