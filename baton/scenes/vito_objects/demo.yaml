@@ -4,8 +4,7 @@
 # (r 3.5 cm, 20 cm) stands at 0.80 and lies at 0.735. Every start is where the object rests
 # at the scene's home or on the free table, every target clear of the other objects' home
 # places (the planner keeps clear of them where the executor sees them; a target on one is
-# refused). The sphere's home (0.80, 0, 0.74) lies past the right workspace's edge: it is
-# planned from where a reset puts it.
+# refused).
 # tests/derive/test_vito_objects_demo.py plans and executes each of them in MuJoCo.
 database: vito_objects
 experiments:

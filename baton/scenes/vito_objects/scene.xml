@@ -173,7 +173,7 @@
       <freejoint name="box"/>
       <geom name="box" type="box" size="0.025 0.025 0.075" mass="0.3" rgba="0.9 0.5 0.1 1" friction="1 0.01 0.001" condim="6" solref="0.005 1"/>
     </body>
-    <body name="sphere" pos="0.80 0.0 0.74">
+    <body name="sphere" pos="0.72 -0.05 0.74">
       <freejoint name="sphere"/>
       <geom name="sphere" type="sphere" size="0.04" mass="0.2" rgba="0.2 0.7 0.3 1" friction="1 0.01 0.001" condim="6" solref="0.005 1"/>
     </body>
@@ -215,7 +215,7 @@
   <keyframe>
     <!-- arms raised beside the table (hands 40 cm above it, outside the workspaces), hands
          open, cylinder standing upright on the right part of the table -->
-    <key name="home" qpos="1.26 -0.92 -1.62 1.92 -2.29 -1.26 -0.73 0 0  -1.26 -0.92 1.62 1.92 2.29 -1.26 0.73 0 0  0.55 0.25 0.775 1 0 0 0  0.80 0 0.74 1 0 0 0  0.55 -0.25 0.80 1 0 0 0"
+    <key name="home" qpos="1.26 -0.92 -1.62 1.92 -2.29 -1.26 -0.73 0 0  -1.26 -0.92 1.62 1.92 2.29 -1.26 0.73 0 0  0.55 0.25 0.775 1 0 0 0  0.72 -0.05 0.74 1 0 0 0  0.55 -0.25 0.80 1 0 0 0"
          ctrl="1.26 -0.92 -1.62 1.92 -2.29 -1.26 -0.73 0 0  -1.26 -0.92 1.62 1.92 2.29 -1.26 0.73 0 0"/>
   </keyframe>
 </mujoco>
