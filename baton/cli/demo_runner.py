@@ -199,9 +199,12 @@ def _print_result(r: ExperimentResult) -> None:
     print(f"start  {_fmt_pose(r.start_pose)}")
     print(f"target {_fmt_pose(r.target_pose)}")
     planned = r.planned_target_pose
-    if planned is not None and math.dist(planned.position, r.target_pose.position) > 1e-3:
-        off = 1e3 * math.dist(planned.position, r.target_pose.position)
-        print(f"       {_fmt_pose(planned)} as planned, where the object rests ({off:.1f} mm off)")
+    off = math.dist(planned.position, r.target_pose.position) if planned is not None else 0.0
+    if planned is not None and off > 1e-3:
+        print(
+            f"       {_fmt_pose(planned)} as planned, where the object rests "
+            f"({1e3 * off:.1f} mm off)"
+        )
     if r.reply is not None:
         semantic = r.reply
         if semantic.plan is not None:

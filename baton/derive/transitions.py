@@ -145,11 +145,11 @@ def stranded_rests(db: Database) -> dict[str, list[State]]:
     found: dict[str, list[State]] = {}
     for obj in db.objects:
         graph = SemanticGraph.build(db, obj.id)
-        out_degree = np.diff(graph.arc_indptr)
+        out_degree, movable = np.diff(graph.arc_indptr), graph.movable
         stranded = [
             graph.state(n)
             for n in range(graph.num_states)
-            if not graph.is_movable(n) and not out_degree[n] and not graph.in_degree[n]
+            if not movable[n] and not out_degree[n] and not graph.in_degree[n]
         ]
         if stranded:
             found[obj.id] = stranded

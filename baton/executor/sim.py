@@ -26,6 +26,7 @@ import mujoco
 import numpy as np
 from numpy.typing import NDArray
 
+from baton.scenes.checks import is_position_servo
 from baton.scenes.index import SceneIndex
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose
@@ -46,13 +47,11 @@ def _servo_lag(model: mujoco.MjModel) -> Vector:
     (at a steady speed v the joint lags the target by lag * v); 0 for any other actuator."""
     lag = np.zeros(model.nu)
     joint = int(mujoco.mjtTrn.mjTRN_JOINT)
-    affine = int(mujoco.mjtBias.mjBIAS_AFFINE)
     for a in range(model.nu):
         kp, kv = -float(model.actuator_biasprm[a, 1]), -float(model.actuator_biasprm[a, 2])
         if (
             int(model.actuator_trntype[a]) != joint
-            or int(model.actuator_biastype[a]) != affine
-            or kp <= 0.0
+            or not is_position_servo(model, a)
             or float(model.actuator_gainprm[a, 0]) != kp
             or float(model.actuator_gear[a, 0]) != 1.0
         ):

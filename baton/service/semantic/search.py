@@ -47,7 +47,7 @@ class Path:
     """Node indices from source to target inclusive."""
     distances: tuple[float, ...]
     """Cost from the source to each node of ``nodes``."""
-    arcs: tuple[float, ...] = ()
+    arcs: tuple[float, ...]
     """The cost of each arc of the path, in order: the arc's own weight, where differences
     of ``distances`` lose the low digits beside large costs (1000000000.1 - 1e9 is
     0.10000002384185791)."""
@@ -335,7 +335,7 @@ def astar_path(
     return _run(_compiled, graph, weighted, source, target, skipped, -1)
 
 
-_OUT_OF_POPS = Path(math.nan, (), ())
+_OUT_OF_POPS = Path(math.nan, (), (), ())
 """What :func:`_run` returns when the search took its budget of heap entries."""
 
 
