@@ -22,6 +22,8 @@ from typing import TYPE_CHECKING, Any
 import pytest
 import zenoh
 
+from baton.ports import free_loopback_port
+
 if TYPE_CHECKING:
     from baton.client import PlannerClient
     from baton.service.node import PlannerNode
@@ -32,9 +34,8 @@ ZENOHD_VERSION = "1.10.2"
 
 
 def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
+    """A loopback port free now, outside the ephemeral range (``baton.ports``)."""
+    return free_loopback_port()
 
 
 def endpoint(port: int) -> str:

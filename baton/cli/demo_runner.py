@@ -15,7 +15,6 @@ import argparse
 import contextlib
 import json
 import math
-import socket
 import sys
 import time
 from collections.abc import Iterator
@@ -35,6 +34,7 @@ from baton.demo.summary import cut, summarize, summary_lines
 from baton.executor.node import ExecutorNode
 from baton.executor.scene import load_simulation
 from baton.executor.settings import ExecutorSettings
+from baton.ports import free_loopback_port
 from baton.scenes.loader import load_scene
 from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose
@@ -51,12 +51,6 @@ from baton.zenoh_config import loopback_config
 PREFIX = "baton"
 MAX_DRAWS_PER_TRIAL = 5
 """``--trials N`` gives up after drawing 5 N pairs without N that have a semantic path."""
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 def _endpoint(port: int) -> str:
@@ -91,7 +85,7 @@ def demo_cell(
     planner_factory: PlannerFactory | None = None,
 ) -> Iterator[tuple[ExperimentClient, str | None]]:
     """Planner, executor and client sessions, peers on loopback; all closed on exit."""
-    p_port, e_port = _free_port(), _free_port()
+    p_port, e_port = free_loopback_port(), free_loopback_port()
     node_settings = NodeSettings.model_validate(
         {
             "db": db_path,
