@@ -94,7 +94,8 @@ STATE_QUERY_TIMEOUT_S = 1.0
 
 NOTHING_SEEN = Seen(None, {}, {})
 
-DISPATCH_CHANNEL = 4096
+SIDE_QUEUE_LIMIT = 64
+"""Queries waiting per info or graph queryable (at most ``queue_limit``)."""
 GRAPH_CACHE = 8
 LARGE_REQUEST_BYTES = 16 * 1024
 """A plan request larger than this (long ``exclude_arcs``, many obstacles) is decoded and
@@ -211,14 +212,16 @@ class PlannerNode:
         self._subscriber = session.declare_subscriber(keys.execution_state, self._on_state)
         self._cartesian.start()
         self._large.start()
-        routes: dict[Service, tuple[Callable[[zenoh.Query, str], None], int]] = {
-            "plan": (self._route_plan, self._settings.workers),
-            "info": (self._route_info, 1),
-            "graph": (self._route_graph, 1),
+        limit = self._settings.queue_limit
+        side = min(limit, SIDE_QUEUE_LIMIT)
+        routes: dict[Service, tuple[Callable[[zenoh.Query, str], None], int, int]] = {
+            "plan": (self._route_plan, self._settings.workers, limit),
+            "info": (self._route_info, 1, side),
+            "graph": (self._route_graph, 1, side),
         }
-        for service, (route, threads) in routes.items():
+        for service, (route, threads, waiting) in routes.items():
             for key in (keys.shared(service), keys.replica(self.planner_id, service)):
-                self._declare_queryable(key, route, threads)
+                self._declare_queryable(key, route, threads, waiting)
         if self._settings.reload:
             self._watcher = DatabaseWatcher(
                 self._slot,
@@ -317,10 +320,19 @@ class PlannerNode:
 
     # ------------------------------------------------------------ dispatch
     def _declare_queryable(
-        self, key: str, route: Callable[[zenoh.Query, str], None], threads: int
+        self, key: str, route: Callable[[zenoh.Query, str], None], threads: int, waiting: int
     ) -> None:
+        """Serve ``key`` from ``threads`` threads; at most ``waiting`` queries wait for them.
+
+        The queries wait in a ring, not a FIFO: a full FIFO blocks the Zenoh thread that
+        pushes into it, which receives every message of the session (other clients'
+        requests, the executor's states), and the router, its queue to this planner full,
+        closes the planner's transport (a flood of small requests did both). A full ring
+        drops its oldest query instead, whose querier gets the end of the replies at once,
+        with no reply (``PlannerClient`` sends it again after a pause).
+        """
         queryable = self._session.declare_queryable(
-            key, zenoh.handlers.FifoChannel(DISPATCH_CHANNEL), complete=True
+            key, zenoh.handlers.RingChannel(waiting), complete=True
         )
         self._queryables.append(queryable)
         name = key.removeprefix(self._keys.prefix + "/").replace("/", "-")

@@ -61,7 +61,9 @@ class NodeSettings(BaseModel):
     cartesian_workers: Annotated[int, Field(ge=1, le=64)] = 1
     """Threads serving cartesian requests; separate, so a slow one never delays semantic ones."""
     queue_limit: Annotated[int, Field(ge=1)] = 1024
-    """Requests waiting per lane; beyond it a request is answered ``unavailable`` (overloaded)."""
+    """Requests waiting per lane; beyond it a request is answered ``unavailable`` (overloaded).
+    Also the queries waiting to be read per plan queryable (info and graph: at most 64):
+    beyond, the oldest is dropped unread and its query ends with no reply."""
     max_payload_bytes: Annotated[int, Field(ge=1024)] = DEFAULT_MAX_PAYLOAD
     default_timeout_s: Annotated[float, Field(gt=0)] = 30.0
     """Deadline of a request without ``timeout_s``, counted from its arrival."""
