@@ -88,3 +88,22 @@ def test_an_obstacle_elsewhere_changes_nothing_it_does_not_touch(planner) -> Non
     assert free.ok and with_far.ok
     assert free.plan is not None and with_far.plan is not None
     assert with_far.plan.states == free.plan.states
+
+
+def test_an_obstacle_inside_the_robot_at_its_start_is_an_invalid_request_naming_both(
+    planner,
+) -> None:
+    """A box where the right arm's fourth link is at home: every round failed as a
+    collision of its first pick, naming neither (robot trial); refused at once, naming the
+    box and the link."""
+    inside_arm = Pose(position=(0.364, -0.571, 1.319))
+    reply = planner.plan(_request({"box": inside_arm}))
+    assert not reply.ok and reply.error is not None
+    assert reply.error.code == "invalid_request", reply.error
+    assert reply.error.message.startswith(
+        "obstacle 'box' at (0.364, -0.571, 1.319) is inside the robot at its start (home): "
+        "geom 'right_link4' sinks"
+    ), reply.error.message
+    # above the arm, clear of it: not refused
+    above = planner.plan(_request({"box": Pose(position=(0.364, -0.571, 1.60))}))
+    assert above.error is None or above.error.code != "invalid_request", above.error

@@ -671,6 +671,33 @@ class CollisionQuery:
             or self._any_collision(self._moving_contact_pairs, exact=True)
         )
 
+    def robot_overlaps(self, q: np.ndarray, depth_m: float) -> list[tuple[str, str, float]]:
+        """(object id, geom name, depth in m) for each object of the query sunk deeper than
+        ``depth_m`` into a geom of the robot (a scene geom on a moving body) at ``q``, exact
+        shapes, deepest first; one entry per object and geom."""
+        self._build_fcl()
+        self._set_configuration(q)
+        exact = self._exact()
+        model = self.world.model
+        found: dict[tuple[str, str], float] = {}
+        for i, j in np.vstack([self._moving_pairs, self._fixed_pairs]).tolist():
+            a, b = self._items[i], self._items[j]
+            if (a.object_id is None) == (b.object_id is None):
+                continue  # scene-scene or object-object
+            (k, held), (m, other) = (
+                ((i, a), (j, b)) if a.object_id is not None else ((j, b), (i, a))
+            )
+            if other.source != "model" or model.body_weldid[other.shape.body_id] == 0:
+                continue  # a static geom (the table): objects rest on it
+            for n in (k, m):
+                exact[n].setRotation(self._rot[n])
+                exact[n].setTranslation(self._pos[n])
+            depth = -pair_distance(exact[k], exact[m])
+            key = (str(held.object_id), other.shape.name)
+            if depth > depth_m and depth > found.get(key, 0.0):
+                found[key] = depth
+        return sorted(((o, g, d) for (o, g), d in found.items()), key=lambda f: -f[2])
+
     def check(self, q: np.ndarray) -> CollisionReport:
         """Every pair closer than the margin (a pair checked for contact only: touching)
         and the smallest signed distance (exact shapes)."""

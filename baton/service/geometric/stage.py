@@ -122,6 +122,7 @@ class GeometricStage:
         if asked_start:  # not an observed one: that is where the object is
             self._check_support(request.object, "start", states[0], T_start)
         if job.obstacles:
+            self._check_robot_clear(joints, job.obstacles, request, observed=job.initial_joints)
             self._check_clear(request.object, "target", T_target, job.obstacles)
             if asked_start:
                 self._check_clear(request.object, "start", T_start, job.obstacles)
@@ -248,6 +249,46 @@ class GeometricStage:
                 f"{depth * 1e3:.0f} mm; choose a {which} clear of it (or give obstacles "
                 "without it, if it is not there)"
             )
+
+    def _check_robot_clear(
+        self,
+        joints: Mapping[str, float],
+        obstacles: Mapping[str, Pose],
+        request: PlanRequest,
+        *,
+        observed: Mapping[str, float] | None,
+    ) -> None:
+        """An InvalidRequest for an obstacle inside the robot at its start: every motion
+        would start in collision, and each round's first step failed as a collision of its
+        arc, naming neither the obstacle nor the robot (robot trial)."""
+        world = getattr(self.robot, "collision", None)
+        qpos_of = getattr(self.robot, "qpos", None)
+        if world is None or qpos_of is None:  # a robot model without a scene's collision world
+            return
+        from baton.service.geometric.collision import ObjectState
+        from baton.service.geometric.overlap import OVERLAP_M
+        from baton.transforms import Transform
+
+        objects = [
+            ObjectState.free(k, Transform.from_pose(p)) for k, p in sorted(obstacles.items())
+        ]
+        qpos = qpos_of(joints)
+        found = world.query(qpos, None, objects).robot_overlaps(qpos, OVERLAP_M)
+        if not found:
+            return
+        other, geom, depth = found[0]
+        at = obstacles[other].position
+        if request.start_joints:
+            start, advice = "the request's start_joints", "or start_joints clear of it"
+        elif observed:
+            start, advice = "its joints as the executor reports them", "where the robot is not"
+        else:
+            start, advice = "home", "or start_joints clear of it"
+        raise InvalidRequest(
+            f"obstacle {other!r} at ({at[0]:.3f}, {at[1]:.3f}, {at[2]:.3f}) is inside the "
+            f"robot at its start ({start}): geom {geom!r} sinks {depth * 1e3:.0f} mm into it; "
+            f"give the obstacle where it is, {advice}"
+        )
 
     def _check_obstacles(self, obstacles: Mapping[str, Pose]) -> None:
         """An InvalidRequest for an obstacle the scene does not bind: the request named it,
