@@ -301,19 +301,23 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
         )
     for ee, h in hands.items():
         d = h["derivation"]
+        closing = h.get("closing_angle_deg")
+        # gaps are measured along the tool frame's x axis: meaningless when the fingers
+        # close along another line (said below), and read as "the fingers do not move"
+        across = closing is None or closing <= CLOSING_DEG
         if not d["ok"]:
             out.append(
                 f"{ee}: baton db derive cannot model its gripper ({d['problem']}); "
                 "list both pads in finger_geoms, and put the tool frame's x axis across the "
                 "fingers (tool.offset's quaternion)"
             )
-        elif d["gap_at_open_m"] < d["gap_at_closed_m"] - FINGER_TRAVEL_M:
+        elif across and d["gap_at_open_m"] < d["gap_at_closed_m"] - FINGER_TRAVEL_M:
             out.append(
                 f"{ee}: its pads are {1e3 * d['gap_at_open_m']:.1f} mm apart after the hand's "
                 f"open controls and {1e3 * d['gap_at_closed_m']:.1f} mm after its closed ones: "
                 "hand.open and hand.closed look swapped"
             )
-        elif abs(d["gap_at_open_m"] - d["gap_at_closed_m"]) <= FINGER_TRAVEL_M:
+        elif across and abs(d["gap_at_open_m"] - d["gap_at_closed_m"]) <= FINGER_TRAVEL_M:
             out.append(
                 f"{ee}: its pads are {1e3 * d['gap_at_open_m']:.1f} mm apart after the hand's "
                 f"open controls and {1e3 * d['gap_at_closed_m']:.1f} mm after its closed ones: "
@@ -339,8 +343,7 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
                 "tool frame but are not in arm_joints: the planner never moves them (they keep "
                 "their home values); list every joint of the arm, base to tip"
             )
-        closing = h.get("closing_angle_deg")
-        if closing is not None and closing > CLOSING_DEG:
+        if not across:
             out.append(
                 f"{ee}: the fingers close along a line {closing:.0f} degrees from the tool "
                 "frame's x axis (seen along z): x should be the closing axis, as grasps are "

@@ -130,13 +130,21 @@ CLOSING_TIME_S = 1.0
 """Simulated seconds a hand gets to close in the air when its fingers turn on hinges."""
 
 
-def _closed_width(scene: Scene, hand: str, pads: list[GripperPart], open_width: float) -> float:
-    """Inner gap between the pads with the fingers at the end of their travel.
+CLOSED_SHORT_M = 0.001
+"""Slide fingers whose closed controls leave the pads this much wider apart than the
+joints' full travel stop where the controls hold them, not at the end of the range."""
 
-    Slide fingers: the open gap less the joints' travel (exact). Fingers that turn on
-    hinges (or whose pads ride on linkages) travel in radians, not metres: the hand is
-    closed in the air (its actuators at their closed controls, the arms holding home) and
-    the gap between the pads measured."""
+
+def _closed_width(scene: Scene, hand: str, pads: list[GripperPart], open_width: float) -> float:
+    """Inner gap between the pads with the hand at its ``closed`` controls.
+
+    The hand is closed in the air (its actuators at their closed controls, the arms holding
+    home) and the gap between the pads measured. Slide fingers closed to the end of their
+    range: the open gap less the joints' travel (exact; the servo's last fraction of a
+    millimetre is not the gripper's). Closed controls that stop the fingers short of it
+    (``closed: [0.01, 0.01]`` on 45 mm joints) are what the hand does: a width measured
+    from the joints' range said the gripper closed to 18 mm where it stops at 88, and the
+    derived grasps of 50-60 mm objects were dropped at every close (outside trial)."""
     model = scene.model
     joints = [
         j
@@ -144,10 +152,12 @@ def _closed_width(scene: Scene, hand: str, pads: list[GripperPart], open_width: 
         for j in range(model.njnt)
         if int(model.jnt_bodyid[j]) == part.shape.body_id and model.jnt_limited[j]
     ]
+    measured = _gap_at(scene, hand, pads, open_width, scene.index.hand(hand).ctrl_closed)
     if all(int(model.jnt_type[j]) == int(mujoco.mjtJoint.mjJNT_SLIDE) for j in joints):
         travel = sum(float(model.jnt_range[j][1] - model.jnt_range[j][0]) for j in joints)
-        return max(0.0, open_width - travel)
-    return _gap_at(scene, hand, pads, open_width, scene.index.hand(hand).ctrl_closed)
+        exact = max(0.0, open_width - travel)
+        return measured if measured > exact + CLOSED_SHORT_M else exact
+    return measured
 
 
 def pad_gaps(scene: Scene, gripper: Gripper) -> tuple[float, float]:

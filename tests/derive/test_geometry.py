@@ -4,6 +4,7 @@ outlines, and the gripper clearances (FCL)."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -173,3 +174,23 @@ def test_outline_and_hull() -> None:
         / 2,
         1.0,
     )
+
+
+def test_closed_controls_short_of_the_range_set_the_closed_width(tmp_path) -> None:
+    """``closed`` controls that stop the slide fingers 10 mm into their 50 mm travel: the
+    gripper closes to what they hold, not to the end of the joints' range (outside trial:
+    derived grasps of objects the hand cannot close on, each dropped at its close)."""
+    import shutil
+
+    from baton.scenes import loader
+
+    folder = tmp_path / "vito"
+    shutil.copytree(Path(loader.__file__).parent / "vito", folder)
+    binding = folder / "binding.yaml"
+    text = binding.read_text(encoding="utf-8")
+    assert text.count("closed: [0.05, 0.05]") == 2
+    binding.write_text(text.replace("closed: [0.05, 0.05]", "closed: [0.01, 0.01]"), "utf-8")
+    g = gripper_of(load_scene(folder), "right_hand")
+    # open 110 mm; each pad 10 mm in: about 90 mm (the servo holds it within a millimetre)
+    assert g.open_width == pytest.approx(0.110)
+    assert g.closed_width == pytest.approx(0.090, abs=1e-3)

@@ -311,6 +311,11 @@ def test_a_tool_frame_turned_off_the_closing_axis_is_a_warning(
     report, out = _checked_turned(tmp_path, capsys, "[0.5, 0.0, 0.0, 0.8660254]")
     assert report["hands"]["arm"]["closing_angle_deg"] == pytest.approx(30, abs=1)
     assert "warning: arm: the fingers close along a line 30 degrees from the tool frame's x" in out
+    # 88 degrees: the pads' gap along x is no gap; it read "the fingers do not move"
+    # beside the closing axis (outside trial), though they do
+    report, out = _checked_turned(tmp_path / "quarter", capsys, "[0.9998477, 0.0, 0.0, 0.0174524]")
+    assert "warning: arm: the fingers close along a line 88 degrees from the tool frame's x" in out
+    assert "do not move" not in out and "look swapped" not in out
 
 
 def test_an_arm_motor_is_a_warning(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
