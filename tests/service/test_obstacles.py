@@ -107,3 +107,26 @@ def test_an_obstacle_inside_the_robot_at_its_start_is_an_invalid_request_naming_
     # above the arm, clear of it: not refused
     above = planner.plan(_request({"box": Pose(position=(0.364, -0.571, 1.60))}))
     assert above.error is None or above.error.code != "invalid_request", above.error
+
+
+def test_a_start_or_target_within_the_collision_margin_of_an_obstacle_says_so(planner) -> None:
+    """The box standing 5 mm beside the cylinder's start (or its target): closer than the
+    planner's 10 mm collision margin, so no pick there (no place) is collision-free. Every
+    round failed as its first pick's (last place's) arc, '(ik)' or '(collision)', naming
+    neither (outside trial); it is a geometric_failure at once, naming the obstacle, the
+    distance and the margin. 20 mm beside: planned (test_an_obstacle_beside_the_target_...)."""
+    beside_start = Pose(position=(0.55, -0.185, 0.775))  # 35 + 25 + 5 mm from the axis
+    reply = planner.plan(_request({"box": beside_start}))
+    assert not reply.ok and reply.error is not None
+    assert reply.error.code == "geometric_failure", reply.error
+    assert reply.error.message.startswith(
+        "the start pose of 'cylinder' at (0.550, -0.250, 0.800) is 5 mm from obstacle 'box' "
+        "at (0.550, -0.185, 0.775), within the planner's collision margin (10 mm)"
+    ), reply.error.message
+    beside_target = Pose(position=(0.55, 0.365, 0.775))
+    reply = planner.plan(_request({"box": beside_target}))
+    assert not reply.ok and reply.error is not None
+    assert reply.error.code == "geometric_failure", reply.error
+    assert reply.error.message.startswith(
+        "the target pose of 'cylinder' at (0.550, 0.300, 0.800) is 5 mm from obstacle 'box'"
+    ), reply.error.message

@@ -5,6 +5,7 @@ fail, after every round of the search, as a collision of something (robot trial)
 from __future__ import annotations
 
 from collections.abc import Mapping
+from math import inf
 
 import fcl
 
@@ -35,6 +36,22 @@ def _placed(
     return out
 
 
+def clearances(
+    world: CollisionWorld,
+    object_id: str,
+    T_world_object: Transform,
+    obstacles: Mapping[str, Transform],
+) -> list[tuple[str, float]]:
+    """(obstacle id, signed distance in m: negative, sunk in) from ``object_id`` at
+    ``T_world_object`` to each obstacle, nearest first."""
+    mine = _placed(world, object_id, T_world_object)
+    found = []
+    for other, T in sorted(obstacles.items()):
+        theirs = _placed(world, other, T)
+        found.append((other, min((pair_distance(a, b) for a in mine for b in theirs), default=inf)))
+    return sorted(found, key=lambda f: f[1])
+
+
 def overlaps(
     world: CollisionWorld,
     object_id: str,
@@ -43,11 +60,5 @@ def overlaps(
 ) -> list[tuple[str, float]]:
     """(obstacle id, penetration depth in m) of each obstacle ``object_id`` at
     ``T_world_object`` sinks into deeper than :data:`OVERLAP_M`, deepest first."""
-    mine = _placed(world, object_id, T_world_object)
-    found = []
-    for other, T in sorted(obstacles.items()):
-        theirs = _placed(world, other, T)
-        depth = max((-pair_distance(a, b) for a in mine for b in theirs), default=0.0)
-        if depth > OVERLAP_M:
-            found.append((other, depth))
-    return sorted(found, key=lambda f: -f[1])
+    found = clearances(world, object_id, T_world_object, obstacles)
+    return [(other, -d) for other, d in found if -d > OVERLAP_M]

@@ -58,6 +58,11 @@ range: a joint held at its limit reads a little past it, in MuJoCo (its limits a
 constraints) as on an encoder. Further is an error naming the joint."""
 
 
+NEAR_SLACK_M = 1e-4
+"""How much closer than the collision margin a start or target must be to an obstacle to be
+refused as within it (the planner's checks and this one's exact distance differ by less)."""
+
+
 @dataclass
 class FeasibilityCache:
     """What earlier requests learnt, for one database and scene."""
@@ -124,8 +129,7 @@ class GeometricStage:
         if job.obstacles:
             self._check_robot_clear(joints, job.obstacles, request, observed=job.initial_joints)
             self._check_clear(request.object, "target", T_target, job.obstacles)
-            if asked_start:
-                self._check_clear(request.object, "start", T_start, job.obstacles)
+            self._check_clear(request.object, "start", T_start, job.obstacles, asked=asked_start)
         steps = StepBuilder(
             self.robot,
             self.motion,
@@ -223,31 +227,53 @@ class GeometricStage:
             )
 
     def _check_clear(
-        self, object_id: str, which: str, T_world_object: Matrix, obstacles: Mapping[str, Pose]
+        self,
+        object_id: str,
+        which: str,
+        T_world_object: Matrix,
+        obstacles: Mapping[str, Pose],
+        *,
+        asked: bool = True,
     ) -> None:
-        """An InvalidRequest for a start or target pose inside an obstacle: every round of
-        the search would fail as a collision of something (robot trial)."""
+        """An InvalidRequest for a start or target pose inside an obstacle (``asked``: the
+        request gave it; an observed start is where the object is), a GeometricFailure for
+        one closer to an obstacle than the collision margin: every round of the search would
+        fail as a collision of its pick or place, naming neither (robot trial, outside
+        trial)."""
         world = getattr(self.robot, "collision", None)
         if world is None:  # a robot model without a scene's collision world
             return
-        from baton.service.geometric.overlap import overlaps
+        from baton.service.geometric.overlap import OVERLAP_M, clearances
         from baton.transforms import Transform
 
-        found = overlaps(
+        found = clearances(
             world,
             object_id,
             Transform.from_homogeneous(T_world_object),
             {k: Transform.from_pose(p) for k, p in obstacles.items()},
         )
-        if found:
-            other, depth = found[0]
-            x, y, z = (float(v) for v in T_world_object[:3, 3])
-            at = obstacles[other].position
+        if not found:
+            return
+        other, distance = found[0]
+        x, y, z = (float(v) for v in T_world_object[:3, 3])
+        at = obstacles[other].position
+        here = f"the {which} pose of {object_id!r} at ({x:.3f}, {y:.3f}, {z:.3f})"
+        there = f"obstacle {other!r} at ({at[0]:.3f}, {at[1]:.3f}, {at[2]:.3f})"
+        if -distance > OVERLAP_M and asked:
             raise InvalidRequest(
-                f"the {which} pose of {object_id!r} at ({x:.3f}, {y:.3f}, {z:.3f}) overlaps "
-                f"obstacle {other!r} at ({at[0]:.3f}, {at[1]:.3f}, {at[2]:.3f}) by "
-                f"{depth * 1e3:.0f} mm; choose a {which} clear of it (or give obstacles "
-                "without it, if it is not there)"
+                f"{here} overlaps {there} by {-distance * 1e3:.0f} mm; choose a {which} clear "
+                "of it (or give obstacles without it, if it is not there)"
+            )
+        margin = world.margin
+        if distance < margin - NEAR_SLACK_M:
+            gap = f"{distance * 1e3:.0f} mm from" if distance > 0 else "touching"
+            act = "moved from there" if which == "start" else "brought there"
+            move = f"choose a {which}" if asked or which == "target" else "move one of them"
+            raise GeometricFailure(
+                f"{here} is {gap} {there}, within the planner's collision margin "
+                f"({margin * 1e3:.0f} mm): the object cannot be {act} without a collision; "
+                f"{move} at least {margin * 1e3:.0f} mm clear, or plan with a smaller "
+                "geometric collision_margin"
             )
 
     def _check_robot_clear(
