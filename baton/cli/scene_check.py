@@ -193,18 +193,33 @@ def _friction_warnings(scene: Scene) -> list[str]:
 
 
 def _derivable_warnings(scene: Scene) -> list[str]:
-    """An object whose grasps ``baton db derive`` cannot derive (its shape or its geoms):
-    better said by the check than at the end of a derivation."""
+    """An object whose grasps ``baton db derive`` cannot derive (its shape or its geoms, or
+    no hand's gripper spans any of its faces): better said by the check than at the end of
+    a derivation."""
+    from baton.derive.grasps import GraspParams, derive_grasps
+    from baton.derive.gripper import gripper_of
+    from baton.derive.report import Report
     from baton.derive.shapes import object_shape
+    from baton.schemas.database import ObjectRecord
     from baton.schemas.errors import SceneError
 
+    grippers = {}
+    for hand in scene.binding.hands:
+        try:
+            grippers[hand] = gripper_of(scene, hand)
+        except SceneError:
+            continue  # warned about with the hand (derivation)
     out = []
     for object_id in sorted(scene.binding.objects):
         try:
-            object_shape(scene, object_id)
+            shape = object_shape(scene, object_id)
+            if grippers:
+                record = ObjectRecord(id=object_id, name=object_id, shape=shape)
+                derive_grasps(record, grippers, GraspParams(), Report())
         except SceneError as exc:
+            why = exc.message.removeprefix(f"object {object_id!r}: ")
             out.append(
-                f"{object_id}: baton db derive cannot derive its grasps ({exc.message}); a "
+                f"{object_id}: baton db derive cannot derive its grasps ({why}); a "
                 "hand-written database may still use it"
             )
     return out

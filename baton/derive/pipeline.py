@@ -81,9 +81,17 @@ def grasps_stage(ctx: Context, db: Database) -> Database:
     mirror = None
     if ctx.grasp.mirror is not None:  # refused before anything is derived
         mirror = parse_mirror(ctx.grasp.mirror, sorted(grippers))
+    refused = []
     for obj in db.objects:
-        for g in derive_grasps(obj, grippers, ctx.grasp, ctx.report):
+        try:
+            derived = derive_grasps(obj, grippers, ctx.grasp, ctx.report)
+        except SceneError as exc:  # every object's said at once, not the first only
+            refused.append(exc.message)
+            continue
+        for g in derived:
             grasps.append(g.model_copy(update={"id": f"{obj.id}.{g.id}"}) if multi else g)
+    if refused:
+        raise SceneError("; ".join(refused))
     if mirror is not None:
         grasps = mirror_hands(ctx.scene, db.objects, grasps, *mirror, ctx.report)
     ctx.report.timings["grasps"] = time.perf_counter() - started

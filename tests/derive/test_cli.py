@@ -287,3 +287,30 @@ def test_an_object_given_twice_is_a_usage_error(tmp_path: Path) -> None:
                     "sphere", "cylinder", "-o", str(out))  # fmt: skip
     assert result.returncode == 2 and not out.exists()
     assert result.stderr == "baton db derive: error: --objects: cylinder given more than once\n"
+
+
+def test_objects_no_hand_can_grasp_are_said_by_scene_check_and_all_at_once_by_derive(
+    tmp_path: Path,
+) -> None:
+    """vito_objects with hands that close only to 90 mm (closed controls 10 mm into the
+    travel): the box (50 mm), the cylinder (70) and the sphere (80) fit none. scene check
+    said nothing of it, and derive stopped at the box (outside trial)."""
+    folder = tmp_path / "scene"
+    shutil.copytree(scenes_dir() / "vito_objects", folder)
+    binding = folder / "binding.yaml"
+    text = binding.read_text()
+    assert text.count("closed: [0.05, 0.05]") == 2
+    binding.write_text(text.replace("closed: [0.05, 0.05]", "closed: [0.01, 0.01]"))
+    check = _baton("scene", "check", str(folder), "--samples", "0")
+    assert check.returncode == 0, check.stderr
+    for name in ("box", "cylinder", "sphere"):
+        assert (
+            f"warning: {name}: baton db derive cannot derive its grasps (no hand can grasp it "
+            "(every face is outside the grippers' opening: left_hand 90-110 mm"
+        ) in check.stdout, check.stdout
+    out = tmp_path / "db.yaml"
+    result = _baton("db", "derive", "--scene", str(folder), "-o", str(out))
+    assert result.returncode == 2, result.stderr
+    for name in ("box", "cylinder", "sphere"):
+        assert f"object '{name}': no hand can grasp it" in result.stderr, result.stderr
+    assert not out.exists()
