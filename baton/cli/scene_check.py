@@ -371,7 +371,28 @@ def _warnings(hands: dict[str, dict[str, Any]], contacts: list[dict[str, Any]]) 
                 f"{ee}: reaches none of {r['samples']} sampled tool poses above the surfaces "
                 "(tool z down): is the tool frame's z axis pointing out of the gripper?"
             )
-    return out
+    return out + _unreached_surface_warnings(hands)
+
+
+def _unreached_surface_warnings(hands: dict[str, dict[str, Any]]) -> list[str]:
+    """A surface no hand reaches any sampled pose above (while some hand reaches others):
+    nothing is picked from it or placed on it, and derive drops it (outside trial: no
+    warning, a 'far 0/20' in the reach line only)."""
+    sampled: dict[str, int] = {}
+    reached: dict[str, int] = {}
+    for h in hands.values():
+        for surface, v in h["reach"].get("per_surface", {}).items():
+            sampled[surface] = sampled.get(surface, 0) + v["samples"]
+            reached[surface] = reached.get(surface, 0) + v["reached"]
+    if not any(reached.values()):
+        return []  # no surface reached: said per hand (the tool frame), above
+    return [
+        f"{surface}: no hand reaches any of the {n} tool poses sampled above it (tool z down, "
+        f"{len(hands)} hand(s)): no object can be picked from it or placed on it, and "
+        "baton db derive drops it; move it within the arms' reach"
+        for surface, n in sorted(sampled.items())
+        if n and reached[surface] == 0
+    ]
 
 
 def _home(scene: Scene) -> dict[str, Any]:

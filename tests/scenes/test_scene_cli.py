@@ -364,3 +364,28 @@ def test_a_palm_listed_among_the_finger_geoms_is_a_warning(
     assert warning.startswith("left_hand: finger geom(s) left_palm (body ")
     assert "list only the geoms that close on the object" in warning
     assert not [w for w in report["warnings"] if w.startswith("right_hand")]
+
+
+def test_a_surface_out_of_every_arms_reach_is_a_warning(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """A second table 2.3 m away: no hand reaches a pose above it. The check printed
+    'far 0/20' in each hand's reach line and no warning; derive dropped it (outside
+    trial). The reached table gets none."""
+    folder = shutil.copytree(ROOT / "baton" / "scenes" / "vito", tmp_path / "vito")
+    xml = folder / "scene.xml"
+    text = xml.read_text()
+    anchor = '    <body name="cylinder"'
+    assert anchor in text
+    far = '<body name="far_table" pos="2.3 0 0"><geom name="far_top" type="box" pos="0 0 0.68" size="0.2 0.2 0.02"/></body>\n'
+    xml.write_text(text.replace(anchor, "    " + far + anchor, 1))
+    binding = folder / "binding.yaml"
+    text = binding.read_text()
+    assert "objects:\n" in text
+    binding.write_text(
+        text.replace("objects:\n", "  far: {kind: surface, geom: far_top}\nobjects:\n", 1)
+    )
+    assert main(["scene", "check", str(folder), "--samples", "10"]) == 0
+    out = capsys.readouterr().out
+    assert "warning: far: no hand reaches any of the 20 tool poses sampled above it" in out, out
+    assert "warning: table:" not in out
