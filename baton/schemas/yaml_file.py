@@ -46,6 +46,40 @@ def alias_overflow(root: yaml.Node, limit: int = MAX_ALIAS_VALUES) -> str | None
     )
 
 
+def _located(loc: tuple[str | int, ...] | list[str | int], document: yaml.Node | None) -> str:
+    """``loc`` dotted, with the line of the deepest node of ``document`` it reaches first
+    (``line 23, experiments.1 (name 'a-c').start``): 0-based list indices alone left a
+    user counting experiments (outside trial)."""
+    parts: list[str] = []
+    node, line = document, None
+    for key in loc:
+        part = str(key)
+        child = _child(node, key) if node is not None else None
+        if isinstance(key, int) and isinstance(child, yaml.MappingNode):
+            for field in ("name", "id"):
+                named = _child(child, field)
+                if isinstance(named, yaml.ScalarNode):
+                    part += f" ({field} {named.value!r})"
+                    break
+        parts.append(part)
+        node = child
+        if child is not None:
+            line = child.start_mark.line + 1
+    dotted = ".".join(parts)
+    return f"line {line}, {dotted}" if line is not None and dotted else dotted
+
+
+def _child(node: yaml.Node, key: str | int) -> yaml.Node | None:
+    """The value node of ``key`` in a mapping node, or of index ``key`` in a sequence."""
+    if isinstance(node, yaml.MappingNode):
+        for k, v in node.value:
+            if isinstance(k, yaml.ScalarNode) and k.value == str(key):
+                return v
+    elif isinstance(node, yaml.SequenceNode) and isinstance(key, int) and key < len(node.value):
+        return node.value[key]
+    return None
+
+
 def _children(node: yaml.Node) -> list[yaml.Node]:
     if isinstance(node, yaml.MappingNode):
         return [n for pair in node.value for n in pair]
@@ -79,17 +113,21 @@ def load_model_file(
         raise error(f"{what} {path} is not valid YAML{where}") from exc
     except pydantic.ValidationError as exc:
         faults = "; ".join(
-            _fault(cls, e, root) for e in exc.errors(include_input=False)[:_SHOWN_FAULTS]
+            _fault(cls, e, root, document) for e in exc.errors(include_input=False)[:_SHOWN_FAULTS]
         )
         raise error(f"invalid {what} {path}: {faults}") from exc
     except ValueError as exc:  # a plain integer past Python's 4300 digits
         raise error(f"{what} {path} holds a number too long to read") from exc
 
 
-def _fault(cls: type[pydantic.BaseModel], err: ErrorDetails, root: str) -> str:
-    """One validation error: where (as the file spells it) and what; an unknown key with the
-    keys allowed there."""
-    where = ".".join(str(p) for p in without_tags(cls, err["loc"])) or root
+def _fault(
+    cls: type[pydantic.BaseModel], err: ErrorDetails, root: str, document: yaml.Node | None
+) -> str:
+    """One validation error: its line, where (as the file spells it, a list item with a
+    ``name`` or ``id`` called by it too) and what; an unknown key with the keys allowed
+    there."""
+    loc = without_tags(cls, err["loc"])
+    where = _located(loc, document) or root
     if err["type"] == "extra_forbidden":
         allowed = fields_at(cls, err["loc"][:-1])
         return f"{where}: unknown key" + (

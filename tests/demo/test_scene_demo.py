@@ -97,7 +97,8 @@ def test_a_database_path_is_relative_to_the_demo_file(tmp_path: Path) -> None:
             "database: vito_cylinder\nexperiments:\n  - name: e\n    description: d\n"
             "    object: cylinder\n    start: {position: [0, 0, 0], quaternion_wxyz: [0, 0, 0, 0]}\n"
             "    target: {position: [0, 0, 0]}\n",
-            r"experiments\.0\.start\.quaternion_wxyz: .*must not be zero",
+            # the line, and the experiment by its name (an index alone: outside trial)
+            r"line 6, experiments\.0 \(name 'e'\)\.start\.quaternion_wxyz: .*must not be zero",
         ),
     ],
 )
