@@ -18,6 +18,10 @@ class Entry:
     reason: str
 
 
+GROUP_SHOWN = 3
+"""Items named on the line of the ones dropped for one reason (``-v`` lists every one)."""
+
+
 @dataclass
 class Report:
     entries: list[Entry] = field(default_factory=list)
@@ -62,14 +66,30 @@ class Report:
         )
 
     def to_text(self, *, verbose: bool = False) -> str:
+        """Per stage its counts, then every item (``verbose``) or the dropped ones, those
+        dropped for one reason on one line (a three-arm cell listed 3,498 lines of them:
+        outside trial)."""
         lines = []
         for stage, counts in self.summary().items():
             seconds = self.timings.get(stage)
             took = f" in {seconds:.1f} s" if seconds is not None else ""
             lines.append(f"{stage}: kept {counts['kept']}, dropped {counts['dropped']}{took}")
+            if verbose:
+                for e in self.entries:
+                    if e.stage == stage:
+                        lines.append(f"  {e.verdict:7} {e.item}: {e.reason}")
+                continue
+            by_reason: dict[str, list[str]] = {}
             for e in self.entries:
-                if e.stage == stage and (verbose or e.verdict == "dropped"):
-                    lines.append(f"  {e.verdict:7} {e.item}: {e.reason}")
+                if e.stage == stage and e.verdict == "dropped":
+                    by_reason.setdefault(e.reason, []).append(e.item)
+            for reason, items in by_reason.items():
+                if len(items) == 1:
+                    lines.append(f"  dropped {items[0]}: {reason}")
+                    continue
+                shown = ", ".join(items[:GROUP_SHOWN])
+                more = f" and {len(items) - GROUP_SHOWN} more" if len(items) > GROUP_SHOWN else ""
+                lines.append(f"  dropped {len(items)}: {reason} ({shown}{more}; -v lists all)")
         if self.counters:
             lines.append(", ".join(f"{k} {v}" for k, v in sorted(self.counters.items())))
         return "\n".join(lines)
