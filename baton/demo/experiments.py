@@ -9,6 +9,7 @@ the lying cylinder (the table as temporary support).
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +27,12 @@ __all__ = [
     "paper_experiments",
     "random_pair",
 ]
+
+SAME_PLACE_M = 0.03
+"""A target drawn this close to its start in the start's state is the same place (the
+planner's localisation tolerance: a cylinder turned about its axis there is where it was,
+and its plan empty), and is drawn again."""
+SAME_PLACE_REDRAWS = 20
 
 DEFAULT_DATABASE_NAME = "vito_cylinder"
 """The shipped database of the paper's experiments (``baton/databases/vito_cylinder.yaml``)."""
@@ -72,6 +79,11 @@ def random_pair(
     ws_a, ws_b = start_placement.workspaces[int(a)], target_placement.workspaces[int(b)]
     start = places.sample(rng, start_placement, ws_a)
     target = places.sample(rng, target_placement, ws_b)
+    for _ in range(SAME_PLACE_REDRAWS):  # one state, a few cm apart: no pair, nothing to do
+        apart = math.dist(start.position, target.position) > SAME_PLACE_M
+        if apart or start_placement is not target_placement or ws_a is not ws_b:
+            break
+        target = places.sample(rng, target_placement, ws_b)
     if start_placement is target_placement:
         description = f"random {start_placement.grasp} pair, {ws_a.id} -> {ws_b.id}"
     else:

@@ -25,6 +25,7 @@ from functools import partial
 from pathlib import Path
 from typing import Literal
 
+from baton.scenes.symmetry import Symmetry
 from baton.schemas import codec
 from baton.schemas.cartesian import FilteredArc
 from baton.schemas.common import Pose, State
@@ -131,6 +132,11 @@ class Planner:
         """The default cost model of this planner's plans (None: the contract's)."""
         self._graphs: dict[str, SemanticGraph] = {}
         self._lock = threading.Lock()
+        self._symmetries = {
+            o.id: Symmetry.of_shape(None if o.shape is None else o.shape.type)
+            for o in database.objects
+        }
+        """Each object's symmetry: which of its poses are the same place."""
 
     @classmethod
     def from_path(
@@ -329,7 +335,9 @@ class Planner:
         search = partial(
             _search,
             graph,
-            must_move=_must_move(start, request.target, self.tolerances),
+            must_move=_must_move(
+                start, request.target, self.tolerances, self._symmetries[request.object]
+            ),
             costs=costs,
             excluded=excluded_arcs,
         )
@@ -531,8 +539,11 @@ def _cheapest(searches: Iterable[Callable[[], SearchPath]]) -> SearchPath:
     return best
 
 
-def _must_move(start: Endpoint, target: Endpoint, tolerances: Tolerances) -> bool:
-    """Both ends are poses of one state but different places: the object must still move."""
+def _must_move(
+    start: Endpoint, target: Endpoint, tolerances: Tolerances, symmetry: Symmetry
+) -> bool:
+    """Both ends are poses of one state but different places (up to the object's
+    ``symmetry``): the object must still move."""
     if start.pose is None or target.pose is None:
         return False
-    return not same_place(start.pose, target.pose, tolerances)
+    return not same_place(start.pose, target.pose, tolerances, symmetry)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose
 from baton.service.semantic.localize import Tolerances
 
@@ -21,15 +22,20 @@ def rotation_angle(a: tuple[float, ...], b: tuple[float, ...]) -> float:
     return 2.0 * math.acos(min(1.0, dot))
 
 
-def same_place(a: Pose, b: Pose, tol: Tolerances) -> bool:
+def same_place(a: Pose, b: Pose, tol: Tolerances, symmetry: Symmetry | None = None) -> bool:
     """True when ``b`` is within ``tol.height`` metres and ``tol.angle`` radians of ``a``.
 
     The position tolerance is the localisation's height tolerance, applied to the distance
     in all three axes; the orientation tolerance is its angle tolerance, applied to the
     whole rotation between the two orientations (a rotation about the surface normal keeps
-    the state but is a different pose).
+    the state but is a different pose), less the object's ``symmetry``: the smallest
+    rotation to a frame that is the same physical pose, as the executor's monitor measures
+    it (a cylinder turned about its axis is where it was; it was picked and put back, at a
+    turn the monitor never looks at: outside trial).
     """
     distance = math.dist(a.position, b.position)
-    return distance <= tol.height and (
-        rotation_angle(a.quaternion_wxyz, b.quaternion_wxyz) <= tol.angle
-    )
+    if distance > tol.height:
+        return False
+    if symmetry is None:
+        return rotation_angle(a.quaternion_wxyz, b.quaternion_wxyz) <= tol.angle
+    return symmetry.orientation_error(b.quaternion_wxyz, a.quaternion_wxyz) <= tol.angle

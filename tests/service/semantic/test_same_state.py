@@ -13,6 +13,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from baton.databases import shipped_database
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.common import Pose, State
 from baton.schemas.errors import NoPlan
 from baton.schemas.wire import ArcRef, Endpoint, PlanRequest
@@ -80,13 +82,41 @@ def test_the_same_place_within_the_tolerances_needs_nothing(planner):
         assert reply.ok and reply.plan.actions == [] and reply.plan.cost == 0.0
 
 
-def test_a_rotation_about_the_surface_normal_is_a_different_place(planner):
-    half = 0.25  # 0.5 rad about z: same resting grasp and workspace, a different pose
-    turned = START.model_copy(
-        update={"quaternion_wxyz": (math.cos(half), 0.0, 0.0, math.sin(half))}
-    )
-    reply = _plan(planner, START, turned)
-    assert reply.ok and [a.kind for a in reply.plan.actions] == ["pick", "place"]
+def _turned(pose: Pose, angle: float) -> Pose:
+    """``pose`` turned ``angle`` rad about the world's z (the surface normal)."""
+    q = (math.cos(angle / 2), 0.0, 0.0, math.sin(angle / 2))
+    return pose.model_copy(update={"quaternion_wxyz": q})
+
+
+def test_a_turn_about_the_cylinders_axis_is_the_same_place(planner):
+    """Upright, 0.5 rad about its axis: the cylinder looks the same (its symmetry; the
+    executor's monitor never measures the turn). It was a pick and a place that ended at a
+    turn nobody asked for (outside trial); there is nothing to do."""
+    reply = _plan(planner, START, _turned(START, 0.5))
+    assert reply.ok and reply.plan.actions == [] and reply.plan.cost == 0.0
+    # its other end up (a half turn about a diameter): the same body in the same place
+    flipped = START.model_copy(update={"quaternion_wxyz": (0.0, 1.0, 0.0, 0.0)})
+    assert same_place(START, flipped, Tolerances(), Symmetry("cylinder"))
+    assert not same_place(START, flipped, Tolerances())
+
+
+def test_a_rotation_of_a_box_about_the_surface_normal_is_a_different_place():
+    """A box turned 0.5 rad where it stands: same resting grasp and workspace, a different
+    pose, picked and put down turned; turned half round it looks the same: nothing."""
+    boxes = Planner.from_path(shipped_database("vito_objects"))
+    standing = Pose(position=(0.55, 0.25, 0.775))
+
+    def plan(target: Pose):
+        request = PlanRequest(
+            object="box", start=Endpoint(pose=standing), target=Endpoint(pose=target)
+        )
+        return boxes.plan(request)
+
+    reply = plan(_turned(standing, 0.5))
+    assert reply.ok, reply.error
+    assert [a.kind for a in reply.plan.actions] == ["pick", "place"]
+    reply = plan(_turned(standing, math.pi))
+    assert reply.ok and reply.plan.actions == []
 
 
 def test_a_target_state_equal_to_the_start_needs_nothing(planner):
