@@ -71,7 +71,9 @@ def _recover_request_id(payload: bytes) -> str | None:
     """The id of a payload the model refused, read as the model reads it: strict UTF-8
     JSON (Python's reader of bytes would skip a byte order mark, or read UTF-16)."""
     try:
-        data = json.loads(payload.decode("utf-8"))
+        # numbers are not read: an integer of 5,000 digits is JSON, past what Python converts
+        # (its 4,300 digits), and the id beside it was lost (outside trial)
+        data = json.loads(payload.decode("utf-8"), parse_int=_unread, parse_float=_unread)
     except (ValueError, RecursionError):  # UnicodeDecodeError is a ValueError
         return None
     if isinstance(data, dict):
@@ -79,6 +81,10 @@ def _recover_request_id(payload: bytes) -> str | None:
         if isinstance(rid, str) and len(rid) <= MAX_REQUEST_ID and _utf8(rid):
             return rid
     return None
+
+
+def _unread(_number: str) -> int:
+    return 0
 
 
 def _utf8(text: str) -> bool:

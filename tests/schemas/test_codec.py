@@ -93,6 +93,18 @@ def test_a_rejected_request_keeps_its_readable_request_id():
     assert reply.error is not None and reply.error.code == "invalid_request"
 
 
+def test_a_request_with_a_number_of_5000_digits_keeps_its_request_id():
+    """JSON, though past the digits Python converts (4,300): the id was read as null beside
+    it (outside trial)."""
+    payload = b'{"request_id": "bigint", "object": "cylinder", "seed": ' + b"9" * 5000 + b"}"
+    with pytest.raises(codec.RejectedRequest) as caught:
+        codec.decode(payload, PlanRequest, max_bytes=8192)
+    assert caught.value.request_id == "bigint"
+    reply = codec.reply_for_exception(caught.value, request_id=caught.value.request_id)
+    assert reply.request_id == "bigint"
+    assert reply.error is not None and reply.error.code == "invalid_request"
+
+
 def test_a_lone_surrogate_request_id_is_invalid_request_and_not_echoed():
     """``"\\ud800"`` is refused by the JSON parser of the models but read by Python's: it
     was echoed, and the reply, which UTF-8 cannot hold, failed as 'internal' (trial)."""
