@@ -1,6 +1,8 @@
-"""Whether an object at a pose overlaps the other objects (the obstacles) at theirs: exact
-shapes, FCL signed distance, no robot. A cartesian target inside another object can only
-fail, after every round of the search, as a collision of something (robot trial)."""
+"""How far an object at a pose is from the other objects (the obstacles) at theirs: exact
+shapes, FCL signed distance, no robot. A cartesian target inside another object, or closer
+to it than the collision margin, can only fail, after every round of the search, as a
+collision of something (robot trial); the stage refuses it at once (``OVERLAP_M``: sunk
+deeper than this is inside it)."""
 
 from __future__ import annotations
 
@@ -50,15 +52,3 @@ def clearances(
         theirs = _placed(world, other, T)
         found.append((other, min((pair_distance(a, b) for a in mine for b in theirs), default=inf)))
     return sorted(found, key=lambda f: f[1])
-
-
-def overlaps(
-    world: CollisionWorld,
-    object_id: str,
-    T_world_object: Transform,
-    obstacles: Mapping[str, Transform],
-) -> list[tuple[str, float]]:
-    """(obstacle id, penetration depth in m) of each obstacle ``object_id`` at
-    ``T_world_object`` sinks into deeper than :data:`OVERLAP_M`, deepest first."""
-    found = clearances(world, object_id, T_world_object, obstacles)
-    return [(other, -d) for other, d in found if -d > OVERLAP_M]
