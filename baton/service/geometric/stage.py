@@ -305,15 +305,15 @@ class GeometricStage:
         other, geom, depth = found[0]
         at = obstacles[other].position
         if request.start_joints:
-            start, advice = "the request's start_joints", "or start_joints clear of it"
+            start, advice = "the request's start_joints", ", or start_joints clear of it"
         elif observed:
-            start, advice = "its joints as the executor reports them", "where the robot is not"
+            start, advice = "its joints as the executor reports them", " (the robot is there)"
         else:
-            start, advice = "home", "or start_joints clear of it"
+            start, advice = "home", ", or start_joints clear of it"
         raise InvalidRequest(
             f"obstacle {other!r} at ({at[0]:.3f}, {at[1]:.3f}, {at[2]:.3f}) is inside the "
             f"robot at its start ({start}): geom {geom!r} sinks {depth * 1e3:.0f} mm into it; "
-            f"give the obstacle where it is, {advice}"
+            f"give the obstacle where it is{advice}"
         )
 
     def _check_obstacles(self, obstacles: Mapping[str, Pose]) -> None:
