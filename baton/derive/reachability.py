@@ -59,7 +59,7 @@ def derive_reachability(ctx: Context, db: Database) -> Database:
                     ctx.report.drop(
                         "reachability",
                         f"{g.end_effector}/{g.id} on {p.id}",
-                        f"gripper {round(1000 * clearance)} mm from {p.end_effector} "
+                        f"gripper {_gap(clearance)} {p.end_effector} "
                         f"(margin {1000 * ctx.reach.margin:.0f} mm)",
                     )
                     continue
@@ -212,3 +212,9 @@ def _select(
     ]
     end_effectors = [e.model_copy(update={"workspaces": kept_ws[e.id]}) for e in db.end_effectors]
     return grasps, end_effectors
+
+
+def _gap(distance: float) -> str:
+    """A signed distance as words: "5 mm from" (apart), "55 mm into" (sunk in)."""
+    mm = round(1000 * abs(distance))
+    return f"{mm} mm into" if distance < 0 else f"{mm} mm from"

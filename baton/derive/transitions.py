@@ -81,7 +81,14 @@ def derive_transitions(ctx: Context, db: Database) -> Database:
                 receiver,
             )
             if d < ctx.reach.margin:
-                ctx.report.drop("transitions", label, f"grippers {1000 * d:.0f} mm apart")
+                gap = (
+                    f"{1000 * d:.0f} mm apart" if d >= 0 else f"{-1000 * d:.0f} mm into each other"
+                )
+                ctx.report.drop(
+                    "transitions",
+                    label,
+                    f"grippers {gap} (margin {1000 * ctx.reach.margin:.0f} mm)",
+                )
                 continue
             clearances[(giver.id, receiver.id)] = d
             for wid in shared:

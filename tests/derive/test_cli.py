@@ -314,3 +314,27 @@ def test_objects_no_hand_can_grasp_are_said_by_scene_check_and_all_at_once_by_de
     for name in ("box", "cylinder", "sphere"):
         assert f"object '{name}': no hand can grasp it" in result.stderr, result.stderr
     assert not out.exists()
+
+
+def test_every_object_derive_cannot_take_is_named_with_the_ones_it_can(tmp_path: Path) -> None:
+    """vito_objects with the sphere a capsule and the box's geom turned on its body: derive
+    named the first refused object only, and a capsule turned on its body read 'offset'
+    before 'capsule' (outside trial). Both are named, the type first, and the others."""
+    folder = tmp_path / "scene"
+    shutil.copytree(scenes_dir() / "vito_objects", folder)
+    xml = folder / "scene.xml"
+    text = xml.read_text()
+    sphere = '<geom name="sphere" type="sphere" size="0.04"'
+    box = '<geom name="box" type="box" size="0.025 0.025 0.075"'
+    assert sphere in text and box in text
+    text = text.replace(
+        sphere, '<geom name="sphere" type="capsule" size="0.03 0.02" quat="0.7071068 0.7071068 0 0"'
+    )
+    xml.write_text(text.replace(box, box + ' quat="0.7071068 0 0 0.7071068"'))
+    out = tmp_path / "db.yaml"
+    result = _baton("db", "derive", "--scene", str(folder), "-o", str(out))
+    assert result.returncode == 2, result.stderr
+    assert "object 'box': geom 'box' is turned from its body frame (its pos/quat)" in result.stderr
+    assert "object 'sphere' has a capsule geom; derivation supports" in result.stderr
+    assert "--objects cylinder derives the others" in result.stderr, result.stderr
+    assert not out.exists()

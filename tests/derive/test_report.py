@@ -23,3 +23,11 @@ def test_items_dropped_for_one_reason_share_a_line_unless_verbose() -> None:
     verbose = report.to_text(verbose=True).splitlines()
     assert len(verbose) == 1 + 7 and verbose[-1] == "  kept    arm_a/g5: quality 0.80"
     assert "  dropped arm_a/g3: width 120 mm outside the gripper's 18-108 mm" in verbose
+
+
+def test_a_gripper_sunk_into_a_surface_reads_into_not_a_negative_distance() -> None:
+    """'gripper -55 mm from table' read as jargon (outside trial)."""
+    from baton.derive.reachability import _gap
+
+    assert _gap(-0.055) == "55 mm into"
+    assert _gap(0.005) == "5 mm from"

@@ -124,7 +124,8 @@ def test_derived_vito_agrees_with_the_hand_written_one(
     entries = report["entries"]
     assert isinstance(entries, list)
     assert any(
-        e["item"] == "right_hand/right_base on table_upright" and "from table" in e["reason"]
+        e["item"] == "right_hand/right_base on table_upright"
+        and ("mm into table" in e["reason"] or "mm from table" in e["reason"])
         for e in entries
     )
     assert db.derived is not None and db.derived.seed == 0 and db.derived.capability
