@@ -25,7 +25,7 @@ from baton.scenes.checks import check_binding
 from baton.scenes.index import SceneIndex
 from baton.scenes.resolve import SurfaceTop, parse_mjcf, resolve_binding
 from baton.scenes.symmetry import Symmetry
-from baton.schemas.database import Database
+from baton.schemas.database import BoxShape, CylinderShape, Database, SphereShape
 from baton.schemas.errors import SceneError, SceneMismatch
 from baton.schemas.scene import HandBinding, SceneBinding, SceneBindingFile, SurfaceBinding
 from baton.schemas.yaml_file import load_model_file
@@ -126,6 +126,73 @@ class Scene:
             raise SceneMismatch(
                 f"scene {self.name!r} does not fit database {db.name!r}: " + "; ".join(problems)
             )
+
+    def shape_mismatches(self, db: Database) -> list[str]:
+        """Objects whose shape in ``db`` is not the scene's geom (another type, or sizes more
+        than :data:`SHAPE_TOLERANCE_M` apart): plans rest and grasp the database's shape,
+        the executor simulates the geom (outside trial: a capsule planned as a cylinder stood
+        on its round end, reported a success). Only objects with one colliding geom, centred
+        and aligned on the body, of a type a shape can be, are compared."""
+        out = []
+        model = self.model
+        for obj in db.objects:
+            if obj.shape is None or obj.shape.type == "mesh" or obj.id not in self.binding.objects:
+                continue
+            geoms = [
+                g
+                for g in self.index.object(obj.id).bound_geoms
+                if int(model.geom_contype[g]) or int(model.geom_conaffinity[g])
+            ]
+            if len(geoms) != 1:
+                continue
+            g = geoms[0]
+            if not (
+                np.allclose(model.geom_pos[g], 0.0, atol=1e-6)
+                and np.allclose(model.geom_quat[g], [1.0, 0.0, 0.0, 0.0], atol=1e-6)
+            ):
+                continue
+            kind = mujoco.mjtGeom(int(model.geom_type[g])).name.removeprefix("mjGEOM_").lower()
+            size = model.geom_size[g]
+            mine = _shape_sizes(kind, size)
+            theirs = _database_sizes(obj.shape)
+            if (
+                kind != obj.shape.type
+                or mine is None
+                or not np.allclose(mine, theirs, atol=SHAPE_TOLERANCE_M)
+            ):
+                said = ", ".join(f"{1e3 * v:.0f}" for v in theirs)
+                seen = ", ".join(f"{1e3 * v:.0f}" for v in mine) if mine is not None else ""
+                out.append(
+                    f"object {obj.id!r} is a {obj.shape.type} ({said} mm) in database "
+                    f"{db.name!r} but a {kind} geom{f' ({seen} mm)' if seen else ''} in scene "
+                    f"{self.name!r}: plans rest and grasp the database's shape, the executor "
+                    "simulates the scene's; make them agree"
+                )
+        return out
+
+
+SHAPE_TOLERANCE_M = 0.002
+"""A database shape's sizes may differ from its scene geom's by this much (metres)."""
+
+
+def _shape_sizes(kind: str, size: np.ndarray) -> list[float] | None:
+    """A MuJoCo geom's sizes as a database shape gives them (full lengths, metres)."""
+    if kind == "cylinder":
+        return [float(size[0]), 2 * float(size[1])]
+    if kind == "box":
+        return [2 * float(v) for v in size[:3]]
+    if kind == "sphere":
+        return [float(size[0])]
+    return None
+
+
+def _database_sizes(shape: CylinderShape | BoxShape | SphereShape) -> list[float]:
+    """A database shape's sizes in the order of :func:`_shape_sizes`."""
+    if isinstance(shape, CylinderShape):
+        return [shape.radius, shape.height]
+    if isinstance(shape, BoxShape):
+        return list(shape.size)
+    return [shape.radius]
 
 
 def _not_bound(kind: str, ids: list[str], db_name: str, bound: Iterable[str]) -> list[str]:

@@ -416,6 +416,8 @@ def build_cartesian_stage(
     settings = settings or GeometricSettings()
     loaded = load_scene(scene)
     loaded.check_database(db)
+    for mismatch in loaded.shape_mismatches(db):
+        log.warning("%s", mismatch)
     robot = SceneRobot(loaded, margin=settings.collision_margin, backend=settings.collision_backend)
     return GeometricStage(
         robot,

@@ -1,0 +1,59 @@
+"""A database object whose shape is not its scene geom is said when a planner binds the
+two: plans rest and grasp the database's shape, the executor simulates the geom (outside
+trial: a capsule planned as a cylinder stood on its round end, and the demo said success)."""
+
+from __future__ import annotations
+
+import logging
+import shutil
+from pathlib import Path
+
+import pytest
+
+from baton.databases import shipped_database
+from baton.scenes.loader import load_scene, scenes_dir
+from baton.service.database import load_database
+from baton.service.factory import build_planner
+
+CYLINDER_GEOM = '<geom name="cylinder" type="cylinder" size="0.035 0.10"'
+
+
+def _vito_with(tmp_path: Path, geom: str) -> Path:
+    folder = tmp_path / "vito"
+    shutil.copytree(scenes_dir() / "vito", folder)
+    xml = folder / "scene.xml"
+    text = xml.read_text()
+    assert CYLINDER_GEOM in text
+    xml.write_text(text.replace(CYLINDER_GEOM, geom))
+    return folder
+
+
+@pytest.mark.parametrize(
+    ("geom", "said"),
+    [
+        (
+            '<geom name="cylinder" type="capsule" size="0.035 0.10"',
+            "object 'cylinder' is a cylinder (35, 200 mm) in database 'vito_cylinder' but a "
+            "capsule geom in scene",
+        ),
+        (
+            '<geom name="cylinder" type="cylinder" size="0.045 0.10"',
+            "object 'cylinder' is a cylinder (35, 200 mm) in database 'vito_cylinder' but a "
+            "cylinder geom (45, 200 mm) in scene",
+        ),
+    ],
+)
+def test_a_shape_unlike_the_scenes_geom_is_a_warning(
+    tmp_path: Path, caplog: pytest.LogCaptureFixture, geom: str, said: str
+) -> None:
+    folder = _vito_with(tmp_path, geom)
+    with caplog.at_level(logging.WARNING):
+        build_planner(shipped_database("vito_cylinder"), str(folder), warm=False)
+    assert any(said in r.getMessage() for r in caplog.records), caplog.text
+
+
+def test_the_shipped_scenes_agree_with_their_databases() -> None:
+    db = load_database(shipped_database("vito_cylinder")).db
+    assert load_scene("vito").shape_mismatches(db) == []
+    objects = load_database(shipped_database("vito_objects")).db
+    assert load_scene("vito_objects").shape_mismatches(objects) == []
