@@ -341,10 +341,21 @@ class Planner:
             costs=costs,
             excluded=excluded_arcs,
         )
-        if len(sources) == 1 and len(targets) == 1:
-            path = search(sources[0], targets[0])
-        else:  # a pose in overlapping workspaces: the cheapest plan from any of its states
-            path = _cheapest(partial(search, s, t) for s in sources for t in targets)
+        try:
+            if len(sources) == 1 and len(targets) == 1:
+                path = search(sources[0], targets[0])
+            else:  # a pose in overlapping workspaces: the cheapest plan from any of its states
+                path = _cheapest(partial(search, s, t) for s in sources for t in targets)
+        except NoPlan as exc:
+            if self.database.derived is None:
+                raise
+            # where the missing chain of grasps went (outside trial: a cube that can never be
+            # turned over, said at derive time only)
+            raise NoPlan(
+                f"{exc.message}; database {self.database.name!r} was derived by baton db "
+                "derive, whose report (-v for every item) says which grasps, placements and "
+                "transitions it dropped, and why"
+            ) from exc
         states = [graph.state(n) for n in path.nodes]
         plan = construct(
             Plan,
