@@ -61,6 +61,15 @@ from baton.schemas.wire import ArcRef, Endpoint, Plan, PlanReply, PlanRequest
 
 log = logging.getLogger(__name__)
 
+_EVENT_LEVELS = {
+    "step_failed": logging.WARNING,
+    "plan_rejected": logging.WARNING,
+    "plan_failed": logging.ERROR,
+    "error": logging.ERROR,
+}
+"""Log levels of the events that say something went wrong (the rest: INFO): an operator's
+grep for WARNING or ERROR found no failed execution (outside trial)."""
+
 EventSink = Callable[[ExecutionEvent], None]
 StateSink = Callable[[Snapshot, "str | None", "int | None"], None]
 Replanner = Callable[[PlanRequest], PlanReply]
@@ -295,7 +304,8 @@ class Executor:
             object_contacts=list(contacts),
             end_effectors=list(step[1].end_effectors) if step else [],
         )
-        log.info(
+        log.log(
+            _EVENT_LEVELS.get(kind, logging.INFO),
             "event %s plan_id=%s step=%s %s %s",
             kind,
             plan_id,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 
@@ -68,11 +69,18 @@ def test_handoff_leaves_only_the_receiver_touching(sim, recorder, make_executor)
     assert err.position_m < 0.01 and err.orientation_rad < math.radians(5)
 
 
-def test_a_mismatched_object_pose_is_rejected_and_nothing_moves(sim, recorder, make_executor):
+def test_a_mismatched_object_pose_is_rejected_and_nothing_moves(
+    sim, recorder, make_executor, caplog
+):
     ex = make_executor()
     plan = gantry.pick_place_plan(start=gantry.START + np.array([0.0, 0.08, 0.0]))
     qpos, t = sim.data.qpos.copy(), sim.time
-    ack = ex.submit(ExecuteRequest(object="cylinder", plan=plan))
+    with caplog.at_level(logging.INFO, logger="baton.executor.engine"):
+        ack = ex.submit(ExecuteRequest(object="cylinder", plan=plan))
+    # a failure is logged as one (an operator's grep for WARNING found none: outside trial)
+    assert [r.levelno for r in caplog.records if "event plan_rejected" in r.getMessage()] == [
+        logging.WARNING
+    ]
     assert not ack.ok and ack.reason == "mismatch"
     assert "cylinder" in ack.message and "8.0 cm" in ack.message
     assert recorder.kinds() == ["plan_rejected"]
