@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Iterator
 from contextlib import contextmanager
 
@@ -13,6 +14,8 @@ from baton.viewer.node import ViewerNode, ViewerSettings
 from baton.viewer.output import Output, close_recording, open_recording
 from baton.viewer.recorder import GraphSource, Recorder
 from baton.viewer.scenes import load_scene, load_shipped_scene
+
+log = logging.getLogger(__name__)
 
 
 @contextmanager
@@ -43,4 +46,6 @@ def embedded_viewer(
         ) as node:
             yield node
     finally:
-        close_recording(opened)
+        failure = close_recording(opened)
+        if failure is not None:
+            log.error("%s", failure)

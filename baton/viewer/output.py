@@ -181,10 +181,19 @@ def _stop_with_parent() -> Callable[[], None] | None:
     return set_death_signal
 
 
-def close_recording(opened: OpenedRecording) -> None:
+def close_recording(opened: OpenedRecording) -> str | None:
     """Flush everything and close the sink (an .rrd file gets its footer); stop a served
-    viewer's server."""
-    opened.rec.flush()
+    viewer's server. Returns why the recording ended early, if it did: a file writer that
+    failed (a full disk) stopped recording for good, and the flush raised a traceback at
+    shutdown (outside trial); the file keeps what was written before."""
+    failure = None
+    try:
+        opened.rec.flush()
+    except RuntimeError as exc:  # Rerun's sink thread is gone (its own log said why)
+        failure = (
+            f"the recording ({opened.description}) stopped early: Rerun's writer failed "
+            f"({exc}; a full disk?), and what came after was not recorded"
+        )
     opened.rec.disconnect()
     if opened.server is not None:
         opened.server.terminate()
@@ -193,3 +202,4 @@ def close_recording(opened: OpenedRecording) -> None:
         except subprocess.TimeoutExpired:
             opened.server.kill()
             opened.server.wait()
+    return failure

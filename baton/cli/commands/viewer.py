@@ -164,10 +164,13 @@ def run(args: argparse.Namespace) -> int:
                 stats.malformed,
                 stats.states_dropped,
             )
-    close_recording(opened)
+    failure = close_recording(opened)
     print(
         f"baton viewer: stopped after {node.stats.received} messages "
         f"({node.stats.states_dropped} state frames dropped, {node.stats.malformed} malformed)",
         flush=True,
     )
+    if failure is not None:
+        print(f"baton viewer: error: {failure}", file=sys.stderr, flush=True)
+        return 1
     return 0
