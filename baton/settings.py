@@ -47,10 +47,22 @@ class SettingsError(BatonError):
     code = "invalid_request"
 
 
+_PORTED = ("tcp", "udp", "tls", "quic", "ws")
+"""Protocols whose address is HOST:PORT."""
+
+
 def _endpoint(endpoint: str) -> str:
     proto, sep, address = endpoint.partition("/")
     if not sep or not proto or not address:
         raise ValueError(f"endpoint {endpoint!r} must be PROTOCOL/ADDRESS, e.g. tcp/127.0.0.1:7447")
+    if proto in _PORTED:
+        # Zenoh's metadata and config (?... #...) follow the address
+        host, colon, port = address.split("?", 1)[0].split("#", 1)[0].rpartition(":")
+        if not colon or not host or not port.isdigit() or int(port) > 65535:
+            raise ValueError(
+                f"endpoint {endpoint!r}: a {proto} address is HOST:PORT with a port from 0 to "
+                f"65535, e.g. {proto}/127.0.0.1:7447 (it read {port!r} as the port)"
+            )
     return endpoint
 
 

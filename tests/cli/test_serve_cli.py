@@ -145,6 +145,13 @@ def test_sigint_stops_too():
         (["serve"], "db="),
         (["serve", "--db", str(FIG4), "--workers", "0"], "workers=0 from flag --workers"),
         (["serve", "--db", str(FIG4), "--connect", "nowhere"], "PROTOCOL/ADDRESS"),
+        # a port that is no port: it was taken, and the session failed as a refused
+        # certificate might (operations trial)
+        (
+            ["serve", "--db", str(FIG4), "--connect", "tls/127.0.0.1:notaport"],
+            "a tls address is HOST:PORT with a port from 0 to 65535",
+        ),
+        (["serve", "--db", str(FIG4), "--listen", "tcp/127.0.0.1:70000"], "'70000' as the port"),
         (["serve", "--db", "README.md"], ""),
     ],
 )
