@@ -97,3 +97,16 @@ def test_an_invalid_request_id_is_not_echoed_in_process_either() -> None:
     reply = json.loads(done.stdout)
     assert done.returncode == 2 and reply["error"]["code"] == "invalid_request"
     assert reply["request_id"] is None and "at most 128 characters" in reply["error"]["message"]
+
+
+def test_a_wait_that_ends_before_the_execution_says_it_is_still_running() -> None:
+    """The error asked 'is an executor running?' after the executor had accepted the plan
+    (operations trial): it names the last event when there was one."""
+    from baton.cli.commands.plan import unfinished
+    from baton.schemas.execution import ExecutionEvent
+
+    accepted = ExecutionEvent(kind="plan_accepted", plan_id="p", sim_time=0.0, wall_time=0.0)
+    said = unfinished("p", 20.0, accepted)
+    assert said.startswith("no end of execution of p within 20 s (it is still running: the")
+    assert "last event was plan_accepted" in said and "is an executor running" not in said
+    assert "is an executor running?" in unfinished("p", 20.0, None)

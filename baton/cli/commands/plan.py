@@ -243,13 +243,23 @@ def _plan_and_follow(args: argparse.Namespace, request: PlanRequest) -> int:
         print(f"baton plan: error: {events.lost}", file=sys.stderr)
         return 1
     if last is None or last.kind not in TERMINAL:
-        print(
-            f"baton plan: error: no end of execution of {plan_id} within {args.wait:g} s "
-            "(is an executor running? see PREFIX/execution/events)",
-            file=sys.stderr,
-        )
+        print(f"baton plan: error: {unfinished(plan_id, args.wait, last)}", file=sys.stderr)
         return 1
     return 0 if last.kind == "plan_done" else 1
+
+
+def unfinished(plan_id: str, wait: float, last: ExecutionEvent | None) -> str:
+    """Why ``--wait`` ended before the execution did: no event at all, or one under way
+    (which asked 'is an executor running?' after the executor had accepted it: operations
+    trial)."""
+    if last is None:
+        why = "(is an executor running? see PREFIX/execution/events)"
+    else:
+        why = (
+            f"(it is still running: the last event was {last.kind}; a longer --wait follows "
+            "it to its end, and PREFIX/execution/events has the rest)"
+        )
+    return f"no end of execution of {plan_id} within {wait:g} s {why}"
 
 
 def _missed_steps(events: list[ExecutionEvent]) -> str | None:
