@@ -5,27 +5,15 @@ trial: a capsule planned as a cylinder stood on its round end, and the demo said
 from __future__ import annotations
 
 import logging
-import shutil
 from pathlib import Path
 
 import pytest
 
 from baton.databases import shipped_database
-from baton.scenes.loader import load_scene, scenes_dir
+from baton.scenes.loader import load_scene
 from baton.service.database import load_database
 from baton.service.factory import build_planner
-
-CYLINDER_GEOM = '<geom name="cylinder" type="cylinder" size="0.035 0.10"'
-
-
-def _vito_with(tmp_path: Path, geom: str) -> Path:
-    folder = tmp_path / "vito"
-    shutil.copytree(scenes_dir() / "vito", folder)
-    xml = folder / "scene.xml"
-    text = xml.read_text()
-    assert CYLINDER_GEOM in text
-    xml.write_text(text.replace(CYLINDER_GEOM, geom))
-    return folder
+from tests.derive.test_cli import CYLINDER_GEOM, _scene_copy
 
 
 @pytest.mark.parametrize(
@@ -46,7 +34,7 @@ def _vito_with(tmp_path: Path, geom: str) -> Path:
 def test_a_shape_unlike_the_scenes_geom_is_a_warning(
     tmp_path: Path, caplog: pytest.LogCaptureFixture, geom: str, said: str
 ) -> None:
-    folder = _vito_with(tmp_path, geom)
+    folder = _scene_copy(tmp_path, CYLINDER_GEOM, geom)
     with caplog.at_level(logging.WARNING):
         build_planner(shipped_database("vito_cylinder"), str(folder), warm=False)
     assert any(said in r.getMessage() for r in caplog.records), caplog.text
