@@ -79,13 +79,18 @@ def test_abandoned_queries_expire_at_their_deadline_and_delay_nobody():
             legit.start()
             for t in [*threads, legit]:
                 t.join(60)
+    # the worker frees when busy1 ends (two real plans after it was sent, just before the
+    # abandoned ones): they must be answered before that, near their deadline (0.15 s of
+    # slack read 0.204 s once on a loaded 2-core machine: the bound is the worker's time)
+    worker_free = results["busy1"][1]
     for k in range(15):
         reply, took = results[f"a{k}"]
         assert reply is not None and reply.error is not None, f"a{k}: {reply}"
         assert reply.error.code == "timeout", reply.error
-        assert took < ABANDONED_TIMEOUT_S + 0.15, (
-            f"a{k} was answered {took:.3f} s after it was sent: queued work must expire at its "
-            f"deadline ({ABANDONED_TIMEOUT_S} s), not when a worker frees"
+        assert took < min(worker_free, ABANDONED_TIMEOUT_S + 0.5), (
+            f"a{k} was answered {took:.3f} s after it was sent (the worker freed after "
+            f"{worker_free:.3f} s): queued work must expire at its deadline "
+            f"({ABANDONED_TIMEOUT_S} s), not when a worker frees"
         )
     busy = [results[f"busy{k}"][0] for k in range(2)]
     assert all(r is not None and r.ok for r in busy), busy
