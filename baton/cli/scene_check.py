@@ -6,15 +6,18 @@ from __future__ import annotations
 
 import math
 import os
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
 
 from baton.scenes.loader import Scene
 from baton.scenes.resolve import SurfaceTop
-from baton.schemas.errors import IKFailure
+from baton.schemas.errors import IKFailure, SceneError
 from baton.schemas.scene import HandSpec, SurfaceSpec
+
+if TYPE_CHECKING:
+    from baton.derive.gripper import Gripper
 
 FINGER_TRAVEL_M = 0.001
 """Less travel between a hand's open and closed controls than this is no travel."""
@@ -54,8 +57,10 @@ def _name(model: mujoco.MjModel, obj: mujoco.mjtObj, i: int) -> str:
 def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
     """The whole report; ``samples`` tool poses per hand and surface for the reach (0: none)."""
     data = scene.make_data()
+    grippers = _grippers(scene)
     hands = {
-        ee: _hand(scene, data, ee, samples=samples, seed=seed) for ee in sorted(scene.binding.hands)
+        ee: _hand(scene, data, ee, grippers[ee], samples=samples, seed=seed)
+        for ee in sorted(scene.binding.hands)
     }
     contacts = _home_contacts(scene)
     surfaces = {ee: _surface(scene, data, ee) for ee in sorted(scene.binding.surfaces)}
@@ -74,7 +79,7 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         + _rolling_warnings(scene)
         + _friction_warnings(scene)
         + _servo_warnings(scene)
-        + _derivable_warnings(scene)
+        + _derivable_warnings(scene, grippers)
         + _object_overlap_warnings(scene),
     }
 
@@ -192,30 +197,38 @@ def _friction_warnings(scene: Scene) -> list[str]:
     ]
 
 
-def _derivable_warnings(scene: Scene) -> list[str]:
+def _grippers(scene: Scene) -> dict[str, Gripper | SceneError]:
+    """Each hand's gripper as ``baton db derive`` models it, or why it cannot (made once:
+    each closes the hand in a simulated second)."""
+    from baton.derive.gripper import gripper_of
+
+    out: dict[str, Gripper | SceneError] = {}
+    for hand in scene.binding.hands:
+        try:
+            out[hand] = gripper_of(scene, hand)
+        except SceneError as exc:
+            out[hand] = exc
+    return out
+
+
+def _derivable_warnings(scene: Scene, grippers: dict[str, Gripper | SceneError]) -> list[str]:
     """An object whose grasps ``baton db derive`` cannot derive (its shape or its geoms, or
     no hand's gripper spans any of its faces): better said by the check than at the end of
     a derivation."""
     from baton.derive.grasps import GraspParams, derive_grasps
-    from baton.derive.gripper import gripper_of
     from baton.derive.report import Report
     from baton.derive.shapes import object_shape
     from baton.schemas.database import ObjectRecord
-    from baton.schemas.errors import SceneError
 
-    grippers = {}
-    for hand in scene.binding.hands:
-        try:
-            grippers[hand] = gripper_of(scene, hand)
-        except SceneError:
-            continue  # warned about with the hand (derivation)
+    # a hand derivation cannot model is warned about with the hand
+    models = {h: g for h, g in grippers.items() if not isinstance(g, SceneError)}
     out = []
     for object_id in sorted(scene.binding.objects):
         try:
             shape = object_shape(scene, object_id)
-            if grippers:
+            if models:
                 record = ObjectRecord(id=object_id, name=object_id, shape=shape)
-                derive_grasps(record, grippers, GraspParams(), Report())
+                derive_grasps(record, models, GraspParams(), Report())
         except SceneError as exc:
             why = exc.message.removeprefix(f"object {object_id!r}: ")
             out.append(
@@ -266,15 +279,15 @@ def _checked(distance_at_home: float) -> str:
     return "contact" if distance_at_home > 0.0 else "never"
 
 
-def _derivation(scene: Scene, hand: str) -> dict[str, Any]:
+def _derivation(scene: Scene, gripper: Gripper | SceneError) -> dict[str, Any]:
     """Whether ``baton db derive`` can model this hand's gripper (its pads on both sides of
     the tool's x axis): its opening, or why not. A scene used only with a hand-written
     database does not need it."""
-    from baton.derive.gripper import gripper_of, pad_gaps
-    from baton.schemas.errors import SceneError
+    from baton.derive.gripper import pad_gaps
 
     try:
-        gripper = gripper_of(scene, hand)
+        if isinstance(gripper, SceneError):
+            raise gripper
         at_open, at_closed = pad_gaps(scene, gripper)
     except SceneError as exc:
         return {"ok": False, "problem": exc.message}
@@ -428,7 +441,15 @@ def _still_finger_warnings(ee: str, fingers: list[dict[str, Any]]) -> list[str]:
     ]
 
 
-def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int) -> dict[str, Any]:
+def _hand(
+    scene: Scene,
+    data: mujoco.MjData,
+    ee: str,
+    modelled: Gripper | SceneError,
+    *,
+    samples: int,
+    seed: int,
+) -> dict[str, Any]:
     m, h, b = scene.model, scene.index.hand(ee), scene.binding.hands[ee]
     user = scene.user_binding.end_effectors.get(ee) if scene.user_binding else None
     if isinstance(user, HandSpec) and user.tool is not None:
@@ -496,7 +517,7 @@ def _hand(scene: Scene, data: mujoco.MjData, ee: str, *, samples: int, seed: int
         "tool_at_home": [_r(x) for x in tip],
         "gripper": gripper,
         "fingers": fingers,
-        "derivation": _derivation(scene, ee),
+        "derivation": _derivation(scene, modelled),
         "palm_ahead_m": _palm_ahead(scene, data, ee),
         "approach_angle_deg": _approach_angle(scene, data, ee),
         "closing_angle_deg": _closing_angle(scene, data, ee),

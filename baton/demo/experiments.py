@@ -19,6 +19,7 @@ from baton.demo.experiment import Experiment
 from baton.demo.resting import RestingPlaces
 from baton.demo.scene_demo import load_scene_demo
 from baton.schemas.errors import DemoError
+from baton.service.semantic.localize import Tolerances
 
 __all__ = [
     "DEFAULT_DATABASE_NAME",
@@ -28,10 +29,10 @@ __all__ = [
     "random_pair",
 ]
 
-SAME_PLACE_M = 0.03
+SAME_PLACE_M = Tolerances().height
 """A target drawn this close to its start in the start's state is the same place (the
-planner's localisation tolerance: a cylinder turned about its axis there is where it was,
-and its plan empty), and is drawn again."""
+planner's localisation tolerance, 3 cm: a cylinder turned about its axis there is where it
+was, and its plan empty), and is drawn again."""
 SAME_PLACE_REDRAWS = 20
 
 DEFAULT_DATABASE_NAME = "vito_cylinder"

@@ -7,26 +7,15 @@ with a clear error before any long computation.
 
 from __future__ import annotations
 
-import mujoco
 import numpy as np
 
+from baton.scenes.geom_shape import GeomShape as Shape
+from baton.scenes.geom_shape import geom_shape, geom_type_name
 from baton.scenes.loader import Scene
-from baton.schemas.database import BoxShape, CylinderShape, ObjectRecord, SphereShape
+from baton.schemas.database import ObjectRecord
 from baton.schemas.errors import SceneError
 
-Shape = BoxShape | CylinderShape | SphereShape
-
 SUPPORTED = ("box", "cylinder", "sphere")
-
-
-_SHAPE_TYPES = frozenset(
-    int(t)
-    for t in (
-        mujoco.mjtGeom.mjGEOM_CYLINDER,
-        mujoco.mjtGeom.mjGEOM_BOX,
-        mujoco.mjtGeom.mjGEOM_SPHERE,
-    )
-)
 
 
 def object_shape(scene: Scene, object_id: str) -> Shape:
@@ -44,12 +33,11 @@ def object_shape(scene: Scene, object_id: str) -> Shape:
         )
     model = scene.model
     gid = model.geom(binding.geoms[0]).id
-    kind = int(model.geom_type[gid])
-    size = [float(v) for v in model.geom_size[gid]]
-    if kind not in _SHAPE_TYPES:  # said first: moving the geom would not help (outside trial)
-        name = mujoco.mjtGeom(kind).name.removeprefix("mjGEOM_").lower()
+    shape = geom_shape(model, gid)
+    if shape is None:  # said first: moving the geom would not help (outside trial)
         raise SceneError(
-            f"object {object_id!r} has a {name} geom; derivation supports {', '.join(SUPPORTED)}"
+            f"object {object_id!r} has a {geom_type_name(model, gid)} geom; derivation "
+            f"supports {', '.join(SUPPORTED)}"
         )
     moved = not np.allclose(model.geom_pos[gid], 0.0, atol=1e-9)
     turned = not np.allclose(model.geom_quat[gid], [1.0, 0.0, 0.0, 0.0], atol=1e-9)
@@ -60,16 +48,7 @@ def object_shape(scene: Scene, object_id: str) -> Shape:
             "(its pos/quat); derivation needs the geom at the body's origin, axes aligned: put "
             "the pose on the body instead"
         )
-    if kind == int(mujoco.mjtGeom.mjGEOM_CYLINDER):
-        return CylinderShape(type="cylinder", radius=size[0], height=2 * size[1])
-    if kind == int(mujoco.mjtGeom.mjGEOM_BOX):
-        return BoxShape(type="box", size=(2 * size[0], 2 * size[1], 2 * size[2]))
-    if kind == int(mujoco.mjtGeom.mjGEOM_SPHERE):
-        return SphereShape(type="sphere", radius=size[0])
-    name = mujoco.mjtGeom(kind).name.removeprefix("mjGEOM_").lower()
-    raise SceneError(
-        f"object {object_id!r} has a {name} geom; derivation supports {', '.join(SUPPORTED)}"
-    )
+    return shape
 
 
 def object_records(scene: Scene, object_ids: list[str] | None) -> list[ObjectRecord]:

@@ -22,10 +22,11 @@ import mujoco
 import numpy as np
 
 from baton.scenes.checks import check_binding
+from baton.scenes.geom_shape import geom_shape, geom_type_name, shape_sizes
 from baton.scenes.index import SceneIndex
 from baton.scenes.resolve import SurfaceTop, parse_mjcf, resolve_binding
 from baton.scenes.symmetry import Symmetry
-from baton.schemas.database import BoxShape, CylinderShape, Database, SphereShape
+from baton.schemas.database import Database
 from baton.schemas.errors import SceneError, SceneMismatch
 from baton.schemas.scene import HandBinding, SceneBinding, SceneBindingFile, SurfaceBinding
 from baton.schemas.yaml_file import load_model_file
@@ -151,10 +152,10 @@ class Scene:
                 and np.allclose(model.geom_quat[g], [1.0, 0.0, 0.0, 0.0], atol=1e-6)
             ):
                 continue
-            kind = mujoco.mjtGeom(int(model.geom_type[g])).name.removeprefix("mjGEOM_").lower()
-            size = model.geom_size[g]
-            mine = _shape_sizes(kind, size)
-            theirs = _database_sizes(obj.shape)
+            kind = geom_type_name(model, g)
+            geom = geom_shape(model, g)
+            mine = None if geom is None else shape_sizes(geom)
+            theirs = shape_sizes(obj.shape)
             if (
                 kind != obj.shape.type
                 or mine is None
@@ -173,26 +174,6 @@ class Scene:
 
 SHAPE_TOLERANCE_M = 0.002
 """A database shape's sizes may differ from its scene geom's by this much (metres)."""
-
-
-def _shape_sizes(kind: str, size: np.ndarray) -> list[float] | None:
-    """A MuJoCo geom's sizes as a database shape gives them (full lengths, metres)."""
-    if kind == "cylinder":
-        return [float(size[0]), 2 * float(size[1])]
-    if kind == "box":
-        return [2 * float(v) for v in size[:3]]
-    if kind == "sphere":
-        return [float(size[0])]
-    return None
-
-
-def _database_sizes(shape: CylinderShape | BoxShape | SphereShape) -> list[float]:
-    """A database shape's sizes in the order of :func:`_shape_sizes`."""
-    if isinstance(shape, CylinderShape):
-        return [shape.radius, shape.height]
-    if isinstance(shape, BoxShape):
-        return list(shape.size)
-    return [shape.radius]
 
 
 def _not_bound(kind: str, ids: list[str], db_name: str, bound: Iterable[str]) -> list[str]:

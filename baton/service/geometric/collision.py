@@ -671,13 +671,22 @@ class CollisionQuery:
             or self._any_collision(self._moving_contact_pairs, exact=True)
         )
 
+    def _placed_exact(self, q: np.ndarray) -> list[fcl.CollisionObject]:
+        """Every item's exact shape placed at configuration ``q``."""
+        self._build_fcl()
+        self._set_configuration(q)
+        exact = self._exact()
+        for k, obj in enumerate(exact):
+            obj.setRotation(self._rot[k])
+            obj.setTranslation(self._pos[k])
+        self._exact_placed[:] = True
+        return exact
+
     def robot_overlaps(self, q: np.ndarray, depth_m: float) -> list[tuple[str, str, float]]:
         """(object id, geom name, depth in m) for each object of the query sunk deeper than
         ``depth_m`` into a geom of the robot (a scene geom on a moving body) at ``q``, exact
         shapes, deepest first; one entry per object and geom."""
-        self._build_fcl()
-        self._set_configuration(q)
-        exact = self._exact()
+        exact = self._placed_exact(q)
         model = self.world.model
         found: dict[tuple[str, str], float] = {}
         for i, j in np.vstack([self._moving_pairs, self._fixed_pairs]).tolist():
@@ -689,9 +698,6 @@ class CollisionQuery:
             )
             if other.source != "model" or model.body_weldid[other.shape.body_id] == 0:
                 continue  # a static geom (the table): objects rest on it
-            for n in (k, m):
-                exact[n].setRotation(self._rot[n])
-                exact[n].setTranslation(self._pos[n])
             depth = -pair_distance(exact[k], exact[m])
             key = (str(held.object_id), other.shape.name)
             if depth > depth_m and depth > found.get(key, 0.0):
@@ -701,13 +707,7 @@ class CollisionQuery:
     def check(self, q: np.ndarray) -> CollisionReport:
         """Every pair closer than the margin (a pair checked for contact only: touching)
         and the smallest signed distance (exact shapes)."""
-        self._build_fcl()
-        self._set_configuration(q)
-        exact = self._exact()
-        for k, obj in enumerate(exact):
-            obj.setRotation(self._rot[k])
-            obj.setTranslation(self._pos[k])
-        self._exact_placed[:] = True
+        exact = self._placed_exact(q)
         colliding: list[Pair] = []
         best, closest = np.inf, None
         at_margin = np.vstack([self._moving_pairs, self._fixed_pairs])
