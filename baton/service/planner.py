@@ -23,7 +23,7 @@ from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
-from typing import Literal
+from typing import Literal, NamedTuple
 
 from baton.scenes.symmetry import Symmetry
 from baton.schemas import codec
@@ -69,9 +69,9 @@ __all__ = ["CartesianStage", "Conversion", "Planner", "SemanticResult", "Timeout
 log = logging.getLogger(__name__)
 
 
-@dataclass(frozen=True)
-class SemanticResult:
-    """A semantic plan together with the graph and nodes it was found on."""
+class SemanticResult(NamedTuple):
+    """A semantic plan together with the graph and nodes it was found on (a named tuple:
+    immutable, and built in a fifth of a frozen dataclass's time, once per plan)."""
 
     graph: SemanticGraph
     plan: Plan
@@ -332,19 +332,23 @@ class Planner:
         for arc in request.exclude_arcs:
             excluded_arcs.add((graph.index_of(arc.source), graph.index_of(arc.target)))
         costs = layered(self.costs, request.costs)
-        search = partial(
-            _search,
-            graph,
-            must_move=_must_move(
-                start, request.target, self.tolerances, self._symmetries[request.object]
-            ),
-            costs=costs,
-            excluded=excluded_arcs,
+        must_move = _must_move(
+            start, request.target, self.tolerances, self._symmetries[request.object]
         )
         try:
             if len(sources) == 1 and len(targets) == 1:
-                path = search(sources[0], targets[0])
+                path = _search(
+                    graph,
+                    sources[0],
+                    targets[0],
+                    must_move=must_move,
+                    costs=costs,
+                    excluded=excluded_arcs,
+                )
             else:  # a pose in overlapping workspaces: the cheapest plan from any of its states
+                search = partial(
+                    _search, graph, must_move=must_move, costs=costs, excluded=excluded_arcs
+                )
                 path = _cheapest(partial(search, s, t) for s in sources for t in targets)
         except NoPlan as exc:
             if self.database.derived is None:

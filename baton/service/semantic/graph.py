@@ -347,6 +347,13 @@ class SemanticGraph:
         return [None] * self.num_states if self.num_states <= _CACHED_STATES else None
 
     @cached_property
+    def _known_nodes(self) -> dict[tuple[str, str, str], int] | None:
+        """(end-effector, grasp, workspace) -> node of the states :meth:`index_of` found so
+        far (only states of the graph: at most one entry per node), for graphs small enough
+        to keep them, else None: a dictionary look-up instead of two array reads."""
+        return {} if self.num_states <= _CACHED_STATES else None
+
+    @cached_property
     def states(self) -> list[State]:
         """Node index -> state, every node (built once on first use; states are immutable).
 
@@ -401,12 +408,20 @@ class SemanticGraph:
 
     def index_of(self, state: State) -> int:
         """Node index of ``state``; raises :class:`UnknownState` saying what is wrong."""
+        known = self._known_nodes
+        key = (state.end_effector, state.grasp, state.workspace)
+        if known is not None:
+            found = known.get(key)
+            if found is not None:
+                return found
         g = self._grasp_index.get(state.grasp)
         w = self._workspace_index.get(state.workspace)
         if g is not None and w is not None:
             node = int(self._state_table[g, w])
             owner = self.end_effector_ids[int(self.grasp_end_effector[g])]
             if node >= 0 and owner == state.end_effector:
+                if known is not None:
+                    known[key] = node
                 return node
         if state.end_effector not in self.end_effector_ids:
             raise UnknownState(
