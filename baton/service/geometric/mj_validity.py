@@ -120,6 +120,29 @@ class ContactMasks:
     conaffinity: np.ndarray
     exact: bool
     """MuJoCo makes contacts for checked pairs only: no contact needs filtering."""
+    body_contype: np.ndarray
+    body_conaffinity: np.ndarray
+    """Per body, the OR of its geoms' masks: MuJoCo also filters a geom against a body of
+    several geoms by the body's masks (its midphase), which the compiler set from the
+    model's own geom masks; left so, a body of several geoms (an object of a body and a
+    handle) never touched the query's geoms (outside trial: a carried mug 35 mm into a
+    table was valid)."""
+
+    @classmethod
+    def of(
+        cls, model: mujoco.MjModel, contype: np.ndarray, conaffinity: np.ndarray, exact: bool
+    ) -> ContactMasks:
+        body_contype = np.zeros(model.nbody, dtype=np.int64)
+        body_conaffinity = np.zeros(model.nbody, dtype=np.int64)
+        np.bitwise_or.at(body_contype, model.geom_bodyid, contype.astype(np.int64))
+        np.bitwise_or.at(body_conaffinity, model.geom_bodyid, conaffinity.astype(np.int64))
+        return cls(
+            contype.astype(np.int32),
+            conaffinity.astype(np.int32),
+            exact,
+            body_contype.astype(np.int32),
+            body_conaffinity.astype(np.int32),
+        )
 
 
 def contact_masks(model: mujoco.MjModel, checked: np.ndarray) -> ContactMasks:
@@ -157,16 +180,14 @@ def contact_masks(model: mujoco.MjModel, checked: np.ndarray) -> ContactMasks:
                 group[g] = len(members)
                 members.append([g])
         if len(members) > MASK_BITS:
-            return ContactMasks(model.geom_contype.copy(), model.geom_conaffinity.copy(), False)
+            return ContactMasks.of(model, model.geom_contype, model.geom_conaffinity, False)
     contype = np.zeros(model.ngeom, dtype=np.int64)
     conaffinity = np.zeros(model.ngeom, dtype=np.int64)
     bit = np.left_shift(np.int64(1), group[nodes])
     contype[nodes] = bit
     for k, g in enumerate(nodes.tolist()):  # the OR of the partners' group bits
         conaffinity[nodes[pairs[nodes, g]]] |= bit[k]
-    return ContactMasks(
-        contype.astype(np.int32), conaffinity.astype(np.int32), exact=len(nodes) <= MASK_BITS
-    )
+    return ContactMasks.of(model, contype, conaffinity, exact=len(nodes) <= MASK_BITS)
 
 
 _MARGINS: weakref.WeakKeyDictionary[mujoco.MjModel, float] = weakref.WeakKeyDictionary()
@@ -225,7 +246,9 @@ def _layout(
     kept = _LAYOUTS.get(model)
     if kept is None:
         kept = _LAYOUTS[model] = {}
-    placed = [(obj.qpos_adr, *obj.geom_ids) for obj in objects]
+    # each object its free joint, its geom count and its geoms (objects of one geom and of
+    # several in one query: rows of different lengths, so one flat row)
+    placed = [v for obj in objects for v in (obj.qpos_adr, len(obj.geom_ids), *obj.geom_ids)]
     key = b"|".join(
         [
             moving.tobytes(),
@@ -404,6 +427,8 @@ class MujocoValidity:
         if found.masked_for != self._token:
             found.model.geom_contype[:] = self._masks.contype
             found.model.geom_conaffinity[:] = self._masks.conaffinity
+            found.model.body_contype[:] = self._masks.body_contype
+            found.model.body_conaffinity[:] = self._masks.body_conaffinity
             found.masked_for = self._token
         return found
 

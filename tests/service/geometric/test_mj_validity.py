@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shutil
 from pathlib import Path
 
 import mujoco
@@ -153,8 +154,8 @@ def test_the_query_contact_masks_change_no_answer(scene, situation: str) -> None
     own = world.query(None, arms, objects)
     fast = own._fast
     model = world.margin_model
-    fast._masks = mj_validity.ContactMasks(
-        model.geom_contype.copy(), model.geom_conaffinity.copy(), exact=False
+    fast._masks = mj_validity.ContactMasks.of(
+        model, model.geom_contype, model.geom_conaffinity, exact=False
     )
     fast._token = next(mj_validity._TOKENS)  # its own masks on the scratch model, not shared
     assert masked._fast._masks.exact
@@ -222,3 +223,63 @@ def test_a_pair_exactly_at_the_margin_is_not_too_close() -> None:
         assert validity.is_valid(np.array([at + noise])), noise
     assert not validity.is_valid(np.array([at - 2 * mj_validity.TOUCH_TOLERANCE]))
     assert not validity.is_valid(np.array([0.15]))
+
+
+def _two_geom_box_cell(tmp_path: Path) -> Path:
+    """vito_objects with a handle on the box: an object of two geoms beside objects of one."""
+    cell = tmp_path / "cell"
+    shutil.copytree(
+        Path(mj_validity.__file__).resolve().parents[2] / "scenes" / "vito_objects", cell
+    )
+    xml = (cell / "scene.xml").read_text()
+    box = '<geom name="box" type="box"'
+    assert xml.count(box) == 1
+    handle = (
+        '<geom name="box_handle" type="box" size="0.05 0.006 0.01" pos="0.075 0 0" mass="0.02"/>'
+    )
+    (cell / "scene.xml").write_text(xml.replace(box, handle + box))
+    binding = (cell / "binding.yaml").read_text()
+    assert binding.count("geoms: [box]") == 1
+    (cell / "binding.yaml").write_text(binding.replace("geoms: [box]", "geoms: [box, box_handle]"))
+    return cell
+
+
+@pytest.mark.parametrize("held", ["cylinder", "box"])
+def test_objects_of_one_and_of_several_geoms_in_one_query(tmp_path: Path, held: str) -> None:
+    """An object of two geoms placed beside one of one geom (outside trial: a mug of a body
+    and a handle as an obstacle crashed every cartesian plan of its scene while packing the
+    query's layout), every geom of each checked as the exact distances say."""
+    cell = load_scene(_two_geom_box_cell(tmp_path))
+    free = "box" if held == "cylinder" else "cylinder"
+    where = {"cylinder": (0.62, 0.0, 0.80), "box": (0.62, 0.0, 0.775)}[free]
+    objects = [
+        ObjectState.held(held, "right_hand", Transform((0.0, 0.0, 0.065), (0.0, 1.0, 0.0, 0.0))),
+        ObjectState.free(free, Transform(where, (1.0, 0.0, 0.0, 0.0)), on_surfaces=["table"]),
+    ]
+    fast = CollisionWorld(cell, margin=MARGIN, backend="mujoco").query(None, None, objects)
+    fcl = CollisionWorld(cell, margin=MARGIN, backend="fcl").query(None, None, objects)
+    answers = {True: 0, False: 0}
+    handle = 0
+    for q in _configurations(cell, 300, seed=5):
+        valid = fast.is_valid(q)
+        answers[valid] += 1
+        report = fcl.check(q)
+        if valid:
+            assert report.min_distance >= MARGIN - TOLERANCE
+        else:
+            assert report.min_distance < MARGIN + TOLERANCE
+            handle += any("box_handle" in pair for pair in report.colliding)
+    assert answers[True] > 30 and answers[False] > 30
+    if held == "box":
+        assert handle > 0  # the second geom is among the colliding ones
+    else:  # random arms seldom reach a box on the table: its handle alone on a finger
+        data = mujoco.MjData(cell.model)
+        data.qpos[:] = home = cell.index.home_qpos
+        mujoco.mj_kinematics(cell.model, data)
+        palm = data.geom("left_palm").xpos
+        at = Transform(tuple(palm - (0.14, 0.0, 0.05)), (1.0, 0.0, 0.0, 0.0))
+        objects[1] = ObjectState.free("box", at)
+        fast = CollisionWorld(cell, margin=MARGIN, backend="mujoco").query(None, None, objects)
+        fcl = CollisionWorld(cell, margin=MARGIN, backend="fcl").query(None, None, objects)
+        assert fcl.check(home).colliding == (("box_handle", "left_finger_b"),)
+        assert not fast.is_valid(home)
