@@ -80,7 +80,8 @@ def scene_report(scene: Scene, *, samples: int, seed: int) -> dict[str, Any]:
         + _friction_warnings(scene)
         + _servo_warnings(scene)
         + _derivable_warnings(scene, grippers)
-        + _object_overlap_warnings(scene),
+        + _object_overlap_warnings(scene)
+        + scene.object_geom_warnings(),
     }
 
 

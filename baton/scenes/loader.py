@@ -171,6 +171,49 @@ class Scene:
                 )
         return out
 
+    def object_geom_warnings(self) -> list[str]:
+        """Objects bound to fewer geoms than collide on their body, and objects declared
+        more symmetric than those geoms are: the planner ignores a geom the binding leaves
+        out (fingers and other objects pass through it) while the simulation collides it,
+        and treats turned poses as one (outside trial: a mug bound to its body only had its
+        handle closed on by a finger, and its target turned 45 degrees about z)."""
+        model, out = self.model, []
+
+        def name(g: int) -> str:
+            return str(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}")
+
+        for object_id in sorted(self.binding.objects):
+            obj = self.index.object(object_id)
+            colliding = [
+                g
+                for g in sorted(obj.geoms)
+                if int(model.geom_contype[g]) or int(model.geom_conaffinity[g])
+            ]
+            left_out = [g for g in colliding if g not in obj.bound_geoms]
+            if left_out:
+                out.append(
+                    f"object {object_id!r}: geoms {', '.join(name(g) for g in left_out)} of "
+                    f"its body collide in the simulation but are not in the binding's geoms "
+                    f"[{', '.join(name(g) for g in obj.bound_geoms)}]: the planner does not "
+                    "see them (fingers and other objects may pass through them); add them "
+                    "to geoms, or leave geoms out to take every colliding geom"
+                )
+            shaped = Symmetry.of_geoms(model, colliding)
+            if obj.symmetry.kind not in ("none", shaped.kind):
+                out.append(
+                    f"object {object_id!r}: the binding declares symmetry "
+                    f"{obj.symmetry.kind} but its colliding geoms "
+                    f"({', '.join(name(g) for g in colliding)}) have symmetry {shaped.kind}: "
+                    "the planner and the monitor take a turned pose for the one asked (a "
+                    "target may be reached turned); declare "
+                    + (
+                        "symmetry none (or leave it out)"
+                        if shaped.kind == "none"
+                        else f"symmetry {shaped.kind} or none"
+                    )
+                )
+        return out
+
 
 SHAPE_TOLERANCE_M = 0.002
 """A database shape's sizes may differ from its scene geom's by this much (metres)."""

@@ -416,7 +416,7 @@ def build_cartesian_stage(
     settings = settings or GeometricSettings()
     loaded = load_scene(scene)
     loaded.check_database(db)
-    for mismatch in loaded.shape_mismatches(db):
+    for mismatch in loaded.shape_mismatches(db) + loaded.object_geom_warnings():
         log.warning("%s", mismatch)
     robot = SceneRobot(loaded, margin=settings.collision_margin, backend=settings.collision_backend)
     return GeometricStage(
