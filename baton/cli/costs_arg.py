@@ -26,6 +26,16 @@ def costs_value(text: str) -> CostModel:
         raise argparse.ArgumentTypeError(exc.message) from None
 
 
+def quality_weight_value(text: str) -> float:
+    """An argparse ``type`` for ``--quality-weight W``: a cost as ``--costs`` takes one
+    (finite, in [0, 1e9]), refused with the value given."""
+    try:
+        model = parse_costs(f"quality_weight={text}", where=repr(text))
+    except CostsError as exc:
+        raise argparse.ArgumentTypeError(exc.message) from None
+    return model.quality_weight
+
+
 def _from_file(path: Path) -> CostModel:
     # the database's loader (duplicate keys refused), imported only when a file is given:
     # every ``baton`` command registers this option at start-up

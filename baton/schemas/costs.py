@@ -59,8 +59,12 @@ def _known() -> str:
     return ", ".join(names)
 
 
-def costs_from_mapping(data: Mapping[str, Any], *, where: str) -> CostModel:
-    """A :class:`CostModel` from a mapping of field names (or aliases) to numbers."""
+def costs_from_mapping(
+    data: Mapping[str, Any], *, where: str, text_values: bool = False
+) -> CostModel:
+    """A :class:`CostModel` from a mapping of field names (or aliases) to numbers
+    (``text_values``: or to the text of numbers, as ``NAME=VALUE`` gives them; a file's
+    quoted ``"1"`` is a string, refused as the database's ``costs:`` refuses it)."""
     fields: dict[str, Any] = {}
     for key, value in data.items():
         name = COST_ALIASES.get(str(key), str(key))
@@ -68,7 +72,9 @@ def costs_from_mapping(data: Mapping[str, Any], *, where: str) -> CostModel:
             raise CostsError(f"{where}: unknown cost {key!r}; known: {_known()}")
         if name in fields:
             raise CostsError(f"{where}: cost {name!r} given twice")
-        if isinstance(value, bool) or not isinstance(value, int | float | str):
+        if isinstance(value, bool) or not isinstance(
+            value, int | float | str if text_values else int | float
+        ):
             raise CostsError(f"{where}: cost {key!r} must be a number, got {value!r}")
         try:
             fields[name] = float(value)
@@ -105,4 +111,4 @@ def parse_costs(text: str, *, where: str = "--costs") -> CostModel:
         pairs[name] = value.strip()
     if not pairs:
         raise CostsError(f"{where}: no costs given; give e.g. quality=0.5 (known: {_known()})")
-    return costs_from_mapping(pairs, where=where)
+    return costs_from_mapping(pairs, where=where, text_values=True)

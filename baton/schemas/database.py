@@ -318,11 +318,15 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                     f"end-effector {ee.id!r} reaches unknown workspace {wid!r}; "
                     + _known("workspaces", workspaces, wid),
                 )
-        if len(set(ee.workspaces)) != len(ee.workspaces):
-            yield (
-                ("end_effectors", i, "workspaces"),
-                f"end-effector {ee.id!r} lists a workspace twice",
-            )
+        first_at: dict[str, int] = {}
+        for j, wid in enumerate(ee.workspaces):
+            first = first_at.setdefault(wid, j)
+            if first != j:
+                yield (
+                    ("end_effectors", i, "workspaces", j),
+                    f"end-effector {ee.id!r} lists workspace {wid!r} twice: "
+                    f"workspaces[{first}] and workspaces[{j}]",
+                )
 
     for i, ws in enumerate(db.workspaces):
         for j, wid in enumerate(ws.adjacent):
@@ -351,12 +355,16 @@ def reference_problems(db: Database) -> Iterator[tuple[Loc, str]]:
                 f"grasp {g.id!r} is for unknown end-effector {g.end_effector!r}; "
                 + _known("end-effectors", end_effectors, g.end_effector),
             )
-        seen_targets: set[str] = set()
+        seen_targets: dict[str, int] = {}
         for j, t in enumerate(g.transitions):
             loc: Loc = ("grasps", i, "transitions", j)
-            if t.to in seen_targets:
-                yield loc, f"grasp {g.id!r} lists the transition to {t.to!r} twice"
-            seen_targets.add(t.to)
+            first = seen_targets.setdefault(t.to, j)
+            if first != j:
+                yield (
+                    loc,
+                    f"grasp {g.id!r} lists the transition to {t.to!r} twice: "
+                    f"transitions[{first}] and transitions[{j}]",
+                )
             target = grasps.get(t.to)
             if target is None:
                 yield (

@@ -10,9 +10,16 @@ SHOWN = 12
 """Known names an error lists at most."""
 
 
+def shown(name: str) -> str:
+    """``name`` as an error prints it: as given when printable, else escaped as a Python
+    string literal would be (a name with a line break in it must not start a line of its
+    own: an outside trial's id forged a ``FILE:LINE:`` problem line)."""
+    return name if name.isprintable() else repr(name)
+
+
 def listed(names: Iterable[str], limit: int = SHOWN) -> str:
     """``names`` joined, the first ``limit`` of them, and how many there are when cut."""
-    names = list(names)
+    names = [shown(n) for n in names]
     if len(names) <= limit:
         return ", ".join(names)
     return ", ".join(names[:limit]) + f", ... ({len(names)} in all)"

@@ -165,6 +165,9 @@ def test_the_node_setting_reads_text_mappings_and_rejects_bad_values(tmp_path: P
     assert mapping.costs == CostModel(move=2.0, quality_weight=0.5)
     with pytest.raises(SettingsError, match=r"costs.*unknown cost 'speed'"):
         load_one(NodeSettings, flags=flags, environ={"BATON_COSTS": "speed=1"})
+    settings.write_text('costs: {move: "2"}\n', encoding="utf-8")  # a string, not a number
+    with pytest.raises(SettingsError, match=r"cost 'move' must be a number, got '2'"):
+        load_one(NodeSettings, flags=flags, environ={}, settings_file=settings)
 
 
 def _plan_cli(*args: str) -> subprocess.CompletedProcess[str]:
@@ -193,6 +196,9 @@ def test_baton_plan_costs_option(tmp_path: Path) -> None:
     bad = _plan_cli("--db", db, "--costs", "quality=-1")
     assert bad.returncode == 2 and not bad.stdout
     assert "argument --costs: 'quality=-1': cost quality_weight=-1.0" in bad.stderr
+    big = _plan_cli("--db", db, "--quality-weight", "1e10")  # the value said, as --costs does
+    assert big.returncode == 2 and not big.stdout
+    assert "argument --quality-weight: '1e10': cost quality_weight=10000000000.0" in big.stderr
     both = _plan_cli("--db", db, "--costs", "move=1", "--quality-weight", "1")
     assert both.returncode == 2 and "not allowed with argument" in both.stderr
 
@@ -205,11 +211,15 @@ def test_a_costs_file_with_a_repeated_key_or_bad_yaml_is_a_usage_error(tmp_path:
         ("move: 1\nmove: 2\n", "line 2: duplicate key 'move' (first at line 1)"),
         ("move: [1\n", "line 2: invalid YAML"),
         ("move: .nan\n", "line 1: number must be finite"),
+        # a quoted number is a string, refused as the database's costs refuse it
+        ('transition: "1"\n', ": cost 'transition' must be a number, got '1'"),
     ]:
         file.write_text(text, encoding="utf-8")
         bad = _plan_cli("--db", db, "--costs", str(file))
         assert bad.returncode == 2 and not bad.stdout, bad.stderr
-        assert f"argument --costs: file {file} {message}" in bad.stderr
+        assert f"argument --costs: file {file}{'' if message[0] == ':' else ' '}{message}" in (
+            bad.stderr
+        )
         assert "Traceback" not in bad.stderr
 
 

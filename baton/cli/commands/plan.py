@@ -75,13 +75,13 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     )
     p.add_argument("--seed", type=int, default=None, help="seed of the cartesian planning")
     p.add_argument("--request-id", default=None)
-    from baton.cli.costs_arg import add_costs_argument
+    from baton.cli.costs_arg import add_costs_argument, quality_weight_value
 
     costs = p.add_mutually_exclusive_group()
     add_costs_argument(costs)
     costs.add_argument(
         "--quality-weight",
-        type=float,
+        type=quality_weight_value,
         default=None,
         help="add W * (1 - quality) of the receiving grasp to each transition "
         "(the same as --costs quality_weight=W)",

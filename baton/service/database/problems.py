@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from baton.schemas.errors import DatabaseError
+from baton.schemas.known import shown
 
 TABLES: tuple[str, ...] = ("objects", "end_effectors", "workspaces", "grasps")
 
@@ -34,7 +35,7 @@ class Problem:
         where = f"{self.file}:{self.line}" if self.line > 0 else self.file
         parts = [where]
         if self.table is not None and self.index is not None:
-            rid = f" id={self.record_id}" if self.record_id is not None else ""
+            rid = f" id={shown(self.record_id)}" if self.record_id is not None else ""
             parts.append(f"record {self.table}[{self.index}]{rid}")
         text = f"{self.field}: {self.message}" if self.field else self.message
         return ": ".join([*parts, text])

@@ -132,7 +132,7 @@ def parse_yaml(text: str) -> ParsedYaml:
         loader.dispose()
     if root is None:
         return ParsedYaml(None, {(): 1}, [])
-    builder = _Builder(loader)
+    builder = _Builder(loader, text)
     lines: dict[Path_, int] = {(): root.start_mark.line + 1}
     data = builder.build(root, (), lines)
     return ParsedYaml(data, lines, builder.problems)
@@ -166,8 +166,9 @@ def _too_long(node: yaml.Node) -> str:
 class _Builder:
     """Turns a composed node tree into Python data, recording lines and problems."""
 
-    def __init__(self, loader: yaml.SafeLoader) -> None:
+    def __init__(self, loader: yaml.SafeLoader, text: str) -> None:
         self._loader = loader
+        self._text = text
         self._memo: dict[int, Any] = {}
         self.problems: list[YamlProblem] = []
 
@@ -204,7 +205,8 @@ class _Builder:
             return self._problem(node, path, _too_long(node))
         value: Any
         implicit = self._loader.resolve(yaml.ScalarNode, node.value, (True, False))
-        if node.tag == implicit:  # no tag written: YAML 1.1's guess, read again as 1.2
+        if node.tag == implicit and not self._tag_written(node):
+            # no tag written: YAML 1.1's guess, read again as 1.2
             value = resolve_plain(node.value)
         elif node.tag == _STR:
             return node.value
@@ -221,6 +223,19 @@ class _Builder:
         else:
             return self._problem(node, path, _not_allowed(node))
         return value
+
+    def _tag_written(self, node: yaml.ScalarNode) -> bool:
+        """The scalar's tag is written in the text (``!!timestamp 2024-05-01``), not resolved
+        from its value (``2024-05-01``: both give the node YAML 1.1's timestamp tag). A plain
+        scalar cannot start with ``!`` or ``&``: what does is its properties, an anchor and
+        a tag in either order."""
+        head = self._text[node.start_mark.index : node.end_mark.index].split(None, 2)[:2]
+        for token in head:
+            if token.startswith("!"):
+                return True
+            if not token.startswith("&"):
+                return False
+        return False
 
     def _problem(self, node: yaml.Node, path: Path_, message: str) -> None:
         self.problems.append(YamlProblem(node.start_mark.line + 1, path, message))

@@ -432,11 +432,12 @@ class SemanticGraph:
             e = self.end_effector_ids.index(state.end_effector)
             owners = self.grasp_end_effector.tolist()
             own = [gid for gid, o in zip(self.grasp_ids, owners, strict=True) if o == e]
-            theirs = (
-                f"grasps of {state.end_effector!r}: {listed(own)}"
-                if own
-                else f"{state.end_effector!r} has none; known: {listed(self.grasp_ids)}"
-            )
+            if own:
+                theirs = f"grasps of {state.end_effector!r}: {listed(own)}"
+            elif self.grasp_ids:
+                theirs = f"{state.end_effector!r} has none; known: {listed(self.grasp_ids)}"
+            else:
+                theirs = f"the database has no grasps of object {self.object_id!r}"
             raise UnknownState(
                 f"state {state}: grasp {state.grasp!r} is not a grasp of object "
                 f"{self.object_id!r}; " + did_you_mean(state.grasp, self.grasp_ids) + theirs

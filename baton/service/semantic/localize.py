@@ -210,6 +210,8 @@ def localize_candidates(
     near_misses.sort()
     closest = "; ".join(
         f"{name}: up-direction error {a:.3f} rad, height error {h:.3f} m"
+        if math.isfinite(a)
+        else f"{name}: the grasp gives no object_in_end_effector to compare a pose with"
         for a, h, name in near_misses[:3]
     )
     raise NoMatchingGrasp(

@@ -391,6 +391,36 @@ CASES: list[Case] = [
         "not allowed; use plain mappings, lists, strings, numbers, booleans and null",
     ),
     Case(
+        "yaml_timestamp_tag",  # YAML 1.1's timestamp is no YAML 1.2 core tag, written or not
+        "name: corpus\n",
+        "name: corpus\ndescription: !!timestamp 2024-05-01\n",
+        "description: YAML tag 'tag:yaml.org,2002:timestamp' is not allowed; use plain mappings, "
+        "lists, strings, numbers, booleans and null",
+        "description:",
+    ),
+    Case(
+        "duplicate_transition",
+        "    transitions: [g2, g4]\n",
+        "    transitions: [g2, g4, {to: g2, cost: 2}]\n",
+        "record grasps[2] id=g3: transitions[2]: grasp 'g3' lists the transition to 'g2' "
+        "twice: transitions[0] and transitions[2]",
+    ),
+    Case(
+        "workspace_listed_twice",
+        "  - id: left\n    movable: true\n    workspaces: [w1, w2]\n",
+        "  - id: left\n    movable: true\n    workspaces: [w1, w2, w1]\n",
+        "record end_effectors[2] id=left: workspaces[2]: end-effector 'left' lists workspace "
+        "'w1' twice: workspaces[0] and workspaces[2]",
+        "workspaces: [w1, w2, w1]",
+    ),
+    Case(
+        "id_with_a_line_break",  # printed escaped: it must not forge a FILE:LINE: line
+        "  - id: b1\n",
+        '  - id: "b1\\n  base.yaml:1: fine"\n',
+        "record grasps[4] id='b1\\n  base.yaml:1: fine': id: String should match pattern "
+        "'^[A-Za-z][A-Za-z0-9_.-]{0,63}$' (got 'b1\\n  base.yaml:1: fine')",
+    ),
+    Case(
         "non_string_key",
         "    quality: 0.9\n",
         "    quality: 0.9\n    7: seven\n",

@@ -87,3 +87,16 @@ def test_a_misspelt_grasp_gets_the_close_ones_and_its_end_effectors_grasps():
         g.index_of(State(end_effector="tabel", grasp="box.table_face_mz", workspace="left"))
     with pytest.raises(UnknownObject, match=r"did you mean 'box'\? known: box, cylinder"):
         SemanticGraph.build(db, "bx")
+
+
+def test_a_state_of_an_object_without_grasps_says_the_database_has_none() -> None:
+    """Not "'T' has none; known: " with an empty list (an outside trial)."""
+    from baton.service.database import load_database
+
+    db = load_database(shipped_database("paper_fig4")).db
+    empty = db.model_copy(update={"grasps": []})
+    graph = SemanticGraph.build(empty, db.objects[0].id)
+    ee = db.end_effectors[0].id
+    with pytest.raises(UnknownState) as info:
+        graph.index_of(State(end_effector=ee, grasp="g1", workspace=db.workspaces[0].id))
+    assert info.value.message.endswith(f"the database has no grasps of object {db.objects[0].id!r}")

@@ -185,3 +185,20 @@ def test_an_upright_cylinder_stays_upright_beside_an_upside_down_grasp() -> None
         q = (math.cos(tilt / 2), math.sin(tilt / 2), 0.0, 0.0)
         pose = Pose(position=(0.55, 0.0, 0.10), quaternion_wxyz=q)
         assert localize(db, "cylinder", pose).grasp == "g1", tilt
+
+
+def test_a_surface_grasp_without_a_resting_pose_is_said_so(vito_db):
+    """Not as an up-direction error of inf rad (an outside trial's hand-written database)."""
+    grasps = [
+        g.model_copy(update={"object_in_end_effector": None}) if g.id == "table_upright" else g
+        for g in vito_db.grasps
+    ]
+    db = vito_db.model_copy(update={"grasps": grasps})
+    tilted = _quat_mul((math.cos(0.4), math.sin(0.4), 0.0, 0.0), UPRIGHT)
+    with pytest.raises(NoMatchingGrasp) as info:
+        localize(db, "cylinder", Pose(position=(0.52, -0.27, TABLE + 0.10), quaternion_wxyz=tilted))
+    assert (
+        "table_upright on table (no resting pose): the grasp gives no object_in_end_effector"
+        in info.value.message
+    )
+    assert "inf" not in info.value.message
