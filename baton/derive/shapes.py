@@ -7,11 +7,13 @@ with a clear error before any long computation.
 
 from __future__ import annotations
 
+import mujoco
 import numpy as np
 
 from baton.scenes.geom_shape import GeomShape as Shape
 from baton.scenes.geom_shape import geom_shape, geom_type_name
 from baton.scenes.loader import Scene
+from baton.scenes.symmetry import Symmetry
 from baton.schemas.database import ObjectRecord
 from baton.schemas.errors import SceneError
 
@@ -47,6 +49,29 @@ def object_shape(scene: Scene, object_id: str) -> Shape:
             f"object {object_id!r}: geom {binding.geoms[0]!r} is {how} from its body frame "
             "(its pos/quat); derivation needs the geom at the body's origin, axes aligned: put "
             "the pose on the body instead"
+        )
+    derived, bound = Symmetry.of_shape(shape.type), scene.index.symmetry(object_id)
+    if derived != bound:  # the planner would refuse the database after every IK stage
+        index = scene.index.object(object_id)
+        others = [
+            str(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}")
+            for g in sorted(index.geoms)
+            if g != gid and (int(model.geom_contype[g]) or int(model.geom_conaffinity[g]))
+        ]
+        why = (
+            f"its body's other colliding geoms ({', '.join(others)}) give it symmetry {bound.kind}"
+            if others and scene.binding.objects[object_id].symmetry is None
+            else f"the binding declares symmetry {bound.kind}"
+        )
+        fix = (
+            "derivation takes objects of one geom: remove the others from the MJCF (or make "
+            "them non-colliding), or write its database by hand"
+            if others
+            else f"set the binding's symmetry to {derived.kind}, or leave it out"
+        )
+        raise SceneError(
+            f"object {object_id!r}: its geom {binding.geoms[0]!r} makes it a {shape.type} "
+            f"(symmetry {derived.kind}), but {why}; {fix}"
         )
     return shape
 

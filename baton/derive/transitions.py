@@ -15,6 +15,7 @@ Each kept transition's extra cost comes from its clearance and the two grasps' q
 
 from __future__ import annotations
 
+import re
 import time
 from collections import defaultdict
 
@@ -194,15 +195,10 @@ def _report_unhanded(
             hands_of[g.object].add(g.end_effector)
             if any(movable[hand_of[t]] for t in arcs[g.id]):
                 handed.add(g.object)
-    hints = {
-        "box": "grasps at its faces' centres only (the grasps stage's default) leave no "
-        "room for a second gripper; derive its grasps with --box-positions 3 for grasps "
-        "along each face too",
-        "cylinder": "side grasps from one direction only (the grasps stage's --angles 1) "
-        "meet; derive its grasps with --angles 2 or more",
-        "sphere": "side grasps from one direction only (the grasps stage's --angles 1) "
-        "meet; derive its grasps with --angles 2 or more",
-    }
+    grasps_of: dict[str, list[str]] = defaultdict(list)
+    for g in db.grasps:
+        if movable[g.end_effector]:
+            grasps_of[g.object].append(g.id)
     for obj in db.objects:
         if not hands_of[obj.id]:
             ctx.report.drop(
@@ -212,15 +208,44 @@ def _report_unhanded(
                 "dropped every one, as they say): no hand can pick it up",
             )
             continue
-        if obj.shape is None or obj.shape.type not in hints:
+        if obj.shape is None or obj.shape.type not in ("box", "cylinder", "sphere"):
             continue
         if len(hands_of[obj.id]) > 1 and obj.id not in handed:
             kind = obj.shape.type
+            hint = _handoff_hint(kind, grasps_of[obj.id])
             ctx.report.drop(
                 "transitions",
                 obj.id,
-                f"no handoff of this {kind} (the handoffs dropped say why): {hints[kind]}",
+                f"no handoff of this {kind} (the handoffs dropped say why)"
+                + (f": {hint}" if hint else ""),
             )
+
+
+def _handoff_hint(kind: str, grasps: list[str]) -> str | None:
+    """The grasps stage's option that may give an object without a handoff some, read from
+    the hand grasps it kept (their ids say the options: ``side_k_aM`` from several
+    directions, ``x_from_py_zN`` at several places along a face), or None when it already
+    had them (an outside trial was told to use the --angles 2 it had given)."""
+    if kind == "box":
+        if any(re.search(r"_z\d+(_|$)", g) for g in grasps):
+            return None
+        return (
+            "grasps at its faces' centres only (the grasps stage's default) leave no room "
+            "for a second gripper; derive its grasps with --box-positions 3 for grasps along "
+            "each face too"
+        )
+    side = [g for g in grasps if re.search(r"(^|_)side(_|$)", g)]
+    if not side:
+        return (
+            "no side grasp of it is left (the grasps and reachability stages say why), and "
+            "two hands' top and base grasps never meet"
+        )
+    if any(re.search(r"_a\d+(_|$)", g) for g in side):
+        return None
+    return (
+        "side grasps from one direction only (the grasps stage's --angles 1) meet; derive "
+        "its grasps with --angles 2 or more"
+    )
 
 
 def _report_unjoined_rests(

@@ -74,6 +74,14 @@ def test_bad_input_fails_clearly_and_writes_nothing(
             '<geom name="cylinder" type="cylinder" size="0.08 0.10"',
             "no hand can grasp it",
         ),
+        (  # outside trial: a mug bound to its body alone was refused after the IK stages
+            CYLINDER_GEOM,
+            '<geom name="handle" type="box" size="0.01 0.006 0.03" pos="0.045 0 0"/>'
+            + CYLINDER_GEOM,
+            "object 'cylinder': its geom 'cylinder' makes it a cylinder (symmetry cylinder), "
+            "but its body's other colliding geoms (handle) give it symmetry none; derivation "
+            "takes objects of one geom",
+        ),
     ],
 )
 def test_unsupported_objects_fail_before_any_ik(

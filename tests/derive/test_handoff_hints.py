@@ -9,7 +9,7 @@ from types import SimpleNamespace
 
 from baton.databases import shipped_database
 from baton.derive.report import Report
-from baton.derive.transitions import _report_unhanded
+from baton.derive.transitions import _handoff_hint, _report_unhanded
 from baton.service.database import load_database
 
 
@@ -35,3 +35,18 @@ def test_a_cylinder_without_a_handoff_points_to_angles() -> None:
 
 def test_a_cylinder_handed_over_gets_no_hint() -> None:
     assert _hints(keep_handoffs=True) == []
+
+
+def test_the_hint_names_only_an_option_the_derivation_did_not_use() -> None:
+    """An outside trial derived with --angles 2 and was told to derive with --angles 2: the
+    hint is read from the grasps kept (their ids say the options used)."""
+    one_direction = ["left_top", "left_side_0", "right_side_1", "right_base"]
+    assert "--angles 2 or more" in (_handoff_hint("cylinder", one_direction) or "")
+    several = ["left_side_0_a0", "left_side_0_a1", "right_side_0_a1", "left_top"]
+    assert _handoff_hint("cylinder", several) is None
+    assert _handoff_hint("sphere", ["left_side_a0", "right_side_a1"]) is None
+    assert "--angles 2 or more" in (_handoff_hint("sphere", ["left_side", "right_top"]) or "")
+    no_side = _handoff_hint("cylinder", ["left_top", "right_base"])
+    assert no_side is not None and no_side.startswith("no side grasp of it is left")
+    assert "--box-positions 3" in (_handoff_hint("box", ["left_x_from_py"]) or "")
+    assert _handoff_hint("box", ["left_x_from_py_z0", "right_x_from_my_z2"]) is None
