@@ -511,12 +511,26 @@ class Planner:
             ) from exc
 
 
+LISTED_DETAIL_CHARS = 300
+"""Of each filtered arc's detail, what a no-plan message quotes (the reply's plan, when
+there is one, carries the whole)."""
+
+
 def _listing(filtered: list[FilteredArc]) -> str:
+    """The filtered arcs, each with its reason and why (outside trial: "(collision)" alone
+    said nothing of what collided)."""
     if not filtered:
         return ""
-    return "; filtered arcs: " + ", ".join(
-        f"{a.source} -> {a.target} ({a.reason})" for a in filtered
-    )
+
+    def why(a: FilteredArc) -> str:
+        if not a.detail:
+            return a.reason
+        detail = a.detail
+        if len(detail) > LISTED_DETAIL_CHARS:
+            detail = detail[: LISTED_DETAIL_CHARS - 1] + "\u2026"
+        return f"{a.reason}: {detail}"
+
+    return "; filtered arcs: " + ", ".join(f"{a.source} -> {a.target} ({why(a)})" for a in filtered)
 
 
 def _search(

@@ -119,7 +119,7 @@ def test_every_plan_infeasible_is_no_plan_listing_the_arcs(fig4_path, semantic_s
     assert reply.error.code == "no_plan"
     assert "every semantic plan uses an infeasible arc" in reply.error.message
     first = _arcs(semantic_states)[0]
-    assert f"{first[0]} -> {first[1]} (collision)" in reply.error.message
+    assert f"{first[0]} -> {first[1]} (collision: test rejects it)" in reply.error.message
 
 
 def test_rounds_are_bounded(fig4_path, semantic_states):
@@ -200,3 +200,15 @@ def test_execute_needs_a_cartesian_level(fig4_path):
     reply = Planner.from_path(fig4_path).plan(_request("semantic", execute=True))
     assert reply.error is not None and reply.error.code == "invalid_request"
     assert "execute: true needs level: 'cartesian'" in reply.error.message
+
+
+def test_a_no_plan_message_quotes_each_arcs_detail_clipped():
+    from baton.service.planner import LISTED_DETAIL_CHARS, _listing
+
+    a = State(end_effector="e1", grasp="g1", workspace="w1")
+    b = State(end_effector="e2", grasp="g2", workspace="w1")
+    short = FilteredArc(source=a, target=b, reason="ik", detail="")
+    long = FilteredArc(source=b, target=a, reason="collision", detail="x" * 1000)
+    listed = _listing([short, long])
+    assert listed.startswith("; filtered arcs: e1:g1:w1 -> e2:g2:w1 (ik), e2:g2:w1 -> e1:g1:w1 (")
+    assert "(collision: " + "x" * (LISTED_DETAIL_CHARS - 1) + "\u2026)" in listed

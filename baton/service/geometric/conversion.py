@@ -280,7 +280,8 @@ class Converter:
             world.holder, world.T_site_object = hand, T_so
             return
         raise StepInfeasible(
-            f"{hand} cannot pick the object with {g.id} ({len(reasons)} object frames tried)",
+            f"{hand} cannot pick the object with {g.id} ({len(reasons)} object frames tried)"
+            + self.build.collided(reasons),
             arc=arc,
             reason=dominant(reasons),
         )
@@ -387,7 +388,7 @@ class Converter:
             return
         raise StepInfeasible(
             f"no feasible placement of the object with {hand} ({g_hand.id}) on {end.end_effector} "
-            f"in {ws.id} ({len(reasons)} candidates tried)",
+            f"in {ws.id} ({len(reasons)} candidates tried)" + self.build.collided(reasons),
             arc=arc,
             reason=dominant(reasons),
         )
@@ -477,8 +478,7 @@ class Converter:
                 continue
             held = self.build.placement(held=Held(giver, T_so_giver))
             both = dict(q_mid) | self.build.named(receiver, q_r[0])
-            check = self.robot.validity(both, [], held)
-            if not check(np.zeros(0)):
+            if not self.build.valid_at(both, held):
                 reasons.append("collision")
                 continue
             # What follows the motion, checked before it (a handoff motion costs thousands
@@ -536,7 +536,7 @@ class Converter:
             return
         raise StepInfeasible(
             f"no feasible handoff {giver} ({g_giver.id}) -> {receiver} ({g_receiver.id}) in {ws.id} "
-            f"({tried} poses tried)",
+            f"({tried} poses tried)" + self.build.collided(reasons),
             arc=arc,
             reason=dominant(reasons),
             exhaustive=motions < self.s.motion_tries and not queue,

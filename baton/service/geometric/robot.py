@@ -9,12 +9,15 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 from baton.transforms import Matrix
+
+if TYPE_CHECKING:
+    from baton.service.geometric.collision import CollisionReport
 
 Vector = NDArray[np.float64]
 Joints = Mapping[str, float]
@@ -100,6 +103,11 @@ class RobotModel(Protocol):
         self, q_fixed: Joints, moving: Sequence[str], placement: ObjectPlacement
     ) -> Callable[[Vector], bool]:
         """A collision check over the ``moving`` joints, the others held at ``q_fixed``."""
+        ...
+
+    def colliding(self, q: Joints, placement: ObjectPlacement) -> CollisionReport | None:
+        """What collides at ``q`` (the exact check: geom pairs closer than the margin, the
+        closest), to say so in a failure's reason; None when the robot cannot tell."""
         ...
 
     def sweep_radii(self, joints: Sequence[str], placement: ObjectPlacement) -> Vector:

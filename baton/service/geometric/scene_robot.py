@@ -21,6 +21,7 @@ from baton.schemas.errors import IKFailure
 from baton.service.geometric.backends import CollisionBackend
 from baton.service.geometric.collision import (
     CollisionQuery,
+    CollisionReport,
     CollisionWorld,
     ObjectState,
 )
@@ -223,6 +224,10 @@ class SceneRobot:
                     )
                 )
         return objects
+
+    def colliding(self, q: Joints, placement: ObjectPlacement) -> CollisionReport:
+        qpos = self.qpos(q)
+        return self.collision.query(qpos, None, self._objects(placement)).check(qpos)
 
     def validity(
         self, q_fixed: Joints, moving: Sequence[str], placement: ObjectPlacement

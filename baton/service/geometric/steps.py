@@ -11,7 +11,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -34,7 +34,7 @@ from baton.service.geometric.motion import (
     first_invalid,
     sweep_weights,
 )
-from baton.service.geometric.robot import ObjectPlacement, RobotModel, Vector
+from baton.service.geometric.robot import Joints, ObjectPlacement, RobotModel, Vector
 from baton.service.geometric.timing import time_parametrize
 from baton.transforms import Matrix, rotation_vector, to_pose, translated
 
@@ -206,6 +206,9 @@ class StepBuilder:
         self.motion = motion
         self.steps: list[CartesianStep] = []
         self._motions = 0
+        self._collided: tuple[Callable[[], Joints | None], ObjectPlacement] | None = None
+        """The last configuration a check found colliding (made when asked: one IK of
+        it may be needed), and its placement: what a failure's reason names."""
 
     def mark(self) -> BuilderMark:
         """What this builder has made and where its random sequences are, to resume from."""
@@ -317,6 +320,8 @@ class StepBuilder:
             rng = self.check_rng if precheck else self.rng
             q = self.robot.solve_ik(hand, T, seed, rng, placement=robot_only, why=failed)
             if q is None:
+                if "collision" in failed:
+                    self._note(self._unchecked_ik(hand, T, dict(seed)), robot_only)
                 if why is not None:
                     why.append("collision" if "collision" in failed else "ik")
                 return None
@@ -327,8 +332,52 @@ class StepBuilder:
     def config_valid(
         self, q: dict[str, float], hand: str, q_arm: Vector, placement: ObjectPlacement
     ) -> bool:
-        check = self.robot.validity(dict(q) | self.named(hand, q_arm), [], placement)
-        return check(np.zeros(0))
+        return self.valid_at(dict(q) | self.named(hand, q_arm), placement)
+
+    def valid_at(self, q: dict[str, float], placement: ObjectPlacement) -> bool:
+        """``q`` is collision-free in ``placement`` (a colliding one is noted)."""
+        if self.robot.validity(q, [], placement)(np.zeros(0)):
+            return True
+        self._note(lambda: q, placement)
+        return False
+
+    # ------------------------------------------------------------ what collided
+    def _note(self, q_of: Callable[[], Joints | None], placement: ObjectPlacement) -> None:
+        self._collided = (q_of, placement)
+
+    def _unchecked_ik(
+        self, hand: str, T: Matrix, seed: dict[str, float]
+    ) -> Callable[[], Joints | None]:
+        """The configuration an IK without collision checks puts ``hand`` at ``T`` in (its
+        checked IK found only colliding ones), made when asked."""
+
+        def solve() -> Joints | None:
+            q = self.robot.solve_ik(hand, T, seed, np.random.default_rng(self.seed))
+            return None if q is None else seed | self.named(hand, q)
+
+        return solve
+
+    def collided(self, reasons: Sequence[FailureReason] = ("collision",)) -> str:
+        """``"; <what collided last>"`` when the ``reasons`` are mostly collisions and a
+        colliding configuration was noted, else ``""`` (one exact check, when asked: outside
+        trials were told only "(collision)")."""
+        if self._collided is None or dominant(list(reasons)) != "collision":
+            return ""
+        q_of, placement = self._collided
+        q = q_of()
+        report = None if q is None else self.robot.colliding(q, placement)
+        if report is None or report.closest is None or not report.colliding:
+            return ""
+        a, b = report.closest
+        d = report.min_distance
+        how = (
+            f"{1e3 * -d:.0f} mm into each other"
+            if d < 0
+            else f"{1e3 * d:.1f} mm apart, within the {1e3 * report.margin:.0f} mm margin"
+        )
+        others = [f"{x} and {y}" for x, y in report.colliding if {x, y} != {a, b}]
+        more = f"; also {', '.join(others[:3])}" if others else ""
+        return f"; last collision: {a} and {b}, {how}{more}"
 
     def check_time(self, arc: tuple[State, State]) -> None:
         if self.cancel is not None and self.cancel.is_set():
@@ -386,8 +435,12 @@ class StepBuilder:
                 weights=weights,
             )
         except InvalidEndpoint as exc:
+            end = dict(world.q) | dict(
+                zip(joints, goal if exc.which == "goal" else start, strict=True)
+            )
+            self._note(lambda: end, placement)
             raise StepInfeasible(
-                f"{kind}: {exc.message}", arc=arc or _NO_ARC, reason="collision"
+                f"{kind}: {exc.message}{self.collided()}", arc=arc or _NO_ARC, reason="collision"
             ) from exc
         except NoPathFound as exc:
             raise StepInfeasible(
@@ -441,7 +494,8 @@ class StepBuilder:
         waypoints = np.array([[world.q[j] for j in joints], *chain])
         blocked = self.straight_blocked(kind, hand, world.q, waypoints, placement)
         if blocked is not None:
-            raise StepInfeasible(blocked[0], arc=arc, reason=blocked[1])
+            said = self.collided() if blocked[1] == "collision" else ""
+            raise StepInfeasible(blocked[0] + said, arc=arc, reason=blocked[1])
         self._emit(
             kind, k, [hand], joints, JointPath(waypoints), self.s.vmax_slow, world, placement
         )
@@ -460,7 +514,10 @@ class StepBuilder:
         joints = self.robot.arm_joints(hand)
         is_valid = self.robot.validity(q, joints, placement)
         weights = self.spacing_weights(joints, placement)
-        if first_invalid(waypoints, is_valid, self.s.resolution, weights) is not None:
+        invalid = first_invalid(waypoints, is_valid, self.s.resolution, weights)
+        if invalid is not None:
+            at = dict(q) | self.named(hand, invalid)
+            self._note(lambda: at, placement)
             return f"{kind} of {hand} collides", "collision"
         stray, turn = self.straight_strays(hand, q, joints, waypoints)
         if stray > self.s.straight_deviation:

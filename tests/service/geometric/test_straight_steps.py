@@ -147,3 +147,31 @@ def test_a_straight_step_turning_steadily_is_kept(robot: SceneRobot) -> None:
     turned[-1] += 1.0  # the last joint alone: the site turns about one axis
     _, turn = builder.straight_strays(HAND, start, joints, np.array([q0, turned]))
     assert turn < 1e-6
+
+
+def test_a_collision_failure_names_the_geoms_that_collide(robot: SceneRobot) -> None:
+    """An IK whose solutions all collide, a configuration in collision and a straight step
+    through an obstacle each say which geoms collided (outside trials were told only
+    "(collision)"; a gripper's pads in a table top were found by replaying the plan)."""
+    start, near, _ = _poses_and_branches(robot)
+    site = robot.site_pose(HAND, start)
+    boxed = _builder(robot, obstacles=(("cylinder", site),))  # an object where the hand is
+    assert boxed.collided() == ""  # nothing noted yet
+    why: list[str] = []
+    assert boxed.ik_chain(HAND, [site], start, why) is None
+    said = boxed.collided(why)
+    assert said.startswith("; last collision: ") and "cylinder" in said, said
+    assert "mm into each other" in said or "within the 10 mm margin" in said
+    assert boxed.collided(["ik", "ik", "collision"]) == ""  # not mostly collisions
+    # a configuration checked in collision, then a straight step into the object
+    placement = boxed.placement()
+    joints = robot.arm_joints(HAND)
+    assert not boxed.config_valid(start, HAND, np.array([start[j] for j in joints]), placement)
+    assert "cylinder" in boxed.collided()
+    clear = _builder(robot, obstacles=(("cylinder", translated(site, (0.0, 0.0, -0.04))),))
+    world = World(dict(start), np.eye(4), "table", None)
+    with pytest.raises(StepInfeasible) as info:
+        clear.straight_step("lower", 0, HAND, world, [near], clear.placement(), arc=ARC)
+    assert info.value.reason == "collision"
+    assert info.value.message.startswith("lower of right_hand collides; last collision: ")
+    assert "cylinder" in info.value.message
