@@ -53,12 +53,13 @@ def signed_depth(polygon: list[tuple[float, float]], x: float, y: float) -> floa
     for i in range(n):
         (x1, y1), (x2, y2) = polygon[i], polygon[(i + 1) % n]
         if (y1 > y) != (y2 > y):
-            cross = x1 + (y - y1) * (x2 - x1) / (y2 - y1)
+            cross = x1 + (y - y1) / (y2 - y1) * (x2 - x1)  # the ratio first: in [0, 1]
             if x < cross:
                 inside = not inside
         dx, dy = x2 - x1, y2 - y1
-        seg = dx * dx + dy * dy
-        t = 0.0 if seg == 0 else max(0.0, min(1.0, ((x - x1) * dx + (y - y1) * dy) / seg))
+        length = math.hypot(dx, dy)  # along the unit direction: no square to overflow
+        along = ((x - x1) * (dx / length) + (y - y1) * (dy / length)) / length if length else 0.0
+        t = max(0.0, min(1.0, along))
         best = min(best, math.hypot(x - (x1 + t * dx), y - (y1 + t * dy)))
     return best if inside else -best
 

@@ -202,3 +202,16 @@ def test_a_surface_grasp_without_a_resting_pose_is_said_so(vito_db):
         in info.value.message
     )
     assert "inf" not in info.value.message
+
+
+@pytest.mark.parametrize("scale", [1e6, 1e150, 1e300])
+def test_signed_depth_is_exact_at_any_scale(scale):
+    """A valid database's finite coordinates may be huge (an outside trial's 1e300 m
+    triangle): a point inside was found 9e299 m outside, the squared edge length overflowing."""
+    from baton.service.semantic.localize import signed_depth
+
+    triangle = [(scale, 0.0), (-scale, 0.0), (0.0, scale)]
+    assert signed_depth(triangle, 0.0, 0.5) == pytest.approx(0.5)
+    assert signed_depth(triangle, 0.0, -0.5) == pytest.approx(-0.5)
+    # far from the origin, the crossing test's product overflowed too
+    assert signed_depth(triangle, 0.1 * scale, 0.01 * scale) == pytest.approx(0.01 * scale)
