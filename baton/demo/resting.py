@@ -22,6 +22,7 @@ from baton.scenes.loader import Scene
 from baton.schemas.common import Pose
 from baton.schemas.database import Database, GraspRecord, WorkspaceRecord
 from baton.schemas.errors import DemoError
+from baton.service.semantic.localize import signed_depth
 from baton.transforms import Matrix, T_world_site, from_pose, inverse, make, rot_z, to_pose
 
 __all__ = ["SAMPLE_MARGIN", "Placement", "RestingPlaces"]
@@ -51,27 +52,6 @@ class Placement:
     workspaces: tuple[WorkspaceRecord, ...]
     radius: float = 0.0
     """How far, across, the object reaches from the drawn point resting this way (m)."""
-
-
-def _inside(x: float, y: float, polygon: list[tuple[float, float]]) -> bool:
-    inside = False
-    n = len(polygon)
-    for i in range(n):
-        (x1, y1), (x2, y2) = polygon[i], polygon[(i + 1) % n]
-        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
-            inside = not inside
-    return inside
-
-
-def _distance_to_edges(x: float, y: float, polygon: list[tuple[float, float]]) -> float:
-    best = math.inf
-    n = len(polygon)
-    for i in range(n):
-        (x1, y1), (x2, y2) = polygon[i], polygon[(i + 1) % n]
-        dx, dy = x2 - x1, y2 - y1
-        t = max(0.0, min(1.0, ((x - x1) * dx + (y - y1) * dy) / (dx * dx + dy * dy or 1.0)))
-        best = min(best, math.hypot(x - (x1 + t * dx), y - (y1 + t * dy)))
-    return best
 
 
 _ROUND_ENDS = (int(mujoco.mjtGeom.mjGEOM_CYLINDER), int(mujoco.mjtGeom.mjGEOM_CAPSULE))
@@ -138,7 +118,7 @@ def room(workspace: WorkspaceRecord, margin: float) -> list[tuple[float, float]]
     found = []
     for x in np.linspace(min(xs), max(xs), ROOM_GRID):
         for y in np.linspace(min(ys), max(ys), ROOM_GRID):
-            if _inside(x, y, polygon) and _distance_to_edges(x, y, polygon) >= margin:
+            if signed_depth(polygon, x, y) >= margin:
                 found.append((float(x), float(y)))
     return found
 
@@ -247,11 +227,7 @@ class RestingPlaces:
         xs, ys = [p[0] for p in polygon], [p[1] for p in polygon]
         for _ in range(1000):
             x, y = rng.uniform(min(xs), max(xs)), rng.uniform(min(ys), max(ys))
-            if (
-                _inside(x, y, polygon)
-                and _distance_to_edges(x, y, polygon) >= SAMPLE_MARGIN
-                and self._clear(x, y, placement.radius)
-            ):
+            if signed_depth(polygon, x, y) >= SAMPLE_MARGIN and self._clear(x, y, placement.radius):
                 break
         else:  # a sliver of room: one of the grid points that keep the margin
             points = self._rooms.get(workspace.id) or room(workspace, SAMPLE_MARGIN)
