@@ -504,8 +504,8 @@ class Planner:
             return self.plan_semantic(
                 request, observed_object_pose=start_pose, excluded=frozenset(excluded)
             )
-        except NoPlan as exc:
-            raise NoPlan(
+        except NoPlan as exc:  # semantic plans there were, each infeasible: geometry's
+            raise GeometricFailure(
                 "no geometrically feasible plan: every semantic plan uses an infeasible arc"
                 + _listing(filtered)
             ) from exc

@@ -107,7 +107,10 @@ def test_an_infeasible_arc_is_filtered_and_the_search_runs_again(fig4_path, sema
     assert excluded.plan is not None and reply.plan.states == excluded.plan.states
 
 
-def test_every_plan_infeasible_is_no_plan_listing_the_arcs(fig4_path, semantic_states):
+def test_every_plan_infeasible_is_a_geometric_failure_listing_the_arcs(fig4_path, semantic_states):
+    """``geometric_failure``, as the wire contract says ("no motion exists for a step and no
+    other semantic plan is left to try"): it was ``no_plan``, the code of a database with no
+    semantic plan at all (an outside trial read the contract against it)."""
     graph = Planner.from_path(fig4_path).graph_of("cylinder")
     every_arc = {(graph.state(a), graph.state(b)) for a, b, _kind, _cost in graph.arcs()}
     stage = RejectingStage(every_arc)
@@ -116,7 +119,7 @@ def test_every_plan_infeasible_is_no_plan_listing_the_arcs(fig4_path, semantic_s
     reply = planner.plan(_request())
 
     assert not reply.ok and reply.error is not None
-    assert reply.error.code == "no_plan"
+    assert reply.error.code == "geometric_failure"
     assert "every semantic plan uses an infeasible arc" in reply.error.message
     first = _arcs(semantic_states)[0]
     assert f"{first[0]} -> {first[1]} (collision: test rejects it)" in reply.error.message
