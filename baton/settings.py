@@ -12,7 +12,8 @@ Every process is configured the same way, in this order of precedence (highest f
 The values are validated once, at start-up: a wrong type, an unknown key in the file or an
 impossible value stops the process with a :class:`SettingsError` naming the field, the value
 and where it came from. Environment variables that match no field are ignored (other tools
-share the ``BATON_`` prefix, e.g. ``BATON_CACHE``).
+share the ``BATON_`` prefix, e.g. ``BATON_CACHE``; every ``baton`` command warns of a variable
+no Baton process reads: ``baton.cli.environment``).
 """
 
 from __future__ import annotations

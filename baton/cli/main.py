@@ -19,6 +19,7 @@ from collections.abc import Sequence
 
 from baton import package_version
 from baton.cli import commands
+from baton.cli.environment import warn_unknown_variables
 from baton.cli.log_format import SafeFormatter
 from baton.schemas.errors import REQUEST_ERROR_CODES, BatonError, DatabaseError, SceneError
 from baton.settings import SettingsError
@@ -81,6 +82,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     handler = logging.StreamHandler(sys.stderr)
     handler.setFormatter(SafeFormatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
     logging.basicConfig(level=getattr(logging, args.log_level), handlers=[handler])
+    warn_unknown_variables(os.environ)
     try:
         return int(args.func(args))
     except KeyboardInterrupt:
