@@ -52,12 +52,64 @@ def resting_poses(obj: ObjectRecord) -> dict[str, np.ndarray]:
     raise SceneError(f"object {obj.id!r} has no shape with resting poses: {shape!r}")
 
 
+MIN_TIP_ANGLE_DEG = 10.0
+"""A resting pose is kept when the object must tilt at least this far about an edge of its
+support before it tips over (a 40 cm bar stood on its 3 cm end tips past 4 degrees: placed
+by a hand that lets go a little off level, it falls; outside trial). The Vito cylinder
+upright tips past 19 degrees, a bottle of 7 cm by 25 cm past 16."""
+
+
+def tipping(obj: ObjectRecord, name: str) -> tuple[float, float, float] | None:
+    """(the tilt in radians past which the object resting as ``name`` tips over, the
+    height of its centre (its shape's centre, the body frame's origin), the least reach of
+    its support from under that centre), or None for a pose that rolls rather than tips (a
+    sphere; a lying cylinder across its axis: the rolling friction warning's concern)."""
+    shape = obj.shape
+    if isinstance(shape, CylinderShape):
+        if name == "upright":
+            height, reach = shape.height / 2, shape.radius
+        else:  # lying: it rolls across its axis; along it, it tips about an end
+            height, reach = shape.radius, shape.height / 2
+    elif isinstance(shape, BoxShape):
+        axis = {"x": 0, "y": 1, "z": 2}[name[-1]]
+        half = [s / 2 for s in shape.size]
+        height = half[axis]
+        reach = min(h for k, h in enumerate(half) if k != axis)
+    else:
+        return None
+    return math.atan2(reach, height), height, reach
+
+
+def _steady(
+    obj: ObjectRecord, poses: dict[str, np.ndarray], report: Report, where: str
+) -> set[str]:
+    """The resting poses kept: those tipping past :data:`MIN_TIP_ANGLE_DEG` (each dropped
+    one reported once). Every shape keeps one: a box on its largest face tips past 45
+    degrees, a cylinder upright or lying past 45 by one or the other."""
+    angles = {name: tipping(obj, name) for name in poses}
+    steady = {n for n, a in angles.items() if a is None or math.degrees(a[0]) >= MIN_TIP_ANGLE_DEG}
+    for name in sorted(set(poses) - steady):
+        angle, height, reach = angles[name] or (0.0, 0.0, 0.0)
+        report.drop(
+            "placements",
+            f"{where}{name}",
+            f"tips over too easily: its centre {1e3 * height:.0f} mm up, its support reaching "
+            f"{1e3 * reach:.0f} mm from under it, it tips past {math.degrees(angle):.1f} deg "
+            f"(at least {MIN_TIP_ANGLE_DEG:g})",
+        )
+    return steady
+
+
 def derive_placements(
     obj: ObjectRecord, surfaces: list[str], report: Report, *, prefix: str = ""
 ) -> list[GraspRecord]:
     out = []
+    poses = resting_poses(obj)
+    steady = _steady(obj, poses, report, f"{obj.id}/")
     for surface in sorted(surfaces):
-        for name, T in resting_poses(obj).items():
+        for name, T in poses.items():
+            if name not in steady:
+                continue
             gid = f"{prefix}{surface}_{name}"
             out.append(
                 GraspRecord(

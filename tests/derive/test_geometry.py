@@ -20,7 +20,7 @@ from baton.derive.report import Report
 from baton.derive.shapes import object_records, object_shape
 from baton.polygons import convex_hull
 from baton.scenes.loader import Scene, load_scene
-from baton.schemas.database import BoxShape, GraspRecord, ObjectRecord
+from baton.schemas.database import BoxShape, CylinderShape, GraspRecord, ObjectRecord
 from baton.schemas.errors import SceneError
 from baton.service.database import read_yaml
 
@@ -136,6 +136,33 @@ def test_placements(scene: Scene) -> None:
         axis, sign = "xyz".index(name[-1]), (1 if name[-2] == "p" else -1)
         face_centre = T @ np.append(sign * np.eye(3)[axis] * np.array(box.shape.size) / 2, 1.0)  # type: ignore[union-attr]
         assert face_centre[2] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_resting_pose_that_tips_over_easily_is_dropped_saying_why() -> None:
+    """A 40 cm bar stood on its 3 cm end tips past 4 degrees (outside trial: placed so, it
+    fell); its other faces, the Vito cylinder's poses and a box on its small end are kept."""
+    bar = ObjectRecord(id="bar", shape=BoxShape(type="box", size=(0.4, 0.03, 0.03)))
+    report = Report()
+    kept = {g.id for g in derive_placements(bar, ["table"], report)}
+    assert kept == {f"table_face_{s}{a}" for s in "mp" for a in "yz"}
+    dropped = [e for e in report.entries if e.verdict == "dropped"]
+    assert [e.item for e in dropped] == ["bar/face_mx", "bar/face_px"]
+    assert dropped[0].reason == (
+        "tips over too easily: its centre 200 mm up, its support reaching 15 mm from under "
+        "it, it tips past 4.3 deg (at least 10)"
+    )
+    cylinder = ObjectRecord(id="c", shape=CylinderShape(type="cylinder", radius=0.035, height=0.2))
+    assert len(derive_placements(cylinder, ["table"], Report())) == 2
+    tall = ObjectRecord(id="t", shape=BoxShape(type="box", size=(0.05, 0.05, 0.15)))
+    assert len(derive_placements(tall, ["table"], Report())) == 6
+
+
+def test_a_needle_lies_and_a_disc_stands() -> None:
+    """Every shape keeps a way to rest: a cylinder tips past 45 degrees upright or lying."""
+    needle = ObjectRecord(id="n", shape=CylinderShape(type="cylinder", radius=0.002, height=0.1))
+    assert {g.id for g in derive_placements(needle, ["table"], Report())} == {"table_lying"}
+    disc = ObjectRecord(id="d", shape=CylinderShape(type="cylinder", radius=0.1, height=0.004))
+    assert {g.id for g in derive_placements(disc, ["table"], Report())} == {"table_upright"}
 
 
 def test_surface_and_pair_clearances(grippers: dict[str, Gripper], scene: Scene) -> None:
