@@ -44,6 +44,7 @@ from baton.service.geometric.steps import (
     World,
     dominant,
 )
+from baton.service.semantic.localize import signed_depth
 from baton.transforms import (
     Matrix,
     from_pose,
@@ -56,6 +57,9 @@ from baton.transforms import (
 )
 
 log = logging.getLogger(__name__)
+
+NEAR_EDGE_M = 0.03
+"""A pick or place that fails for want of IK this close inside its workspace's edge says so."""
 
 __all__ = ["ConversionSettings", "Converter", "PoseMemory", "StepInfeasible"]
 
@@ -281,9 +285,30 @@ class Converter:
             return
         raise StepInfeasible(
             f"{hand} cannot pick the object with {g.id} ({len(reasons)} object frames tried)"
-            + self.build.collided(reasons),
+            + self.build.collided(reasons)
+            + self._near_edge(start.workspace, world.T_world_object, reasons),
             arc=arc,
             reason=dominant(reasons),
+        )
+
+    def _near_edge(
+        self, workspace: str, T_world_object: Matrix, reasons: list[FailureReason]
+    ) -> str:
+        """``"; <how near the edge of workspace>"`` for a pick or a place of a pose the user
+        gave that failed for want of IK within :data:`NEAR_EDGE_M` of its workspace's edge,
+        else ``""`` (outside trial: a pose 1 cm inside a derived workspace failed IK with no
+        word of why: a workspace's edge is where its grasps stop reaching)."""
+        polygon = self.workspaces[workspace].polygon
+        if polygon is None or dominant(reasons) != "ik":
+            return ""
+        x, y = float(T_world_object[0, 3]), float(T_world_object[1, 3])
+        depth = signed_depth([(float(a), float(b)) for a, b in polygon], x, y)
+        if not 0.0 <= depth < NEAR_EDGE_M:
+            return ""
+        return (
+            f"; the object is {1e3 * depth:.0f} mm inside the edge of workspace {workspace!r}, "
+            "where its grasps stop reaching (a derived workspace ends where most of them "
+            "fail): a pose further inside is likelier to be reached"
         )
 
     def _symmetric_variants(self, T: Matrix, rest: Pose | None = None) -> list[Matrix]:
@@ -388,7 +413,9 @@ class Converter:
             return
         raise StepInfeasible(
             f"no feasible placement of the object with {hand} ({g_hand.id}) on {end.end_effector} "
-            f"in {ws.id} ({len(reasons)} candidates tried)" + self.build.collided(reasons),
+            f"in {ws.id} ({len(reasons)} candidates tried)"
+            + self.build.collided(reasons)
+            + (self._near_edge(ws.id, final, reasons) if final is not None else ""),
             arc=arc,
             reason=dominant(reasons),
         )
