@@ -10,24 +10,15 @@ from baton.databases import shipped_database
 from baton.scenes.loader import load_scene
 from baton.service.database import load_database
 from baton.service.geometric.conversion import NEAR_EDGE_M, Converter, PoseMemory
-from baton.service.geometric.registry import motion_planner
 from baton.service.geometric.scene_robot import SceneRobot
-from baton.service.geometric.steps import ConversionSettings, StepBuilder
 from baton.service.semantic.localize import signed_depth
 from baton.transforms import make
+from tests.service.geometric.test_straight_steps import _builder
 
 
 def _converter() -> Converter:
     db = load_database(shipped_database("vito_cylinder")).db
-    build = StepBuilder(
-        SceneRobot(load_scene("vito")),
-        motion_planner("rrt_connect", max_checks=1000),
-        seed=0,
-        settings=ConversionSettings(),
-        deadline=None,
-        cancel=None,
-        object_id="cylinder",
-    )
+    build = _builder(SceneRobot(load_scene("vito")))
     return Converter(db, build, memory=PoseMemory(), initial_joints={})
 
 
