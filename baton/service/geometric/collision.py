@@ -704,14 +704,19 @@ class CollisionQuery:
                 found[key] = depth
         return sorted(((o, g, d) for (o, g), d in found.items()), key=lambda f: -f[2])
 
-    def check(self, q: np.ndarray) -> CollisionReport:
+    def check(self, q: np.ndarray, *, fixed: bool = True) -> CollisionReport:
         """Every pair closer than the margin (a pair checked for contact only: touching)
-        and the smallest signed distance (exact shapes)."""
+        and the smallest signed distance (exact shapes); ``fixed=False``: only the pairs the
+        configuration moves (what a colliding configuration is to blame for, not an object
+        resting near the table's leg)."""
         exact = self._placed_exact(q)
         colliding: list[Pair] = []
         best, closest = np.inf, None
-        at_margin = np.vstack([self._moving_pairs, self._fixed_pairs])
-        at_contact = np.vstack([self._moving_contact_pairs, self._fixed_contact_pairs])
+        if fixed:
+            at_margin = np.vstack([self._moving_pairs, self._fixed_pairs])
+            at_contact = np.vstack([self._moving_contact_pairs, self._fixed_contact_pairs])
+        else:
+            at_margin, at_contact = self._moving_pairs, self._moving_contact_pairs
         for (i, j), threshold in itertools.chain(
             zip(at_margin.tolist(), itertools.repeat(self.margin)),
             zip(at_contact.tolist(), itertools.repeat(0.0)),

@@ -227,7 +227,7 @@ class SceneRobot:
 
     def colliding(self, q: Joints, placement: ObjectPlacement) -> CollisionReport:
         qpos = self.qpos(q)
-        return self.collision.query(qpos, None, self._objects(placement)).check(qpos)
+        return self.collision.query(qpos, None, self._objects(placement)).check(qpos, fixed=False)
 
     def validity(
         self, q_fixed: Joints, moving: Sequence[str], placement: ObjectPlacement
