@@ -199,7 +199,7 @@ class Scene:
                     "to geoms, or leave geoms out to take every colliding geom"
                 )
             shaped = Symmetry.of_geoms(model, colliding)
-            if obj.symmetry.kind not in ("none", shaped.kind):
+            if not _within(obj.symmetry.kind, shaped.kind):
                 out.append(
                     f"object {object_id!r}: the binding declares symmetry "
                     f"{obj.symmetry.kind} but its colliding geoms "
@@ -213,6 +213,20 @@ class Scene:
                     )
                 )
         return out
+
+
+def _within(declared: str, shaped: str) -> bool:
+    """Every turn of symmetry ``declared`` is one of ``shaped`` (a box's half turns are a
+    cylinder's; a sphere has every turn): declaring less than the geoms have is safe."""
+    return (
+        declared in ("none", shaped)
+        or shaped == "sphere"
+        or (declared, shaped)
+        == (
+            "box",
+            "cylinder",
+        )
+    )
 
 
 SHAPE_TOLERANCE_M = 0.002

@@ -70,3 +70,12 @@ def test_scene_check_says_them(tmp_path: Path) -> None:
 @pytest.mark.parametrize("scene", ["vito", "vito_objects", "vito_pair", "twin6"])
 def test_the_shipped_scenes_bind_every_colliding_geom(scene: str) -> None:
     assert load_scene(scene).object_geom_warnings() == []
+
+
+def test_declaring_less_symmetry_than_the_geoms_have_is_no_warning() -> None:
+    from baton.scenes.loader import _within
+
+    assert _within("none", "cylinder") and _within("box", "cylinder")
+    assert _within("cylinder", "sphere") and _within("box", "box")
+    assert not _within("cylinder", "box") and not _within("sphere", "cylinder")
+    assert not _within("box", "none")
