@@ -106,7 +106,8 @@ def _first_plan(
         )
         if reply.ok and reply.plan is not None:
             return reply.plan, start, target
-        assert reply.error is not None and reply.error.code == "no_plan", reply.error
+        # every semantic plan infeasible at this pair: geometry's failure
+        assert reply.error is not None and reply.error.code == "geometric_failure", reply.error
         errors.append(reply.error.message)
     raise AssertionError(f"no pose pair planned: {errors}")
 
