@@ -76,6 +76,7 @@ def open_recording(output: Output, *, recording_id: str | None = None) -> Opened
             rec, f"recording to {output.path} (open it with: rerun {output.path})"
         )
     if output.kind == "spawn":
+        _spawnable()
         rec.spawn(default_blueprint=blueprint)
         return OpenedRecording(rec, "logging to a spawned Rerun viewer")
     if output.kind == "connect":
@@ -93,6 +94,16 @@ def open_recording(output: Output, *, recording_id: str | None = None) -> Opened
         + (f" (listening on {output.bind})" if output.bind != "127.0.0.1" else ""),
         server,
     )
+
+
+def _spawnable() -> None:
+    """Rerun's ``spawn`` runs the ``rerun`` found on ``PATH``: with none there (a virtual
+    environment not activated: outside trial), the one the SDK ships, as ``--serve`` runs."""
+    import shutil
+
+    if shutil.which("rerun") is None:
+        folder = str(Path(_rerun_binary()).parent)
+        os.environ["PATH"] = folder + os.pathsep + os.environ.get("PATH", "")
 
 
 def _reachable(bind: str) -> str:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 
 
 def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -22,14 +23,19 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     )
     out.add_argument(
         "--connect-rerun",
+        type=_rerun_url,
         metavar="URL",
         help="log to a running viewer, e.g. rerun+http://127.0.0.1:9876/proxy",
     )
-    p.add_argument("--web-port", type=int, default=9090, help="web viewer port with --serve")
-    p.add_argument("--grpc-port", type=int, default=9876, help="gRPC port with --serve")
+    p.add_argument(
+        "--web-port", type=_port, default=None, help="web viewer port with --serve (default 9090)"
+    )
+    p.add_argument(
+        "--grpc-port", type=_port, default=None, help="gRPC port with --serve (default 9876)"
+    )
     p.add_argument(
         "--bind",
-        default="127.0.0.1",
+        default=None,
         metavar="ADDRESS",
         help="with --serve: the address both ports listen on (default 127.0.0.1, this machine "
         "only; 0.0.0.0: every interface, so anyone who reaches them reads the recording and "
@@ -38,7 +44,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     p.add_argument(
         "--memory-limit",
         type=_memory_limit,
-        default="1GiB",
+        default=None,
         metavar="SIZE",
         help="with --serve: the recording kept in memory for viewers that connect, oldest "
         "dropped first (Rerun's server memory limit, e.g. 256MiB, 2GiB; default 1GiB)",
@@ -54,7 +60,7 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
     )
     p.add_argument(
         "--state-queue",
-        type=int,
+        type=_queue_size,
         default=512,
         metavar="N",
         help="robot-state frames held while Rerun is busy; older ones are dropped (default 512)",
@@ -63,6 +69,49 @@ def register(sub: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
 
     add_zenoh_arguments(p, long_running=True)
     p.set_defaults(func=run)
+
+
+SERVE_ONLY = ("web_port", "grpc_port", "bind", "memory_limit")
+"""Options of ``--serve`` alone: given with another output, a usage error (they were
+ignored without a word: outside trial)."""
+
+
+def _port(text: str) -> int:
+    """A TCP port to listen on, 1 to 65535 (0, "any free one", would not be the port the
+    printed URLs name)."""
+    try:
+        port = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a port number") from None
+    if not 1 <= port <= 65535:
+        raise argparse.ArgumentTypeError(f"port {port} is not in 1..65535")
+    return port
+
+
+def _queue_size(text: str) -> int:
+    try:
+        size = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if not 1 <= size <= 1_000_000:
+        raise argparse.ArgumentTypeError(f"{size} frames: give 1 to 1000000")
+    return size
+
+
+def _rerun_url(text: str) -> str:
+    """A Rerun viewer's gRPC URL: ``rerun+http://HOST:PORT/proxy`` (or ``rerun+https``)."""
+    import urllib.parse
+
+    url = urllib.parse.urlparse(text)
+    if url.scheme not in ("rerun+http", "rerun+https", "rerun") or not url.hostname:
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is not a Rerun viewer URL; give e.g. rerun+http://127.0.0.1:9876/proxy"
+        )
+    try:
+        url.port  # noqa: B018 (a port out of range raises here)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: its port is not in 0..65535") from None
+    return text
 
 
 def _memory_limit(text: str) -> str:
@@ -91,11 +140,28 @@ def _output(args: argparse.Namespace):  # type: ignore[no-untyped-def]
         return Output("connect", url=args.connect_rerun)
     return Output(
         "serve",
-        web_port=args.web_port,
-        grpc_port=args.grpc_port,
-        memory_limit=args.memory_limit,
-        bind=args.bind,
+        web_port=args.web_port or 9090,
+        grpc_port=args.grpc_port or 9876,
+        memory_limit=args.memory_limit or "1GiB",
+        bind=args.bind or "127.0.0.1",
     )
+
+
+def _usage_problem(args: argparse.Namespace) -> str | None:
+    """What is wrong with the options together, before anything starts."""
+    from pathlib import Path
+
+    if not args.serve:
+        given = [f"--{n.replace('_', '-')}" for n in SERVE_ONLY if getattr(args, n) is not None]
+        if given:
+            return f"{', '.join(given)} only apply with --serve"
+    if args.save:
+        folder = Path(args.save).parent
+        if not folder.is_dir():
+            return f"--save {args.save}: folder {str(folder)!r} does not exist"
+        if not os.access(folder, os.W_OK):
+            return f"--save {args.save}: folder {str(folder)!r} is not writable"
+    return None
 
 
 def run(args: argparse.Namespace) -> int:
@@ -115,6 +181,10 @@ def run(args: argparse.Namespace) -> int:
     from baton.zenoh_watch import watch_routers
 
     log = logging.getLogger("baton.viewer")
+    problem = _usage_problem(args)
+    if problem is not None:
+        print(f"baton viewer: error: {problem}", file=sys.stderr)
+        return 2
     try:
         zenoh_settings = zenoh_settings_from_args(args)
         config = build_config(zenoh_settings)
@@ -140,7 +210,12 @@ def run(args: argparse.Namespace) -> int:
     # the session first: a viewer that cannot reach its router writes no recording
     with open_waiting(config, zenoh_settings.router_wait_s, stop, "viewer") as session:
         _routers = watch_routers(session, "viewer")  # held: the log's "lost/connected again"
-        opened = open_recording(_output(args))
+        try:
+            opened = open_recording(_output(args))
+        except (BatonError, RuntimeError) as exc:  # Rerun's own: no file, no viewer binary
+            message = exc.message if isinstance(exc, BatonError) else str(exc)
+            print(f"baton viewer: error: {message}", file=sys.stderr)
+            return 2
         recorder = Recorder(opened.rec, scene=scene, database=database)
         node = ViewerNode(session, recorder, settings, scene_loader=load_shipped_scene)
         if local_graphs is not None:
