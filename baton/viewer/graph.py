@@ -257,9 +257,10 @@ def log_plan_on_graph(
     filtered_arcs: Sequence[FilteredArc],
     *,
     wall_time: float,
+    sim_time: float | None = None,
 ) -> None:
     """Highlight a plan on the graph: its states and arcs, and the arcs that were filtered."""
-    at_wall(rec, wall_time)
+    at_wall(rec, wall_time, sim_time)
     path_ids: list[str] = []
     for s in states:  # a state repeats only in a degenerate plan; draw it once
         if node_id(s) not in path_ids:

@@ -63,9 +63,15 @@ def describe_action(index: int, action: Action) -> str:
     )
 
 
-def log_plan_text(rec: rr.RecordingStream, message: PlanMessage, *, wall_time: float) -> None:
+def log_plan_text(
+    rec: rr.RecordingStream,
+    message: PlanMessage,
+    *,
+    wall_time: float,
+    sim_time: float | None = None,
+) -> None:
     """The plan's header, its states and its simplified actions as log lines."""
-    at_wall(rec, wall_time)
+    at_wall(rec, wall_time, sim_time)
     plan = message.plan
     timing = ", ".join(f"{k} {v:.1f} ms" for k, v in sorted(message.timing_ms.items()))
     header = (
@@ -153,12 +159,13 @@ def log_cartesian_plan(
     object_geoms: Sequence[GeomSpec],
     end_effector_colors: Mapping[str, colors.Rgba],
     wall_time: float,
+    sim_time: float | None = None,
 ) -> CartesianSummary:
     """Draw a cartesian plan in 3D and list its steps; replaces the object's previous plan."""
     plan = message.plan.cartesian
     assert plan is not None, "log_cartesian_plan needs a plan with a cartesian part"
     root = entities.plan_3d(message.object_id)
-    at_wall(rec, wall_time)
+    at_wall(rec, wall_time, sim_time)
     rec.log(root, rr.Clear(recursive=True))
     n_poses = log_object_poses(
         rec, message.object_id, f"{root}/object_poses", plan, message.plan.states, object_geoms
@@ -213,3 +220,12 @@ def log_cartesian_plan(
             ),
         )
     return CartesianSummary(object_poses=n_poses, path_points=points, steps=len(plan.steps))
+
+
+def clear_cartesian_plan(
+    rec: rr.RecordingStream, object_id: str, *, wall_time: float, sim_time: float | None = None
+) -> None:
+    """Take the object's cartesian plan out of the 3D view (a semantic plan replaced it: the
+    graph and the 3D view showed two plans; outside trial)."""
+    at_wall(rec, wall_time, sim_time)
+    rec.log(entities.plan_3d(object_id), rr.Clear(recursive=True))

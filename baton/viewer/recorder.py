@@ -30,7 +30,13 @@ from baton.viewer.graph import (
 )
 from baton.viewer.kinematics import SceneModel
 from baton.viewer.objects import object_geoms
-from baton.viewer.plans import CartesianSummary, PlanMessage, log_cartesian_plan, log_plan_text
+from baton.viewer.plans import (
+    CartesianSummary,
+    PlanMessage,
+    clear_cartesian_plan,
+    log_cartesian_plan,
+    log_plan_text,
+)
 from baton.viewer.presence import log_presence, log_service_info
 from baton.viewer.scene import log_scene
 from baton.viewer.timelines import SimClock, at_wall
@@ -209,9 +215,10 @@ class Recorder:
         # A cartesian plan is published twice, on plans/semantic without its cartesian part
         # and on plans/cartesian whole: its states and actions are logged once.
         key = _plan_key(publication)
+        sim = self._sim_clock.now()  # a plan is shown on sim_time from when it arrived
         if key != self._last_plan_key:
             self._last_plan_key = key
-            log_plan_text(self.rec, message, wall_time=wall_time)
+            log_plan_text(self.rec, message, wall_time=wall_time, sim_time=sim)
             if view is not None and publication.plan.states:
                 log_plan_on_graph(
                     self.rec,
@@ -220,6 +227,11 @@ class Recorder:
                     publication.plan.states,
                     publication.plan.filtered_arcs,
                     wall_time=wall_time,
+                    sim_time=sim,
+                )
+            if publication.level == "semantic":  # no cartesian part to come: the 3D one goes
+                clear_cartesian_plan(
+                    self.rec, publication.object, wall_time=wall_time, sim_time=sim
                 )
             self.stats.plans += 1
         if publication.plan.cartesian is not None:
@@ -231,6 +243,7 @@ class Recorder:
                 object_geoms=object_geoms(publication.object, self.scene, shape),
                 end_effector_colors=view.end_effector_colors if view else {},
                 wall_time=wall_time,
+                sim_time=sim,
             )
             self.stats.cartesian_plans += 1
             self.stats.last_cartesian = summary

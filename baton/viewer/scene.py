@@ -11,7 +11,7 @@ import rerun as rr
 from baton.viewer import entities
 from baton.viewer.colors import Rgba, from_unit_rgba
 from baton.viewer.kinematics import GeomSpec, SceneModel
-from baton.viewer.timelines import at_sim
+from baton.viewer.timelines import at_wall
 
 PLANE_HALF_EXTENT = 2.0
 """Half-extent drawn for an infinite MJCF plane (size 0)."""
@@ -85,13 +85,16 @@ def log_geoms(
 def log_scene(
     rec: rr.RecordingStream, scene: SceneModel, *, wall_time: float | None = None
 ) -> None:
-    """Log the scene in its reference pose: fixed bodies static, moving ones at sim time 0."""
+    """Log the scene in its reference pose: fixed bodies static, moving ones at the wall
+    time the viewer learnt of the scene, not on ``sim_time`` (a viewer started mid-execution
+    showed the home pose from sim time 0 to the first real frame, a pose that never was:
+    outside trial); the first execution state puts them on ``sim_time``."""
     rec.log(entities.WORLD, rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     bodies = list(scene.body_names)
     qpos = scene.default_qpos()[None, :]
     poses = scene.body_poses(qpos, bodies)
     changing = set(scene.moving_bodies) | set(scene.free_bodies)
-    at_sim(rec, 0.0, time.time() if wall_time is None else wall_time)
+    at_wall(rec, time.time() if wall_time is None else wall_time)
     for i, body in enumerate(bodies):
         transform = rr.Transform3D(
             translation=poses.positions[0, i], quaternion=quaternion(poses.quats_wxyz[0, i])

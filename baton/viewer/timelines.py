@@ -15,9 +15,14 @@ WALL_TIME = "wall_time"
 SIM_TIME = "sim_time"
 
 
-def at_wall(rec: rr.RecordingStream, wall_time: float) -> None:
-    """Log what follows at ``wall_time`` (seconds since the epoch), with no simulation time."""
-    rec.disable_timeline(SIM_TIME)
+def at_wall(rec: rr.RecordingStream, wall_time: float, sim_time: float | None = None) -> None:
+    """Log what follows at ``wall_time`` (seconds since the epoch), with no simulation time,
+    or at ``sim_time`` too (a plan: at the simulation time it arrived at, so that a replay
+    on ``sim_time`` shows it; outside trial: plans were on ``wall_time`` only)."""
+    if sim_time is None:
+        rec.disable_timeline(SIM_TIME)
+    else:
+        rec.set_time(SIM_TIME, duration=sim_time)
     rec.set_time(WALL_TIME, timestamp=wall_time)
 
 

@@ -42,9 +42,11 @@ def test_scene_has_every_body_and_geom(recording, two_arms, two_arms_path) -> No
     model = mujoco.MjModel.from_xml_path(str(two_arms_path))
     bodies = [model.body(b).name for b in range(1, model.nbody)]
     assert_bodies_where_the_model_puts_them(r, model, model.qpos0, bodies)
-    # Fixed bodies are static, moving ones start on both timelines at sim time 0.
+    # Fixed bodies are static; moving ones start at the viewer's wall time, not on sim_time
+    # (a viewer started mid-execution showed the home pose from sim time 0: outside trial)
     assert r.timelines("/world/scene/table") == set()
-    assert {"sim_time", "wall_time"} <= r.timelines("/world/scene/left_link1")
+    assert "wall_time" in r.timelines("/world/scene/left_link1")
+    assert "sim_time" not in r.timelines("/world/scene/left_link1")
     assert r.blueprints == 1
 
 
@@ -128,6 +130,37 @@ def test_a_new_plan_replaces_the_last_one_on_the_graph(recording, vito_planner) 
     r = read_recording(path)
     assert r.last("/graph/cylinder/plan", "GraphNodes:node_ids") == [str(s) for s in second.states]
     assert recorder.stats.graphs == {"cylinder": 18}
+
+
+def test_a_plan_is_on_sim_time_from_when_it_arrived(recording, two_arms, vito_planner) -> None:
+    """Replayed on sim_time, as the README suggests, the robot moved with no plan shown: the
+    plan, its graph path and its log lines were on wall_time only (outside trial)."""
+    rec, path = recording
+    recorder = Recorder(rec, scene=two_arms, graph_source=vito_planner.graph)
+    recorder.start()
+    recorder.on_states(_states(50))  # the executor's clock at 0.49 s
+    recorder.on_plan(publication(with_cartesian(_plan(vito_planner))), wall_time=1000.0)
+    finish(rec)
+    r = read_recording(path)
+    for entity in ("/graph/cylinder/plan", "/log/plans", "/world/plans/cylinder/object_poses/0"):
+        assert r.times(entity, "sim_time") and min(r.times(entity, "sim_time")) == (
+            pytest.approx(0.49)
+        ), entity
+
+
+def test_a_semantic_plan_takes_the_last_cartesian_one_out_of_3d(recording, vito_planner) -> None:
+    """The graph showed the new semantic plan while the 3D view kept the old cartesian one
+    (outside trial)."""
+    rec, path = recording
+    recorder = Recorder(rec, graph_source=vito_planner.graph)
+    recorder.on_plan(publication(with_cartesian(_plan(vito_planner, 0))), wall_time=1000.0)
+    recorder.on_plan(publication(_plan(vito_planner, 1), request_id="r2"), wall_time=1001.0)
+    finish(rec)
+    r = read_recording(path)
+    # the plan's root holds only its clears: when drawn, and when the semantic plan came
+    assert r.rows("/world/plans/cylinder", "Clear:is_recursive") == [[True], [True]]
+    times = r.times("/world/plans/cylinder", "wall_time")
+    assert times == [pytest.approx(1000.0), pytest.approx(1001.0)]  # drawn, then taken out
 
 
 def _states(n: int) -> list[ExecutionState]:
