@@ -208,7 +208,9 @@ def _log_legend(rec: rr.RecordingStream, info: GraphInfo, lay: GraphLayout) -> N
         rows[key] = (y, f"{node.state.end_effector} {lay.labels[i]}", lay.colors[i])
         columns[node.state.workspace] = x
     ids = [f"row {k}" for k in rows] + [f"column {w}" for w in columns]
-    left = float(lay.positions[:, 0].min(initial=0.0))
+    # the graph's own left edge (``initial=0`` put every object's row headers at the first
+    # graph's left: an outside trial's three objects had their labels on top of each other)
+    left = float(lay.positions[:, 0].min()) if len(lay.positions) else 0.0
     positions = [[left - 0.6 * COLUMN_SPACING, y] for y, _, _ in rows.values()] + [
         [x, -ROW_SPACING] for x in columns.values()
     ]

@@ -292,3 +292,29 @@ def test_an_executor_reset_starts_a_new_episode_on_sim_time(recording, two_arms)
     assert any("clock restarted" in n and "episode 2" in n for n in notes)
     event_times = r.times("/log/events", "sim_time")
     assert event_times == sorted(event_times) and event_times[1] > 0.29 + 0.9
+
+
+def test_each_objects_row_headers_are_left_of_its_own_graph(recording) -> None:
+    """Three objects' graphs side by side had every row header at the first one's left,
+    one on top of another (outside trial, vito_objects)."""
+    from baton.databases import shipped_database
+    from baton.service.planner import Planner
+    from baton.viewer.graph import COLUMN_SPACING
+
+    rec, path = recording
+    planner = Planner.from_path(shipped_database("vito_objects"))
+    recorder = Recorder(rec)
+    for obj in ("box", "cylinder", "sphere"):
+        recorder.show_graph(planner.graph(obj))
+    finish(rec)
+    r = read_recording(path)
+    lefts = []
+    for obj in ("box", "cylinder", "sphere"):
+        nodes = r.rows(f"/graph/{obj}/moves", "GraphNodes:positions")[0]
+        legend = r.rows(f"/graph/{obj}/legend", "GraphNodes:positions")[0]
+        graph_left = min(p[0] for p in nodes)
+        row_x = {p[0] for p in legend if p[1] >= 0}  # the rows; the columns sit above
+        assert len(row_x) == 1, obj
+        assert row_x.pop() == pytest.approx(graph_left - 0.6 * COLUMN_SPACING), obj
+        lefts.append(graph_left)
+    assert lefts == sorted(lefts) and len(set(lefts)) == 3
