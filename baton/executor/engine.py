@@ -212,7 +212,7 @@ class Executor:
         with self._lock:
             self._injection = injection
         where = (
-            f"step {injection.step_index}"
+            f"step {injection.step_index + 1} (step_index {injection.step_index})"
             if injection.step_index is not None
             else f"first {injection.step_kind or 'any'} step"
         )
@@ -540,7 +540,7 @@ class Executor:
                 )
                 return "physics", exc.message
             if not completed:
-                return "stopped", f"stopped during step {k} ({step.kind})"
+                return "stopped", f"stopped during step {k + 1} ({step.kind})"
             expected = self._servo.expected_object_pose(step) if self._servo else None
             check: StepCheck = check_step(
                 self.sim, step, run.object_id, self.config.tolerances, expected

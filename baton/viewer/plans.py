@@ -146,7 +146,7 @@ def end_effector_paths(
             if frame is None:
                 continue
             strips.setdefault(ee, []).append(scene.frame_positions(rows, frame))
-            labels.setdefault(ee, []).append(f"{index}: {step.kind}")
+            labels.setdefault(ee, []).append(f"{index + 1}: {step.kind}")
         qpos = rows[-1]
     return strips, labels
 
@@ -189,7 +189,7 @@ def log_cartesian_plan(
     ends: dict[str, list[tuple[list[float], str]]] = {}
     for index, step in enumerate(plan.steps):
         for ee, pose in step.end_effector_poses.items():
-            ends.setdefault(ee, []).append((list(pose.position), f"{index}: {step.kind}"))
+            ends.setdefault(ee, []).append((list(pose.position), f"{index + 1}: {step.kind}"))
     for ee, items in ends.items():
         rec.log(
             f"{root}/end_effector_poses/{entities.part(ee)}",

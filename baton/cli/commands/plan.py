@@ -282,7 +282,7 @@ def _missed_steps(events: list[ExecutionEvent]) -> str | None:
 
 
 def _event_line(event: ExecutionEvent) -> str:
-    step = "" if event.step_index is None else f" step {event.step_index} ({event.step_kind})"
+    step = "" if event.step_index is None else f" step {event.step_index + 1} ({event.step_kind})"
     why = f" [{event.reason}]" if event.reason else ""
     text = f": {event.message}" if event.message else ""
     return f"execution {event.kind}{step}{why}{text}"
