@@ -115,6 +115,8 @@ class _Run:
 
 
 EXCLUDE_AFTER = 2
+STOP_POLL_S = 0.02
+"""How often a wait for the replanner looks whether a stop came."""
 """A grasp transition (a pick, handoff or place) that failed this many times in one run is
 left out of the replans: a grasp that dropped a heavy object twice will drop it again, while
 one failure may be a knock the next attempt does not meet."""
@@ -382,7 +384,10 @@ class Executor:
                 self._count_failure(run, plan)
             if reason == "stopped":
                 self.sim.hold_current()
-                self._finish("stopped", reason="stopped", message=message, attempt=attempt)
+                k, cart = run.step_index, plan.cartesian
+                at = (k, cart.steps[k]) if cart is not None and k is not None else None
+                # the step it stopped in, as its message says (it was null: outside trial)
+                self._finish("stopped", reason="stopped", message=message, attempt=attempt, step=at)
                 return
             if attempt >= self.config.max_replans:
                 self._recover_quietly(run)
@@ -458,7 +463,16 @@ class Executor:
             message=f"replanning from the observed pose of {run.object_id}{avoided}",
         )
         try:
-            reply = self._replanner(request)
+            reply = self._await_replan(request)
+        except _Stopped:
+            self.sim.hold_current()
+            self._finish(
+                "stopped",
+                reason="stopped",
+                attempt=attempt,
+                message="stopped while waiting for the replan (its plan, if one comes, is not run)",
+            )
+            return None
         except BatonError as exc:
             self._finish("plan_failed", reason="planner", attempt=attempt, message=exc.message)
             return None
@@ -497,6 +511,35 @@ class Executor:
             + _localized_note(reply.plan),
         )
         return reply.plan
+
+    def _await_replan(self, request: PlanRequest) -> PlanReply:
+        """The replanner's reply, asked on a thread of its own so that a stop ends the wait
+        at once (raises :class:`_Stopped`; the reply, when it comes, is dropped). A stop was
+        acknowledged and then ignored until the planner answered, up to the replan timeout,
+        and the robot then ran the new plan's first step (outside trial)."""
+        replanner = self._replanner
+        assert replanner is not None
+        box: dict[str, Any] = {}
+        done = threading.Event()
+
+        def ask() -> None:
+            try:
+                box["reply"] = replanner(request)
+            except BaseException as exc:  # handed to the waiting thread, raised there
+                box["error"] = exc
+            finally:
+                done.set()
+
+        threading.Thread(target=ask, name="baton-executor-replan", daemon=True).start()
+        while not done.wait(STOP_POLL_S):
+            if self._stop.is_set():
+                raise _Stopped
+        if self._stop.is_set():
+            raise _Stopped
+        if "error" in box:
+            raise box["error"]
+        reply: PlanReply = box["reply"]
+        return reply
 
     def _run_plan(self, run: _Run, plan: Plan, attempt: int) -> tuple[FailureKind, str] | None:
         cart = plan.cartesian

@@ -180,6 +180,9 @@ def test_stop_halts_the_arms(sim, recorder, make_executor):
     assert ex.wait_idle(5)
     assert recorder.kinds()[-1] == "stopped"
     assert recorder.events[-1].reason == "stopped"
+    stopped = recorder.events[-1]  # the step it stopped in, as the message says
+    assert stopped.step_index is not None and stopped.step_kind is not None
+    assert f"step {stopped.step_index + 1} ({stopped.step_kind})" in stopped.message
     assert sim.time < 2.0  # stopped within the first steps, not run to the end
     held = sim.data.qpos[sim.index.arm_qpos].copy()
     sim.run(1.0)
@@ -253,6 +256,48 @@ def test_a_failed_replan_ends_the_plan_with_the_planners_reason(sim, recorder, m
     last = recorder.events[-1]
     assert last.kind == "plan_failed" and last.reason == "planner"
     assert "no_plan" in last.message
+
+
+def test_a_stop_while_waiting_for_the_replan_stops_at_once(sim, recorder, make_executor):
+    """A stop acknowledged during the wait for the planner was carried out only once the
+    planner answered, up to the replan timeout, and the robot ran the new plan's first step
+    before stopping (outside trial: the planner down, then back)."""
+    import threading
+
+    asked, release = threading.Event(), threading.Event()
+    replanned: list[object] = []
+
+    def slow(request):
+        asked.set()
+        release.wait(10)  # a planner that answers only when let
+        reply = PlanReply(ok=True, plan=gantry.pick_place_plan())
+        replanned.append(reply)
+        return reply
+
+    ex = make_executor(replanner=slow)
+    ex.inject(
+        FailureInjection(
+            step_kind="close",
+            at_fraction=0.0,
+            force=(4.0, 0.0, 0.0),
+            point=(0, 0, -0.1),
+            duration_s=0.1,
+        )
+    )
+    plan = gantry.pick_place_plan()
+    ack = ex.submit(ExecuteRequest(object="cylinder", plan=plan, target_pose=_target(plan)))
+    assert ack.ok, ack.message
+    assert asked.wait(20)
+    steps_before = len(recorder.of("step_started"))
+    assert ex.stop().ok
+    assert ex.wait_idle(2)  # not the 10 s the planner takes
+    last = recorder.events[-1]
+    assert last.kind == "stopped" and last.reason == "stopped"
+    assert "waiting for the replan" in last.message
+    release.set()
+    time.sleep(0.2)
+    assert len(recorder.of("step_started")) == steps_before  # the late plan never ran
+    assert "replanned" not in recorder.kinds()
 
 
 def test_a_physics_blow_up_is_a_typed_failure_not_a_crash(sim, recorder, make_executor):
