@@ -49,6 +49,10 @@ class ExecutionEvents:
         self._keys = keys
         self._lock = threading.Lock()
         self._executors: set[str] = set()
+        self._departures: dict[str, int] = {}
+        """Per executor, how often its token went while this process was connected: a
+        count that moved during an execution means the executor restarted (a restarted
+        executor starts from home and runs nothing of before)."""
         self.lost: str | None = None
         """Why :meth:`follow` stopped before the end: the executor running it left."""
         self._subscriber = session.declare_subscriber(keys.execution_events, self._on_sample)
@@ -62,11 +66,18 @@ class ExecutionEvents:
         executor = token_id(str(sample.key_expr))
         if executor is None:
             return
+        connected = has_connection(self._session)  # a router outage hides every token
         with self._lock:
             if sample.kind == zenoh.SampleKind.PUT:
                 self._executors.add(executor)
             else:
                 self._executors.discard(executor)
+                if connected:
+                    self._departures[executor] = self._departures.get(executor, 0) + 1
+
+    def _departed(self, executor: str) -> int:
+        with self._lock:
+            return self._departures.get(executor, 0)
 
     def _executor_here(self, executor: str) -> bool:
         with self._lock:
@@ -93,6 +104,7 @@ class ExecutionEvents:
         self.lost = None
         end = time.monotonic() + timeout
         executor: str | None = None
+        departed = 0
         missing_since: float | None = None
         while (remaining := end - time.monotonic()) > 0:
             try:
@@ -100,6 +112,8 @@ class ExecutionEvents:
             except queue.Empty:
                 event = None
             if event is not None and event.plan_id == plan_id:
+                if executor is None and event.executor_id is not None:
+                    departed = self._departed(event.executor_id)
                 executor = event.executor_id or executor
                 yield event
                 if event.kind in TERMINAL:
@@ -107,6 +121,16 @@ class ExecutionEvents:
             if executor is None:
                 continue
             now = time.monotonic()
+            if self._executor_here(executor) and self._departed(executor) != departed:
+                # gone and back within executor_gone_s (restarted with the same id): it
+                # never ends this execution (outside trial: --wait sat out its whole wait)
+                self.lost = (
+                    f"executor {executor} restarted (its token "
+                    f"{self._keys.alive_executor(executor)} went and came back) before the "
+                    f"execution of {plan_id} ended: a restarted executor starts from home and "
+                    "does not carry on; how far it got is unknown"
+                )
+                return
             if self._executor_here(executor) or not has_connection(self._session):
                 missing_since = None
             elif missing_since is None:

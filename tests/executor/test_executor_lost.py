@@ -19,7 +19,10 @@ def _pose(p) -> str:
     return ",".join(map(str, [*p.position, *p.quaternion_wxyz]))
 
 
-def test_waiting_for_an_execution_ends_soon_after_its_executor_dies() -> None:
+def _follow_and_kill(*, restart: bool) -> tuple[int, str, float]:
+    """``baton plan --execute --wait`` on a cell whose executor is SIGKILLed once the plan
+    runs (and, with ``restart``, started again at once with the same id): the follower's
+    exit code, its stderr and how long after the kill it ended."""
     p_port = free_port()
     serve = baton_argv(
         "serve", "--db", str(DATABASES / "vito_cylinder.yaml"), "--scene", "vito",
@@ -59,13 +62,31 @@ def test_waiting_for_an_execution_ends_soon_after_its_executor_dies() -> None:
                 raise AssertionError("".join(lines)[-2000:] + follower.stderr.read()[-2000:])
             executor.popen.send_signal(signal.SIGKILL)
             killed = time.monotonic()
-            follower.wait(30)
+            if restart:
+                with running(execute, ready=EXECUTE_READY, timeout=60):
+                    follower.wait(30)
+            else:
+                follower.wait(30)
             waited = time.monotonic() - killed
         finally:
             if follower.poll() is None:
                 follower.kill()
         assert follower.stderr is not None
-        err = follower.stderr.read()
-    assert follower.returncode == 1, (follower.returncode, err)
+        return follower.returncode, follower.stderr.read(), waited
+
+
+def test_waiting_for_an_execution_ends_soon_after_its_executor_dies() -> None:
+    code, err, waited = _follow_and_kill(restart=False)
+    assert code == 1, (code, err)
     assert "executor doomed left" in err and "how far it got is unknown" in err, err
     assert waited < 10.0, waited
+
+
+def test_waiting_ends_when_the_executor_restarts_with_the_same_id() -> None:
+    """Restarted within the 3 s an executor may be missing, its token was back, and the
+    follower sat out its whole --wait, then said the execution was still running (outside
+    trial): the new executor, idle at home, never ends it."""
+    code, err, waited = _follow_and_kill(restart=True)
+    assert code == 1, (code, err)
+    assert "executor doomed restarted" in err and "does not carry on" in err, err
+    assert waited < 20.0, waited
