@@ -234,6 +234,16 @@ class Executor:
                     f"{', '.join(sorted(self.sim.index.objects))}",
                     "invalid",
                 )
+            overlaps = self.sim.reset_overlaps(objects)
+            if overlaps:  # refused before anything moves: the world stays as it was
+                return self._ack(
+                    False,
+                    None,
+                    "the objects would start inside something: "
+                    + "; ".join(overlaps)
+                    + "; give poses clear of the robot, the surfaces and each other",
+                    "invalid",
+                )
             self.sim.reset(objects)
             try:
                 self.sim.settle_objects_on_surfaces()

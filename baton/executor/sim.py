@@ -72,6 +72,11 @@ class Snapshot:
     objects: dict[str, Pose]
 
 
+RESET_OVERLAP_M = 0.003
+"""An object a reset puts deeper than this (m) into another geom overlaps it (resting
+contact is a fraction of a millimetre)."""
+
+
 class Simulation:
     """One simulated world; not thread-safe: one thread steps it, others read snapshots."""
 
@@ -125,12 +130,45 @@ class Simulation:
         self._warnings[:] = d.warning.number
         self._publish_snapshot()
 
-    def _place(self, object_id: str, pose: Pose) -> None:
+    def _place(self, object_id: str, pose: Pose, data: mujoco.MjData | None = None) -> None:
+        d = self.data if data is None else data
         obj = self.index.object(object_id)
         adr = obj.qpos_address
-        self.data.qpos[adr : adr + 3] = pose.position
-        self.data.qpos[adr + 3 : adr + 7] = pose.quaternion_wxyz
-        self.data.qvel[obj.dof_address : obj.dof_address + 6] = 0.0
+        d.qpos[adr : adr + 3] = pose.position
+        d.qpos[adr + 3 : adr + 7] = pose.quaternion_wxyz
+        d.qvel[obj.dof_address : obj.dof_address + 6] = 0.0
+
+    def reset_overlaps(self, object_poses: dict[str, Pose]) -> list[str]:
+        """What :meth:`reset` with ``object_poses`` would put inside something else (an
+        object sunk more than :data:`RESET_OVERLAP_M` into another geom), worked out on a
+        scratch copy: the simulation is not touched. Reset so, the settling threw the object
+        off the table and pushed another over, and the reset said ok (outside trial)."""
+        m = self.model
+        d = mujoco.MjData(m)
+        key = self.index.keyframe
+        if key is not None:
+            mujoco.mj_resetDataKeyframe(m, d, key)
+        for obj_id, pose in object_poses.items():
+            self._place(obj_id, pose, d)
+        mujoco.mj_forward(m, d)
+        owner = {g: o for o in object_poses for g in self.index.object(o).geoms}
+        worst: dict[tuple[str, str], float] = {}
+        for c in d.contact[: d.ncon]:
+            a, b = int(c.geom[0]), int(c.geom[1])
+            if c.dist >= -RESET_OVERLAP_M or (a not in owner and b not in owner):
+                continue
+            obj, other = (a, b) if a in owner else (b, a)
+            body = int(m.geom_bodyid[other])
+            name = (
+                next((o for o, ob in self.index.objects.items() if ob.body == body), None)
+                or mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, other)
+                or f"geom #{other}"
+            )
+            key2 = (owner[obj], str(name))
+            worst[key2] = max(worst.get(key2, 0.0), -float(c.dist))
+        return [
+            f"{o} {1e3 * depth:.0f} mm into {other}" for (o, other), depth in sorted(worst.items())
+        ]
 
     def settle_objects_on_surfaces(self, duration: float = 0.5) -> None:
         """Let freshly placed objects come to rest (arms held, hands unchanged)."""

@@ -11,6 +11,7 @@ import pytest
 
 from baton.scenes.symmetry import Symmetry, pose_error
 from baton.schemas.cartesian import JointTrajectory
+from baton.schemas.common import Pose
 from baton.schemas.execution import ExecuteRequest, FailureInjection
 from baton.schemas.wire import PlanReply
 from tests.executor import gantry
@@ -424,6 +425,22 @@ def test_a_reset_says_where_it_put_the_objects(make_executor):
     pose = gantry.pick_place_plan().cartesian.object_poses[0]
     placed = ex.reset({"cylinder": pose})
     assert placed.ok and placed.message.startswith("reset; objects at cylinder (")
+
+
+def test_a_reset_into_another_geom_is_refused_and_changes_nothing(sim, make_executor):
+    """A cylinder reset into another body was thrown off the table by the settling, the
+    others pushed over, and the reset said ok (outside trial)."""
+    ex = make_executor()
+    pose = gantry.pick_place_plan().cartesian.object_poses[0]
+    assert ex.reset({"cylinder": pose}).ok
+    before = sim.object_pose("cylinder")
+    time_before = sim.time
+    sunk = Pose(position=(pose.position[0], pose.position[1], gantry.TABLE_Z - 0.02))
+    refused = ex.reset({"cylinder": sunk})
+    assert not refused.ok and refused.reason == "invalid"
+    assert refused.message.startswith("the objects would start inside something: cylinder ")
+    assert "mm into " in refused.message
+    assert sim.object_pose("cylinder") == before and sim.time == time_before
 
 
 def test_a_push_that_blows_the_physics_up_is_not_restored_with_the_last_good_state(
