@@ -45,6 +45,12 @@ from baton.viewer.workspaces import log_workspaces
 log = logging.getLogger(__name__)
 
 GraphSource = Callable[[str], GraphInfo | None]
+
+EAGER_GRAPHS = 8
+"""Objects whose graphs are drawn when a planner appears, before any plan (the others when
+a plan of theirs comes)."""
+EAGER_GRAPH_STATES = 2_000
+"""Graphs of at most this many states are drawn so; larger ones wait for a plan."""
 """Gives the graph of an object (None when nobody can say)."""
 
 
@@ -278,3 +284,8 @@ class Recorder:
 
     def on_service_info(self, info: ServiceInfo, *, wall_time: float) -> None:
         log_service_info(self.rec, info, wall_time=wall_time)
+        # the graphs of what the planner serves, before any plan: a viewer started late, or
+        # restarted, drew no graph and no workspaces until the next plan (outside trial)
+        for obj in info.objects[:EAGER_GRAPHS]:
+            if obj.id not in self.objects and obj.states <= EAGER_GRAPH_STATES:
+                self._view_for(obj.id, info.database_version, wall_time)

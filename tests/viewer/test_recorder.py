@@ -318,3 +318,16 @@ def test_each_objects_row_headers_are_left_of_its_own_graph(recording) -> None:
         assert row_x.pop() == pytest.approx(graph_left - 0.6 * COLUMN_SPACING), obj
         lefts.append(graph_left)
     assert lefts == sorted(lefts) and len(set(lefts)) == 3
+
+
+def test_a_planner_s_info_draws_its_graphs_before_any_plan(recording, vito_planner) -> None:
+    """A viewer started after the plan, or restarted, drew no graph and no workspaces until
+    the next plan (outside trial): the planner's info, asked when it appears, draws them."""
+    rec, path = recording
+    recorder = Recorder(rec, graph_source=vito_planner.graph)
+    recorder.on_service_info(vito_planner.info(), wall_time=1000.0)
+    finish(rec)
+    r = read_recording(path)
+    assert recorder.stats.graphs == {"cylinder": 18}
+    assert r.rows("/graph/cylinder/moves", "GraphNodes:node_ids")
+    assert any(p.startswith("/world/workspaces") for p in r.entity_paths())
