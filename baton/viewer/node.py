@@ -234,7 +234,12 @@ class ViewerNode:
             )
 
     def _on_status_query(self, query: zenoh.Query) -> None:
-        query.reply(query.key_expr, self.status().model_dump_json(), encoding=codec.JSON_ENCODING)
+        # on its own key, as wire.md lists it: a wildcard query's key named no viewer
+        query.reply(
+            self.keys.viewer_status(self.viewer_id),
+            self.status().model_dump_json(),
+            encoding=codec.JSON_ENCODING,
+        )
 
     def _on_alive_sample(self, sample: zenoh.Sample) -> None:
         key = str(sample.key_expr)

@@ -39,7 +39,10 @@ PREFIX = "viewercli"
 def viewer_status(session: zenoh.Session, prefix: str = PREFIX) -> ViewerStatus | None:
     for reply in session.get(f"{prefix}/viewer/*/status", timeout=2.0):
         if reply.ok is not None:
-            return ViewerStatus.model_validate_json(reply.ok.payload.to_bytes())
+            status = ViewerStatus.model_validate_json(reply.ok.payload.to_bytes())
+            # the reply is on the viewer's own key (it was on the query's wildcard)
+            assert str(reply.ok.key_expr) == f"{prefix}/viewer/{status.viewer_id}/status"
+            return status
     return None
 
 
