@@ -212,13 +212,18 @@ class Executor:
 
     def inject(self, injection: FailureInjection) -> ExecutorAck:
         with self._lock:
+            replaced = self._injection
             self._injection = injection
-        where = (
-            f"step {injection.step_index + 1} (step_index {injection.step_index})"
-            if injection.step_index is not None
-            else f"first {injection.step_kind or 'any'} step"
-        )
-        return self._ack(True, None, f"push of {injection.force} N armed for the {where}")
+        kind = injection.step_kind
+        if injection.step_index is not None:
+            where = f"step {injection.step_index + 1} (step_index {injection.step_index})"
+            where += f" if it is a {kind} step" if kind else ""
+        else:
+            where = f"first {kind or 'any'} step"
+        # what it said left out: a push armed before is replaced, and one armed for a step
+        # both named by index and kind fires only where both match (outside trial)
+        note = "; it replaces the push armed before, not yet fired" if replaced else ""
+        return self._ack(True, None, f"push of {injection.force} N armed for the {where}{note}")
 
     def reset(self, objects: dict[str, Pose]) -> ExecutorAck:
         """Put the world in its initial state (simulation set-up, refused while running)."""

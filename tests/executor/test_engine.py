@@ -464,3 +464,16 @@ def test_a_push_that_blows_the_physics_up_is_not_restored_with_the_last_good_sta
     assert not sim.data.xfrc_applied.any()
     sim.run(1.0)  # raised PhysicsError: the push acted on
     assert sim.hand_closure("right_hand") == 0.0  # the recovery opened the hand
+
+
+def test_an_inject_ack_says_what_it_arms_and_what_it_replaces(make_executor):
+    """A second push silently replaced the first, and one named by index and kind did not
+    say it fires only where both match (outside trial)."""
+    ex = make_executor()
+    first = ex.inject(FailureInjection(step_kind="lift", force=(1.0, 0.0, 0.0)))
+    assert first.ok and first.message.endswith("armed for the first lift step")
+    both = ex.inject(FailureInjection(step_index=2, step_kind="lift", force=(1.0, 0.0, 0.0)))
+    assert both.message.endswith(
+        "armed for the step 3 (step_index 2) if it is a lift step; it replaces the push "
+        "armed before, not yet fired"
+    )
