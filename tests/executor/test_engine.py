@@ -23,6 +23,12 @@ def _target(plan):
     return plan.cartesian.object_poses[-1]
 
 
+CLOSE_PUSH = FailureInjection(
+    step_kind="close", at_fraction=0.0, force=(4.0, 0.0, 0.0), point=(0, 0, -0.1), duration_s=0.1
+)
+"""A push as the gripper closes that makes it miss the cylinder: the step fails."""
+
+
 def _run(ex, plan, **kw):
     ack = ex.submit(ExecuteRequest(object="cylinder", plan=plan, target_pose=_target(plan), **kw))
     assert ack.ok, ack.message
@@ -195,15 +201,7 @@ def test_a_push_is_detected_and_the_plan_replanned_from_the_observed_pose(
 ):
     ex = make_executor()
     plan = gantry.pick_place_plan()
-    ex.inject(
-        FailureInjection(
-            step_kind="close",
-            at_fraction=0.0,
-            force=(4.0, 0.0, 0.0),
-            point=(0, 0, -0.1),
-            duration_s=0.1,
-        )
-    )
+    ex.inject(CLOSE_PUSH)
     _run(ex, plan)
     kinds = recorder.kinds()
     failed = recorder.of("step_failed")
@@ -221,15 +219,7 @@ def test_a_push_is_detected_and_the_plan_replanned_from_the_observed_pose(
 
 def test_the_executor_gives_up_after_max_replans(sim, recorder, make_executor):
     ex = make_executor(max_replans=0)
-    ex.inject(
-        FailureInjection(
-            step_kind="close",
-            at_fraction=0.0,
-            force=(4.0, 0.0, 0.0),
-            point=(0, 0, -0.1),
-            duration_s=0.1,
-        )
-    )
+    ex.inject(CLOSE_PUSH)
     _run(ex, gantry.pick_place_plan())
     last = recorder.events[-1]
     assert last.kind == "plan_failed" and last.reason == "gave_up"
@@ -244,15 +234,7 @@ def test_a_failed_replan_ends_the_plan_with_the_planners_reason(sim, recorder, m
         return PlanReply(ok=False, error=ErrorInfo(code="no_plan", message="nothing connects"))
 
     ex = make_executor(replanner=refuse)
-    ex.inject(
-        FailureInjection(
-            step_kind="close",
-            at_fraction=0.0,
-            force=(4.0, 0.0, 0.0),
-            point=(0, 0, -0.1),
-            duration_s=0.1,
-        )
-    )
+    ex.inject(CLOSE_PUSH)
     _run(ex, gantry.pick_place_plan())
     last = recorder.events[-1]
     assert last.kind == "plan_failed" and last.reason == "planner"
@@ -276,15 +258,7 @@ def test_a_stop_while_waiting_for_the_replan_stops_at_once(sim, recorder, make_e
         return reply
 
     ex = make_executor(replanner=slow)
-    ex.inject(
-        FailureInjection(
-            step_kind="close",
-            at_fraction=0.0,
-            force=(4.0, 0.0, 0.0),
-            point=(0, 0, -0.1),
-            duration_s=0.1,
-        )
-    )
+    ex.inject(CLOSE_PUSH)
     plan = gantry.pick_place_plan()
     ack = ex.submit(ExecuteRequest(object="cylinder", plan=plan, target_pose=_target(plan)))
     assert ack.ok, ack.message
@@ -382,15 +356,7 @@ def test_the_replan_event_says_the_observed_pose_was_localised_outside(
         )
 
     ex = make_executor(replanner=localising)
-    ex.inject(
-        FailureInjection(
-            step_kind="close",
-            at_fraction=0.0,
-            force=(4.0, 0.0, 0.0),
-            point=(0, 0, -0.1),
-            duration_s=0.1,
-        )
-    )
+    ex.inject(CLOSE_PUSH)
     _run(ex, gantry.pick_place_plan())
     (replanned,) = recorder.of("replanned")
     assert " steps (pick " in replanned.message and ", place " in replanned.message

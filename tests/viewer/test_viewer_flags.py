@@ -21,7 +21,7 @@ from tests.zenoh_util import baton_argv
         (["--save", "/nonexistent/dir/x.rrd"], "folder '/nonexistent/dir' does not exist"),
         (["--serve", "--web-port", "99999"], "argument --web-port: port 99999 is not in 1..65535"),
         (["--serve", "--grpc-port", "0"], "argument --grpc-port: port 0 is not in 1..65535"),
-        (["--save", "{tmp}/q.rrd", "--state-queue", "-5"], "-5 frames: give 1 to 1000000"),
+        (["--save", "{tmp}/q.rrd", "--state-queue", "-5"], "a queue of -5 is not in 1..1000000"),
         (["--connect-rerun", "notaurl"], "'notaurl' is not a Rerun viewer URL"),
         (["--save", "{tmp}/q.rrd", "--web-port", "9000"], "--web-port only apply with --serve"),
         (

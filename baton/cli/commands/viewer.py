@@ -76,26 +76,25 @@ SERVE_ONLY = ("web_port", "grpc_port", "bind", "memory_limit")
 ignored without a word: outside trial)."""
 
 
+def _whole(text: str, low: int, high: int, what: str) -> int:
+    """``text`` as a whole number in ``low..high``, else an argparse error naming ``what``."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if not low <= value <= high:
+        raise argparse.ArgumentTypeError(f"{what} {value} is not in {low}..{high}")
+    return value
+
+
 def _port(text: str) -> int:
     """A TCP port to listen on, 1 to 65535 (0, "any free one", would not be the port the
     printed URLs name)."""
-    try:
-        port = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a port number") from None
-    if not 1 <= port <= 65535:
-        raise argparse.ArgumentTypeError(f"port {port} is not in 1..65535")
-    return port
+    return _whole(text, 1, 65535, "port")
 
 
 def _queue_size(text: str) -> int:
-    try:
-        size = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
-    if not 1 <= size <= 1_000_000:
-        raise argparse.ArgumentTypeError(f"{size} frames: give 1 to 1000000")
-    return size
+    return _whole(text, 1, 1_000_000, "a queue of")
 
 
 def _rerun_url(text: str) -> str:
