@@ -267,13 +267,14 @@ def log_plan_on_graph(
     for s in states:  # a state repeats only in a degenerate plan; draw it once
         if node_id(s) not in path_ids:
             path_ids.append(node_id(s))
-    ends = {node_id(states[0]), node_id(states[-1])} if states else set()
+    # the start blue and the target red, as the 3D view draws their poses (both were blue)
+    ends = {node_id(states[-1]): colors.TARGET, node_id(states[0]): colors.START} if states else {}
     _highlight(
         rec,
         entities.graph_layer(object_id, PLAN),
         lay,
         path_ids,
-        [colors.START if n in ends else colors.PATH for n in path_ids],
+        [ends.get(n, colors.PATH) for n in path_ids],
         [(node_id(a), node_id(b)) for a, b in zip(states[:-1], states[1:], strict=True)],
         path_ids,
     )

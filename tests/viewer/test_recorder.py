@@ -11,6 +11,7 @@ import pytest
 from baton.schemas.cartesian import FilteredArc
 from baton.schemas.common import Pose
 from baton.schemas.execution import ExecutionEvent, ExecutionState
+from baton.viewer import colors
 from baton.viewer.recorder import Recorder
 from tests.viewer.conftest import finish
 from tests.viewer.geometry import (
@@ -72,6 +73,11 @@ def test_graph_nodes_are_the_database_states_and_the_plan_is_highlighted(
     plan_nodes = r.last("/graph/cylinder/plan", "GraphNodes:node_ids")
     assert plan_nodes == [str(s) for s in plan.states]
     assert len(r.last("/graph/cylinder/plan", "GraphEdges:edges")) == len(plan.states) - 1
+    # the start blue and the target red, as in the 3D view (both were blue: outside trial)
+    node_colors = r.last("/graph/cylinder/plan", "GraphNodes:colors")
+    start, target = colors.START, colors.TARGET
+    packed = [(c >> 24 & 255, c >> 16 & 255, c >> 8 & 255, c & 255) for c in node_colors]
+    assert packed[0] == start and packed[-1] == target
     assert r.last("/graph/cylinder/filtered", "GraphEdges:edges") == [
         {"first": str(plan.states[1]), "second": str(plan.states[2])}
     ]
