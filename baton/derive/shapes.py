@@ -7,7 +7,6 @@ with a clear error before any long computation.
 
 from __future__ import annotations
 
-import mujoco
 import numpy as np
 
 from baton.scenes.geom_shape import GeomShape as Shape
@@ -52,12 +51,7 @@ def object_shape(scene: Scene, object_id: str) -> Shape:
         )
     derived, bound = Symmetry.of_shape(shape.type), scene.index.symmetry(object_id)
     if derived != bound:  # the planner would refuse the database after every IK stage
-        index = scene.index.object(object_id)
-        others = [
-            str(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}")
-            for g in sorted(index.geoms)
-            if g != gid and (int(model.geom_contype[g]) or int(model.geom_conaffinity[g]))
-        ]
+        others = [scene.geom_label(g) for g in scene.colliding_object_geoms(object_id) if g != gid]
         why = (
             f"its body's other colliding geoms ({', '.join(others)}) give it symmetry {bound.kind}"
             if others and scene.binding.objects[object_id].symmetry is None

@@ -115,11 +115,11 @@ class _Run:
 
 
 EXCLUDE_AFTER = 2
-STOP_POLL_S = 0.02
-"""How often a wait for the replanner looks whether a stop came."""
 """A grasp transition (a pick, handoff or place) that failed this many times in one run is
 left out of the replans: a grasp that dropped a heavy object twice will drop it again, while
 one failure may be a knock the next attempt does not meet."""
+STOP_POLL_S = 0.02
+"""How often a wait for the replanner looks whether a stop came."""
 
 
 class _Stopped(Exception):

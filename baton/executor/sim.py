@@ -115,11 +115,7 @@ class Simulation:
     def reset(self, object_poses: dict[str, Pose] | None = None) -> None:
         """Keyframe ``home`` (or the model's default state), hands open, objects placed."""
         m, d = self.model, self.data
-        key = self.index.keyframe
-        if key is not None:
-            mujoco.mj_resetDataKeyframe(m, d, key)
-        else:
-            mujoco.mj_resetData(m, d)
+        self._home(d)
         for obj_id, pose in (object_poses or {}).items():
             self._place(obj_id, pose)
         self.hold_current()
@@ -129,6 +125,14 @@ class Simulation:
         mujoco.mj_forward(m, d)
         self._warnings[:] = d.warning.number
         self._publish_snapshot()
+
+    def _home(self, data: mujoco.MjData) -> None:
+        """``data`` at keyframe ``home``, or the model's default state."""
+        key = self.index.keyframe
+        if key is not None:
+            mujoco.mj_resetDataKeyframe(self.model, data, key)
+        else:
+            mujoco.mj_resetData(self.model, data)
 
     def _place(self, object_id: str, pose: Pose, data: mujoco.MjData | None = None) -> None:
         d = self.data if data is None else data
@@ -145,9 +149,7 @@ class Simulation:
         off the table and pushed another over, and the reset said ok (outside trial)."""
         m = self.model
         d = mujoco.MjData(m)
-        key = self.index.keyframe
-        if key is not None:
-            mujoco.mj_resetDataKeyframe(m, d, key)
+        self._home(d)
         for obj_id, pose in object_poses.items():
             self._place(obj_id, pose, d)
         mujoco.mj_forward(m, d)

@@ -171,24 +171,30 @@ class Scene:
                 )
         return out
 
+    def colliding_object_geoms(self, object_id: str) -> list[int]:
+        """The geoms of the object's body that collide (``contype`` or ``conaffinity``
+        non-zero), bound or not, in id order."""
+        m = self.model
+        return [
+            g
+            for g in sorted(self.index.object(object_id).geoms)
+            if int(m.geom_contype[g]) or int(m.geom_conaffinity[g])
+        ]
+
+    def geom_label(self, g: int) -> str:
+        """Geom ``g``'s name, or ``#g`` for an unnamed one."""
+        return str(mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}")
+
     def object_geom_warnings(self) -> list[str]:
         """Objects bound to fewer geoms than collide on their body, and objects declared
         more symmetric than those geoms are: the planner ignores a geom the binding leaves
         out (fingers and other objects pass through it) while the simulation collides it,
         and treats turned poses as one (outside trial: a mug bound to its body only had its
         handle closed on by a finger, and its target turned 45 degrees about z)."""
-        model, out = self.model, []
-
-        def name(g: int) -> str:
-            return str(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}")
-
+        model, out, name = self.model, [], self.geom_label
         for object_id in sorted(self.binding.objects):
             obj = self.index.object(object_id)
-            colliding = [
-                g
-                for g in sorted(obj.geoms)
-                if int(model.geom_contype[g]) or int(model.geom_conaffinity[g])
-            ]
+            colliding = self.colliding_object_geoms(object_id)
             left_out = [g for g in colliding if g not in obj.bound_geoms]
             if left_out:
                 out.append(
@@ -215,18 +221,14 @@ class Scene:
         return out
 
 
+_BOX_IN = ("box", "cylinder")
+"""A box's half turns about its axes are turns of a cylinder (about its axis and a diameter)."""
+
+
 def _within(declared: str, shaped: str) -> bool:
     """Every turn of symmetry ``declared`` is one of ``shaped`` (a box's half turns are a
     cylinder's; a sphere has every turn): declaring less than the geoms have is safe."""
-    return (
-        declared in ("none", shaped)
-        or shaped == "sphere"
-        or (declared, shaped)
-        == (
-            "box",
-            "cylinder",
-        )
-    )
+    return declared in ("none", shaped) or shaped == "sphere" or (declared, shaped) == _BOX_IN
 
 
 SHAPE_TOLERANCE_M = 0.002
